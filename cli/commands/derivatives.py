@@ -1,0 +1,172 @@
+"""``fm derivatives FILE``: dimensional and primed derivatives, state matrices, trim."""
+
+from __future__ import annotations
+
+import math
+
+import typer
+
+from flightmech.derivatives import DIMENSIONAL, PRIMED, SIDE_FORCE, lateral_derivatives
+
+from ..common import (
+    AlphaOpt,
+    AltitudeOpt,
+    ConditionFileOpt,
+    ConditionOptions,
+    DensityOpt,
+    FileArg,
+    FormatOpt,
+    GravityOpt,
+    LoadFactorOpt,
+    MachOpt,
+    OutputOpt,
+    SpeedOpt,
+    ThetaOpt,
+    check_format,
+    condition_spec,
+    conventions_lines,
+    load,
+)
+from ..output import Column, Report, Table, emit
+
+STATE = ("phi", "beta", "p", "r")
+INPUTS = ("delta_a", "delta_r")
+
+
+def condition_rows(cond, d=None) -> list[list]:
+    """Rows (symbol, value, unit, description) describing a resolved condition."""
+    tr = cond.trim
+    rows = [
+        ["H", cond.altitude, "m", "geopotential altitude"],
+        ["rho", cond.density, "kg/m^3", "air density"],
+        ["V", cond.speed, "m/s", "true airspeed"],
+        ["a", cond.speed_of_sound, "m/s", "speed of sound"],
+        ["M", cond.mach, "", "Mach number"],
+        ["qbar", cond.dynamic_pressure, "Pa", "dynamic pressure 1/2 rho V^2"],
+        ["n", cond.load_factor, "", "load factor"],
+        ["alpha_e", math.degrees(cond.alpha), "deg", "trimmed" if tr.solved else "stated"],
+        ["theta_e", math.degrees(cond.theta), "deg", "pitch angle (gamma = 0: theta_e = alpha_e)"],
+        ["q_e", cond.pitch_rate, "rad/s", "body pitch rate g (n - 1) / V"],
+        ["q_e*tan(theta_e)", cond.pitch_rate * math.tan(cond.theta), "rad/s", "A[0,0]"],
+        ["g", cond.g, "m/s^2", "gravity"],
+        [
+            "F",
+            tr.thrust,
+            "N",
+            "thrust"
+            + (
+                " (trimmed)"
+                if tr.solved and tr.CD is not None
+                else " (stated)"
+                if tr.thrust is not None
+                else " (not modelled)"
+            ),
+        ],
+        ["CL", tr.CL, "", "lift coefficient"],
+        ["CD", tr.CD, "", "drag coefficient"],
+    ]
+    return rows
+
+
+def derivatives(
+    file: FileArg,
+    condition: ConditionFileOpt = None,
+    altitude: AltitudeOpt = None,
+    mach: MachOpt = None,
+    speed: SpeedOpt = None,
+    density: DensityOpt = None,
+    alpha: AlphaOpt = None,
+    theta: ThetaOpt = None,
+    load_factor: LoadFactorOpt = None,
+    g: GravityOpt = None,
+    fmt: FormatOpt = "table",
+    output: OutputOpt = None,
+) -> None:
+    """Dimensional derivatives (with the pitch-rate terms at load factor n), the primed
+    (Ixz-coupled) ones, the state matrix A and input matrix B, and the trim.
+
+    CSV: one row, columns with unit suffixes (l_beta_1_s2, Yv_beta_1_s, L_p_N_m_s ...).
+    """
+    fmt = check_format(fmt)
+    ac = load(file).aircraft
+    spec = condition_spec(
+        ac,
+        ConditionOptions(condition, altitude, mach, speed, density, alpha, theta, load_factor, g),
+    )
+    d, cond = lateral_derivatives(ac, spec)
+    A, B = d.state_matrix(), d.input_matrix()
+
+    crow = condition_rows(cond)
+    sym_cols = [Column("symbol"), Column("value"), Column("unit"), Column("description")]
+    primed_rows = [
+        [q.symbol, getattr(d, q.name), q.unit, q.description] for q in SIDE_FORCE + PRIMED
+    ]
+    uncoupled_rows = []
+    for x in ("beta", "p", "r", "delta_a", "delta_r"):
+        lx, nx = d.uncoupled(x)
+        unit = "1/s" if x in ("p", "r") else "1/s^2"
+        uncoupled_rows.append([f"L_{x}/Ix", lx, unit, "Ixz-free (note 001 §6)"])
+        uncoupled_rows.append([f"N_{x}/Iz", nx, unit, "Ixz-free (note 001 §6)"])
+    dim_rows = [
+        [q.symbol, getattr(d, q.name), q.unit + ("/rad" if q.unit else ""), q.description]
+        for q in DIMENSIONAL
+    ]
+    wide_cols, wide_row = [], []
+    for sym, val, unit, _desc in crow:
+        name = {"H": "altitude", "qbar": "qbar", "q_e*tan(theta_e)": "qe_tan_theta_e"}.get(sym, sym)
+        wide_cols.append(Column(name, sym, unit))
+        wide_row.append(val)
+    for q in SIDE_FORCE + PRIMED + DIMENSIONAL:
+        wide_cols.append(Column(q.name, q.symbol, q.unit))
+        wide_row.append(getattr(d, q.name))
+    matrix_cols = [Column("row")] + [Column(s) for s in STATE]
+    a_rows = [[f"d{s}/dt"] + list(map(float, A[i])) for i, s in enumerate(STATE)]
+    b_rows = [[f"d{s}/dt"] + list(map(float, B[i])) for i, s in enumerate(STATE)]
+    report = Report(
+        f"fm derivatives: {ac.name}",
+        header=[("file", file), *conventions_lines(ac)],
+        tables=[
+            Table("condition", "Flight condition and trim", sym_cols, crow),
+            Table(
+                "primed",
+                "Derivatives of the state equation (primed, Ixz-coupled)",
+                sym_cols,
+                primed_rows,
+            ),
+            Table("uncoupled", "Ixz-free derivatives L_x/Ix, N_x/Iz", sym_cols, uncoupled_rows),
+            Table(
+                "dimensional",
+                "Dimensional derivatives (per rad; p, r derivatives per rad/s)",
+                sym_cols,
+                dim_rows,
+            ),
+            Table("A", "State matrix A, X = (phi, beta, p, r) [SI, rad]", matrix_cols, a_rows),
+            Table(
+                "B",
+                "Input matrix B, U = (delta_a, delta_r) [SI, rad]",
+                [Column("row")] + [Column(s) for s in INPUTS],
+                b_rows,
+            ),
+            Table("wide", "All values (one row)", wide_cols, [wide_row]),
+        ],
+        data={
+            "conventions": {
+                "axes": "body",
+                "rate_normalisation": "l/V",
+                "angles": "rad",
+                "delta_a_positive": "stick left",
+                "delta_r_positive": "left pedal",
+                "file": ac.conventions.__dict__,
+            },
+            "state_matrix": {"states": list(STATE), "A": A, "unit": "SI (rad, s)"},
+            "input_matrix": {"inputs": list(INPUTS), "B": B},
+        },
+        csv_table="wide",
+    )
+    if fmt == "table":
+        report.tables = [t for t in report.tables if t.key != "wide"]
+    emit(report, fmt, output, inputs=(file,))
+
+
+def register(app: typer.Typer) -> None:
+    app.command("derivatives")(derivatives)

@@ -1,0 +1,453 @@
+"""Dimensional stability derivatives, pitch-rate terms, inertia coupling and the state matrices.
+
+Every function broadcasts over numpy arrays, so a sweep over conditions evaluates in one call.
+
+References
+----------
+note 000 §5 (definitions of l_x, n_x, Y_x with I_xz = 0); note 001 §7 (dimensional derivatives
+L_x, N_x, L'_p ..., the pitch-rate terms and the primed l_x, n_x; the state equation
+X' = A X + B U);
+MODEL.md §2 and §3.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from .condition import FlightCondition, resolve_condition
+from .model import Aircraft, ConditionSpec, LateralAero, MassProperties
+
+CONTROLS = ("delta_a", "delta_r")
+MOMENT_VARS = ("beta", "p", "r", "delta_a", "delta_r")
+
+
+@dataclass(frozen=True)
+class LateralDerivatives:
+    """Dimensional lateral derivatives at one condition (or arrays of them, for a sweep).
+
+    Attributes (SI; angles in rad)
+    ------------------------------
+    V, rho, qbar : speed [m/s], density [kg/m^3], dynamic pressure [Pa]
+    alpha, theta : alpha_e, theta_e [rad]
+    q_e : body pitch rate [rad/s]
+    g : [m/s^2]
+    load_factor : n [-]
+    m, Ix, Iy, Iz, Ixz : [kg], [kg*m^2]
+    Y_beta, Y_delta_a, Y_delta_r : side force per unit mass [m/s^2 per rad]
+    L_beta, N_beta, L_delta_a, N_delta_a, L_delta_r, N_delta_r : [N*m per rad]
+    Lp_aero, Lr_aero, Np_aero, Nr_aero : aerodynamic rate derivatives L'_p ... [N*m*s per rad]
+    L_p, L_r, N_p, N_r : with the pitch-rate terms [N*m*s per rad]
+    l_x, n_x for x in beta, p, r, delta_a, delta_r : primed (I_xz-coupled) derivatives
+        [1/s^2 for beta and controls, 1/s for p and r]
+    """
+
+    V: float
+    rho: float
+    qbar: float
+    alpha: float
+    theta: float
+    q_e: float
+    g: float
+    load_factor: float
+    m: float
+    Ix: float
+    Iy: float
+    Iz: float
+    Ixz: float
+    Y_beta: float
+    Y_delta_a: float
+    Y_delta_r: float
+    L_beta: float
+    N_beta: float
+    L_delta_a: float
+    N_delta_a: float
+    L_delta_r: float
+    N_delta_r: float
+    Lp_aero: float
+    Lr_aero: float
+    Np_aero: float
+    Nr_aero: float
+    L_p: float
+    L_r: float
+    N_p: float
+    N_r: float
+    l_beta: float
+    l_p: float
+    l_r: float
+    l_delta_a: float
+    l_delta_r: float
+    n_beta: float
+    n_p: float
+    n_r: float
+    n_delta_a: float
+    n_delta_r: float
+
+    # -- convenience ---------------------------------------------------------------------------
+    @property
+    def Yv_beta(self):
+        """Y_beta / V [1/s]."""
+        return self.Y_beta / self.V
+
+    @property
+    def Yv_delta_a(self):
+        """Y_delta_a / V [1/s]."""
+        return self.Y_delta_a / self.V
+
+    @property
+    def Yv_delta_r(self):
+        """Y_delta_r / V [1/s]."""
+        return self.Y_delta_r / self.V
+
+    def uncoupled(self, x: str) -> tuple:
+        """The I_xz-free derivatives ``(L_x / I_x, N_x / I_z)`` of note 001 §6 [1/s^2 or 1/s]."""
+        lx, nx = _dimensional(self, x)
+        return lx / self.Ix, nx / self.Iz
+
+    def state_matrix(self) -> np.ndarray:
+        """State matrix A for X = (phi, beta, p, r), shape (..., 4, 4) (note 001 §7)."""
+        return state_matrix(self)
+
+    def input_matrix(self) -> np.ndarray:
+        """Input matrix B for U = (delta_a, delta_r), shape (..., 4, 2) (note 001 §7)."""
+        return input_matrix(self)
+
+    def as_dict(self) -> dict[str, float]:
+        """All fields as a plain mapping."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def _dimensional(d: LateralDerivatives, x: str) -> tuple:
+    if x == "p":
+        return d.L_p, d.N_p
+    if x == "r":
+        return d.L_r, d.N_r
+    return getattr(d, f"L_{x}"), getattr(d, f"N_{x}")
+
+
+def couple(L, N, mass: MassProperties) -> tuple:
+    """Primed derivatives from unprimed ones (note 001 §7).
+
+    ``l_x = (I_z L_x + I_xz N_x) / (I_x I_z - I_xz^2)``,
+    ``n_x = (I_xz L_x + I_x N_x) / (I_x I_z - I_xz^2)``.
+    """
+    det = mass.Ix * mass.Iz - mass.Ixz**2
+    return (mass.Iz * L + mass.Ixz * N) / det, (mass.Ixz * L + mass.Ix * N) / det
+
+
+def uncouple(l, n, mass: MassProperties) -> tuple:
+    """Unprimed dimensional derivatives from primed ones (MODEL.md §2, inverse).
+
+    ``L_x = I_x l_x - I_xz n_x``, ``N_x = I_z n_x - I_xz l_x``.
+    """
+    return mass.Ix * l - mass.Ixz * n, mass.Iz * n - mass.Ixz * l
+
+
+def derivatives_from_aero(
+    aero: LateralAero,
+    *,
+    S: float,
+    l: float,
+    mass: MassProperties,
+    condition: FlightCondition,
+) -> LateralDerivatives:
+    """Dimensional and primed derivatives from the coefficients at a resolved condition.
+
+    Parameters
+    ----------
+    aero : LateralAero
+        Body axes, per rad, l-normalised rates.
+    S, l : float
+        Reference area [m^2] and length [m].
+    mass : MassProperties
+        Body axes.
+    condition : FlightCondition
+
+    Returns
+    -------
+    LateralDerivatives
+
+    References
+    ----------
+    note 001 §7; MODEL.md §2.
+    """
+    rho = condition.density
+    V = condition.speed
+    qbar = 0.5 * np.asarray(rho) * np.asarray(V) ** 2
+    qS = qbar * S
+    qSl = qS * l
+    rate = 0.5 * np.asarray(rho) * np.asarray(V) * S * l**2  # 1/2 rho V S l^2
+    q_e = condition.pitch_rate
+    out: dict[str, object] = {}
+    for x in ("beta", "delta_a", "delta_r"):
+        out[f"Y_{x}"] = qS * getattr(aero, f"CY_{x}") / mass.m  # Y_x = q S C_Yx / m
+        out[f"L_{x}"] = qSl * getattr(aero, f"Cl_{x}")  # L_x = q S l C_lx
+        out[f"N_{x}"] = qSl * getattr(aero, f"Cn_{x}")  # N_x = q S l C_nx
+    Lp_a = rate * aero.Cl_p  # L'_p = 1/2 rho V S l^2 C_lp
+    Lr_a = rate * aero.Cl_r
+    Np_a = rate * aero.Cn_p
+    Nr_a = rate * aero.Cn_r
+    out.update(Lp_aero=Lp_a, Lr_aero=Lr_a, Np_aero=Np_a, Nr_aero=Nr_a)
+    out["L_p"] = Lp_a + mass.Ixz * q_e  # note 001 §7: L_p = L'_p + I_xz q_e
+    out["N_p"] = Np_a - (mass.Iy - mass.Ix) * q_e  # N_p = N'_p - (I_y - I_x) q_e
+    out["L_r"] = Lr_a - (mass.Iz - mass.Iy) * q_e  # L_r = L'_r - (I_z - I_y) q_e
+    out["N_r"] = Nr_a - mass.Ixz * q_e  # N_r = N'_r - I_xz q_e
+    for x in MOMENT_VARS:
+        lx, nx = couple(out[f"L_{x}"], out[f"N_{x}"], mass)
+        out[f"l_{x}"] = lx
+        out[f"n_{x}"] = nx
+    conv = {
+        k: (float(v) if np.ndim(v) == 0 else np.asarray(v, dtype=float)) for k, v in out.items()
+    }
+    return LateralDerivatives(
+        V=V,
+        rho=rho,
+        qbar=float(qbar) if np.ndim(qbar) == 0 else qbar,
+        alpha=condition.alpha,
+        theta=condition.theta,
+        q_e=q_e,
+        g=condition.g,
+        load_factor=condition.load_factor,
+        m=mass.m,
+        Ix=mass.Ix,
+        Iy=mass.Iy,
+        Iz=mass.Iz,
+        Ixz=mass.Ixz,
+        **conv,
+    )
+
+
+def lateral_derivatives(
+    aircraft: Aircraft, spec: ConditionSpec | None = None
+) -> tuple[LateralDerivatives, FlightCondition]:
+    """Resolve the condition (atmosphere, trim) and compute the derivatives of an aircraft.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+    spec : ConditionSpec, optional
+        Defaults to the aircraft's own condition.
+
+    Returns
+    -------
+    (LateralDerivatives, FlightCondition)
+    """
+    cond = resolve_condition(aircraft, spec)
+    d = derivatives_from_aero(
+        aircraft.aero,
+        S=aircraft.geometry.S,
+        l=aircraft.geometry.l,
+        mass=aircraft.mass,
+        condition=cond,
+    )
+    return d, cond
+
+
+def primed_derivatives(
+    *,
+    V: float,
+    alpha: float,
+    theta: float | None = None,
+    q_e: float = 0.0,
+    g: float = 9.80665,
+    Yv_beta: float,
+    l_beta: float,
+    l_p: float,
+    l_r: float,
+    n_beta: float,
+    n_p: float,
+    n_r: float,
+    Yv_delta_a: float = 0.0,
+    Yv_delta_r: float = 0.0,
+    l_delta_a: float = 0.0,
+    l_delta_r: float = 0.0,
+    n_delta_a: float = 0.0,
+    n_delta_r: float = 0.0,
+    mass: MassProperties | None = None,
+    rho: float = float("nan"),
+    load_factor: float = float("nan"),
+) -> LateralDerivatives:
+    """A :class:`LateralDerivatives` from a printed list of primed derivatives.
+
+    For checking against the notes' printed lists (Airbus, Mirage) and for constructed cases.
+    Without ``mass`` a unit inertia (I_x = I_y = I_z = 1, I_xz = 0) is assumed, so the unprimed
+    fields equal the primed ones.
+    """
+    mass = mass or MassProperties(m=1.0, Ix=1.0, Iy=1.0, Iz=1.0, Ixz=0.0)
+    theta = alpha if theta is None else theta
+    prim = {
+        "beta": (l_beta, n_beta),
+        "p": (l_p, n_p),
+        "r": (l_r, n_r),
+        "delta_a": (l_delta_a, n_delta_a),
+        "delta_r": (l_delta_r, n_delta_r),
+    }
+    dim = {x: uncouple(lx, nx, mass) for x, (lx, nx) in prim.items()}
+    Lp, Np = dim["p"]
+    Lr, Nr = dim["r"]
+    kw = {}
+    for x in ("beta", "delta_a", "delta_r"):
+        kw[f"L_{x}"], kw[f"N_{x}"] = dim[x]
+    for x, (lx, nx) in prim.items():
+        kw[f"l_{x}"], kw[f"n_{x}"] = lx, nx
+    return LateralDerivatives(
+        V=V,
+        rho=rho,
+        qbar=0.5 * rho * V**2,
+        alpha=alpha,
+        theta=theta,
+        q_e=q_e,
+        g=g,
+        load_factor=load_factor,
+        m=mass.m,
+        Ix=mass.Ix,
+        Iy=mass.Iy,
+        Iz=mass.Iz,
+        Ixz=mass.Ixz,
+        Y_beta=Yv_beta * V,
+        Y_delta_a=Yv_delta_a * V,
+        Y_delta_r=Yv_delta_r * V,
+        Lp_aero=Lp - mass.Ixz * q_e,
+        Lr_aero=Lr + (mass.Iz - mass.Iy) * q_e,
+        Np_aero=Np + (mass.Iy - mass.Ix) * q_e,
+        Nr_aero=Nr + mass.Ixz * q_e,
+        L_p=Lp,
+        L_r=Lr,
+        N_p=Np,
+        N_r=Nr,
+        **kw,
+    )
+
+
+def state_matrix(d: LateralDerivatives) -> np.ndarray:
+    """State matrix A of X' = A X + B U, X = (phi, beta, p, r).
+
+    ::
+
+        | q_e tan(theta)   0        1          tan(theta) |
+        | g cos(theta)/V   Y_b/V    sin(alpha) -cos(alpha) |
+        | 0                l_beta   l_p        l_r        |
+        | 0                n_beta   n_p        n_r        |
+
+    (note 001 §7 with erratum 10: the (1,1) element has no /V_e; MODEL.md §3). Shape (..., 4, 4).
+    """
+    th = np.asarray(d.theta, dtype=float)
+    al = np.asarray(d.alpha, dtype=float)
+    V = np.asarray(d.V, dtype=float)
+    parts = [
+        np.asarray(x, dtype=float)
+        for x in (
+            d.q_e * np.tan(th),  # note 001 §7, A[0,0] = q_e tan(theta_e)
+            0.0,
+            1.0,
+            np.tan(th),
+            d.g * np.cos(th) / V,  # A[1,0] = g cos(theta_e) / V_e
+            d.Y_beta / V,
+            np.sin(al),
+            -np.cos(al),
+            0.0,
+            d.l_beta,
+            d.l_p,
+            d.l_r,
+            0.0,
+            d.n_beta,
+            d.n_p,
+            d.n_r,
+        )
+    ]
+    shape = np.broadcast_shapes(*(p.shape for p in parts))
+    A = np.stack([np.broadcast_to(p, shape) for p in parts], axis=-1)
+    return A.reshape(shape + (4, 4))
+
+
+def input_matrix(d: LateralDerivatives) -> np.ndarray:
+    """Input matrix B for U = (delta_a, delta_r) (note 001 §7); shape (..., 4, 2)."""
+    V = np.asarray(d.V, dtype=float)
+    parts = [
+        np.asarray(x, dtype=float)
+        for x in (
+            0.0,
+            0.0,
+            d.Y_delta_a / V,
+            d.Y_delta_r / V,
+            d.l_delta_a,
+            d.l_delta_r,
+            d.n_delta_a,
+            d.n_delta_r,
+        )
+    ]
+    shape = np.broadcast_shapes(*(p.shape for p in parts))
+    B = np.stack([np.broadcast_to(p, shape) for p in parts], axis=-1)
+    return B.reshape(shape + (4, 2))
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """Metadata of one reported quantity: the single source for table rows, CSV columns and docs.
+
+    Attributes
+    ----------
+    name : str
+        Field or key name (ASCII), e.g. ``l_beta``; CSV columns add a unit suffix.
+    symbol : str
+        Display symbol, e.g. ``l_β``.
+    unit : str
+        Display unit, e.g. ``1/s^2``; values are converted from SI into it.
+    description : str
+    """
+
+    name: str
+    symbol: str
+    unit: str
+    description: str
+
+
+_GREEK = {"beta": "β", "delta_a": "δa", "delta_r": "δr", "alpha": "α", "theta": "θ", "phi": "φ"}
+
+
+def _sym(prefix: str, x: str, suffix: str = "") -> str:
+    return f"{prefix}_{_GREEK.get(x, x)}{suffix}"
+
+
+SIDE_FORCE = tuple(
+    Quantity(f"Yv_{x}", _sym("Y", x, "/V"), "1/s", f"side force per unit mass / V, {x}")
+    for x in ("beta", "delta_a", "delta_r")
+)
+PRIMED = tuple(
+    Quantity(
+        f"{m}_{x}",
+        _sym(m, x),
+        "1/s" if x in ("p", "r") else "1/s^2",
+        f"primed {'rolling' if m == 'l' else 'yawing'} derivative, {x}",
+    )
+    for x in MOMENT_VARS
+    for m in ("l", "n")
+)
+DIMENSIONAL = (
+    *(
+        Quantity(f"Y_{x}", _sym("Y", x), "m/s^2", f"side force per unit mass, {x}")
+        for x in ("beta", "delta_a", "delta_r")
+    ),
+    *(
+        Quantity(
+            f"{m}_{x}", _sym(m, x), "N*m", f"{'rolling' if m == 'L' else 'yawing'} moment, {x}"
+        )
+        for x in ("beta", "delta_a", "delta_r")
+        for m in ("L", "N")
+    ),
+    Quantity("Lp_aero", "L'_p", "N*m*s", "aerodynamic rolling moment, p"),
+    Quantity("Np_aero", "N'_p", "N*m*s", "aerodynamic yawing moment, p"),
+    Quantity("Lr_aero", "L'_r", "N*m*s", "aerodynamic rolling moment, r"),
+    Quantity("Nr_aero", "N'_r", "N*m*s", "aerodynamic yawing moment, r"),
+    Quantity("L_p", "L_p", "N*m*s", "L'_p + Ixz q_e"),
+    Quantity("N_p", "N_p", "N*m*s", "N'_p - (Iy - Ix) q_e"),
+    Quantity("L_r", "L_r", "N*m*s", "L'_r - (Iz - Iy) q_e"),
+    Quantity("N_r", "N_r", "N*m*s", "N'_r - Ixz q_e"),
+)
+"""Metadata of the derivative fields (angles per rad)."""
+
+
+def quantity_value(d: LateralDerivatives, name: str):
+    """Value of a :data:`PRIMED`, :data:`SIDE_FORCE` or :data:`DIMENSIONAL` quantity [SI]."""
+    return getattr(d, name)

@@ -1,0 +1,733 @@
+"""MIL-F-8785C lateral-directional flying-qualities Levels.
+
+Grades the dutch roll, the roll mode, the spiral and a coupled roll-spiral oscillation against
+MIL-F-8785C, *Military Specification: Flying Qualities of Piloted Airplanes*, 5 November 1980:
+
+* 3.3.1.1 and Table VI (p. 22): minimum dutch roll frequency and damping, with the increase of the
+  minimum zeta_d*omega_nd when omega_nd^2 |phi/beta|_d exceeds 20 (rad/s)^2;
+* 3.3.1.2 and Table VII (p. 23): maximum roll-mode time constant;
+* 3.3.1.3 and Table VIII (p. 23): spiral stability, minimum time to double amplitude;
+* 3.3.1.4 (p. 23): coupled roll-spiral oscillation.
+
+Page numbers are the document's printed ones.
+
+Provenance of the numbers
+-------------------------
+The specification's own scan could not be read here: the stored copies of it only showed the cover
+and the start of section 1. The numbers therefore come from two transcriptions that others made
+from the page images of the spec. They are not from a textbook paraphrase. The two are:
+
+(a) ``Krishbhatt01/VITAL``, ``docs/MIL8785C_EXTRACT.md``. It covers the rows of Tables VI and VII
+    that apply to Class IV, both Table VI footnotes, the zeta_d*omega_nd increments, Table VIII and
+    the text of 3.3.1.4. It was cell-checked against pp. 22-23.
+(b) A second project's MIL-F-8785C notes, which give the full Tables VI and VII with every Class
+    and cite p. 22 and p. 23.
+
+(a) and (b) agree on every cell they share. The Class II and III rows (Table VI Category A, II
+and III; Category C, II-L and III; Table VII likewise) come from (b) alone. The one cell where
+textbooks differ is Table VI, Category C, Classes II-L and III, minimum zeta_d*omega_nd: 0.10 rad/s
+here, as in (b), where Nelson-style tables print 0.15.
+
+Level semantics
+---------------
+Per 6.7.1, a value's Level is the best Level whose boundary it satisfies. The vectorised functions
+code "worse than the Level 3 boundary" as :data:`WORSE_THAN_LEVEL_3` (= 4). The dataclasses use
+``None`` for it.
+
+Each comparison follows the wording of its paragraph:
+
+* "shall exceed" (Table VI), "shall be greater than" (Table VIII) and "exceeds" (3.3.1.4) are
+  strict inequalities;
+* "shall be no greater than" (Table VII) is inclusive.
+
+Input conventions
+-----------------
+Times are in seconds and frequencies in rad/s.
+
+* Dutch roll: pass ``(zeta_d, omega_nd, |phi/beta|_d)``.
+  * An unstable dutch roll (zeta_d < 0) fails Level 3, whose minimum zeta_d is 0.
+  * For an overdamped pair (two real roots), pass the zeta_d computed from the two roots, which is
+    >= 1, and omega_nd = sqrt(product of the roots). zeta_d*omega_nd is then minus half their sum.
+* Roll mode: tau_R = -1/sigma_roll. Zero, a negative value (an unstable roll mode) and inf all fail
+  Level 3.
+* Spiral: pass the time to double amplitude, ``math.inf`` if the spiral is stable. A stable spiral
+  meets Level 1.
+* Coupled roll-spiral pair: pass ``(zeta_RS, omega_nRS)``.
+
+NaN and values of the wrong sign raise :class:`~flightmech.errors.InputError`: a negative
+frequency, a negative |phi/beta| or a time to double <= 0. Garbage never becomes a Level.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from flightmech.errors import InputError
+
+__all__ = [
+    "AIRCRAFT_CLASSES",
+    "CATEGORIES",
+    "WORSE_THAN_LEVEL_3",
+    "Requirement",
+    "HandlingQualities",
+    "normalise_class",
+    "normalise_category",
+    "dutch_roll_levels",
+    "roll_levels",
+    "spiral_levels",
+    "roll_spiral_levels",
+    "lateral_levels",
+]
+
+AIRCRAFT_CLASSES = ("I", "II-C", "II-L", "III", "IV")
+"""MIL-F-8785C 1.3 airplane Classes; 1.3.1: suffix -C carrier-based, -L land-based."""
+
+CATEGORIES = ("A", "B", "C")
+"""MIL-F-8785C 1.4 Flight Phase Categories."""
+
+WORSE_THAN_LEVEL_3 = 4
+"""Code returned by the vectorised functions for "worse than the Level 3 boundary"."""
+
+_ALL = AIRCRAFT_CLASSES
+_LEVELS = (1, 2, 3)
+
+# --------------------------------------------------------------------------------------------
+# MIL-F-8785C 3.3.1.1, Table VI "Minimum Dutch roll frequency and damping" (p. 22).
+# Rows as printed: (Level, Categories, Classes, min zeta_d, min zeta_d*omega_nd [rad/s],
+# min omega_nd [rad/s]); None is the table's "-" (no requirement).
+# Not encoded: the Level 1 row "A (CO and GA), Class IV: 0.4, -, 1.0", which needs the Flight Phase
+# (lateral_levels says so in its notes).
+# Footnote *: "The governing damping requirement is that yielding the larger value of zeta_d,
+# except that a zeta_d of 0.7 is the maximum required for Class III." Since zeta_d*omega_nd >= m is
+# zeta_d >= m/omega_nd, checking zeta_d and zeta_d*omega_nd both is exactly the larger-zeta_d rule;
+# the Class III cap is _CLASS_III_ZETA_CAP.
+# Footnote **: Class III may be excepted from the minimum omega_nd, subject to approval, if 3.3.2
+# through 3.3.2.4.1, 3.3.5 and 3.3.9.4 are met (reported as a note, not applied).
+_TABLE_VI = (
+    (1, ("A",), ("I", "IV"), 0.19, 0.35, 1.0),
+    (1, ("A",), ("II-C", "II-L", "III"), 0.19, 0.35, 0.4),
+    (1, ("B",), _ALL, 0.08, 0.15, 0.4),
+    (1, ("C",), ("I", "II-C", "IV"), 0.08, 0.15, 1.0),
+    (1, ("C",), ("II-L", "III"), 0.08, 0.10, 0.4),
+    (2, CATEGORIES, _ALL, 0.02, 0.05, 0.4),
+    (3, CATEGORIES, _ALL, 0.0, None, 0.4),
+)
+# 3.3.1.1, below Table VI: when omega_nd^2 |phi/beta|_d is greater than 20 (rad/s)^2 the minimum
+# zeta_d*omega_nd is increased above the Table VI value by
+#   Level 1: 0.014 (omega_nd^2 |phi/beta|_d - 20), Level 2: 0.009 (...), Level 3: 0.005 (...),
+# with omega_nd in rad/s. The Level 3 cell is "-": its base is taken as 0 (zeta_d > 0 already makes
+# zeta_d*omega_nd > 0), which is the only reading that gives the Level 3 increment an effect.
+_PHI_BETA_THRESHOLD = 20.0
+_PHI_BETA_SLOPE = (0.014, 0.009, 0.005)
+_CLASS_III_ZETA_CAP = 0.7
+
+# MIL-F-8785C 3.3.1.2, Table VII "Maximum roll-mode time constant, seconds" (p. 23): tau_R "shall
+# be no greater than" (inclusive). (Categories, Classes, Level 1, Level 2, Level 3); the Level 3
+# entry 10 spans all rows. Class II without suffix covers II-C and II-L (1.3.1).
+_TABLE_VII = (
+    (("A",), ("I", "IV"), 1.0, 1.4, 10.0),
+    (("A",), ("II-C", "II-L", "III"), 1.4, 3.0, 10.0),
+    (("B",), _ALL, 1.4, 3.0, 10.0),
+    (("C",), ("I", "II-C", "IV"), 1.0, 1.4, 10.0),
+    (("C",), ("II-L", "III"), 1.4, 3.0, 10.0),
+)
+
+# MIL-F-8785C 3.3.1.3, Table VIII "Spiral stability - minimum time to double amplitude" (p. 23):
+# following a disturbance in bank of up to 20 deg, the time for the bank angle to double "shall be
+# greater than" (strict). (Categories, Level 1, Level 2, Level 3) [s]; all Classes.
+_TABLE_VIII = (
+    (("A", "C"), 12.0, 8.0, 4.0),
+    (("B",), 20.0, 8.0, 4.0),
+)
+
+# MIL-F-8785C 3.3.1.4 "Coupled roll-spiral oscillation" (p. 23): for Flight Phases with more than
+# gentle maneuvering, such as CO and GA, no coupled roll-spiral mode in response to pilot roll
+# commands; one is permitted for Categories B and C provided zeta_RS*omega_nRS exceeds (strict)
+# 0.5 / 0.3 / 0.15 rad/s for Levels 1 / 2 / 3. The permission is given to B and C only, so in
+# Category A it is taken as not permitted at any Level: the bound inf cannot be exceeded.
+_ROLL_SPIRAL = {
+    "A": (math.inf, math.inf, math.inf),
+    "B": (0.5, 0.3, 0.15),
+    "C": (0.5, 0.3, 0.15),
+}
+
+# MIL-F-8785C 1.4: Flight Phases and their Categories (used for did-you-mean only).
+_FLIGHT_PHASES = {
+    "CO": ("air-to-air combat", "A"),
+    "GA": ("ground attack", "A"),
+    "WD": ("weapon delivery/launch", "A"),
+    "AR": ("aerial recovery", "A"),
+    "RC": ("reconnaissance", "A"),
+    "RR": ("in-flight refueling, receiver", "A"),
+    "TF": ("terrain following", "A"),
+    "AS": ("antisubmarine search", "A"),
+    "FF": ("close formation flying", "A"),
+    "CL": ("climb", "B"),
+    "CR": ("cruise", "B"),
+    "LO": ("loiter", "B"),
+    "RT": ("in-flight refueling, tanker", "B"),
+    "D": ("descent", "B"),
+    "ED": ("emergency descent", "B"),
+    "DE": ("emergency deceleration", "B"),
+    "AD": ("aerial delivery", "B"),
+    "TO": ("takeoff", "C"),
+    "CT": ("catapult takeoff", "C"),
+    "PA": ("approach", "C"),
+    "WO": ("wave-off/go-around", "C"),
+    "L": ("landing", "C"),
+}
+
+
+def _index_tables() -> tuple[dict, dict, dict]:
+    """Index the printed tables by (class, category); check each cell is covered exactly once."""
+    dutch: dict[tuple[str, str], list] = {}
+    roll: dict[tuple[str, str], tuple[float, float, float]] = {}
+    spiral: dict[str, tuple[float, float, float]] = {}
+    for cls in AIRCRAFT_CLASSES:
+        for cat in CATEGORIES:
+            rows = []
+            for level in _LEVELS:
+                hits = [r[3:] for r in _TABLE_VI if r[0] == level and cat in r[1] and cls in r[2]]
+                if len(hits) != 1:
+                    raise RuntimeError(f"Table VI: {len(hits)} rows for {cls}/{cat}/Level {level}")
+                rows.append(hits[0])
+            dutch[(cls, cat)] = rows
+            hits7 = [r[2:] for r in _TABLE_VII if cat in r[0] and cls in r[1]]
+            if len(hits7) != 1:
+                raise RuntimeError(f"Table VII: {len(hits7)} rows for {cls}/{cat}")
+            roll[(cls, cat)] = hits7[0]
+    for cat in CATEGORIES:
+        hits8 = [r[1:] for r in _TABLE_VIII if cat in r[0]]
+        if len(hits8) != 1:
+            raise RuntimeError(f"Table VIII: {len(hits8)} rows for {cat}")
+        spiral[cat] = hits8[0]
+    return dutch, roll, spiral
+
+
+_DUTCH_ROLL_BOUNDS, _ROLL_BOUNDS, _SPIRAL_BOUNDS = _index_tables()
+
+
+@dataclass(frozen=True)
+class Requirement:
+    """One graded requirement.
+
+    Attributes
+    ----------
+    name, symbol, unit : str
+        What is graded, e.g. ``"roll-mode time constant"``, ``"tau_R"``, ``"s"``.
+    value : float
+        The aircraft's value (``math.inf`` for a stable spiral's time to double).
+    kind : str
+        ``"min"`` (the value must exceed the bound) or ``"max"`` (must not exceed it).
+    bounds : tuple
+        Level 1, 2, 3 bounds as applied (after any |phi/beta| increase); ``None`` means no
+        requirement at that Level.
+    level : int or None
+        Best Level reached (1, 2 or 3), ``None`` if worse than Level 3.
+    reference : str
+        Paragraph and table, e.g. ``"MIL-F-8785C 3.3.1.1, Table VI"``.
+    note : str
+        Adjustments and caveats that apply to this requirement.
+    """
+
+    name: str
+    symbol: str
+    unit: str
+    value: float
+    kind: str
+    bounds: tuple[float | None, float | None, float | None]
+    level: int | None
+    reference: str
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class HandlingQualities:
+    """Lateral-directional Levels of one flight condition.
+
+    ``level`` is the worst Level over ``requirements``, ``None`` if any requirement is worse than
+    Level 3.
+    """
+
+    aircraft_class: str
+    category: str
+    requirements: tuple[Requirement, ...]
+    level: int | None
+    notes: tuple[str, ...]
+
+
+# --------------------------------------------------------------------------------------------
+# Class and Category names
+# --------------------------------------------------------------------------------------------
+
+_ARABIC_CLASS = re.compile(r"([1-4])(?:[-\s_]*([CL]))?")
+_ROMAN_OF = {"1": "I", "2": "II", "3": "III", "4": "IV"}
+
+
+def _quote_alternatives(names: Sequence[str]) -> str:
+    return " or ".join(repr(n) for n in names)
+
+
+def normalise_class(text: str) -> str:
+    """Return the canonical MIL-F-8785C 1.3 Class name (one of :data:`AIRCRAFT_CLASSES`).
+
+    Case and surrounding blanks are ignored. Only roman numerals are accepted. A bare ``"II"`` is
+    refused, because Tables VI and VII treat II-C and II-L differently (1.3.1).
+
+    Raises
+    ------
+    InputError
+        For anything else, with a did-you-mean where one can be guessed.
+    """
+    expected = f"(expected one of {', '.join(AIRCRAFT_CLASSES)})"
+    if not isinstance(text, str):
+        raise InputError(f"aircraft class must be a string such as 'IV' (got {text!r})")
+    shown = text.strip()
+    key = shown.upper()
+    if key in AIRCRAFT_CLASSES:
+        return key
+    if key == "II":
+        raise InputError(
+            f"aircraft class {shown!r} is ambiguous: MIL-F-8785C 1.3.1 splits Class II into "
+            "carrier-based and land-based; did you mean 'II-C' or 'II-L'?"
+        )
+    arabic = _ARABIC_CLASS.fullmatch(key)
+    if arabic:
+        roman = _ROMAN_OF[arabic.group(1)]
+        suffix = arabic.group(2)
+        guesses = [roman]
+        if roman == "II":
+            guesses = [f"II-{suffix}"] if suffix else ["II-C", "II-L"]
+        raise InputError(
+            f"aircraft class {shown!r} not recognised: MIL-F-8785C classes are roman numerals; "
+            f"did you mean {_quote_alternatives(guesses)}? {expected}"
+        )
+    canonical = re.sub(r"[\s_]+", "-", key)
+    canonical = re.sub(r"^II([CL])$", r"II-\1", canonical)
+    if canonical in AIRCRAFT_CLASSES:
+        guesses = [canonical]
+    else:
+        guesses = difflib.get_close_matches(canonical, AIRCRAFT_CLASSES, n=2, cutoff=0.6)
+    if guesses:
+        raise InputError(
+            f"aircraft class {shown!r} not recognised; did you mean "
+            f"{_quote_alternatives(guesses)}? {expected}"
+        )
+    raise InputError(f"aircraft class {shown!r} not recognised {expected}")
+
+
+_CATEGORY_WORD = re.compile(r"CAT(?:EGORY)?[\s_.-]*([ABC])")
+
+
+def normalise_category(text: str) -> str:
+    """Return the canonical MIL-F-8785C 1.4 Flight Phase Category (``"A"``, ``"B"`` or ``"C"``).
+
+    Case and surrounding blanks are ignored.
+
+    Raises
+    ------
+    InputError
+        For anything else. A Flight Phase code such as ``"CR"`` (cruise) gets a did-you-mean naming
+        its Category.
+    """
+    expected = f"(expected one of {', '.join(CATEGORIES)})"
+    if not isinstance(text, str):
+        raise InputError(f"flight phase category must be a string such as 'B' (got {text!r})")
+    shown = text.strip()
+    key = shown.upper()
+    if key in CATEGORIES:
+        return key
+    if key in _FLIGHT_PHASES:
+        phase, cat = _FLIGHT_PHASES[key]
+        raise InputError(
+            f"flight phase category {shown!r} not recognised: {key} is the Flight Phase {phase}, "
+            f"which MIL-F-8785C 1.4 puts in Category {cat}; did you mean {cat!r}? {expected}"
+        )
+    word = _CATEGORY_WORD.fullmatch(key)
+    if word:
+        raise InputError(
+            f"flight phase category {shown!r} not recognised; did you mean {word.group(1)!r}? "
+            f"{expected}"
+        )
+    raise InputError(f"flight phase category {shown!r} not recognised {expected}")
+
+
+# --------------------------------------------------------------------------------------------
+# Vectorised grading (the single source of truth for the tables)
+# --------------------------------------------------------------------------------------------
+
+
+def _checked(name: str, x, ok, condition: str) -> np.ndarray:
+    """``x`` as a float array; InputError if ``ok(x)`` is False (or NaN) anywhere."""
+    try:
+        arr = np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a real number or array of them (got {x!r})") from None
+    with np.errstate(invalid="ignore"):
+        bad = ~np.asarray(ok(arr), dtype=bool)
+    if bad.any():
+        values = arr[bad]
+        first = float(values.flat[0])
+        more = values.size - 1
+        extra = f" and {more} more" if more else ""
+        raise InputError(f"{name} must be {condition} (got {first!r}{extra})")
+    return arr
+
+
+def _best_level(passes: Sequence) -> np.ndarray:
+    """Best Level whose boundary is met (6.7.1); WORSE_THAN_LEVEL_3 where none is."""
+    shape = np.broadcast_shapes(*(np.shape(p) for p in passes))
+    level = np.full(shape, WORSE_THAN_LEVEL_3, dtype=int)
+    for lev in (3, 2, 1):
+        level = np.where(passes[lev - 1], lev, level)
+    return level
+
+
+def _dutch_roll_parts(zeta, omega_n, phi_beta, cls: str, cat: str):
+    """Levels of the three Table VI requirements, and the zeta*omega_n bounds as applied.
+
+    Returns (zeta level, zeta*omega_n level, omega_n level, [three zeta*omega_n bound arrays,
+    -inf where there is no requirement], omega_n^2 |phi/beta| array).
+    """
+    z = _checked("dutch roll zeta", zeta, np.isfinite, "finite")
+    w = _checked("dutch roll omega_n", omega_n, lambda a: np.isfinite(a) & (a > 0), "positive")
+    pb = _checked(
+        "dutch roll |phi/beta|", phi_beta, lambda a: np.isfinite(a) & (a >= 0), "non-negative"
+    )
+    z, w, pb = np.broadcast_arrays(z, w, pb)
+    rows = _DUTCH_ROLL_BOUNDS[(cls, cat)]
+    x = w * w * pb
+    excess = np.maximum(x - _PHI_BETA_THRESHOLD, 0.0)
+    zw = z * w
+    zw_bounds = []
+    for (_, zw_min, _), slope in zip(rows, _PHI_BETA_SLOPE, strict=True):
+        if zw_min is None:
+            zw_bounds.append(np.where(x > _PHI_BETA_THRESHOLD, slope * excess, -np.inf))
+        else:
+            zw_bounds.append(zw_min + slope * excess)
+    capped = (z >= _CLASS_III_ZETA_CAP) if cls == "III" else np.zeros(z.shape, dtype=bool)
+    level_z = _best_level([z > r[0] for r in rows])
+    level_zw = _best_level([(zw > b) | capped for b in zw_bounds])
+    level_w = _best_level([w > r[2] for r in rows])
+    return level_z, level_zw, level_w, zw_bounds, x
+
+
+def dutch_roll_levels(zeta, omega_n, phi_beta, aircraft_class: str, category: str) -> np.ndarray:
+    """Dutch roll Level, MIL-F-8785C 3.3.1.1 and Table VI, element-wise over broadcast arrays.
+
+    The Level is the worst of the three Table VI requirements on zeta_d, zeta_d*omega_nd and
+    omega_nd. The minimum zeta_d*omega_nd is raised where omega_n^2 |phi/beta| > 20 (rad/s)^2.
+
+    Parameters
+    ----------
+    zeta : array_like
+        Damping ratio (< 0 for an unstable dutch roll; >= 1 for an overdamped pair).
+    omega_n : array_like
+        Undamped natural frequency [rad/s], > 0. For an overdamped pair use sqrt(product of roots).
+    phi_beta : array_like
+        |phi/beta|_d, the bank-to-sideslip amplitude ratio in the dutch roll, >= 0.
+    aircraft_class, category : str
+        As accepted by :func:`normalise_class` and :func:`normalise_category`.
+
+    Returns
+    -------
+    numpy.ndarray of int
+        1, 2, 3, or :data:`WORSE_THAN_LEVEL_3` (4), shaped like the broadcast inputs.
+    """
+    cls, cat = normalise_class(aircraft_class), normalise_category(category)
+    level_z, level_zw, level_w, _, _ = _dutch_roll_parts(zeta, omega_n, phi_beta, cls, cat)
+    return np.maximum(np.maximum(level_z, level_zw), level_w)
+
+
+def roll_levels(tau, aircraft_class: str, category: str) -> np.ndarray:
+    """Roll-mode Level, MIL-F-8785C 3.3.1.2 and Table VII, element-wise.
+
+    ``tau`` is the roll-mode time constant [s], tau_R = -1/sigma_roll. It must be no greater than
+    the Table VII value. A tau_R <= 0 (an unstable roll mode) or inf is worse than Level 3.
+    Returns 1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
+    """
+    cls, cat = normalise_class(aircraft_class), normalise_category(category)
+    t = _checked("roll time constant", tau, lambda a: ~np.isnan(a), "a number")
+    stable = (t > 0) & np.isfinite(t)
+    return _best_level([stable & (t <= b) for b in _ROLL_BOUNDS[(cls, cat)]])
+
+
+def spiral_levels(t2, aircraft_class: str, category: str) -> np.ndarray:
+    """Spiral Level, MIL-F-8785C 3.3.1.3 and Table VIII, element-wise.
+
+    ``t2`` is the time for the bank angle to double [s], > 0 and ``inf`` for a stable spiral (which
+    is Level 1). It must be greater than the Table VIII value. Table VIII does not depend on the
+    Class, but the Class is checked all the same.
+    Returns 1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
+    """
+    normalise_class(aircraft_class)
+    cat = normalise_category(category)
+    t = _checked(
+        "spiral time to double",
+        t2,
+        lambda a: a > 0,
+        "positive (math.inf for a stable spiral)",
+    )
+    return _best_level([t > b for b in _SPIRAL_BOUNDS[cat]])
+
+
+def roll_spiral_levels(zeta, omega_n, category: str) -> np.ndarray:
+    """Coupled roll-spiral Level, MIL-F-8785C 3.3.1.4, element-wise.
+
+    Categories B and C need zeta_RS*omega_nRS to exceed 0.5 / 0.3 / 0.15 rad/s for Levels 1/2/3. In
+    Category A a coupled roll-spiral mode is not permitted, so the result is
+    :data:`WORSE_THAN_LEVEL_3`.
+    """
+    cat = normalise_category(category)
+    z = _checked("roll-spiral zeta", zeta, np.isfinite, "finite")
+    w = _checked("roll-spiral omega_n", omega_n, lambda a: np.isfinite(a) & (a > 0), "positive")
+    zw = z * w
+    return _best_level([zw > b for b in _ROLL_SPIRAL[cat]])
+
+
+# --------------------------------------------------------------------------------------------
+# Scalar report
+# --------------------------------------------------------------------------------------------
+
+
+def _level_or_none(level_array) -> int | None:
+    level = int(level_array)
+    return None if level == WORSE_THAN_LEVEL_3 else level
+
+
+def _floats(value, count: int, name: str, form: str) -> tuple[float, ...]:
+    try:
+        items = tuple(value)
+    except TypeError:
+        raise InputError(f"{name} must be a tuple {form} (got {value!r})") from None
+    if len(items) != count:
+        raise InputError(f"{name} must be a tuple {form} of {count} numbers (got {value!r})")
+    try:
+        return tuple(float(v) for v in items)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a tuple {form} of numbers (got {value!r})") from None
+
+
+def _scalar(value, name: str) -> float:
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number (got {value!r})") from None
+
+
+def _dutch_roll_requirements(cls: str, cat: str, dutch_roll) -> list[Requirement]:
+    zeta, omega_n, phi_beta = _floats(dutch_roll, 3, "dutch_roll", "(zeta, omega_n, |phi/beta|)")
+    level_z, level_zw, level_w, zw_bounds, x = _dutch_roll_parts(zeta, omega_n, phi_beta, cls, cat)
+    rows = _DUTCH_ROLL_BOUNDS[(cls, cat)]
+    ref = "MIL-F-8785C 3.3.1.1, Table VI"
+    x = float(x)
+
+    zeta_note = ""
+    if zeta < 0:
+        zeta_note = "unstable dutch roll (zeta_d < 0)"
+    elif zeta >= 1:
+        zeta_note = "overdamped pair: omega_nd taken as sqrt of the product of the two real roots"
+
+    zw_notes = []
+    if x > _PHI_BETA_THRESHOLD:
+        deltas = [s * (x - _PHI_BETA_THRESHOLD) for s in _PHI_BETA_SLOPE]
+        zw_notes.append(
+            f"omega_nd^2*|phi/beta|_d = {x:.4g} (rad/s)^2 > 20: zeta_d*omega_nd minima raised by "
+            f"0.014/0.009/0.005*({x:.4g}-20) = "
+            + "/".join(f"{d:.3g}" for d in deltas)
+            + " rad/s (Level 1/2/3)"
+        )
+    zw = zeta * omega_n
+    bounds_zw = tuple(None if float(b) == -math.inf else float(b) for b in zw_bounds)
+    if (
+        cls == "III"
+        and zeta >= _CLASS_III_ZETA_CAP
+        and any(b is not None and not zw > b for b in bounds_zw)
+    ):
+        zw_notes.append(
+            "Class III: zeta_d of 0.7 is the maximum required (Table VI footnote *), so the "
+            "zeta_d*omega_nd minimum is met"
+        )
+    w_note = ""
+    if cls == "III":
+        w_note = (
+            "Class III may be excepted from the minimum omega_nd, subject to approval "
+            "(Table VI footnote **); not applied"
+        )
+    return [
+        Requirement(
+            name="dutch roll damping ratio",
+            symbol="zeta_d",
+            unit="",
+            value=zeta,
+            kind="min",
+            bounds=tuple(r[0] for r in rows),
+            level=_level_or_none(level_z),
+            reference=ref,
+            note=zeta_note,
+        ),
+        Requirement(
+            name="dutch roll zeta*omega_n",
+            symbol="zeta_d*omega_nd",
+            unit="rad/s",
+            value=zw,
+            kind="min",
+            bounds=bounds_zw,
+            level=_level_or_none(level_zw),
+            reference=ref,
+            note="; ".join(zw_notes),
+        ),
+        Requirement(
+            name="dutch roll natural frequency",
+            symbol="omega_nd",
+            unit="rad/s",
+            value=omega_n,
+            kind="min",
+            bounds=tuple(r[2] for r in rows),
+            level=_level_or_none(level_w),
+            reference=ref,
+            note=w_note,
+        ),
+    ]
+
+
+def lateral_levels(
+    aircraft_class: str,
+    category: str,
+    *,
+    dutch_roll: tuple[float, float, float] | None = None,
+    roll_time_constant: float | None = None,
+    spiral_time_to_double: float | None = None,
+    roll_spiral: tuple[float, float] | None = None,
+) -> HandlingQualities:
+    """Grade the lateral-directional modes of one flight condition against MIL-F-8785C.
+
+    Parameters
+    ----------
+    aircraft_class : str
+        Class per :func:`normalise_class`.
+    category : str
+        Flight Phase Category per :func:`normalise_category`.
+    dutch_roll : (zeta, omega_n, |phi/beta|), optional
+        Graded by 3.3.1.1 and Table VI. omega_n is in rad/s.
+    roll_time_constant : float, optional
+        tau_R = -1/sigma_roll [s]. Graded by 3.3.1.2 and Table VII.
+    spiral_time_to_double : float, optional
+        Time to double [s], ``math.inf`` if the spiral is stable. Graded by 3.3.1.3 and Table VIII.
+    roll_spiral : (zeta, omega_n), optional
+        A coupled roll-spiral pair, when the roll and spiral roots came as a complex pair. Graded by
+        3.3.1.4. It replaces the roll and spiral requirements, so it cannot be given together with
+        them.
+
+    Returns
+    -------
+    HandlingQualities
+        One :class:`Requirement` per graded quantity, and the worst Level over them.
+
+    Raises
+    ------
+    InputError
+        For a bad Class or Category, a malformed or out-of-domain value, nothing to grade, or
+        ``roll_spiral`` given together with the roll or spiral mode.
+    """
+    cls, cat = normalise_class(aircraft_class), normalise_category(category)
+    if roll_spiral is not None and (
+        roll_time_constant is not None or spiral_time_to_double is not None
+    ):
+        raise InputError(
+            "roll_spiral cannot be given with roll_time_constant or spiral_time_to_double: a "
+            "coupled roll-spiral pair replaces the roll and spiral modes (MIL-F-8785C 3.3.1.4)"
+        )
+    if all(v is None for v in (dutch_roll, roll_time_constant, spiral_time_to_double, roll_spiral)):
+        raise InputError(
+            "nothing to grade: give at least one of dutch_roll, roll_time_constant, "
+            "spiral_time_to_double, roll_spiral"
+        )
+
+    requirements: list[Requirement] = []
+    notes: list[str] = []
+
+    if dutch_roll is not None:
+        requirements.extend(_dutch_roll_requirements(cls, cat, dutch_roll))
+        if cls == "IV" and cat == "A":
+            notes.append(
+                "Table VI also requires zeta_d > 0.4 at Level 1 for Class IV in Flight Phases CO "
+                "and GA; not applied: the Flight Phase is not an input"
+            )
+
+    if roll_time_constant is not None:
+        tau = _scalar(roll_time_constant, "roll_time_constant")
+        level = roll_levels(tau, cls, cat)
+        requirements.append(
+            Requirement(
+                name="roll-mode time constant",
+                symbol="tau_R",
+                unit="s",
+                value=tau,
+                kind="max",
+                bounds=_ROLL_BOUNDS[(cls, cat)],
+                level=_level_or_none(level),
+                reference="MIL-F-8785C 3.3.1.2, Table VII",
+                note="unstable roll mode (tau_R <= 0)" if tau <= 0 else "",
+            )
+        )
+
+    if spiral_time_to_double is not None:
+        t2 = _scalar(spiral_time_to_double, "spiral_time_to_double")
+        level = spiral_levels(t2, cls, cat)
+        requirements.append(
+            Requirement(
+                name="spiral time to double",
+                symbol="T2_s",
+                unit="s",
+                value=t2,
+                kind="min",
+                bounds=_SPIRAL_BOUNDS[cat],
+                level=_level_or_none(level),
+                reference="MIL-F-8785C 3.3.1.3, Table VIII",
+                note="stable spiral" if t2 == math.inf else "",
+            )
+        )
+
+    if roll_spiral is not None:
+        zeta_rs, omega_rs = _floats(roll_spiral, 2, "roll_spiral", "(zeta, omega_n)")
+        level = roll_spiral_levels(zeta_rs, omega_rs, cat)
+        note = ""
+        if cat == "A":
+            note = (
+                "not permitted in Category A: 3.3.1.4 forbids it for Flight Phases with more than "
+                "gentle maneuvering (such as CO and GA) and permits it for Categories B and C only"
+            )
+        requirements.append(
+            Requirement(
+                name="roll-spiral zeta*omega",
+                symbol="zeta_RS*omega_RS",
+                unit="rad/s",
+                value=zeta_rs * omega_rs,
+                kind="min",
+                bounds=_ROLL_SPIRAL[cat],
+                level=_level_or_none(level),
+                reference="MIL-F-8785C 3.3.1.4",
+                note=note,
+            )
+        )
+        notes.append(
+            "coupled roll-spiral oscillation found: roll and spiral requirements replaced by "
+            "3.3.1.4"
+        )
+
+    levels = [r.level for r in requirements]
+    overall = None if any(lev is None for lev in levels) else max(levels)
+    return HandlingQualities(
+        aircraft_class=cls,
+        category=cat,
+        requirements=tuple(requirements),
+        level=overall,
+        notes=tuple(notes),
+    )

@@ -1,0 +1,1328 @@
+"""Load and validate aircraft and condition files (the only module that touches YAML).
+
+The file is read as text (size-limited, UTF-8, no NUL bytes), composed by PyYAML's safe loader
+without aliases (refused: no expansion bombs) and with a depth limit, and walked node by node so
+that every problem carries its ``FILE:LINE:COL`` and field path. All problems of a file are
+collected and raised together as one :class:`~flightmech.errors.InputError`; plausibility
+warnings are returned beside the model.
+
+The file format is documented in ``docs/aircraft-format.md``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from . import units as U
+from .axes import aero_to_body, inertia_to_body
+from .constants import G0
+from .errors import AtmosphereRangeError, InputError, Problem, UnitError
+from .model import (
+    AERO_KEYS,
+    Aircraft,
+    ConditionSpec,
+    ControlLimits,
+    Conventions,
+    Geometry,
+    HandlingSpec,
+    LateralAero,
+    LiftModel,
+    MassProperties,
+    Provenance,
+)
+
+MAX_BYTES = 1_000_000
+"""Largest accepted input file [bytes]."""
+MAX_DEPTH = 32
+"""Deepest accepted nesting of YAML collections."""
+MAX_NODES = 20_000
+"""Most YAML nodes accepted in one file."""
+
+PER_S = U.Dimension(time=-1)
+PER_S2 = U.Dimension(time=-2)
+PER_S_RAD = U.Dimension(time=-1, angle=-1)
+PER_S2_RAD = U.Dimension(time=-2, angle=-1)
+
+TOP_KEYS = (
+    "name",
+    "description",
+    "source",
+    "conventions",
+    "geometry",
+    "mass",
+    "aerodynamics",
+    "derivatives",
+    "lift",
+    "drag",
+    "thrust",
+    "limits",
+    "handling",
+    "condition",
+)
+CONVENTION_KEYS = ("rate_normalisation", "angle_basis", "aileron", "rudder")
+GEOMETRY_KEYS = ("S", "l", "b", "c")
+MASS_KEYS = ("m", "Ix", "Iy", "Iz", "Ixz", "axes", "axes_alpha")
+AXES_KEYS = ("axes", "axes_alpha")
+STABILITY_COEFFS = ("CY_beta", "Cl_beta", "Cl_p", "Cl_r", "Cn_beta", "Cn_p", "Cn_r")
+DERIV_MOMENT_KEYS = tuple(
+    f"{m}_{x}" for m in ("l", "n") for x in ("beta", "p", "r", "delta_a", "delta_r")
+)
+DERIV_SIDE_KEYS = (
+    "Y_beta_V",
+    "Y_v",
+    "Y_beta",
+    "Y_delta_a_V",
+    "Y_delta_a",
+    "Y_delta_r_V",
+    "Y_delta_r",
+)
+DERIV_KEYS = ("primed", "reference", *AXES_KEYS, *DERIV_SIDE_KEYS, *DERIV_MOMENT_KEYS)
+LIFT_KEYS = ("CL0", "CL_alpha", "alpha_1g", "alpha_zero_lift")
+DRAG_KEYS = ("CD0", "k")
+THRUST_KEYS = ("angle",)
+LIMIT_KEYS = ("delta_a", "delta_r")
+HANDLING_KEYS = ("class", "category")
+CONDITION_KEYS = (
+    "altitude",
+    "mach",
+    "speed",
+    "density",
+    "speed_of_sound",
+    "alpha",
+    "theta",
+    "load_factor",
+    "g",
+    "thrust",
+)
+REFERENCE_KEYS = ("altitude", "mach", "speed", "density", "speed_of_sound", "g")
+
+
+# ------------------------------------------------------------------------------------------------
+# YAML with locations
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class Node:
+    """A YAML node with its location (1-based line and column)."""
+
+    kind: str  # "map", "seq" or "scalar"
+    value: Any
+    line: int
+    column: int
+    text: str = ""
+    keys: dict[str, tuple[int, int]] = field(default_factory=dict)  # map: key -> location
+
+    def describe(self) -> str:
+        """What the node is, for messages: 'a list', 'a mapping', or the scalar text."""
+        if self.kind == "map":
+            return "a mapping"
+        if self.kind == "seq":
+            return "a list"
+        if self.value is None:
+            return "nothing (null)"
+        if isinstance(self.value, bool):
+            return f"boolean {str(self.value).lower()}"
+        return f'"{self.text}"' if isinstance(self.value, str) else str(self.text or self.value)
+
+
+class _Refused(Exception):
+    def __init__(self, message: str, mark):
+        super().__init__(message)
+        self.message = message
+        self.mark = mark
+
+
+class _ComposeLoader(yaml.SafeLoader):
+    """Safe loader that refuses aliases and deep nesting while composing."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._depth = 0
+        self._count = 0
+
+    def compose_node(self, parent, index):  # noqa: D102
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise _Refused(
+                "YAML alias refused (expected plain values, got an alias *"
+                f"{event.anchor}; aliases and anchors are not supported)",
+                event.start_mark,
+            )
+        self._count += 1
+        if self._count > MAX_NODES:
+            raise _Refused(
+                f"too many YAML nodes (expected at most {MAX_NODES}, got more)",
+                self.peek_event().start_mark,
+            )
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise _Refused(
+                    f"nesting too deep (expected at most {MAX_DEPTH} levels, got more)",
+                    self.peek_event().start_mark,
+                )
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+def _mark(mark) -> tuple[int, int]:
+    return (mark.line + 1, mark.column + 1) if mark is not None else (0, 0)
+
+
+def read_text(path: str | os.PathLike, display: str | None = None) -> str:
+    """Read an input file as UTF-8 text with the size and content checks.
+
+    Raises
+    ------
+    InputError
+        Missing, unreadable, a directory, over :data:`MAX_BYTES`, binary or not UTF-8.
+    """
+    display = display or str(path)
+    p = Path(path)
+    if p.is_dir():
+        raise InputError(Problem("is a directory (expected a YAML file)", file=display))
+    try:
+        with open(p, "rb") as fh:
+            data = fh.read(MAX_BYTES + 1)
+    except FileNotFoundError:
+        raise InputError(Problem("no such file", file=display)) from None
+    except PermissionError:
+        raise InputError(
+            Problem("cannot read the file (permission denied)", file=display)
+        ) from None
+    except OSError as exc:
+        raise InputError(Problem(f"cannot read the file ({exc.strerror})", file=display)) from None
+    if len(data) > MAX_BYTES:
+        raise InputError(
+            Problem(f"file too large (expected at most {MAX_BYTES} bytes, got more)", file=display)
+        )
+    nul = data.find(b"\0")
+    if nul >= 0:
+        line = data.count(b"\n", 0, nul) + 1
+        col = nul - (data.rfind(b"\n", 0, nul) + 1) + 1
+        raise InputError(
+            Problem(
+                "binary data (expected YAML text, got a NUL byte)",
+                file=display,
+                line=line,
+                column=col,
+            )
+        )
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        pos = exc.start
+        line = data.count(b"\n", 0, pos) + 1
+        col = pos - (data.rfind(b"\n", 0, pos) + 1) + 1
+        raise InputError(
+            Problem(
+                f"not UTF-8 text (expected UTF-8, got byte 0x{data[pos]:02x})",
+                file=display,
+                line=line,
+                column=col,
+            )
+        ) from None
+
+
+def parse_yaml(text: str, display: str) -> Node:
+    """Parse YAML text into a located :class:`Node` tree.
+
+    Raises
+    ------
+    InputError
+        Malformed YAML, aliases, too deep, duplicate keys, non-string keys, an empty document.
+    """
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    loader = _ComposeLoader(text)
+    try:
+        root = loader.get_single_node()
+    except _Refused as exc:
+        line, col = _mark(exc.mark)
+        raise InputError(Problem(exc.message, file=display, line=line, column=col)) from None
+    except yaml.MarkedYAMLError as exc:
+        line, col = _mark(exc.problem_mark or exc.context_mark)
+        what = exc.problem or exc.context or "syntax error"
+        raise InputError(
+            Problem(
+                f"malformed YAML: {what} (expected valid YAML)",
+                file=display,
+                line=line,
+                column=col,
+            )
+        ) from None
+    except yaml.YAMLError as exc:  # pragma: no cover - reader errors without a mark
+        raise InputError(Problem(f"malformed YAML: {exc}", file=display)) from None
+    finally:
+        loader.dispose()
+    if root is None:
+        raise InputError(
+            Problem(
+                "empty file (expected a mapping of aircraft data)", file=display, line=1, column=1
+            )
+        )
+    problems: list[Problem] = []
+    tree = _convert(root, display, problems)
+    if problems:
+        raise InputError(problems)
+    return tree
+
+
+_SCALARS = yaml.SafeLoader("")
+
+
+def _convert(node, display: str, problems: list[Problem]) -> Node:
+    line, col = _mark(node.start_mark)
+    if isinstance(node, yaml.MappingNode):
+        out: dict[str, Node] = {}
+        keys: dict[str, tuple[int, int]] = {}
+        for knode, vnode in node.value:
+            kl, kc = _mark(knode.start_mark)
+            if not isinstance(knode, yaml.ScalarNode):
+                problems.append(
+                    Problem(
+                        "key is not a plain name (expected a string key, got a collection)",
+                        file=display,
+                        line=kl,
+                        column=kc,
+                    )
+                )
+                continue
+            key = str(knode.value)
+            if key in keys:
+                fl, fc = keys[key]
+                problems.append(
+                    Problem(
+                        f'duplicate key "{key}" (expected each key once, got it at line {fl} '
+                        f"and line {kl})",
+                        file=display,
+                        line=kl,
+                        column=kc,
+                    )
+                )
+                continue
+            keys[key] = (kl, kc)
+            out[key] = _convert(vnode, display, problems)
+        return Node("map", out, line, col, keys=keys)
+    if isinstance(node, yaml.SequenceNode):
+        return Node("seq", [_convert(n, display, problems) for n in node.value], line, col)
+    try:
+        value = _SCALARS.construct_object(node)
+    except yaml.YAMLError:
+        value = node.value
+    return Node("scalar", value, line, col, text=str(node.value))
+
+
+# ------------------------------------------------------------------------------------------------
+# The reader: typed access with collected, located problems
+# ------------------------------------------------------------------------------------------------
+
+
+def did_you_mean(word: str, choices) -> str | None:
+    """The closest valid name to ``word`` (case-insensitive match first), or None."""
+    choices = list(choices)
+    lower = {c.lower(): c for c in choices}
+    if word.lower() in lower:
+        return lower[word.lower()]
+    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.6)
+    if not close:
+        close = difflib.get_close_matches(word.lower(), list(lower), n=1, cutoff=0.6)
+        close = [lower[c] for c in close]
+    return close[0] if close else None
+
+
+class _Reader:
+    def __init__(self, display: str):
+        self.file = display
+        self.errors: list[Problem] = []
+        self.warnings: list[Problem] = []
+        self.provenance: list[Provenance] = []
+        self.where: dict[str, tuple[int, int]] = {}
+
+    def error(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
+        line, col = self._loc(at)
+        self.errors.append(Problem(message, path, self.file, line, col))
+
+    def warn(self, message: str, path: str) -> None:
+        line, col = self.where.get(path, (0, 0))
+        self.warnings.append(Problem(message, path, self.file, line, col, "warning"))
+
+    @staticmethod
+    def _loc(at) -> tuple[int, int]:
+        if at is None:
+            return (0, 0)
+        if isinstance(at, Node):
+            return (at.line, at.column)
+        return at
+
+    def mapping(self, parent: Node, key: str, path: str, allowed, required=False) -> Node | None:
+        node = parent.value.get(key)
+        if node is None:
+            if required:
+                self.error(
+                    f"missing section (expected a mapping with {', '.join(allowed)})",
+                    path,
+                    parent,
+                )
+            return None
+        if node.kind != "map":
+            self.error(
+                f"not a mapping (expected key: value pairs, got {node.describe()})", path, node
+            )
+            return None
+        self.where[path] = parent.keys.get(key, (node.line, node.column))
+        self.keys(node, path, allowed)
+        return node
+
+    def keys(self, node: Node, path: str, allowed) -> None:
+        for key, (line, col) in node.keys.items():
+            if key not in allowed:
+                hint = did_you_mean(key, allowed)
+                extra = f', did you mean "{hint}"?' if hint else f": {', '.join(allowed)}"
+                where = path or "the file"
+                self.error(
+                    f'unknown key "{key}" (expected a key of {where}{extra})',
+                    f"{path}.{key}" if path else key,
+                    (line, col),
+                )
+
+    def present(self, node: Node | None, key: str) -> bool:
+        return node is not None and key in node.value
+
+    def text(self, node: Node | None, key: str, path: str, required=False) -> str | None:
+        if node is None or key not in node.value:
+            if required:
+                self.error("missing (expected a text, got nothing)", path, node)
+            return None
+        v = node.value[key]
+        self.where[path] = (v.line, v.column)
+        if v.kind != "scalar" or v.value is None or isinstance(v.value, bool | dict | list):
+            self.error(f"not a text (expected a text, got {v.describe()})", path, v)
+            return None
+        return str(v.value) if not isinstance(v.value, str) else v.value
+
+    def choice(self, node: Node | None, key: str, path: str, choices, default: str) -> str:
+        if node is None or key not in node.value:
+            return default
+        v = node.value[key]
+        self.where[path] = (v.line, v.column)
+        raw = v.value
+        if isinstance(raw, str) and raw in choices:
+            return raw
+        hint = did_you_mean(str(raw), choices) if isinstance(raw, str) else None
+        extra = f', did you mean "{hint}"?' if hint else ""
+        self.error(
+            f"not a valid choice (expected one of {', '.join(choices)}, got {v.describe()}{extra})",
+            path,
+            v,
+        )
+        return default
+
+    def boolean(self, node: Node | None, key: str, path: str, required=False) -> bool | None:
+        if node is None or key not in node.value:
+            if required:
+                self.error("missing (expected true or false, got nothing)", path, node)
+            return None
+        v = node.value[key]
+        self.where[path] = (v.line, v.column)
+        if not isinstance(v.value, bool):
+            self.error(f"not a boolean (expected true or false, got {v.describe()})", path, v)
+            return None
+        return v.value
+
+    def quantity(
+        self,
+        node: Node | None,
+        key: str,
+        path: str,
+        expected,
+        *,
+        default_unit: str | None = None,
+        required: bool = False,
+        positive: bool = False,
+        display_unit: str | None = None,
+        allow_mach: bool = False,
+    ) -> U.Quantity | None:
+        if node is None or key not in node.value:
+            if required:
+                exp = expected if isinstance(expected, U.Dimension) else expected[0]
+                self.error(f"missing (expected a value in {exp}, got nothing)", path, node)
+            return None
+        v = node.value[key]
+        self.where[path] = (v.line, v.column)
+        if v.kind != "scalar":
+            self.error(f"not a number (expected a number, got {v.describe()})", path, v)
+            return None
+        raw = v.value
+        if raw is None:
+            self.error("not a number (expected a number, got nothing (null))", path, v)
+            return None
+        if isinstance(raw, str | bool | int | float):
+            value_in = raw
+        else:
+            self.error(f"not a number (expected a number, got {v.describe()})", path, v)
+            return None
+        try:
+            q = U.parse_quantity(value_in, expected, default_unit=default_unit)
+        except UnitError as exc:
+            self.error(exc.problems[0].message, path, v)
+            return None
+        if positive and q.value <= 0:
+            unit = display_unit or ""
+            shown = U.convert(q.value, unit) if unit else q.value
+            self.error(
+                f"must be positive (expected a value > 0, got {shown:g}"
+                f"{' ' + unit if unit else ''})",
+                path,
+                v,
+            )
+            return None
+        self.provenance.append(
+            Provenance(path, q.value, _si_unit(q.dimension), str(v.text), v.line)
+        )
+        return q
+
+
+def _si_unit(dim: U.Dimension) -> str:
+    if dim.mach:
+        return "Mach"
+    return _SI_NAMES.get(dim, str(dim).split("[")[-1].rstrip("]") if "[" in str(dim) else "")
+
+
+_SI_NAMES = {
+    U.DIMENSIONLESS: "",
+    U.LENGTH: "m",
+    U.MASS: "kg",
+    U.TIME: "s",
+    U.ANGLE: "rad",
+    U.SPEED: "m/s",
+    U.ANGULAR_RATE: "rad/s",
+    U.ACCELERATION: "m/s^2",
+    U.AREA: "m^2",
+    U.INERTIA: "kg*m^2",
+    U.FORCE: "N",
+    U.PRESSURE: "Pa",
+    U.DENSITY: "kg/m^3",
+    U.PER_ANGLE: "1/rad",
+    PER_S: "1/s",
+    PER_S2: "1/s^2",
+    PER_S_RAD: "1/s",
+    PER_S2_RAD: "1/s^2",
+}
+
+
+# ------------------------------------------------------------------------------------------------
+# Sections
+# ------------------------------------------------------------------------------------------------
+
+
+def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS) -> ConditionSpec:
+    if node is None:
+        return ConditionSpec()
+    vals: dict[str, float | None] = {}
+
+    def get(key, expected, **kw):
+        q = r.quantity(node, key, f"{path}.{key}", expected, **kw)
+        return q
+
+    alt = get("altitude", U.LENGTH)
+    if alt is not None:
+        vals["altitude"] = alt.value
+        try:
+            from .atmosphere import isa
+
+            isa(alt.value)
+        except AtmosphereRangeError as exc:
+            r.error(exc.problems[0].message, f"{path}.altitude", r.where[f"{path}.altitude"])
+            vals.pop("altitude")
+    mach = get("mach", (U.DIMENSIONLESS, U.MACH), positive=True)
+    if mach is not None:
+        vals["mach"] = mach.value
+    spd = get("speed", (U.SPEED, U.MACH), positive=True, display_unit="m/s")
+    if spd is not None:
+        if spd.dimension == U.MACH:
+            if "mach" in vals:
+                r.error(
+                    "Mach given twice (expected one of mach or speed in Mach, got both)",
+                    f"{path}.speed",
+                    r.where[f"{path}.speed"],
+                )
+            vals["mach"] = spd.value
+        else:
+            vals["speed"] = spd.value
+    for key, dim in (("density", U.DENSITY), ("speed_of_sound", U.SPEED)):
+        q = get(key, dim, positive=True)
+        if q is not None:
+            vals[key] = q.value
+    for key in ("alpha", "theta"):
+        if key in allowed:
+            q = get(key, U.ANGLE, default_unit="deg")
+            if q is not None:
+                if abs(q.value) >= math.pi / 2:
+                    r.error(
+                        f"angle out of range (expected |{key}| < 90 deg, got "
+                        f"{math.degrees(q.value):g} deg)",
+                        f"{path}.{key}",
+                        r.where[f"{path}.{key}"],
+                    )
+                else:
+                    vals[key] = q.value
+    if "load_factor" in allowed:
+        q = get("load_factor", U.DIMENSIONLESS)
+        if q is not None:
+            vals["load_factor"] = q.value
+    q = get("g", U.ACCELERATION, positive=True)
+    if q is not None:
+        vals["g"] = q.value
+    if "thrust" in allowed:
+        q = get("thrust", U.FORCE)
+        if q is not None:
+            vals["thrust"] = q.value
+    return ConditionSpec(**vals)
+
+
+def _check_air(r: _Reader, spec: ConditionSpec, path: str, anchor: Node | None) -> bool:
+    """Validate that a condition gives density and speed; report located problems."""
+    from .condition import air_data
+
+    try:
+        air_data(spec)
+    except InputError as exc:
+        for p in exc.problems:
+            sub = p.path.split(".", 1)[1] if "." in p.path else p.path
+            full = f"{path}.{sub}"
+            loc = r.where.get(full) or (anchor.line, anchor.column) if anchor else (0, 0)
+            r.errors.append(Problem(p.message, full, r.file, loc[0], loc[1]))
+        return False
+    return True
+
+
+def _axes(r: _Reader, node: Node, path: str) -> tuple[str, float | None]:
+    axes = r.choice(node, "axes", f"{path}.axes", ("body", "stability"), "body")
+    alpha = r.quantity(node, "axes_alpha", f"{path}.axes_alpha", U.ANGLE, default_unit="deg")
+    if axes == "stability" and alpha is None:
+        r.error(
+            "missing (expected the alpha of the stability axes, e.g. axes_alpha: 3.8 deg, "
+            "got nothing)",
+            f"{path}.axes_alpha",
+            node,
+        )
+    if axes == "body" and alpha is not None:
+        r.error(
+            "axes_alpha given for body axes (expected axes: stability, got axes: body)",
+            f"{path}.axes_alpha",
+            r.where[f"{path}.axes_alpha"],
+        )
+    return axes, (alpha.value if alpha is not None else None)
+
+
+def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
+    if root.kind != "map":
+        r.error(
+            f"not a mapping (expected aircraft data as key: value pairs, got {root.describe()})",
+            "",
+            root,
+        )
+        return None
+    r.keys(root, "", TOP_KEYS)
+    name = r.text(root, "name", "name", required=True)
+    description = r.text(root, "description", "description") or ""
+    source = r.text(root, "source", "source") or ""
+
+    conv = r.mapping(root, "conventions", "conventions", CONVENTION_KEYS)
+    norm = r.choice(
+        conv, "rate_normalisation", "conventions.rate_normalisation", ("l/V", "b/2V"), "l/V"
+    )
+    basis = r.choice(
+        conv, "angle_basis", "conventions.angle_basis", ("per_rad", "per_deg"), "per_rad"
+    )
+    aileron = r.choice(
+        conv, "aileron", "conventions.aileron", ("stick_left", "stick_right"), "stick_left"
+    )
+    rudder = r.choice(
+        conv, "rudder", "conventions.rudder", ("left_pedal", "right_pedal"), "left_pedal"
+    )
+
+    geo = r.mapping(root, "geometry", "geometry", GEOMETRY_KEYS)
+    S = r.quantity(geo, "S", "geometry.S", U.AREA, positive=True, display_unit="m^2")
+    lref = r.quantity(geo, "l", "geometry.l", U.LENGTH, positive=True, display_unit="m")
+    b = r.quantity(geo, "b", "geometry.b", U.LENGTH, positive=True, display_unit="m")
+    c = r.quantity(geo, "c", "geometry.c", U.LENGTH, positive=True, display_unit="m")
+
+    mnode = r.mapping(root, "mass", "mass", MASS_KEYS, required=True)
+    derivative_level = r.present(root, "derivatives") and not r.present(root, "aerodynamics")
+    m = r.quantity(
+        mnode,
+        "m",
+        "mass.m",
+        U.MASS,
+        required=not derivative_level,
+        positive=True,
+        display_unit="kg",
+    )
+    if m is None and derivative_level and not r.present(mnode, "m"):
+        # A derivative-level file gives side force per unit mass: the mass cancels.
+        m = U.Quantity(1.0, U.MASS, "not given", "")
+        r.provenance.append(
+            Provenance(
+                "mass.m", 1.0, "kg", "not given", 0, "unit mass: cancels at derivative level"
+            )
+        )
+    inertias = {}
+    for k in ("Ix", "Iy", "Iz"):
+        q = r.quantity(
+            mnode, k, f"mass.{k}", U.INERTIA, required=True, positive=True, display_unit="kg*m^2"
+        )
+        inertias[k] = q.value if q else None
+    q = r.quantity(mnode, "Ixz", "mass.Ixz", U.INERTIA)
+    inertias["Ixz"] = q.value if q else 0.0
+    inertia_axes, inertia_alpha = _axes(r, mnode, "mass") if mnode is not None else ("body", None)
+
+    cnode = r.mapping(root, "condition", "condition", CONDITION_KEYS, required=True)
+    cond = _condition(r, cnode, "condition")
+
+    has_coeff = r.present(root, "aerodynamics")
+    has_deriv = r.present(root, "derivatives")
+    if has_coeff and has_deriv:
+        r.error(
+            "both aerodynamics and derivatives given (expected one form of the lateral data)",
+            "derivatives",
+            root.keys["derivatives"],
+        )
+    if not has_coeff and not has_deriv:
+        r.error(
+            "missing section (expected aerodynamics (coefficients) or derivatives "
+            "(dimensional derivatives), got neither)",
+            "aerodynamics",
+            root,
+        )
+
+    mass_ok = m is not None and all(v is not None for v in inertias.values())
+    mass_axes = None
+    if mass_ok:
+        given = MassProperties(m=m.value, **inertias)
+        det = given.Ix * given.Iz - given.Ixz**2
+        if det <= 0:
+            r.error(
+                f"inertia tensor not positive definite (expected Ix*Iz - Ixz^2 > 0, got "
+                f"{given.Ix:g}*{given.Iz:g} - {given.Ixz:g}^2 = {det:g} kg^2*m^4)",
+                "mass.Ixz",
+                r.where.get("mass.Ixz", (mnode.line, mnode.column)),
+            )
+            mass_ok = False
+        else:
+            mass_axes = given
+            body_mass = (
+                inertia_to_body(given, inertia_alpha)
+                if inertia_axes == "stability" and inertia_alpha is not None
+                else given
+            )
+
+    aero: LateralAero | None = None
+    geometry: Geometry | None = None
+    reference: ConditionSpec | None = None
+    primed = None
+    source_key: dict[str, str] = {}
+    coeff_unit = "per deg" if basis == "per_deg" else None
+    if has_coeff:
+        anode = r.mapping(root, "aerodynamics", "aerodynamics", (*AXES_KEYS, *AERO_KEYS))
+        if anode is not None:
+            aaxes, aalpha = _axes(r, anode, "aerodynamics")
+            raw: dict[str, float | None] = {}
+            for k in AERO_KEYS:
+                is_rate = _is_rate(k)
+                q = r.quantity(
+                    anode,
+                    k,
+                    f"aerodynamics.{k}",
+                    (U.DIMENSIONLESS, U.PER_ANGLE) if is_rate else (U.PER_ANGLE, U.DIMENSIONLESS),
+                    default_unit=None if is_rate else coeff_unit,
+                    required=k in STABILITY_COEFFS,
+                )
+                raw[k] = q.value if q is not None else (None if k in STABILITY_COEFFS else 0.0)
+                source_key[k] = f"aerodynamics.{k}"
+            if S is None:
+                r.error(
+                    "missing (expected the reference area S, got nothing)",
+                    "geometry.S",
+                    geo or root,
+                )
+            lval = lref.value if lref else None
+            bval = b.value if b else None
+            if norm == "b/2V" and bval is None:
+                r.error(
+                    "missing (expected the span b for rate_normalisation b/2V, got nothing)",
+                    "geometry.b",
+                    geo or root,
+                )
+            if lval is None:
+                if norm == "b/2V" and bval is not None:
+                    lval = bval  # moments and rates referred to the span
+                else:
+                    r.error(
+                        "missing (expected the reference length l, got nothing)",
+                        "geometry.l",
+                        geo or root,
+                    )
+            if all(v is not None for v in raw.values()) and lval and S is not None:
+                if norm == "b/2V" and bval:
+                    raw = _from_span(raw, bval, lval)
+                raw = _signs(raw, aileron, rudder)
+                aero = LateralAero(**raw)
+                if aaxes == "stability" and aalpha is not None:
+                    aero = aero_to_body(aero, aalpha)
+                geometry = Geometry(
+                    S=S.value, l=lval, b=bval, c=c.value if c else None, unit_reference=False
+                )
+    elif has_deriv:
+        dnode = r.mapping(root, "derivatives", "derivatives", DERIV_KEYS)
+        if dnode is not None:
+            primed = r.boolean(dnode, "primed", "derivatives.primed", required=True)
+            daxes, dalpha = _axes(r, dnode, "derivatives")
+            rnode = r.mapping(dnode, "reference", "derivatives.reference", REFERENCE_KEYS)
+            reference = (
+                _condition(r, rnode, "derivatives.reference", REFERENCE_KEYS)
+                if rnode is not None
+                else ConditionSpec(
+                    altitude=cond.altitude,
+                    mach=cond.mach,
+                    speed=cond.speed,
+                    density=cond.density,
+                    speed_of_sound=cond.speed_of_sound,
+                    g=cond.g,
+                )
+            )
+            ref_ok = _check_air(
+                r, reference, "derivatives.reference" if rnode else "condition", rnode or cnode
+            )
+            vals = _read_derivatives(r, dnode, basis, source_key)
+            if (
+                vals is not None
+                and ref_ok
+                and mass_ok
+                and primed is not None
+                and (S is None) == (lref is None)
+            ):
+                axes_mass = (
+                    mass_axes
+                    if inertia_axes == daxes
+                    else (
+                        inertia_to_body(body_mass, -dalpha)
+                        if daxes == "stability" and dalpha is not None
+                        else body_mass
+                    )
+                )
+                geometry = Geometry(
+                    S=S.value if S else 1.0,
+                    l=lref.value if lref else 1.0,
+                    b=b.value if b else None,
+                    c=c.value if c else None,
+                    unit_reference=S is None,
+                )
+                aero = _aero_from_derivatives(vals, primed, axes_mass, geometry, reference)
+                aero = LateralAero(**_signs(aero.__dict__.copy(), aileron, rudder))
+                if daxes == "stability" and dalpha is not None:
+                    aero = aero_to_body(aero, dalpha)
+            if (S is None) != (lref is None):
+                r.error(
+                    "geometry incomplete (expected both S and l, or neither for a "
+                    "derivative-level file, got only one)",
+                    "geometry",
+                    geo,
+                )
+
+    lift = _lift(r, root, geometry, mass_ok and m.value, reference or cond, cnode)
+    limits = _limits(r, root)
+    handling = _handling(r, root)
+
+    if not r.errors and cond is not None and cnode is not None:
+        _check_air(r, cond, "condition", cnode)
+
+    if r.errors or aero is None or geometry is None or not mass_ok:
+        return None
+    _plausibility(r, aero, source_key)
+    conventions = Conventions(
+        form="coefficients" if has_coeff else "derivatives",
+        rate_normalisation=norm,
+        angle_basis=basis,
+        inertia_axes=inertia_axes,
+        aero_axes=(
+            ("stability" if r.where.get("aerodynamics.axes_alpha") else "body")
+            if has_coeff
+            else ("stability" if r.where.get("derivatives.axes_alpha") else "body")
+        ),
+        stability_alpha=inertia_alpha,
+        aileron=aileron,
+        rudder=rudder,
+        primed=primed,
+    )
+    return Aircraft(
+        name=name or "",
+        description=description,
+        source=source,
+        geometry=geometry,
+        mass=body_mass,
+        aero=aero,
+        lift=lift,
+        condition=cond,
+        limits=limits,
+        handling=handling,
+        conventions=conventions,
+        provenance=tuple(r.provenance),
+        origin=origin,
+    )
+
+
+def _is_rate(key: str) -> bool:
+    """True for a derivative with respect to p or r (``Cl_p``, ``n_r``), not ``Cl_delta_r``."""
+    return key.split("_", 1)[1] in ("p", "r")
+
+
+def _from_span(raw: dict[str, float], b: float, l: float) -> dict[str, float]:
+    """Coefficients on b with rates p b / 2V -> on l with rates p l / V (MODEL.md §1).
+
+    C(l) = C(b) b / l for beta and control moment derivatives; C(l) = C(b) b^2 / (2 l^2) for p and
+    r moment derivatives; side-force derivatives unchanged.
+    """
+    out = dict(raw)
+    for k, v in raw.items():
+        if k.startswith("CY"):
+            continue
+        if _is_rate(k):
+            out[k] = v * b**2 / (2 * l**2)
+        else:
+            out[k] = v * b / l
+    return out
+
+
+def _signs(raw: dict[str, float], aileron: str, rudder: str) -> dict[str, float]:
+    """Flip control derivatives into the notes' signs (delta_a > 0 stick left, delta_r > 0 left
+    pedal)."""
+    out = dict(raw)
+    if aileron == "stick_right":
+        for k in ("CY_delta_a", "Cl_delta_a", "Cn_delta_a"):
+            out[k] = -out[k]
+    if rudder == "right_pedal":
+        for k in ("CY_delta_r", "Cl_delta_r", "Cn_delta_r"):
+            out[k] = -out[k]
+    return out
+
+
+def _read_derivatives(
+    r: _Reader, dnode: Node, basis: str, source_key: dict[str, str]
+) -> dict[str, float] | None:
+    """Read the dimensional derivatives: returns l_x, n_x (as given) and Y_x / V [1/s]."""
+    per = "1/(s^2*deg)" if basis == "per_deg" else None
+    per1 = None
+    vals: dict[str, float] = {}
+    ok = True
+    for k in DERIV_MOMENT_KEYS:
+        rate = _is_rate(k)
+        q = r.quantity(
+            dnode,
+            k,
+            f"derivatives.{k}",
+            (PER_S, PER_S_RAD) if rate else (PER_S2, PER_S2_RAD),
+            default_unit=per1 if rate else per,
+            required=not k.endswith(("delta_a", "delta_r")),
+        )
+        if q is None and not k.endswith(("delta_a", "delta_r")):
+            ok = False
+        vals[k] = q.value if q is not None else 0.0
+        source_key[{"l": "Cl", "n": "Cn"}[k[0]] + k[1:]] = f"derivatives.{k}"
+    # side force: Y_x_V [1/s] (= Y_v for beta) or Y_x [m/s^2]
+    for x in ("beta", "delta_a", "delta_r"):
+        names = [f"Y_{x}_V", f"Y_{x}"] + (["Y_v"] if x == "beta" else [])
+        given = [n for n in names if n in dnode.value]
+        source_key[f"CY_{x}"] = f"derivatives.{given[0]}" if given else f"derivatives.Y_{x}_V"
+        if len(given) > 1:
+            r.error(
+                f"given twice (expected one of {', '.join(names)}, got {', '.join(given)})",
+                f"derivatives.{given[1]}",
+                dnode.keys[given[1]],
+            )
+            ok = False
+            continue
+        if not given:
+            if x == "beta":
+                r.error(
+                    "missing (expected Y_beta_V or Y_v [1/s], or Y_beta [m/s^2], got nothing)",
+                    "derivatives.Y_beta_V",
+                    dnode,
+                )
+                ok = False
+            vals[f"Yv_{x}"] = 0.0
+            continue
+        key = given[0]
+        if key == f"Y_{x}":
+            q = r.quantity(
+                dnode,
+                key,
+                f"derivatives.{key}",
+                (U.ACCELERATION, U.Dimension(length=1, time=-2, angle=-1)),
+                default_unit="m/(s^2*deg)" if basis == "per_deg" else None,
+            )
+            if q is None:
+                ok = False
+                continue
+            vals[f"Y_{x}"] = q.value
+        else:
+            q = r.quantity(
+                dnode,
+                key,
+                f"derivatives.{key}",
+                (PER_S, PER_S_RAD),
+                default_unit="1/(s*deg)" if basis == "per_deg" else None,
+            )
+            if q is None:
+                ok = False
+                continue
+            vals[f"Yv_{x}"] = q.value
+    return vals if ok else None
+
+
+def _aero_from_derivatives(
+    vals: dict[str, float],
+    primed: bool,
+    mass: MassProperties,
+    geometry: Geometry,
+    reference: ConditionSpec,
+) -> LateralAero:
+    """Equivalent coefficients of a derivative-level file at its reference condition.
+
+    The reference condition is level flight (q_e = 0), so the listed rate derivatives are the
+    aerodynamic L'_p, N'_p, L'_r, N'_r. Unprimed values are per unit inertia (L_x / I_x,
+    N_x / I_z, note 001 §6); primed ones are uncoupled with MODEL.md §2's inverse.
+    """
+    from .condition import air_data
+    from .derivatives import uncouple
+
+    rho, V, _a, _m = air_data(reference)
+    qbar = 0.5 * rho * V**2
+    S, l = geometry.S, geometry.l
+    out: dict[str, float] = {}
+    for x in ("beta", "p", "r", "delta_a", "delta_r"):
+        lx, nx = vals[f"l_{x}"], vals[f"n_{x}"]
+        if primed:
+            L, N = uncouple(lx, nx, mass)
+        else:
+            L, N = lx * mass.Ix, nx * mass.Iz
+        scale = (0.5 * rho * V * S * l**2) if x in ("p", "r") else (qbar * S * l)
+        out[f"Cl_{x}"] = float(L / scale)
+        out[f"Cn_{x}"] = float(N / scale)
+    for x in ("beta", "delta_a", "delta_r"):
+        Y = vals[f"Y_{x}"] if f"Y_{x}" in vals else vals[f"Yv_{x}"] * V
+        out[f"CY_{x}"] = float(Y * mass.m / (qbar * S))
+    return LateralAero(**out)
+
+
+def _lift(r: _Reader, root: Node, geometry, mass, reference: ConditionSpec, cnode):
+    lnode = r.mapping(root, "lift", "lift", LIFT_KEYS)
+    dnode = r.mapping(root, "drag", "drag", DRAG_KEYS)
+    tnode = r.mapping(root, "thrust", "thrust", THRUST_KEYS)
+    if lnode is None:
+        if dnode is not None:
+            r.error("drag given without lift (expected a lift section too)", "drag", dnode)
+        return None
+    cla = r.quantity(lnode, "CL_alpha", "lift.CL_alpha", (U.PER_ANGLE, U.DIMENSIONLESS))
+    cl0 = r.quantity(lnode, "CL0", "lift.CL0", U.DIMENSIONLESS)
+    a1 = r.quantity(lnode, "alpha_1g", "lift.alpha_1g", U.ANGLE, default_unit="deg")
+    a0 = r.quantity(lnode, "alpha_zero_lift", "lift.alpha_zero_lift", U.ANGLE, default_unit="deg")
+    if (cla is None) == (a1 is None):
+        r.error(
+            "lift model ambiguous (expected CL_alpha [with CL0], or alpha_1g [with "
+            f"alpha_zero_lift], got {'both' if cla else 'neither'})",
+            "lift",
+            lnode,
+        )
+        return None
+    if cla is not None and a0 is not None:
+        r.error(
+            "alpha_zero_lift goes with alpha_1g (expected CL0 with CL_alpha)",
+            "lift.alpha_zero_lift",
+            r.where["lift.alpha_zero_lift"],
+        )
+    if a1 is not None and cl0 is not None:
+        r.error(
+            "CL0 goes with CL_alpha (expected alpha_zero_lift with alpha_1g)",
+            "lift.CL0",
+            r.where["lift.CL0"],
+        )
+    cd0 = r.quantity(dnode, "CD0", "drag.CD0", U.DIMENSIONLESS, required=dnode is not None)
+    k = r.quantity(dnode, "k", "drag.k", U.DIMENSIONLESS)
+    af = r.quantity(tnode, "angle", "thrust.angle", U.ANGLE, default_unit="deg")
+    if cla is not None:
+        if cla.value == 0:
+            r.error(
+                "zero lift-curve slope (expected CL_alpha != 0, got 0)",
+                "lift.CL_alpha",
+                r.where["lift.CL_alpha"],
+            )
+            return None
+        return LiftModel(
+            CL0=cl0.value if cl0 else 0.0,
+            CL_alpha=cla.value,
+            CD0=cd0.value if cd0 else None,
+            k=k.value if k else 0.0,
+            thrust_angle=af.value if af else 0.0,
+        )
+    # fitted: alpha_1g at the reference condition, lift proportional to alpha - alpha_0
+    alpha0 = a0.value if a0 else 0.0
+    if a1.value == alpha0:
+        r.error(
+            "alpha_1g equals alpha_zero_lift (expected a lift slope, got none)",
+            "lift.alpha_1g",
+            r.where["lift.alpha_1g"],
+        )
+        return None
+    if geometry is None or not mass:
+        return None
+    from .condition import air_data
+
+    try:
+        rho, V, _a, _m = air_data(reference)
+    except InputError:
+        return None
+    qbar = 0.5 * rho * V**2
+    g = reference.g if reference.g else G0
+    cla_fit = (
+        mass * g / (qbar * geometry.S * (a1.value - alpha0))
+    )  # n = 1: q S CL_a (a1 - a0) = m g
+    return LiftModel(
+        CL0=-cla_fit * alpha0,
+        CL_alpha=cla_fit,
+        CD0=cd0.value if cd0 else None,
+        k=k.value if k else 0.0,
+        thrust_angle=af.value if af else 0.0,
+        fitted=True,
+    )
+
+
+def _limits(r: _Reader, root: Node) -> ControlLimits:
+    node = r.mapping(root, "limits", "limits", LIMIT_KEYS)
+    out = {}
+    for k in LIMIT_KEYS:
+        q = r.quantity(
+            node, k, f"limits.{k}", U.ANGLE, default_unit="deg", positive=True, display_unit="rad"
+        )
+        out[k] = q.value if q else None
+    return ControlLimits(**out)
+
+
+def _handling(r: _Reader, root: Node) -> HandlingSpec:
+    node = r.mapping(root, "handling", "handling", HANDLING_KEYS)
+    if node is None:
+        return HandlingSpec()
+    from . import handling as hq
+
+    out = {}
+    for key, fn, name in (
+        ("class", hq.normalise_class, "aircraft_class"),
+        ("category", hq.normalise_category, "category"),
+    ):
+        t = r.text(node, key, f"handling.{key}")
+        if t is None:
+            continue
+        try:
+            out[name] = fn(t)
+        except InputError as exc:
+            r.error(exc.problems[0].message, f"handling.{key}", r.where[f"handling.{key}"])
+    return HandlingSpec(**out)
+
+
+PLAUSIBILITY = (
+    ("Cl_p", lambda v: v >= 0, "roll damping not negative", "Cl_p < 0"),
+    ("Cn_r", lambda v: v >= 0, "yaw damping not negative", "Cn_r < 0"),
+    ("Cn_beta", lambda v: v <= 0, "weathercock stability not positive", "Cn_beta > 0"),
+    ("Cl_beta", lambda v: v > 0, "dihedral effect destabilising", "Cl_beta < 0"),
+    ("CY_beta", lambda v: v > 0, "side force with sideslip positive", "CY_beta < 0"),
+)
+"""Plausibility checks on the internal coefficients: (key, is_bad, what, expected)."""
+
+
+def _plausibility(r: _Reader, aero: LateralAero, source_key: dict[str, str]) -> None:
+    for key, bad, what, expected in PLAUSIBILITY:
+        v = getattr(aero, key)
+        if bad(v):
+            path = source_key.get(key, f"aerodynamics.{key}")
+            r.warn(f"implausible sign: {what} (expected {expected}, got {v:.4g})", path)
+
+
+# ------------------------------------------------------------------------------------------------
+# Public API
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Loaded:
+    """An aircraft with the warnings its file raised."""
+
+    aircraft: Aircraft
+    warnings: tuple[Problem, ...]
+
+
+def _apply_overrides(root: Node, overrides: dict[str, str | float], display: str) -> None:
+    """Set fields by dotted path (``aerodynamics.Cn_beta``) before validation."""
+    problems = []
+    for path, value in overrides.items():
+        parts = path.split(".")
+        node = root
+        ok = True
+        for i, part in enumerate(parts[:-1]):
+            child = node.value.get(part) if node.kind == "map" else None
+            if child is None or child.kind != "map":
+                known = (
+                    [k for k, v in node.value.items() if v.kind == "map"]
+                    if node.kind == "map"
+                    else []
+                )
+                hint = did_you_mean(part, known)
+                extra = f', did you mean "{hint}"?' if hint else ""
+                problems.append(
+                    Problem(
+                        f'no section "{part}" in the file (expected one of '
+                        f"{', '.join(known) or 'none'}{extra})",
+                        ".".join(parts[: i + 1]),
+                        display,
+                    )
+                )
+                ok = False
+                break
+            node = child
+        if not ok:
+            continue
+        leaf = parts[-1]
+        if leaf not in node.value:
+            known = list(node.value)
+            hint = did_you_mean(leaf, known)
+            extra = f', did you mean "{hint}"?' if hint else ""
+            problems.append(
+                Problem(
+                    f'no field "{leaf}" in the file (expected one of {", ".join(known)}{extra})',
+                    path,
+                    display,
+                )
+            )
+            continue
+        old = node.value[leaf]
+        node.value[leaf] = Node("scalar", value, old.line, old.column, text=str(value))
+    if problems:
+        raise InputError(problems)
+
+
+def load_text(
+    text: str, display: str = "<string>", *, overrides: dict[str, str | float] | None = None
+) -> Loaded:
+    """Load an aircraft from YAML text.
+
+    Parameters
+    ----------
+    text : str
+        The YAML document.
+    display : str
+        File name used in messages.
+    overrides : dict, optional
+        Field values by dotted path, applied before validation (used by sweeps).
+
+    Returns
+    -------
+    Loaded
+
+    Raises
+    ------
+    InputError
+        With every problem of the file, located.
+    """
+    root = parse_yaml(text, display)
+    if overrides:
+        _apply_overrides(root, overrides, display)
+    r = _Reader(display)
+    ac = _build(root, r, display)
+    if r.errors or ac is None:
+        raise InputError(
+            sorted(r.errors, key=lambda p: (p.line, p.column))
+            or [Problem("invalid aircraft file", file=display)]
+        )
+    return Loaded(ac, tuple(r.warnings))
+
+
+def bundled_dir() -> Path:
+    """Folder of the bundled aircraft files."""
+    here = Path(__file__).resolve().parent
+    for cand in (here / "aircraft", here.parent / "aircraft"):
+        if cand.is_dir():
+            return cand
+    try:
+        from importlib.resources import files
+
+        return Path(str(files("flightmech.aircraft")))
+    except (ModuleNotFoundError, TypeError):  # pragma: no cover
+        return here / "aircraft"
+
+
+def bundled_aircraft() -> list[Path]:
+    """The bundled aircraft files, sorted by name."""
+    d = bundled_dir()
+    return sorted(d.glob("*.yaml")) if d.is_dir() else []
+
+
+def resolve_path(name: str | os.PathLike) -> Path:
+    """A path as given if it exists, else a bundled file of that name (with or without .yaml)."""
+    p = Path(name)
+    if p.exists():
+        return p
+    if p.parent == Path(".") and not p.is_absolute():
+        d = bundled_dir()
+        for cand in (d / p.name, d / f"{p.name}.yaml"):
+            if cand.is_file():
+                return cand
+    return p
+
+
+def load_aircraft(
+    path: str | os.PathLike, *, overrides: dict[str, str | float] | None = None
+) -> Loaded:
+    """Load an aircraft file (a bare name not found resolves to the bundled files)."""
+    display = str(path)
+    real = resolve_path(path)
+    return load_text(read_text(real, display), display, overrides=overrides)
+
+
+def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -> ConditionSpec:
+    """Load a condition file: the keys of an aircraft file's ``condition`` section, at the top
+    level or under ``condition:``. Values it does not give are taken from ``base``."""
+    display = str(path)
+    root = parse_yaml(read_text(path, display), display)
+    r = _Reader(display)
+    if root.kind != "map":
+        raise InputError(
+            Problem(
+                "not a mapping (expected condition data as key: value pairs, got "
+                f"{root.describe()})",
+                file=display,
+                line=root.line,
+                column=root.column,
+            )
+        )
+    if "condition" in root.value and len(root.value) == 1:
+        node = r.mapping(root, "condition", "condition", CONDITION_KEYS)
+        prefix = "condition"
+    else:
+        r.keys(root, "", CONDITION_KEYS)
+        node, prefix = root, "condition"
+    spec = _condition(r, node, prefix)
+    if r.errors:
+        raise InputError(r.errors)
+    if base is None:
+        return spec
+    given = {k: getattr(spec, k) for k in CONDITION_KEYS if r.where.get(f"{prefix}.{k}")}
+    return base.updated(**given)

@@ -1,0 +1,664 @@
+"""Units of measure: parsing of ``"NUMBER UNIT"`` values and conversion for output.
+
+Inside flightmech every quantity is SI, with angles in radians. This module turns what a user
+writes in a YAML file or on the command line (``30000 ft``, ``250 kt``, ``1.5 deg/s``,
+``0.05 per deg``, ``FL300``, ``0.8 Mach``) into an SI value and checks its dimension, and converts
+SI values back to a display unit for output.
+
+Dimensions
+----------
+A :class:`Dimension` holds the exponents of metre, kilogram, second, radian and kelvin, plus a
+flag for the Mach number. The radian is tracked as a base unit, so that an angle, an angular rate
+and a coefficient per radian are told apart from a pure number, a frequency and a coefficient:
+``rad/s`` is an angular rate, ``1/s`` is not.
+
+Unit expressions
+----------------
+Unit names are case-sensitive (``Pa``, not ``pa``), except ``Mach``. A unit expression is::
+
+    expression := ["per"] product | "1/" product | "/" product
+    product    := factor (("*" | "·" | " ") factor | "/" factor)*
+    factor     := NAME [("^" | "**") INTEGER | "²" | "³"]
+
+Operators apply left to right, so ``a/b/c`` is ``a/(b*c)`` and ``a/b*c`` is ``(a/b)*c``.
+``per X`` and ``/X`` mean ``1/(X)``. ``Mach`` stands alone: it cannot be combined with other
+units. The flight-level form ``FL300`` (or ``FL 300``) is 300 hundreds of feet, a length.
+
+Known unit names: m, km, cm, mm, ft, in, nmi, mi, kg, g, lbm (alias lb), slug, N, kN, lbf, s,
+min, h, rad, deg (alias °), kt (aliases kts, kn), mph, Pa, hPa, kPa, psf, psi, K, Mach. Compound
+units such as m/s, ft/s, km/h, deg/s, deg/min, rad/s, kg*m^2, slug*ft^2, m^2, ft^2, kg/m^3 and
+slug/ft^3 are written with the grammar above. All factors follow from exact definitions:
+ft = 0.3048 m, in = 0.0254 m, nmi = 1852 m, mi = 1609.344 m, lbm = 0.45359237 kg,
+lbf = lbm * 9.80665 m/s^2, slug = lbf*s^2/ft, kt = nmi/h, deg = pi/180 rad, min = 60 s,
+h = 3600 s.
+
+Errors
+------
+Every error is a :class:`~flightmech.errors.UnitError` holding a single
+:class:`~flightmech.errors.Problem` without location (the loader adds it). Messages read
+``what is wrong (expected ..., got ...)``:
+
+* ``not a number (expected a number, got boolean true)`` — a bool given as a number.
+* ``not a number (expected a number or "NUMBER UNIT" string, got "abc")`` — no leading number
+  (also for ``null``, lists and mappings: ``got null``, ``got a list``, ``got a mapping``).
+* ``not a finite number (expected a finite number, got nan)`` — nan or infinite, as a float
+  (``got inf``) or as a string (``got ".nan"``, ``got "inf ft"``).
+* ``unknown unit "fet" (expected a unit of length [m], did you mean "ft"?)`` — suggestions
+  (by :func:`difflib.get_close_matches`, case-insensitive) are drawn from the units of the
+  expected dimension when the unit is a single name, else from all names, and omitted when
+  nothing is close; :func:`unit_factor` says ``expected a known unit``.
+* ``invalid unit "m^^2" (expected unit names joined by "*", "/" or a space, with powers such as
+  "^2")`` — the expression does not follow the grammar.
+* ``Mach combined with other units (expected "NUMBER Mach" alone, got "Mach/s")``.
+* ``invalid flight level (expected "FL" and a whole number of hundreds of feet such as "FL300",
+  got "FL3.5")``.
+* ``wrong dimension (expected area [m^2], got length [m] from "260 m")`` — several expected
+  dimensions are listed as ``speed [m/s] or Mach number [Mach]``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import functools
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from flightmech.constants import G0
+from flightmech.errors import Problem, UnitError
+
+__all__ = [
+    "Dimension",
+    "Quantity",
+    "parse_quantity",
+    "convert",
+    "unit_factor",
+    "format_unit_suffix",
+    "DIMENSIONLESS",
+    "LENGTH",
+    "MASS",
+    "TIME",
+    "ANGLE",
+    "SPEED",
+    "ANGULAR_RATE",
+    "ACCELERATION",
+    "AREA",
+    "INERTIA",
+    "FORCE",
+    "PRESSURE",
+    "DENSITY",
+    "PER_ANGLE",
+    "MACH",
+    "TEMPERATURE",
+]
+
+
+@dataclass(frozen=True)
+class Dimension:
+    """Physical dimension as exponents of the SI base units used by flightmech.
+
+    Attributes
+    ----------
+    length, mass, time, angle, temperature : int
+        Exponents of metre, kilogram, second, radian and kelvin.
+    mach : bool
+        True for the Mach number (a dimensionless ratio that needs the speed of sound to be
+        turned into a speed, so it is kept apart from every other dimension).
+    """
+
+    length: int = 0
+    mass: int = 0
+    time: int = 0
+    angle: int = 0
+    mach: bool = False
+    temperature: int = 0
+
+    def __mul__(self, other: Dimension) -> Dimension:
+        return Dimension(
+            self.length + other.length,
+            self.mass + other.mass,
+            self.time + other.time,
+            self.angle + other.angle,
+            self.mach or other.mach,
+            self.temperature + other.temperature,
+        )
+
+    def __pow__(self, n: int) -> Dimension:
+        return Dimension(
+            self.length * n,
+            self.mass * n,
+            self.time * n,
+            self.angle * n,
+            self.mach,
+            self.temperature * n,
+        )
+
+    def __truediv__(self, other: Dimension) -> Dimension:
+        return self * other**-1
+
+    @property
+    def si_unit(self) -> str:
+        """SI unit of the dimension, e.g. ``"kg*m^2"``, ``"1/rad"``, ``"m/s^2"`` (str)."""
+        if self.mach:
+            return "Mach"
+        exponents = (
+            ("kg", self.mass),
+            ("m", self.length),
+            ("K", self.temperature),
+            ("rad", self.angle),
+            ("s", self.time),
+        )
+        num = [_power_text(name, e) for name, e in exponents if e > 0]
+        den = [_power_text(name, -e) for name, e in exponents if e < 0]
+        text = "*".join(num) if num else ("1" if den else "-")
+        if den:
+            text += "/" + (den[0] if len(den) == 1 else "(" + "*".join(den) + ")")
+        return text
+
+    def __str__(self) -> str:
+        """Human name with the SI unit, e.g. ``"angular rate [rad/s]"``."""
+        name = _DIMENSION_NAMES.get(self)
+        unit = _SI_DISPLAY.get(self, self.si_unit)
+        return f"{name} [{unit}]" if name else f"[{unit}]"
+
+
+def _power_text(name: str, exponent: int) -> str:
+    return name if exponent == 1 else f"{name}^{exponent}"
+
+
+DIMENSIONLESS = Dimension()
+LENGTH = Dimension(length=1)
+MASS = Dimension(mass=1)
+TIME = Dimension(time=1)
+ANGLE = Dimension(angle=1)
+SPEED = Dimension(length=1, time=-1)
+ANGULAR_RATE = Dimension(angle=1, time=-1)
+ACCELERATION = Dimension(length=1, time=-2)
+AREA = Dimension(length=2)
+INERTIA = Dimension(mass=1, length=2)
+FORCE = Dimension(mass=1, length=1, time=-2)
+PRESSURE = Dimension(mass=1, length=-1, time=-2)
+DENSITY = Dimension(mass=1, length=-3)
+PER_ANGLE = Dimension(angle=-1)
+MACH = Dimension(mach=True)
+TEMPERATURE = Dimension(temperature=1)
+
+_DIMENSION_NAMES: dict[Dimension, str] = {
+    DIMENSIONLESS: "dimensionless",
+    LENGTH: "length",
+    MASS: "mass",
+    TIME: "time",
+    ANGLE: "angle",
+    SPEED: "speed",
+    ANGULAR_RATE: "angular rate",
+    Dimension(angle=1, time=-2): "angular acceleration",
+    ACCELERATION: "acceleration",
+    AREA: "area",
+    Dimension(length=3): "volume",
+    INERTIA: "inertia",
+    FORCE: "force",
+    Dimension(mass=1, length=2, time=-2): "moment",
+    PRESSURE: "pressure",
+    DENSITY: "density",
+    PER_ANGLE: "per angle",
+    Dimension(time=-1): "frequency",
+    MACH: "Mach number",
+    TEMPERATURE: "temperature",
+}
+_SI_DISPLAY: dict[Dimension, str] = {
+    FORCE: "N",
+    Dimension(mass=1, length=2, time=-2): "N*m",
+    PRESSURE: "Pa",
+}
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A parsed value with its dimension.
+
+    Attributes
+    ----------
+    value : float
+        Value in SI units (radians for angles, per radian for :data:`PER_ANGLE`); for
+        :data:`MACH` the Mach number itself.
+    dimension : Dimension
+        Dimension of the value.
+    text : str
+        What the user wrote, e.g. ``"30000 ft"`` (numbers as ``str()`` of the number).
+    unit : str
+        The unit part as written, e.g. ``"ft"`` (``"FL"`` for a flight level, ``""`` for a bare
+        number).
+    """
+
+    value: float
+    dimension: Dimension
+    text: str
+    unit: str
+
+
+# ---------------------------------------------------------------------------------------------
+# Unit table
+# ---------------------------------------------------------------------------------------------
+
+_FT = 0.3048
+_IN = 0.0254
+_NMI = 1852.0
+_MI = 1609.344
+_LBM = 0.45359237
+_LBF = _LBM * G0
+_SLUG = _LBF / _FT  # lbf*s^2/ft [kg]
+_DEG = math.pi / 180.0
+
+_UNITS: dict[str, tuple[float, Dimension]] = {
+    # length
+    "m": (1.0, LENGTH),
+    "km": (1000.0, LENGTH),
+    "cm": (0.01, LENGTH),
+    "mm": (0.001, LENGTH),
+    "ft": (_FT, LENGTH),
+    "in": (_IN, LENGTH),
+    "nmi": (_NMI, LENGTH),
+    "mi": (_MI, LENGTH),
+    # mass
+    "kg": (1.0, MASS),
+    "g": (0.001, MASS),
+    "lbm": (_LBM, MASS),
+    "lb": (_LBM, MASS),
+    "slug": (_SLUG, MASS),
+    # force
+    "N": (1.0, FORCE),
+    "kN": (1000.0, FORCE),
+    "lbf": (_LBF, FORCE),
+    # time
+    "s": (1.0, TIME),
+    "min": (60.0, TIME),
+    "h": (3600.0, TIME),
+    # angle
+    "rad": (1.0, ANGLE),
+    "deg": (_DEG, ANGLE),
+    "°": (_DEG, ANGLE),
+    # speed
+    "kt": (_NMI / 3600.0, SPEED),
+    "kts": (_NMI / 3600.0, SPEED),
+    "kn": (_NMI / 3600.0, SPEED),
+    "mph": (_MI / 3600.0, SPEED),
+    # pressure
+    "Pa": (1.0, PRESSURE),
+    "hPa": (100.0, PRESSURE),
+    "kPa": (1000.0, PRESSURE),
+    "psf": (_LBF / _FT**2, PRESSURE),
+    "psi": (_LBF / _IN**2, PRESSURE),
+    # temperature
+    "K": (1.0, TEMPERATURE),
+}
+
+# Common compound units, offered as suggestions next to the names above.
+_SUGGESTIONS: tuple[str, ...] = (
+    *_UNITS,
+    "Mach",
+    "m/s",
+    "ft/s",
+    "km/h",
+    "deg/s",
+    "deg/min",
+    "rad/s",
+    "m/s^2",
+    "ft/s^2",
+    "m^2",
+    "ft^2",
+    "kg*m^2",
+    "slug*ft^2",
+    "kg/m^3",
+    "slug/ft^3",
+    "per deg",
+    "per rad",
+)
+
+_NUMBER = r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?"
+_NUMBER_RE = re.compile(rf"\s*({_NUMBER})\s*(.*?)\s*", re.DOTALL)
+_NONFINITE_RE = re.compile(r"\s*[+-]?\.?(?:nan|inf(?:inity)?)\b.*", re.IGNORECASE | re.DOTALL)
+_FL_RE = re.compile(r"\s*FL\s*(.*?)\s*", re.DOTALL)
+_TOKEN_RE = re.compile(
+    r"(?P<space>\s+)|(?P<pow>(?:\^|\*\*)\s*(?P<exp>[+-]?\d+))|(?P<sup>[²³])"
+    r"|(?P<mul>[*·])|(?P<div>/)|(?P<name>[A-Za-z°]+)"
+)
+_SUPERSCRIPTS = {"²": 2, "³": 3}
+_GRAMMAR_HINT = 'expected unit names joined by "*", "/" or a space, with powers such as "^2"'
+
+
+def _fail(message: str) -> UnitError:
+    return UnitError(Problem(message))
+
+
+def _as_tuple(expected: Dimension | tuple[Dimension, ...]) -> tuple[Dimension, ...]:
+    if isinstance(expected, Dimension):
+        return (expected,)
+    expected = tuple(expected)
+    if not expected or not all(isinstance(d, Dimension) for d in expected):
+        raise TypeError("expected must be a Dimension or a non-empty tuple of Dimension")
+    return expected
+
+
+def _describe_expected(expected: tuple[Dimension, ...]) -> str:
+    names = [str(d) for d in expected]
+    if len(names) == 1:
+        return names[0]
+    return ", ".join(names[:-1]) + " or " + names[-1]
+
+
+def _suggest(word: str, expected: tuple[Dimension, ...] | None) -> list[str]:
+    """Close known unit names for *word*, among the units of an expected dimension if given."""
+    if expected is not None and word == "M" and MACH in expected:
+        return ["Mach"]
+    if expected is None:
+        pool = list(_SUGGESTIONS)
+    else:
+        pool = [n for n in _SUGGESTIONS if _safe_dimension(n) in expected]
+    same_case = [n for n in pool if n.lower() == word.lower()]
+    if same_case:
+        return same_case[:2]
+    lowered: dict[str, str] = {}
+    for n in pool:
+        lowered.setdefault(n.lower(), n)
+    close = difflib.get_close_matches(word.lower(), list(lowered), n=1, cutoff=0.6)
+    return [lowered[close[0]]] if close else []
+
+
+@functools.cache
+def _safe_dimension(unit: str) -> Dimension | None:
+    try:
+        return _parse_unit(unit, None)[1]
+    except UnitError:
+        return None
+
+
+def _unknown(
+    word: str, expected: tuple[Dimension, ...] | None, pool: tuple[Dimension, ...] | None
+) -> UnitError:
+    """Unknown-unit error; suggestions are drawn from units of the *pool* dimensions."""
+    if expected is None:
+        what = "expected a known unit"
+    else:
+        what = f"expected a unit of {_describe_expected(expected)}"
+    hint = _suggest(word, pool)
+    if hint:
+        what += ", did you mean " + " or ".join(f'"{h}"' for h in hint) + "?"
+    return _fail(f'unknown unit "{word}" ({what})')
+
+
+def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[float, Dimension]:
+    """Factor to SI and dimension of a unit expression (see the module docstring)."""
+    text = unit.strip()
+    if not text:
+        return 1.0, DIMENSIONLESS
+    if text.lower() == "mach":
+        return 1.0, MACH
+
+    body = text
+    invert = False
+    if re.match(r"per\s", body):
+        body, invert = body[3:].lstrip(), True
+    elif body.startswith("/"):
+        body, invert = body[1:].lstrip(), True
+    elif re.match(r"1\s*/", body):
+        body, invert = body[body.index("/") + 1 :].lstrip(), True
+
+    tokens: list[tuple[str, str]] = []
+    pos = 0
+    while pos < len(body):
+        match = _TOKEN_RE.match(body, pos)
+        if match is None:
+            raise _fail(f'invalid unit "{text}" ({_GRAMMAR_HINT})')
+        kind = match.lastgroup if match.lastgroup != "exp" else "pow"
+        tokens.append((kind, match.group("exp") if kind == "pow" else match.group(kind)))
+        pos = match.end()
+
+    # A space is a product between two factors, and nothing next to an explicit operator.
+    cleaned: list[tuple[str, str]] = []
+    for i, (kind, value) in enumerate(tokens):
+        if kind == "space":
+            before = cleaned[-1][0] if cleaned else None
+            after = tokens[i + 1][0] if i + 1 < len(tokens) else None
+            if before in ("name", "pow", "sup") and after == "name":
+                cleaned.append(("mul", " "))
+        else:
+            cleaned.append((kind, value))
+
+    # factor [power] ((mul | div) factor [power])*, applied left to right.
+    factors: list[tuple[str, int]] = []
+    sign, i = 1, 0
+    while True:
+        if i >= len(cleaned) or cleaned[i][0] != "name":
+            raise _fail(f'invalid unit "{text}" ({_GRAMMAR_HINT})')
+        name, power = cleaned[i][1], 1
+        i += 1
+        if i < len(cleaned) and cleaned[i][0] == "pow":
+            power = int(cleaned[i][1])
+            i += 1
+        elif i < len(cleaned) and cleaned[i][0] == "sup":
+            power = _SUPERSCRIPTS[cleaned[i][1]]
+            i += 1
+        factors.append((name, sign * power))
+        if i == len(cleaned):
+            break
+        if cleaned[i][0] not in ("mul", "div"):
+            raise _fail(f'invalid unit "{text}" ({_GRAMMAR_HINT})')
+        sign = -1 if cleaned[i][0] == "div" else 1
+        i += 1
+
+    if any(name.lower() == "mach" for name, _ in factors):
+        raise _fail(f'Mach combined with other units (expected "NUMBER Mach" alone, got "{text}")')
+    factor, dimension = 1.0, DIMENSIONLESS
+    for name, power in factors:
+        if name not in _UNITS:
+            pool = None
+            if expected is not None and len(factors) == 1:
+                pool = tuple(d**-1 for d in expected) if invert else expected
+            raise _unknown(name, expected, pool)
+        f, d = _UNITS[name]
+        factor *= f**power
+        dimension = dimension * d**power
+    if invert:
+        factor, dimension = 1.0 / factor, dimension**-1
+    return factor, dimension
+
+
+def unit_factor(unit: str) -> tuple[float, Dimension]:
+    """Parse a unit expression alone.
+
+    Parameters
+    ----------
+    unit : str
+        Unit expression, e.g. ``"deg/s"``, ``"slug*ft^2"``, ``"per deg"``, ``"Mach"``; ``""``
+        is dimensionless.
+
+    Returns
+    -------
+    factor : float
+        Value in SI of one of this unit [SI per unit], e.g. 0.3048 for ``"ft"``.
+    dimension : Dimension
+        Dimension of the unit.
+
+    Raises
+    ------
+    UnitError
+        Unknown unit name, invalid expression or Mach combined with other units (messages in
+        the module docstring).
+    """
+    return _parse_unit(unit, None)
+
+
+def convert(value_si, unit: str):
+    """Convert an SI value to a display unit.
+
+    Parameters
+    ----------
+    value_si : float or numpy.ndarray
+        Value in SI units (radians for angles) [SI].
+    unit : str
+        Target unit expression, e.g. ``"deg"``, ``"deg/s"``, ``"ft"``, ``"kt"``.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The value in *unit*, e.g. ``convert(0.0261799, "deg/s")`` is 1.5.
+
+    Raises
+    ------
+    UnitError
+        If *unit* is unknown or invalid.
+    """
+    factor, _ = _parse_unit(unit, None)
+    if np.ndim(value_si) == 0:
+        return float(value_si) / factor
+    return np.asarray(value_si, dtype=float) / factor
+
+
+def _describe_value(value: object) -> str:
+    if value is None:
+        return "null"
+    if isinstance(value, (list, tuple)):
+        return "a list"
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, str):
+        return f'"{value}"'
+    return type(value).__name__
+
+
+def parse_quantity(
+    value: str | int | float,
+    expected: Dimension | tuple[Dimension, ...],
+    *,
+    default_unit: str | None = None,
+) -> Quantity:
+    """Parse a number with an optional unit and check its dimension.
+
+    Parameters
+    ----------
+    value : str or int or float
+        A number, a numeric string, a ``"NUMBER UNIT"`` or ``"NUMBERUNIT"`` string
+        (``"30000 ft"``, ``"1.5deg/s"``, ``"0.05 per deg"``, ``"0.8 Mach"``) or a flight level
+        (``"FL300"``). Booleans are not numbers.
+    expected : Dimension or tuple of Dimension
+        Accepted dimension(s). A bare number without *default_unit* is SI of the first one.
+    default_unit : str, optional
+        Unit of a bare number, e.g. ``"deg"`` for a field documented in degrees or
+        ``"per deg"``. It must have one of the *expected* dimensions.
+
+    Returns
+    -------
+    Quantity
+        SI value, dimension, text as written and unit as written.
+
+    Raises
+    ------
+    UnitError
+        Not a number, not finite, unknown or invalid unit, Mach combined with other units,
+        invalid flight level or wrong dimension (messages in the module docstring).
+    ValueError
+        If *default_unit* is not a unit of an *expected* dimension (a programming error).
+    """
+    dims = _as_tuple(expected)
+
+    if isinstance(value, (bool, np.bool_)):
+        raise _fail(f"not a number (expected a number, got boolean {str(bool(value)).lower()})")
+
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        text = str(value)
+        try:
+            number = float(value)
+        except OverflowError:
+            number = math.inf
+        if not math.isfinite(number):
+            raise _fail(f"not a finite number (expected a finite number, got {text})")
+        return _bare(number, text, dims, default_unit)
+
+    if not isinstance(value, str):
+        raise _fail(
+            'not a number (expected a number or "NUMBER UNIT" string, '
+            f"got {_describe_value(value)})"
+        )
+
+    text = value.strip()
+    fl = _FL_RE.fullmatch(value)
+    if fl is not None:
+        digits = fl.group(1)
+        if not re.fullmatch(r"\d+", digits):
+            raise _fail(
+                'invalid flight level (expected "FL" and a whole number of hundreds of feet '
+                f'such as "FL300", got "{text}")'
+            )
+        quantity = Quantity(int(digits) * 100 * _FT, LENGTH, text, "FL")
+        _check(quantity, dims)
+        return quantity
+
+    match = _NUMBER_RE.fullmatch(value)
+    if match is None:
+        if _NONFINITE_RE.fullmatch(value):
+            raise _fail(f'not a finite number (expected a finite number, got "{text}")')
+        raise _fail(f'not a number (expected a number or "NUMBER UNIT" string, got "{text}")')
+    number_text, unit = match.group(1), match.group(2)
+    number = float(number_text)
+    if not math.isfinite(number):  # e.g. "1e999"
+        raise _fail(f'not a finite number (expected a finite number, got "{text}")')
+    if not unit:
+        return _bare(number, text, dims, default_unit)
+    factor, dimension = _parse_unit(unit, dims)
+    quantity = Quantity(number * factor, dimension, text, unit)
+    _check(quantity, dims)
+    return quantity
+
+
+def _bare(
+    number: float, text: str, dims: tuple[Dimension, ...], default_unit: str | None
+) -> Quantity:
+    if default_unit is None:
+        return Quantity(number, dims[0], text, "")
+    try:
+        factor, dimension = _parse_unit(default_unit, None)
+    except UnitError as exc:
+        raise ValueError(f"invalid default_unit {default_unit!r}: {exc}") from None
+    if dimension not in dims:
+        raise ValueError(
+            f"default_unit {default_unit!r} is {dimension}, not {_describe_expected(dims)}"
+        )
+    return Quantity(number * factor, dimension, text, "")
+
+
+def _check(quantity: Quantity, dims: tuple[Dimension, ...]) -> None:
+    if quantity.dimension not in dims:
+        raise _fail(
+            f"wrong dimension (expected {_describe_expected(dims)}, "
+            f'got {quantity.dimension} from "{quantity.text}")'
+        )
+
+
+def format_unit_suffix(unit: str) -> str:
+    """Turn a display unit into a CSV column-name suffix.
+
+    Rule: ``/``, ``*``, ``·`` and spaces become ``_``; ``^`` is dropped; ``²`` and ``³`` become
+    ``2`` and ``3``; ``°`` becomes ``deg``.
+
+    Parameters
+    ----------
+    unit : str
+        Display unit, e.g. ``"deg/s"``, ``"1/s^2"``, ``"kg*m^2"``; ``""`` for none.
+
+    Returns
+    -------
+    str
+        Suffix, e.g. ``"deg_s"``, ``"1_s2"``, ``"kg_m2"``; ``""`` for ``""``.
+
+    Examples
+    --------
+    >>> format_unit_suffix("m/s^2")
+    'm_s2'
+    >>> format_unit_suffix("N*m")
+    'N_m'
+    """
+    text = unit.strip().replace("**", "^").replace("°", "deg")
+    text = text.replace("²", "2").replace("³", "3").replace("^", "")
+    return re.sub(r"\s*[/*·]\s*|\s+", "_", text)

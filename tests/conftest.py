@@ -1,0 +1,41 @@
+"""Shared test helpers: paths of the bundled aircraft and an in-process ``fm`` runner."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+AIRCRAFT = ROOT / "aircraft"
+AIRBUS = AIRCRAFT / "airbus.yaml"
+MIRAGE = AIRCRAFT / "mirage.yaml"
+MACH2 = AIRCRAFT / "mach2.yaml"
+
+
+@dataclass
+class Run:
+    """Result of one ``fm`` invocation."""
+
+    code: int
+    out: str
+    err: str
+
+
+def run_fm(*args: str) -> Run:
+    """Run ``fm ARGS`` in-process through the real entry point (error boundary included)."""
+    from flightmech_cli.app import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main([str(a) for a in args])
+    return Run(code, out.getvalue(), err.getvalue())
+
+
+@pytest.fixture
+def fm():
+    """The in-process ``fm`` runner."""
+    return run_fm
