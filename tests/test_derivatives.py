@@ -1,0 +1,315 @@
+"""Derivatives, pitch-rate terms, inertia coupling and trim against MODEL.md R1, R3, R5–R8.
+
+Tolerances follow the printed digits: R1 within 1 % (the issue's bound; they agree to 0.02 %),
+the Mirage lists and R8 to 4 significant digits (relative 5e-4 of the printed value unless the
+last printed digit needs more).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from flightmech.condition import resolve_condition, trim
+from flightmech.derivatives import (
+    couple,
+    lateral_derivatives,
+    primed_derivatives,
+    uncouple,
+)
+from flightmech.loader import load_aircraft
+from flightmech.model import LiftModel, MassProperties
+
+from .conftest import AIRBUS, MACH2, MIRAGE
+
+
+def close(value, printed, digits=4):
+    """True when ``value`` rounds to the printed number at ``digits`` significant digits."""
+    if printed == 0:
+        return abs(value) < 10 ** (-digits)
+    scale = 10 ** (math.floor(math.log10(abs(printed))) - digits + 1)
+    return abs(value - printed) <= 0.5 * scale * 1.0001
+
+
+@pytest.fixture(scope="module")
+def airbus():
+    return load_aircraft(AIRBUS).aircraft
+
+
+@pytest.fixture(scope="module")
+def mirage():
+    return load_aircraft(MIRAGE).aircraft
+
+
+@pytest.fixture(scope="module")
+def mach2():
+    return load_aircraft(MACH2).aircraft
+
+
+# MODEL.md R1: "Derivatives as printed" (note 000, Airbus example)
+R1_PRINTED = {
+    "l_r": 0.3329,
+    "n_r": -0.3266,
+    "Yv_beta": -0.1806,
+    "l_beta": -5.476,
+    "n_beta": 2.796,
+    "Yv_delta_a": 0.006021,
+    "l_p": -1.492,
+    "n_p": -0.06532,
+    "Yv_delta_r": 0.03613,
+    "l_delta_a": -1.39,
+    "n_delta_a": -0.1997,
+    "l_delta_r": 1.053,
+    "n_delta_r": -1.598,
+}
+
+
+@pytest.mark.parametrize("name,printed", sorted(R1_PRINTED.items()))
+def test_r1_airbus_derivatives_from_raw_table(airbus, name, printed):
+    """R1: the raw coefficient table (Cl_p = -13, Ix 5.50e6, Iz 14.50e6) gives the printed list
+    within 1 % (MODEL.md: within 0.02 % with these inertias)."""
+    d, cond = lateral_derivatives(airbus)
+    assert cond.speed == pytest.approx(242.54, abs=0.005)
+    assert cond.density == pytest.approx(0.45831, abs=5e-6)
+    value = getattr(d, name)
+    assert value == pytest.approx(printed, rel=0.01)
+    assert value == pytest.approx(printed, rel=2.5e-4 + 0.5 * 10 ** -(len(str(abs(printed))) - 2))
+
+
+def test_r5_airbus_dimensional_values(airbus):
+    """R5: printed dimensional Airbus values (L_beta -3.0111e7, L_p -8.2079e6, N_p -9.47e5
+    (erratum 5), L_r 1.831e6, N_r -4.738e6, Y_beta -43.811 m/s^2)."""
+    d, _ = lateral_derivatives(airbus)
+    assert d.L_beta == pytest.approx(-3.0111e7, rel=5e-4)
+    assert d.L_p == pytest.approx(-8.2079e6, rel=5e-4)
+    assert d.N_p == pytest.approx(-9.47e5, rel=5e-3)
+    assert d.L_r == pytest.approx(1.831e6, rel=5e-4)
+    # N_r is printed -4.7383e6; the raw table gives -4.7353e6 (0.06 %: within the 1 % rule,
+    # not within the last printed digit)
+    assert d.N_r == pytest.approx(-4.738e6, rel=1e-3)
+    assert d.Y_beta == pytest.approx(-43.811, rel=5e-4)
+
+
+def test_r5_airbus_primed_list_needs_ixz(airbus):
+    """R5: the complete-motion primed list is reproduced within 0.005 % only with
+    Ixz = -3.30e4 kg*m^2 (inferred in MODEL.md; the turn note's Ixz = 0 gives n_p 5 % off)."""
+    from dataclasses import replace
+
+    coupled = replace(airbus, mass=replace(airbus.mass, Ixz=-3.30e4))
+    d, _ = lateral_derivatives(coupled)
+    printed = {
+        "l_beta": -5.4927,
+        "n_beta": 2.8085,
+        "l_p": -1.492,
+        "n_p": -0.06192,
+        "l_r": 0.33487,
+        "n_r": -0.32734,
+        "Yv_beta": -0.18063,
+    }
+    for k, v in printed.items():
+        assert getattr(d, k) == pytest.approx(v, rel=1e-3), k
+    d0, _ = lateral_derivatives(airbus)
+    assert abs(d0.n_p / printed["n_p"] - 1) > 0.04  # the Ixz = 0 list is not the printed one
+
+
+# MODEL.md R6 primed list and R3's Ixz-free list
+R3_UNCOUPLED = {
+    "beta": (-14.184, 6.369),
+    "p": (-1.532, 0.05055),
+    "r": (0.3677, -0.6434),
+}
+
+
+@pytest.mark.parametrize("x", sorted(R3_UNCOUPLED))
+def test_r6_to_r3_mirage_ixz_free_list(mirage, x):
+    """R6 -> R3: the primed Mirage list with Ix 9000, Iz 60000, Ixz 1800 converts to the
+    Ixz-free list of note 001 §6 to 4 significant digits."""
+    d, _ = lateral_derivatives(mirage)
+    lx, nx = d.uncoupled(x)
+    pl, pn = R3_UNCOUPLED[x]
+    assert close(lx, pl, 4) or lx == pytest.approx(pl, rel=3e-4), (lx, pl)
+    assert close(nx, pn, 4) or nx == pytest.approx(pn, rel=3e-4), (nx, pn)
+
+
+def test_r2_mirage_ixz_free_aileron_derivative(mirage):
+    """R2: the Ixz-free l_delta_a = -84.93; the pure-roll gain -l_delta_a / l_p = -55.44
+    (p = -55.44 (1 - exp(-1.532 t)) delta_a0; erratum 3)."""
+    d, _ = lateral_derivatives(mirage)
+    lda, _n = d.uncoupled("delta_a")
+    assert lda == pytest.approx(-84.925, abs=0.005)
+    lp, _ = d.uncoupled("p")
+    assert -lda / lp == pytest.approx(-55.44, abs=0.01)
+
+
+def test_r6_mirage_reference_list_is_reproduced(mirage):
+    """R6: at its own reference condition the derivative-level file gives back its list."""
+    d, cond = lateral_derivatives(mirage)
+    assert math.degrees(cond.alpha) == pytest.approx(3.838, abs=1e-9)
+    assert cond.pitch_rate == 0
+    for k, v in {
+        "l_beta": -12.988,
+        "n_beta": 5.9807,
+        "Yv_beta": -0.16223,
+        "l_p": -1.531,
+        "n_p": 4.6235e-3,
+        "l_r": 0.24042,
+        "n_r": -0.6362,
+        "l_delta_a": -85.438,
+        "n_delta_a": -2.5631,
+        "Yv_delta_a": 2.7039e-3,
+        "l_delta_r": 4.4001,
+        "n_delta_r": -3.4773,
+        "Yv_delta_r": 2.0279e-2,
+    }.items():
+        assert getattr(d, k) == pytest.approx(v, rel=1e-12), k
+
+
+R7_PRINTED = {
+    "l_p": -1.5249,
+    "l_r": 0.15833,
+    "n_beta": 5.9807,
+    "n_p": -8.6168e-2,
+    "n_r": -0.64229,
+    "Yv_beta": -0.16223,
+}
+
+
+def test_r6_to_r7_mirage_at_load_factor_4(mirage):
+    """R6 -> R7: n = 4 through the q_e terms: alpha_e 15.3 deg (fitted lift), q_e 0.1213 rad/s,
+    q_e tan(theta_e) 3.3184e-2, and the printed primed list to 4 significant digits (l_beta stays
+    -12.988: q_e does not touch it; R7 prints -12.958, 0.25 % apart — erratum 7)."""
+    d, cond = lateral_derivatives(mirage, mirage.condition.updated(load_factor=4))
+    assert math.degrees(cond.alpha) == pytest.approx(15.3, abs=0.01)
+    assert cond.pitch_rate == pytest.approx(0.1213, abs=5e-5)
+    assert cond.pitch_rate * math.tan(cond.theta) == pytest.approx(3.3184e-2, rel=2e-4)
+    for k, v in R7_PRINTED.items():
+        assert close(getattr(d, k), v, 4) or getattr(d, k) == pytest.approx(v, rel=1e-3), k
+    assert d.l_beta == pytest.approx(-12.988, rel=1e-12)
+    # printed dimensional values (erratum 7: N_r is -3.88e4, printed -3.4822e4)
+    assert d.L_p == pytest.approx(-1.3569e4, rel=5e-4)
+    assert d.L_r == pytest.approx(2.5811e3, rel=5e-4)
+    assert d.N_p == pytest.approx(-2.4253e3, rel=5e-4)
+    assert d.N_r == pytest.approx(-3.88e4, rel=2e-3)
+
+
+@pytest.mark.parametrize(
+    "n,alpha,thrust,q_e,printed",
+    [
+        (
+            1,
+            5.827,
+            12988,
+            0.0,
+            {
+                "l_beta": -11.468,
+                "n_beta": 1.3233,
+                "l_p": -0.47978,
+                "n_p": -2.6459e-2,
+                "Yv_beta": -5.0171e-2,
+                "l_r": 8.6702e-3,
+                "n_r": -0.16772,
+            },
+        ),
+        (
+            -1,
+            -5.895,
+            13035,
+            -0.033235,
+            {
+                "l_beta": -11.468,
+                "n_beta": 1.3233,
+                "l_p": -0.48593,
+                "n_p": 1.9634e-3,
+                "Yv_beta": -5.0171e-2,
+                "l_r": 4.9763e-2,
+                "n_r": -0.16157,
+            },
+        ),
+    ],
+)
+def test_r8_fictitious_aircraft(mach2, n, alpha, thrust, q_e, printed):
+    """R8: trim (alpha_e, thrust), q_e and all printed derivatives to 4 significant digits, from
+    the raw data with rho 0.090683 (ISA geopotential 65 000 ft) and g 9.80665."""
+    d, cond = lateral_derivatives(mach2, mach2.condition.updated(load_factor=n))
+    assert cond.speed == pytest.approx(590.14, abs=0.005)
+    assert math.degrees(cond.alpha) == pytest.approx(alpha, abs=5e-4)
+    assert cond.trim.thrust == pytest.approx(thrust, abs=0.5)
+    assert cond.pitch_rate == pytest.approx(q_e, abs=5e-7)
+    for k, v in printed.items():
+        assert close(getattr(d, k), v, 4) or getattr(d, k) == pytest.approx(v, rel=1e-4), k
+
+
+def test_r8_trim_unrounded(mach2):
+    """MODEL.md R8: trim alpha 5.8275 deg, F 12 987.9 N at n = 1; -5.8946 deg, 13 035.1 N at -1."""
+    for n, a, f in ((1, 5.8275, 12987.9), (-1, -5.8946, 13035.1)):
+        c = resolve_condition(mach2, mach2.condition.updated(load_factor=n))
+        assert math.degrees(c.alpha) == pytest.approx(a, abs=5e-5)
+        assert c.trim.thrust == pytest.approx(f, abs=0.05)
+
+
+def test_trim_satisfies_both_equations():
+    """Trim residuals: L + F sin(alpha + alpha_F) = n m g and F cos(alpha + alpha_F) = D."""
+    lift = LiftModel(CL0=0.1, CL_alpha=5.0, CD0=0.02, k=0.05, thrust_angle=math.radians(3))
+    q = np.array([5e3, 1e4, 2e4])
+    n = np.array([1.0, 3.0, -0.5])
+    t = trim(lift, mass=9000, area=30, dynamic_pressure=q, load_factor=n, g=9.80665)
+    cl = lift.CL0 + lift.CL_alpha * t.alpha
+    cd = lift.CD0 + lift.k * cl**2
+    np.testing.assert_allclose(
+        q * 30 * cl + t.thrust * np.sin(t.alpha + lift.thrust_angle), n * 9000 * 9.80665
+    )
+    np.testing.assert_allclose(t.thrust * np.cos(t.alpha + lift.thrust_angle), q * 30 * cd)
+
+
+def test_couple_uncouple_inverse():
+    """MODEL.md §2: L_x = Ix l_x - Ixz n_x, N_x = Iz n_x - Ixz l_x inverts the primed form."""
+    m = MassProperties(m=1, Ix=9000, Iy=54000, Iz=60000, Ixz=1800)
+    L, N = uncouple(-12.988, 5.9807, m)
+    lx, nx = couple(L, N, m)
+    assert lx == pytest.approx(-12.988, rel=1e-14)
+    assert nx == pytest.approx(5.9807, rel=1e-14)
+
+
+def test_state_matrix_layout_and_broadcasting(mirage):
+    """MODEL.md §3: A and B layout; arrays of conditions give stacked matrices equal to the
+    single-point ones."""
+    d, _ = lateral_derivatives(mirage, mirage.condition.updated(load_factor=4))
+    A, B = d.state_matrix(), d.input_matrix()
+    th, al = d.theta, d.alpha
+    expected = np.array(
+        [
+            [d.q_e * math.tan(th), 0, 1, math.tan(th)],
+            [d.g * math.cos(th) / d.V, d.Yv_beta, math.sin(al), -math.cos(al)],
+            [0, d.l_beta, d.l_p, d.l_r],
+            [0, d.n_beta, d.n_p, d.n_r],
+        ]
+    )
+    np.testing.assert_allclose(A, expected, rtol=1e-15)
+    assert B.shape == (4, 2) and B[0].tolist() == [0, 0]
+    assert B[2, 0] == d.l_delta_a and B[3, 1] == d.n_delta_r
+    n = np.array([-1.0, 1.0, 4.0])
+    dv, _ = lateral_derivatives(mirage, mirage.condition.updated(load_factor=n))
+    Av = dv.state_matrix()
+    assert Av.shape == (3, 4, 4)
+    np.testing.assert_allclose(Av[2], A, rtol=1e-13)
+
+
+def test_primed_derivatives_builder_round_trip():
+    """primed_derivatives keeps the printed list and recovers the dimensional values."""
+    m = MassProperties(m=1, Ix=9000, Iy=54000, Iz=60000, Ixz=1800)
+    d = primed_derivatives(
+        V=242.5,
+        alpha=math.radians(3.838),
+        Yv_beta=-0.16223,
+        l_beta=-12.988,
+        l_p=-1.531,
+        l_r=0.24042,
+        n_beta=5.9807,
+        n_p=4.6235e-3,
+        n_r=-0.6362,
+        mass=m,
+    )
+    assert d.l_beta == -12.988 and d.Yv_beta == pytest.approx(-0.16223)
+    assert couple(d.L_beta, d.N_beta, m)[0] == pytest.approx(-12.988)
