@@ -11,6 +11,7 @@ The file format is documented in ``docs/aircraft-format.md``.
 
 from __future__ import annotations
 
+import contextlib
 import difflib
 import math
 import os
@@ -111,7 +112,11 @@ REFERENCE_KEYS = ("altitude", "mach", "speed", "density", "speed_of_sound", "g")
 
 @dataclass
 class Node:
-    """A YAML node with its location (1-based line and column)."""
+    """A YAML node with its location (1-based line and column).
+
+    ``key_at`` is the location of the key that names the node in its parent mapping (None for the
+    root and list items): a missing field is reported there, at its parent section.
+    """
 
     kind: str  # "map", "seq" or "scalar"
     value: Any
@@ -119,6 +124,12 @@ class Node:
     column: int
     text: str = ""
     keys: dict[str, tuple[int, int]] = field(default_factory=dict)  # map: key -> location
+    key_at: tuple[int, int] | None = None
+
+    @property
+    def at(self) -> tuple[int, int]:
+        """Where the node is named: its key in the parent mapping, else its own start."""
+        return self.key_at or (self.line, self.column)
 
     def describe(self) -> str:
         """What the node is, for messages: 'a list', 'a mapping', or the scalar text."""
@@ -140,8 +151,22 @@ class _Refused(Exception):
         self.mark = mark
 
 
+_PLAIN_TAGS = frozenset(
+    f"tag:yaml.org,2002:{t}" for t in ("str", "int", "float", "bool", "null", "map", "seq")
+)
+"""Explicit tags accepted (``!!str 260``); every other tag is refused."""
+
+
+def _show_tag(tag: str) -> str:
+    return "!!" + tag[len("tag:yaml.org,2002:") :] if tag.startswith("tag:yaml.org,2002:") else tag
+
+
 class _ComposeLoader(yaml.SafeLoader):
-    """Safe loader that refuses aliases and deep nesting while composing."""
+    """Safe loader that refuses aliases, tags, too many nodes and deep nesting while composing.
+
+    The checks run event by event, before a node is built, so an expansion bomb or a deeply
+    nested document is refused after reading at most :data:`MAX_NODES` nodes.
+    """
 
     def __init__(self, stream):
         super().__init__(stream)
@@ -149,25 +174,30 @@ class _ComposeLoader(yaml.SafeLoader):
         self._count = 0
 
     def compose_node(self, parent, index):  # noqa: D102
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent):
             raise _Refused(
                 "YAML alias refused (expected plain values, got an alias *"
                 f"{event.anchor}; aliases and anchors are not supported)",
                 event.start_mark,
             )
+        tag = getattr(event, "tag", None)
+        if tag is not None and tag != "!" and tag not in _PLAIN_TAGS:
+            raise _Refused(
+                f"YAML tag refused (expected plain values, got the tag {_show_tag(tag)})",
+                event.start_mark,
+            )
         self._count += 1
         if self._count > MAX_NODES:
             raise _Refused(
-                f"too many YAML nodes (expected at most {MAX_NODES}, got more)",
-                self.peek_event().start_mark,
+                f"too many YAML nodes (expected at most {MAX_NODES}, got more)", event.start_mark
             )
         self._depth += 1
         try:
             if self._depth > MAX_DEPTH:
                 raise _Refused(
                     f"nesting too deep (expected at most {MAX_DEPTH} levels, got more)",
-                    self.peek_event().start_mark,
+                    event.start_mark,
                 )
             return super().compose_node(parent, index)
         finally:
@@ -178,37 +208,86 @@ def _mark(mark) -> tuple[int, int]:
     return (mark.line + 1, mark.column + 1) if mark is not None else (0, 0)
 
 
+_FILES_READ: list[Path] = []
+
+
+def files_read() -> tuple[Path, ...]:
+    """The input files read since the last :func:`forget_files_read` (resolved paths).
+
+    The command line refuses to write ``--output`` over any of them.
+    """
+    return tuple(_FILES_READ)
+
+
+def forget_files_read() -> None:
+    """Start a new record of the input files read (called at the start of each command)."""
+    _FILES_READ.clear()
+
+
+def _location(data: bytes, pos: int) -> tuple[int, int]:
+    line = data.count(b"\n", 0, pos) + 1
+    return line, pos - (data.rfind(b"\n", 0, pos) + 1) + 1
+
+
 def read_text(path: str | os.PathLike, display: str | None = None) -> str:
     """Read an input file as UTF-8 text with the size and content checks.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        File to read.
+    display : str, optional
+        Name used in messages (default: ``path`` as given).
+
+    Returns
+    -------
+    str
+        The text, without a UTF-8 byte-order mark.
 
     Raises
     ------
     InputError
-        Missing, unreadable, a directory, over :data:`MAX_BYTES`, binary or not UTF-8.
+        Missing, unreadable, a directory, over :data:`MAX_BYTES`, binary or not UTF-8. Problems
+        about the file as a whole carry no line (``FILE: what is wrong``); a NUL byte or an invalid
+        UTF-8 sequence is located.
     """
     display = display or str(path)
     p = Path(path)
     if p.is_dir():
-        raise InputError(Problem("is a directory (expected a YAML file)", file=display))
+        raise InputError(
+            Problem("is a directory (expected a YAML file, got a directory)", file=display)
+        )
     try:
         with open(p, "rb") as fh:
             data = fh.read(MAX_BYTES + 1)
     except FileNotFoundError:
-        raise InputError(Problem("no such file", file=display)) from None
+        raise InputError(
+            Problem("no such file (expected an existing YAML file)", file=display)
+        ) from None
     except PermissionError:
         raise InputError(
             Problem("cannot read the file (permission denied)", file=display)
         ) from None
     except OSError as exc:
         raise InputError(Problem(f"cannot read the file ({exc.strerror})", file=display)) from None
+    with contextlib.suppress(OSError):
+        _FILES_READ.append(p.resolve())
     if len(data) > MAX_BYTES:
         raise InputError(
             Problem(f"file too large (expected at most {MAX_BYTES} bytes, got more)", file=display)
         )
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise InputError(
+            Problem(
+                "not UTF-8 text (expected UTF-8, got UTF-16: a byte-order mark)",
+                file=display,
+                line=1,
+                column=1,
+            )
+        )
     nul = data.find(b"\0")
     if nul >= 0:
-        line = data.count(b"\n", 0, nul) + 1
-        col = nul - (data.rfind(b"\n", 0, nul) + 1) + 1
+        line, col = _location(data, nul)
         raise InputError(
             Problem(
                 "binary data (expected YAML text, got a NUL byte)",
@@ -218,19 +297,18 @@ def read_text(path: str | os.PathLike, display: str | None = None) -> str:
             )
         )
     try:
-        return data.decode("utf-8")
+        text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        pos = exc.start
-        line = data.count(b"\n", 0, pos) + 1
-        col = pos - (data.rfind(b"\n", 0, pos) + 1) + 1
+        line, col = _location(data, exc.start)
         raise InputError(
             Problem(
-                f"not UTF-8 text (expected UTF-8, got byte 0x{data[pos]:02x})",
+                f"not UTF-8 text (expected UTF-8, got byte 0x{data[exc.start]:02x})",
                 file=display,
                 line=line,
                 column=col,
             )
         ) from None
+    return text[1:] if text.startswith("\ufeff") else text
 
 
 def parse_yaml(text: str, display: str) -> Node:
@@ -239,7 +317,8 @@ def parse_yaml(text: str, display: str) -> Node:
     Raises
     ------
     InputError
-        Malformed YAML, aliases, too deep, duplicate keys, non-string keys, an empty document.
+        Malformed YAML, aliases, tags, too many nodes, too deep, duplicate keys, non-string keys,
+        an empty document.
     """
     if text.startswith("\ufeff"):
         text = text[1:]
@@ -261,17 +340,20 @@ def parse_yaml(text: str, display: str) -> Node:
             )
         ) from None
     except yaml.YAMLError as exc:  # pragma: no cover - reader errors without a mark
-        raise InputError(Problem(f"malformed YAML: {exc}", file=display)) from None
+        raise InputError(Problem(f"malformed YAML ({exc})", file=display)) from None
     finally:
         loader.dispose()
     if root is None:
         raise InputError(
             Problem(
-                "empty file (expected a mapping of aircraft data)", file=display, line=1, column=1
+                "empty file (expected a mapping of aircraft data, got no YAML document)",
+                file=display,
+                line=1,
+                column=1,
             )
         )
     problems: list[Problem] = []
-    tree = _convert(root, display, problems)
+    tree = _convert(root, display, problems, "")
     if problems:
         raise InputError(problems)
     return tree
@@ -280,7 +362,7 @@ def parse_yaml(text: str, display: str) -> Node:
 _SCALARS = yaml.SafeLoader("")
 
 
-def _convert(node, display: str, problems: list[Problem]) -> Node:
+def _convert(node, display: str, problems: list[Problem], path: str) -> Node:
     line, col = _mark(node.start_mark)
     if isinstance(node, yaml.MappingNode):
         out: dict[str, Node] = {}
@@ -290,34 +372,45 @@ def _convert(node, display: str, problems: list[Problem]) -> Node:
             if not isinstance(knode, yaml.ScalarNode):
                 problems.append(
                     Problem(
-                        "key is not a plain name (expected a string key, got a collection)",
-                        file=display,
-                        line=kl,
-                        column=kc,
+                        "key is not a plain name (expected a text key, got a "
+                        f"{'list' if isinstance(knode, yaml.SequenceNode) else 'mapping'})",
+                        path,
+                        display,
+                        kl,
+                        kc,
                     )
                 )
                 continue
             key = str(knode.value)
+            sub = f"{path}.{key}" if path else key
             if key in keys:
-                fl, fc = keys[key]
+                fl, _fc = keys[key]
                 problems.append(
                     Problem(
                         f'duplicate key "{key}" (expected each key once, got it at line {fl} '
                         f"and line {kl})",
-                        file=display,
-                        line=kl,
-                        column=kc,
+                        sub,
+                        display,
+                        kl,
+                        kc,
                     )
                 )
                 continue
             keys[key] = (kl, kc)
-            out[key] = _convert(vnode, display, problems)
+            child = _convert(vnode, display, problems, sub)
+            child.key_at = (kl, kc)
+            out[key] = child
         return Node("map", out, line, col, keys=keys)
     if isinstance(node, yaml.SequenceNode):
-        return Node("seq", [_convert(n, display, problems) for n in node.value], line, col)
+        return Node(
+            "seq",
+            [_convert(n, display, problems, f"{path}[{i}]") for i, n in enumerate(node.value)],
+            line,
+            col,
+        )
     try:
         value = _SCALARS.construct_object(node)
-    except yaml.YAMLError:
+    except (yaml.YAMLError, ValueError, OverflowError):
         value = node.value
     return Node("scalar", value, line, col, text=str(node.value))
 
@@ -325,6 +418,37 @@ def _convert(node, display: str, problems: list[Problem]) -> Node:
 # ------------------------------------------------------------------------------------------------
 # The reader: typed access with collected, located problems
 # ------------------------------------------------------------------------------------------------
+
+SECTION_KEYS: dict[str, tuple[str, ...]] = {
+    "": TOP_KEYS,
+    "conventions": CONVENTION_KEYS,
+    "geometry": GEOMETRY_KEYS,
+    "mass": MASS_KEYS,
+    "aerodynamics": (*AXES_KEYS, *AERO_KEYS),
+    "derivatives": DERIV_KEYS,
+    "derivatives.reference": REFERENCE_KEYS,
+    "lift": LIFT_KEYS,
+    "drag": DRAG_KEYS,
+    "thrust": THRUST_KEYS,
+    "limits": LIMIT_KEYS,
+    "handling": HANDLING_KEYS,
+    "condition": CONDITION_KEYS,
+}
+"""The closed key set of each section of an aircraft file ("" is the top level)."""
+
+SECTION_OF: dict[str, tuple[str, ...]] = {}
+"""For each known key, the sections it belongs to (for "belongs in" hints)."""
+for _section, _keys in SECTION_KEYS.items():
+    for _key in _keys:
+        SECTION_OF[_key] = (*SECTION_OF.get(_key, ()), _section or "the top level")
+
+NOT_MODELLED = {
+    "CY_p": "the model has no CY_p, CY_r (MODEL.md §1)",
+    "CY_r": "the model has no CY_p, CY_r (MODEL.md §1)",
+    "Y_p": "the model has no side force from p or r (MODEL.md §1)",
+    "Y_r": "the model has no side force from p or r (MODEL.md §1)",
+}
+"""Keys of other models, refused with the reason."""
 
 
 def did_you_mean(word: str, choices) -> str | None:
@@ -341,16 +465,59 @@ def did_you_mean(word: str, choices) -> str | None:
 
 
 class _Reader:
+    """Typed, located access to a :class:`Node` tree; problems are collected, not raised.
+
+    One cause gives one report: a field whose value was already reported (or whose section is
+    missing or not a mapping) is not reported again as missing, and a required key is not reported
+    missing when an unknown key of the same section suggested it ("did you mean").
+    """
+
     def __init__(self, display: str):
         self.file = display
         self.errors: list[Problem] = []
         self.warnings: list[Problem] = []
         self.provenance: list[Provenance] = []
         self.where: dict[str, tuple[int, int]] = {}
+        self.failed: set[str] = set()
+        self.suggested: set[str] = set()
+        self.root_at: tuple[int, int] = (1, 1)
 
     def error(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
         line, col = self._loc(at)
+        self.failed.add(path)
         self.errors.append(Problem(message, path, self.file, line, col))
+
+    def blocked(self, path: str) -> bool:
+        """True when ``path`` or a section above it was already reported."""
+        parts = path.split(".")
+        return any(".".join(parts[: i + 1]) in self.failed for i in range(len(parts)))
+
+    def failed_under(self, prefix: str) -> bool:
+        """True when some field under ``prefix`` was reported."""
+        return any(p == prefix or p.startswith(prefix + ".") for p in self.failed)
+
+    def missing(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
+        """Report a missing field at its parent section, unless the cause was already reported."""
+        if path in self.suggested or self.blocked(path):
+            return
+        self.error(message, path, at.at if isinstance(at, Node) else (at or self.root_at))
+
+    def require(self, node: Node | None, keys, section: str) -> None:
+        """Report the required ``keys`` absent from ``node``: once for several, at the section."""
+        if node is None:
+            return
+        absent = [
+            k
+            for k in keys
+            if k not in node.value
+            and f"{section}.{k}" not in self.suggested
+            and not self.blocked(f"{section}.{k}")
+        ]
+        if len(absent) > 1:
+            self.error(
+                f"missing fields (expected {', '.join(absent)}, got nothing)", section, node.at
+            )
+            self.failed.update(f"{section}.{k}" for k in absent)
 
     def warn(self, message: str, path: str) -> None:
         line, col = self.where.get(path, (0, 0))
@@ -364,36 +531,51 @@ class _Reader:
             return (at.line, at.column)
         return at
 
-    def mapping(self, parent: Node, key: str, path: str, allowed, required=False) -> Node | None:
+    def mapping(
+        self, parent: Node, key: str, path: str, allowed, required=False, needs=None
+    ) -> Node | None:
         node = parent.value.get(key)
         if node is None:
             if required:
-                self.error(
-                    f"missing section (expected a mapping with {', '.join(allowed)})",
+                self.missing(
+                    "missing section (expected a mapping with "
+                    f"{', '.join(needs or allowed)}, got nothing)",
                     path,
                     parent,
                 )
             return None
+        self.where[path] = node.at
         if node.kind != "map":
             self.error(
                 f"not a mapping (expected key: value pairs, got {node.describe()})", path, node
             )
             return None
-        self.where[path] = parent.keys.get(key, (node.line, node.column))
         self.keys(node, path, allowed)
         return node
 
     def keys(self, node: Node, path: str, allowed) -> None:
         for key, (line, col) in node.keys.items():
-            if key not in allowed:
-                hint = did_you_mean(key, allowed)
-                extra = f', did you mean "{hint}"?' if hint else f": {', '.join(allowed)}"
-                where = path or "the file"
-                self.error(
-                    f'unknown key "{key}" (expected a key of {where}{extra})',
-                    f"{path}.{key}" if path else key,
-                    (line, col),
-                )
+            if key in allowed:
+                continue
+            hint = did_you_mean(key, allowed)
+            home = [s for s in SECTION_OF.get(key, ()) if s != path]
+            if key in NOT_MODELLED:
+                extra = f"; {NOT_MODELLED[key]}"
+            elif home:
+                extra = f"; {key} belongs in {' or '.join(home)}"
+                for h in home:  # the section or field is then not reported missing as well
+                    self.suggested.update({h, f"{h}.{key}"})
+            elif hint:
+                extra = f', did you mean "{hint}"?'
+                self.suggested.add(f"{path}.{hint}" if path else hint)
+            else:
+                extra = f": {', '.join(allowed)}"
+            where = f"a key of {path}" if path else "a top-level key"
+            self.error(
+                f'unknown key "{key}" (expected {where}{extra})',
+                f"{path}.{key}" if path else key,
+                (line, col),
+            )
 
     def present(self, node: Node | None, key: str) -> bool:
         return node is not None and key in node.value
@@ -401,7 +583,7 @@ class _Reader:
     def text(self, node: Node | None, key: str, path: str, required=False) -> str | None:
         if node is None or key not in node.value:
             if required:
-                self.error("missing (expected a text, got nothing)", path, node)
+                self.missing("missing (expected a text, got nothing)", path, node)
             return None
         v = node.value[key]
         self.where[path] = (v.line, v.column)
@@ -430,7 +612,7 @@ class _Reader:
     def boolean(self, node: Node | None, key: str, path: str, required=False) -> bool | None:
         if node is None or key not in node.value:
             if required:
-                self.error("missing (expected true or false, got nothing)", path, node)
+                self.missing("missing (expected true or false, got nothing)", path, node)
             return None
         v = node.value[key]
         self.where[path] = (v.line, v.column)
@@ -455,7 +637,8 @@ class _Reader:
         if node is None or key not in node.value:
             if required:
                 exp = expected if isinstance(expected, U.Dimension) else expected[0]
-                self.error(f"missing (expected a value in {exp}, got nothing)", path, node)
+                what = "a number" if exp == U.DIMENSIONLESS else f"a value in {exp}"
+                self.missing(f"missing (expected {what}, got nothing)", path, node)
             return None
         v = node.value[key]
         self.where[path] = (v.line, v.column)
@@ -559,10 +742,12 @@ def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS)
             vals["mach"] = spd.value
         else:
             vals["speed"] = spd.value
-    for key, dim in (("density", U.DENSITY), ("speed_of_sound", U.SPEED)):
-        q = get(key, dim, positive=True)
+    for key, dim, unit in (("density", U.DENSITY, "kg/m^3"), ("speed_of_sound", U.SPEED, "m/s")):
+        q = get(key, dim, positive=True, display_unit=unit)
         if q is not None:
             vals[key] = q.value
+    if "mach" in vals and "speed" in vals:
+        _mach_speed(r, path, vals)
     for key in ("alpha", "theta"):
         if key in allowed:
             q = get(key, U.ANGLE, default_unit="deg")
@@ -590,18 +775,43 @@ def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS)
     return ConditionSpec(**vals)
 
 
+def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None]) -> None:
+    """Both Mach and speed given: they must agree within the tolerance of the condition module."""
+    from .atmosphere import isa
+    from .condition import MACH_SPEED_TOLERANCE
+
+    a = vals.get("speed_of_sound")
+    if a is None and vals.get("altitude") is not None:
+        a = float(isa(vals["altitude"]).speed_of_sound)
+    if a is None:
+        return  # air_data reports the missing speed of sound
+    mach, speed = vals["mach"], vals["speed"]
+    expected = mach * a
+    if abs(speed - expected) > MACH_SPEED_TOLERANCE * expected:
+        mach_line = r.where.get(f"{path}.mach", r.where.get(f"{path}.speed"))[0]
+        r.error(
+            f"Mach and speed disagree (expected speed = mach * a = {mach:g} * {a:.2f} m/s = "
+            f"{expected:.2f} m/s within {MACH_SPEED_TOLERANCE:.1%} of the Mach number at line "
+            f"{mach_line}, or only one of them, got {speed:.2f} m/s)",
+            f"{path}.speed",
+            r.where[f"{path}.speed"],
+        )
+
+
 def _check_air(r: _Reader, spec: ConditionSpec, path: str, anchor: Node | None) -> bool:
     """Validate that a condition gives density and speed; report located problems."""
     from .condition import air_data
 
+    if r.failed_under(path):
+        return False  # a field of the section was reported: the combined checks would repeat it
     try:
         air_data(spec)
     except InputError as exc:
         for p in exc.problems:
             sub = p.path.split(".", 1)[1] if "." in p.path else p.path
             full = f"{path}.{sub}"
-            loc = r.where.get(full) or (anchor.line, anchor.column) if anchor else (0, 0)
-            r.errors.append(Problem(p.message, full, r.file, loc[0], loc[1]))
+            loc = r.where.get(full) or (anchor.at if anchor is not None else r.root_at)
+            r.error(p.message, full, loc)
         return False
     return True
 
@@ -633,6 +843,7 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
             root,
         )
         return None
+    r.root_at = (root.line, root.column)
     r.keys(root, "", TOP_KEYS)
     name = r.text(root, "name", "name", required=True)
     description = r.text(root, "description", "description") or ""
@@ -658,8 +869,16 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
     b = r.quantity(geo, "b", "geometry.b", U.LENGTH, positive=True, display_unit="m")
     c = r.quantity(geo, "c", "geometry.c", U.LENGTH, positive=True, display_unit="m")
 
-    mnode = r.mapping(root, "mass", "mass", MASS_KEYS, required=True)
     derivative_level = r.present(root, "derivatives") and not r.present(root, "aerodynamics")
+    mnode = r.mapping(
+        root,
+        "mass",
+        "mass",
+        MASS_KEYS,
+        required=True,
+        needs=("Ix", "Iy", "Iz") if derivative_level else ("m", "Ix", "Iy", "Iz"),
+    )
+    r.require(mnode, ("Ix", "Iy", "Iz") if derivative_level else ("m", "Ix", "Iy", "Iz"), "mass")
     m = r.quantity(
         mnode,
         "m",
@@ -687,7 +906,14 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
     inertias["Ixz"] = q.value if q else 0.0
     inertia_axes, inertia_alpha = _axes(r, mnode, "mass") if mnode is not None else ("body", None)
 
-    cnode = r.mapping(root, "condition", "condition", CONDITION_KEYS, required=True)
+    cnode = r.mapping(
+        root,
+        "condition",
+        "condition",
+        CONDITION_KEYS,
+        required=True,
+        needs=("altitude", "mach or speed"),
+    )
     cond = _condition(r, cnode, "condition")
 
     has_coeff = r.present(root, "aerodynamics")
@@ -699,15 +925,14 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
             root.keys["derivatives"],
         )
     if not has_coeff and not has_deriv:
-        r.error(
+        r.missing(
             "missing section (expected aerodynamics (coefficients) or derivatives "
             "(dimensional derivatives), got neither)",
             "aerodynamics",
-            root,
+            None,
         )
 
     mass_ok = m is not None and all(v is not None for v in inertias.values())
-    mass_axes = None
     if mass_ok:
         given = MassProperties(m=m.value, **inertias)
         det = given.Ix * given.Iz - given.Ixz**2
@@ -716,11 +941,10 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
                 f"inertia tensor not positive definite (expected Ix*Iz - Ixz^2 > 0, got "
                 f"{given.Ix:g}*{given.Iz:g} - {given.Ixz:g}^2 = {det:g} kg^2*m^4)",
                 "mass.Ixz",
-                r.where.get("mass.Ixz", (mnode.line, mnode.column)),
+                r.where.get("mass.Ixz", mnode.at),
             )
             mass_ok = False
         else:
-            mass_axes = given
             body_mass = (
                 inertia_to_body(given, inertia_alpha)
                 if inertia_axes == "stability" and inertia_alpha is not None
@@ -731,12 +955,14 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
     geometry: Geometry | None = None
     reference: ConditionSpec | None = None
     primed = None
+    deriv_vals: dict[str, float] | None = None
     source_key: dict[str, str] = {}
     coeff_unit = "per deg" if basis == "per_deg" else None
     if has_coeff:
         anode = r.mapping(root, "aerodynamics", "aerodynamics", (*AXES_KEYS, *AERO_KEYS))
         if anode is not None:
             aaxes, aalpha = _axes(r, anode, "aerodynamics")
+            r.require(anode, STABILITY_COEFFS, "aerodynamics")
             raw: dict[str, float | None] = {}
             for k in AERO_KEYS:
                 is_rate = _is_rate(k)
@@ -750,28 +976,33 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
                 )
                 raw[k] = q.value if q is not None else (None if k in STABILITY_COEFFS else 0.0)
                 source_key[k] = f"aerodynamics.{k}"
-            if S is None:
-                r.error(
-                    "missing (expected the reference area S, got nothing)",
-                    "geometry.S",
-                    geo or root,
-                )
             lval = lref.value if lref else None
             bval = b.value if b else None
+            if geo is None:
+                r.missing(
+                    "missing section (expected a mapping with S and "
+                    f"{'b' if norm == 'b/2V' else 'l'}, got nothing)",
+                    "geometry",
+                    None,
+                )
+            if S is None:
+                r.missing(
+                    "missing (expected the reference area S [m^2], got nothing)", "geometry.S", geo
+                )
             if norm == "b/2V" and bval is None:
-                r.error(
-                    "missing (expected the span b for rate_normalisation b/2V, got nothing)",
+                r.missing(
+                    "missing (expected the span b [m] for rate_normalisation b/2V, got nothing)",
                     "geometry.b",
-                    geo or root,
+                    geo,
                 )
             if lval is None:
                 if norm == "b/2V" and bval is not None:
                     lval = bval  # moments and rates referred to the span
-                else:
-                    r.error(
-                        "missing (expected the reference length l, got nothing)",
+                elif norm != "b/2V":
+                    r.missing(
+                        "missing (expected the reference length l [m], got nothing)",
                         "geometry.l",
-                        geo or root,
+                        geo,
                     )
             if all(v is not None for v in raw.values()) and lval and S is not None:
                 if norm == "b/2V" and bval:
@@ -805,6 +1036,7 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
                 r, reference, "derivatives.reference" if rnode else "condition", rnode or cnode
             )
             vals = _read_derivatives(r, dnode, basis, source_key)
+            deriv_vals = vals
             if (
                 vals is not None
                 and ref_ok
@@ -812,14 +1044,11 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
                 and primed is not None
                 and (S is None) == (lref is None)
             ):
+                # the inertias in the axes of the derivatives (primed ones are uncoupled there)
                 axes_mass = (
-                    mass_axes
-                    if inertia_axes == daxes
-                    else (
-                        inertia_to_body(body_mass, -dalpha)
-                        if daxes == "stability" and dalpha is not None
-                        else body_mass
-                    )
+                    inertia_to_body(body_mass, -dalpha)
+                    if daxes == "stability" and dalpha is not None
+                    else body_mass
                 )
                 geometry = Geometry(
                     S=S.value if S else 1.0,
@@ -832,24 +1061,25 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
                 aero = LateralAero(**_signs(aero.__dict__.copy(), aileron, rudder))
                 if daxes == "stability" and dalpha is not None:
                     aero = aero_to_body(aero, dalpha)
-            if (S is None) != (lref is None):
+            has_S, has_l = r.present(geo, "S"), r.present(geo, "l")
+            if has_S != has_l:
                 r.error(
                     "geometry incomplete (expected both S and l, or neither for a "
-                    "derivative-level file, got only one)",
+                    f"derivative-level file, got only {'S' if has_S else 'l'})",
                     "geometry",
-                    geo,
+                    geo.at,
                 )
 
     lift = _lift(r, root, geometry, mass_ok and m.value, reference or cond, cnode)
     limits = _limits(r, root)
     handling = _handling(r, root)
 
-    if not r.errors and cond is not None and cnode is not None:
+    if cnode is not None:
         _check_air(r, cond, "condition", cnode)
 
     if r.errors or aero is None or geometry is None or not mass_ok:
         return None
-    _plausibility(r, aero, source_key)
+    _plausibility(r, aero, source_key, deriv_vals)
     conventions = Conventions(
         form="coefficients" if has_coeff else "derivatives",
         rate_normalisation=norm,
@@ -925,6 +1155,7 @@ def _read_derivatives(
     per1 = None
     vals: dict[str, float] = {}
     ok = True
+    r.require(dnode, [k for k in DERIV_MOMENT_KEYS if "delta" not in k], "derivatives")
     for k in DERIV_MOMENT_KEYS:
         rate = _is_rate(k)
         q = r.quantity(
@@ -954,7 +1185,7 @@ def _read_derivatives(
             continue
         if not given:
             if x == "beta":
-                r.error(
+                r.missing(
                     "missing (expected Y_beta_V or Y_v [1/s], or Y_beta [m/s^2], got nothing)",
                     "derivatives.Y_beta_V",
                     dnode,
@@ -1031,20 +1262,26 @@ def _lift(r: _Reader, root: Node, geometry, mass, reference: ConditionSpec, cnod
     tnode = r.mapping(root, "thrust", "thrust", THRUST_KEYS)
     if lnode is None:
         if dnode is not None:
-            r.error("drag given without lift (expected a lift section too)", "drag", dnode)
+            r.error(
+                "drag given without lift (expected a lift section too, got none)", "drag", dnode.at
+            )
         return None
     cla = r.quantity(lnode, "CL_alpha", "lift.CL_alpha", (U.PER_ANGLE, U.DIMENSIONLESS))
     cl0 = r.quantity(lnode, "CL0", "lift.CL0", U.DIMENSIONLESS)
     a1 = r.quantity(lnode, "alpha_1g", "lift.alpha_1g", U.ANGLE, default_unit="deg")
     a0 = r.quantity(lnode, "alpha_zero_lift", "lift.alpha_zero_lift", U.ANGLE, default_unit="deg")
-    if (cla is None) == (a1 is None):
-        r.error(
-            "lift model ambiguous (expected CL_alpha [with CL0], or alpha_1g [with "
-            f"alpha_zero_lift], got {'both' if cla else 'neither'})",
-            "lift",
-            lnode,
-        )
+    has_cla, has_a1 = r.present(lnode, "CL_alpha"), r.present(lnode, "alpha_1g")
+    if has_cla == has_a1:
+        if has_cla or not ({"lift.CL_alpha", "lift.alpha_1g"} & r.suggested):
+            r.error(
+                "lift model ambiguous (expected CL_alpha [with CL0], or alpha_1g [with "
+                f"alpha_zero_lift], got {'both' if has_cla else 'neither'})",
+                "lift",
+                lnode.at,
+            )
         return None
+    if cla is None and a1 is None:
+        return None  # the value given was reported
     if cla is not None and a0 is not None:
         r.error(
             "alpha_zero_lift goes with alpha_1g (expected CL0 with CL_alpha)",
@@ -1059,6 +1296,13 @@ def _lift(r: _Reader, root: Node, geometry, mass, reference: ConditionSpec, cnod
         )
     cd0 = r.quantity(dnode, "CD0", "drag.CD0", U.DIMENSIONLESS, required=dnode is not None)
     k = r.quantity(dnode, "k", "drag.k", U.DIMENSIONLESS)
+    for name, q in (("CD0", cd0), ("k", k)):
+        if q is not None and q.value < 0:
+            r.error(
+                f"must not be negative (expected {name} >= 0, got {q.value:g})",
+                f"drag.{name}",
+                r.where[f"drag.{name}"],
+            )
     af = r.quantity(tnode, "angle", "thrust.angle", U.ANGLE, default_unit="deg")
     if cla is not None:
         if cla.value == 0:
@@ -1112,7 +1356,7 @@ def _limits(r: _Reader, root: Node) -> ControlLimits:
     out = {}
     for k in LIMIT_KEYS:
         q = r.quantity(
-            node, k, f"limits.{k}", U.ANGLE, default_unit="deg", positive=True, display_unit="rad"
+            node, k, f"limits.{k}", U.ANGLE, default_unit="deg", positive=True, display_unit="deg"
         )
         out[k] = q.value if q else None
     return ControlLimits(**out)
@@ -1140,21 +1384,34 @@ def _handling(r: _Reader, root: Node) -> HandlingSpec:
 
 
 PLAUSIBILITY = (
-    ("Cl_p", lambda v: v >= 0, "roll damping not negative", "Cl_p < 0"),
-    ("Cn_r", lambda v: v >= 0, "yaw damping not negative", "Cn_r < 0"),
-    ("Cn_beta", lambda v: v <= 0, "weathercock stability not positive", "Cn_beta > 0"),
-    ("Cl_beta", lambda v: v > 0, "dihedral effect destabilising", "Cl_beta < 0"),
-    ("CY_beta", lambda v: v > 0, "side force with sideslip positive", "CY_beta < 0"),
+    ("Cl_p", "l_p", lambda v: v >= 0, "roll damping not negative", "< 0"),
+    ("Cn_r", "n_r", lambda v: v >= 0, "yaw damping not negative", "< 0"),
+    ("Cn_beta", "n_beta", lambda v: v <= 0, "weathercock stability not positive", "> 0"),
+    ("Cl_beta", "l_beta", lambda v: v > 0, "dihedral effect destabilising", "<= 0"),
+    ("CY_beta", "Y_beta", lambda v: v > 0, "side force with sideslip positive", "<= 0"),
 )
-"""Plausibility checks on the internal coefficients: (key, is_bad, what, expected)."""
+"""Plausibility checks: (coefficient, derivative, is_bad, what, expected sign)."""
 
 
-def _plausibility(r: _Reader, aero: LateralAero, source_key: dict[str, str]) -> None:
-    for key, bad, what, expected in PLAUSIBILITY:
-        v = getattr(aero, key)
+def _plausibility(
+    r: _Reader, aero: LateralAero, source_key: dict[str, str], given: dict[str, float] | None
+) -> None:
+    """Sign checks, as warnings located at the value in the file.
+
+    Coefficient files are checked after conversion to the internal convention (body axes, the
+    notes' normalisation); derivative-level files on the derivatives as given (``l_p``, ...).
+    """
+    for coeff, deriv, bad, what, sign in PLAUSIBILITY:
+        path = source_key.get(coeff, f"aerodynamics.{coeff}")
+        if given is None:
+            name, v = coeff, getattr(aero, coeff)
+        else:
+            name = path.rsplit(".", 1)[-1]
+            v = given.get(deriv, given.get("Yv_beta") if deriv == "Y_beta" else None)
+            if v is None:
+                continue
         if bad(v):
-            path = source_key.get(key, f"aerodynamics.{key}")
-            r.warn(f"implausible sign: {what} (expected {expected}, got {v:.4g})", path)
+            r.warn(f"implausible sign: {what} (expected {name} {sign}, got {v:.4g})", path)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -1248,11 +1505,14 @@ def load_text(
     r = _Reader(display)
     ac = _build(root, r, display)
     if r.errors or ac is None:
-        raise InputError(
-            sorted(r.errors, key=lambda p: (p.line, p.column))
-            or [Problem("invalid aircraft file", file=display)]
-        )
-    return Loaded(ac, tuple(r.warnings))
+        raise InputError(_sorted(r.errors) or [Problem("invalid aircraft file", file=display)])
+    return Loaded(ac, tuple(_sorted(r.warnings)))
+
+
+def _sorted(problems: list[Problem]) -> list[Problem]:
+    """Problems by position in the file, each reported once."""
+    unique = {(p.line, p.column, p.path, p.message): p for p in problems}
+    return [unique[k] for k in sorted(unique)]
 
 
 def bundled_dir() -> Path:
@@ -1298,11 +1558,23 @@ def load_aircraft(
 
 
 def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -> ConditionSpec:
-    """Load a condition file: the keys of an aircraft file's ``condition`` section, at the top
-    level or under ``condition:``. Values it does not give are taken from ``base``."""
+    """Load a condition file.
+
+    The file holds the keys of an aircraft file's ``condition`` section, at its top level or under
+    ``condition:``. The values it gives replace those of ``base`` with the rules of the
+    command-line options: ``altitude`` drops a stated ``density`` and ``speed_of_sound`` of the
+    base, ``speed`` drops its Mach number and ``mach`` its speed, ``load_factor`` without
+    ``alpha`` drops a stated alpha and theta (so that alpha is trimmed at the new load factor).
+
+    Raises
+    ------
+    InputError
+        With every problem of the file, located.
+    """
     display = str(path)
     root = parse_yaml(read_text(path, display), display)
     r = _Reader(display)
+    r.root_at = (root.line, root.column)
     if root.kind != "map":
         raise InputError(
             Problem(
@@ -1315,14 +1587,24 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
         )
     if "condition" in root.value and len(root.value) == 1:
         node = r.mapping(root, "condition", "condition", CONDITION_KEYS)
-        prefix = "condition"
     else:
         r.keys(root, "", CONDITION_KEYS)
-        node, prefix = root, "condition"
-    spec = _condition(r, node, prefix)
+        node = root
+    spec = _condition(r, node, "condition")
     if r.errors:
-        raise InputError(r.errors)
+        raise InputError(_sorted(r.errors))
+    given = {k for k in CONDITION_KEYS if node is not None and k in node.value}
     if base is None:
         return spec
-    given = {k: getattr(spec, k) for k in CONDITION_KEYS if r.where.get(f"{prefix}.{k}")}
-    return base.updated(**given)
+    fields = dict(base.__dict__)
+    if "altitude" in given:
+        fields.update(density=None, speed_of_sound=None)
+    if "speed" in given or "mach" in given:
+        fields.update(speed=None, mach=None)
+    if "load_factor" in given and "alpha" not in given:
+        fields.update(alpha=None, theta=None)
+    for k in given:
+        fields[k] = getattr(spec, k)
+    if "speed" in given:  # a speed given in Mach units is a Mach number
+        fields["mach"] = spec.mach
+    return ConditionSpec(**fields)

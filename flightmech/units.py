@@ -455,7 +455,12 @@ def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[floa
         if name not in _UNITS:
             pool = None
             if expected is not None and len(factors) == 1:
-                pool = tuple(d**-1 for d in expected) if invert else expected
+                wanted = tuple(d**-1 for d in expected) if invert else expected
+                if power == 1:
+                    pool = wanted
+                else:  # "fet^2" for an area: suggest among the lengths
+                    bases = {d for _f, d in _UNITS.values() if d**power in wanted}
+                    pool = tuple(bases) or None
             raise _unknown(name, expected, pool)
         f, d = _UNITS[name]
         factor *= f**power
