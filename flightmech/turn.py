@@ -65,6 +65,9 @@ MODELS = ("simplified", "full")
 TURN_INPUTS = ("omega", "bank", "radius", "load_factor")
 """The ways of specifying the turn (exactly one is given)."""
 
+PHYSICAL_TRAVEL = math.pi / 2
+"""A control deflection of 90 deg or more is flagged even when the aircraft gives no limit [rad]."""
+
 FULL_TOLERANCE = 1e-10
 """Largest scaled residual accepted from the full model's solver [-]."""
 
@@ -437,7 +440,10 @@ def simplified_load_factors(omega, speed, g, phi, *, Y_beta=None, beta=None) -> 
     """
     w = np.asarray(omega) * speed
     n = np.cos(phi) + w * np.sin(phi) / g
-    n_y = (w * np.cos(phi) - g * np.sin(phi)) / g  # eq (11): = Y_beta beta / g
+    if Y_beta is not None and beta is not None:
+        n_y = Y_beta * np.asarray(beta) / g  # eq (11): Omega V cos(phi) - g sin(phi) = Y_beta beta
+    else:
+        n_y = (w * np.cos(phi) - g * np.sin(phi)) / g
     return n, n_y
 
 
@@ -609,7 +615,24 @@ def _trim_alpha(data: FullTurnData, n: float) -> float:
 
 
 @dataclass(frozen=True)
-class _FullRaw:
+class FullTurnState:
+    """The full model's solution of one case (see :func:`full_turn`).
+
+    Attributes
+    ----------
+    values : dict
+        beta, phi, delta_a, delta_r [rad] (NaN when not solved).
+    theta, alpha : float
+        [rad].
+    load_factor, lateral_load_factor : float
+        n and n_y [-].
+    iterations : int
+        Lift/lateral iterations.
+    solved : bool
+    reason : str
+        Why not solved; empty when solved.
+    """
+
     values: dict
     theta: float
     alpha: float
@@ -620,9 +643,9 @@ class _FullRaw:
     reason: str
 
 
-def _nan_raw(reason: str) -> _FullRaw:
+def _nan_raw(reason: str) -> FullTurnState:
     nan = float("nan")
-    return _FullRaw(dict.fromkeys(_VARIABLES, nan), nan, nan, nan, nan, 0, False, reason)
+    return FullTurnState(dict.fromkeys(_VARIABLES, nan), nan, nan, nan, nan, 0, False, reason)
 
 
 def full_turn(
@@ -632,7 +655,7 @@ def full_turn(
     *,
     guess: dict | None = None,
     max_iterations: int = 100,
-) -> _FullRaw:
+) -> FullTurnState:
     """Solve one case of the full model at one turn rate.
 
     The lateral equations and gamma = 0 (4 equations; unknowns: the three free variables of
@@ -651,7 +674,7 @@ def full_turn(
 
     Returns
     -------
-    _FullRaw
+    FullTurnState
         Internal record; :func:`steady_turn` turns it into a :class:`TurnSolution`.
     """
     from scipy.optimize import root
@@ -727,7 +750,7 @@ def full_turn(
             return _nan_raw(f"no solution with |{name}| < 90 deg")
     if not abs(theta) < math.pi / 2:
         return _nan_raw("no solution with |theta| < 90 deg")
-    return _FullRaw(vals, theta, alpha, float(n), float(ny), it, True, "")
+    return FullTurnState(vals, theta, alpha, float(n), float(ny), it, True, "")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -766,7 +789,8 @@ class TurnSolution:
     reason : str
         Why the case has no solution; empty when solved.
     exceeded : tuple of str
-        The controls (``delta_a``, ``delta_r``) deflected beyond the aircraft's limits.
+        The controls (``delta_a``, ``delta_r``) deflected beyond the aircraft's limits, or by
+        90 deg or more when the aircraft gives none (:data:`PHYSICAL_TRAVEL`).
     limits : ControlLimits
         The limits checked [rad].
     iterations : int
@@ -831,21 +855,28 @@ class TurnSolution:
         if not self.exceeded:
             return "ok"
         parts = []
+        beyond = False
         for name in self.exceeded:
             sym = "δa" if name == "delta_a" else "δr"
             lim = getattr(self.limits, name)
-            parts.append(
-                f"|{sym}| {math.degrees(abs(getattr(self, name))):.2f}° exceeds the limit "
-                f"{math.degrees(lim):.4g}°"
-            )
-        return "; ".join(parts)
+            value = math.degrees(abs(getattr(self, name)))
+            if lim is None:
+                parts.append(f"|{sym}| {value:.2f}° ≥ 90° (no limit given)")
+            else:
+                parts.append(f"|{sym}| {value:.2f}° exceeds the limit {math.degrees(lim):.4g}°")
+            beyond |= abs(getattr(self, name)) >= PHYSICAL_TRAVEL
+        text = "; ".join(parts)
+        if beyond:
+            text += " (beyond 90°: no physical solution, the linear model is meaningless there)"
+        return text
 
 
 def _exceeded(delta_a: float, delta_r: float, limits: ControlLimits) -> tuple[str, ...]:
     out = []
     for name, value in (("delta_a", delta_a), ("delta_r", delta_r)):
         lim = getattr(limits, name)
-        if lim is not None and math.isfinite(value) and abs(value) > lim:
+        lim = PHYSICAL_TRAVEL if lim is None else lim
+        if math.isfinite(value) and (abs(value) > lim or abs(value) >= PHYSICAL_TRAVEL):
             out.append(name)
     return tuple(out)
 
@@ -992,7 +1023,17 @@ def steady_turn(
     R = V / abs(om)  # horizontal turn: R = V / Omega
     phi_c = float(coordinated_bank(om, V, g))
     limits = aircraft.limits
-    data = full_turn_data(aircraft, d, spec) if "full" in models else None
+    data = None
+    if "full" in models:
+        data = full_turn_data(aircraft, d, spec)
+        if data.lift is None and data.alpha_stated is None:
+            raise InputError(
+                Problem(
+                    "the full turn model needs the aircraft's lift data (expected a lift section "
+                    "or a stated condition.alpha, got neither; the simplified model does not)",
+                    "lift",
+                )
+            )
     sols: list[TurnSolution] = []
     for case in CASES:
         s = simplified_turn(c, om, case)
@@ -1000,7 +1041,7 @@ def steady_turn(
         for m in models:
             if m == "simplified":
                 if s.solved:
-                    n, ny = simplified_load_factors(om, V, g, s.phi)
+                    n, ny = simplified_load_factors(om, V, g, s.phi, Y_beta=c.Y_beta, beta=s.beta)
                     reason = ""
                 else:
                     n = ny = float("nan")
