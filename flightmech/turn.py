@@ -350,12 +350,12 @@ def _bank_with_sideslip(c: TurnCoefficients, omega: np.ndarray, beta: np.ndarray
     for _ in range(200):
         fx = f(phi)
         lo = np.where(fx > 0, phi, lo)
-        hi = np.where(fx > 0, hi, phi)
+        hi = np.where(fx < 0, phi, hi)
         dfx = -w * np.sin(phi) - c.g * np.cos(phi)
         with np.errstate(divide="ignore", invalid="ignore"):
             newton = phi - fx / dfx
         inside = np.isfinite(newton) & (newton > lo) & (newton < hi)
-        nxt = np.where(inside, newton, 0.5 * (lo + hi))
+        nxt = np.where(fx == 0, phi, np.where(inside, newton, 0.5 * (lo + hi)))
         converged = np.abs(nxt - phi) <= 1e-15 * np.maximum(1.0, np.abs(phi))
         phi = nxt
         if np.all(converged | ~exists):
@@ -1010,9 +1010,21 @@ def steady_turn(
     """
     models = _models(model)
     spec = aircraft.condition if spec is None else spec
+    if "full" in models and aircraft.lift is None and spec.alpha is None:
+        raise InputError(
+            Problem(
+                "the full turn model needs the aircraft's lift data (expected a lift section "
+                "or a stated condition.alpha, got neither; the simplified model does not)",
+                "lift",
+            )
+        )
     level = replace(spec, load_factor=1.0)
     if aircraft.lift is not None:
         level = replace(level, alpha=None, theta=None)
+    elif level.alpha is None:
+        # the simplified model takes cos(alpha) = cos(theta) = 1; the body-axis derivatives do
+        # not depend on alpha, so alpha = 0 only labels the reference condition
+        level = replace(level, alpha=0.0, theta=0.0)
     d, cond = lateral_derivatives(aircraft, level)
     c = turn_coefficients(d)
     V, g = float(d.V), float(d.g)
@@ -1023,17 +1035,7 @@ def steady_turn(
     R = V / abs(om)  # horizontal turn: R = V / Omega
     phi_c = float(coordinated_bank(om, V, g))
     limits = aircraft.limits
-    data = None
-    if "full" in models:
-        data = full_turn_data(aircraft, d, spec)
-        if data.lift is None and data.alpha_stated is None:
-            raise InputError(
-                Problem(
-                    "the full turn model needs the aircraft's lift data (expected a lift section "
-                    "or a stated condition.alpha, got neither; the simplified model does not)",
-                    "lift",
-                )
-            )
+    data = full_turn_data(aircraft, d, spec) if "full" in models else None
     sols: list[TurnSolution] = []
     for case in CASES:
         s = simplified_turn(c, om, case)
