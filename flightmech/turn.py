@@ -368,6 +368,26 @@ def _bank_with_sideslip(c: TurnCoefficients, omega: np.ndarray, beta: np.ndarray
     return phi, ok
 
 
+_DIVISORS = {
+    "a": ("Y_beta", "l_delta_a", "n_delta_r"),
+    "b": ("l_delta_a", "n_delta_r"),
+    "c": ("n_beta", "l_delta_a"),
+    "d": ("l_beta", "n_delta_r"),
+}
+_NEEDED_CONTROLS = {"a": ("delta_a", "delta_r"), "b": ("delta_a", "delta_r"), "c": ("delta_a",)}
+_NEEDED_CONTROLS["d"] = ("delta_r",)
+
+
+def missing_coefficients(c: TurnCoefficients, case: TurnCase | str) -> tuple[str, ...]:
+    """The derivatives a case of the simplified model divides by that are zero.
+
+    E.g. an aircraft file without control derivatives (the fictitious Mach-2 aircraft of note
+    001) has ``l_delta_a = n_delta_r = 0``: no case can be held, and each is flagged.
+    """
+    case = turn_case(case) if isinstance(case, str) else case
+    return tuple(name for name in _DIVISORS[case.key] if getattr(c, name) == 0)
+
+
 def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> SimplifiedTurn:
     """One case of note 000's simplified model, vectorised over ``omega``.
 
@@ -393,6 +413,11 @@ def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> Simplif
     om = np.asarray(omega, dtype=float)
     zero = np.zeros_like(om)
     solved = np.ones(om.shape, dtype=bool)
+    if missing_coefficients(c, case):
+        nan = np.full(om.shape, np.nan)
+        if om.ndim == 0:
+            return SimplifiedTurn(math.nan, math.nan, math.nan, math.nan, False)
+        return SimplifiedTurn(nan, nan.copy(), nan.copy(), nan.copy(), np.zeros(om.shape, bool))
     if case.key == "a":
         beta = om * c.V / c.Y_beta  # note 000 (a): beta/Omega = V / Y_beta
         phi = zero
@@ -680,6 +705,13 @@ def full_turn(
     from scipy.optimize import root
 
     case = turn_case(case) if isinstance(case, str) else case
+    for ctl in _NEEDED_CONTROLS[case.key]:
+        if getattr(data, f"L_{ctl}") == 0 and getattr(data, f"N_{ctl}") == 0:
+            word = "aileron" if ctl == "delta_a" else "rudder"
+            return _nan_raw(
+                f"the aircraft has no {word} effectiveness (L_{ctl} = N_{ctl} = 0) and the case "
+                f"needs the {word}"
+            )
     free = [v for v in _VARIABLES if v != case.fixed]
     start = {v: 0.0 for v in _VARIABLES}
     if guess:
@@ -725,7 +757,8 @@ def full_turn(
         res = np.max(np.abs(fun(sol.x)))
         if not np.all(np.isfinite(sol.x)) or res > FULL_TOLERANCE:
             return _nan_raw(
-                f"no solution of the full equations (solver: {sol.message.strip()}; "
+                "no solution of the full equations (solver: "
+                f"{' '.join(str(sol.message).split()).rstrip('.')}; "
                 f"largest residual {res:.1e})"
             )
         x = sol.x
@@ -1045,6 +1078,10 @@ def steady_turn(
                 if s.solved:
                     n, ny = simplified_load_factors(om, V, g, s.phi, Y_beta=c.Y_beta, beta=s.beta)
                     reason = ""
+                elif missing_coefficients(c, case):
+                    n = ny = float("nan")
+                    names = ", ".join(f"{x} = 0" for x in missing_coefficients(c, case))
+                    reason = f"{names} (no such control derivative): the case cannot be held"
                 else:
                     n = ny = float("nan")
                     reason = (
@@ -1064,9 +1101,9 @@ def steady_turn(
                         delta_r=s.delta_r,
                         theta=None,
                         alpha=None,
-                        p=0.0,
-                        q=0.0,
-                        r=om,
+                        p=0.0 if s.solved else math.nan,
+                        q=0.0 if s.solved else math.nan,
+                        r=om if s.solved else math.nan,
                         load_factor=float(n),
                         lateral_load_factor=float(ny),
                         radius=R,

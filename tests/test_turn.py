@@ -525,6 +525,20 @@ def test_unsolvable_case_is_flagged_not_raised(airbus):
     assert res.solution("b").solved
 
 
+def test_aircraft_without_control_derivatives_is_flagged():
+    # the fictitious Mach-2 aircraft of note 001 has no control derivatives: no case can be held
+    from .conftest import MACH2
+
+    ac = load_aircraft(MACH2).aircraft
+    res = steady_turn(ac, omega=1 * DEG)
+    assert len(res.flagged) == 8
+    assert all(not s.solved for s in res.solutions)
+    assert "l_delta_a = 0" in res.solution("c", "simplified").status
+    assert "rudder" in res.solution("d", "full").status
+    assert run_fm("turn", MACH2, "--omega", "1").code == 0
+    assert run_fm("turn", MACH2, "--omega", "1", "--strict").code == 1
+
+
 def test_readings_right_and_left(r1, airbus):
     from flightmech.turn import reading
 
