@@ -1,6 +1,61 @@
-"""Lateral-directional modes: characteristic polynomial, roots named robustly, mode figures.
+"""Lateral-directional modes: characteristic polynomial, named roots, mode figures, approximations.
 
-The root-naming part (this section) is used by the transfer-function and response modules too.
+What :func:`analyse_modes` does for one flight condition:
+
+* the characteristic polynomial det(sI - A) = s^4 + A1 s^3 + A2 s^2 + A3 s + A4 by the closed
+  forms of note 001 §7 (:func:`closed_form_polynomial`, with the intermediate B_alpha, Q_pr,
+  B_theta, A_beta, Q_pbeta, Q_rbeta, T_beta), checked against the coefficients from the
+  eigenvalues of A (what ``numpy.poly(A)`` computes). A disagreement beyond :data:`POLY_RTOL`
+  raises :class:`~flightmech.errors.AnalysisError`;
+* the four roots, named robustly (:func:`name_roots`, rules below);
+* for each mode: eigenvalue, real part, damped and natural frequency, damping ratio, time
+  constant, time to half (or double) amplitude, period, cycles, |phi/beta| from the eigenvector
+  (:func:`mode_metrics`);
+* the approximations of note 001 §6 (pure roll, spiral, 2nd-order dutch roll, and the 3-state
+  dutch-roll cubic) beside the full roots with the % error (:func:`approximations`). Two sets are
+  computed: "uncoupled" (I_xz ignored, L_x/I_x and N_x/I_z, as the notes' §6 does) and "primed"
+  (the I_xz-coupled derivatives of the state matrix);
+* the spiral criterion Q_rbeta < 0 of the approximation beside the exact sign of A4;
+* the verdict (which modes are stable) and the MIL-F-8785C Levels (:mod:`flightmech.handling`).
+
+Batched API (for sweeps)
+------------------------
+Every step is vectorised over N points. There is no Python loop per point: loops run over the 4
+roots or the fixed patterns only. A sweep point therefore equals the single-point result by
+construction, because :func:`analyse_modes` is :func:`analyse_modes_batch` at N = 1.
+
+* ``analyse_modes_batch(derivs) -> ModeBatch``. ``derivs`` is a
+  :class:`~flightmech.derivatives.LateralDerivatives` whose fields are scalars or arrays of one
+  common shape S (as :func:`~flightmech.derivatives.lateral_derivatives` returns for array
+  conditions). The points are flattened to N = prod(S). ``ModeBatch`` holds, each with N rows:
+  ``state_matrix`` (N, 4, 4); ``polynomial`` (:class:`PolynomialTerms`, fields (N,));
+  ``numeric_coefficients`` (N, 5); ``polynomial_error`` (N, 4); ``classes``
+  (:class:`RootClasses`: roots in slot order (N, 4), kind codes (N,), masks); ``metrics``
+  (:class:`ModeMetrics`, fields (N, 4) in slot order); ``uncoupled`` and ``primed``
+  (:class:`Approximations`, fields (N,)). ``ModeBatch.mode(name)`` gives the metrics of one named
+  mode as (N,) arrays, NaN where the point has no such mode. The names are "spiral", "roll",
+  "dutch_roll", "roll_spiral", "dutch_roll_slow" and "dutch_roll_fast".
+  ``ModeBatch.pattern(i)`` gives the :class:`RootPattern` of point i.
+* ``handling_batch(batch, aircraft_class, category) -> HandlingBatch``: Level arrays (N,) per
+  requirement. 0 means not graded (no such mode); 1, 2, 3 are the Levels; 4 is worse than
+  Level 3.
+* Lower-level pieces: :func:`closed_form_polynomial` (broadcasts like the derivatives),
+  :func:`eigen_batch` (batched ``numpy.linalg.eig`` of (N, 4, 4)), :func:`coefficients_from_roots`,
+  :func:`sideslip_share`, :func:`classify_roots`, :func:`mode_metrics`, :func:`approximations`.
+
+Conventions of the figures
+--------------------------
+* sigma = Re(s), omega_d = |Im(s)|, omega_n = |s|, zeta = -sigma/omega_n. A real root has
+  zeta = +1 (decaying) or -1 (growing). zeta is NaN for a root at exactly zero.
+* time constant tau = -1/sigma [s]: negative for a growing mode, inf for a neutral one.
+* time to half amplitude ln 2/|sigma| for sigma < 0; time to double ln 2/sigma for sigma > 0. The
+  other one is inf. A neutral root (``|sigma| <= NEUTRAL_TOL * max|root|``) has both inf: shown
+  "neutral".
+* period 2 pi/omega_d and cycles ln 2 omega_d/(2 pi |sigma|) (to half amplitude, or to double when
+  growing) are NaN for a real root (not oscillatory); a neutral oscillation has inf cycles.
+* |phi/beta| = |v_phi|/|v_beta| of the root's eigenvector (rad/rad); inf when v_beta = 0.
+
+No operation here emits a numpy warning: divisions are guarded.
 
 Root naming
 -----------
@@ -50,9 +105,11 @@ lower), or (slower, faster) real root. "four_real" without A is ordered by incre
 
 References
 ----------
-note 001 §7 (the three modes of the 4th-order characteristic equation: a large negative real root
-for the roll, a real root near zero for the spiral, a complex pair for the dutch roll);
-MODEL.md §3 (a robust tool must not assume the pattern).
+note 001 §6 (approximations: pure roll §6.1, spiral §6.2, dutch roll §6.3); note 001 §7 (the
+state equation, the closed-form A1..A4, and the three modes of the 4th-order equation: a large
+negative real root for the roll, a real root near zero for the spiral, a complex pair for the
+dutch roll); MODEL.md §3 (a robust tool must not assume the pattern; R7: Q_rbeta < 0 yet an
+unstable spiral); MIL-F-8785C 3.3.1 (handling qualities, see :mod:`flightmech.handling`).
 """
 
 from __future__ import annotations
@@ -61,7 +118,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InputError
+from .errors import AnalysisError, InputError
 
 REAL_TOL = 1e-6
 """Relative tolerance (to the largest root modulus) for a real root and for a repeated root [-]."""
@@ -515,3 +572,1359 @@ def name_roots(roots, state_matrix=None) -> RootPattern:
             match[k] = j
         share = sideslip_share(vec[None, :, :])[:, match]
     return _pattern_at(classify_roots(lam[None, :], share), 0)
+
+
+# ================================================================================================
+# Characteristic polynomial (note 001 §7)
+# ================================================================================================
+
+POLY_RTOL = 1e-8
+"""Largest accepted difference between the closed-form and the numeric coefficient A_k.
+
+It is relative to ``max(e_k, 1e-6 rho^k)``. Here e_k is the k-th elementary symmetric function of
+the root moduli (the size A_k would have without cancellation) and rho = max|root|. Rounding gives
+about 1e-15 on the bundled cases.
+"""
+
+
+@dataclass(frozen=True)
+class PolynomialTerms:
+    """Closed-form coefficients of det(sI - A) and their intermediates (note 001 §7).
+
+    Fields are floats for one point and arrays for a batch.
+
+    Attributes
+    ----------
+    qe_tan_theta : q_e tan(theta_e) [1/s], the (1,1) element of A
+    g_over_V : g / V_e [1/s]
+    Yv_beta : Y_beta / V_e [1/s]
+    B_alpha : l_beta sin(alpha_e) - n_beta cos(alpha_e) [1/s^2]
+    Q_pr : l_p n_r - l_r n_p [1/s^2]
+    B_theta : l_beta cos(theta_e) + n_beta sin(theta_e) [1/s^2]
+    A_beta : Q_pbeta cos(alpha_e) + Q_rbeta sin(alpha_e) [1/s^3]
+    Q_pbeta : l_p n_beta - l_beta n_p [1/s^3]
+    Q_rbeta : l_r n_beta - l_beta n_r [1/s^3]
+    T_beta : Q_rbeta cos(theta_e) - Q_pbeta sin(theta_e) [1/s^3]
+    A1, A2, A3, A4 : coefficients [1/s, 1/s^2, 1/s^3, 1/s^4]
+    """
+
+    qe_tan_theta: float
+    g_over_V: float
+    Yv_beta: float
+    B_alpha: float
+    Q_pr: float
+    B_theta: float
+    A_beta: float
+    Q_pbeta: float
+    Q_rbeta: float
+    T_beta: float
+    A1: float
+    A2: float
+    A3: float
+    A4: float
+
+    @property
+    def coefficients(self) -> np.ndarray:
+        """``(1, A1, A2, A3, A4)``, shape (..., 5)."""
+        a1 = np.asarray(self.A1, dtype=float)
+        return np.stack(
+            [
+                np.ones_like(a1),
+                a1,
+                *(np.asarray(x, dtype=float) for x in (self.A2, self.A3, self.A4)),
+            ],
+            axis=-1,
+        )
+
+    @property
+    def A4_gravity(self):
+        """The gravity part of A4, -(g/V_e) T_beta [1/s^4]."""
+        return -self.g_over_V * self.T_beta
+
+    @property
+    def A4_pitch_rate(self):
+        """The pitch-rate part of A4, q_e tan(theta_e) (A_beta + (Y_beta/V_e) Q_pr) [1/s^4]."""
+        return self.qe_tan_theta * (self.A_beta + self.Yv_beta * self.Q_pr)
+
+
+def _f(x):
+    """Float for 0-d, array otherwise."""
+    a = np.asarray(x, dtype=float)
+    return float(a) if a.ndim == 0 else a
+
+
+def closed_form_polynomial(d) -> PolynomialTerms:
+    """Coefficients of the lateral-directional characteristic equation by note 001 §7.
+
+    Parameters
+    ----------
+    d : LateralDerivatives
+        Scalars or broadcastable arrays (V [m/s], alpha, theta [rad], q_e [rad/s], g [m/s^2],
+        Y_beta [m/s^2], primed l_x, n_x [1/s^2, 1/s]).
+
+    Returns
+    -------
+    PolynomialTerms
+
+    References
+    ----------
+    note 001 §7, "Sendo os coeficientes das equações característica" (A0..A4 and B_alpha, Q_pr,
+    B_theta, A_beta, Q_pbeta, Q_rbeta, T_beta), with the (1,1) element q_e tan(theta_e) without
+    /V_e (MODEL.md erratum 10). MODEL.md §3 checks them against numpy.poly(A).
+    """
+    al = np.asarray(d.alpha, dtype=float)
+    th = np.asarray(d.theta, dtype=float)
+    V = np.asarray(d.V, dtype=float)
+    lb, lp, lr = d.l_beta, d.l_p, d.l_r
+    nb, np_, nr = d.n_beta, d.n_p, d.n_r
+    yv = np.asarray(d.Y_beta, dtype=float) / V  # Y_beta / V_e
+    qt = np.asarray(d.q_e, dtype=float) * np.tan(th)  # q_e tan(theta_e)
+    gv = np.asarray(d.g, dtype=float) / V  # g / V_e
+    B_alpha = lb * np.sin(al) - nb * np.cos(al)  # note 001 §7, B_alpha
+    Q_pr = lp * nr - lr * np_  # note 001 §7, Q_pr
+    B_theta = lb * np.cos(th) + nb * np.sin(th)  # note 001 §7, B_theta
+    Q_pbeta = lp * nb - lb * np_  # note 001 §7, Q_pbeta
+    Q_rbeta = lr * nb - lb * nr  # note 001 §7, Q_rbeta
+    A_beta = Q_pbeta * np.cos(al) + Q_rbeta * np.sin(al)  # note 001 §7, A_beta
+    T_beta = Q_rbeta * np.cos(th) - Q_pbeta * np.sin(th)  # note 001 §7, T_beta
+    A1 = -(yv + nr + lp) - qt  # note 001 §7, A1
+    A2 = -B_alpha + Q_pr + yv * (lp + nr) + qt * (lp + nr + yv)  # note 001 §7, A2
+    A3 = (
+        -A_beta - yv * Q_pr - gv * B_theta + qt * (B_alpha - Q_pr - yv * (lp + nr))
+    )  # note 001 §7, A3
+    A4 = -gv * T_beta + qt * (A_beta + yv * Q_pr)  # note 001 §7, A4
+    return PolynomialTerms(
+        *(_f(x) for x in (qt, gv, yv, B_alpha, Q_pr, B_theta, A_beta, Q_pbeta, Q_rbeta, T_beta)),
+        *(_f(x) for x in (A1, A2, A3, A4)),
+    )
+
+
+def coefficients_from_roots(roots) -> np.ndarray:
+    """Monic polynomial coefficients from roots, batched: (N, 4) -> (N, 5), real part.
+
+    The same product as ``numpy.poly``: for a state matrix, numpy.poly(A) is the polynomial of
+    its eigenvalues.
+    """
+    lam = np.asarray(roots, dtype=complex)
+    c = np.zeros(lam.shape[:-1] + (lam.shape[-1] + 1,), dtype=complex)
+    c[..., 0] = 1.0
+    for k in range(lam.shape[-1]):  # multiply by (s - lambda_k), one root at a time
+        c[..., 1:] = c[..., 1:] - lam[..., k : k + 1] * c[..., :-1]
+    return c.real
+
+
+def eigen_batch(A) -> tuple[np.ndarray, np.ndarray]:
+    """Batched eigen-decomposition of state matrices.
+
+    Parameters
+    ----------
+    A : array_like, (N, 4, 4)
+        State matrices for X = (phi, beta, p, r) [SI].
+
+    Returns
+    -------
+    (eigenvalues (N, 4) complex [1/s], eigenvectors (N, 4, 4) complex, in columns)
+
+    Raises
+    ------
+    AnalysisError
+        When a matrix has a non-finite element.
+    """
+    A = np.asarray(A, dtype=float)
+    bad = ~np.all(np.isfinite(A), axis=(-2, -1))
+    if bad.any():
+        where = np.flatnonzero(bad)
+        raise AnalysisError(
+            f"state matrix not finite at {where.size} point(s) (first index {int(where[0])}): "
+            "check the derivatives and the flight condition"
+        )
+    lam, vec = np.linalg.eig(A)
+    return lam.astype(complex), vec.astype(complex)
+
+
+# ================================================================================================
+# Mode figures
+# ================================================================================================
+
+LN2 = float(np.log(2.0))
+
+
+@dataclass(frozen=True)
+class ModeMetrics:
+    """Figures of every root, shape (N, 4) in slot order (see the module docstring).
+
+    Attributes
+    ----------
+    eigenvalue : complex [1/s]
+    sigma : real part [1/s]
+    omega_d : damped frequency |Im| [rad/s]
+    omega_n : natural frequency |s| [rad/s]
+    zeta : damping ratio -sigma/omega_n [-] (NaN at s = 0)
+    time_constant : -1/sigma [s] (inf when neutral)
+    time_to_half : ln 2/(-sigma) [s] for a decaying root, else inf
+    time_to_double : ln 2/sigma [s] for a growing root, else inf
+    period : 2 pi/omega_d [s], NaN for a real root
+    cycles : cycles to half (or double) amplitude [-], NaN for a real root, inf when neutral
+    stability : int, -1 decaying, 0 neutral, +1 growing
+    phi_beta : |phi/beta| of the eigenvector [-], NaN when no eigenvectors were given
+    """
+
+    eigenvalue: np.ndarray
+    sigma: np.ndarray
+    omega_d: np.ndarray
+    omega_n: np.ndarray
+    zeta: np.ndarray
+    time_constant: np.ndarray
+    time_to_half: np.ndarray
+    time_to_double: np.ndarray
+    period: np.ndarray
+    cycles: np.ndarray
+    stability: np.ndarray
+    phi_beta: np.ndarray
+
+
+def _div(a, b, where, fill):
+    """a / b where ``where``, else ``fill``, with no warning."""
+    a, b = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
+    out = np.full(a.shape, fill, dtype=float)
+    np.divide(a, b, out=out, where=where)
+    return out
+
+
+def mode_metrics(roots, phi_beta=None) -> ModeMetrics:
+    """Figures of each root (vectorised).
+
+    Parameters
+    ----------
+    roots : array_like, complex, (N, 4)
+        [1/s]. A neutral root is judged against max|root| of its own row.
+    phi_beta : array_like, (N, 4), optional
+        |phi/beta| of each root's eigenvector.
+
+    Returns
+    -------
+    ModeMetrics
+
+    References
+    ----------
+    note 001 §7, Airbus application (T_1/2 = 0.693/|a|, T = 2 pi/omega); MODEL.md §3.
+    """
+    lam = np.asarray(roots, dtype=complex)
+    sigma = lam.real
+    omega_d = np.abs(lam.imag)
+    omega_n = np.abs(lam)
+    scale = np.max(omega_n, axis=-1, keepdims=True)
+    ntol = NEUTRAL_TOL * np.where(scale > 0, scale, 1.0)
+    decaying = sigma < -ntol
+    growing = sigma > ntol
+    neutral = ~decaying & ~growing
+    osc = omega_d > 0
+    zeta = _div(-sigma, omega_n, omega_n > 0, np.nan)
+    tau = _div(-1.0, sigma, ~neutral, np.inf)
+    t_half = _div(LN2, -sigma, decaying, np.inf)
+    t_double = _div(LN2, sigma, growing, np.inf)
+    period = _div(2 * np.pi, omega_d, osc, np.nan)
+    cycles = _div(LN2 * omega_d, 2 * np.pi * np.abs(sigma), osc & ~neutral, np.nan)
+    cycles = np.where(osc & neutral, np.inf, cycles)
+    stability = np.where(decaying, -1, np.where(growing, 1, 0))
+    pb = np.full(lam.shape, np.nan) if phi_beta is None else np.asarray(phi_beta, dtype=float)
+    return ModeMetrics(
+        eigenvalue=lam,
+        sigma=sigma,
+        omega_d=omega_d,
+        omega_n=omega_n,
+        zeta=zeta,
+        time_constant=tau,
+        time_to_half=t_half,
+        time_to_double=t_double,
+        period=period,
+        cycles=cycles,
+        stability=stability,
+        phi_beta=pb,
+    )
+
+
+def phi_beta_ratio(vectors: np.ndarray) -> np.ndarray:
+    """|phi/beta| of eigenvectors (N, 4, 4) -> (N, 4); inf where the beta component is zero."""
+    phi = np.abs(vectors[:, 0, :])
+    beta = np.abs(vectors[:, 1, :])
+    return _div(phi, beta, beta > 0, np.inf)
+
+
+# ================================================================================================
+# Approximations of note 001 §6
+# ================================================================================================
+
+BASES = ("uncoupled", "primed")
+"""Derivative sets for the approximations: I_xz ignored (note 001 §6) or the primed ones."""
+
+
+@dataclass(frozen=True)
+class Approximations:
+    """The simplified-motion approximations of note 001 §6 (floats, or arrays for a batch).
+
+    Attributes
+    ----------
+    basis : str
+        "uncoupled": L_x/I_x and N_x/I_z, I_xz ignored, as note 001 §6 assumes (OX a principal
+        axis); "primed": the I_xz-coupled l_x, n_x of the state matrix.
+    l_beta, l_p, l_r, l_delta_a, n_beta, n_p, n_r : the derivatives used [1/s^2, 1/s]
+    roll : pure-roll root s = l_p [1/s] (§6.1)
+    roll_gain : -l_delta_a/l_p, steady roll rate per unit aileron step [(rad/s)/rad] (§6.1)
+    Q_pr, Q_pbeta, Q_rbeta : [1/s^2, 1/s^3, 1/s^3] (§6.2)
+    W_factor : 1 + (Y_beta/V)(Q_pr/Q_pbeta) [-]
+    W : V + Y_beta Q_pr/Q_pbeta [m/s]
+    spiral : a = -(g/W) Q_rbeta/Q_pbeta [1/s] (§6.2)
+    omega_0 : sqrt(n_beta) [rad/s], NaN if n_beta <= 0 (§6.3)
+    xi : -n_r/(2 omega_0) [-]
+    dutch_roll : upper root of s^2 - n_r s + n_beta [1/s]; NaN when that quadratic has real roots
+    dutch_roll_period : 2 pi/v [s]
+    cubic_roll, cubic_dutch_roll : roots of the 3-state cubic
+        (l_p - s)[s(n_r - s) - n_beta] + n_p(l_beta - s l_r) = 0 (§6.3, keeps n_p): the real root
+        and the upper complex root [1/s]; NaN when the cubic has three real roots.
+    """
+
+    basis: str
+    l_beta: float
+    l_p: float
+    l_r: float
+    l_delta_a: float
+    n_beta: float
+    n_p: float
+    n_r: float
+    roll: float
+    roll_gain: float
+    Q_pr: float
+    Q_pbeta: float
+    Q_rbeta: float
+    W_factor: float
+    W: float
+    spiral: float
+    omega_0: float
+    xi: float
+    dutch_roll: complex
+    dutch_roll_period: float
+    cubic_roll: float
+    cubic_dutch_roll: complex
+
+
+def _c(x):
+    a = np.asarray(x, dtype=complex)
+    return complex(a) if a.ndim == 0 else a
+
+
+def approximations(d, basis: str = "uncoupled") -> Approximations:
+    """The approximations of note 001 §6 from a set of derivatives (broadcasts over arrays).
+
+    Parameters
+    ----------
+    d : LateralDerivatives
+    basis : {"uncoupled", "primed"}
+        See :class:`Approximations`.
+
+    Returns
+    -------
+    Approximations
+
+    References
+    ----------
+    note 001 §6.1 (p = -(l_delta_a/l_p)(1 - e^{l_p t}) delta_a0), §6.2 (Q_pr, Q_pbeta, Q_rbeta,
+    W = V + Y_beta Q_pr/Q_pbeta, a = -(g/W) Q_rbeta/Q_pbeta), §6.3 (the 3-state cubic, and without
+    n_p: s = l_p and s^2 - n_r s + n_beta = 0, omega_0 = sqrt(n_beta), xi = -n_r/(2 sqrt(n_beta)));
+    MODEL.md §3, R2-R4.
+    """
+    if basis == "uncoupled":
+        lb, nb = d.uncoupled("beta")
+        lp, np_ = d.uncoupled("p")
+        lr, nr = d.uncoupled("r")
+        lda, _ = d.uncoupled("delta_a")
+    elif basis == "primed":
+        lb, nb, lp, np_, lr, nr, lda = (
+            d.l_beta,
+            d.n_beta,
+            d.l_p,
+            d.n_p,
+            d.l_r,
+            d.n_r,
+            d.l_delta_a,
+        )
+    else:
+        raise InputError(f"basis must be one of {', '.join(BASES)} (got {basis!r})")
+    lb, nb, lp, np_, lr, nr, lda = (
+        np.asarray(x, dtype=float) for x in (lb, nb, lp, np_, lr, nr, lda)
+    )
+    V = np.asarray(d.V, dtype=float)
+    Y = np.asarray(d.Y_beta, dtype=float)
+    g = np.asarray(d.g, dtype=float)
+    roll = lp  # note 001 §6.1: s = l_p
+    roll_gain = _div(-lda, lp, lp != 0, np.nan)  # note 001 §6.1: -l_delta_a / l_p
+    Q_pr = lp * nr - lr * np_  # note 001 §6.2, Q_pr
+    Q_pbeta = lp * nb - lb * np_  # note 001 §6.2, Q_pbeta
+    Q_rbeta = lr * nb - lb * nr  # note 001 §6.2, Q_rbeta
+    ratio = _div(Q_pr, Q_pbeta, Q_pbeta != 0, np.nan)
+    W = V + Y * ratio  # note 001 §6.2: W = V + Y_beta Q_pr / Q_pbeta
+    W_factor = 1.0 + _div(Y, V, V != 0, np.nan) * ratio
+    spiral = -_div(g, W, W != 0, np.nan) * _div(Q_rbeta, Q_pbeta, Q_pbeta != 0, np.nan)
+    omega_0 = np.sqrt(np.where(nb > 0, nb, np.nan))  # note 001 §6.3: omega_0 = sqrt(n_beta)
+    xi = _div(-nr, 2 * omega_0, np.isfinite(omega_0), np.nan)  # xi = -n_r / (2 sqrt(n_beta))
+    disc = nr * nr / 4 - nb  # roots of s^2 - n_r s + n_beta: n_r/2 +- sqrt(disc)
+    v = np.sqrt(np.where(disc < 0, -disc, np.nan))
+    dutch = nr / 2 + 1j * v
+    dr_period = _div(2 * np.pi, v, np.isfinite(v), np.nan)
+    # note 001 §6.3: s^3 - (l_p + n_r) s^2 + (Q_pr + n_beta) s - Q_pbeta = 0
+    c1, c2, c3 = -(lp + nr), Q_pr + nb, -Q_pbeta
+    c1, c2, c3 = np.broadcast_arrays(c1, c2, c3)
+    shape = c1.shape
+    comp = np.zeros((c1.size, 3, 3))
+    comp[:, 0, 0], comp[:, 0, 1], comp[:, 0, 2] = -c1.ravel(), -c2.ravel(), -c3.ravel()
+    comp[:, 1, 0] = comp[:, 2, 1] = 1.0
+    finite = np.all(np.isfinite(comp), axis=(1, 2))
+    comp[~finite] = 0.0
+    r3 = np.linalg.eigvals(comp).astype(complex)
+    sc = np.max(np.abs(r3), axis=1, keepdims=True)
+    isreal = np.abs(r3.imag) <= REAL_TOL * np.where(sc > 0, sc, 1.0)
+    one_real = (isreal.sum(axis=1) == 1) & finite
+    k_real = np.argmax(isreal, axis=1)
+    k_up = np.argmax(~isreal & (r3.imag > 0), axis=1)
+    cubic_roll = np.where(one_real, _take(r3, k_real).real, np.nan).reshape(shape)
+    cubic_dr = np.where(one_real, _take(r3, k_up), np.nan + 0j).reshape(shape)
+    return Approximations(
+        basis,
+        *(_f(x) for x in (lb, lp, lr, lda, nb, np_, nr, roll, roll_gain, Q_pr, Q_pbeta, Q_rbeta)),
+        *(_f(x) for x in (W_factor, W, spiral, omega_0, xi)),
+        _c(dutch),
+        _f(dr_period),
+        _f(cubic_roll),
+        _c(cubic_dr),
+    )
+
+
+# ================================================================================================
+# The batch
+# ================================================================================================
+
+MODE_NAMES = ("spiral", "roll", "dutch_roll", "roll_spiral", "dutch_roll_slow", "dutch_roll_fast")
+"""Names accepted by :meth:`ModeBatch.mode`."""
+
+
+@dataclass(frozen=True)
+class ModeBatch:
+    """Modes of N flight conditions (see the module docstring, "Batched API").
+
+    Attributes
+    ----------
+    shape : tuple
+        Shape S of the input condition arrays (N = prod(S); () for one point).
+    state_matrix : ndarray (N, 4, 4)
+    polynomial : PolynomialTerms, fields (N,)
+    numeric_coefficients : ndarray (N, 5)
+        det(sI - A) from the eigenvalues (as numpy.poly(A)).
+    polynomial_error : ndarray (N, 4)
+        |closed form - numeric| / max(e_k, 1e-6 rho^k) for A1..A4 (see :data:`POLY_RTOL`).
+    eigenvalues, eigenvectors : ndarray (N, 4), (N, 4, 4)
+        As returned by numpy.linalg.eig (input order).
+    classes : RootClasses
+    metrics : ModeMetrics, slot order
+    uncoupled, primed : Approximations, fields (N,)
+    """
+
+    shape: tuple
+    state_matrix: np.ndarray
+    polynomial: PolynomialTerms
+    numeric_coefficients: np.ndarray
+    polynomial_error: np.ndarray
+    eigenvalues: np.ndarray
+    eigenvectors: np.ndarray
+    classes: RootClasses
+    metrics: ModeMetrics
+    uncoupled: Approximations
+    primed: Approximations
+
+    @property
+    def size(self) -> int:
+        """Number of points N."""
+        return int(self.state_matrix.shape[0])
+
+    @property
+    def kind(self) -> np.ndarray:
+        """Pattern name of each point, (N,) array of str."""
+        return np.asarray(KINDS, dtype=object)[self.classes.kind]
+
+    def present(self, name: str) -> tuple[np.ndarray, int]:
+        """Mask (N,) of the points that have mode ``name``, and its slot."""
+        c = self.classes
+        masks = {
+            "spiral": (c.has_spiral_roll, 0),
+            "roll": (c.has_spiral_roll, 1),
+            "roll_spiral": (c.has_roll_spiral, 0),
+            "dutch_roll": (c.dutch_roll_oscillatory | c.critical_dutch_roll, 2),
+            "dutch_roll_slow": (c.dutch_roll_real, 2),
+            "dutch_roll_fast": (c.dutch_roll_real, 3),
+        }
+        if name not in masks:
+            raise InputError(f"unknown mode {name!r} (expected one of {', '.join(MODE_NAMES)})")
+        return masks[name]
+
+    def mode(self, name: str) -> dict[str, np.ndarray]:
+        """Metrics of one named mode, each (N,), NaN (or 0 for ``stability``) where absent.
+
+        For a pair the upper root (Im > 0) is reported.
+        """
+        mask, slot = self.present(name)
+        m = self.metrics
+        out: dict[str, np.ndarray] = {}
+        for key in ModeMetrics.__dataclass_fields__:
+            col = getattr(m, key)[:, slot]
+            if key == "eigenvalue":
+                col = np.where(mask, col.real + 1j * np.abs(col.imag), np.nan + 0j)
+            elif key == "stability":
+                col = np.where(mask, col, 0)
+            else:
+                col = np.where(mask, col, np.nan)
+            out[key] = col
+        out["present"] = mask
+        return out
+
+    def pattern(self, i: int = 0) -> RootPattern:
+        """The :class:`RootPattern` of point i."""
+        return _pattern_at(self.classes, i)
+
+
+def _flatten(x, shape: tuple, n: int) -> np.ndarray:
+    return np.broadcast_to(np.asarray(x, dtype=float), shape).reshape(n)
+
+
+def analyse_modes_batch(d) -> ModeBatch:
+    """Polynomial, roots, names, figures and approximations of N conditions at once.
+
+    Parameters
+    ----------
+    d : LateralDerivatives
+        Scalars or arrays of one common shape (the batch shape S).
+
+    Returns
+    -------
+    ModeBatch
+
+    Raises
+    ------
+    AnalysisError
+        A non-finite state matrix, or closed-form coefficients that disagree with det(sI - A)
+        beyond :data:`POLY_RTOL`.
+
+    References
+    ----------
+    note 001 §6 and §7; MODEL.md §3.
+    """
+    A = np.asarray(d.state_matrix(), dtype=float)
+    shape = A.shape[:-2]
+    n = int(np.prod(shape)) if shape else 1
+    A = A.reshape(n, 4, 4)
+    terms = closed_form_polynomial(d)
+    terms = PolynomialTerms(
+        *(_flatten(getattr(terms, k), shape, n) for k in PolynomialTerms.__dataclass_fields__)
+    )
+    lam, vec = eigen_batch(A)
+    numeric = coefficients_from_roots(lam)
+    closed = terms.coefficients
+    rho = np.max(np.abs(lam), axis=1, keepdims=True)
+    e_k = coefficients_from_roots(-np.abs(lam))[:, 1:]
+    floor = 1e-6 * rho ** np.arange(1, 5)
+    denom = np.maximum(e_k, floor)
+    diff = np.abs(closed[:, 1:] - numeric[:, 1:])
+    err = np.where(denom > 0, diff / np.where(denom > 0, denom, 1.0), diff)
+    bad = ~(err <= POLY_RTOL)
+    if bad.any():
+        i, k = np.argwhere(bad)[0]
+        raise AnalysisError(
+            f"closed-form characteristic polynomial (note 001 §7) disagrees with det(sI - A) at "
+            f"point {int(i)}: A{int(k) + 1} = {closed[i, k + 1]:.10g} by the closed form, "
+            f"{numeric[i, k + 1]:.10g} from the eigenvalues (relative difference "
+            f"{err[i, k]:.3g} > {POLY_RTOL:g}); the state matrix and the closed forms are out of "
+            "step"
+        )
+    classes = classify_roots(lam, sideslip_share(vec))
+    pb = np.take_along_axis(phi_beta_ratio(vec), classes.slots, axis=1)
+    metrics = mode_metrics(classes.roots, pb)
+
+    def approx(basis: str) -> Approximations:
+        a = approximations(d, basis)
+        vals = {}
+        for k in Approximations.__dataclass_fields__:
+            v = getattr(a, k)
+            if k == "basis":
+                vals[k] = v
+            elif np.iscomplexobj(v):
+                vals[k] = np.broadcast_to(np.asarray(v, dtype=complex), shape).reshape(n)
+            else:
+                vals[k] = _flatten(v, shape, n)
+        return Approximations(**vals)
+
+    return ModeBatch(
+        shape=shape,
+        state_matrix=A,
+        polynomial=terms,
+        numeric_coefficients=numeric,
+        polynomial_error=err,
+        eigenvalues=lam,
+        eigenvectors=vec,
+        classes=classes,
+        metrics=metrics,
+        uncoupled=approx("uncoupled"),
+        primed=approx("primed"),
+    )
+
+
+# ================================================================================================
+# Handling qualities (MIL-F-8785C, through flightmech.handling)
+# ================================================================================================
+
+NOT_GRADED = 0
+"""Level code of :class:`HandlingBatch` for a requirement that does not apply at a point."""
+
+
+@dataclass(frozen=True)
+class HandlingBatch:
+    """MIL-F-8785C Levels of N points (int arrays (N,)).
+
+    Level codes: 0 not graded (no such mode at the point), 1/2/3 the Levels, 4
+    (:data:`~flightmech.handling.WORSE_THAN_LEVEL_3`) worse than Level 3.
+
+    Attributes
+    ----------
+    aircraft_class, category : str
+    dutch_roll_zeta, dutch_roll_omega_n, dutch_roll_phi_beta : the graded values (NaN where not
+        graded). For an overdamped dutch roll omega_n = sqrt(s1 s2) and
+        zeta = -(s1 + s2)/(2 omega_n), and |phi/beta| is the larger of the two roots' (handling
+        module conventions). The values are NaN when s1 s2 <= 0 (a divergent real root: no
+        omega_n, worse than Level 3).
+    roll_time_constant : tau_R = -1/sigma_roll [s]
+    spiral_time_to_double : [s], inf for a stable or neutral spiral
+    roll_spiral_zeta, roll_spiral_omega_n : coupled roll-spiral pair [-, rad/s]
+    dutch_roll, roll, spiral, roll_spiral : Level of each mode (worst of its requirements)
+    overall : worst graded Level; 0 where nothing could be graded
+    """
+
+    aircraft_class: str
+    category: str
+    dutch_roll_zeta: np.ndarray
+    dutch_roll_omega_n: np.ndarray
+    dutch_roll_phi_beta: np.ndarray
+    roll_time_constant: np.ndarray
+    spiral_time_to_double: np.ndarray
+    roll_spiral_zeta: np.ndarray
+    roll_spiral_omega_n: np.ndarray
+    dutch_roll: np.ndarray
+    roll: np.ndarray
+    spiral: np.ndarray
+    roll_spiral: np.ndarray
+    overall: np.ndarray
+
+
+def _graded_values(batch: ModeBatch) -> dict[str, np.ndarray]:
+    """The values MIL-F-8785C grades, with masks of where each is gradable."""
+    c, m = batch.classes, batch.metrics
+    r = c.roots
+    osc = c.dutch_roll_oscillatory
+    real = c.dutch_roll_real
+    prod = (r[:, 2] * r[:, 3]).real
+    wn_real = np.sqrt(np.where(real & (prod > 0), prod, np.nan))
+    z_real = _div(-(r[:, 2] + r[:, 3]).real, 2 * wn_real, np.isfinite(wn_real), np.nan)
+    dr_z = np.where(osc, m.zeta[:, 2], np.where(real, z_real, np.nan))
+    dr_w = np.where(osc, m.omega_n[:, 2], np.where(real, wn_real, np.nan))
+    dr_pb = np.where(
+        osc, m.phi_beta[:, 2], np.where(real, np.fmax(m.phi_beta[:, 2], m.phi_beta[:, 3]), np.nan)
+    )
+    dr_present = osc | real
+    dr_ok = dr_present & np.isfinite(dr_z) & (dr_w > 0) & np.isfinite(dr_pb)
+    sr = c.has_spiral_roll
+    rs = c.has_roll_spiral
+    rs_z = np.where(rs, m.zeta[:, 0], np.nan)
+    rs_w = np.where(rs, m.omega_n[:, 0], np.nan)
+    return {
+        "dr_present": dr_present,
+        "dr_ok": dr_ok,
+        "dr_zeta": dr_z,
+        "dr_omega": dr_w,
+        "dr_pb": dr_pb,
+        "sr": sr,
+        "tau": np.where(sr, m.time_constant[:, 1], np.nan),
+        "t2": np.where(sr, m.time_to_double[:, 0], np.nan),
+        "rs": rs,
+        "rs_ok": rs & np.isfinite(rs_z) & (rs_w > 0),
+        "rs_zeta": rs_z,
+        "rs_omega": rs_w,
+    }
+
+
+def handling_batch(batch: ModeBatch, aircraft_class: str, category: str) -> HandlingBatch:
+    """MIL-F-8785C lateral-directional Levels of every point of a batch (vectorised).
+
+    Parameters
+    ----------
+    batch : ModeBatch
+    aircraft_class, category : str
+        As accepted by :func:`flightmech.handling.normalise_class` / ``normalise_category``.
+
+    Returns
+    -------
+    HandlingBatch
+
+    References
+    ----------
+    MIL-F-8785C 3.3.1.1 and Table VI (dutch roll), 3.3.1.2 and Table VII (roll mode),
+    3.3.1.3 and Table VIII (spiral), 3.3.1.4 (coupled roll-spiral); see :mod:`flightmech.handling`.
+    """
+    from . import handling as hq
+
+    cls, cat = hq.normalise_class(aircraft_class), hq.normalise_category(category)
+    v = _graded_values(batch)
+    worse = hq.WORSE_THAN_LEVEL_3
+    ok = v["dr_ok"]
+    z = np.where(ok, v["dr_zeta"], 0.0)
+    w = np.where(ok, v["dr_omega"], 1.0)
+    pb = np.where(ok, v["dr_pb"], 0.0)
+
+    def mask(level, ok_mask, present):
+        return np.where(ok_mask, level, np.where(present, worse, NOT_GRADED)).astype(int)
+
+    dr = mask(hq.dutch_roll_levels(z, w, pb, cls, cat), ok, v["dr_present"])
+    sr = v["sr"]
+    roll = mask(hq.roll_levels(np.where(sr, v["tau"], 1.0), cls, cat), sr, sr)
+    spiral = mask(hq.spiral_levels(np.where(sr, v["t2"], np.inf), cls, cat), sr, sr)
+    rs_ok = v["rs_ok"]
+    rs = mask(
+        hq.roll_spiral_levels(
+            np.where(rs_ok, v["rs_zeta"], 0.0), np.where(rs_ok, v["rs_omega"], 1.0), cat
+        ),
+        rs_ok,
+        v["rs"],
+    )
+    overall = np.maximum.reduce([dr, roll, spiral, rs])
+    return HandlingBatch(
+        aircraft_class=cls,
+        category=cat,
+        dutch_roll_zeta=np.where(ok, v["dr_zeta"], np.nan),
+        dutch_roll_omega_n=np.where(ok, v["dr_omega"], np.nan),
+        dutch_roll_phi_beta=np.where(ok, v["dr_pb"], np.nan),
+        roll_time_constant=v["tau"],
+        spiral_time_to_double=v["t2"],
+        roll_spiral_zeta=np.where(rs_ok, v["rs_zeta"], np.nan),
+        roll_spiral_omega_n=np.where(rs_ok, v["rs_omega"], np.nan),
+        dutch_roll=dr,
+        roll=roll,
+        spiral=spiral,
+        roll_spiral=rs,
+        overall=overall,
+    )
+
+
+# ================================================================================================
+# One condition
+# ================================================================================================
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode of one condition (a complex pair is one mode, reported by its upper root).
+
+    Attributes
+    ----------
+    key : str
+        "spiral", "roll", "dutch_roll", "roll_spiral", "dutch_roll_slow", "dutch_roll_fast", or
+        "root_1".. for roots that could not be named.
+    name : str
+        Display name, e.g. "dutch roll" or "dutch roll (critically damped)".
+    roots : tuple of complex
+        The root, or the pair (upper first) [1/s].
+    eigenvalue : complex
+        The root (upper root of a pair) [1/s].
+    oscillatory : bool
+    sigma, omega_d, omega_n, zeta, time_constant, time_to_half, time_to_double, period, cycles :
+        float, see :class:`ModeMetrics` [1/s, rad/s, rad/s, -, s, s, s, s, -]
+    stability : str
+        "stable", "neutral" or "UNSTABLE".
+    phi_beta : float
+        |phi/beta| of the eigenvector [-].
+    """
+
+    key: str
+    name: str
+    roots: tuple[complex, ...]
+    eigenvalue: complex
+    oscillatory: bool
+    sigma: float
+    omega_d: float
+    omega_n: float
+    zeta: float
+    time_constant: float
+    time_to_half: float
+    time_to_double: float
+    period: float
+    cycles: float
+    stability: str
+    phi_beta: float
+
+
+@dataclass(frozen=True)
+class ApproxComparison:
+    """One row of the approximations table: the note 001 §6 formula beside the full model.
+
+    Attributes
+    ----------
+    key, quantity, symbol, unit : str
+    uncoupled, primed : float
+        The approximation with I_xz ignored (as the notes) and with the primed derivatives.
+    full : float or None
+        The same quantity from the full 4th-order roots; None when there is none to compare.
+    error_uncoupled, error_primed : float or None
+        100 (approximation - full)/|full| [%].
+    reference : str
+    """
+
+    key: str
+    quantity: str
+    symbol: str
+    unit: str
+    uncoupled: float
+    primed: float
+    full: float | None
+    error_uncoupled: float | None
+    error_primed: float | None
+    reference: str
+
+
+@dataclass(frozen=True)
+class SpiralCriterion:
+    """The notes' spiral criterion beside the exact sign of A4.
+
+    Attributes
+    ----------
+    Q_rbeta : l_r n_beta - l_beta n_r of the state matrix's derivatives [1/s^3]
+    predicts_stable : bool, Q_rbeta < 0 (note 001 §6.2)
+    A4, A4_gravity, A4_pitch_rate : A4 = -(g/V) T_beta + q_e tan(theta_e)(A_beta + (Y_beta/V) Q_pr)
+        and its two parts [1/s^4]
+    T_beta : [1/s^3]
+    spiral : complex or None, the full model's spiral root [1/s]
+    stable : bool or None, whether that root decays (None when there is no spiral root)
+    agrees : bool or None
+    text : str
+    """
+
+    Q_rbeta: float
+    predicts_stable: bool
+    A4: float
+    A4_gravity: float
+    A4_pitch_rate: float
+    T_beta: float
+    spiral: complex | None
+    stable: bool | None
+    agrees: bool | None
+    text: str
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """Which modes are stable (names from :attr:`Mode.name`)."""
+
+    stable: tuple[str, ...]
+    neutral: tuple[str, ...]
+    unstable: tuple[str, ...]
+    text: str
+
+
+@dataclass(frozen=True)
+class ModeAnalysis:
+    """Everything :func:`analyse_modes` finds at one condition.
+
+    Attributes
+    ----------
+    derivatives : LateralDerivatives
+    state_matrix : ndarray (4, 4) [SI]
+    polynomial : PolynomialTerms (floats)
+    numeric_coefficients : tuple of 5 floats, det(sI - A) from the eigenvalues
+    polynomial_error : tuple of 4 floats, relative differences of A1..A4 (:data:`POLY_RTOL`)
+    pattern : RootPattern
+    modes : tuple of Mode
+    uncoupled, primed : Approximations
+    comparisons : tuple of ApproxComparison
+    spiral_criterion : SpiralCriterion
+    verdict : Verdict
+    handling : HandlingQualities or None
+    handling_note : str, why handling qualities were not graded, or caveats
+    batch : ModeBatch, the N = 1 batch this was built from
+    """
+
+    derivatives: object
+    state_matrix: np.ndarray
+    polynomial: PolynomialTerms
+    numeric_coefficients: tuple[float, ...]
+    polynomial_error: tuple[float, ...]
+    pattern: RootPattern
+    modes: tuple[Mode, ...]
+    uncoupled: Approximations
+    primed: Approximations
+    comparisons: tuple[ApproxComparison, ...]
+    spiral_criterion: SpiralCriterion
+    verdict: Verdict
+    handling: object
+    handling_note: str
+    batch: ModeBatch
+
+    def mode(self, key: str) -> Mode | None:
+        """The mode with this key, or None."""
+        for m in self.modes:
+            if m.key == key:
+                return m
+        return None
+
+
+_STABILITY = {-1: "stable", 0: "neutral", 1: "UNSTABLE"}
+
+
+def _mode_at(batch: ModeBatch, slot: int, key: str, name: str, pair: bool) -> Mode:
+    m = batch.metrics
+    z = complex(m.eigenvalue[0, slot])
+    if pair:
+        z = complex(z.real, abs(z.imag))
+        roots = (z, z.conjugate())
+    else:
+        roots = (z,)
+    return Mode(
+        key=key,
+        name=name,
+        roots=roots,
+        eigenvalue=z,
+        oscillatory=bool(m.omega_d[0, slot] > 0),
+        sigma=float(m.sigma[0, slot]),
+        omega_d=float(m.omega_d[0, slot]),
+        omega_n=float(m.omega_n[0, slot]),
+        zeta=float(m.zeta[0, slot]),
+        time_constant=float(m.time_constant[0, slot]),
+        time_to_half=float(m.time_to_half[0, slot]),
+        time_to_double=float(m.time_to_double[0, slot]),
+        period=float(m.period[0, slot]),
+        cycles=float(m.cycles[0, slot]),
+        stability=_STABILITY[int(m.stability[0, slot])],
+        phi_beta=float(m.phi_beta[0, slot]),
+    )
+
+
+def _modes(batch: ModeBatch) -> tuple[Mode, ...]:
+    c = batch.classes
+    out: list[Mode] = []
+    if c.has_spiral_roll[0]:
+        out += [_mode_at(batch, 0, "spiral", "spiral", False)]
+        out += [_mode_at(batch, 1, "roll", "roll subsidence", False)]
+    if c.has_roll_spiral[0]:
+        if c.merged_roll_spiral[0]:
+            out.append(_mode_at(batch, 0, "roll_spiral", "roll-spiral (double real root)", False))
+        else:
+            out.append(_mode_at(batch, 0, "roll_spiral", "coupled roll-spiral", True))
+    if c.dutch_roll_oscillatory[0]:
+        out.append(_mode_at(batch, 2, "dutch_roll", "dutch roll", True))
+    elif c.critical_dutch_roll[0]:
+        out.append(_mode_at(batch, 2, "dutch_roll", "dutch roll (critically damped)", False))
+    elif c.dutch_roll_real[0]:
+        out.append(
+            _mode_at(batch, 2, "dutch_roll_slow", "dutch roll, slow root (overdamped)", False)
+        )
+        out.append(
+            _mode_at(batch, 3, "dutch_roll_fast", "dutch roll, fast root (overdamped)", False)
+        )
+    if not out:  # nothing named: every real root and every pair, unnamed
+        k = 0
+        for slot in range(4):
+            z = complex(c.roots[0, slot])
+            if z.imag < 0:
+                continue
+            k += 1
+            pair = z.imag > 0
+            what = "complex pair" if pair else "real root"
+            out.append(_mode_at(batch, slot, f"root_{k}", f"{what} {k} (not named)", pair))
+    return tuple(out)
+
+
+def _err(approx: float, full: float | None) -> float | None:
+    if full is None or not np.isfinite(full) or full == 0 or not np.isfinite(approx):
+        return None
+    return float(100.0 * (approx - full) / abs(full))
+
+
+def _comparisons(batch: ModeBatch, modes: tuple[Mode, ...]) -> tuple[ApproxComparison, ...]:
+    by = {m.key: m for m in modes}
+    spiral, roll, dr = by.get("spiral"), by.get("roll"), by.get("dutch_roll")
+    dr_osc = dr if dr is not None and dr.oscillatory else None
+    u, p = batch.uncoupled, batch.primed
+
+    def val(a: Approximations, k: str):
+        return getattr(a, k)[0]
+
+    def row(key, quantity, symbol, unit, f, full, ref):
+        vu, vp = float(f(u)), float(f(p))
+        return ApproxComparison(
+            key, quantity, symbol, unit, vu, vp, full, _err(vu, full), _err(vp, full), ref
+        )
+
+    def full_of(m: Mode | None, attr: str) -> float | None:
+        return None if m is None else float(getattr(m, attr))
+
+    s61, s62, s63 = "note 001 §6.1", "note 001 §6.2", "note 001 §6.3"
+    rows = [
+        row(
+            "roll",
+            "roll root",
+            "s = l_p",
+            "1/s",
+            lambda a: val(a, "roll"),
+            full_of(roll, "sigma"),
+            s61,
+        ),
+        row(
+            "roll_gain",
+            "roll gain",
+            "-l_δa/l_p",
+            "1/s",
+            lambda a: val(a, "roll_gain"),
+            None,
+            s61,
+        ),
+        row("Q_pr", "Q_pr", "l_p n_r - l_r n_p", "1/s^2", lambda a: val(a, "Q_pr"), None, s62),
+        row(
+            "Q_pbeta", "Q_pβ", "l_p n_β - l_β n_p", "1/s^3", lambda a: val(a, "Q_pbeta"), None, s62
+        ),
+        row(
+            "Q_rbeta", "Q_rβ", "l_r n_β - l_β n_r", "1/s^3", lambda a: val(a, "Q_rbeta"), None, s62
+        ),
+        row(
+            "W_factor",
+            "W/V",
+            "1 + (Y_β/V) Q_pr/Q_pβ",
+            "",
+            lambda a: val(a, "W_factor"),
+            None,
+            s62,
+        ),
+        row("W", "W", "V + Y_β Q_pr/Q_pβ", "m/s", lambda a: val(a, "W"), None, s62),
+        row(
+            "spiral",
+            "spiral root",
+            "a = -(g/W) Q_rβ/Q_pβ",
+            "1/s",
+            lambda a: val(a, "spiral"),
+            full_of(spiral, "sigma"),
+            s62,
+        ),
+        row(
+            "omega_0",
+            "DR ω_0",
+            "sqrt(n_β)",
+            "rad/s",
+            lambda a: val(a, "omega_0"),
+            full_of(dr_osc, "omega_n"),
+            s63,
+        ),
+        row(
+            "xi",
+            "DR ξ",
+            "-n_r/(2 sqrt(n_β))",
+            "",
+            lambda a: val(a, "xi"),
+            full_of(dr_osc, "zeta"),
+            s63,
+        ),
+        row(
+            "dutch_roll_u",
+            "DR u",
+            "n_r/2",
+            "1/s",
+            lambda a: val(a, "dutch_roll").real,
+            full_of(dr_osc, "sigma"),
+            s63,
+        ),
+        row(
+            "dutch_roll_v",
+            "DR v",
+            "sqrt(n_β - n_r²/4)",
+            "rad/s",
+            lambda a: val(a, "dutch_roll").imag,
+            full_of(dr_osc, "omega_d"),
+            s63,
+        ),
+        row(
+            "dutch_roll_period",
+            "DR period",
+            "2π/v",
+            "s",
+            lambda a: val(a, "dutch_roll_period"),
+            full_of(dr_osc, "period"),
+            s63,
+        ),
+        row(
+            "cubic_roll",
+            "roll (cubic)",
+            "3-state cubic",
+            "1/s",
+            lambda a: val(a, "cubic_roll"),
+            full_of(roll, "sigma"),
+            s63,
+        ),
+        row(
+            "cubic_dutch_roll_u",
+            "DR u (cubic)",
+            "3-state cubic",
+            "1/s",
+            lambda a: val(a, "cubic_dutch_roll").real,
+            full_of(dr_osc, "sigma"),
+            s63,
+        ),
+        row(
+            "cubic_dutch_roll_v",
+            "DR v (cubic)",
+            "3-state cubic",
+            "rad/s",
+            lambda a: val(a, "cubic_dutch_roll").imag,
+            full_of(dr_osc, "omega_d"),
+            s63,
+        ),
+    ]
+    return tuple(rows)
+
+
+def _g(x: float) -> str:
+    return f"{x + 0.0:.5g}"  # + 0.0: no "-0"
+
+
+def _spiral_criterion(terms: PolynomialTerms, modes: tuple[Mode, ...]) -> SpiralCriterion:
+    q = float(terms.Q_rbeta)
+    a4 = float(terms.A4)
+    grav = float(terms.A4_gravity)
+    pitch = float(terms.A4_pitch_rate)
+    spiral = next((m for m in modes if m.key == "spiral"), None)
+    predicts = q < 0
+    head = (
+        f"spiral criterion of the approximation (note 001 §6.2): Q_rβ = l_r n_β - l_β n_r = "
+        f"{_g(q)} {'<' if q < 0 else '>='} 0, which predicts a "
+        f"{'stable' if predicts else 'divergent'} spiral. "
+    )
+    exact = (
+        f"Exactly, A4 = -(g/V) T_β + q_e tanθ_e (A_β + (Y_β/V) Q_pr) = {_g(grav)} + "
+        f"({_g(pitch)}) = {_g(a4)}"
+    )
+    if spiral is None:
+        return SpiralCriterion(
+            q,
+            predicts,
+            a4,
+            grav,
+            pitch,
+            float(terms.T_beta),
+            None,
+            None,
+            None,
+            head + exact + "; there is no separate spiral root to judge.",
+        )
+    stable = spiral.stability == "stable"
+    agrees = stable == predicts
+    root = f"the spiral root is {spiral.sigma:+.5g} ({spiral.stability})"
+    if agrees:
+        tail = (
+            f"; {root}, as predicted. Q_rβ is only the approximation: A4 = a b ω_D², so with a "
+            "decaying roll root the spiral is stable exactly when A4 > 0 (at q_e = 0, T_β < 0)."
+        )
+    else:
+        why = (
+            "the q_e tanθ_e part of A4 dominates"
+            if abs(pitch) > abs(grav) and np.sign(pitch) == np.sign(a4)
+            else "T_β = Q_rβ cosθ_e - Q_pβ sinθ_e, not Q_rβ, sets the sign of A4"
+        )
+        tail = (
+            f"; yet {root}: {why}. Q_rβ is only the approximation (it drops q_e and takes "
+            "φ' = p); judging the spiral by it would mislabel it."
+        )
+    return SpiralCriterion(
+        q,
+        predicts,
+        a4,
+        grav,
+        pitch,
+        float(terms.T_beta),
+        spiral.eigenvalue,
+        stable,
+        agrees,
+        head + exact + tail,
+    )
+
+
+def _verdict(modes: tuple[Mode, ...]) -> Verdict:
+    groups: dict[str, list[str]] = {"stable": [], "neutral": [], "UNSTABLE": []}
+    details: list[str] = []
+    for m in modes:
+        groups[m.stability].append(m.name)
+        if m.stability == "UNSTABLE":
+            details.append(f"{m.name}: time to double {m.time_to_double:.3g} s")
+    parts = []
+    if groups["UNSTABLE"]:
+        parts.append("UNSTABLE: " + "; ".join(details))
+    if groups["neutral"]:
+        parts.append("neutral: " + ", ".join(groups["neutral"]))
+    if groups["stable"]:
+        parts.append("stable: " + ", ".join(groups["stable"]))
+    text = (
+        ("all modes stable: " + ", ".join(groups["stable"]))
+        if not (groups["UNSTABLE"] or groups["neutral"])
+        else " | ".join(parts)
+    )
+    return Verdict(
+        tuple(groups["stable"]), tuple(groups["neutral"]), tuple(groups["UNSTABLE"]), text
+    )
+
+
+def _handling(batch: ModeBatch, aircraft_class, category):
+    """HandlingQualities of point 0 (through handling.lateral_levels), and a note."""
+    from . import handling as hq
+
+    if aircraft_class is None and category is None:
+        return None, (
+            "handling qualities not graded: no MIL-F-8785C class and category (give them in the "
+            "aircraft file's handling section or with --class and --category)"
+        )
+    if aircraft_class is None or category is None:
+        missing = "class" if aircraft_class is None else "category"
+        raise InputError(
+            f"MIL-F-8785C grading needs both a class and a category (the {missing} is missing)"
+        )
+    cls, cat = hq.normalise_class(aircraft_class), hq.normalise_category(category)
+    v = {k: x[0] for k, x in _graded_values(batch).items()}
+    kwargs: dict = {}
+    extra: list = []
+    notes: list[str] = []
+    if v["dr_ok"]:
+        kwargs["dutch_roll"] = (float(v["dr_zeta"]), float(v["dr_omega"]), float(v["dr_pb"]))
+        if batch.classes.dutch_roll_real[0]:
+            notes.append(
+                "overdamped dutch roll graded with omega_nd = sqrt(s1 s2), "
+                "zeta_d = -(s1 + s2)/(2 omega_nd) and the larger |phi/beta| of the two roots"
+            )
+    elif v["dr_present"]:
+        extra.append(
+            hq.Requirement(
+                name="dutch roll",
+                symbol="zeta_d, omega_nd",
+                unit="",
+                value=float("nan"),
+                kind="min",
+                bounds=(None, None, None),
+                level=None,
+                reference="MIL-F-8785C 3.3.1.1, Table VI",
+                note="overdamped dutch roll with a non-negative real root (s1 s2 <= 0): no "
+                "natural frequency, divergent in yaw; worse than Level 3",
+            )
+        )
+    if v["sr"]:
+        kwargs["roll_time_constant"] = float(v["tau"])
+        kwargs["spiral_time_to_double"] = float(v["t2"])
+    if v["rs_ok"]:
+        kwargs["roll_spiral"] = (float(v["rs_zeta"]), float(v["rs_omega"]))
+    elif v["rs"]:
+        extra.append(
+            hq.Requirement(
+                name="roll-spiral zeta*omega",
+                symbol="zeta_RS*omega_RS",
+                unit="rad/s",
+                value=0.0,
+                kind="min",
+                bounds=(0.5, 0.3, 0.15),
+                level=None,
+                reference="MIL-F-8785C 3.3.1.4",
+                note="roll-spiral double root at zero: not gradable, taken as worse than Level 3",
+            )
+        )
+    if not kwargs and not extra:
+        return None, (
+            "handling qualities not graded: the roots could not be named as modes ("
+            + batch.pattern(0).kind
+            + ")"
+        )
+    if kwargs:
+        hqr = hq.lateral_levels(cls, cat, **kwargs)
+    else:
+        hqr = hq.HandlingQualities(cls, cat, (), 1, ())
+    reqs = hqr.requirements + tuple(extra)
+    levels = [r.level for r in reqs]
+    overall = None if any(lv is None for lv in levels) else max(levels)
+    missing = []
+    if not v["dr_present"]:
+        missing.append("dutch roll")
+    if not (v["sr"] or v["rs"]):
+        missing.append("roll and spiral")
+    if missing:
+        notes.append("not graded (modes not named): " + ", ".join(missing))
+    result = hq.HandlingQualities(cls, cat, reqs, overall, hqr.notes + tuple(notes))
+    return result, "; ".join(notes)
+
+
+def analyse_modes(d, *, aircraft_class: str | None = None, category: str | None = None):
+    """Lateral-directional modes of one flight condition.
+
+    Parameters
+    ----------
+    d : LateralDerivatives
+        Scalar fields (one condition), e.g. from
+        :func:`flightmech.derivatives.lateral_derivatives` (which applies the load factor: q_e =
+        g (n - 1)/V, alpha_e trimmed at n, theta_e = alpha_e, and the q_e terms of L_p, L_r, N_p,
+        N_r).
+    aircraft_class, category : str, optional
+        MIL-F-8785C Class (I, II-C, II-L, III, IV) and Flight Phase Category (A, B, C). Give both
+        to grade the handling qualities, or neither.
+
+    Returns
+    -------
+    ModeAnalysis
+
+    Raises
+    ------
+    AnalysisError
+        Non-finite state matrix, or closed-form polynomial disagreeing with det(sI - A).
+    InputError
+        Bad class or category, or only one of them given, or array-valued derivatives (use
+        :func:`analyse_modes_batch`).
+
+    References
+    ----------
+    note 001 §6 (approximations), §7 (state equation, closed-form A1..A4, the modes and
+    T_1/2); MODEL.md §3 and R3-R8; MIL-F-8785C 3.3.1.1-3.3.1.4.
+    """
+    if np.asarray(d.state_matrix()).shape != (4, 4):
+        raise InputError("analyse_modes takes one condition; use analyse_modes_batch for arrays")
+    batch = analyse_modes_batch(d)
+    modes = _modes(batch)
+    terms = PolynomialTerms(
+        *(float(getattr(batch.polynomial, k)[0]) for k in PolynomialTerms.__dataclass_fields__)
+    )
+
+    def one(a: Approximations) -> Approximations:
+        vals = {}
+        for k in Approximations.__dataclass_fields__:
+            x = getattr(a, k)
+            vals[k] = x if k == "basis" else (complex(x[0]) if np.iscomplexobj(x) else float(x[0]))
+        return Approximations(**vals)
+
+    handling, note = _handling(batch, aircraft_class, category)
+    return ModeAnalysis(
+        derivatives=d,
+        state_matrix=batch.state_matrix[0].copy(),
+        polynomial=terms,
+        numeric_coefficients=tuple(float(x) for x in batch.numeric_coefficients[0]),
+        polynomial_error=tuple(float(x) for x in batch.polynomial_error[0]),
+        pattern=batch.pattern(0),
+        modes=modes,
+        uncoupled=one(batch.uncoupled),
+        primed=one(batch.primed),
+        comparisons=_comparisons(batch, modes),
+        spiral_criterion=_spiral_criterion(terms, modes),
+        verdict=_verdict(modes),
+        handling=handling,
+        handling_note=note,
+        batch=batch,
+    )
