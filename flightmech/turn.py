@@ -462,6 +462,24 @@ def simplified_load_factors(omega, speed, g, phi, *, Y_beta=None, beta=None) -> 
     ``n = cos(phi) + (Omega V / g) sin(phi)`` (the weight and the centripetal acceleration
     ``Omega V`` resolved on the body z axis; 1/cos(phi) in the coordinated turn) and
     ``n_y = (Omega V cos(phi) - g sin(phi)) / g`` (= Y_beta beta / g by eq 11).
+
+    Parameters
+    ----------
+    omega : float or ndarray
+        Turn rate [rad/s].
+    speed : float
+        True airspeed [m/s].
+    g : float
+        [m/s^2].
+    phi : float or ndarray
+        Bank [rad].
+    Y_beta, beta : float or ndarray, optional
+        Side-force derivative [m/s^2] and sideslip [rad]; when given, ``n_y = Y_beta beta / g``
+        (exactly 0 at beta = 0, free of round-off).
+
+    References
+    ----------
+    note 000 eq (11), eq (26).
     """
     w = np.asarray(omega) * speed
     n = np.cos(phi) + w * np.sin(phi) / g
