@@ -253,9 +253,8 @@ def _step_eval(c: StepCoefficients, t: np.ndarray) -> np.ndarray:
     else:
         E = np.exp(np.multiply.outer(c.roots, tau))  # (4 roots, n)
         out = c.P[..., None] + np.real(c.residues @ E)  # x = P + Re sum r_k e^(s_k t)
-    if np.any(t < 0):
-        out = np.where(t >= 0, out, 0.0)
-    return out
+    # x(0) = 0 exactly (P + A + B + K sin(psi) = 0, MODEL.md §5); rounding would leave ~1e-16 P
+    return np.where(t > 0, out, 0.0)
 
 
 def _ramp_eval(c: StepCoefficients, t: np.ndarray) -> np.ndarray:
@@ -926,7 +925,7 @@ def simulate(
     t,
     *,
     verify: bool = True,
-    tolerance: float = AGREEMENT_TOLERANCE,
+    tolerance: float | None = None,
 ) -> TimeResponse:
     """Response of (phi, beta, p, r) to an input, in closed form, checked numerically.
 
@@ -941,8 +940,9 @@ def simulate(
     verify : bool
         Also compute the numerical solution and compare (always done when there is no closed
         form).
-    tolerance : float
-        Admitted relative deviation between the two routes [-].
+    tolerance : float, optional
+        Admitted relative deviation between the two routes [-]; default
+        :data:`AGREEMENT_TOLERANCE`.
 
     Returns
     -------
@@ -957,6 +957,8 @@ def simulate(
         raise InputError(
             Problem("sample times must be a non-empty, non-decreasing array >= 0", "t")
         )
+    if tolerance is None:
+        tolerance = AGREEMENT_TOLERANCE
     c = step_coefficients(ts)
     xn = None
     if c is not None:
@@ -1025,10 +1027,16 @@ def plot_response(
     fig = Figure(figsize=(8.0, 10.0), layout="constrained")
     FigureCanvasAgg(fig)
     axes = fig.subplots(5, 1, sharex=True)
-    moving = [j for j in range(2) if np.any(resp.u[j] != 0)] or [0]
+    sig = resp.signal
+    moving = [j for j in range(2) if np.any(sig.values[:, j] != 0)] or [0]
     labels = {"delta_a": "δa", "delta_r": "δr"}
+    # the input from its breakpoints (exact corners and jumps), from trim at t = 0
+    t_end = float(resp.t[-1])
+    keep = sig.times <= t_end
+    tin = np.concatenate([[0.0], sig.times[keep], [t_end]])
     for j in moving:
-        axes[0].plot(resp.t, resp.u[j] * k, label=labels[INPUTS[j]])
+        uin = np.concatenate([[0.0], sig.values[keep, j], [float(sig(t_end)[j])]])
+        axes[0].plot(tin, uin * k, label=labels[INPUTS[j]], color=f"C{j}")
     axes[0].set_ylabel(f"control [{au}]")
     axes[0].legend(loc="best", fontsize="small")
     spec = [("φ", au), ("β", au), ("p", ru), ("r", ru)]

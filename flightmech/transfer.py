@@ -30,6 +30,7 @@ phi/delta_a factorisation and the Mirage numerator table); MODEL.md §5, case R6
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -637,7 +638,10 @@ def transfer_functions(d: LateralDerivatives) -> TransferSet:
                 )
             trimmed = _trim_poly(n)
             zeros = np.roots(trimmed) if trimmed.size > 1 else np.zeros(0, dtype=complex)
-            gain = float(n[3] / den[4]) if den[4] != 0 else (float("inf") * np.sign(n[3]))
+            if den[4] != 0:
+                gain = float(n[3] / den[4])  # G(0) = N3 / A4
+            else:  # a pole at the origin: no static gain
+                gain = math.copysign(math.inf, n[3]) if n[3] != 0 else math.nan
             funcs.append(
                 TransferFunction(
                     output=o,
