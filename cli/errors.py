@@ -1,15 +1,31 @@
-"""The error boundary: domain errors become a clean stderr message and an exit status."""
+"""The error boundary: domain errors become a clean stderr message and an exit status.
+
+Exit status (documented in ``fm --help`` and the README):
+
+* 0 — success (also when a reader closes stdout early, ``fm ... | head``);
+* 1 — the input is valid but the analysis could not be done (no trim, no turn solution, a limit
+  exceeded under ``--strict``), or an internal error;
+* 2 — bad input or usage: a file, a field or an option (every problem located on stderr).
+
+No traceback reaches the user: an unexpected exception is reported in one line as an internal
+error (exit 1); ``FM_DEBUG=1`` shows the traceback instead.
+"""
 
 from __future__ import annotations
 
 import os
 import sys
+import warnings
 
 import typer
 
 from flightmech.errors import AnalysisError, InputError
 
+from .output import quiet_stdout
+
 EXIT_OK, EXIT_ANALYSIS, EXIT_INPUT = 0, 1, 2
+INTERNAL_ERROR = "internal error"
+"""Start of the message of an unexpected exception (the tests look for it)."""
 
 
 def report_problems(exc: InputError) -> None:
@@ -18,20 +34,23 @@ def report_problems(exc: InputError) -> None:
         print(str(p), file=sys.stderr)
 
 
-def _quiet_stdout() -> None:
-    """After a broken pipe, point stdout at /dev/null so the interpreter exits quietly."""
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-    except (OSError, ValueError):
-        pass
-
-
 def run(app, argv: list[str] | None = None) -> int:
-    """Run a typer app; map errors to exit statuses; never show a traceback for known errors."""
+    """Run a typer app; map errors to exit statuses; never show a traceback."""
     import numpy as np
 
-    np.seterr(all="ignore")  # numerical edge cases are reported explicitly, not as warnings
+    from flightmech.loader import forget_files_read
+
+    forget_files_read()
+    old = np.seterr(all="ignore")  # numerical edge cases are reported explicitly, not as warnings
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            return _run(app, argv)
+    finally:
+        np.seterr(**old)
+
+
+def _run(app, argv: list[str] | None) -> int:
     try:
         rv = app(args=argv, prog_name="fm", standalone_mode=False)
     except typer.Exit as exc:
@@ -46,7 +65,7 @@ def run(app, argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_ANALYSIS
     except BrokenPipeError:
-        _quiet_stdout()
+        quiet_stdout()
         return EXIT_OK
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
@@ -63,5 +82,14 @@ def run(app, argv: list[str] | None = None) -> int:
         if hasattr(exc, "show") and hasattr(exc, "exit_code"):
             exc.show()
             return exc.exit_code if exc.exit_code in (1, 2) else EXIT_INPUT
-        raise
+        if os.environ.get("FM_DEBUG"):
+            raise
+        what = str(exc).splitlines()[0] if str(exc) else ""
+        print(
+            f"{INTERNAL_ERROR}: {type(exc).__name__}{': ' + what if what else ''} "
+            "(a bug in fm: please report it with the command and file; FM_DEBUG=1 shows the "
+            "traceback)",
+            file=sys.stderr,
+        )
+        return EXIT_ANALYSIS
     return rv if isinstance(rv, int) else EXIT_OK

@@ -210,50 +210,178 @@ def render(report: Report, fmt: str) -> str:
     return render_table(report)
 
 
+def _refuse_inputs(target: Path, inputs: tuple, shown: str) -> None:
+    """Refuse an output path that is one of the command's input files."""
+    try:
+        from flightmech.loader import files_read
+
+        read = files_read()
+    except ImportError:  # pragma: no cover
+        read = ()
+    if not target.exists():
+        return
+    for inp in (*inputs, *read):
+        try:
+            same = os.path.samefile(target, inp)
+        except OSError:
+            continue
+        if same:
+            raise InputError(
+                Problem(
+                    "refusing to overwrite an input file (expected a new output path, got "
+                    f'"{shown}", which this command reads)',
+                    "--output",
+                )
+            )
+
+
+def _new_file_mode(existing: Path) -> int:
+    """Permissions for the output: those of the file it replaces, else 0o666 less the umask."""
+    try:
+        return existing.stat().st_mode & 0o7777
+    except OSError:
+        mask = os.umask(0)
+        os.umask(mask)
+        return 0o666 & ~mask
+
+
 def atomic_write(path: str | os.PathLike, text: str, *, inputs: tuple = ()) -> None:
     """Write ``text`` to ``path`` through a temporary file in the same folder, then rename.
+
+    The temporary file (``.NAME.XXXX.tmp``) is written, flushed and synced, given the permissions
+    of the file it replaces (or the usual ones for a new file), and renamed over ``path`` with
+    :func:`os.replace`, which is atomic on POSIX and Windows. If anything fails or the run is
+    interrupted before the rename, the temporary file is removed and an existing ``path`` is left
+    as it was. A symbolic link is written through (the link is kept, its target replaced).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The output file.
+    text : str
+        Its complete content.
+    inputs : tuple
+        Input files of the command; the input files read by :mod:`flightmech.loader` since the
+        start of the command are refused as well.
 
     Raises
     ------
     InputError
-        When ``path`` is one of the ``inputs`` or its folder does not exist.
+        When ``path`` is an input file, a directory, in a folder that does not exist, or cannot
+        be written (the message names ``--output``).
     """
+    shown = str(path)
     p = Path(path)
-    for inp in inputs:
-        try:
-            if p.exists() and os.path.samefile(p, inp):
-                raise InputError(
-                    Problem(
-                        "refusing to overwrite an input file (expected a new output path)",
-                        "--output",
-                        str(path),
-                    )
-                )
-        except OSError:
-            continue
-    folder = p.parent if str(p.parent) else Path(".")
+    target = Path(os.path.realpath(p)) if p.is_symlink() else p
+    _refuse_inputs(target, inputs, shown)
+    if target.is_dir():
+        raise InputError(
+            Problem(
+                f'is a directory (expected a file path, got the directory "{shown}")', "--output"
+            )
+        )
+    folder = target.parent if str(target.parent) else Path(".")
     if not folder.is_dir():
-        raise InputError(Problem("folder does not exist", "--output", str(path)))
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=folder)
+        raise InputError(
+            Problem(
+                f'folder does not exist (expected an existing folder, got "{folder}")', "--output"
+            )
+        )
+    mode = _new_file_mode(target)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    except OSError as exc:
+        raise InputError(
+            Problem(f'cannot write in "{folder}" ({exc.strerror or exc})', "--output")
+        ) from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
             fh.write(text)
             fh.flush()
             os.fsync(fh.fileno())
-        os.replace(tmp, p)
-    except BaseException:
+        with contextlib.suppress(OSError):
+            os.chmod(tmp, mode)
+        os.replace(tmp, target)
+    except BaseException as exc:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
+        if isinstance(exc, OSError):
+            raise InputError(
+                Problem(f'cannot write "{shown}" ({exc.strerror or exc})', "--output")
+            ) from None
         raise
+
+
+def quiet_stdout() -> None:
+    """After a broken pipe, point stdout at /dev/null so that nothing more is attempted on it and
+    the interpreter's final flush does not complain."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError):
+        pass
+
+
+def write_output(text: str, output: str | None = None, *, inputs: tuple = ()) -> None:
+    """Write rendered output to ``output`` (atomically) or to stdout.
+
+    A reader that closes stdout early (``fm ... | head``) ends the output quietly: the broken pipe
+    is not an error.
+    """
+    if output:
+        atomic_write(output, text, inputs=inputs)
+        return
+    try:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        quiet_stdout()
 
 
 def emit(report: Report, fmt: str, output: str | None = None, *, inputs: tuple = ()) -> None:
     """Render and write a report to stdout or ``output``; warnings to stderr."""
     for w in report.warnings:
         print(w, file=sys.stderr)
-    text = render(report, fmt)
-    if output:
-        atomic_write(output, text, inputs=inputs)
-    else:
-        sys.stdout.write(text)
-        sys.stdout.flush()
+    write_output(render(report, fmt), output, inputs=inputs)
+
+
+def render_many(reports: list[tuple[str, Report]], fmt: str) -> str:
+    """Several reports (one per input file) as one document.
+
+    ``table``: the reports one after the other; ``csv``: the CSV tables of the reports (which must
+    have the same columns) with a leading ``file`` column; ``json``: ``{"title", "files": [...]}``
+    with one report object per file, each with its ``file``.
+    """
+    if fmt == "json":
+        files = []
+        for name, rep in reports:
+            files.append({"file": name, **json.loads(render_json(rep))})
+        doc = {"title": "; ".join(rep.title for _n, rep in reports), "files": files}
+        return json.dumps(doc, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+    if fmt == "csv":
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        header_written = False
+        for name, rep in reports:
+            if not rep.tables:
+                continue
+            t = rep.table(rep.csv_table) if rep.csv_table else rep.tables[0]
+            if not header_written:
+                w.writerow(["file", *(c.csv_name for c in t.columns)])
+                header_written = True
+            for row in t.rows:
+                cells = ["" if v is None else (repr(v) if isinstance(v, float) else v) for v in row]
+                w.writerow([name, *cells])
+        return buf.getvalue()
+    return "\n".join(render_table(rep) for _n, rep in reports)
+
+
+def emit_many(
+    reports: list[tuple[str, Report]], fmt: str, output: str | None = None, *, inputs: tuple = ()
+) -> None:
+    """Render several reports (``(file, report)`` pairs) as one output; warnings to stderr."""
+    for _name, rep in reports:
+        for w in rep.warnings:
+            print(w, file=sys.stderr)
+    write_output(render_many(reports, fmt), output, inputs=inputs)

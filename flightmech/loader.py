@@ -15,6 +15,7 @@ import contextlib
 import difflib
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -330,15 +331,7 @@ def parse_yaml(text: str, display: str) -> Node:
         raise InputError(Problem(exc.message, file=display, line=line, column=col)) from None
     except yaml.MarkedYAMLError as exc:
         line, col = _mark(exc.problem_mark or exc.context_mark)
-        what = exc.problem or exc.context or "syntax error"
-        raise InputError(
-            Problem(
-                f"malformed YAML: {what} (expected valid YAML)",
-                file=display,
-                line=line,
-                column=col,
-            )
-        ) from None
+        raise InputError(Problem(_yaml_message(exc), file=display, line=line, column=col)) from None
     except yaml.YAMLError as exc:  # pragma: no cover - reader errors without a mark
         raise InputError(Problem(f"malformed YAML ({exc})", file=display)) from None
     finally:
@@ -357,6 +350,24 @@ def parse_yaml(text: str, display: str) -> Node:
     if problems:
         raise InputError(problems)
     return tree
+
+
+def _yaml_message(exc: yaml.MarkedYAMLError) -> str:
+    """PyYAML's error in the format of the other problems: what (expected ..., got ...)."""
+    problem = (exc.problem or "syntax error").strip()
+    context = (exc.context or "").strip()
+    if exc.context_mark is not None and context.startswith("while"):
+        context += f" started at line {exc.context_mark.line + 1}"
+    head = f"malformed YAML {context}" if context.startswith("while") else "malformed YAML"
+    m = re.fullmatch(r"expected (.+), but (?:found|got) (.+)", problem)
+    if m:  # "expected ',' or ']', but got ':'"
+        return f"{head} (expected {m.group(1)}, got {m.group(2)})"
+    m = re.fullmatch(r"but found (.+)", problem)
+    if m and context.startswith("expected"):  # two documents
+        return f"malformed YAML (expected {context[len('expected ') :]}, got {m.group(1)})"
+    if "'\\t'" in problem:
+        return "malformed YAML: a tab character (expected indentation with spaces, got a tab)"
+    return f"{head}: {problem} (expected valid YAML)"
 
 
 _SCALARS = yaml.SafeLoader("")
@@ -488,9 +499,14 @@ class _Reader:
         self.errors.append(Problem(message, path, self.file, line, col))
 
     def blocked(self, path: str) -> bool:
-        """True when ``path`` or a section above it was already reported."""
+        """True when ``path`` or a section above it was already reported (or suggested by a
+        "did you mean" of an unknown key)."""
         parts = path.split(".")
-        return any(".".join(parts[: i + 1]) in self.failed for i in range(len(parts)))
+        for i in range(len(parts)):
+            head = ".".join(parts[: i + 1])
+            if head in self.failed or head in self.suggested:
+                return True
+        return False
 
     def failed_under(self, prefix: str) -> bool:
         """True when some field under ``prefix`` was reported."""
@@ -498,7 +514,7 @@ class _Reader:
 
     def missing(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
         """Report a missing field at its parent section, unless the cause was already reported."""
-        if path in self.suggested or self.blocked(path):
+        if self.blocked(path):
             return
         self.error(message, path, at.at if isinstance(at, Node) else (at or self.root_at))
 
@@ -506,13 +522,7 @@ class _Reader:
         """Report the required ``keys`` absent from ``node``: once for several, at the section."""
         if node is None:
             return
-        absent = [
-            k
-            for k in keys
-            if k not in node.value
-            and f"{section}.{k}" not in self.suggested
-            and not self.blocked(f"{section}.{k}")
-        ]
+        absent = [k for k in keys if k not in node.value and not self.blocked(f"{section}.{k}")]
         if len(absent) > 1:
             self.error(
                 f"missing fields (expected {', '.join(absent)}, got nothing)", section, node.at
@@ -660,14 +670,8 @@ class _Reader:
             self.error(exc.problems[0].message, path, v)
             return None
         if positive and q.value <= 0:
-            unit = display_unit or ""
-            shown = U.convert(q.value, unit) if unit else q.value
-            self.error(
-                f"must be positive (expected a value > 0, got {shown:g}"
-                f"{' ' + unit if unit else ''})",
-                path,
-                v,
-            )
+            shown = q.text if q.unit or not display_unit else f"{q.text} {display_unit}"
+            self.error(f"must be positive (expected a value > 0, got {shown})", path, v)
             return None
         self.provenance.append(
             Provenance(path, q.value, _si_unit(q.dimension), str(v.text), v.line)
@@ -711,10 +715,11 @@ _SI_NAMES = {
 def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS) -> ConditionSpec:
     if node is None:
         return ConditionSpec()
+    pre = f"{path}." if path else ""
     vals: dict[str, float | None] = {}
 
     def get(key, expected, **kw):
-        q = r.quantity(node, key, f"{path}.{key}", expected, **kw)
+        q = r.quantity(node, key, f"{pre}{key}", expected, **kw)
         return q
 
     alt = get("altitude", U.LENGTH)
@@ -725,29 +730,31 @@ def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS)
 
             isa(alt.value)
         except AtmosphereRangeError as exc:
-            r.error(exc.problems[0].message, f"{path}.altitude", r.where[f"{path}.altitude"])
+            r.error(exc.problems[0].message, f"{pre}altitude", r.where[f"{pre}altitude"])
             vals.pop("altitude")
     mach = get("mach", (U.DIMENSIONLESS, U.MACH), positive=True)
     if mach is not None:
         vals["mach"] = mach.value
     spd = get("speed", (U.SPEED, U.MACH), positive=True, display_unit="m/s")
+    speed_text = ""
     if spd is not None:
         if spd.dimension == U.MACH:
             if "mach" in vals:
                 r.error(
                     "Mach given twice (expected one of mach or speed in Mach, got both)",
-                    f"{path}.speed",
-                    r.where[f"{path}.speed"],
+                    f"{pre}speed",
+                    r.where[f"{pre}speed"],
                 )
             vals["mach"] = spd.value
         else:
             vals["speed"] = spd.value
+            speed_text = spd.text
     for key, dim, unit in (("density", U.DENSITY, "kg/m^3"), ("speed_of_sound", U.SPEED, "m/s")):
         q = get(key, dim, positive=True, display_unit=unit)
         if q is not None:
             vals[key] = q.value
     if "mach" in vals and "speed" in vals:
-        _mach_speed(r, path, vals)
+        _mach_speed(r, path, vals, speed_text)
     for key in ("alpha", "theta"):
         if key in allowed:
             q = get(key, U.ANGLE, default_unit="deg")
@@ -756,8 +763,8 @@ def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS)
                     r.error(
                         f"angle out of range (expected |{key}| < 90 deg, got "
                         f"{math.degrees(q.value):g} deg)",
-                        f"{path}.{key}",
-                        r.where[f"{path}.{key}"],
+                        f"{pre}{key}",
+                        r.where[f"{pre}{key}"],
                     )
                 else:
                     vals[key] = q.value
@@ -775,10 +782,12 @@ def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS)
     return ConditionSpec(**vals)
 
 
-def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None]) -> None:
+def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None], text: str) -> None:
     """Both Mach and speed given: they must agree within the tolerance of the condition module."""
     from .atmosphere import isa
     from .condition import MACH_SPEED_TOLERANCE
+
+    pre = f"{path}." if path else ""
 
     a = vals.get("speed_of_sound")
     if a is None and vals.get("altitude") is not None:
@@ -788,13 +797,14 @@ def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None]) -> None:
     mach, speed = vals["mach"], vals["speed"]
     expected = mach * a
     if abs(speed - expected) > MACH_SPEED_TOLERANCE * expected:
-        mach_line = r.where.get(f"{path}.mach", r.where.get(f"{path}.speed"))[0]
+        mach_line = r.where.get(f"{pre}mach", r.where.get(f"{pre}speed"))[0]
+        written = "" if text.strip() == f"{speed:g}" or not text else f' from "{text}"'
         r.error(
             f"Mach and speed disagree (expected speed = mach * a = {mach:g} * {a:.2f} m/s = "
             f"{expected:.2f} m/s within {MACH_SPEED_TOLERANCE:.1%} of the Mach number at line "
-            f"{mach_line}, or only one of them, got {speed:.2f} m/s)",
-            f"{path}.speed",
-            r.where[f"{path}.speed"],
+            f"{mach_line}, or only one of them, got {speed:.2f} m/s{written})",
+            f"{pre}speed",
+            r.where[f"{pre}speed"],
         )
 
 
@@ -820,7 +830,7 @@ def _axes(r: _Reader, node: Node, path: str) -> tuple[str, float | None]:
     axes = r.choice(node, "axes", f"{path}.axes", ("body", "stability"), "body")
     alpha = r.quantity(node, "axes_alpha", f"{path}.axes_alpha", U.ANGLE, default_unit="deg")
     if axes == "stability" and alpha is None:
-        r.error(
+        r.missing(
             "missing (expected the alpha of the stability axes, e.g. axes_alpha: 3.8 deg, "
             "got nothing)",
             f"{path}.axes_alpha",
@@ -920,7 +930,8 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
     has_deriv = r.present(root, "derivatives")
     if has_coeff and has_deriv:
         r.error(
-            "both aerodynamics and derivatives given (expected one form of the lateral data)",
+            "both aerodynamics and derivatives given (expected one form of the lateral data, "
+            "got both)",
             "derivatives",
             root.keys["derivatives"],
         )
@@ -1379,7 +1390,17 @@ def _handling(r: _Reader, root: Node) -> HandlingSpec:
         try:
             out[name] = fn(t)
         except InputError as exc:
-            r.error(exc.problems[0].message, f"handling.{key}", r.where[f"handling.{key}"])
+            # the handling module's message carries its own hint ("III" for "3", the Category of
+            # a Flight Phase code): keep the hint, in the loader's format
+            hint = re.search(r"did you mean (.+?)\?", exc.problems[0].message)
+            extra = f", did you mean {hint.group(1).replace(chr(39), chr(34))}?" if hint else ""
+            choices = hq.AIRCRAFT_CLASSES if key == "class" else hq.CATEGORIES
+            what = "MIL-F-8785C class" if key == "class" else "MIL-F-8785C flight phase category"
+            r.error(
+                f'not a valid {what} (expected one of {", ".join(choices)}, got "{t}"{extra})',
+                f"handling.{key}",
+                r.where[f"handling.{key}"],
+            )
     return HandlingSpec(**out)
 
 
@@ -1586,11 +1607,11 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
             )
         )
     if "condition" in root.value and len(root.value) == 1:
-        node = r.mapping(root, "condition", "condition", CONDITION_KEYS)
+        node, prefix = r.mapping(root, "condition", "condition", CONDITION_KEYS), "condition"
     else:
         r.keys(root, "", CONDITION_KEYS)
-        node = root
-    spec = _condition(r, node, "condition")
+        node, prefix = root, ""
+    spec = _condition(r, node, prefix)
     if r.errors:
         raise InputError(_sorted(r.errors))
     given = {k for k in CONDITION_KEYS if node is not None and k in node.value}

@@ -13,7 +13,7 @@ from flightmech.loader import load_aircraft
 
 from ..common import FormatOpt, OutputOpt, check_format, conventions_lines
 from ..errors import EXIT_INPUT, report_problems
-from ..output import Column, Report, Table, emit
+from ..output import Column, Report, Table, emit, emit_many
 
 
 def _report(loaded) -> Report:
@@ -111,19 +111,33 @@ def check(
 ) -> None:
     """Validate aircraft files; print each resolved model, every value in SI with its source.
 
-    All problems of a file are reported at once as FILE:LINE:COL: field.path: problem; the exit
-    status is 2 if any file is invalid.
+    All problems of a file are reported at once on stderr, one per line, sorted by position:
+    FILE:LINE:COL: field.path: what is wrong (expected ..., got ...). Plausibility warnings
+    (signs of Cl_p, Cn_r, Cn_beta, Cl_beta, CY_beta) are located the same way and do not fail
+    the check. Exit status 2 if any file is invalid; then --output is not written.
+
+    Several files: table output shows them in turn, CSV adds a leading file column, JSON is
+    {"files": [...]}.
     """
     fmt = check_format(fmt)
-    failed = False
+    reports: list[tuple[str, Report]] = []
+    failed = 0
     for f in files:
         try:
             loaded = load_aircraft(f)
         except InputError as exc:
             report_problems(exc)
-            failed = True
+            failed += 1
             continue
-        emit(_report(loaded), fmt, output, inputs=(f,))
+        reports.append((f, _report(loaded)))
+    if failed and output:
+        print(f"--output: not written ({failed} of {len(files)} files invalid)", file=sys.stderr)
+        output = None
+        reports = []
+    if len(reports) == 1 and len(files) == 1:
+        emit(reports[0][1], fmt, output, inputs=tuple(files))
+    elif reports:
+        emit_many(reports, fmt, output, inputs=tuple(files))
     if failed:
         sys.stderr.flush()
         raise typer.Exit(EXIT_INPUT)
