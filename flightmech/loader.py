@@ -44,8 +44,8 @@ MAX_BYTES = 1_000_000
 """Largest accepted input file [bytes]."""
 MAX_DEPTH = 32
 """Deepest accepted nesting of YAML collections."""
-MAX_NODES = 20_000
-"""Most YAML nodes accepted in one file."""
+MAX_NODES = 5_000
+"""Most YAML nodes accepted in one file (the bundled aircraft have about 100)."""
 
 PER_S = U.Dimension(time=-1)
 PER_S2 = U.Dimension(time=-2)

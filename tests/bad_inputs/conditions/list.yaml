@@ -1,0 +1,3 @@
+# Condition file: a list where the mapping belongs.
+- altitude: 20000 ft
+- mach: 0.7

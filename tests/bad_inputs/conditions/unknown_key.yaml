@@ -1,0 +1,3 @@
+# Condition file: a typo of altitude.
+altitud: 20000 ft
+mach: 0.7

@@ -1,0 +1,2 @@
+# Condition file: a speed where the altitude belongs.
+altitude: 250 kt
