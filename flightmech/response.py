@@ -336,7 +336,7 @@ class InputSignal:
         ut, first = np.unique(t, return_index=True)
         last = np.r_[first[1:] - 1, len(t) - 1]
         after = v[last]  # value just after each distinct time
-        before = np.vstack([np.zeros((1, 2)), v[first[1:] - 1]])  # value just before
+        before = np.vstack([np.zeros((1, 2)), v[first[1:]]])  # left limit (trim before t = 0)
         jumps = after - before
         seg = np.zeros((len(ut) + 1, 2))  # slope of the segment starting at each time
         h = np.diff(ut)
