@@ -606,6 +606,10 @@ def test_neutral_spiral_gives_finite_documented_output():
     assert res.verdict.neutral == ("spiral",)
     spiral_req = next(r for r in res.handling.requirements if r.symbol == "T2_s")
     assert spiral_req.level == 1
+    from flightmech_cli.commands.modes import _time_rows
+
+    row = next(r for r in _time_rows(res) if r[0] == "spiral")
+    assert row[1:4] == ["neutral", "neutral", "neutral"]
 
 
 def test_metrics_of_a_neutral_oscillation_and_growing_modes():

@@ -97,9 +97,10 @@ def _option_checked(text: str | None, option: str, fn) -> str | None:
 ROOT_COLUMNS = [
     Column("mode"),
     Column("eigenvalue", "eigenvalue", "1/s"),
-    Column("zeta", "ζ"),
-    Column("omega_n", "ω_n", "rad/s"),
+    Column("sigma", "real part σ", "1/s"),
     Column("omega_d", "ω_d", "rad/s"),
+    Column("omega_n", "ω_n", "rad/s"),
+    Column("zeta", "ζ"),
     Column("status"),
 ]
 TIME_COLUMNS = [
@@ -139,9 +140,10 @@ def _root_rows(res: ModeAnalysis) -> list[list]:
         [
             m.name,
             _root_text(m.eigenvalue, m.oscillatory),
-            _num(m.zeta),
-            m.omega_n,
+            m.sigma,
             m.omega_d,
+            m.omega_n,
+            _num(m.zeta),
             m.stability,
         ]
         for m in res.modes
