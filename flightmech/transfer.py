@@ -508,6 +508,11 @@ class TransferSet:
         return factored_text(self.roots)
 
     @property
+    def inert_inputs(self) -> tuple[str, ...]:
+        """Inputs whose column of B is zero (no control derivatives): their four G are 0."""
+        return tuple(u for j, u in enumerate(INPUTS) if not np.any(self.B[:, j]))
+
+    @property
     def static_gains(self) -> np.ndarray:
         """(4, 2) static gains G(0) [rad/rad, (rad/s)/rad]."""
         return np.array([[self.tf(o, i).static_gain for i in INPUTS] for o in OUTPUTS])
@@ -535,7 +540,9 @@ def _roll_factor(num_phi_da: np.ndarray, pattern) -> RollFactor:
     if omega_rho is not None and omega_D is not None:
         w_ratio = omega_rho / omega_D
         x_ratio = xi_rho / xi_D if xi_D != 0 else None
-    if K == 0.0:
+    if not np.any(num_phi_da):
+        reading = "phi/delta_a is identically zero (no aileron derivatives): nothing to factor"
+    elif K == 0.0:
         reading = "the ailerons produce no s^2 term in phi: the quadratic factor does not exist"
     elif omega_rho is None:
         reading = (

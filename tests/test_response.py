@@ -543,3 +543,11 @@ def test_cli_load_factor_unstable_spiral_has_no_final_value():
     data = json.loads(r.out)
     assert all(row["final"] is None for row in data["tables"]["summary"]["rows"])
     assert data["check"]["agrees"] is True
+
+
+def test_cli_response_to_an_inert_control_warns():
+    r = run_fm("response", "mach2.yaml", "--input", "rudder", "--duration", "2s", "-f", "csv")
+    assert r.code == 0, r.err
+    assert "no delta_r derivatives" in r.err
+    data = np.array(list(csv.reader(io.StringIO(r.out)))[1:], dtype=float)
+    assert np.all(data[:, 1:5] == 0.0)

@@ -446,3 +446,12 @@ def test_cli_tf_bad_option_is_usage_error():
     r = run_fm("tf", "mirage.yaml", "--load-factor", "four")
     assert r.code == 2
     assert "--load-factor" in r.err
+
+
+def test_cli_tf_aircraft_without_control_derivatives_warns():
+    """mach2.yaml (R8) has no control derivatives: zero transfer functions, said on stderr."""
+    r = run_fm("tf", "mach2.yaml", "--format", "csv")
+    assert r.code == 0, r.err
+    assert "no delta_a derivatives" in r.err and "no delta_r derivatives" in r.err
+    rows = list(csv.DictReader(io.StringIO(r.out)))
+    assert all(float(row["N3"]) == 0.0 for row in rows)

@@ -85,7 +85,7 @@ AmplitudeOpt = Annotated[
     typer.Option(
         "--amplitude",
         help="Control deflection [deg, or with unit: 0.002rad]; the note's plots use -0.1deg "
-        "(> 0: stick left / left pedal).",
+        "(> 0: stick left / left pedal); not used with custom.",
     ),
 ]
 WidthOpt = Annotated[
@@ -386,6 +386,12 @@ def build_report(
             f"relative (tolerance {resp.tolerance:g})"
         )
     warnings = [] if resp.agrees in (None, True) else [f"warning: {check}"]
+    for j in moving:
+        if INPUTS[j] in ts.inert_inputs:
+            warnings.append(
+                f"warning: the aircraft has no {INPUTS[j]} derivatives (Y, l, n all zero): "
+                "it moves nothing, the response to it is zero"
+            )
     n = resp.t.size
     report = Report(
         f"fm response: {ac.name}",
@@ -429,6 +435,9 @@ def _save_plot(resp: TimeResponse, path: str, angles: str, title: str, inputs: t
     os.close(fd)
     try:
         plot_response(resp, tmp, angles=angles, title=title)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp, 0o666 & ~mask)  # mkstemp creates 0600; give the figure normal permissions
         os.replace(tmp, p)
     except BaseException:
         with contextlib.suppress(OSError):

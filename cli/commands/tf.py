@@ -261,6 +261,11 @@ def build_report(ts: TransferSet, file: str, ac, fmt: str) -> Report:
             "intermediates": inter,
         },
         csv_table="wide",
+        warnings=[
+            f"warning: the aircraft has no {u} derivatives (Y, l, n all zero): its four "
+            "transfer functions are zero"
+            for u in ts.inert_inputs
+        ],
     )
     if fmt == "table":
         report.tables = [t for t in report.tables if t.key != "wide"]
