@@ -1585,7 +1585,8 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
     ``condition:``. The values it gives replace those of ``base`` with the rules of the
     command-line options: ``altitude`` drops a stated ``density`` and ``speed_of_sound`` of the
     base, ``speed`` drops its Mach number and ``mach`` its speed, ``load_factor`` without
-    ``alpha`` drops a stated alpha and theta (so that alpha is trimmed at the new load factor).
+    ``alpha`` drops a stated alpha and theta (so that alpha is trimmed at the new load factor),
+    ``alpha`` without ``theta`` drops a stated theta (gamma = 0: theta_e = alpha_e).
 
     Raises
     ------
@@ -1624,6 +1625,8 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
         fields.update(speed=None, mach=None)
     if "load_factor" in given and "alpha" not in given:
         fields.update(alpha=None, theta=None)
+    if "alpha" in given and "theta" not in given:
+        fields.update(theta=None)  # gamma = 0: theta_e follows the new alpha_e
     for k in given:
         fields[k] = getattr(spec, k)
     if "speed" in given:  # a speed given in Mach units is a Mach number
