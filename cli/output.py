@@ -156,21 +156,26 @@ def render_table(report: Report, *, width: int | None = None) -> str:
     """The report as rich tables (plain text when not a terminal)."""
     from rich import box
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table as RichTable
 
     buf = io.StringIO()
     console = Console(
         file=buf, width=width or 110, force_terminal=False, color_system=None, soft_wrap=False
     )
-    console.print(f"[bold]{report.title}[/bold]")
+    console.print(f"[bold]{escape(report.title)}[/bold]")
     for label, text in report.header:
         console.print(f"  {label}: {text}", highlight=False, markup=False)
     for t in report.tables:
-        rt = RichTable(title=t.title, box=box.SIMPLE_HEAVY, title_justify="left", show_lines=False)
+        rt = RichTable(
+            title=escape(t.title), box=box.SIMPLE_HEAVY, title_justify="left", show_lines=False
+        )
         for c in t.columns:
-            rt.add_column(c.heading, justify="left" if c.name in _TEXT_COLUMNS else "right")
+            rt.add_column(escape(c.heading), justify="left" if c.name in _TEXT_COLUMNS else "right")
         for row in t.rows:
-            rt.add_row(*(fmt_number(v, c.digits) for c, v in zip(t.columns, row, strict=False)))
+            rt.add_row(
+                *(escape(fmt_number(v, c.digits)) for c, v in zip(t.columns, row, strict=False))
+            )
         console.print(rt)
         for n in t.notes:
             console.print(f"  {n}", highlight=False, markup=False)
