@@ -1,0 +1,1316 @@
+"""Vectorised parameter sweeps of the lateral-directional modes.
+
+A sweep varies one or two parameters over ``START:STOP:COUNT`` ranges (two give a grid) and, at
+every point, finds the four roots of det(sI - A), names them, computes the figures of every mode
+and, when the aircraft has a MIL-F-8785C class and category, the Levels. The parameters are
+
+* condition parameters: the load factor ``n`` (``q_e = g (n - 1)/V``, alpha_e trimmed at n,
+  theta_e = alpha_e; note 001 §7), the Mach number, the true airspeed, the geopotential altitude;
+* any numeric field of the aircraft file by its dotted path (``aerodynamics.Cn_beta``,
+  ``derivatives.l_p``, ``mass.Ix``), the file being rebuilt by the loader with the field replaced.
+
+How the points are computed (no Python loop per point)
+------------------------------------------------------
+1. **Aircraft fields** (:class:`FieldTable`). For a field parameter the loader builds the
+   aircraft at the two end values and at two probe values in between. Every conversion the loader
+   applies to one value (units, per-deg to per-rad, b/2V to l/V, sign conventions, stability to
+   body axes, primed to unprimed derivatives) is linear in that value, so the numeric fields of
+   the model are an affine function of it: they are then interpolated exactly from the two ends
+   (the probes must match the interpolation to 1e-10 relative, which also bounds the error).
+   Where the map is not affine (``lift.alpha_1g``, the reference area of a derivative-level
+   file, ``geometry.l`` with b/2V rates, ``derivatives.reference.*``...), the probes show it and
+   the aircraft is rebuilt once per value of that parameter (a loop over the values of one
+   parameter, not over the points of the grid).
+2. **Condition and derivatives.** The fields of :class:`~flightmech.model.ConditionSpec` and of
+   the aircraft become arrays over the points of a chunk; :func:`~flightmech.derivatives.
+   lateral_derivatives` (atmosphere, trim, q_e terms, primed derivatives) and
+   :meth:`~flightmech.derivatives.LateralDerivatives.state_matrix` broadcast over them.
+3. **Roots and names.** The eigenvalues of the chunk's (N, 4, 4) matrices come from one
+   ``numpy.linalg.eigvals`` call. The eigenvectors are not needed in full: the naming of
+   :func:`flightmech.modes.classify_roots` uses the sideslip share ``|beta|/(|phi|+|beta|)`` and
+   the Levels use ``|phi/beta|``, and both follow from the structure of A (rows 2 and 3 give p and
+   r per unit beta, row 1 gives phi; :func:`_phi_beta_components`). Where that closed form is
+   degenerate (a mode without sideslip, e.g. a decoupled roll) the point falls back to
+   ``numpy.linalg.eig``. Naming (:func:`flightmech.modes.classify_roots`), figures
+   (:func:`flightmech.modes.mode_metrics`) and Levels (:func:`flightmech.modes.handling_batch`)
+   are the modes module's own batched functions: the sweep has no classifier of its own, so a
+   sweep point equals ``fm modes`` at that point.
+4. **Tracking** (:func:`track_roots`). Names must not jump where two roots cross. The roots are
+   followed from point to point along the sweep by the assignment (of the 24 permutations of 4
+   roots) that is nearest to a linear extrapolation of the two previous points, a vectorised
+   fixed-point iteration over the whole chunk, and the permutations are composed by a prefix scan.
+   The names of the first point of the notes' pattern are carried along the tracks: where the
+   classifier puts the same roots in the same groups (roll/spiral, dutch roll) but orders them
+   differently (after a crossing of the roll and spiral roots, say), the tracked order is kept.
+   Where it regroups them, its names are taken and the point is marked ``renamed``.
+5. **Chunks.** Points are processed in chunks (:data:`CHUNK` points) and yielded one chunk at a
+   time, so a 10^6-point sweep streams with bounded memory; the tracker carries the last two
+   points from one chunk to the next.
+
+References
+----------
+note 001 §7 (the state equation, the roots and their naming, the effect of q_e = g (n - 1)/V);
+MODEL.md §3 (a robust tool must not assume the pattern of the roots); MIL-F-8785C 3.3.1 through
+:mod:`flightmech.modes` and :mod:`flightmech.handling`.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import re
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field, fields, replace
+
+import numpy as np
+
+from . import units as U
+from .errors import InputError, Problem, TrimError
+from .model import Aircraft, ConditionSpec
+
+CHUNK = 32768
+"""Points per chunk [-]: bounds the memory of a sweep (about 60 MB of work arrays per chunk)."""
+
+MAX_POINTS = 20_000_000
+"""Largest number of points of one sweep [-]."""
+
+MAX_SWEPT = 2
+"""At most two swept parameters (a line or a grid)."""
+
+AFFINE_RTOL = 1e-10
+"""Relative tolerance of the affinity check of a field parameter (see the module docstring)."""
+
+PROBES = (0.381966011250105, 0.7236067977499789)
+"""Fractions of the range where the affinity of a field parameter is probed."""
+
+VECTOR_RTOL = 1e-8
+"""Largest relative residual of the closed-form eigenvector before falling back to eig [-]."""
+
+CONDITION_PARAMETERS = {
+    # name: (option, symbol, display unit, accepted dimensions, CSV/JSON name)
+    "load_factor": ("--load-factor", "n", "", (U.DIMENSIONLESS,), "n"),
+    "mach": ("--mach", "M", "", (U.DIMENSIONLESS, U.MACH), "mach"),
+    "speed": ("--speed", "V", "m/s", (U.SPEED, U.MACH), "V"),
+    "altitude": ("--altitude", "H", "m", (U.LENGTH,), "altitude"),
+}
+"""The condition parameters a sweep can vary."""
+
+MODE_KEYS = (
+    "spiral",
+    "roll",
+    "roll_spiral",
+    "dutch_roll",
+    "dutch_roll_slow",
+    "dutch_roll_fast",
+)
+"""Named modes, in the order of the rows of a point (as :func:`flightmech.modes.analyse_modes`)."""
+
+MODE_LABELS = {
+    "spiral": "spiral",
+    "roll": "roll subsidence",
+    "roll_spiral": "coupled roll-spiral",
+    "dutch_roll": "dutch roll",
+    "dutch_roll_slow": "dutch roll, slow root (overdamped)",
+    "dutch_roll_fast": "dutch roll, fast root (overdamped)",
+    "root": "root (not named)",
+}
+"""Display names of the modes."""
+
+LEVEL_OF = {
+    "spiral": "spiral",
+    "roll": "roll",
+    "roll_spiral": "roll_spiral",
+    "dutch_roll": "dutch_roll",
+    "dutch_roll_slow": "dutch_roll",
+    "dutch_roll_fast": "dutch_roll",
+}
+"""Which Level of :class:`flightmech.modes.HandlingBatch` grades each mode."""
+
+
+# ------------------------------------------------------------------------------------------------
+# Parameters and ranges
+# ------------------------------------------------------------------------------------------------
+
+_RANGE_RE = re.compile(r"^\s*(.*?)\s*:\s*(.*?)\s*:\s*([^:]*?)\s*$")
+_NUMBER_UNIT_RE = re.compile(r"^\s*([+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")
+
+
+def parse_range(text: str, name: str) -> tuple[str, str, int] | None:
+    """Split ``START:STOP:COUNT``; None when ``text`` is a single value.
+
+    Parameters
+    ----------
+    text : str
+        The value as typed, e.g. ``"-1:6:71"`` or ``"0:40000ft:41"``.
+    name : str
+        Option or field named in messages.
+
+    Returns
+    -------
+    (start text, stop text, count) or None
+
+    Raises
+    ------
+    InputError
+        Malformed range or a count that is not a whole number from 1 to :data:`MAX_POINTS`.
+    """
+    if ":" not in text:
+        return None
+    m = _RANGE_RE.match(text)
+    if m is None or not m.group(1) or not m.group(2) or not m.group(3):
+        raise InputError(
+            Problem(
+                f'invalid range (expected START:STOP:COUNT such as -1:6:71, got "{text}")', name
+            )
+        )
+    start, stop, count_text = m.groups()
+    try:
+        count = int(count_text)
+    except ValueError:
+        raise InputError(
+            Problem(
+                f'invalid count (expected a whole number of points, got "{count_text}" in '
+                f'"{text}")',
+                name,
+            )
+        ) from None
+    if not 1 <= count <= MAX_POINTS:
+        raise InputError(
+            Problem(f"invalid count (expected 1 to {MAX_POINTS} points, got {count})", name)
+        )
+    return start, stop, count
+
+
+@dataclass(frozen=True)
+class SweepAxis:
+    """One parameter of a sweep.
+
+    Attributes
+    ----------
+    name : str
+        A condition parameter of :data:`CONDITION_PARAMETERS` (``load_factor``, ``mach``,
+        ``speed``, ``altitude``) or the dotted path of a field of the aircraft file.
+    values : ndarray
+        Condition parameters: SI values [-, -, m/s, m]. Fields: the numbers as typed, in
+        :attr:`unit`.
+    unit : str
+        Display unit of :attr:`values` ("" for none).
+    texts : tuple of str
+        Fields only: each value as given to the loader (number and unit).
+    """
+
+    name: str
+    values: np.ndarray
+    unit: str = ""
+    texts: tuple[str, ...] = ()
+
+    @property
+    def is_field(self) -> bool:
+        """True for a field of the aircraft file, False for a condition parameter."""
+        return self.name not in CONDITION_PARAMETERS
+
+    @property
+    def size(self) -> int:
+        """Number of values."""
+        return int(self.values.size)
+
+    @property
+    def symbol(self) -> str:
+        """Display symbol: n, M, V, H or the field path."""
+        return CONDITION_PARAMETERS[self.name][1] if not self.is_field else self.name
+
+    @property
+    def key(self) -> str:
+        """CSV/JSON column base name: n, mach, V, altitude or the field path."""
+        return CONDITION_PARAMETERS[self.name][4] if not self.is_field else self.name
+
+
+def condition_axis(name: str, text: str) -> SweepAxis:
+    """A condition parameter from ``START:STOP:COUNT`` or a single value.
+
+    Each end may carry a unit (``0:40000ft:41``, ``FL100:FL400:31``, ``200kt:300kt:11``); a bare
+    start takes the unit of the stop. ``--speed`` values in Mach make a Mach axis.
+
+    Raises
+    ------
+    InputError
+        Naming the option: bad range, bad unit, ends of different dimensions.
+    """
+    if name not in CONDITION_PARAMETERS:
+        raise ValueError(f"not a condition parameter: {name!r}")
+    option, _sym, unit, dims, _key = CONDITION_PARAMETERS[name]
+    rng = parse_range(text, option)
+    start, stop, count = rng if rng is not None else (text, text, 1)
+    qstop = _parse(stop, option, dims)
+    if _NUMBER_UNIT_RE.match(start) and not _NUMBER_UNIT_RE.match(start).group(2) and qstop.unit:
+        start = f"{start} {qstop.unit}"
+    qstart = _parse(start, option, dims)
+    if qstart.dimension != qstop.dimension:
+        raise InputError(
+            Problem(
+                f"range ends of different kinds (expected both in {qstop.dimension}, got "
+                f'"{qstart.text}" and "{qstop.text}")',
+                option,
+            )
+        )
+    if qstart.dimension == U.MACH and name == "speed":
+        name, unit = "mach", ""
+    values = (
+        np.linspace(qstart.value, qstop.value, count) if count > 1 else np.array([qstart.value])
+    )
+    return SweepAxis(name, values, unit)
+
+
+def _parse(text: str, option: str, dims) -> U.Quantity:
+    try:
+        return U.parse_quantity(text, dims)
+    except InputError as exc:
+        raise InputError(Problem(exc.problems[0].message, option)) from None
+
+
+def field_axis(path: str, text: str) -> SweepAxis:
+    """A field of the aircraft file from ``START:STOP:COUNT`` or a single value.
+
+    The numbers are spaced linearly as typed; a unit (``8000:10000kg*m^2:5``) is kept and the
+    loader converts each value as it would the file's own text.
+
+    Raises
+    ------
+    InputError
+        Naming ``--set PATH``: bad range, an end that is not a number, different units at the two
+        ends.
+    """
+    where = f"--set {path}"
+    rng = parse_range(text, where)
+    if rng is None:
+        return SweepAxis(path, np.array([np.nan]), "", (text.strip(),))
+    start, stop, count = rng
+    ends = []
+    for t in (start, stop):
+        m = _NUMBER_UNIT_RE.match(t)
+        if m is None:
+            raise InputError(
+                Problem(f'not a number (expected "NUMBER" or "NUMBER UNIT", got "{t}")', where)
+            )
+        ends.append((float(m.group(1)), m.group(2)))
+    (a, ua), (b, ub) = ends
+    if not (math.isfinite(a) and math.isfinite(b)):
+        raise InputError(Problem(f'not a finite number (got "{text}")', where))
+    if ua and ub and ua != ub:
+        raise InputError(
+            Problem(
+                f'different units at the two ends (expected one unit, got "{ua}", "{ub}")', where
+            )
+        )
+    unit = ua or ub
+    values = np.linspace(a, b, count) if count > 1 else np.array([a])
+    return SweepAxis(path, values, unit, tuple(_value_text(v, unit) for v in values))
+
+
+def _value_text(v: float, unit: str) -> str:
+    return f"{float(v)!r} {unit}".strip()
+
+
+# ------------------------------------------------------------------------------------------------
+# Aircraft fields as arrays
+# ------------------------------------------------------------------------------------------------
+
+_SECTIONS = ("geometry", "mass", "aero", "lift", "condition")
+
+
+def _leaves(ac: Aircraft) -> dict[tuple[str, str], object]:
+    """The numeric (and flag) fields of the sections of a model that a field can change."""
+    out: dict[tuple[str, str], object] = {}
+    for sec in _SECTIONS:
+        obj = getattr(ac, sec)
+        if obj is None:
+            out[(sec, "")] = None
+            continue
+        for f in fields(obj):
+            out[(sec, f.name)] = getattr(obj, f.name)
+    return out
+
+
+def _numeric(v) -> bool:
+    return isinstance(v, float | int) and not isinstance(v, bool)
+
+
+@dataclass(frozen=True)
+class FieldTable:
+    """The aircraft at every combination of the values of the field parameters.
+
+    Attributes
+    ----------
+    base : Aircraft
+        The aircraft at the first value of every field parameter.
+    varying : dict
+        ``(section, field) -> ndarray`` of shape (K1[, K2]) over the values of the field
+        parameters, for the fields that change.
+    shape : tuple
+        (K1[, K2]).
+    methods : tuple of str
+        Per field parameter: "interpolated" (affine, from 2 loads) or "rebuilt" (one load per
+        value).
+    warnings : tuple of Problem
+        Loader warnings met on the way (each once).
+    """
+
+    base: Aircraft
+    varying: dict
+    shape: tuple
+    methods: tuple[str, ...]
+    warnings: tuple[Problem, ...] = ()
+
+    def aircraft(self, index: tuple[np.ndarray, ...]) -> Aircraft:
+        """The aircraft with array fields at the given indices (one index array per axis)."""
+        if not self.varying:
+            return self.base
+        changes: dict[str, dict[str, np.ndarray]] = {}
+        for (sec, name), arr in self.varying.items():
+            changes.setdefault(sec, {})[name] = arr[index]
+        ac = self.base
+        for sec, vals in changes.items():
+            ac = replace(ac, **{sec: replace(getattr(ac, sec), **vals)})
+        return ac
+
+
+def field_paths(path: str) -> list[str]:
+    """Dotted paths of every scalar value of an aircraft file (for "did you mean")."""
+    from .loader import parse_yaml, read_text, resolve_path
+
+    root = parse_yaml(read_text(resolve_path(path), str(path)), str(path))
+    out: list[str] = []
+
+    def walk(node, prefix: str) -> None:
+        if node.kind == "map":
+            for k, v in node.value.items():
+                walk(v, f"{prefix}.{k}" if prefix else k)
+        elif node.kind == "scalar" and prefix:
+            out.append(prefix)
+
+    walk(root, "")
+    return out
+
+
+def check_field_paths(path: str, names: Sequence[str]) -> None:
+    """Raise an InputError with a "did you mean" for every path that is not a field of the file.
+
+    A path whose last part is the name of exactly one field elsewhere in the file is pointed to
+    it (``lateral.Cn_beta`` -> ``aerodynamics.Cn_beta``).
+    """
+    from .loader import did_you_mean
+
+    known = field_paths(path)
+    problems = []
+    for name in names:
+        if name in known:
+            continue
+        leaf = name.rsplit(".", 1)[-1]
+        same_leaf = [k for k in known if k.rsplit(".", 1)[-1] == leaf]
+        hint = same_leaf[0] if len(same_leaf) == 1 else did_you_mean(name, known)
+        if hint is None:
+            hint = did_you_mean(leaf, [k.rsplit(".", 1)[-1] for k in known])
+            hint = next((k for k in known if k.endswith("." + hint)), None) if hint else None
+        extra = f', did you mean "{hint}"?' if hint else " (fm check FILE lists the fields)"
+        problems.append(
+            Problem(f'no field "{name}" in the file (expected a field path{extra})', "--set", path)
+        )
+    if problems:
+        raise InputError(problems)
+
+
+def _load(path: str, overrides: dict[str, str]) -> tuple[Aircraft, tuple[Problem, ...]]:
+    from .loader import load_aircraft
+
+    loaded = load_aircraft(path, overrides=overrides or None)
+    return loaded.aircraft, loaded.warnings
+
+
+def _affine(ends: tuple[dict, dict], probes: Sequence[tuple[float, dict]]) -> bool:
+    """True when every field of the probes is the interpolation of the ends (or unchanged)."""
+    e0, e1 = ends
+    if e0.keys() != e1.keys():
+        return False
+    for key, v0 in e0.items():
+        v1 = e1[key]
+        if _numeric(v0) and _numeric(v1):
+            for t, probe in probes:
+                vp = probe.get(key)
+                if not _numeric(vp):
+                    return False
+                interp = v0 + t * (v1 - v0)
+                scale = max(abs(v0), abs(v1), abs(vp), 1e-300)
+                if abs(interp - vp) > AFFINE_RTOL * scale:
+                    return False
+        elif v0 != v1 or any(probe.get(key) != v0 for _, probe in probes):
+            return False
+    return True
+
+
+def _line(
+    path: str, axis: SweepAxis, fixed: dict[str, str], warnings: dict[str, Problem]
+) -> tuple[list[dict], str]:
+    """Leaves of the aircraft at every value of one field axis (other fields fixed)."""
+
+    def leaves_at(text: str) -> dict:
+        ac, warns = _load(path, {**fixed, axis.name: text})
+        for w in warns:
+            warnings.setdefault(str(w), w)
+        return _leaves(ac)
+
+    k = axis.size
+    first = leaves_at(axis.texts[0])
+    if k == 1:
+        return [first], "single value"
+    last = leaves_at(axis.texts[-1])
+    v0, v1 = float(axis.values[0]), float(axis.values[-1])
+    probes = [(t, leaves_at(_value_text(v0 + t * (v1 - v0), axis.unit))) for t in PROBES]
+    if _affine((first, last), probes):
+        out = []
+        for i, v in enumerate(axis.values):
+            t = (float(v) - v0) / (v1 - v0)
+            if i == 0:
+                out.append(first)
+            elif i == k - 1:
+                out.append(last)
+            else:
+                out.append(
+                    {
+                        key: (a + t * (last[key] - a) if _numeric(a) else a)
+                        for key, a in first.items()
+                    }
+                )
+        return out, "interpolated"
+    return [first] + [leaves_at(t) for t in axis.texts[1:-1]] + [last], "rebuilt"
+
+
+def field_table(
+    path: str, axes: Sequence[SweepAxis], fixed: dict[str, str] | None = None
+) -> FieldTable:
+    """Build the aircraft over the values of up to two field parameters.
+
+    Parameters
+    ----------
+    path : str
+        Aircraft file (bare names resolve to the bundled files).
+    axes : sequence of SweepAxis
+        Field parameters (0, 1 or 2).
+    fixed : dict, optional
+        Single-value field overrides (path -> text) applied to every load.
+
+    Returns
+    -------
+    FieldTable
+
+    Raises
+    ------
+    InputError
+        Unknown paths (with "did you mean"), or a value the loader rejects.
+    """
+    fixed = dict(fixed or {})
+    warnings: dict[str, Problem] = {}
+    if not axes:
+        ac, warns = _load(path, fixed)
+        return FieldTable(ac, {}, (), (), tuple(warns))
+    if len(axes) > 2:
+        raise InputError(f"at most two field parameters can be swept (got {len(axes)})")
+    if len(axes) == 1:
+        rows, method = _line(path, axes[0], fixed, warnings)
+        grid = [rows]  # grid[j][i]: j over the (absent) second axis
+        methods = (method,)
+        shape = (axes[0].size,)
+    else:
+        # the longer axis by interpolation, one line per value of the shorter one
+        long_i = 0 if axes[0].size >= axes[1].size else 1
+        short = axes[1 - long_i]
+        grid, methods_seen = [], set()
+        for text in short.texts:
+            rows, method = _line(path, axes[long_i], {**fixed, short.name: text}, warnings)
+            grid.append(rows)
+            methods_seen.add(method)
+        method_long = "rebuilt" if "rebuilt" in methods_seen else "interpolated"
+        method_short = "rebuilt" if short.size > 1 else "single value"
+        methods = (method_long, method_short) if long_i == 0 else (method_short, method_long)
+        shape = (axes[0].size, axes[1].size)
+    base_leaves = grid[0][0]
+    varying: dict = {}
+    for key, v in base_leaves.items():
+        if not _numeric(v):
+            continue
+        if len(axes) == 1:
+            arr = np.array([row[key] for row in grid[0]], dtype=float)
+        else:
+            arr = np.array([[row[key] for row in line] for line in grid], dtype=float)
+            if long_i == 0:
+                arr = arr.T  # grid[j][i] -> [i, j]
+        if np.any(arr != arr.flat[0]):
+            varying[key] = arr
+    base, _ = _load(path, {**fixed, **{a.name: a.texts[0] for a in axes}})
+    for key in varying:
+        if key[1] == "":
+            raise InputError("a field parameter removes a whole section of the model")
+    return FieldTable(base, varying, shape, tuple(methods), tuple(warnings.values()))
+
+
+# ------------------------------------------------------------------------------------------------
+# Root tracking
+# ------------------------------------------------------------------------------------------------
+
+_PERMS = np.array(list(itertools.permutations(range(4))), dtype=np.intp)
+"""The 24 permutations of 4 roots."""
+_PERM_FLAT = np.arange(4) * 4 + _PERMS
+"""Flat indices into a (4, 4) distance matrix of each permutation's entries."""
+
+
+def _best_match(reference: np.ndarray, roots: np.ndarray) -> np.ndarray:
+    """Permutation p minimising sum_s |roots[p[s]] - reference[s]|^2, over the last axis.
+
+    ``reference`` and ``roots`` have shape (..., 4); returns (..., 4) int. Where the nearest root
+    of every reference is a different one, that is the optimum; only the other points (near
+    collisions) search the 24 permutations.
+    """
+    shape = reference.shape
+    ref = reference.reshape(-1, 4)
+    raw = roots.reshape(-1, 4)
+    diff = ref[:, :, None] - raw[:, None, :]
+    dist = diff.real**2 + diff.imag**2  # (M, 4 references, 4 roots)
+    best = np.argmin(dist, axis=2)
+    srt = np.sort(best, axis=1)
+    clash = np.any(srt[:, 1:] == srt[:, :-1], axis=1)
+    if clash.any():
+        d = dist[clash].reshape(-1, 16)
+        cost = d[:, _PERM_FLAT].sum(axis=-1)  # (K, 24)
+        best[clash] = _PERMS[np.argmin(cost, axis=-1)]
+    return best.reshape(shape)
+
+
+def _compose_scan(steps: np.ndarray) -> np.ndarray:
+    """Prefix composition of permutations along axis -2.
+
+    ``steps[..., k, :]`` maps the raw index of each root at point k to its raw index at point
+    k + 1. Returns ``idx`` (..., L, 4), L = K + 1, with ``idx[..., 0, :]`` the identity and
+    ``idx[..., k, s]`` the raw index at point k of the root that is raw index s at point 0
+    (Hillis-Steele doubling, log2(L) vectorised rounds).
+    """
+    shape = steps.shape[:-2]
+    ident = np.broadcast_to(np.arange(4), shape + (1, 4))
+    idx = np.concatenate([ident, steps], axis=-2)
+    length = idx.shape[-2]
+    d = 1
+    while d < length:
+        idx[..., d:, :] = np.take_along_axis(idx[..., d:, :], idx[..., :-d, :], axis=-1)
+        d *= 2
+    return idx
+
+
+def track_roots(roots: np.ndarray, *, passes: int = 8) -> np.ndarray:
+    """Follow the roots along a sweep so that each track is continuous.
+
+    Parameters
+    ----------
+    roots : ndarray, complex, (..., L, 4)
+        Roots at L consecutive points of one or more lines (leading axes), in any order [1/s].
+    passes : int
+        Most refinement passes of the extrapolated matching.
+
+    Returns
+    -------
+    ndarray, int, (..., L, 4)
+        ``idx[..., k, s]``: the index in ``roots[..., k, :]`` of the root on track s, where track s
+        starts at ``roots[..., 0, s]``.
+
+    Notes
+    -----
+    Step 1 matches each point to the previous one by nearest distance. Step 2 predicts each root
+    at point k by linear extrapolation of its positions at k - 2 and k - 1 (through the step-1
+    match of k - 2 to k - 1) and matches the roots at k to the predictions; it is repeated with
+    the new matches until nothing changes (each pass only uses the local match of the step
+    before, so an error does not propagate). Extrapolation is what keeps two roots that cross
+    within one step on their own tracks: by distance alone they would swap.
+    """
+    R = np.asarray(roots, dtype=complex)
+    length = R.shape[-2]
+    if length == 1:
+        return np.broadcast_to(np.arange(4), R.shape).copy()
+    steps = _best_match(R[..., :-1, :], R[..., 1:, :])  # raw at k -> raw at k + 1
+    for _ in range(passes):
+        if length < 3:
+            break
+        prev = steps[..., :-1, :]  # raw index at k-1 -> raw index at k (k = 1 .. L-2)
+        inv = np.argsort(prev, axis=-1)  # raw index at k -> raw index at k-1
+        here = R[..., 1:-1, :]
+        before = np.take_along_axis(R[..., :-2, :], inv, axis=-1)
+        predicted = 2 * here - before
+        new = steps.copy()
+        new[..., 1:, :] = _best_match(predicted, R[..., 2:, :])
+        if np.array_equal(new, steps):
+            break
+        steps = new
+    return _compose_scan(steps)
+
+
+# ------------------------------------------------------------------------------------------------
+# Modes of a chunk
+# ------------------------------------------------------------------------------------------------
+
+
+def _phi_beta_components(A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
+    """|phi| and |beta| of the eigenvector of each root, from the structure of A.
+
+    With X = (phi, beta, p, r) rows 2 and 3 of (A - s I) v = 0 do not contain phi: with
+    beta = det2 = (l_p - s)(n_r - s) - l_r n_p they give p = -((n_r - s) l_beta - l_r n_beta),
+    r = -((l_p - s) n_beta - n_p l_beta), and row 1 gives phi (its coefficient g cos(theta)/V is
+    never zero). Row 0 is then satisfied for an eigenvalue; its residual flags the degenerate
+    points (returned mask) where the eigenvector has to come from numpy.linalg.eig.
+
+    Returns
+    -------
+    (|phi| (N, 4), |beta| (N, 4), bad (N,) bool)
+    """
+    s = lam
+    a = A[:, :, :, None]  # (N, 4, 4, 1) broadcast over the 4 roots
+
+    def e(i, j):
+        return a[:, i, j]
+
+    det2 = (e(2, 2) - s) * (e(3, 3) - s) - e(2, 3) * e(3, 2)
+    beta = det2
+    p = -((e(3, 3) - s) * e(2, 1) - e(2, 3) * e(3, 1))
+    r = -((e(2, 2) - s) * e(3, 1) - e(3, 2) * e(2, 1))
+    phi = -((e(1, 1) - s) * beta + e(1, 2) * p + e(1, 3) * r) / e(1, 0)
+    res = (e(0, 0) - s) * phi + e(0, 1) * beta + e(0, 2) * p + e(0, 3) * r
+    size = np.maximum.reduce([np.abs(phi), np.abs(beta), np.abs(p), np.abs(r)])
+    norm_a = np.abs(A).max(axis=(1, 2))[:, None]
+    structure = (A[:, 2, 0] == 0) & (A[:, 3, 0] == 0) & (A[:, 1, 0] != 0)
+    ok = (size > 0) & (np.abs(res) <= VECTOR_RTOL * norm_a * np.maximum(size, 1e-300))
+    bad = ~structure | ~np.all(ok, axis=1)
+    return np.abs(phi), np.abs(beta), bad
+
+
+def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eigenvalues, sideslip shares and |phi/beta| of (N, 4, 4) matrices (batched)."""
+    from .modes import eigen_batch, phi_beta_ratio, sideslip_share
+
+    finite = np.all(np.isfinite(A), axis=(1, 2))
+    if not finite.all():
+        eigen_batch(A)  # raises the modes module's AnalysisError
+    lam = np.linalg.eigvals(A).astype(complex)
+    phi, beta, bad = _phi_beta_components(A, lam)
+    total = phi + beta
+    share = np.divide(beta, total, out=np.zeros_like(total), where=total > 0)
+    pb = np.divide(phi, beta, out=np.full_like(phi, np.inf), where=beta > 0)
+    if bad.any():
+        lam_b, vec_b = eigen_batch(A[bad])
+        lam[bad] = lam_b
+        share[bad] = sideslip_share(vec_b)
+        pb[bad] = phi_beta_ratio(vec_b)
+    return lam, share, pb
+
+
+@dataclass(frozen=True)
+class SweepChunk:
+    """The results at a run of consecutive points of a sweep (arrays over its M points).
+
+    Attributes
+    ----------
+    start : int
+        Flat index of the first point (C order over the grid).
+    index : tuple of ndarray
+        Grid index of each point along each swept axis, (M,) each.
+    parameters : dict
+        Axis key -> (M,) values (SI for condition parameters, as typed for fields).
+    batch : flightmech.modes.ModeBatch
+        The modes of the points, with the slots in the tracked order: ``batch.mode(key)`` gives
+        the figures of one mode as (M,) arrays (NaN where absent), ``batch.kind`` the pattern.
+        Its ``polynomial``, ``numeric_coefficients``, ``polynomial_error``, ``eigenvectors`` and
+        approximations are not computed (None): they are ``fm modes``' business.
+    handling : flightmech.modes.HandlingBatch or None
+        MIL-F-8785C Levels when the aircraft has a class and a category.
+    renamed : ndarray, bool, (M,)
+        Points where the classifier regrouped the roots, so its names were taken instead of the
+        tracked ones.
+    alpha, q_e : ndarray (M,)
+        Trimmed angle of attack [rad] and pitch rate [rad/s].
+    """
+
+    start: int
+    index: tuple[np.ndarray, ...]
+    parameters: dict
+    batch: object
+    handling: object
+    renamed: np.ndarray
+    alpha: np.ndarray
+    q_e: np.ndarray
+
+    @property
+    def size(self) -> int:
+        """Number of points."""
+        return int(self.renamed.size)
+
+
+# ------------------------------------------------------------------------------------------------
+# The sweep
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """A planned sweep: the aircraft (per field value), the base condition and the axes.
+
+    Build with :func:`plan_sweep`; run with :meth:`run` (chunks) or :func:`sweep` (all at once).
+
+    Attributes
+    ----------
+    fields : FieldTable
+    condition : ConditionSpec
+        The condition with the fixed options applied.
+    axes : tuple of SweepAxis
+        The swept parameters (count > 1), one or two; the grid is in C order over them.
+    fixed : tuple of SweepAxis
+        Parameters given a single value (already applied).
+    aircraft_class, category : str or None
+        MIL-F-8785C class and category for the Levels (both or neither).
+    chunk : int
+        Points per chunk.
+    """
+
+    fields: FieldTable
+    condition: ConditionSpec
+    axes: tuple[SweepAxis, ...]
+    fixed: tuple[SweepAxis, ...] = ()
+    aircraft_class: str | None = None
+    category: str | None = None
+    chunk: int = CHUNK
+    notes: tuple[str, ...] = field(default=())
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """Grid shape (one entry per swept axis)."""
+        return tuple(a.size for a in self.axes)
+
+    @property
+    def size(self) -> int:
+        """Number of points."""
+        return int(np.prod(self.shape)) if self.axes else 1
+
+    @property
+    def aircraft(self) -> Aircraft:
+        """The aircraft at the first value of every field parameter."""
+        return self.fields.base
+
+    # -- evaluation ------------------------------------------------------------------------------
+    def _field_axes(self) -> list[int]:
+        return [i for i, a in enumerate(self.axes) if a.is_field]
+
+    def derivatives(self, index: tuple[np.ndarray, ...]):
+        """Derivatives (arrays over the points) at grid indices, one (M,) array per axis."""
+        from .condition import trim
+        from .derivatives import lateral_derivatives
+
+        field_idx = tuple(index[i] for i in self._field_axes())
+        ac = self.fields.aircraft(field_idx) if field_idx else self.fields.base
+        spec = self.condition
+        m = int(np.size(index[0])) if index else 1
+        varying_condition = {
+            name: arr[field_idx]
+            for (sec, name), arr in self.fields.varying.items()
+            if sec == "condition"
+        }
+        if varying_condition:
+            spec = replace(spec, **varying_condition)
+        changes = {}
+        for i, axis in enumerate(self.axes):
+            if not axis.is_field:
+                changes[axis.name] = axis.values[index[i]]
+        if changes:
+            spec = replace(spec, **changes)
+        if any(sec == "lift" for sec, _ in self.fields.varying) and spec.alpha is None:
+            # flightmech.condition.trim takes a scalar lift model: trim once per distinct lift
+            # model (values of the field parameters), vectorised over the other points.
+            spec = replace(spec, alpha=self._trim_by_group(ac, spec, m, trim))
+        d, cond = lateral_derivatives(ac, spec)
+        return d, cond
+
+    def _trim_by_group(self, ac: Aircraft, spec: ConditionSpec, m: int, trim) -> np.ndarray:
+        """Trimmed alpha [rad] when the lift model varies over the points."""
+        from .condition import air_data
+
+        def full(x) -> np.ndarray:
+            return np.broadcast_to(np.asarray(x, dtype=float), (m,))
+
+        density, speed, _a, _mach = air_data(spec)
+        qbar = full(0.5 * np.asarray(density) * np.asarray(speed) ** 2)
+        n = full(spec.load_factor)
+        names = [f.name for f in fields(ac.lift) if _numeric_like(getattr(ac.lift, f.name))]
+        cols = {k: full(getattr(ac.lift, k)) for k in names}
+        cols.update(_m=full(ac.mass.m), _S=full(ac.geometry.S), _g=full(spec.g))
+        keys = list(cols)
+        _, first, inverse = np.unique(
+            np.stack([cols[k] for k in keys], axis=1),
+            axis=0,
+            return_index=True,
+            return_inverse=True,
+        )
+        inverse = inverse.ravel()
+        alpha = np.empty(m)
+        for group, j in enumerate(first):  # one trim per distinct lift model
+            sel = inverse == group
+            lift = replace(ac.lift, **{k: float(cols[k][j]) for k in names})
+            tr = trim(
+                lift,
+                mass=float(cols["_m"][j]),
+                area=float(cols["_S"][j]),
+                dynamic_pressure=qbar[sel],
+                load_factor=n[sel],
+                g=float(cols["_g"][j]),
+            )
+            alpha[sel] = tr.alpha
+        return alpha
+
+    def describe_point(self, flat: int) -> str:
+        """The parameter values of a point, for messages: ``n = 2.5, M = 0.6``."""
+        if not self.axes:
+            return "the single point"
+        idx = np.unravel_index(flat, self.shape)
+        parts = []
+        for a, i in zip(self.axes, idx, strict=True):
+            v = float(a.values[i])
+            parts.append(f"{a.symbol} = {v:.6g}{(' ' + a.unit) if a.unit else ''}")
+        return ", ".join(parts)
+
+    def _derivatives_checked(self, index: tuple[np.ndarray, ...], flat: np.ndarray):
+        """:meth:`derivatives`, with a TrimError that names the first point without trim."""
+        try:
+            return self.derivatives(index)
+        except TrimError as exc:
+            lo, hi = 0, int(np.size(flat))
+            while hi - lo > 1:  # bisect the first failing point (log2(M) vectorised calls)
+                mid = (lo + hi) // 2
+                try:
+                    self.derivatives(tuple(i[lo:mid] for i in index))
+                    lo = mid
+                except TrimError:
+                    hi = mid
+            point = self.describe_point(int(flat[lo]))
+            raise TrimError(f"{exc} (sweep point {int(flat[lo]) + 1}: {point})") from None
+
+    def modes(self, index: tuple[np.ndarray, ...], flat: np.ndarray | None = None):
+        """Raw modes at grid indices: (derivatives, eigenvalues, shares, |phi/beta|)."""
+        if flat is None:
+            flat = np.ravel_multi_index(index, self.shape) if self.axes else np.zeros(1, int)
+        d, cond = self._derivatives_checked(index, flat)
+        A = np.asarray(d.state_matrix(), dtype=float).reshape(-1, 4, 4)
+        lam, share, pb = _eigen(A)
+        return d, cond, A, lam, share, pb
+
+    # -- run ---------------------------------------------------------------------------------------
+    def run(self, progress: Callable[[int, int], None] | None = None) -> Iterator[SweepChunk]:
+        """Yield the results chunk by chunk, in C order over the grid.
+
+        Parameters
+        ----------
+        progress : callable, optional
+            Called as ``progress(done, total)`` after each chunk.
+        """
+        from .modes import STANDARD, classify_roots
+
+        shape = self.shape if self.axes else (1,)
+        rows, cols = (1, shape[0]) if len(shape) == 1 else shape
+        total = rows * cols
+
+        def grid_index(i: np.ndarray, j: np.ndarray) -> tuple[np.ndarray, ...]:
+            if not self.axes:
+                return (np.zeros(i.size, dtype=np.intp),)
+            return (j,) if len(shape) == 1 else (i, j)
+
+        def anchored(idx: np.ndarray, classes, points: np.ndarray) -> np.ndarray:
+            """Relabel tracks so that at the anchor (first point of the notes' pattern among
+            ``points``, else the first) track s is the classifier's slot s."""
+            standard = points[classes.kind[points] == STANDARD]
+            a = int(standard[0]) if standard.size else int(points[0])
+            perm = np.argsort(idx[a])[classes.slots[a]]
+            return idx[..., perm]
+
+        start_order = None
+        if rows > 1:  # the first column, tracked along axis 0, gives each row its start
+            i0 = np.arange(rows)
+            j0 = np.zeros(rows, dtype=np.intp)
+            *_, lam0, share0, _pb0 = self.modes(grid_index(i0, j0), i0 * cols)
+            idx0 = track_roots(lam0[None])[0]
+            start_order = anchored(idx0, classify_roots(lam0, share0), np.arange(rows))
+
+        seg = cols if cols <= self.chunk else self.chunk
+        rows_per = max(1, self.chunk // cols) if seg == cols else 1
+        done = 0
+        prefix: dict[int, np.ndarray] = {}  # row -> its last (<= 2) points in track order
+        for r0 in range(0, rows, rows_per):
+            r1 = min(rows, r0 + rows_per)
+            for c0 in range(0, cols, seg):
+                c1 = min(cols, c0 + seg)
+                ii, jj = np.meshgrid(np.arange(r0, r1), np.arange(c0, c1), indexing="ij")
+                nr, nc = ii.shape
+                flat = (ii * cols + jj).ravel()
+                index = grid_index(ii.ravel(), jj.ravel())
+                d, cond, A, lam, share, pb = self.modes(index, flat)
+                classes = classify_roots(lam, share)
+                L = lam.reshape(nr, nc, 4)
+                if c0 == 0:
+                    rel = track_roots(L)  # relative to the raw order at column 0 of each row
+                    if start_order is None:  # a line: anchor in this first chunk
+                        tracked_idx = anchored(rel[0], classes, np.arange(nc))[None]
+                    else:
+                        order = start_order[r0:r1, None, :]
+                        tracked_idx = np.take_along_axis(rel, np.broadcast_to(order, rel.shape), -1)
+                else:  # continue each row from its last two points
+                    pre = np.stack([prefix[r] for r in range(r0, r1)])
+                    tracked_idx = track_roots(np.concatenate([pre, L], axis=1))[:, pre.shape[1] :]
+                tracked = np.take_along_axis(L, tracked_idx, axis=-1)
+                for k, r in enumerate(range(r0, r1)):
+                    prefix[r] = tracked[k, -2:, :]
+                yield self._assemble(
+                    flat, index, cond, A, lam, share, pb, classes, tracked_idx.reshape(-1, 4)
+                )
+                done += flat.size
+                if progress is not None:
+                    progress(done, total)
+            for r in range(r0, r1):
+                prefix.pop(r, None)
+
+    def _assemble(self, flat, index, cond, A, lam, share, pb, c, tracked_idx) -> SweepChunk:
+        """Reorder by the tracks, compute the figures and the Levels of a chunk."""
+        from .modes import (
+            ModeBatch,
+            RootClasses,
+            handling_batch,
+            mode_metrics,
+        )
+
+        slots = c.slots
+        # Tracked order inside each group of the classifier, where the groups agree.
+        t01 = np.sort(tracked_idx[:, :2], axis=1)
+        s01 = np.sort(slots[:, :2], axis=1)
+        agree = np.all(t01 == s01, axis=1)
+        named = c.has_spiral_roll | c.has_roll_spiral | c.dutch_roll_oscillatory | c.dutch_roll_real
+        final = slots.copy()
+        real01 = agree & c.has_spiral_roll
+        final[real01, 0:2] = tracked_idx[real01, 0:2]
+        real23 = agree & c.dutch_roll_real & ~c.critical_dutch_roll
+        final[real23, 2:4] = tracked_idx[real23, 2:4]
+        renamed = named & ~agree
+        perm = np.argsort(slots, axis=1)  # raw index -> classifier slot
+        pos = np.take_along_axis(perm, final, axis=1)  # final slot -> classifier slot
+        roots = np.take_along_axis(c.roots, pos, axis=1)
+        classes = RootClasses(
+            roots=roots,
+            slots=final,
+            kind=c.kind,
+            base_kind=c.base_kind,
+            shapes_used=c.shapes_used,
+            has_spiral_roll=c.has_spiral_roll,
+            has_roll_spiral=c.has_roll_spiral,
+            dutch_roll_oscillatory=c.dutch_roll_oscillatory,
+            dutch_roll_real=c.dutch_roll_real,
+            merged_roll_spiral=c.merged_roll_spiral,
+            critical_dutch_roll=c.critical_dutch_roll,
+            other_repeat=c.other_repeat,
+            share=np.take_along_axis(share, final, axis=1),
+            by_frequency=c.by_frequency,
+        )
+        metrics = mode_metrics(roots, np.take_along_axis(pb, final, axis=1))
+        batch = ModeBatch(
+            shape=(flat.size,),
+            state_matrix=A,
+            polynomial=None,
+            numeric_coefficients=None,
+            polynomial_error=None,
+            eigenvalues=lam,
+            eigenvectors=None,
+            classes=classes,
+            metrics=metrics,
+            uncoupled=None,
+            primed=None,
+        )
+        handling = None
+        if self.aircraft_class and self.category:
+            handling = handling_batch(batch, self.aircraft_class, self.category)
+        params = {}
+        for k, axis in enumerate(self.axes):
+            params[axis.key] = axis.values[index[k]]
+        m = flat.size
+        return SweepChunk(
+            start=int(flat[0]),
+            index=tuple(index) if self.axes else (),
+            parameters=params,
+            batch=batch,
+            handling=handling,
+            renamed=renamed,
+            alpha=np.broadcast_to(np.asarray(cond.alpha, dtype=float), (m,)).copy(),
+            q_e=np.broadcast_to(np.asarray(cond.pitch_rate, dtype=float), (m,)).copy(),
+        )
+
+
+def _numeric_like(v) -> bool:
+    return v is not None and not isinstance(v, bool | str)
+
+
+def plan_sweep(
+    path: str,
+    axes: Sequence[SweepAxis],
+    condition: ConditionSpec | None = None,
+    *,
+    fixed_fields: dict[str, str] | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+    chunk: int = CHUNK,
+) -> Sweep:
+    """Plan a sweep of an aircraft file.
+
+    Parameters
+    ----------
+    path : str
+        Aircraft file (bare names resolve to the bundled files).
+    axes : sequence of SweepAxis
+        Every parameter given; those with one value are fixed, the others (at most two) swept.
+    condition : ConditionSpec, optional
+        The base condition (the file's own by default) with the single-value options applied.
+    fixed_fields : dict, optional
+        Single-value field overrides (path -> text), besides the single-value field axes.
+    aircraft_class, category : str, optional
+        MIL-F-8785C class and category; the file's handling section by default.
+    chunk : int
+        Points per chunk.
+
+    Returns
+    -------
+    Sweep
+
+    Raises
+    ------
+    InputError
+        More than two swept parameters, a parameter given twice, unknown field paths, too many
+        points, or any problem of the file at a swept value.
+    """
+    names = [a.name for a in axes]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise InputError(f"parameter given twice: {', '.join(dup)}")
+    if {"mach", "speed"} <= set(names):
+        raise InputError(
+            Problem("give Mach or speed, not both (expected one of --mach, --speed)", "--speed")
+        )
+    swept = tuple(a for a in axes if a.size > 1)
+    single = tuple(a for a in axes if a.size == 1)
+    if len(swept) > MAX_SWEPT:
+        raise InputError(
+            f"at most {MAX_SWEPT} parameters can be swept (a line or a grid), got {len(swept)}: "
+            + ", ".join(a.symbol for a in swept)
+        )
+    size = int(np.prod([a.size for a in swept])) if swept else 1
+    if size > MAX_POINTS:
+        raise InputError(f"too many points (expected at most {MAX_POINTS}, got {size})")
+    fixed = dict(fixed_fields or {})
+    field_single = {a.name: a.texts[0] for a in single if a.is_field}
+    all_field_names = [a.name for a in axes if a.is_field] + list(fixed)
+    if all_field_names:
+        check_field_paths(path, all_field_names)
+    table = field_table(path, [a for a in swept if a.is_field], {**fixed, **field_single})
+    ac = table.base
+    spec = condition if condition is not None else ac.condition
+    for a in single:
+        if not a.is_field:
+            spec = replace(spec, **{a.name: float(a.values[0])})
+    cls = aircraft_class or ac.handling.aircraft_class
+    cat = category or ac.handling.category
+    if (cls is None) != (cat is None):
+        cls = cat = None
+    return Sweep(table, spec, swept, single, cls, cat, chunk)
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """All chunks of a sweep joined (for sweeps that fit in memory)."""
+
+    sweep: Sweep
+    chunks: tuple[SweepChunk, ...]
+
+    def mode(self, key: str) -> dict[str, np.ndarray]:
+        """Figures of one mode over all points, (N,) arrays (NaN where absent)."""
+        parts = [c.batch.mode(key) for c in self.chunks]
+        return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+
+    def parameter(self, key: str) -> np.ndarray:
+        """Values of one parameter over all points."""
+        return np.concatenate([c.parameters[key] for c in self.chunks])
+
+    def concat(self, attr: str) -> np.ndarray:
+        """A per-point array attribute of the chunks joined (``renamed``, ``alpha``, ``q_e``)."""
+        return np.concatenate([getattr(c, attr) for c in self.chunks])
+
+    @property
+    def kind(self) -> np.ndarray:
+        """Pattern name of each point."""
+        return np.concatenate([c.batch.kind for c in self.chunks])
+
+    def levels(self, key: str) -> np.ndarray | None:
+        """A Level array of :class:`flightmech.modes.HandlingBatch` over all points, or None."""
+        if self.chunks[0].handling is None:
+            return None
+        return np.concatenate([getattr(c.handling, key) for c in self.chunks])
+
+
+def sweep(plan: Sweep, progress: Callable[[int, int], None] | None = None) -> SweepResult:
+    """Run a planned sweep and keep every chunk."""
+    return SweepResult(plan, tuple(plan.run(progress)))
+
+
+# ------------------------------------------------------------------------------------------------
+# Figure
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SweepPlotData:
+    """What :func:`plot_sweep` draws (arrays over the points kept).
+
+    Attributes
+    ----------
+    axes : tuple of SweepAxis
+    parameters : dict
+        Axis key -> (P,) values.
+    roots : ndarray, complex, (P, 4)
+        All roots [1/s].
+    modes : dict
+        Mode key -> {"eigenvalue", "zeta", "omega_n", "period", "time_to_half",
+        "time_to_double", "present"} (P,) arrays.
+    """
+
+    axes: tuple
+    parameters: dict
+    roots: np.ndarray
+    modes: dict
+
+
+PLOT_LINES = 6
+"""Most values of the second parameter of a grid drawn as lines in the panels."""
+
+
+def plot_sweep(data: SweepPlotData, path: str, *, title: str = "") -> None:
+    """Root locus coloured by the parameter and figures-versus-parameter panels.
+
+    Left: every root in the complex plane [1/s], coloured by the first swept parameter. Right:
+    the damping ratio, the time to half amplitude, the time to double amplitude and the period of
+    each mode against that parameter (one line per mode; for a grid, one line per value of the
+    second parameter, at most :data:`PLOT_LINES`). matplotlib is imported here only.
+
+    Raises
+    ------
+    InputError
+        matplotlib missing, or the file cannot be written.
+    """
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise InputError(
+            Problem("matplotlib is needed for --plot (pip install 'flightmech[plot]')", "--plot")
+        ) from None
+    ax0 = data.axes[0]
+    x = np.asarray(data.parameters[ax0.key], dtype=float)
+    xlabel = f"{ax0.symbol} [{ax0.unit}]" if ax0.unit else ax0.symbol
+    fig = plt.figure(figsize=(13, 7.5), layout="constrained")
+    grid = fig.add_gridspec(2, 3, width_ratios=(1.35, 1, 1))
+    locus = fig.add_subplot(grid[:, 0])
+    panels = [fig.add_subplot(grid[i, j]) for i in range(2) for j in (1, 2)]
+    roots = data.roots
+    xs = np.repeat(x, roots.shape[1])
+    sc = locus.scatter(roots.real.ravel(), roots.imag.ravel(), c=xs, s=6, cmap="viridis")
+    locus.axhline(0, color="0.6", lw=0.6)
+    locus.axvline(0, color="0.6", lw=0.6)
+    locus.set_xlabel("real part σ [1/s]")
+    locus.set_ylabel("imaginary part ω [rad/s]")
+    locus.set_title("root locus")
+    locus.grid(True, alpha=0.3)
+    fig.colorbar(sc, ax=locus, label=xlabel)
+    for key, m in data.modes.items():  # mark the first point of each named mode
+        ev = m["eigenvalue"][m["present"]]
+        if ev.size:
+            locus.annotate(
+                MODE_LABELS.get(key, key),
+                (ev[0].real, abs(ev[0].imag)),
+                textcoords="offset points",
+                xytext=(4, 6),
+                fontsize=8,
+            )
+    if len(data.axes) > 1:
+        ax1 = data.axes[1]
+        y = np.asarray(data.parameters[ax1.key], dtype=float)
+        levels = np.unique(y)
+        pick = levels[np.unique(np.linspace(0, levels.size - 1, PLOT_LINES).round().astype(int))]
+        groups = [
+            (y == v, f"{ax1.symbol} = {v:.4g}{(' ' + ax1.unit) if ax1.unit else ''}") for v in pick
+        ]
+    else:
+        groups = [(np.ones(x.size, dtype=bool), "")]
+    spec = (
+        ("zeta", "damping ratio ζ [-]", False),
+        ("time_to_half", "time to half amplitude [s]", True),
+        ("time_to_double", "time to double amplitude [s]", True),
+        ("period", "period [s]", False),
+    )
+    styles = ("-", "--", ":", "-.", (0, (5, 1)), (0, (1, 1)))
+    colours = {
+        "spiral": "tab:blue",
+        "roll": "tab:orange",
+        "roll_spiral": "tab:purple",
+        "dutch_roll": "tab:green",
+        "dutch_roll_slow": "tab:olive",
+        "dutch_roll_fast": "tab:red",
+    }
+    for panel, (fig_key, label, log) in zip(panels, spec, strict=True):
+        drawn = False
+        for key, m in data.modes.items():
+            vals = np.asarray(m[fig_key], dtype=float)
+            for g, (sel, glabel) in enumerate(groups):
+                ok = sel & m["present"] & np.isfinite(vals)
+                if not ok.any():
+                    continue
+                order = np.argsort(x[ok], kind="stable")
+                name = MODE_LABELS.get(key, key) + (f", {glabel}" if glabel else "")
+                panel.plot(
+                    x[ok][order],
+                    vals[ok][order],
+                    linestyle=styles[g % len(styles)],
+                    color=colours.get(key, "0.3"),
+                    label=name,
+                    lw=1.4,
+                )
+                drawn = True
+        panel.set_xlabel(xlabel)
+        panel.set_ylabel(label)
+        panel.grid(True, alpha=0.3)
+        if log and drawn:
+            panel.set_yscale("log")
+        if drawn:
+            panel.legend(fontsize=7)
+        else:
+            panel.text(
+                0.5,
+                0.5,
+                "none in this sweep",
+                ha="center",
+                va="center",
+                transform=panel.transAxes,
+                color="0.4",
+            )
+    if title:
+        fig.suptitle(title)
+    try:
+        fig.savefig(path, dpi=110)
+    except OSError as exc:
+        raise InputError(
+            Problem(f"cannot write the figure ({exc.strerror})", "--plot", path)
+        ) from None
+    finally:
+        plt.close(fig)
