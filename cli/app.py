@@ -18,7 +18,7 @@ EXIT_CODES_HELP = (
     "--strict; 2 bad input or usage."
 )
 
-app = typer.Typer(
+_app = typer.Typer(
     name="fm",
     help="Lateral-directional flight mechanics of an aircraft described in a YAML file. "
     + EXIT_CODES_HELP,
@@ -38,7 +38,7 @@ def _version(value: bool) -> None:
         raise typer.Exit()
 
 
-@app.callback()
+@_app.callback()
 def _root(
     version: bool = typer.Option(
         False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
@@ -47,21 +47,57 @@ def _root(
     """Lateral-directional flight mechanics from a YAML aircraft file."""
 
 
-for _name in COMMANDS:
-    try:
-        _mod = importlib.import_module(f"flightmech_cli.commands.{_name}")
-    except ModuleNotFoundError as _exc:  # a command not yet written in this build
-        if _exc.name != f"flightmech_cli.commands.{_name}":
-            raise
-        continue
-    _mod.register(app)
+_registered: set[str] = set()
+
+
+def _register(names) -> None:
+    """Import and register the given command modules (once each), keeping the COMMANDS order.
+
+    Start-up time: a command module imports its core modules (modes, transfer, response, ...),
+    so ``fm NAME`` imports only the module of NAME; ``fm --help`` and anything else import all.
+    """
+    for name in COMMANDS:
+        if name not in names or name in _registered:
+            continue
+        _registered.add(name)
+        try:
+            mod = importlib.import_module(f"flightmech_cli.commands.{name}")
+        except ModuleNotFoundError as exc:  # a command not yet written in this build
+            if exc.name != f"flightmech_cli.commands.{name}":
+                raise
+            continue
+        mod.register(_app)
+    rank = {n: i for i, n in enumerate(COMMANDS)}
+    _app.registered_commands.sort(key=lambda c: rank.get(c.name or "", len(rank)))
+
+
+def _command_named(argv: list[str]) -> str | None:
+    """The command that ``argv`` runs (its first word that is not an option), if it is one of
+    COMMANDS; None for ``fm``, ``fm --help``, ``fm --version`` or an unknown word."""
+    for word in argv:
+        if word in ("--help", "-h", "--version"):
+            return None
+        if not word.startswith("-"):
+            return word if word in COMMANDS else None
+    return None
+
+
+def __getattr__(name: str):
+    """``app``: the typer application with every command registered."""
+    if name == "app":
+        _register(COMMANDS)
+        return _app
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point: run the app inside the error boundary and return the exit status."""
     from .errors import run
 
-    return run(app, argv)
+    words = sys.argv[1:] if argv is None else list(argv)
+    wanted = _command_named(words)
+    _register((wanted,) if wanted else COMMANDS)
+    return run(_app, argv)
 
 
 if __name__ == "__main__":  # pragma: no cover
