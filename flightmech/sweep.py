@@ -1254,7 +1254,7 @@ def plot_sweep(data: SweepPlotData, path: str, *, title: str = "") -> None:
     else:
         groups = [(np.ones(x.size, dtype=bool), "")]
     spec = (
-        ("zeta", "damping ratio ζ [-]", False),
+        ("zeta", "damping ratio ζ of the pairs [-]", False),
         ("time_to_half", "time to half amplitude [s]", True),
         ("time_to_double", "time to double amplitude [s]", True),
         ("period", "period [s]", False),
@@ -1272,6 +1272,8 @@ def plot_sweep(data: SweepPlotData, path: str, *, title: str = "") -> None:
         drawn = False
         for key, m in data.modes.items():
             vals = np.asarray(m[fig_key], dtype=float)
+            if fig_key == "zeta":  # a real root's zeta (+-1) says nothing: pairs only
+                vals = np.where(np.isfinite(np.asarray(m["period"], dtype=float)), vals, np.nan)
             for g, (sel, glabel) in enumerate(groups):
                 ok = sel & m["present"] & np.isfinite(vals)
                 if not ok.any():

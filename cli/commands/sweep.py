@@ -251,40 +251,76 @@ def _mode_rows(chunk):
     return out
 
 
-def _chunk_records(chunk, plan, cols: _Columns):
-    """Per (point, mode): a tuple of plain values in the order of :meth:`_Columns.header`."""
+def _chunk_columns(chunk, plan, cols: _Columns) -> list:
+    """The (point, mode) rows of a chunk as columns (arrays in the order of
+    :meth:`_Columns.header`), sorted by point then mode; built with array operations."""
     import numpy as np
 
     from flightmech.sweep import LEVEL_OF, MODE_LABELS
 
     m = chunk.size
-    kinds = chunk.batch.kind
-    alpha_deg = np.degrees(chunk.alpha)
-    params = [chunk.parameters[k] for k, _, _ in cols.param]
     h = chunk.handling
-    per_mode = []
-    for key, mask, fig in _mode_rows(chunk):
-        label = MODE_LABELS.get(key, MODE_LABELS["root"])
+    groups = _mode_rows(chunk)
+    pts, parts = [], []
+    for rank, (key, mask, fig) in enumerate(groups):
+        idx = np.flatnonzero(mask)
+        pts.append(idx)
+        ev = np.asarray(fig["eigenvalue"])[idx]
         level = None
         if h is not None:
             lk = LEVEL_OF.get(key)
-            level = getattr(h, lk) if lk else np.zeros(m, dtype=int)
-        per_mode.append((key, label, mask, fig, level))
-    rows = []
-    for i in range(m):  # formatting is per row; the computation above is not
-        point = chunk.start + i + 1
-        base = [point, *(float(p[i]) for p in params), float(alpha_deg[i])]
-        for key, label, mask, fig, level in per_mode:
-            if not mask[i]:
-                continue
-            ev = complex(fig["eigenvalue"][i])
-            row = base + [key, label, kinds[i], not bool(chunk.renamed[i]), ev.real, ev.imag]
-            row += [float(fig[k][i]) for k, *_ in METRIC_COLUMNS]
-            row.append(STABILITY[int(fig["stability"][i])])
-            if level is not None:
-                row += [int(level[i]), int(h.overall[i])]
-            rows.append(row)
-    return rows
+            level = (getattr(h, lk) if lk else np.zeros(m, dtype=int))[idx]
+        parts.append((rank, key, MODE_LABELS.get(key, MODE_LABELS["root"]), idx, fig, ev, level))
+    point_of = np.concatenate(pts) if pts else np.zeros(0, dtype=int)
+    rank_of = np.concatenate([np.full(p[3].size, p[0]) for p in parts]) if parts else point_of
+    order = np.lexsort((rank_of, point_of))
+    point_of = point_of[order]
+
+    def col(values) -> np.ndarray:
+        return np.concatenate(values)[order] if values else np.zeros(0)
+
+    out = [chunk.start + point_of + 1]
+    out += [np.asarray(chunk.parameters[k], dtype=float)[point_of] for k, _, _ in cols.param]
+    out.append(np.degrees(chunk.alpha)[point_of])
+    out.append(col([np.full(p[3].size, p[1], dtype=object) for p in parts]))
+    out.append(col([np.full(p[3].size, p[2], dtype=object) for p in parts]))
+    out.append(np.asarray(chunk.batch.kind, dtype=object)[point_of])
+    out.append(~chunk.renamed[point_of])
+    out.append(col([p[5].real for p in parts]))
+    out.append(col([p[5].imag for p in parts]))
+    for k, *_ in METRIC_COLUMNS:
+        out.append(col([np.asarray(p[4][k], dtype=float)[p[3]] for p in parts]))
+    stab = col([np.asarray(p[4]["stability"])[p[3]] for p in parts]).astype(int)
+    out.append(np.asarray(["stable", "neutral", "UNSTABLE"], dtype=object)[stab + 1])
+    if h is not None:
+        out.append(col([p[6] for p in parts]).astype(int))
+        out.append(np.asarray(h.overall)[point_of])
+    return out
+
+
+def _csv_text(columns) -> str:
+    """CSV lines of the columns: floats in full precision (repr), '' for NaN."""
+    import numpy as np
+
+    texts = []
+    for c in columns:
+        if c.dtype == bool:
+            texts.append(np.where(c, "yes", "no").tolist())
+        elif c.dtype.kind == "f":
+            t = list(map(repr, c.tolist()))
+            if np.isnan(c).any():
+                t = ["" if s == "nan" else s for s in t]
+            texts.append(t)
+        else:
+            texts.append(list(map(str, c.tolist())))
+    if not texts or not texts[0]:
+        return ""
+    return "\n".join(map(",".join, zip(*texts, strict=True))) + "\n"
+
+
+def _rows(columns) -> list[list]:
+    """The columns as rows of plain Python values (for JSON)."""
+    return [list(r) for r in zip(*(c.tolist() for c in columns), strict=True)]
 
 
 # ------------------------------------------------------------------------------------------------
@@ -424,21 +460,6 @@ def _open_output(output: str | None, inputs: tuple):
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
-
-
-def _csv_text(rows) -> str:
-    out = []
-    for row in rows:
-        cells = []
-        for v in row:
-            if isinstance(v, bool):
-                cells.append("yes" if v else "no")
-            elif isinstance(v, float):
-                cells.append(_num(v))
-            else:
-                cells.append(str(v))
-        out.append(",".join(cells))
-    return "\n".join(out) + ("\n" if out else "")
 
 
 def _json_value(v):
@@ -628,11 +649,11 @@ def sweep(
                     summary.add(chunk)
                     if sampler:
                         sampler.add(chunk)
-                    rows = _chunk_records(chunk, plan, cols)
+                    columns = _chunk_columns(chunk, plan, cols)
                     if fmt == "csv":
-                        fh.write(_csv_text(rows))
+                        fh.write(_csv_text(columns))
                     else:
-                        for rec in _json_points(rows, header, len(cols.param)):
+                        for rec in _json_points(_rows(columns), header, len(cols.param)):
                             fh.write(("" if first else ",\n") + json.dumps(rec, ensure_ascii=False))
                             first = False
                 if fmt == "json":
