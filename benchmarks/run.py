@@ -1,0 +1,379 @@
+"""Benchmarks of flightmech against python-control and against bare floors (not a test).
+
+Run from the repository root::
+
+    python benchmarks/run.py            # all five, medians of --repeat runs
+    python benchmarks/run.py --quick    # fewer repeats, smaller control loop
+
+Prints, measured side by side on this machine, the medians of several runs of:
+
+1. ``fm modes mirage.yaml`` wall time against the floor ``python -c "import numpy, yaml, typer"``
+   (target <= 1.5x). Both run as fresh processes with byte-code caching on (as for an installed
+   package; a ``PYTHONDONTWRITEBYTECODE`` in the environment is dropped for them, the cache goes
+   to a temporary folder), after one warm-up run.
+2. The same analysis of the Mirage with python-control (``ss`` + ``damp``): a fresh process that
+   loads the file, builds the state space and prints ``damp``, against ``fm modes`` (target
+   >= 5x faster); and in-process, one ``analyse_modes`` against one ``ss`` + ``damp``.
+3. A 10^5-point load-factor sweep (``plan_sweep`` + ``sweep``: trim, derivatives, matrices,
+   eigenvalues, names, figures, Levels, tracking) per point against a python-control loop
+   (``ss`` + ``damp`` per point, timed on a subset and scaled) (target >= 10x faster and < 1 s
+   in all) and against a bare batched ``numpy.linalg.eigvals`` of the same matrices (target
+   within 3x).
+4. A step response of all eight channels on 10^4 samples: ``flightmech.response.step_response``
+   (with ``transfer_functions``) against ``control.step_response`` (target >= 20x faster).
+5. The peak memory (max RSS) and wall time of ``fm sweep mirage.yaml -n -1:6:1000000 --format
+   csv`` writing to a temporary file (target < 1 GB).
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import io
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+PY = sys.executable
+
+
+def _env(cache: str) -> dict:
+    env = dict(os.environ)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    env["PYTHONPYCACHEPREFIX"] = cache
+    return env
+
+
+def _wall(cmd: list[str], env: dict, repeat: int) -> float:
+    """Median wall time of a fresh process [s] (after one warm-up run)."""
+    subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def _walls(cmds: dict[str, list[str]], env: dict, repeat: int) -> dict[str, float]:
+    """Median wall times of several commands, run interleaved (so drifts hit all alike)."""
+    for cmd in cmds.values():
+        subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
+    times: dict[str, list[float]] = {k: [] for k in cmds}
+    for _ in range(repeat):
+        for k, cmd in cmds.items():
+            t = time.perf_counter()
+            subprocess.run(cmd, env=env, check=True, stdout=subprocess.DEVNULL, cwd=ROOT)
+            times[k].append(time.perf_counter() - t)
+    return {k: statistics.median(v) for k, v in times.items()}
+
+
+def _timeit(fn, repeat: int) -> float:
+    """Median in-process time of ``fn()`` [s]."""
+    fn()
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def _row(label: str, ours: float, theirs: float, unit: str, target: str, ok: bool) -> str:
+    ratio = theirs / ours if ours > 0 else float("inf")
+    flag = "met" if ok else "MISSED"
+    return (
+        f"  {label:<44} {ours:>12.4g} {theirs:>12.4g} {unit:<5} {ratio:>8.2f}x  {target:<22} {flag}"
+    )
+
+
+def _head(title: str, a: str, b: str) -> None:
+    print(f"\n{title}")
+    print(f"  {'':<44} {a:>12} {b:>12} {'unit':<5} {'ratio':>9}  {'target':<22}")
+
+
+CONTROL_SCRIPT = """
+import sys
+import control
+from flightmech.loader import load_aircraft
+from flightmech.derivatives import lateral_derivatives
+import numpy as np
+ac = load_aircraft("mirage.yaml").aircraft
+d, _ = lateral_derivatives(ac)
+sys_ = control.ss(d.state_matrix(), d.input_matrix(), np.eye(4), np.zeros((4, 2)))
+control.damp(sys_)
+"""
+
+
+def bench_startup(env: dict, repeat: int) -> dict:
+    """1. and 2. (wall): fm modes against the floor and against a python-control script."""
+    cmds = {
+        "floor": [PY, "-c", "import numpy, yaml, typer"],
+        "fm": [PY, "-m", "flightmech_cli", "modes", "mirage.yaml"],
+        "help": [PY, "-m", "flightmech_cli", "--help"],
+    }
+    try:
+        import control  # noqa: F401
+
+        cmds["control"] = [PY, "-c", CONTROL_SCRIPT]
+    except ImportError:
+        pass
+    return _walls(cmds, env, repeat)
+
+
+def bench_single(repeat: int) -> tuple[float, float | None]:
+    """2. (in process): one analyse_modes against one ss + damp, same derivatives."""
+    import numpy as np
+
+    from flightmech.derivatives import lateral_derivatives
+    from flightmech.loader import load_aircraft
+    from flightmech.modes import analyse_modes
+
+    ac = load_aircraft("mirage.yaml").aircraft
+    d, _ = lateral_derivatives(ac)
+    ours = _timeit(lambda: analyse_modes(d, aircraft_class="IV", category="A"), repeat * 20)
+    try:
+        import control
+    except ImportError:
+        return ours, None
+    A, B = d.state_matrix(), d.input_matrix()
+    C, D = np.eye(4), np.zeros((4, 2))
+
+    def theirs():
+        with contextlib.redirect_stdout(io.StringIO()):
+            control.damp(control.ss(A, B, C, D), doprint=False)
+
+    return ours, _timeit(theirs, repeat * 20)
+
+
+def bench_sweep(repeat: int, n: int, control_points: int) -> dict:
+    """3. the 10^5-point load-factor sweep, per point, against python-control and eigvals."""
+    import numpy as np
+
+    from flightmech.derivatives import lateral_derivatives
+    from flightmech.loader import load_aircraft
+    from flightmech.sweep import condition_axis, plan_sweep, sweep
+
+    def ours():
+        plan = plan_sweep("mirage.yaml", [condition_axis("load_factor", f"-1:6:{n}")])
+        return sweep(plan)
+
+    t_ours = _timeit(ours, repeat)
+    ac = load_aircraft("mirage.yaml").aircraft
+    loads = np.linspace(-1, 6, n)
+    d, _ = lateral_derivatives(ac, ac.condition.updated(load_factor=loads))
+    A = np.ascontiguousarray(d.state_matrix())
+    t_eig = _timeit(lambda: np.linalg.eigvals(A), repeat)
+    out = {"n": n, "ours": t_ours, "eigvals": t_eig}
+    try:
+        import control
+    except ImportError:
+        return out
+    B = np.broadcast_to(d.input_matrix(), (n, 4, 2))
+    C, D = np.eye(4), np.zeros((4, 2))
+    pick = np.linspace(0, n - 1, control_points).astype(int)
+
+    def theirs():
+        for i in pick:
+            control.damp(control.ss(A[i], B[i], C, D), doprint=False)
+
+    t = _timeit(theirs, max(1, repeat // 2))
+    out["control_per_point"] = t / control_points
+    out["control_points"] = control_points
+    return out
+
+
+def bench_step(repeat: int, samples: int) -> dict:
+    """4. step response of all eight channels on ``samples`` times."""
+    import numpy as np
+
+    from flightmech.derivatives import lateral_derivatives
+    from flightmech.loader import load_aircraft
+
+    ac = load_aircraft("mirage.yaml").aircraft
+    d, _ = lateral_derivatives(ac)
+    t = np.linspace(0.0, 30.0, samples)
+    out: dict = {"samples": samples}
+    try:
+        from flightmech.response import step_response
+        from flightmech.transfer import transfer_functions
+    except ImportError:
+        out["missing"] = "flightmech.response.step_response not found"
+        return out
+    y = step_response(transfer_functions(d), t)
+    out["ours"] = _timeit(lambda: step_response(transfer_functions(d), t), repeat * 5)
+    try:
+        import control
+    except ImportError:
+        return out
+    sys_ = control.ss(d.state_matrix(), d.input_matrix(), np.eye(4), np.zeros((4, 2)))
+    resp = control.step_response(sys_, T=t)
+    out["max_diff"] = float(np.max(np.abs(np.asarray(resp.outputs) - y)))
+    out["theirs"] = _timeit(lambda: control.step_response(sys_, T=t), repeat * 5)
+    return out
+
+
+def bench_memory(env: dict, points: int) -> dict:
+    """5. peak RSS of a streamed sweep written as CSV."""
+    with tempfile.TemporaryDirectory() as tmp:
+        target = Path(tmp) / "sweep.csv"
+        cmd = [PY, "-m", "flightmech_cli", "sweep", "mirage.yaml", "-n", f"-1:6:{points}"]
+        cmd += ["--format", "csv", "--output", str(target)]
+        t = time.perf_counter()
+        proc = subprocess.Popen(cmd, env=env, cwd=ROOT, stdout=subprocess.DEVNULL)
+        _, status, usage = os.wait4(proc.pid, 0)
+        wall = time.perf_counter() - t
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        if proc.returncode != 0:
+            raise SystemExit(f"fm sweep failed with status {proc.returncode}")
+        with open(target, "rb") as fh:
+            rows = sum(1 for _ in fh) - 1
+        size = target.stat().st_size
+    return {
+        "points": points,
+        "rss_mb": usage.ru_maxrss / 1024,
+        "wall": wall,
+        "rows": rows,
+        "bytes": size,
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--repeat", type=int, default=9, help="runs per median (default 9)")
+    ap.add_argument("--quick", action="store_true", help="fewer runs, a smaller control loop")
+    ap.add_argument("--sweep-points", type=int, default=100_000)
+    ap.add_argument("--memory-points", type=int, default=1_000_000)
+    ap.add_argument("--skip-memory", action="store_true")
+    args = ap.parse_args(argv)
+    repeat = 3 if args.quick else args.repeat
+    control_points = 300 if args.quick else 2000
+    os.chdir(ROOT)
+    import numpy as np
+    import typer
+
+    try:
+        import control
+
+        cver = control.__version__
+    except ImportError:
+        cver = "not installed (its columns are skipped)"
+    print(
+        f"flightmech benchmarks: python {sys.version.split()[0]}, numpy {np.__version__}, "
+        f"typer {typer.__version__}, python-control {cver}; {os.cpu_count()} CPUs; medians of "
+        f"{repeat} runs"
+    )
+    with tempfile.TemporaryDirectory() as cache:
+        env = _env(cache)
+        w = bench_startup(env, repeat * 2)
+        _head("1. start-up (fresh process, wall time)", "fm", "floor")
+        r = w["fm"] / w["floor"]
+        print(
+            f"  {'fm modes mirage.yaml vs import numpy, yaml, typer':<44} {w['fm'] * 1e3:>10.1f}ms"
+            f" {w['floor'] * 1e3:>10.1f}ms {'':<5} {r:>8.2f}x  {'<= 1.5x the floor':<22} "
+            f"{'met' if r <= 1.5 else 'MISSED'}"
+        )
+        r = w["help"] / w["floor"]
+        print(
+            f"  {'fm --help vs the same floor':<44} {w['help'] * 1e3:>10.1f}ms"
+            f" {w['floor'] * 1e3:>10.1f}ms {'':<5} {r:>8.2f}x  {'(close to the floor)':<22}"
+        )
+
+        _head("2. the Mirage modes: flightmech vs python-control", "flightmech", "control")
+        if "control" in w:
+            print(
+                _row(
+                    "fresh process: fm modes vs ss+damp script [s]",
+                    w["fm"],
+                    w["control"],
+                    "s",
+                    ">= 5x faster",
+                    w["control"] / w["fm"] >= 5,
+                )
+            )
+        ours1, theirs1 = bench_single(repeat)
+        if theirs1 is not None:
+            print(
+                _row(
+                    "in process: analyse_modes vs ss + damp [s]",
+                    ours1,
+                    theirs1,
+                    "s",
+                    "(for information)",
+                    True,
+                )
+            )
+        else:
+            print(f"  analyse_modes: {ours1 * 1e3:.3f} ms (python-control not installed)")
+
+        s = bench_sweep(repeat, args.sweep_points, control_points)
+        n = s["n"]
+        _head(f"3. {n}-point load-factor sweep", "flightmech", "other")
+        print(
+            _row(
+                "total [s] (target < 1 s)",
+                s["ours"],
+                s["ours"],
+                "s",
+                "< 1 s total",
+                s["ours"] < 1.0,
+            ).replace("    1.00x", "         ")
+        )
+        if "control_per_point" in s:
+            per = s["ours"] / n
+            print(
+                _row(
+                    f"per point vs control loop [s] ({s['control_points']} pts)",
+                    per,
+                    s["control_per_point"],
+                    "s",
+                    ">= 10x faster",
+                    s["control_per_point"] / per >= 10,
+                )
+            )
+        ratio = s["ours"] / s["eigvals"]
+        print(
+            f"  {'vs bare batched numpy eigvals [s]':<44} {s['ours']:>12.4g} {s['eigvals']:>12.4g}"
+            f" {'s':<5} {ratio:>8.2f}x  {'within 3x of eigvals':<22} "
+            f"{'met' if ratio <= 3 else 'MISSED'}  (ratio = ours / eigvals)"
+        )
+
+        st = bench_step(repeat, 10_000)
+        _head("4. step response, 8 channels, 10^4 samples", "flightmech", "control")
+        if "missing" in st:
+            print(f"  {st['missing']}")
+        elif "theirs" in st:
+            print(
+                _row(
+                    "step_response vs control.step_response [s]",
+                    st["ours"],
+                    st["theirs"],
+                    "s",
+                    ">= 20x faster",
+                    st["theirs"] / st["ours"] >= 20,
+                )
+            )
+            print(
+                f"  largest difference between the two: {st['max_diff']:.3g} (rad, rad/s per rad)"
+            )
+        else:
+            print(f"  step_response: {st['ours'] * 1e3:.3f} ms (python-control not installed)")
+
+        if not args.skip_memory:
+            m = bench_memory(env, args.memory_points)
+            print(f"\n5. fm sweep mirage.yaml -n -1:6:{m['points']} --format csv --output FILE")
+            flag = "met" if m["rss_mb"] < 1024 else "MISSED"
+            print(
+                f"  peak RSS {m['rss_mb']:.0f} MB (target < 1024 MB: {flag}); "
+                f"wall {m['wall']:.1f} s; {m['rows']} rows, {m['bytes'] / 1e6:.0f} MB of CSV"
+            )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,394 @@
+"""fm sweep and flightmech.sweep: vectorised sweeps equal the single-point analysis, root tracking,
+--set fields, CSV/JSON/plot output.
+
+Reference values: MODEL.md R7 (Mirage at n = 4 from the R6 data through the q_e terms: +0.01782,
+-1.3340, -0.4900 +- 2.9928i) and R8 (fictitious aircraft at n = 1: -0.02388, -0.5045,
+-0.08465 +- 1.5765i; at n = -1, from the derivatives per erratum 8: -1.02477, -0.047050,
++0.18879 +- 0.75354i). Tolerances: half a unit of the last printed digit.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+
+import numpy as np
+import pytest
+
+from flightmech import sweep as S
+from flightmech.derivatives import lateral_derivatives
+from flightmech.errors import InputError
+from flightmech.loader import load_aircraft
+from flightmech.modes import analyse_modes, analyse_modes_batch
+
+from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
+
+FIGURES = ("sigma", "omega_d", "omega_n", "zeta", "time_constant", "time_to_half")
+FIGURES += ("time_to_double", "period", "cycles", "phi_beta")
+
+# Condition ranges where every bundled aircraft trims (mach2: 65 000 ft needs Mach >~ 1.3).
+RANGES = {
+    AIRBUS: {"load_factor": (-1.0, 3.0), "mach": (0.5, 0.85)},
+    MIRAGE: {"load_factor": (-2.0, 7.0), "mach": (0.5, 1.2)},
+    MACH2: {"load_factor": (-1.0, 2.5), "mach": (1.6, 2.4)},
+}
+FIELDS = {
+    AIRBUS: ("aerodynamics.Cn_beta", 0.8, 2.5),
+    MIRAGE: ("derivatives.n_beta", 2.0, 9.0),
+    MACH2: ("aerodynamics.Cl_p", -0.3, -0.05),
+}
+
+
+def _close(a, b, rel=1e-9, abs_=1e-12) -> bool:
+    a, b = complex(a), complex(b)
+    if not (np.isfinite(a) and np.isfinite(b)):
+        return (a == b) or (np.isnan(a) and np.isnan(b))
+    return abs(a - b) <= abs_ + rel * max(abs(a), abs(b))
+
+
+def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
+    """Point ``flat`` of a sweep equals analyse_modes at the same condition."""
+    d, _ = lateral_derivatives(aircraft, spec)
+    plan = result.sweep
+    single = analyse_modes(d, aircraft_class=plan.aircraft_class, category=plan.category)
+    assert result.kind[flat] == single.pattern.kind
+    keys = {m.key for m in single.modes}
+    for key in S.MODE_KEYS:
+        fig = result.mode(key)
+        assert bool(fig["present"][flat]) == (key in keys), key
+        if key not in keys:
+            continue
+        mode = single.mode(key)
+        assert _close(fig["eigenvalue"][flat], mode.eigenvalue), (key, flat)
+        for f in FIGURES:
+            assert _close(fig[f][flat], getattr(mode, f), rel=1e-8), (key, f, flat)
+        assert (
+            int(fig["stability"][flat])
+            == {"stable": -1, "neutral": 0, "UNSTABLE": 1}[mode.stability]
+        )
+    if single.handling is not None:
+        worse = 4
+        overall = single.handling.level if single.handling.level is not None else worse
+        assert int(result.levels("overall")[flat]) == overall
+
+
+@pytest.mark.parametrize("path", [AIRBUS, MIRAGE, MACH2], ids=lambda p: p.name)
+def test_grid_sweep_equals_single_point_at_random_points(path):
+    """A load factor x Mach grid, randomised, equals fm modes' analysis point by point."""
+    rng = np.random.default_rng(20261214)
+    (n0, n1), (m0, m1) = RANGES[path]["load_factor"], RANGES[path]["mach"]
+    a, b = np.sort(rng.uniform(n0, n1, 2)).tolist()
+    c, d = np.sort(rng.uniform(m0, m1, 2)).tolist()
+    axes = [
+        S.condition_axis("load_factor", f"{a!r}:{b!r}:37"),
+        S.condition_axis("mach", f"{c!r}:{d!r}:11"),
+    ]
+    plan = S.plan_sweep(str(path), axes, chunk=100)  # several chunks, rows split across them
+    result = S.sweep(plan)
+    assert result.kind.size == 37 * 11 and len(result.chunks) > 1
+    ac = load_aircraft(path).aircraft
+    for flat in rng.choice(plan.size, 12, replace=False):
+        i, j = np.unravel_index(flat, plan.shape)
+        spec = ac.condition.updated(
+            load_factor=float(axes[0].values[i]), mach=float(axes[1].values[j])
+        )
+        _same_as_single(result, int(flat), ac, spec)
+
+
+@pytest.mark.parametrize("path", [AIRBUS, MIRAGE, MACH2], ids=lambda p: p.name)
+def test_field_sweep_equals_the_file_rebuilt_at_each_value(path):
+    """--set PATH=a:b:k equals loading the file with the field replaced, at random values."""
+    rng = np.random.default_rng(7)
+    name, lo, hi = FIELDS[path]
+    axes = [S.field_axis(name, f"{lo}:{hi}:23"), S.condition_axis("load_factor", "-0.5:2.5:5")]
+    plan = S.plan_sweep(str(path), axes)
+    assert plan.fields.methods == ("interpolated",)
+    result = S.sweep(plan)
+    for flat in rng.choice(plan.size, 8, replace=False):
+        i, j = np.unravel_index(flat, plan.shape)
+        ac = load_aircraft(path, overrides={name: axes[0].texts[i]}).aircraft
+        spec = ac.condition.updated(load_factor=float(axes[1].values[j]))
+        _same_as_single(result, int(flat), ac, spec)
+
+
+def test_non_affine_field_is_rebuilt_per_value():
+    """lift.alpha_1g enters the fitted lift slope as 1/(alpha_1g - alpha_0): not affine."""
+    axis = S.field_axis("lift.alpha_1g", "3:5:5")
+    table = S.field_table(str(MIRAGE), [axis])
+    assert table.methods == ("rebuilt",)
+    for k, text in enumerate(axis.texts):
+        ac = load_aircraft(MIRAGE, overrides={"lift.alpha_1g": text}).aircraft
+        assert table.varying[("lift", "CL_alpha")][k] == ac.lift.CL_alpha
+
+
+def test_interpolated_fields_are_exact():
+    """Affine fields interpolated from two loads equal the loader's own model to rounding."""
+    axis = S.field_axis("derivatives.l_beta", "-15:-10:11")
+    table = S.field_table(str(MIRAGE), [axis])
+    assert table.methods == ("interpolated",)
+    assert set(table.varying) == {("aero", "Cl_beta"), ("aero", "Cn_beta")}
+    for k in (3, 7):
+        ac = load_aircraft(MIRAGE, overrides={"derivatives.l_beta": axis.texts[k]}).aircraft
+        for key in ("Cl_beta", "Cn_beta"):
+            assert table.varying[("aero", key)][k] == pytest.approx(
+                getattr(ac.aero, key), rel=1e-13
+            )
+
+
+def test_r7_and_r8_through_a_load_factor_sweep():
+    """MODEL.md R7 (Mirage n = 4 from R6) and R8 (n = 1 and n = -1) from sweeps."""
+    r = S.sweep(S.plan_sweep(str(MIRAGE), [S.condition_axis("load_factor", "1:4:7")]))
+    k = 6  # n = 4
+    assert r.mode("spiral")["eigenvalue"][k].real == pytest.approx(0.01782, abs=5e-6)
+    assert r.mode("roll")["eigenvalue"][k].real == pytest.approx(-1.3340, abs=5e-5)
+    dr = r.mode("dutch_roll")["eigenvalue"][k]
+    assert dr.real == pytest.approx(-0.4900, abs=5e-5)
+    assert dr.imag == pytest.approx(2.9928, abs=5e-5)
+    r = S.sweep(S.plan_sweep(str(MACH2), [S.condition_axis("load_factor", "-1:1:3")]))
+    expect = {
+        2: (-0.02388, -0.5045, complex(-0.08465, 1.5765)),  # n = 1
+        0: (-0.047050, -1.02477, complex(0.18879, 0.75354)),  # n = -1, erratum 8
+    }
+    for k, (spiral, roll, dutch) in expect.items():
+        assert r.mode("spiral")["eigenvalue"][k].real == pytest.approx(spiral, abs=5e-6)
+        assert r.mode("roll")["eigenvalue"][k].real == pytest.approx(roll, abs=5e-5)
+        got = r.mode("dutch_roll")["eigenvalue"][k]
+        # MODEL.md's n = -1 roots come from the printed 4-5 digit derivative list, these from the
+        # raw data: u agrees to 1e-5 (0.188783 against 0.18879)
+        assert got.real == pytest.approx(dutch.real, abs=1e-5)
+        assert got.imag == pytest.approx(dutch.imag, abs=5e-5)
+    assert r.mode("dutch_roll")["stability"][0] == 1  # divergent dutch roll at n = -1
+
+
+# ------------------------------------------------------------------------------------------------
+# Tracking
+# ------------------------------------------------------------------------------------------------
+
+
+def test_track_roots_follows_two_real_roots_through_a_crossing():
+    """Synthetic: a root moving through a fixed one, shuffled at every point."""
+    rng = np.random.default_rng(1)
+    t = np.linspace(-1.0, 1.0, 41)
+    truth = np.stack(
+        [t * 0.5, np.full_like(t, 0.01), -0.4 + 2j + 0 * t, -0.4 - 2j + 0 * t], axis=1
+    ).astype(complex)
+    shuffle = np.array([rng.permutation(4) for _ in t])
+    raw = np.take_along_axis(truth, shuffle, axis=1)
+    idx = S.track_roots(raw)
+    tracked = np.take_along_axis(raw, idx, axis=1)
+    for k in range(4):  # each track is one true root all along
+        j = int(np.argmin(np.abs(truth[0] - tracked[0, k])))
+        assert np.allclose(tracked[:, k], truth[:, j], rtol=0, atol=1e-15), k
+
+
+def test_mode_names_do_not_jump_where_the_roll_root_crosses_the_spiral(tmp_path):
+    """With l_beta = l_r = 0 the roll root is exactly l_p (p is decoupled); sweeping l_p through
+    the spiral root, the classifier alone (nearest zero = spiral) swaps the names there; the
+    tracked sweep keeps "roll" on s = l_p at every point."""
+    text = MIRAGE.read_text()
+    text = text.replace("l_beta: -12.988 1/s^2", "l_beta: 0 1/s^2")
+    text = text.replace("l_r: 0.24042 1/s", "l_r: 0 1/s")
+    path = tmp_path / "decoupled.yaml"
+    path.write_text(text)
+    axis = S.field_axis("derivatives.l_p", "-0.05:0.05:101")
+    plan = S.plan_sweep(str(path), [axis], chunk=16)  # the crossing spans chunk boundaries
+    r = S.sweep(plan)
+    roll = r.mode("roll")["eigenvalue"]
+    spiral = r.mode("spiral")["eigenvalue"]
+    assert np.allclose(roll.real, axis.values, rtol=0, atol=1e-12)
+    assert np.ptp(spiral.real) < 1e-12  # the spiral root does not depend on l_p
+    assert not r.concat("renamed").any()
+    # the untracked classifier does swap them around the crossing
+    swapped = 0
+    for k, text_k in enumerate(axis.texts):
+        ac = load_aircraft(path, overrides={"derivatives.l_p": text_k}).aircraft
+        d, _ = lateral_derivatives(ac)
+        b = analyse_modes_batch(d)
+        if abs(b.mode("roll")["eigenvalue"][0].real - axis.values[k]) > 1e-9:
+            swapped += 1
+    assert swapped >= 2
+
+
+def test_chunking_does_not_change_the_result():
+    axes = [S.condition_axis("load_factor", "-1:6:300")]
+    a = S.sweep(S.plan_sweep(str(MIRAGE), axes))
+    b = S.sweep(S.plan_sweep(str(MIRAGE), axes, chunk=7))
+    assert len(b.chunks) == math.ceil(300 / 7)
+    for key in ("spiral", "roll", "dutch_roll"):
+        assert np.allclose(a.mode(key)["eigenvalue"], b.mode(key)["eigenvalue"], rtol=1e-13)
+
+
+# ------------------------------------------------------------------------------------------------
+# Parameters
+# ------------------------------------------------------------------------------------------------
+
+
+def test_ranges_with_units():
+    ax = S.condition_axis("altitude", "0:40000ft:5")
+    assert ax.values[-1] == pytest.approx(40000 * 0.3048) and ax.values[0] == 0
+    ax = S.condition_axis("speed", "200kt:300kt:3")
+    assert ax.values[1] == pytest.approx(250 * 1852 / 3600)
+    ax = S.condition_axis("speed", "0.6Mach:0.9Mach:4")
+    assert ax.name == "mach" and ax.values[-1] == pytest.approx(0.9)
+    ax = S.condition_axis("altitude", "FL100:FL300:3")
+    assert ax.values[1] == pytest.approx(20000 * 0.3048)
+    ax = S.field_axis("mass.Ix", "8000:10000kg*m^2:3")
+    assert ax.texts == ("8000.0 kg*m^2", "9000.0 kg*m^2", "10000.0 kg*m^2")
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (("-n", "1:2"), "invalid range"),
+        (("-n", "1:2:x"), "invalid count"),
+        (("-n", "1:2:0"), "invalid count"),
+        (("--altitude", "0:40000fet:3"), 'unknown unit "fet"'),
+        (("-n", "2"), "nothing to sweep"),
+        (("-n", "1:2:3", "--mach", "0.5:0.8:3", "--altitude", "0:9000:3"), "at most 2"),
+        (("--set", "derivatives.l_p"), "expected PATH=VALUE"),
+    ],
+)
+def test_bad_parameters_exit_2(args, message):
+    r = run_fm("sweep", "mirage.yaml", *args)
+    assert r.code == 2, r.err
+    assert message in r.err and "Traceback" not in r.err
+
+
+def test_set_unknown_path_gives_did_you_mean():
+    r = run_fm("sweep", "mirage.yaml", "-n", "1:2:3", "--set", "derivatives.l_bta=-12")
+    assert r.code == 2
+    assert '"derivatives.l_bta"' in r.err and 'did you mean "derivatives.l_beta"?' in r.err
+    r = run_fm("sweep", "airbus.yaml", "--set", "lateral.Cn_beta=0.05:0.2:31")
+    assert r.code == 2
+    assert 'did you mean "aerodynamics.Cn_beta"?' in r.err
+    with pytest.raises(InputError, match="did you mean"):
+        S.plan_sweep(str(AIRBUS), [S.field_axis("aerodynamics.Cnbeta", "1:2:3")])
+
+
+# ------------------------------------------------------------------------------------------------
+# Output
+# ------------------------------------------------------------------------------------------------
+
+CSV_COLUMNS = [
+    "point",
+    "n",
+    "alpha_e_deg",
+    "mode",
+    "name",
+    "pattern",
+    "tracked",
+    "eigenvalue_re_1_s",
+    "eigenvalue_im_1_s",
+    "sigma_1_s",
+    "omega_d_rad_s",
+    "omega_n_rad_s",
+    "zeta",
+    "tau_s",
+    "t_half_s",
+    "t_double_s",
+    "period_s",
+    "cycles",
+    "phi_beta",
+    "stability",
+    "level",
+    "level_overall",
+]
+
+
+def test_csv_one_row_per_point_and_mode():
+    r = run_fm("sweep", "mirage.yaml", "--load-factor", "-1:6:71", "--format", "csv")
+    assert r.code == 0, r.err
+    rows = list(csv.DictReader(io.StringIO(r.out)))
+    assert list(rows[0]) == CSV_COLUMNS
+    assert len(rows) == 71 * 3
+    assert [row["mode"] for row in rows[:3]] == ["spiral", "roll", "dutch_roll"]
+    assert {int(row["point"]) for row in rows} == set(range(1, 72))
+    assert float(rows[-1]["n"]) == 6.0
+    n4 = [row for row in rows if float(row["n"]) == pytest.approx(4.0)]
+    assert float(n4[0]["sigma_1_s"]) == pytest.approx(0.01782, abs=5e-6)  # R7 spiral
+    assert n4[0]["stability"] == "UNSTABLE" and n4[0]["t_half_s"] == "inf"
+
+
+def test_csv_equals_fm_modes_at_a_point():
+    sw = run_fm("sweep", "mirage.yaml", "-n", "1:4:4", "--format", "csv")
+    rows = [row for row in csv.DictReader(io.StringIO(sw.out)) if row["n"] == "2.0"]
+    md = run_fm("modes", "mirage.yaml", "-n", "2", "--format", "csv")
+    single = list(csv.DictReader(io.StringIO(md.out)))
+    assert [row["mode"] for row in rows] == [row["mode"] for row in single]
+    for a, b in zip(rows, single, strict=True):
+        for col in ("eigenvalue_re_1_s", "eigenvalue_im_1_s", "zeta", "t_half_s", "phi_beta"):
+            if b[col] in ("", "inf"):
+                assert a[col] == b[col]
+            else:
+                assert float(a[col]) == pytest.approx(float(b[col]), rel=1e-9), col
+
+
+def test_grid_csv_with_set_and_units():
+    r = run_fm(
+        "sweep",
+        "airbus.yaml",
+        "--set",
+        "aerodynamics.Cn_beta=1:2:4",
+        "--altitude",
+        "5000ft:35000ft:3",
+        "-f",
+        "csv",
+    )
+    assert r.code == 0, r.err
+    rows = list(csv.DictReader(io.StringIO(r.out)))
+    assert len(rows) == 4 * 3 * 3
+    assert "aerodynamics.Cn_beta" in rows[0] and "altitude_m" in rows[0]
+    assert float(rows[-1]["altitude_m"]) == pytest.approx(35000 * 0.3048)
+
+
+def test_json_one_record_per_point():
+    r = run_fm("sweep", "mach2.yaml", "-n", "-1:1:5", "--format", "json")
+    assert r.code == 0, r.err
+    data = json.loads(r.out)
+    assert len(data["points"]) == 5
+    assert data["parameters"][0]["name"] == "load_factor"
+    p0 = data["points"][0]
+    assert set(p0["modes"]) == {"spiral", "roll", "dutch_roll"}
+    assert p0["modes"]["dutch_roll"]["stability"] == "UNSTABLE"
+    assert data["units"]["sigma_1_s"] == "1/s"
+    assert data["summary"]["modes"]["dutch_roll"]["stability_changes"]
+
+
+def test_table_summary_and_output_file(tmp_path):
+    r = run_fm("sweep", "mirage.yaml", "-n", "-1:6:71")
+    assert r.code == 0, r.err
+    assert "Modes over the sweep" in r.out and "spiral: stable -> UNSTABLE between n = 3.1" in r.out
+    assert "every 2-th point shown (of 71)" in r.out
+    out = tmp_path / "s.csv"
+    r = run_fm("sweep", "mirage.yaml", "-n", "0:1:3", "-f", "csv", "-o", str(out))
+    assert r.code == 0 and r.out == "" and len(out.read_text().splitlines()) == 1 + 9
+
+
+@pytest.mark.parametrize("suffix", [".png", ".svg"])
+def test_plot_file_created(tmp_path, suffix):
+    pytest.importorskip("matplotlib")
+    fig = tmp_path / f"sweep{suffix}"
+    r = run_fm("sweep", "mirage.yaml", "-n", "-1:6:31", "--mach", "0.6:0.9:3", "--plot", str(fig))
+    assert r.code == 0, r.err
+    assert fig.stat().st_size > 10_000
+    head = fig.read_bytes()[:8]
+    assert head.startswith(b"\x89PNG") if suffix == ".png" else b"<" in head
+    r = run_fm("sweep", "mirage.yaml", "-n", "-1:6:3", "--plot", str(tmp_path / "x.pdf"))
+    assert r.code == 2 and "png or .svg" in r.err
+
+
+def test_no_progress_bar_when_stderr_is_not_a_terminal(monkeypatch):
+    from flightmech_cli.commands import sweep as cmd
+
+    monkeypatch.setattr(cmd, "PROGRESS_AFTER", 0.0)
+    r = run_fm("sweep", "mirage.yaml", "-n", "-1:6:2000", "-f", "csv")
+    assert r.code == 0 and r.err == ""
+
+
+def test_trim_failure_names_the_sweep_point():
+    """mach2 at 65 000 ft cannot trim at Mach 0.5 (CL ~ 3): exit 1, the point named."""
+    r = run_fm("sweep", "mach2.yaml", "--mach", "0.5:2:4")
+    assert r.code == 1
+    assert "no longitudinal trim" in r.err and "M = 0.5" in r.err
