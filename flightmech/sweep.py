@@ -558,6 +558,8 @@ def field_table(
 
 _PERMS = np.array(list(itertools.permutations(range(4))), dtype=np.intp)
 """The 24 permutations of 4 roots."""
+SPARSE_EVENTS = 64
+"""Up to this many reordering steps per chunk, the permutations are composed step by step."""
 _PERM_FLAT = np.arange(4) * 4 + _PERMS
 """Flat indices into a (4, 4) distance matrix of each permutation's entries."""
 
@@ -593,8 +595,18 @@ def _compose_scan(steps: np.ndarray) -> np.ndarray:
     (Hillis-Steele doubling, log2(L) vectorised rounds).
     """
     shape = steps.shape[:-2]
-    ident = np.broadcast_to(np.arange(4), shape + (1, 4))
-    idx = np.concatenate([ident, steps], axis=-2)
+    ident = np.arange(4)
+    moves = np.any(steps != ident, axis=-1)  # steps that are not the identity
+    if moves.sum() <= SPARSE_EVENTS:
+        # Usually the eigenvalue order barely changes along a sweep: apply the few steps that
+        # reorder the roots to the runs of points after them (a loop over those steps only).
+        lines = steps.reshape(-1, steps.shape[-2], 4)
+        flat_moves = moves.reshape(lines.shape[0], -1)
+        idx = np.broadcast_to(ident, (lines.shape[0], lines.shape[1] + 1, 4)).copy()
+        for line, k in zip(*np.nonzero(flat_moves), strict=True):
+            idx[line, k + 1 :] = lines[line, k][idx[line, k]]
+        return idx.reshape(shape + idx.shape[1:])
+    idx = np.concatenate([np.broadcast_to(ident, shape + (1, 4)), steps], axis=-2)
     length = idx.shape[-2]
     d = 1
     while d < length:
@@ -679,10 +691,14 @@ def _phi_beta_components(A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np
     r = -((e(2, 2) - s) * e(3, 1) - e(3, 2) * e(2, 1))
     phi = -((e(1, 1) - s) * beta + e(1, 2) * p + e(1, 3) * r) / e(1, 0)
     res = (e(0, 0) - s) * phi + e(0, 1) * beta + e(0, 2) * p + e(0, 3) * r
-    size = np.maximum.reduce([np.abs(phi), np.abs(beta), np.abs(p), np.abs(r)])
+
+    def sq(z):
+        return z.real * z.real + z.imag * z.imag
+
+    size2 = sq(phi) + sq(beta) + sq(p) + sq(r)  # |v|^2
     norm_a = np.abs(A).max(axis=(1, 2))[:, None]
     structure = (A[:, 2, 0] == 0) & (A[:, 3, 0] == 0) & (A[:, 1, 0] != 0)
-    ok = (size > 0) & (np.abs(res) <= VECTOR_RTOL * norm_a * np.maximum(size, 1e-300))
+    ok = (size2 > 0) & (sq(res) <= (VECTOR_RTOL * norm_a) ** 2 * size2)
     bad = ~structure | ~np.all(ok, axis=1)
     return np.abs(phi), np.abs(beta), bad
 
