@@ -216,8 +216,8 @@ class SweepAxis:
 
     @property
     def symbol(self) -> str:
-        """Display symbol: n, M, V, H or the field path."""
-        return CONDITION_PARAMETERS[self.name][1] if not self.is_field else self.name
+        """Display symbol: n, M, V, H, or the last part of the field path (``Cn_beta``)."""
+        return CONDITION_PARAMETERS[self.name][1] if not self.is_field else self.name.split(".")[-1]
 
     @property
     def key(self) -> str:

@@ -256,7 +256,7 @@ def _chunk_columns(chunk, plan, cols: _Columns) -> list:
     :meth:`_Columns.header`), sorted by point then mode; built with array operations."""
     import numpy as np
 
-    from flightmech.sweep import LEVEL_OF, MODE_LABELS
+    from flightmech.sweep import LEVEL_OF
 
     m = chunk.size
     h = chunk.handling
@@ -270,7 +270,7 @@ def _chunk_columns(chunk, plan, cols: _Columns) -> list:
         if h is not None:
             lk = LEVEL_OF.get(key)
             level = (getattr(h, lk) if lk else np.zeros(m, dtype=int))[idx]
-        parts.append((rank, key, MODE_LABELS.get(key, MODE_LABELS["root"]), idx, fig, ev, level))
+        parts.append((rank, key, _label(key), idx, fig, ev, level))
     point_of = np.concatenate(pts) if pts else np.zeros(0, dtype=int)
     rank_of = np.concatenate([np.full(p[3].size, p[0]) for p in parts]) if parts else point_of
     order = np.lexsort((rank_of, point_of))
@@ -762,6 +762,15 @@ def _sampled_rows(chunk, plan, stride: int) -> list:
     return out
 
 
+def _label(key: str) -> str:
+    """Display name of a mode key (``root_2`` -> ``root 2 (not named)``)."""
+    from flightmech.sweep import MODE_LABELS
+
+    if key in MODE_LABELS:
+        return MODE_LABELS[key]
+    return key.replace("_", " ") + " (not named)"
+
+
 def _root_text(z: complex) -> str | float:
     """A real root as a number, a pair as ``u±vi`` (4 significant digits)."""
     if z.imag == 0:
@@ -788,13 +797,12 @@ def _emit_table(plan, file, base, summary: _Summary, shown: list, stride: int, o
     header.append(("patterns", ", ".join(f"{k} {v}" for k, v in sorted(s["patterns"].items()))))
     if plan.aircraft_class:
         header.append(("MIL-F-8785C", f"class {plan.aircraft_class}, category {plan.category}"))
-    from flightmech.sweep import MODE_LABELS
 
     rows = []
     mode_notes: list[str] = []
     for key, m in s["modes"].items():
         src = summary.modes[key]
-        label = MODE_LABELS.get(key, MODE_LABELS["root"])
+        label = _label(key)
         oscillates = "period" in src["figs"]
         for f, sym, unit in _Summary.FIGS:
             if f not in src["figs"] or (f in _Summary.OSCILLATORY and not oscillates):
@@ -809,7 +817,7 @@ def _emit_table(plan, file, base, summary: _Summary, shown: list, stride: int, o
         extra = f"{m['unstable_points']} of {m['points']} points unstable"
         if levels:
             extra += "; Level " + ", ".join(LEVEL_TEXT[x] for x in levels)
-        mode_notes.append(f"{MODE_LABELS.get(key, MODE_LABELS['root'])}: {extra}")
+        mode_notes.append(f"{_label(key)}: {extra}")
     summary_cols = [
         Column("mode"),
         Column("quantity"),
@@ -829,8 +837,7 @@ def _emit_table(plan, file, base, summary: _Summary, shown: list, stride: int, o
     for key, m in s["modes"].items():
         for ch in m["stability_changes"]:
             notes.append(
-                f"{MODE_LABELS.get(key, key)}: {ch['from']} -> {ch['to']} between "
-                f"{ch['between']} and {ch['and']}"
+                f"{_label(key)}: {ch['from']} -> {ch['to']} between {ch['between']} and {ch['and']}"
             )
     if s["renamed_points"]:
         notes.append(
