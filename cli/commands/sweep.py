@@ -783,7 +783,8 @@ def _emit_table(plan, file, base, summary: _Summary, shown: list, stride: int, o
 
     s = summary.as_dict()
     header = [("file", file), *conventions_lines(base)]
-    header.append(("sweep", f"{_axes_text(plan)}: {plan.size} points"))
+    grid = f": {plan.size} points" if len(plan.axes) > 1 else ""
+    header.append(("sweep", _axes_text(plan) + grid))
     for a, method in zip([x for x in plan.axes if x.is_field], plan.fields.methods, strict=True):
         how = (
             "model fields interpolated exactly between two loads (affine in the value)"
