@@ -257,7 +257,8 @@ def atomic_write(path: str | os.PathLike, text: str, *, inputs: tuple = ()) -> N
     of the file it replaces (or the usual ones for a new file), and renamed over ``path`` with
     :func:`os.replace`, which is atomic on POSIX and Windows. If anything fails or the run is
     interrupted before the rename, the temporary file is removed and an existing ``path`` is left
-    as it was. A symbolic link is written through (the link is kept, its target replaced).
+    as it was. A symbolic link is written through (the link is kept, its target replaced). A
+    device or a named pipe (``/dev/null``, ``/dev/stdout``) is written into, never replaced.
 
     Parameters
     ----------
@@ -276,9 +277,25 @@ def atomic_write(path: str | os.PathLike, text: str, *, inputs: tuple = ()) -> N
         be written (the message names ``--output``).
     """
     shown = str(path)
+    if "\0" in shown or not shown.strip():
+        raise InputError(
+            Problem(
+                "not a valid file name (expected a path, got an empty name or a NUL)", "--output"
+            )
+        )
     p = Path(path)
     target = Path(os.path.realpath(p)) if p.is_symlink() else p
     _refuse_inputs(target, inputs, shown)
+    if target.exists() and not target.is_dir() and not target.is_file():
+        # a device or a pipe (/dev/null, /dev/stdout, a FIFO): written into, never replaced
+        try:
+            with open(target, "w", encoding="utf-8", newline="") as fh:
+                fh.write(text)
+        except OSError as exc:
+            raise InputError(
+                Problem(f'cannot write "{shown}" ({exc.strerror or exc})', "--output")
+            ) from None
+        return
     if target.is_dir():
         raise InputError(
             Problem(

@@ -142,7 +142,8 @@ class Node:
             return "nothing (null)"
         if isinstance(self.value, bool):
             return f"boolean {str(self.value).lower()}"
-        return f'"{self.text}"' if isinstance(self.value, str) else str(self.text or self.value)
+        shown = U.display_text(self.text or self.value)
+        return f'"{shown}"' if isinstance(self.value, str) else shown
 
 
 class _Refused(Exception):
@@ -252,7 +253,7 @@ def read_text(path: str | os.PathLike, display: str | None = None) -> str:
         about the file as a whole carry no line (``FILE: what is wrong``); a NUL byte or an invalid
         UTF-8 sequence is located.
     """
-    display = display or str(path)
+    display = _one_line(display or str(path))
     p = Path(path)
     if p.is_dir():
         raise InputError(
@@ -271,6 +272,13 @@ def read_text(path: str | os.PathLike, display: str | None = None) -> str:
         ) from None
     except OSError as exc:
         raise InputError(Problem(f"cannot read the file ({exc.strerror})", file=display)) from None
+    except ValueError:  # a NUL character in the name
+        raise InputError(
+            Problem(
+                "not a valid file name (expected a path, got a name with a NUL character)",
+                file=display,
+            )
+        ) from None
     with contextlib.suppress(OSError):
         _FILES_READ.append(p.resolve())
     if len(data) > MAX_BYTES:
@@ -323,7 +331,21 @@ def parse_yaml(text: str, display: str) -> Node:
     """
     if text.startswith("\ufeff"):
         text = text[1:]
-    loader = _ComposeLoader(text)
+    try:
+        loader = _ComposeLoader(text)
+    except yaml.reader.ReaderError as exc:  # a control character: refused before parsing
+        pos = max(0, min(exc.position, len(text)))
+        line = text.count("\n", 0, pos) + 1
+        col = pos - (text.rfind("\n", 0, pos) + 1) + 1
+        raise InputError(
+            Problem(
+                f"not YAML text (expected printable characters, got the control character "
+                f"U+{exc.character:04X})",
+                file=display,
+                line=line,
+                column=col,
+            )
+        ) from None
     try:
         root = loader.get_single_node()
     except _Refused as exc:
@@ -370,6 +392,11 @@ def _yaml_message(exc: yaml.MarkedYAMLError) -> str:
     return f"{head}: {problem} (expected valid YAML)"
 
 
+def _one_line(text: str) -> str:
+    """A message or path on one line (control characters escaped), whatever the file held."""
+    return U.display_text(text, limit=10_000)
+
+
 _SCALARS = yaml.SafeLoader("")
 
 
@@ -393,12 +420,13 @@ def _convert(node, display: str, problems: list[Problem], path: str) -> Node:
                 )
                 continue
             key = str(knode.value)
-            sub = f"{path}.{key}" if path else key
+            shown = U.display_text(key)
+            sub = f"{path}.{shown}" if path else shown
             if key in keys:
                 fl, _fc = keys[key]
                 problems.append(
                     Problem(
-                        f'duplicate key "{key}" (expected each key once, got it at line {fl} '
+                        f'duplicate key "{shown}" (expected each key once, got it at line {fl} '
                         f"and line {kl})",
                         sub,
                         display,
@@ -496,7 +524,7 @@ class _Reader:
     def error(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
         line, col = self._loc(at)
         self.failed.add(path)
-        self.errors.append(Problem(message, path, self.file, line, col))
+        self.errors.append(Problem(_one_line(message), _one_line(path), self.file, line, col))
 
     def blocked(self, path: str) -> bool:
         """True when ``path`` or a section above it was already reported (or suggested by a
@@ -581,9 +609,10 @@ class _Reader:
             else:
                 extra = f": {', '.join(allowed)}"
             where = f"a key of {path}" if path else "a top-level key"
+            shown = U.display_text(key)
             self.error(
-                f'unknown key "{key}" (expected {where}{extra})',
-                f"{path}.{key}" if path else key,
+                f'unknown key "{shown}" (expected {where}{extra})',
+                f"{path}.{shown}" if path else shown,
                 (line, col),
             )
 
@@ -1397,7 +1426,8 @@ def _handling(r: _Reader, root: Node) -> HandlingSpec:
             choices = hq.AIRCRAFT_CLASSES if key == "class" else hq.CATEGORIES
             what = "MIL-F-8785C class" if key == "class" else "MIL-F-8785C flight phase category"
             r.error(
-                f'not a valid {what} (expected one of {", ".join(choices)}, got "{t}"{extra})',
+                f"not a valid {what} (expected one of {', '.join(choices)}, "
+                f'got "{U.display_text(t)}"{extra})',
                 f"handling.{key}",
                 r.where[f"handling.{key}"],
             )
@@ -1573,7 +1603,7 @@ def load_aircraft(
     path: str | os.PathLike, *, overrides: dict[str, str | float] | None = None
 ) -> Loaded:
     """Load an aircraft file (a bare name not found resolves to the bundled files)."""
-    display = str(path)
+    display = _one_line(str(path))
     real = resolve_path(path)
     return load_text(read_text(real, display), display, overrides=overrides)
 
@@ -1593,7 +1623,7 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
     InputError
         With every problem of the file, located.
     """
-    display = str(path)
+    display = _one_line(str(path))
     root = parse_yaml(read_text(path, display), display)
     r = _Reader(display)
     r.root_at = (root.line, root.column)

@@ -332,6 +332,18 @@ def _fail(message: str) -> UnitError:
     return UnitError(Problem(message))
 
 
+_ESCAPES = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}
+
+
+def display_text(text: object, limit: int = 40) -> str:
+    """Text as quoted in a message: on one line (control characters escaped as ``\\n``,
+    ``\\x1f``), cut to ``limit`` characters with an ellipsis."""
+    out = "".join(
+        ch if ch.isprintable() else _ESCAPES.get(ch, f"\\x{ord(ch):02x}") for ch in str(text)
+    )
+    return out if len(out) <= limit else out[: limit - 1] + "…"
+
+
 def _as_tuple(expected: Dimension | tuple[Dimension, ...]) -> tuple[Dimension, ...]:
     if isinstance(expected, Dimension):
         return (expected,)
@@ -385,7 +397,7 @@ def _unknown(
     hint = _suggest(word, pool)
     if hint:
         what += ", did you mean " + " or ".join(f'"{h}"' for h in hint) + "?"
-    return _fail(f'unknown unit "{word}" ({what})')
+    return _fail(f'unknown unit "{display_text(word)}" ({what})')
 
 
 def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[float, Dimension]:
@@ -410,7 +422,7 @@ def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[floa
     while pos < len(body):
         match = _TOKEN_RE.match(body, pos)
         if match is None:
-            raise _fail(f'invalid unit "{text}" ({_GRAMMAR_HINT})')
+            raise _fail(f'invalid unit "{display_text(text)}" ({_GRAMMAR_HINT})')
         kind = match.lastgroup if match.lastgroup != "exp" else "pow"
         tokens.append((kind, match.group("exp") if kind == "pow" else match.group(kind)))
         pos = match.end()
@@ -431,7 +443,7 @@ def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[floa
     sign, i = 1, 0
     while True:
         if i >= len(cleaned) or cleaned[i][0] != "name":
-            raise _fail(f'invalid unit "{text}" ({_GRAMMAR_HINT})')
+            raise _fail(f'invalid unit "{display_text(text)}" ({_GRAMMAR_HINT})')
         name, power = cleaned[i][1], 1
         i += 1
         if i < len(cleaned) and cleaned[i][0] == "pow":
@@ -444,12 +456,15 @@ def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[floa
         if i == len(cleaned):
             break
         if cleaned[i][0] not in ("mul", "div"):
-            raise _fail(f'invalid unit "{text}" ({_GRAMMAR_HINT})')
+            raise _fail(f'invalid unit "{display_text(text)}" ({_GRAMMAR_HINT})')
         sign = -1 if cleaned[i][0] == "div" else 1
         i += 1
 
     if any(name.lower() == "mach" for name, _ in factors):
-        raise _fail(f'Mach combined with other units (expected "NUMBER Mach" alone, got "{text}")')
+        raise _fail(
+            'Mach combined with other units (expected "NUMBER Mach" alone, '
+            f'got "{display_text(text)}")'
+        )
     factor, dimension = 1.0, DIMENSIONLESS
     for name, power in factors:
         if name not in _UNITS:
@@ -529,7 +544,7 @@ def _describe_value(value: object) -> str:
     if isinstance(value, dict):
         return "a mapping"
     if isinstance(value, str):
-        return f'"{value}"'
+        return f'"{display_text(value)}"'
     return type(value).__name__
 
 
@@ -594,7 +609,7 @@ def parse_quantity(
         if not re.fullmatch(r"\d+", digits):
             raise _fail(
                 'invalid flight level (expected "FL" and a whole number of hundreds of feet '
-                f'such as "FL300", got "{text}")'
+                f'such as "FL300", got "{display_text(text)}")'
             )
         quantity = Quantity(int(digits) * 100 * _FT, LENGTH, text, "FL")
         _check(quantity, dims)
@@ -603,12 +618,16 @@ def parse_quantity(
     match = _NUMBER_RE.fullmatch(value)
     if match is None:
         if _NONFINITE_RE.fullmatch(value):
-            raise _fail(f'not a finite number (expected a finite number, got "{text}")')
-        raise _fail(f'not a number (expected a number or "NUMBER UNIT" string, got "{text}")')
+            raise _fail(
+                f'not a finite number (expected a finite number, got "{display_text(text)}")'
+            )
+        raise _fail(
+            f'not a number (expected a number or "NUMBER UNIT" string, got "{display_text(text)}")'
+        )
     number_text, unit = match.group(1), match.group(2)
     number = float(number_text)
     if not math.isfinite(number):  # e.g. "1e999"
-        raise _fail(f'not a finite number (expected a finite number, got "{text}")')
+        raise _fail(f'not a finite number (expected a finite number, got "{display_text(text)}")')
     if not unit:
         return _bare(number, text, dims, default_unit)
     factor, dimension = _parse_unit(unit, dims)
@@ -637,7 +656,7 @@ def _check(quantity: Quantity, dims: tuple[Dimension, ...]) -> None:
     if quantity.dimension not in dims:
         raise _fail(
             f"wrong dimension (expected {_describe_expected(dims)}, "
-            f'got {quantity.dimension} from "{quantity.text}")'
+            f'got {quantity.dimension} from "{display_text(quantity.text)}")'
         )
 
 

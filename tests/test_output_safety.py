@@ -207,6 +207,23 @@ def test_permissions_of_new_and_replaced_files(tmp_path):
     assert stat.S_IMODE(old.stat().st_mode) == 0o640
 
 
+def test_output_to_a_named_pipe_writes_into_it(tmp_path):
+    """A FIFO (like /dev/null or /dev/stdout) is written into, not replaced by a file."""
+    import threading
+
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    got = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_text()))
+    reader.start()
+    r = run_fm("derivatives", "airbus.yaml", "-f", "csv", "-o", str(fifo))
+    reader.join(timeout=30)
+    assert r.code == 0, r.err
+    assert stat.S_ISFIFO(fifo.stat().st_mode)
+    assert got and got[0].startswith("altitude_m,")
+    assert leftovers(tmp_path) == []
+
+
 def test_symlinked_output_is_written_through(tmp_path):
     real = tmp_path / "real.csv"
     real.write_text(OLD)
