@@ -84,9 +84,9 @@ def _timeit(fn, repeat: int) -> float:
     return statistics.median(times)
 
 
-def _row(label: str, ours: float, theirs: float, unit: str, target: str, ok: bool) -> str:
+def _row(label: str, ours: float, theirs: float, unit: str, target: str, ok: bool | None) -> str:
     ratio = theirs / ours if ours > 0 else float("inf")
-    flag = "met" if ok else "MISSED"
+    flag = "" if ok is None else ("met" if ok else "MISSED")
     return (
         f"  {label:<44} {ours:>12.4g} {theirs:>12.4g} {unit:<5} {ratio:>8.2f}x  {target:<22} {flag}"
     )
@@ -305,7 +305,7 @@ def main(argv: list[str] | None = None) -> int:
                     theirs1,
                     "s",
                     "(for information)",
-                    True,
+                    None,
                 )
             )
         else:
