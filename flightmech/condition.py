@@ -224,7 +224,7 @@ def trim(
     """
     q = np.asarray(dynamic_pressure, dtype=float)
     n = np.asarray(load_factor, dtype=float)
-    if lift.CL_alpha == 0:
+    if np.any(np.asarray(lift.CL_alpha) == 0):
         raise TrimError("no trim: the lift-curve slope CL_alpha is zero")
     cl_needed = n * mass * g / (q * area)  # note 001: L = n m g
     alpha = (cl_needed - lift.CL0) / lift.CL_alpha
