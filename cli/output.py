@@ -152,36 +152,83 @@ def render_csv(report: Report) -> str:
     return buf.getvalue()
 
 
-def render_table(report: Report, *, width: int | None = None) -> str:
-    """The report as rich tables (plain text when not a terminal)."""
-    from rich import box
-    from rich.console import Console
-    from rich.markup import escape
-    from rich.table import Table as RichTable
+def _wrap(text: str, width: int, indent: str = "") -> list[str]:
+    """Wrap one line of prose at ``width``, continuation lines indented like the first."""
+    import textwrap
 
-    buf = io.StringIO()
-    console = Console(
-        file=buf, width=width or 110, force_terminal=False, color_system=None, soft_wrap=False
-    )
-    console.print(f"[bold]{escape(report.title)}[/bold]")
+    lead = indent + " " * (len(text) - len(text.lstrip(" ")))
+    return textwrap.wrap(
+        text.strip(), width=width, initial_indent=lead, subsequent_indent=lead + "  "
+    ) or [""]
+
+
+def _cell_lines(text: str, width: int) -> list[str]:
+    import textwrap
+
+    if len(text) <= width:
+        return [text]
+    return textwrap.wrap(text, width=width, break_long_words=True) or [""]
+
+
+def _render_one(t: Table, width: int) -> list[str]:
+    heads = [c.heading for c in t.columns]
+    body = [
+        [fmt_number(v, c.digits) for c, v in zip(t.columns, row, strict=False)] for row in t.rows
+    ]
+    widths = [max([len(h)] + [len(r[i]) for r in body]) for i, h in enumerate(heads)]
+    text_cols = [i for i, c in enumerate(t.columns) if c.name in _TEXT_COLUMNS]
+    gap = 3
+
+    def total() -> int:
+        return sum(widths) + gap * (len(widths) - 1) + 4
+
+    # narrow the widest text columns (wrapping their cells) until the table fits
+    while total() > width and text_cols:
+        i = max(text_cols, key=lambda k: widths[k])
+        floor = max(12, len(heads[i]) if len(heads[i]) < 24 else 12)
+        if widths[i] <= floor:
+            break
+        widths[i] = max(floor, widths[i] - (total() - width))
+
+    def line(cells: list[str]) -> list[str]:
+        split = [_cell_lines(c, widths[i]) for i, c in enumerate(cells)]
+        out = []
+        for k in range(max(len(x) for x in split)):
+            parts = []
+            for i, col in enumerate(t.columns):
+                piece = split[i][k] if k < len(split[i]) else ""
+                left = col.name in _TEXT_COLUMNS
+                parts.append(piece.ljust(widths[i]) if left else piece.rjust(widths[i]))
+            out.append(("  " + (" " * gap).join(parts)).rstrip())
+        return out
+
+    lines = _wrap(t.title, width) + [""]
+    lines += line(heads)
+    lines.append(" " + "━" * (total() - 2))
+    for r in body:
+        lines += line(r)
+    lines.append("")
+    for n in t.notes:
+        lines += _wrap(n, width, "  ")
+    return lines
+
+
+def render_table(report: Report, *, width: int | None = None) -> str:
+    """The report as aligned text tables (title, header row, a heavy rule, rows).
+
+    Numbers are right-aligned with :func:`fmt_number`'s significant digits; text columns wrap so
+    that a table fits ``width`` characters (default 110). Plain text, so it reads the same in a
+    terminal, a file or a pipe (and costs no import of a layout library at start-up).
+    """
+    width = width or 110
+    lines = _wrap(report.title, width)
     for label, text in report.header:
-        console.print(f"  {label}: {text}", highlight=False, markup=False)
+        lines += _wrap(f"{label}: {text}", width, "  ")
     for t in report.tables:
-        rt = RichTable(
-            title=escape(t.title), box=box.SIMPLE_HEAVY, title_justify="left", show_lines=False
-        )
-        for c in t.columns:
-            rt.add_column(escape(c.heading), justify="left" if c.name in _TEXT_COLUMNS else "right")
-        for row in t.rows:
-            rt.add_row(
-                *(escape(fmt_number(v, c.digits)) for c, v in zip(t.columns, row, strict=False))
-            )
-        console.print(rt)
-        for n in t.notes:
-            console.print(f"  {n}", highlight=False, markup=False)
+        lines += _render_one(t, width)
     for n in report.notes:
-        console.print(n, highlight=False, markup=False)
-    return buf.getvalue()
+        lines += _wrap(n, width)
+    return "\n".join(lines) + "\n"
 
 
 _TEXT_COLUMNS = {
