@@ -330,6 +330,10 @@ def atomic_write(path: str | os.PathLike, text: str, *, inputs: tuple = ()) -> N
                 "not a valid file name (expected a path, got an empty name or a NUL)", "--output"
             )
         )
+    if shown.endswith(("/", os.sep)):
+        raise InputError(
+            Problem(f'is a folder path (expected a file path, got "{shown}")', "--output")
+        )
     p = Path(path)
     target = Path(os.path.realpath(p)) if p.is_symlink() else p
     _refuse_inputs(target, inputs, shown)

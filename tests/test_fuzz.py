@@ -358,6 +358,8 @@ CONDITION = {
     "--load-factor": opt("4", "1", "-1", "2.5", edge=("0", "100", "1e6", "-1e6")),
     "--g": opt("9.81", "1.62", edge=("1e-9", "0", "-9.81")),
 }
+OUTPUT = {"--output": opt("out.txt", edge=(".", "no/such/folder/out.txt", "out dir/", ""))}
+"""--output is relative to the scratch folder each run starts in."""
 HANDLING = {
     "--class": opt("I", "II-C", "II-L", "III", "IV", edge=("II", "3", "V")),
     "--category": opt("A", "B", "C", edge=("CR", "D")),
@@ -371,7 +373,7 @@ class Command:
 
     name: str
     args: st.SearchStrategy
-    options: dict[str, Opt] = field(default_factory=dict)
+    options: dict[str, Opt] = field(default_factory=lambda: dict(OUTPUT))
     flags: tuple[str, ...] = ()
     one_of: tuple[str, ...] = ()
     formats: tuple[str, ...] = ("table", "csv", "json")
@@ -396,7 +398,7 @@ SWEEP = {
 }
 
 COMMANDS = [
-    Command("derivatives", AIRCRAFT_FILE, CONDITION),
+    Command("derivatives", AIRCRAFT_FILE, {**CONDITION, **OUTPUT}),
     Command("check", AIRCRAFT_FILES),
     Command("aircraft", NO_FILE),
     Command(
@@ -405,13 +407,14 @@ COMMANDS = [
         {
             **{k: v for k, v in CONDITION.items() if k not in ("--alpha", "--theta")},
             **TURN,
+            **OUTPUT,
             "--model": opt("simplified", "full", "both"),
         },
         flags=("--strict",),
         one_of=tuple(TURN),
     ),
-    Command("modes", AIRCRAFT_FILE, {**CONDITION, **HANDLING}),
-    Command("tf", AIRCRAFT_FILE, CONDITION),
+    Command("modes", AIRCRAFT_FILE, {**CONDITION, **HANDLING, **OUTPUT}),
+    Command("tf", AIRCRAFT_FILE, {**CONDITION, **OUTPUT}),
     Command(
         "response",
         AIRCRAFT_FILE,
@@ -425,11 +428,14 @@ COMMANDS = [
             "--duration": opt("10", "1min", "0.5", edge=("0", "1e9")),
             "--dt": opt("0.05", "0.1s", edge=("0", "-1", "1e-9")),
             "--angles": opt("deg", "rad"),
+            **OUTPUT,
         },
         flags=("--check", "--no-check"),
         one_of=("--input",),
     ),
-    Command("sweep", AIRCRAFT_FILE, {**CONDITION, **HANDLING, **SWEEP}, one_of=tuple(SWEEP)),
+    Command(
+        "sweep", AIRCRAFT_FILE, {**CONDITION, **HANDLING, **SWEEP, **OUTPUT}, one_of=tuple(SWEEP)
+    ),
 ]
 """Subcommands and their options; a command added here (one line) is fuzzed."""
 
@@ -474,14 +480,20 @@ def check_run(args: list[str], fmt: str) -> None:
     if r.code != 0:
         assert r.err.strip(), f"exit {r.code} without a message: {context}"
         return
+    text = r.out
+    if "--output" in args and args[args.index("--output") + 1 :][:1] not in ([], [""]):
+        target = Path(args[args.index("--output") + 1])
+        assert r.out == "", context
+        text = target.read_text(encoding="utf-8")
+        assert not [p.name for p in target.parent.iterdir() if p.name.endswith(".tmp")]
     if fmt == "json":
-        json.loads(r.out, parse_constant=_no_constants)
+        json.loads(text, parse_constant=_no_constants)
     elif fmt == "csv":
-        rows = list(csv.reader(io.StringIO(r.out)))
+        rows = list(csv.reader(io.StringIO(text)))
         assert rows and rows[0], context
         assert all(len(row) == len(rows[0]) for row in rows), context
     else:
-        assert r.out.strip(), context
+        assert text.strip(), context
 
 
 def _no_constants(name: str):
