@@ -1556,8 +1556,19 @@ def load_text(
     r = _Reader(display)
     ac = _build(root, r, display)
     if r.errors or ac is None:
-        raise InputError(_sorted(r.errors) or [Problem("invalid aircraft file", file=display)])
-    return Loaded(ac, tuple(_sorted(r.warnings)))
+        errors = _relabel(r.errors, overrides)
+        raise InputError(_sorted(errors) or [Problem("invalid aircraft file", file=display)])
+    return Loaded(ac, tuple(_sorted(_relabel(r.warnings, overrides))))
+
+
+def _relabel(problems: list[Problem], overrides: dict | None) -> list[Problem]:
+    """A problem of an overridden value is the option's (``--set PATH``), not the file's line."""
+    if not overrides:
+        return problems
+    return [
+        Problem(p.message, f"--set {p.path}", "", 0, 0, p.severity) if p.path in overrides else p
+        for p in problems
+    ]
 
 
 def _sorted(problems: list[Problem]) -> list[Problem]:
