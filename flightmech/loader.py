@@ -765,7 +765,7 @@ def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS)
     if mach is not None:
         vals["mach"] = mach.value
     spd = get("speed", (U.SPEED, U.MACH), positive=True, display_unit="m/s")
-    speed_text = ""
+    speed_text, speed_unit = "", ""
     if spd is not None:
         if spd.dimension == U.MACH:
             if "mach" in vals:
@@ -777,13 +777,13 @@ def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS)
             vals["mach"] = spd.value
         else:
             vals["speed"] = spd.value
-            speed_text = spd.text
+            speed_text, speed_unit = spd.text, spd.unit
     for key, dim, unit in (("density", U.DENSITY, "kg/m^3"), ("speed_of_sound", U.SPEED, "m/s")):
         q = get(key, dim, positive=True, display_unit=unit)
         if q is not None:
             vals[key] = q.value
     if "mach" in vals and "speed" in vals:
-        _mach_speed(r, path, vals, speed_text)
+        _mach_speed(r, path, vals, speed_text, speed_unit)
     for key in ("alpha", "theta"):
         if key in allowed:
             q = get(key, U.ANGLE, default_unit="deg")
@@ -811,7 +811,7 @@ def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS)
     return ConditionSpec(**vals)
 
 
-def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None], text: str) -> None:
+def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None], text: str, unit: str) -> None:
     """Both Mach and speed given: they must agree within the tolerance of the condition module."""
     from .atmosphere import isa
     from .condition import MACH_SPEED_TOLERANCE
@@ -827,7 +827,7 @@ def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None], text: str)
     expected = mach * a
     if abs(speed - expected) > MACH_SPEED_TOLERANCE * expected:
         mach_line = r.where.get(f"{pre}mach", r.where.get(f"{pre}speed"))[0]
-        written = "" if text.strip() == f"{speed:g}" or not text else f' from "{text}"'
+        written = f' from "{U.display_text(text)}"' if unit not in ("", "m/s") else ""
         r.error(
             f"Mach and speed disagree (expected speed = mach * a = {mach:g} * {a:.2f} m/s = "
             f"{expected:.2f} m/s within {MACH_SPEED_TOLERANCE:.1%} of the Mach number at line "

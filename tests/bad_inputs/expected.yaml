@@ -238,7 +238,7 @@ several_problems_derivatives.yaml:
     - 'several_problems_derivatives.yaml:5:7: mass.Ix: wrong dimension (expected inertia [kg*m^2], got [kg*m] from "9000 kg*m")'
     - 'several_problems_derivatives.yaml:9:1: derivatives.l_r: missing (expected a value in frequency [1/s], got nothing)'
     - 'several_problems_derivatives.yaml:13:3: derivatives.N_beta: unknown key "N_beta" (expected a key of derivatives, did you mean "n_beta"?)'
-    - 'several_problems_derivatives.yaml:20:10: condition.speed: Mach and speed disagree (expected speed = mach * a = 0.8 * 303.17 m/s = 242.54 m/s within 0.5% of the Mach number at line 19, or only one of them, got 300.00 m/s from "300 m/s")'
+    - 'several_problems_derivatives.yaml:20:10: condition.speed: Mach and speed disagree (expected speed = mach * a = 0.8 * 303.17 m/s = 242.54 m/s within 0.5% of the Mach number at line 19, or only one of them, got 300.00 m/s)'
 several_problems_yaml.yaml:
   exit: 2
   stderr:
