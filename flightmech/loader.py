@@ -1,10 +1,22 @@
 """Load and validate aircraft and condition files (the only module that touches YAML).
 
-The file is read as text (size-limited, UTF-8, no NUL bytes), composed by PyYAML's safe loader
-without aliases (refused: no expansion bombs) and with a depth limit, and walked node by node so
-that every problem carries its ``FILE:LINE:COL`` and field path. All problems of a file are
-collected and raised together as one :class:`~flightmech.errors.InputError`; plausibility
-warnings are returned beside the model.
+The file is read as text (at most :data:`MAX_BYTES`, UTF-8, no NUL bytes or control characters),
+composed by PyYAML's safe loader with aliases and tags refused (no expansion bombs, no objects),
+at most :data:`MAX_NODES` nodes and :data:`MAX_DEPTH` levels, and walked node by node so that
+every problem carries its location and field path. All problems of a file are collected and
+raised together as one :class:`~flightmech.errors.InputError`, sorted by position, one per cause;
+plausibility warnings are returned beside the model. Each problem reads::
+
+    FILE:LINE:COL: field.path: what is wrong (expected ..., got ...)
+
+* a wrong value is located at the value, a missing field at the key of its section (a missing
+  section at the start of the document), an unknown key at the key;
+* problems of the YAML text itself (syntax, aliases, tags, nesting, encoding) have no field path;
+* problems of the file as a whole (not found, unreadable, a directory, too large) have no line:
+  ``FILE: what is wrong (...)``;
+* a field already reported is not reported again as missing, nor a required key that an unknown
+  key's "did you mean" names;
+* a value set by ``fm sweep --set PATH=...`` is reported as ``--set PATH: ...``.
 
 The file format is documented in ``docs/aircraft-format.md``.
 """
