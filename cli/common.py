@@ -176,7 +176,7 @@ def condition_spec(aircraft: Aircraft, opts: ConditionOptions) -> ConditionSpec:
         if alpha is None:
             fields.update(alpha=None, theta=None)
     if alpha is not None:
-        fields.update(alpha=alpha.value)
+        fields.update(alpha=alpha.value, theta=None)  # gamma = 0 unless --theta follows
     if theta is not None:
         fields.update(theta=theta.value)
     if g is not None:

@@ -51,6 +51,8 @@ def run(app, argv: list[str] | None = None) -> int:
 
 
 def _run(app, argv: list[str] | None) -> int:
+    import numpy as np
+
     try:
         rv = app(args=argv, prog_name="fm", standalone_mode=False)
     except typer.Exit as exc:
@@ -75,6 +77,15 @@ def _run(app, argv: list[str] | None) -> int:
         return EXIT_INPUT
     except MemoryError:
         print("error: out of memory", file=sys.stderr)
+        return EXIT_ANALYSIS
+    except (np.linalg.LinAlgError, FloatingPointError, OverflowError) as exc:
+        # valid input whose numbers overflow (e.g. Mach 1e76): the analysis cannot be done
+        what = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(
+            f"error: numerical failure ({type(exc).__name__}: {what}); the condition is probably "
+            "outside any physical range",
+            file=sys.stderr,
+        )
         return EXIT_ANALYSIS
     except Exception as exc:
         # click/typer usage errors (typer vendors click in recent releases): they know how to

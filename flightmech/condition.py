@@ -145,18 +145,28 @@ def air_data(spec: ConditionSpec) -> tuple:
                         Problem(
                             f"Mach and speed disagree (expected speed = Mach * a = "
                             f"{float(np.max(from_mach)):.2f} m/s within "
-                            f"{MACH_SPEED_TOLERANCE:.1%}, got {float(np.max(speed)):.2f} m/s); "
-                            "give one of them",
+                            f"{MACH_SPEED_TOLERANCE:.1%}, or only one of them, got "
+                            f"{float(np.max(speed)):.2f} m/s)",
                             "condition.speed",
                         )
                     )
             else:
                 speed = from_mach
-    if speed is None and not problems:
+    if speed is None and spec.mach is None:
         problems.append(Problem("missing (expected mach or speed, got neither)", "condition.mach"))
     if problems:
         raise InputError(problems)
-    if np.any(np.asarray(speed) <= 0) or not np.all(np.isfinite(speed)):
+    if not np.all(np.isfinite(speed)) or not np.all(
+        np.isfinite(0.5 * np.asarray(density) * np.asarray(speed) ** 2)
+    ):
+        raise InputError(
+            Problem(
+                f"speed too large (expected a finite dynamic pressure, got V = "
+                f"{float(np.max(speed)):g} m/s)",
+                "condition.speed",
+            )
+        )
+    if np.any(np.asarray(speed) <= 0):
         raise InputError(
             Problem(
                 f"speed must be positive (expected V > 0, got {float(np.min(speed)):g} m/s)",
@@ -230,6 +240,14 @@ def trim(
     alpha = (cl_needed - lift.CL0) / lift.CL_alpha
     if lift.CD0 is None:
         cl = lift.CL0 + lift.CL_alpha * alpha
+        bad = ~np.isfinite(alpha) | (np.abs(alpha) >= np.pi / 2)
+        if np.any(bad):
+            i = int(np.argmax(np.ravel(bad)))
+            raise TrimError(
+                f"no longitudinal trim at n = {float(np.ravel(n * np.ones_like(alpha))[i]):g}: "
+                f"the linear lift curve needs alpha = {np.degrees(np.ravel(alpha)[i]):.4g} deg "
+                "(expected |alpha| < 90 deg)"
+            )
         return Trim(_scalar(alpha), None, _scalar(cl), None, True)
     af = lift.thrust_angle
     converged = np.zeros(np.shape(alpha), dtype=bool)

@@ -17,6 +17,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from .condition import FlightCondition, resolve_condition
+from .errors import AnalysisError
 from .model import Aircraft, ConditionSpec, LateralAero, MassProperties
 
 CONTROLS = ("delta_a", "delta_r")
@@ -200,6 +201,13 @@ def derivatives_from_aero(
     conv = {
         k: (float(v) if np.ndim(v) == 0 else np.asarray(v, dtype=float)) for k, v in out.items()
     }
+    bad = [k for k, v in conv.items() if not np.all(np.isfinite(v))]
+    if bad:
+        raise AnalysisError(
+            f"derivatives not finite ({', '.join(bad[:3])}{', ...' if len(bad) > 3 else ''}): "
+            f"the condition is out of any physical range (V = {float(np.max(V)):g} m/s, "
+            f"rho = {float(np.max(rho)):g} kg/m^3)"
+        )
     return LateralDerivatives(
         V=V,
         rho=rho,

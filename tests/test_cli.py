@@ -148,3 +148,24 @@ def test_check_bad_file_exit_2(tmp_path):
     assert not any("missing" in x for x in lines)  # one report per cause
     assert any(":17:3: aerodynamics.Cn_rr: unknown key" in x and '"Cn_r"' in x for x in lines)
     assert "Traceback" not in r.err
+
+
+def test_sweep_csv_quotes_mode_names_with_commas():
+    """Every CSV row has as many fields as the header (mode names may hold commas)."""
+    r = run_fm("sweep", "airbus.yaml", "--load-factor", "0:3:4", "--format", "csv")
+    assert r.code == 0, r.err
+    rows = list(csv.reader(io.StringIO(r.out)))
+    assert len({len(row) for row in rows}) == 1
+
+
+def test_trim_without_drag_refuses_alpha_beyond_90_deg():
+    """A linear lift curve asked for n = 40 gives alpha > 90 deg: a trim error, exit 1."""
+    r = run_fm("derivatives", "airbus.yaml", "--load-factor", "40")
+    assert r.code == 1
+    assert "no longitudinal trim at n = 40" in r.err and "expected |alpha| < 90 deg" in r.err
+
+
+def test_overflowing_condition_is_an_analysis_error_not_a_crash():
+    r = run_fm("tf", "airbus.yaml", "--alpha", "4deg", "--mach", "5e76")
+    assert r.code == 1
+    assert "Traceback" not in r.err and "internal error" not in r.err

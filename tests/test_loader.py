@@ -556,11 +556,6 @@ def test_override_rules(airbus):
     assert _spec(ac) == ac.condition
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="cli/common.py condition_spec keeps a stated theta when --alpha changes alpha "
-    "(proposed fix: --alpha without --theta also sets theta=None, gamma = 0)",
-)
 def test_alpha_option_moves_a_stated_theta(airbus):
     ac = airbus.with_condition(airbus.condition.updated(alpha=0.05, theta=0.05))
     s = _spec(ac, alpha="15.3")

@@ -298,6 +298,13 @@ def _chunk_columns(chunk, plan, cols: _Columns) -> list:
     return out
 
 
+def _csv_field(text: str) -> str:
+    """A CSV field, quoted as the csv module would (RFC 4180) when it holds , " or a newline."""
+    if any(ch in text for ch in ',"\n\r'):
+        return '"' + text.replace('"', '""') + '"'
+    return text
+
+
 def _csv_text(columns) -> str:
     """CSV lines of the columns: floats in full precision (repr), '' for NaN."""
     import numpy as np
@@ -312,7 +319,7 @@ def _csv_text(columns) -> str:
                 t = ["" if s == "nan" else s for s in t]
             texts.append(t)
         else:
-            texts.append(list(map(str, c.tolist())))
+            texts.append([_csv_field(str(v)) for v in c.tolist()])
     if not texts or not texts[0]:
         return ""
     return "\n".join(map(",".join, zip(*texts, strict=True))) + "\n"
