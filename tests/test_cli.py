@@ -166,6 +166,6 @@ def test_trim_without_drag_refuses_alpha_beyond_90_deg():
 
 
 def test_overflowing_condition_is_an_analysis_error_not_a_crash():
-    r = run_fm("tf", "airbus.yaml", "--alpha", "4deg", "--mach", "5e76")
+    r = run_fm("tf", "airbus.yaml", "--alpha", "4deg", "--mach", "5.3861839156218836e+76")
     assert r.code == 1
     assert "Traceback" not in r.err and "internal error" not in r.err
