@@ -265,39 +265,46 @@ def sideslip_share(vectors: np.ndarray) -> np.ndarray:
     return np.divide(beta, total, out=np.zeros_like(total), where=total > 0)
 
 
-def classify_roots(roots, share=None) -> RootClasses:
-    """Name the roots of N characteristic equations at once (array operations, no loop per point).
+_FIRST = np.array([(c & -c).bit_length() - 1 if c else 0 for c in range(16)], dtype=np.intp)
+"""Index of the lowest set bit of a 4-bit root mask (0 for an empty mask)."""
+_LAST = np.array([c.bit_length() - 1 if c else 0 for c in range(16)], dtype=np.intp)
+"""Index of the highest set bit of a 4-bit root mask (0 for an empty mask)."""
+_MODERATE = 1e300
+"""Largest root modulus of the closed-form branch of :func:`classify_roots` [1/s] (distances
+between such roots cannot overflow)."""
 
-    Parameters
-    ----------
-    roots : array_like, complex, (N, 4)
-        Roots of each point, in any order [1/s].
-    share : array_like, float, (N, 4), optional
-        Sideslip share of each root's eigenvector (:func:`sideslip_share`), same order as
-        ``roots``. Without it the names follow the magnitudes only (module docstring, rule 2).
 
-    Returns
-    -------
-    RootClasses
+def _mask_code(mask: np.ndarray) -> np.ndarray:
+    """4-bit code (N,) of an (N, 4) boolean mask: bit k set when column k is True."""
+    m = mask.view(np.uint8)
+    return m[:, 0] | (m[:, 1] << 1) | (m[:, 2] << 2) | (m[:, 3] << 3)
 
-    References
-    ----------
-    note 001 §7 (naming of the roots); MODEL.md §3.
+
+def _pick(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """``a[i, idx[i]]`` for a column-major (N, 4) ``a`` and (N,) ``idx`` (as :func:`_take`)."""
+    n = a.shape[0]
+    return np.take(a.T.reshape(-1), idx * n + np.arange(n))
+
+
+def _gather(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """``out[i, s] = a[i, idx[i, s]]`` for (N, 4) arrays; column-major result."""
+    a = np.asfortranarray(a)
+    n = a.shape[0]
+    flat = a.T.reshape(-1)
+    rows = np.arange(n)
+    out = np.empty((4, n), dtype=a.dtype)
+    for s in range(4):
+        np.take(flat, idx[:, s] * n + rows, out=out[s])
+    return out.T
+
+
+def _slots_general(lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nreal):
+    """Slots and base pattern of points of any configuration (rules 2 and 3, every branch).
+
+    All arguments are (K, 4) (``nreal`` (K,)) for the K points given; returns (slots (K, 4),
+    base_kind (K,)).
     """
-    lam = np.asarray(roots, dtype=complex)
-    if lam.ndim != 2 or lam.shape[1] != 4:
-        raise ValueError(f"roots must have shape (N, 4), got {lam.shape}")
     n = lam.shape[0]
-    shapes_used = share is not None
-    sh = np.zeros(lam.shape) if share is None else np.asarray(share, dtype=float)
-    scale = np.max(np.abs(lam), axis=1)
-    tol = REAL_TOL * np.where(scale > 0, scale, 1.0)
-    isreal = np.abs(lam.imag) <= tol[:, None]
-    snapped = np.where(isreal, lam.real + 0j, lam)
-    nreal = isreal.sum(axis=1)
-    upper = ~isreal & (lam.imag > 0)
-    lower = ~isreal & (lam.imag < 0)
-    absl = np.abs(snapped)
 
     def partner(i: np.ndarray) -> np.ndarray:
         """Index of the conjugate (a lower root) of the upper root at i."""
@@ -353,7 +360,103 @@ def classify_roots(roots, share=None) -> RootClasses:
         [kind_2r, np.full(n, ROLL_SPIRAL_PAIR), np.full(n, FOUR_REAL)],
         default=UNCLASSIFIED,
     )
-    ordered = np.take_along_axis(snapped, slots, axis=1)
+    return slots, base_kind
+
+
+def _slots_notes(sh, shapes_used, isreal, upper, lower, absl):
+    """Slots and base pattern where the roots are 2 real ones and one conjugate pair.
+
+    The closed form of the "2 real + 1 pair" branch of :func:`_slots_general` for points with
+    exactly one upper and one lower root of moderate size: the pair's partner is then the only
+    lower root, and the real roots ordered by |root| (ties in index order) are its stable sort.
+    Column-major (N, 4) arguments; the values at other points are meaningless.
+    """
+    i = np.take(_FIRST, _mask_code(isreal))  # the two real roots, i < j
+    j = np.take(_LAST, _mask_code(isreal))
+    c_up = np.take(_FIRST, _mask_code(upper))
+    c_lo = np.take(_FIRST, _mask_code(lower))
+    swap = _pick(absl, i) > _pick(absl, j)
+    r0, r1 = np.where(swap, j, i), np.where(swap, i, j)
+    sh_i, sh_j = _pick(sh, i), _pick(sh, j)
+    sh_r0, sh_r1 = np.where(swap, sh_j, sh_i), np.where(swap, sh_i, sh_j)
+    pair_share = _pick(sh, c_up)
+    pair_low = shapes_used & (pair_share < np.minimum(sh_r0, sh_r1))
+    between = shapes_used & ~pair_low & (pair_share < np.maximum(sh_r0, sh_r1))
+    slots = np.empty((4, i.size), dtype=np.intp)
+    slots[0] = np.where(pair_low, c_up, r0)
+    slots[1] = np.where(pair_low, c_lo, r1)
+    slots[2] = np.where(pair_low, r0, c_up)
+    slots[3] = np.where(pair_low, r1, c_lo)
+    kind = np.select([pair_low, between], [RS_OVERDAMPED, MIXED], default=STANDARD)
+    return slots.T, kind
+
+
+def classify_roots(roots, share=None) -> RootClasses:
+    """Name the roots of N characteristic equations at once (array operations, no loop per point).
+
+    Parameters
+    ----------
+    roots : array_like, complex, (N, 4)
+        Roots of each point, in any order [1/s].
+    share : array_like, float, (N, 4), optional
+        Sideslip share of each root's eigenvector (:func:`sideslip_share`), same order as
+        ``roots``. Without it the names follow the magnitudes only (module docstring, rule 2).
+
+    Returns
+    -------
+    RootClasses
+        Its (N, 4) arrays are column-major (each slot's column contiguous).
+
+    Notes
+    -----
+    The points with the notes' configuration (2 real roots and one conjugate pair) take a closed
+    form of rule 2 (:func:`_slots_notes`); every other point goes through the general branches
+    (:func:`_slots_general`). Both give the same slots there, so the result does not depend on
+    which points are batched together.
+
+    References
+    ----------
+    note 001 §7 (naming of the roots); MODEL.md §3.
+    """
+    lam = np.asarray(roots, dtype=complex)
+    if lam.ndim != 2 or lam.shape[1] != 4:
+        raise ValueError(f"roots must have shape (N, 4), got {lam.shape}")
+    n = lam.shape[0]
+    shapes_used = share is not None
+    # Column-major: every operation below runs over the contiguous column of one root.
+    lam = np.asfortranarray(lam)
+    sh = np.zeros((n, 4), order="F") if share is None else np.asfortranarray(share, dtype=float)
+    scale = np.max(np.abs(lam), axis=1)
+    tol = REAL_TOL * np.where(scale > 0, scale, 1.0)
+    isreal = np.abs(lam.imag) <= tol[:, None]
+    snapped = np.where(isreal, lam.real + 0j, lam)
+    nreal = isreal.sum(axis=1)
+    upper = ~isreal & (lam.imag > 0)
+    lower = ~isreal & (lam.imag < 0)
+    absl = np.abs(snapped)
+    case = np.select(
+        [nreal == 2, nreal == 0, nreal == 4], [0, 1, 2], default=3
+    )  # per point, which branch applies
+
+    notes = (
+        (case == 0)
+        & (upper.sum(axis=1) == 1)
+        & (lower.sum(axis=1) == 1)
+        & (scale <= _MODERATE)  # also False for NaN
+    )
+    slots, base_kind = _slots_notes(sh, shapes_used, isreal, upper, lower, absl)
+    if not notes.all():
+        k = np.flatnonzero(~notes)
+        s_k, b_k = _slots_general(
+            *(np.ascontiguousarray(a[k]) for a in (lam, sh)),
+            shapes_used,
+            *(np.ascontiguousarray(a[k]) for a in (isreal, snapped, upper, lower, absl)),
+            nreal[k],
+        )
+        slots = np.asfortranarray(slots)
+        slots[k] = s_k
+        base_kind[k] = b_k
+    ordered = _gather(snapped, slots)
 
     named = (base_kind != UNCLASSIFIED) & (base_kind != MIXED)
     group_real = named & ((base_kind == STANDARD) | ((base_kind == FOUR_REAL) & shapes_used))
@@ -385,7 +488,7 @@ def classify_roots(roots, share=None) -> RootClasses:
         merged_roll_spiral=merged,
         critical_dutch_roll=critical,
         other_repeat=other,
-        share=np.take_along_axis(sh, slots, axis=1) if shapes_used else np.full(lam.shape, np.nan),
+        share=_gather(sh, slots) if shapes_used else np.full(lam.shape, np.nan),
         by_frequency=np.full(n, not shapes_used) & (case == 1),
     )
 
