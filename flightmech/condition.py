@@ -11,6 +11,7 @@ L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D (MODEL.md R8).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -206,8 +207,15 @@ def trim(
 
     Solves ``L + F sin(alpha + alpha_F) = n m g`` and ``F cos(alpha + alpha_F) = D`` with
     ``L = q S CL``, ``D = q S CD`` (note 001, fictitious aircraft). Eliminating F gives one
-    equation in alpha, ``q S [CL + CD tan(alpha + alpha_F)] = n m g``, solved by Newton's method,
-    vectorised over arrays. Without drag data ``alpha = (n m g / (q S) - CL0) / CL_alpha``.
+    equation in alpha, ``q S [CL + CD tan(alpha + alpha_F)] = n m g``, solved by Newton's method
+    from the no-drag alpha, vectorised over arrays. Without drag data
+    ``alpha = (n m g / (q S) - CL0) / CL_alpha``.
+
+    Singular cases are trim errors, never floating-point warnings or a wrong trim: a dynamic
+    pressure too low to carry ``n m g`` (speed near zero), a load factor the lift curve reaches
+    only beyond 90 deg, a Newton iteration that diverges or stops on a root outside the principal
+    branch of ``tan(alpha + alpha_F)`` (|alpha + alpha_F| >= 90 deg: e.g. alpha = 6e6 deg at
+    n = 1e6, which this function once returned). The message gives n and 1/2 rho V^2.
 
     Parameters
     ----------
@@ -236,44 +244,74 @@ def trim(
     n = np.asarray(load_factor, dtype=float)
     if np.any(np.asarray(lift.CL_alpha) == 0):
         raise TrimError("no trim: the lift-curve slope CL_alpha is zero")
-    cl_needed = n * mass * g / (q * area)  # note 001: L = n m g
-    alpha = (cl_needed - lift.CL0) / lift.CL_alpha
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        cl_needed = n * mass * g / (q * area)  # note 001: L = n m g
+        alpha = (cl_needed - lift.CL0) / lift.CL_alpha
     if lift.CD0 is None:
         cl = lift.CL0 + lift.CL_alpha * alpha
         bad = ~np.isfinite(alpha) | (np.abs(alpha) >= np.pi / 2)
         if np.any(bad):
             i = int(np.argmax(np.ravel(bad)))
+            ni = float(np.ravel(n * np.ones_like(alpha))[i])
+            ai = float(np.ravel(alpha)[i])
+            needs = (
+                f"needs alpha = {math.degrees(ai):.4g} deg"
+                if math.isfinite(ai)
+                else "would need an infinite alpha"
+            )
             raise TrimError(
-                f"no longitudinal trim at n = {float(np.ravel(n * np.ones_like(alpha))[i]):g}: "
-                f"the linear lift curve needs alpha = {np.degrees(np.ravel(alpha)[i]):.4g} deg "
-                "(expected |alpha| < 90 deg)"
+                f"no longitudinal trim at n = {ni:g}{_lift_context(q, np.shape(alpha), i)}: the "
+                f"linear lift curve {needs} (expected |alpha| < 90 deg)"
             )
         return Trim(_scalar(alpha), None, _scalar(cl), None, True)
     af = lift.thrust_angle
     converged = np.zeros(np.shape(alpha), dtype=bool)
-    for _ in range(max_iterations):
+    # the iteration may wander (a singular slope df = 0, a start beyond 90 deg): non-finite
+    # steps are caught below as a failed trim, not reported as floating-point warnings
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        for _ in range(max_iterations):
+            cl = lift.CL0 + lift.CL_alpha * alpha
+            cd = lift.CD0 + lift.k * cl**2
+            t = np.tan(alpha + af)
+            f = cl + cd * t - cl_needed
+            df = lift.CL_alpha + 2 * lift.k * cl * lift.CL_alpha * t + cd / np.cos(alpha + af) ** 2
+            step = f / df
+            alpha = alpha - step
+            converged = np.abs(step) < tolerance * np.maximum(1.0, np.abs(alpha))
+            if np.all(converged | ~np.isfinite(alpha)):
+                break
         cl = lift.CL0 + lift.CL_alpha * alpha
         cd = lift.CD0 + lift.k * cl**2
-        t = np.tan(alpha + af)
-        f = cl + cd * t - cl_needed
-        df = lift.CL_alpha + 2 * lift.k * cl * lift.CL_alpha * t + cd / np.cos(alpha + af) ** 2
-        step = f / df
-        alpha = alpha - step
-        converged = np.abs(step) < tolerance * np.maximum(1.0, np.abs(alpha))
-        if np.all(converged):
-            break
-    cl = lift.CL0 + lift.CL_alpha * alpha
-    cd = lift.CD0 + lift.k * cl**2
-    c = np.cos(alpha + af)
-    thrust = q * area * cd / c  # F cos(alpha + alpha_F) = D
-    bad = ~converged | (c <= 0) | (thrust < 0) | ~np.isfinite(alpha)
+        c = np.cos(alpha + af)
+        thrust = q * area * cd / c  # F cos(alpha + alpha_F) = D
+    # tan(alpha + alpha_F) repeats every 180 deg: a root found outside the principal branch
+    # (|alpha + alpha_F| >= 90 deg, e.g. alpha = 6e6 deg at n = 1e6) is not a trim
+    bad = (
+        ~converged
+        | ~np.isfinite(alpha)
+        | ~np.isfinite(thrust)
+        | (np.abs(alpha + af) >= np.pi / 2)
+        | (np.abs(alpha) >= np.pi / 2)
+        | (c <= 0)
+        | (thrust < 0)
+    )
     if np.any(bad):
-        nb = float(np.ravel(n)[np.argmax(np.ravel(bad))])
+        i = int(np.argmax(np.ravel(bad)))
+        nb = float(np.ravel(n * np.ones(np.shape(alpha)))[i])
         raise TrimError(
-            f"no longitudinal trim at n = {nb:g}: the lift and thrust equations have no solution "
-            "with |alpha + alpha_F| < 90 deg and positive thrust"
+            f"no longitudinal trim at n = {nb:g}{_lift_context(q, np.shape(alpha), i)}: the lift "
+            "and thrust equations have no solution with |alpha + alpha_F| < 90 deg and positive "
+            "thrust (Newton's method from the no-drag alpha found none)"
         )
     return Trim(_scalar(alpha), _scalar(thrust), _scalar(cl), _scalar(cd), True)
+
+
+def _lift_context(q, shape: tuple, i: int) -> str:
+    """The dynamic pressure of point ``i`` (of ``shape``) for a trim message [Pa]."""
+    qi = float(np.ravel(np.broadcast_to(np.asarray(q, dtype=float), shape))[i])
+    if qi <= 0:
+        return f" (1/2 rho V^2 = {qi:g} Pa: no lift at all)"
+    return f" (1/2 rho V^2 = {qi:.4g} Pa)"
 
 
 def resolve_condition(aircraft: Aircraft, spec: ConditionSpec | None = None) -> FlightCondition:
@@ -322,7 +360,8 @@ def resolve_condition(aircraft: Aircraft, spec: ConditionSpec | None = None) -> 
             tr = Trim(tr.alpha, spec.thrust, tr.CL, tr.CD, True)
     alpha = tr.alpha
     theta = alpha if spec.theta is None else spec.theta  # gamma = 0: theta_e = alpha_e
-    q_e = spec.g * (n - 1.0) / np.asarray(speed)  # note 001 §7: q_e = g (n - 1) / V
+    with np.errstate(over="ignore"):  # V near zero: an infinite q_e is refused by derivatives
+        q_e = spec.g * (n - 1.0) / np.asarray(speed)  # note 001 §7: q_e = g (n - 1) / V
     return FlightCondition(
         altitude=None if spec.altitude is None else _scalar(spec.altitude),
         density=density,

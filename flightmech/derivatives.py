@@ -23,6 +23,14 @@ from .model import Aircraft, ConditionSpec, LateralAero, MassProperties
 CONTROLS = ("delta_a", "delta_r")
 MOMENT_VARS = ("beta", "p", "r", "delta_a", "delta_r")
 
+NUMERIC_RANGE = (float(np.finfo(float).tiny) ** 0.25, float(np.finfo(float).max) ** 0.25)
+"""Range (about 1.2e-77 to 1.1e77) of the factors that turn coefficients into the entries of the
+state matrix: 1/2 rho V^2 S l / I, 1/2 rho V S l^2 / I, 1/2 rho V S / m and g/V [SI]. The
+characteristic polynomial multiplies up to four entries, so within this range every product is a
+normal double; outside it (a speed near zero such as 1e-40 m/s, or an absurd density) products
+underflow to zero or overflow and the analysis would be silently wrong: it is refused with an
+:class:`~flightmech.errors.AnalysisError`."""
+
 
 @dataclass(frozen=True)
 class LateralDerivatives:
@@ -179,6 +187,14 @@ def derivatives_from_aero(
     qS = qbar * S
     qSl = qS * l
     rate = 0.5 * np.asarray(rho) * np.asarray(V) * S * l**2  # 1/2 rho V S l^2
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        factors = {
+            "1/2 rho V^2 S l / I": qSl / min(mass.Ix, mass.Iz),
+            "1/2 rho V S l^2 / I": rate / min(mass.Ix, mass.Iz),
+            "1/2 rho V S / m": qS / (mass.m * np.asarray(V)),
+            "g/V": condition.g / np.asarray(V),
+        }
+    _check_range(V, rho, factors)
     q_e = condition.pitch_rate
     out: dict[str, object] = {}
     for x in ("beta", "delta_a", "delta_r"):
@@ -224,6 +240,28 @@ def derivatives_from_aero(
         Ixz=mass.Ixz,
         **conv,
     )
+
+
+def _check_range(V, rho, factors: dict) -> None:
+    """Refuse a condition whose coefficient-to-matrix factors leave :data:`NUMERIC_RANGE`."""
+    lo, hi = NUMERIC_RANGE
+    for name, f in factors.items():
+        mag = np.abs(np.asarray(f, dtype=float))
+        out = ~((mag >= lo) & (mag <= hi))
+        if not np.any(out):
+            continue
+        i = int(np.argmax(np.ravel(out)))
+        vi = float(np.ravel(np.broadcast_to(np.asarray(V, dtype=float), mag.shape))[i])
+        ri = float(np.ravel(np.broadcast_to(np.asarray(rho, dtype=float), mag.shape))[i])
+        value = float(np.ravel(mag)[i])
+        side = "underflows" if value < lo else "overflows"
+        hint = "the speed is too close to zero" if vi < 1.0 else "the speed or density is extreme"
+        raise AnalysisError(
+            f"condition outside the numerical range of the analysis at V = {vi:g} m/s, "
+            f"rho = {ri:g} kg/m^3: the factor {name} = {value:.3g} {side} (expected "
+            f"{lo:.2g} to {hi:.2g}, so that the characteristic polynomial, a product of up to "
+            f"four state-matrix entries, is computed without underflow or overflow); {hint}"
+        )
 
 
 def lateral_derivatives(
