@@ -666,7 +666,24 @@ def track_roots(roots: np.ndarray, *, passes: int = 8) -> np.ndarray:
 # ------------------------------------------------------------------------------------------------
 
 
-def _phi_beta_components(A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool]:
+ENTRY_BLOCK = 2048
+"""Matrices per block when the state matrices are transposed to rows of entries (fits the cache)."""
+
+EIGEN_BLOCK = 4096
+"""Matrices per block of :func:`_eigen` (its work arrays then stay in the cache)."""
+
+
+def _entries(A: np.ndarray) -> np.ndarray:
+    """The entries of (N, 4, 4) matrices as 16 contiguous rows: ``E[4 i + j] = A[:, i, j]``."""
+    n = A.shape[0]
+    flat = A.reshape(n, 16)
+    E = np.empty((16, n))
+    for k in range(0, n, ENTRY_BLOCK):  # block by block: a plain transposed copy misses the cache
+        E[:, k : k + ENTRY_BLOCK] = flat[k : k + ENTRY_BLOCK].T
+    return E
+
+
+def _phi_beta_components(E: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """|phi| and |beta| of the eigenvector of each root, from the structure of A.
 
     With X = (phi, beta, p, r) rows 2 and 3 of (A - s I) v = 0 do not contain phi: with
@@ -675,46 +692,81 @@ def _phi_beta_components(A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np
     never zero). Row 0 is then satisfied for an eigenvalue; its residual flags the degenerate
     points (returned mask) where the eigenvector has to come from numpy.linalg.eig.
 
+    Parameters
+    ----------
+    E : ndarray, (16, N)
+        Entries of the state matrices (:func:`_entries`).
+    S : ndarray, complex, (4, N)
+        The roots of each point, one row per root [1/s].
+
     Returns
     -------
-    (|phi| (N, 4), |beta| (N, 4), bad (N,) bool)
+    (|phi| (4, N), |beta| (4, N), bad (N,) bool)
     """
-    s = lam
-    a = A[:, :, :, None]  # (N, 4, 4, 1) broadcast over the 4 roots
 
     def e(i, j):
-        return a[:, i, j]
+        return E[4 * i + j]
 
-    det2 = (e(2, 2) - s) * (e(3, 3) - s) - e(2, 3) * e(3, 2)
-    beta = det2
-    p = -((e(3, 3) - s) * e(2, 1) - e(2, 3) * e(3, 1))
-    r = -((e(2, 2) - s) * e(3, 1) - e(3, 2) * e(2, 1))
-    phi = -((e(1, 1) - s) * beta + e(1, 2) * p + e(1, 3) * r) / e(1, 0)
-    res = (e(0, 0) - s) * phi + e(0, 1) * beta + e(0, 2) * p + e(0, 3) * r
+    m = S.shape[1]
+    Q = np.empty((5, 4, m), dtype=complex)
+    phi, beta, p, r, res = Q  # res: the residual of row 0
+    u = np.subtract(e(2, 2), S)  # l_p - s
+    w = np.subtract(e(3, 3), S)  # n_r - s
+    np.multiply(u, w, out=beta)
+    beta -= e(2, 3) * e(3, 2)  # beta = det2
+    # (-x means the same as k - x here: rounding is symmetric, only the sign of a zero differs)
+    np.multiply(w, e(2, 1), out=p)
+    np.subtract(e(2, 3) * e(3, 1), p, out=p)
+    np.multiply(u, e(3, 1), out=r)
+    np.subtract(e(3, 2) * e(2, 1), r, out=r)
+    np.subtract(e(1, 1), S, out=u)
+    np.multiply(u, beta, out=phi)
+    phi += np.multiply(e(1, 2), p, out=w)
+    phi += np.multiply(e(1, 3), r, out=w)
+    np.divide(phi, -e(1, 0), out=phi)
+    np.subtract(e(0, 0), S, out=u)
+    np.multiply(u, phi, out=res)
+    res += np.multiply(e(0, 1), beta, out=w)
+    res += np.multiply(e(0, 2), p, out=w)
+    res += np.multiply(e(0, 3), r, out=w)
 
-    def sq(z):
-        return z.real * z.real + z.imag * z.imag
-
-    size2 = sq(phi) + sq(beta) + sq(p) + sq(r)  # |v|^2
-    norm_a = np.abs(A).max(axis=(1, 2))[:, None]
-    structure = (A[:, 2, 0] == 0) & (A[:, 3, 0] == 0) & (A[:, 1, 0] != 0)
-    ok = (size2 > 0) & (sq(res) <= (VECTOR_RTOL * norm_a) ** 2 * size2)
-    bad = ~structure | ~np.all(ok, axis=1)
-    return np.abs(phi), np.abs(beta), bad
+    phi_abs, beta_abs = np.abs(Q[:2])
+    parts = Q.view(float).reshape(5, 4, m, 2)
+    np.multiply(parts, parts, out=parts)  # (Q is not needed any more)
+    sq = np.add(parts[..., 0], parts[..., 1])  # |z|^2 of phi, beta, p, r, res
+    size2 = sq[0] + sq[1]  # |v|^2
+    size2 += sq[2]
+    size2 += sq[3]
+    norm_a = np.maximum.reduce(np.abs(E), axis=0)
+    structure = (e(2, 0) == 0) & (e(3, 0) == 0) & (e(1, 0) != 0)
+    ok = (size2 > 0) & (sq[4] <= (VECTOR_RTOL * norm_a) ** 2 * size2)
+    bad = ~structure | ~np.all(ok, axis=0)
+    return phi_abs, beta_abs, bad
 
 
 def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Eigenvalues, sideslip shares and |phi/beta| of (N, 4, 4) matrices (batched)."""
+    """Eigenvalues, sideslip shares and |phi/beta| of (N, 4, 4) matrices (batched).
+
+    The work goes block by block (:data:`EIGEN_BLOCK` matrices, so that the work arrays stay in
+    the cache); the results are column-major (N, 4) arrays (transposes of one row per root).
+    """
     from .modes import eigen_batch, phi_beta_ratio, sideslip_share
 
-    finite = np.all(np.isfinite(A), axis=(1, 2))
-    if not finite.all():
+    if not np.isfinite(A).all():
         eigen_batch(A)  # raises the modes module's AnalysisError
-    lam = np.linalg.eigvals(A).astype(complex)
-    phi, beta, bad = _phi_beta_components(A, lam)
-    total = phi + beta
-    share = np.divide(beta, total, out=np.zeros_like(total), where=total > 0)
-    pb = np.divide(phi, beta, out=np.full_like(phi, np.inf), where=beta > 0)
+    n = A.shape[0]
+    S = np.empty((4, n), dtype=complex)
+    share = np.zeros((4, n))
+    pb = np.full((4, n), np.inf)
+    bad = np.empty(n, dtype=bool)
+    for k in range(0, n, EIGEN_BLOCK):
+        blk = slice(k, k + EIGEN_BLOCK)
+        S[:, blk] = np.linalg.eigvals(A[blk]).T
+        phi, beta, bad[blk] = _phi_beta_components(_entries(A[blk]), S[:, blk])
+        total = phi + beta
+        np.divide(beta, total, out=share[:, blk], where=total > 0)
+        np.divide(phi, beta, out=pb[:, blk], where=beta > 0)
+    lam, share, pb = S.T, share.T, pb.T
     if bad.any():
         lam_b, vec_b = eigen_batch(A[bad])
         lam[bad] = lam_b
