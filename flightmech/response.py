@@ -12,8 +12,11 @@ dutch roll)::
 quadratic as (s + u)^2 + v^2; both are misprints, erratum 10). These forms need the standard
 root pattern of :func:`flightmech.modes.name_roots` with distinct roots and a, b != 0; for any
 other pattern of distinct non-zero roots the general residues r_k = N(s_k) / (s_k D'(s_k)) are
-used, x(t) = N3/A4 + Re sum_k r_k e^{s_k t}; with a repeated root or a root at the origin there is
-no closed form and only the numerical solution is given (the result says so).
+used, x(t) = N3/A4 + Re sum_k r_k e^{s_k t}; with a repeated root (closer than
+:data:`SEPARATION_TOL` max|s|) or a root at or near the origin (|s| <= :data:`ORIGIN_TOL` max|s|,
+e.g. a neutral spiral) there is no closed form and only the numerical solution is given (the
+result says which root and why). No final value is given unless every root decays (a neutral root,
+in the sense of :mod:`flightmech.modes`, does not).
 
 Shapes other than a step are superpositions of shifted steps on the closed-form route (the note's
 inputs B, C, D); a piecewise-linear custom input adds shifted ramps, whose response is the
@@ -114,13 +117,50 @@ class StepCoefficients:
     description: str = ""
 
 
-def _separated(roots: np.ndarray, rel: float = 1e-7) -> bool:
-    """True when the roots are pairwise distinct and none is at the origin (relative test)."""
+SEPARATION_TOL = 1e-7
+"""Two roots closer than this times max|s| count as repeated for the closed form [-]."""
+
+ORIGIN_TOL = 1e-9
+"""A root with |s| at most this times max|s| is too near the origin for the closed form [-].
+
+The partial-fraction coefficients grow as 1/|s| (P = N3/(a b omega^2) and A ~ -P for a spiral
+root a -> 0), and their sum cancels back to the response: the rounding left is about
+1e-17 max|s|/|s| relative (measured: 1e-9 at |s| = 6e-9 max|s|, 1.5e-6 at 6e-12). At 1e-9 it is
+about 1e-8, two decades inside :data:`AGREEMENT_TOLERANCE`; below it only the matrix exponential
+is used. This covers the neutral spiral of :mod:`flightmech.modes` (``NEUTRAL_TOL`` = 1e-10)."""
+
+
+def _separated(roots: np.ndarray, rel: float = SEPARATION_TOL) -> bool:
+    """True when the roots are pairwise distinct and none is near the origin (relative tests)."""
+    return not _why_no_closed_form(roots, rel)
+
+
+def _why_no_closed_form(roots: np.ndarray, rel: float = SEPARATION_TOL) -> str:
+    """Why the partial fractions do not apply to ``roots`` ("" when they do)."""
+    roots = np.asarray(roots, dtype=complex)
     scale = max(float(np.max(np.abs(roots))), 1e-300)
-    if np.any(np.abs(roots) <= 1e-12 * scale):
-        return False
+    near = np.abs(roots) <= ORIGIN_TOL * scale
+    if np.any(near):
+        z = complex(roots[np.argmax(near)])
+        return (
+            f"a root at or near the origin ({_root_text(z)} 1/s, |s| <= {ORIGIN_TOL:g} max|s|: "
+            "the partial-fraction terms, of size 1/|s|, would cancel to more than the check's "
+            "tolerance)"
+        )
     diff = np.abs(roots[:, None] - roots[None, :]) + np.eye(len(roots)) * scale
-    return bool(np.all(diff > rel * scale))
+    if np.any(diff <= rel * scale):
+        i, j = np.unravel_index(int(np.argmin(diff)), diff.shape)
+        return (
+            f"a repeated root ({_root_text(complex(roots[i]))} and {_root_text(complex(roots[j]))}"
+            f" 1/s, closer than {rel:g} max|s|)"
+        )
+    return ""
+
+
+def _root_text(z: complex) -> str:
+    if abs(z.imag) > 0:
+        return f"{z.real:.5g} {'+' if z.imag > 0 else '-'} {abs(z.imag):.5g}i"
+    return f"{z.real:.5g}"
 
 
 def step_coefficients(ts: TransferSet) -> StepCoefficients | None:
@@ -136,7 +176,8 @@ def step_coefficients(ts: TransferSet) -> StepCoefficients | None:
     StepCoefficients or None
         The note's form when the root pattern is standard with distinct roots and a, b != 0;
         general residues for any other set of distinct non-zero roots; None when a root is
-        repeated or at the origin (no closed form; use the numerical solution).
+        repeated or at (or within :data:`ORIGIN_TOL` of) the origin (no closed form; use the
+        numerical solution).
 
     References
     ----------
@@ -901,7 +942,12 @@ def closed_form_response(
 
 
 def _summaries(ts: TransferSet, signal: InputSignal, t, x) -> tuple[OutputSummary, ...]:
-    stable = bool(np.all(np.real(ts.roots) < 0))
+    from .modes import NEUTRAL_TOL
+
+    roots = np.asarray(ts.roots, dtype=complex)
+    # a final value only when every root decays: a neutral root (|Re| within the rounding of
+    # flightmech.modes) does not settle, whatever the sign rounding gave it
+    stable = bool(np.all(roots.real < -NEUTRAL_TOL * float(np.max(np.abs(roots)))))
     gains = ts.static_gains  # (4, 2)
     fin = gains @ signal.final_value if stable else None
     out = []
@@ -969,10 +1015,10 @@ def simulate(
     else:
         x = numerical_response(ts.A, ts.B, signal, t)
         method = "numerical"
+        why = _why_no_closed_form(np.asarray(ts.roots)) or "a repeated root"
         desc = (
-            "matrix exponential only: a root of D(s) is repeated or at the origin ("
-            + str(getattr(ts.pattern, "description", ""))
-            + "), so no partial-fraction closed form applies"
+            f"matrix exponential only: D(s) has {why}, so no partial-fraction closed form "
+            "applies (roots: " + str(getattr(ts.pattern, "description", "")) + ")"
         )
     dev = agrees = None
     if xn is not None:

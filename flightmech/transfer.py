@@ -380,7 +380,10 @@ class TransferFunction:
     zeros : numpy.ndarray
         Roots of N(s) [1/s] (complex; fewer than 3 when leading coefficients vanish).
     static_gain : float
-        G(0) = N3 / A4 [rad/rad or (rad/s)/rad]; inf when A4 = 0 (a pole at the origin).
+        G(0) = N3 / A4 [rad/rad or (rad/s)/rad]. With a root of D(s) at the origin (a neutral
+        spiral, see :func:`static_gain`) it is the limit of N/D after cancelling the factors s
+        that N shares (e.g. p/delta_a: the steady roll rate N2/A3), or ``inf`` when N does not
+        share them (a step input then grows without bound).
     check_error : float
         max |N_closed - N_cramer| / max |N_closed| [-].
     """
@@ -588,6 +591,65 @@ def _roll_factor(num_phi_da: np.ndarray, pattern) -> RollFactor:
     )
 
 
+def origin_roots(roots) -> int:
+    """How many roots lie at the origin to rounding: ``|s| <= NEUTRAL_TOL max|s|``.
+
+    The tolerance is that of the neutral root of :mod:`flightmech.modes` (``NEUTRAL_TOL``
+    = 1e-10): eigenvalues of A carry an absolute error of about 1e-16 max|s|, so a root below it
+    is known to no better than 1e-6 of itself, and its sign is rounding.
+    """
+    from .modes import NEUTRAL_TOL
+
+    r = np.abs(np.asarray(roots, dtype=complex))
+    scale = float(np.max(r)) if r.size else 0.0
+    return int(np.sum(r <= NEUTRAL_TOL * scale)) if scale > 0 else int(r.size)
+
+
+def static_gain(numerator, denominator, roots) -> float:
+    """G(0) of N(s)/D(s), with a root of D at the origin handled [rad/rad or (rad/s)/rad].
+
+    Without a root at the origin, ``G(0) = N3 / A4`` (note 001 §7). When D has k roots at the
+    origin (:func:`origin_roots`; a neutral spiral gives k = 1 and A4 = 0 to rounding), D = s^k
+    D_k(s) and G(0) is the limit after cancelling the factors s that N shares: N has a zero at
+    the origin when its lowest coefficient is zero to the same rounding,
+    ``|N_j| <= NEUTRAL_TOL max_i |N_i| rho^(j-i)`` with rho = max|s|. If N shares all k factors,
+    G(0) = N_(3-k) / A_(4-k) (p/delta_a with a neutral spiral: N2/A3, the steady roll rate per
+    unit aileron); if it shares more, 0; if fewer, ``inf`` — no static gain: a step input makes
+    the output grow without bound (with k = 1, as a ramp of slope N3/A3 per unit input).
+
+    Parameters
+    ----------
+    numerator : array_like
+        (N0, N1, N2, N3).
+    denominator : array_like
+        (1, A1, A2, A3, A4).
+    roots : array_like
+        Roots of the denominator [1/s].
+    """
+    from .modes import NEUTRAL_TOL
+
+    n = np.asarray(numerator, dtype=float)
+    den = np.asarray(denominator, dtype=float)
+    k = origin_roots(roots)
+    if k == 0:
+        return float(n[3] / den[4])  # note 001 §7: G(0) = N3 / A4
+    rho = float(np.max(np.abs(roots)))
+    m = 0  # zeros of N at the origin
+    while m < n.size:
+        j = n.size - 1 - m  # coefficient of s^m
+        size = max(abs(n[i]) * rho ** (j - i) for i in range(j + 1))
+        if size == 0 or abs(n[j]) > NEUTRAL_TOL * size:
+            break
+        m += 1
+    if m == n.size:  # N = 0: an inert input, the gain is 0
+        return 0.0
+    if m < k:
+        return math.inf
+    if m > k:
+        return 0.0
+    return float(n[3 - k] / den[4 - k])  # G(0) of N/s^k over D/s^k
+
+
 def transfer_functions(d: LateralDerivatives) -> TransferSet:
     """The eight transfer functions at one flight condition, by two routes, checked.
 
@@ -645,10 +707,7 @@ def transfer_functions(d: LateralDerivatives) -> TransferSet:
                 )
             trimmed = _trim_poly(n)
             zeros = np.roots(trimmed) if trimmed.size > 1 else np.zeros(0, dtype=complex)
-            if den[4] != 0:
-                gain = float(n[3] / den[4])  # G(0) = N3 / A4
-            else:  # a pole at the origin: no static gain
-                gain = math.copysign(math.inf, n[3]) if n[3] != 0 else math.nan
+            gain = static_gain(n, den, roots)
             funcs.append(
                 TransferFunction(
                     output=o,

@@ -266,7 +266,8 @@ def build_report(
     final_note = (
         "final value: lim x(t) = static gain x final input (every root stable)"
         if all(s.final is not None for s in resp.summary)
-        else "final value: none — a root has a non-negative real part, the response does not settle"
+        else "final value: — (none): a root does not decay (a positive or neutral real part), so "
+        "the response does not settle"
     )
 
     ev_t, jumps, slopes = sig.events()

@@ -7,7 +7,14 @@ import math
 import typer
 
 from flightmech.derivatives import lateral_derivatives
-from flightmech.transfer import INPUTS, OUTPUTS, TransferSet, polynomial_text, transfer_functions
+from flightmech.transfer import (
+    INPUTS,
+    OUTPUTS,
+    TransferSet,
+    origin_roots,
+    polynomial_text,
+    transfer_functions,
+)
 
 from ..common import (
     AlphaOpt,
@@ -172,6 +179,18 @@ def build_report(ts: TransferSet, file: str, ac, fmt: str) -> Report:
         *(Column(f"zero{k}_{part}") for k in range(1, 4) for part in ("re", "im")),
     ]
     max_err = max(f.check_error for f in ts.functions)
+    gain_notes = []
+    if any(math.isinf(f.static_gain) for f in ts.functions):
+        gain_notes.append(
+            "G(0) = ∞ (infinite static gain): D(s) has a root at the origin to rounding (a neutral "
+            "spiral, |s| <= 1e-10 max|s|) that N(s) does not cancel; a step input then grows "
+            "without bound, as a ramp of slope N3/A3 per unit input"
+        )
+    if origin_roots(ts.roots) and not all(math.isinf(f.static_gain) for f in ts.functions):
+        gain_notes.append(
+            "with a root of D(s) at the origin, a finite G(0) is the limit after cancelling the "
+            "factor s that N(s) shares (N3 = 0): N2/A3"
+        )
     den_err = float(abs(ts.denominator - ts.denominator_cramer).max() / abs(den).max())
     report = Report(
         f"fm tf: {ac.name}",
@@ -208,6 +227,7 @@ def build_report(ts: TransferSet, file: str, ac, fmt: str) -> Report:
                     Column("gain_unit", "unit"),
                 ],
                 closed_rows,
+                notes=gain_notes,
             ),
             Table(
                 "cramer",
