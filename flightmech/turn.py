@@ -71,6 +71,10 @@ PHYSICAL_TRAVEL = math.pi / 2
 FULL_TOLERANCE = 1e-10
 """Largest scaled residual accepted from the full model's solver [-]."""
 
+SPIRAL_ROUNDING = 64 * float(np.finfo(float).eps)
+"""The spiral term n_beta l_r - n_r l_beta is taken as exactly zero when it is below this times
+|n_beta l_r| + |n_r l_beta| (about 1.4e-14: the rounding of the two products) [-]."""
+
 
 @dataclass(frozen=True)
 class TurnCase:
@@ -162,7 +166,11 @@ class TurnCoefficients:
         Its sign does not depend on I_xz: with the I_xz-coupled (primed) derivatives the same
         expression is ``(N_beta L_r - N_r L_beta) / (I_x I_z - I_xz^2)``.
         """
-        return self.n_beta * self.l_r - self.n_r * self.l_beta  # note 000 eq (22)
+        a, b = self.n_beta * self.l_r, self.n_r * self.l_beta
+        q = a - b  # note 000 eq (22)
+        # equal terms to rounding (a neutral spiral, l_r n_beta = l_beta n_r): exactly zero, so
+        # that cases (c), (d) give delta = 0 and the remark says neutral, not a sign of rounding
+        return np.where(np.abs(q) <= SPIRAL_ROUNDING * (np.abs(a) + np.abs(b)), 0.0, q) + 0.0
 
 
 def turn_coefficients(d: LateralDerivatives) -> TurnCoefficients:
@@ -313,7 +321,11 @@ class SimplifiedTurn:
     beta, phi, delta_a, delta_r : float or ndarray
         [rad]; NaN where there is no solution.
     solved : bool or ndarray
-        False where the bank equation (21)/(24) has no root with |phi| < 90 deg.
+        False where the case has no solution: a sideslip of 90 deg or more, or (cases c, d) no
+        root of the bank equation (21)/(24) with |phi| < 90 deg, or a derivative the case
+        divides by is zero.
+    reason : str
+        Why a scalar case has no solution ("" when solved, or for arrays).
     """
 
     beta: float | np.ndarray
@@ -321,6 +333,7 @@ class SimplifiedTurn:
     delta_a: float | np.ndarray
     delta_r: float | np.ndarray
     solved: bool | np.ndarray
+    reason: str = ""
 
 
 def _bank_with_sideslip(c: TurnCoefficients, omega: np.ndarray, beta: np.ndarray):
@@ -412,18 +425,20 @@ def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> Simplif
     case = turn_case(case) if isinstance(case, str) else case
     om = np.asarray(omega, dtype=float)
     zero = np.zeros_like(om)
-    solved = np.ones(om.shape, dtype=bool)
-    if missing_coefficients(c, case):
+    missing = missing_coefficients(c, case)
+    if missing:
         nan = np.full(om.shape, np.nan)
         if om.ndim == 0:
-            return SimplifiedTurn(math.nan, math.nan, math.nan, math.nan, False)
+            return SimplifiedTurn(
+                math.nan, math.nan, math.nan, math.nan, False, _missing_reason(missing)
+            )
         return SimplifiedTurn(nan, nan.copy(), nan.copy(), nan.copy(), np.zeros(om.shape, bool))
+    banked = np.ones(om.shape, dtype=bool)
     if case.key == "a":
         beta = om * c.V / c.Y_beta  # note 000 (a): beta/Omega = V / Y_beta
         phi = zero
         delta_r = -(c.n_beta * beta + c.n_r * om) / c.n_delta_r  # (a) delta_r/Omega, erratum 11
         delta_a = -(c.l_beta * beta + c.l_r * om) / c.l_delta_a  # (a) delta_a/Omega
-        solved = np.abs(beta) < math.pi / 2
     elif case.key == "b":
         beta = zero
         phi = coordinated_bank(om, c.V, c.g)  # eq (17): tan(phi)/Omega = V/g (erratum 2)
@@ -431,20 +446,53 @@ def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> Simplif
         delta_a = -c.l_r * om / c.l_delta_a  # (b) delta_a/Omega = -l_r / l_delta_a
     elif case.key == "c":
         beta = -c.n_r * om / c.n_beta  # eq (20): beta/Omega = -n_r / n_beta
-        phi, solved = _bank_with_sideslip(c, om, beta)  # eq (21)
+        phi, banked = _bank_with_sideslip(c, om, beta)  # eq (21)
         delta_r = zero
         delta_a = -c.spiral * om / (c.n_beta * c.l_delta_a)  # eq (22)
     else:
         beta = -c.l_r * om / c.l_beta  # eq (23): beta/Omega = -l_r / l_beta
-        phi, solved = _bank_with_sideslip(c, om, beta)  # eq (24)
+        phi, banked = _bank_with_sideslip(c, om, beta)  # eq (24)
         delta_a = zero
         delta_r = c.spiral * om / (c.l_beta * c.n_delta_r)  # eq (25)
-    out = [np.asarray(x, dtype=float) for x in (beta, phi, delta_a, delta_r)]
-    ok = np.asarray(solved, dtype=bool)
-    out = [np.where(ok, x, np.nan) for x in out]
+    # a sideslip of 90 deg or more is no steady flight, in any case (the linear set says
+    # nothing there): e.g. case (c) at a 89.9 deg bank asks beta = 133 deg
+    sideslip_ok = np.abs(np.asarray(beta, dtype=float)) < math.pi / 2
+    ok = np.asarray(sideslip_ok & np.asarray(banked, dtype=bool), dtype=bool)
+    out = [np.where(ok, np.asarray(x, dtype=float), np.nan) for x in (beta, phi, delta_a, delta_r)]
     if om.ndim == 0:
-        return SimplifiedTurn(*(float(x) for x in out), bool(ok))
+        reason = "" if ok else _no_solution_reason(c, case, float(om), float(beta))
+        return SimplifiedTurn(*(float(x) for x in out), bool(ok), reason)
     return SimplifiedTurn(*out, ok)
+
+
+_MISSING_WHY = {
+    "Y_beta": "no side force from sideslip: a wings-level turn gets its centripetal force from "
+    "Y_β β alone, β/Ω = V/Y_β",
+    "n_beta": "no weathercock stiffness: with δr = 0 the yaw balance n_β β + n_r Ω = 0 has no β, "
+    "eq 20",
+    "l_beta": "no dihedral effect: with δa = 0 the roll balance l_β β + l_r Ω = 0 has no β, eq 23",
+    "l_delta_a": "no aileron: the case needs it to balance the rolling moment",
+    "n_delta_r": "no rudder: the case needs it to balance the yawing moment",
+}
+
+
+def _missing_reason(missing: tuple[str, ...]) -> str:
+    """E.g. ``Y_beta = 0 (no side force from sideslip: ...): the case cannot be held``."""
+    parts = [f"{m} = 0 ({_MISSING_WHY[m]})" for m in missing]
+    return "; ".join(parts) + ": the case cannot be held"
+
+
+def _no_solution_reason(c: TurnCoefficients, case: TurnCase, omega: float, beta: float) -> str:
+    if not math.isfinite(beta) or abs(beta) >= math.pi / 2:
+        if case.key == "a":
+            return f"sideslip |β| = |ΩV/Y_β| ≥ 90° (β/Ω = {c.V / c.Y_beta:.4g} s)"
+        formula = "-n_r Ω/n_β" if case.key == "c" else "-l_r Ω/l_β"
+        size = f"{abs(math.degrees(beta)):.4g}°" if math.isfinite(beta) else "beyond 90°"
+        return f"sideslip |β| = |{formula}| = {size} ≥ 90°"
+    return (
+        "the side-force equation (11) has no bank with |φ| < 90° "
+        f"(|Y_β β| ≥ hypot(ΩV, g) at β = {math.degrees(beta):.3g}°)"
+    )
 
 
 def simplified_residuals(c: TurnCoefficients, omega, beta, phi, delta_a, delta_r) -> tuple:
@@ -773,12 +821,12 @@ def full_turn(
 
         sol = root(fun, x, method="hybr", options={"xtol": 1e-14})
         res = np.max(np.abs(fun(sol.x)))
-        if not np.all(np.isfinite(sol.x)) or res > FULL_TOLERANCE:
-            return _nan_raw(
-                "no solution of the full equations (solver: "
-                f"{' '.join(str(sol.message).split()).rstrip('.')}; "
-                f"largest residual {res:.1e})"
-            )
+        if not np.all(np.isfinite(sol.x)) or not res <= FULL_TOLERANCE:
+            msg = " ".join(str(sol.message).split()).rstrip(".")
+            if "xtol" in msg or "not making good progress" in msg:
+                msg = "it made no further progress"
+            where = f"largest residual {res:.1e}" if math.isfinite(res) else "no finite residual"
+            return _nan_raw(f"no solution of the full equations (solver: {msg}; {where})")
         x = sol.x
         vals = unpack(x)
         theta = float(x[3])
@@ -1095,19 +1143,9 @@ def steady_turn(
             if m == "simplified":
                 if s.solved:
                     n, ny = simplified_load_factors(om, V, g, s.phi, Y_beta=c.Y_beta, beta=s.beta)
-                    reason = ""
-                elif missing_coefficients(c, case):
-                    n = ny = float("nan")
-                    names = ", ".join(f"{x} = 0" for x in missing_coefficients(c, case))
-                    reason = f"{names} (no such control derivative): the case cannot be held"
                 else:
                     n = ny = float("nan")
-                    reason = (
-                        "the side-force equation (11) has no bank with |φ| < 90° "
-                        f"(|Y_β β| > hypot(ΩV, g) at β = {math.degrees(s.beta):.3g}°)"
-                        if case.key in "cd"
-                        else f"sideslip |β| = |ΩV/Y_β| ≥ 90° (β/Ω = {V / c.Y_beta:.4g} s)"
-                    )
+                reason = s.reason
                 sols.append(
                     TurnSolution(
                         case=case,
