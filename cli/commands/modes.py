@@ -11,7 +11,7 @@ import typer
 from flightmech import handling as hq
 from flightmech.derivatives import lateral_derivatives
 from flightmech.errors import InputError, Problem
-from flightmech.modes import POLY_RTOL, ModeAnalysis, analyse_modes
+from flightmech.modes import NEUTRAL_TOL, POLY_RTOL, ModeAnalysis, analyse_modes
 
 from ..common import (
     AlphaOpt,
@@ -63,6 +63,29 @@ def _num(x):
         return None
     x = float(x)
     return None if math.isnan(x) else x
+
+
+def _zeta(m) -> float | None:
+    """ζ for the tables: none for a neutral real root (ζ = -σ/|σ| would be the sign of rounding)."""
+    if m.stability == "neutral" and not m.oscillatory:
+        return None
+    return _num(m.zeta)
+
+
+def _rounding_zero(x: float | None, res: ModeAnalysis) -> bool:
+    """True when a full-model value is zero to rounding: |x| <= NEUTRAL_TOL max|s| (neutral)."""
+    if x is None or not math.isfinite(x):
+        return False
+    scale = max(abs(complex(z)) for z in res.pattern.roots)
+    return abs(x) <= NEUTRAL_TOL * scale
+
+
+def _errors(c, res: ModeAnalysis) -> tuple:
+    """The % errors of a comparison row; none against a full-model value that is zero to rounding
+    (a neutral spiral: 100 (a - 1e-16)/1e-16 means nothing)."""
+    if _rounding_zero(c.full, res):
+        return None, None
+    return c.error_uncoupled, c.error_primed
 
 
 def _root_text(z: complex, pair: bool) -> str:
@@ -143,7 +166,7 @@ def _root_rows(res: ModeAnalysis) -> list[list]:
             m.sigma,
             m.omega_d,
             m.omega_n,
-            _num(m.zeta),
+            _zeta(m),
             m.stability,
         ]
         for m in res.modes
@@ -178,7 +201,7 @@ def _csv_rows(res: ModeAnalysis) -> list[list]:
                 m.sigma,
                 m.omega_d,
                 m.omega_n,
-                _num(m.zeta),
+                _zeta(m),
                 m.time_constant,
                 m.time_to_half,
                 m.time_to_double,
@@ -252,10 +275,14 @@ def _approx_table(res: ModeAnalysis, show_primed: bool) -> Table:
         cols += [Column("primed", "primed l, n"), Column("error_primed", "error", "%")]
     cols += [Column("full", "full model"), Column("unit")]
     rows = []
+    neutral_rows = []
     for c in res.comparisons:
-        row = [c.quantity, c.symbol, _num(c.uncoupled), c.error_uncoupled]
+        err_u, err_p = _errors(c, res)
+        if _rounding_zero(c.full, res):
+            neutral_rows.append(c.quantity)
+        row = [c.quantity, c.symbol, _num(c.uncoupled), err_u]
         if show_primed:
-            row += [_num(c.primed), c.error_primed]
+            row += [_num(c.primed), err_p]
         row += [c.full if c.full is None else _num(c.full), c.unit]
         rows.append(row)
     basis = (
@@ -266,6 +293,14 @@ def _approx_table(res: ModeAnalysis, show_primed: bool) -> Table:
     )
     notes = [
         basis,
+        *(
+            [
+                f"error — for {', '.join(neutral_rows)}: the full-model value is zero to rounding "
+                "(a neutral root), so a relative error means nothing"
+            ]
+            if neutral_rows
+            else []
+        ),
         "note 001 §6.1 pure roll (p = -(l_δa/l_p)(1 - e^(l_p t)) δa0), §6.2 spiral, §6.3 dutch "
         "roll (DR); the 3-state cubic (l_p - s)[s(n_r - s) - n_β] + n_p(l_β - s l_r) = 0 keeps n_p",
     ]
@@ -308,6 +343,11 @@ def _handling_table(res: ModeAnalysis) -> Table | None:
         for r in h.requirements
     ]
     notes = [f"{r.name}: {r.note}" for r in h.requirements if r.note]
+    if any(r.value is not None and math.isinf(r.value) for r in h.requirements):
+        notes.append(
+            "∞: an infinite time (the mode never doubles: it decays or is neutral), which meets "
+            "every Level's minimum"
+        )
     overall = "worse than Level 3" if h.level is None else f"Level {h.level}"
     return Table(
         "handling",
@@ -376,11 +416,17 @@ def _data(res: ModeAnalysis, cond) -> dict:
             "roots": list(p.roots),
             "description": p.description,
         },
-        "modes": [asdict(m) for m in res.modes],
+        "modes": [{**asdict(m), "zeta": _zeta(m)} for m in res.modes],
         "approximations": {
             "uncoupled": asdict(res.uncoupled),
             "primed": asdict(res.primed),
-            "comparison": [asdict(c) for c in res.comparisons],
+            "comparison": [
+                {
+                    **asdict(c),
+                    **dict(zip(("error_uncoupled", "error_primed"), _errors(c, res), strict=True)),
+                }
+                for c in res.comparisons
+            ],
         },
         "spiral_criterion": asdict(sc),
         "verdict": asdict(res.verdict),
@@ -473,7 +519,11 @@ def modes(
             _time_rows(res),
             notes=[
                 "τ = -1/σ (negative: growing); cycles: to half amplitude, or to double when "
-                "UNSTABLE; |φ/β| from the eigenvector (rad/rad)"
+                "UNSTABLE; |φ/β| from the eigenvector (rad/rad)",
+                "neutral: a real part zero to rounding (|σ| <= 1e-10 max|s|): τ, T½ and T2 are "
+                "infinite (∞, the amplitude neither halves nor doubles), ζ is not given; "
+                "—: not applicable (T2 of a decaying mode, T½ of a growing one, the period and "
+                "cycles of a real root)",
             ],
         ),
         _approx_table(res, show_primed),
