@@ -215,7 +215,10 @@ def trim(
     pressure too low to carry ``n m g`` (speed near zero), a load factor the lift curve reaches
     only beyond 90 deg, a Newton iteration that diverges or stops on a root outside the principal
     branch of ``tan(alpha + alpha_F)`` (|alpha + alpha_F| >= 90 deg: e.g. alpha = 6e6 deg at
-    n = 1e6, which this function once returned). The message gives n and 1/2 rho V^2.
+    n = 1e6, which this function once returned). The message gives n and 1/2 rho V^2. With a drag
+    polar (CD > 0) the equation always has a root somewhere below alpha + alpha_F = 90 deg, where
+    the thrust ``D / cos(alpha + alpha_F)`` grows without bound; Newton's method from the no-drag
+    alpha finds the one of the linear lift range and does not search for the others.
 
     Parameters
     ----------
@@ -265,6 +268,7 @@ def trim(
             )
         return Trim(_scalar(alpha), None, _scalar(cl), None, True)
     af = lift.thrust_angle
+    start = alpha
     converged = np.zeros(np.shape(alpha), dtype=bool)
     # the iteration may wander (a singular slope df = 0, a start beyond 90 deg): non-finite
     # steps are caught below as a failed trim, not reported as floating-point warnings
@@ -298,10 +302,14 @@ def trim(
     if np.any(bad):
         i = int(np.argmax(np.ravel(bad)))
         nb = float(np.ravel(n * np.ones(np.shape(alpha)))[i])
+        a0 = float(np.ravel(np.broadcast_to(start, np.shape(alpha)))[i])
+        start_text = f"{math.degrees(a0):.4g} deg" if math.isfinite(a0) else "infinite"
         raise TrimError(
-            f"no longitudinal trim at n = {nb:g}{_lift_context(q, np.shape(alpha), i)}: the lift "
-            "and thrust equations have no solution with |alpha + alpha_F| < 90 deg and positive "
-            "thrust (Newton's method from the no-drag alpha found none)"
+            f"no longitudinal trim at n = {nb:g}{_lift_context(q, np.shape(alpha), i)}: Newton's "
+            f"method on L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D, from the "
+            f"no-drag alpha ({start_text}), finds no root with |alpha + alpha_F| < 90 deg and "
+            "positive thrust (a root with the thrust carrying most of the weight may exist near "
+            "alpha + alpha_F = 90 deg; it is not searched for)"
         )
     return Trim(_scalar(alpha), _scalar(thrust), _scalar(cl), _scalar(cd), True)
 
