@@ -790,7 +790,7 @@ def full_turn(
     try:
         alpha = _trim_alpha(data, 1.0)
     except TrimError as exc:
-        return _nan_raw(f"no longitudinal trim: {exc}")
+        return _nan_raw(str(exc))  # "no longitudinal trim at n = ...: why"
     x = np.array([start[v] for v in free] + [alpha])  # theta starts at alpha (level, wings level)
     values = dict(start)
 
@@ -834,7 +834,7 @@ def full_turn(
         try:
             alpha_new = _trim_alpha(data, float(n))
         except TrimError as exc:
-            return _nan_raw(f"no longitudinal trim at n = {float(n):.3g}: {exc}")
+            return _nan_raw(str(exc))
         done = abs(alpha_new - alpha) < 1e-13
         alpha = alpha_new
         if done:
