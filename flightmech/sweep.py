@@ -562,57 +562,119 @@ SPARSE_EVENTS = 64
 """Up to this many reordering steps per chunk, the permutations are composed step by step."""
 _PERM_FLAT = np.arange(4) * 4 + _PERMS
 """Flat indices into a (4, 4) distance matrix of each permutation's entries."""
+MATCH_BLOCK = 4096
+"""Point pairs per block of :func:`_best_match` (its (4, 4, block) work arrays fit the cache)."""
+_ROOT = np.arange(4)[:, None]
+"""Root indices as a column, to compare with rows of indices."""
+
+# Tracking works on "rows": arrays (4, ...) with one row per root (or per track) and the points
+# along the last axis, so that every operation runs over long contiguous arrays. A permutation
+# of each point is then a (4, ...) int array: row s holds the image of s.
 
 
 def _best_match(reference: np.ndarray, roots: np.ndarray) -> np.ndarray:
-    """Permutation p minimising sum_s |roots[p[s]] - reference[s]|^2, over the last axis.
+    """Permutation p minimising sum_s |roots[p[s]] - reference[s]|^2, for every point.
 
-    ``reference`` and ``roots`` have shape (..., 4); returns (..., 4) int. Where the nearest root
-    of every reference is a different one, that is the optimum; only the other points (near
+    ``reference`` and ``roots`` are rows (4, M) (root s of point m at [s, m]); returns (4, M)
+    int. Where the nearest root of every reference is a different one, that is the optimum (the
+    nearest root is the first of the nearest in index order); only the other points (near
     collisions) search the 24 permutations.
     """
-    shape = reference.shape
-    ref = reference.reshape(-1, 4)
-    raw = roots.reshape(-1, 4)
-    diff = ref[:, :, None] - raw[:, None, :]
-    dist = diff.real**2 + diff.imag**2  # (M, 4 references, 4 roots)
-    best = np.argmin(dist, axis=2)
-    srt = np.sort(best, axis=1)
-    clash = np.any(srt[:, 1:] == srt[:, :-1], axis=1)
-    if clash.any():
-        d = dist[clash].reshape(-1, 16)
-        cost = d[:, _PERM_FLAT].sum(axis=-1)  # (K, 24)
-        best[clash] = _PERMS[np.argmin(cost, axis=-1)]
-    return best.reshape(shape)
+    m = reference.shape[1]
+    best = np.empty((4, m), dtype=np.intp)
+    for k in range(0, m, MATCH_BLOCK):
+        blk = slice(k, k + MATCH_BLOCK)
+        diff = reference[:, None, blk] - roots[None, :, blk]  # (4 references, 4 roots, b)
+        parts = diff.view(float).reshape(diff.shape + (2,))
+        np.multiply(parts, parts, out=parts)
+        dist = parts[..., 0] + parts[..., 1]  # squared distances
+        if np.isnan(dist).any():  # argmin's rule for NaN (the first NaN wins), on the block
+            best[:, blk] = np.argmin(dist, axis=1)
+        else:
+            b = best[:, blk]
+            b[...] = 0
+            low = dist[:, 0].copy()
+            for j in (1, 2, 3):  # argmin over the roots, the first one on a tie
+                np.copyto(b, j, where=dist[:, j] < low)
+                np.minimum(low, dist[:, j], out=low)
+        seen = np.bitwise_or.reduce(np.left_shift(1, best[:, blk]), axis=0)
+        clash = seen != 0b1111
+        if clash.any():
+            d = dist[:, :, clash].reshape(16, -1).T
+            cost = d[:, _PERM_FLAT].sum(axis=-1)  # (K, 24)
+            best[:, blk][:, clash] = _PERMS[np.argmin(cost, axis=-1)].T
+    return best
+
+
+def _inverse(perm: np.ndarray) -> np.ndarray:
+    """Inverse of permutations given as rows (4, ...)."""
+    inv = np.full(perm.shape, 3, dtype=np.intp)
+    for s in (2, 1, 0):
+        np.copyto(inv, s, where=perm[s] == _ROOT.reshape((4,) + (1,) * (perm.ndim - 1)))
+    return inv
+
+
+def _take_rows(rows: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """``out[s, ..., m] = rows[idx[s, ..., m], ..., m]``: pick along the root axis."""
+    flat = np.ascontiguousarray(rows).reshape(4, -1)
+    i = idx.reshape(4, -1)
+    n = flat.shape[1]
+    return np.take(flat.reshape(-1), i * n + np.arange(n)).reshape(idx.shape)
 
 
 def _compose_scan(steps: np.ndarray) -> np.ndarray:
-    """Prefix composition of permutations along axis -2.
+    """Prefix composition of permutations along the last axis.
 
-    ``steps[..., k, :]`` maps the raw index of each root at point k to its raw index at point
-    k + 1. Returns ``idx`` (..., L, 4), L = K + 1, with ``idx[..., 0, :]`` the identity and
-    ``idx[..., k, s]`` the raw index at point k of the root that is raw index s at point 0
+    ``steps[:, ..., k]`` (rows) maps the raw index of each root at point k to its raw index at
+    point k + 1. Returns ``idx`` (4, ..., L), L = K + 1, with ``idx[:, ..., 0]`` the identity and
+    ``idx[s, ..., k]`` the raw index at point k of the root that is raw index s at point 0
     (Hillis-Steele doubling, log2(L) vectorised rounds).
     """
-    shape = steps.shape[:-2]
-    ident = np.arange(4)
-    moves = np.any(steps != ident, axis=-1)  # steps that are not the identity
+    shape = steps.shape[1:-1]
+    moves = np.any(steps != _ROOT.reshape((4,) + (1,) * (steps.ndim - 1)), axis=0)
+    lines = steps.reshape(4, -1, steps.shape[-1])
+    n, length = lines.shape[1], lines.shape[2] + 1
+    idx = np.empty((4, n, length), dtype=np.intp)
+    idx[...] = _ROOT[:, :, None]
     if moves.sum() <= SPARSE_EVENTS:
         # Usually the eigenvalue order barely changes along a sweep: apply the few steps that
         # reorder the roots to the runs of points after them (a loop over those steps only).
-        lines = steps.reshape(-1, steps.shape[-2], 4)
-        flat_moves = moves.reshape(lines.shape[0], -1)
-        idx = np.broadcast_to(ident, (lines.shape[0], lines.shape[1] + 1, 4)).copy()
-        for line, k in zip(*np.nonzero(flat_moves), strict=True):
-            idx[line, k + 1 :] = lines[line, k][idx[line, k]]
-        return idx.reshape(shape + idx.shape[1:])
-    idx = np.concatenate([np.broadcast_to(ident, shape + (1, 4)), steps], axis=-2)
-    length = idx.shape[-2]
+        for line, k in zip(*np.nonzero(moves.reshape(n, -1)), strict=True):
+            idx[:, line, k + 1 :] = lines[:, line, k][idx[:, line, k]][:, None]
+        return idx.reshape((4,) + shape + (length,))
+    idx[:, :, 1:] = lines
     d = 1
     while d < length:
-        idx[..., d:, :] = np.take_along_axis(idx[..., d:, :], idx[..., :-d, :], axis=-1)
+        idx[:, :, d:] = np.take_along_axis(idx[:, :, d:], idx[:, :, :-d], axis=0)
         d *= 2
-    return idx
+    return idx.reshape((4,) + shape + (length,))
+
+
+def _track(R: np.ndarray, passes: int = 8) -> np.ndarray:
+    """:func:`track_roots` on rows: ``R`` (4, ..., L) complex -> ``idx`` (4, ..., L) int."""
+    length = R.shape[-1]
+    if length == 1:
+        return np.broadcast_to(_ROOT.reshape((4,) + (1,) * (R.ndim - 1)), R.shape).copy()
+
+    def match(ref: np.ndarray, raw: np.ndarray) -> np.ndarray:
+        shape = ref.shape
+        return _best_match(ref.reshape(4, -1), raw.reshape(4, -1)).reshape(shape)
+
+    steps = match(R[..., :-1], R[..., 1:])  # raw at k -> raw at k + 1
+    for _ in range(passes):
+        if length < 3:
+            break
+        prev = steps[..., :-1]  # raw index at k-1 -> raw index at k (k = 1 .. L-2)
+        inv = _inverse(prev)  # raw index at k -> raw index at k-1
+        here = R[..., 1:-1]
+        before = _take_rows(R[..., :-2], inv)
+        predicted = 2 * here - before
+        new = steps.copy()
+        new[..., 1:] = match(predicted, R[..., 2:])
+        if np.array_equal(new, steps):
+            break
+        steps = new
+    return _compose_scan(steps)
 
 
 def track_roots(roots: np.ndarray, *, passes: int = 8) -> np.ndarray:
@@ -641,24 +703,8 @@ def track_roots(roots: np.ndarray, *, passes: int = 8) -> np.ndarray:
     within one step on their own tracks: by distance alone they would swap.
     """
     R = np.asarray(roots, dtype=complex)
-    length = R.shape[-2]
-    if length == 1:
-        return np.broadcast_to(np.arange(4), R.shape).copy()
-    steps = _best_match(R[..., :-1, :], R[..., 1:, :])  # raw at k -> raw at k + 1
-    for _ in range(passes):
-        if length < 3:
-            break
-        prev = steps[..., :-1, :]  # raw index at k-1 -> raw index at k (k = 1 .. L-2)
-        inv = np.argsort(prev, axis=-1)  # raw index at k -> raw index at k-1
-        here = R[..., 1:-1, :]
-        before = np.take_along_axis(R[..., :-2, :], inv, axis=-1)
-        predicted = 2 * here - before
-        new = steps.copy()
-        new[..., 1:, :] = _best_match(predicted, R[..., 2:, :])
-        if np.array_equal(new, steps):
-            break
-        steps = new
-    return _compose_scan(steps)
+    idx = _track(np.ascontiguousarray(np.moveaxis(R, -1, 0)), passes)
+    return np.ascontiguousarray(np.moveaxis(idx, 0, -1))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -992,25 +1038,27 @@ class Sweep:
             return (j,) if len(shape) == 1 else (i, j)
 
         def anchored(idx: np.ndarray, classes, points: np.ndarray) -> np.ndarray:
-            """Relabel tracks so that at the anchor (first point of the notes' pattern among
-            ``points``, else the first) track s is the classifier's slot s."""
+            """Relabel tracks (rows (4, L)) so that at the anchor (first point of the notes'
+            pattern among ``points``, else the first) track s is the classifier's slot s."""
             standard = points[classes.kind[points] == STANDARD]
             a = int(standard[0]) if standard.size else int(points[0])
-            perm = np.argsort(idx[a])[classes.slots[a]]
-            return idx[..., perm]
+            perm = np.argsort(idx[:, a])[classes.slots[a]]
+            return idx[perm]
 
+        # Tracks are rows (4, lines, points): tracked[s, line, k] is the raw index at point k of
+        # the root on track s (see _track).
         start_order = None
         if rows > 1:  # the first column, tracked along axis 0, gives each row its start
             i0 = np.arange(rows)
             j0 = np.zeros(rows, dtype=np.intp)
             *_, lam0, share0, _pb0 = self.modes(grid_index(i0, j0), i0 * cols)
-            idx0 = track_roots(lam0[None])[0]
+            idx0 = _track(np.ascontiguousarray(lam0.T))
             start_order = anchored(idx0, classify_roots(lam0, share0), np.arange(rows))
 
         seg = cols if cols <= self.chunk else self.chunk
         rows_per = max(1, self.chunk // cols) if seg == cols else 1
         done = 0
-        prefix: dict[int, np.ndarray] = {}  # row -> its last (<= 2) points in track order
+        prefix: dict[int, np.ndarray] = {}  # row -> its last (<= 2) points in track order (4, p)
         for r0 in range(0, rows, rows_per):
             r1 = min(rows, r0 + rows_per)
             for c0 in range(0, cols, seg):
@@ -1021,22 +1069,22 @@ class Sweep:
                 index = grid_index(ii.ravel(), jj.ravel())
                 d, cond, A, lam, share, pb = self.modes(index, flat)
                 classes = classify_roots(lam, share)
-                L = lam.reshape(nr, nc, 4)
+                X = np.ascontiguousarray(lam.T).reshape(4, nr, nc)  # the roots as rows
                 if c0 == 0:
-                    rel = track_roots(L)  # relative to the raw order at column 0 of each row
+                    rel = _track(X)  # relative to the raw order at column 0 of each row
                     if start_order is None:  # a line: anchor in this first chunk
-                        tracked_idx = anchored(rel[0], classes, np.arange(nc))[None]
+                        tracked = anchored(rel[:, 0], classes, np.arange(nc))[:, None]
                     else:
-                        order = start_order[r0:r1, None, :]
-                        tracked_idx = np.take_along_axis(rel, np.broadcast_to(order, rel.shape), -1)
+                        order = start_order[:, r0:r1, None]
+                        tracked = np.take_along_axis(rel, np.broadcast_to(order, rel.shape), 0)
                 else:  # continue each row from its last two points
-                    pre = np.stack([prefix[r] for r in range(r0, r1)])
-                    tracked_idx = track_roots(np.concatenate([pre, L], axis=1))[:, pre.shape[1] :]
-                tracked = np.take_along_axis(L, tracked_idx, axis=-1)
+                    pre = np.stack([prefix[r] for r in range(r0, r1)], axis=1)
+                    tracked = _track(np.concatenate([pre, X], axis=2))[:, :, pre.shape[2] :]
+                last = _take_rows(X[:, :, -2:], tracked[:, :, -2:])
                 for k, r in enumerate(range(r0, r1)):
-                    prefix[r] = tracked[k, -2:, :]
+                    prefix[r] = last[:, k]
                 yield self._assemble(
-                    flat, index, cond, A, lam, share, pb, classes, tracked_idx.reshape(-1, 4)
+                    flat, index, cond, A, lam, share, pb, classes, tracked.reshape(4, -1)
                 )
                 done += flat.size
                 if progress is not None:
@@ -1044,8 +1092,11 @@ class Sweep:
             for r in range(r0, r1):
                 prefix.pop(r, None)
 
-    def _assemble(self, flat, index, cond, A, lam, share, pb, c, tracked_idx) -> SweepChunk:
-        """Reorder by the tracks, compute the figures and the Levels of a chunk."""
+    def _assemble(self, flat, index, cond, A, lam, share, pb, c, tracked) -> SweepChunk:
+        """Reorder by the tracks, compute the figures and the Levels of a chunk.
+
+        ``tracked`` (4, M): the raw index of each track's root at every point.
+        """
         from .modes import (
             ModeBatch,
             RootClasses,
@@ -1054,20 +1105,31 @@ class Sweep:
         )
 
         slots = c.slots
+        col = [np.ascontiguousarray(slots[:, s]) for s in range(4)]
         # Tracked order inside each group of the classifier, where the groups agree.
-        t01 = np.sort(tracked_idx[:, :2], axis=1)
-        s01 = np.sort(slots[:, :2], axis=1)
-        agree = np.all(t01 == s01, axis=1)
+        agree = (np.minimum(tracked[0], tracked[1]) == np.minimum(col[0], col[1])) & (
+            np.maximum(tracked[0], tracked[1]) == np.maximum(col[0], col[1])
+        )
         named = c.has_spiral_roll | c.has_roll_spiral | c.dutch_roll_oscillatory | c.dutch_roll_real
-        final = slots.copy()
         real01 = agree & c.has_spiral_roll
-        final[real01, 0:2] = tracked_idx[real01, 0:2]
         real23 = agree & c.dutch_roll_real & ~c.critical_dutch_roll
-        final[real23, 2:4] = tracked_idx[real23, 2:4]
+        rows = np.empty((4, flat.size), dtype=slots.dtype)
+        for s, use in ((0, real01), (1, real01), (2, real23), (3, real23)):
+            rows[s] = np.where(use, tracked[s], col[s])
+        final = rows.T
         renamed = named & ~agree
-        perm = np.argsort(slots, axis=1)  # raw index -> classifier slot
-        pos = np.take_along_axis(perm, final, axis=1)  # final slot -> classifier slot
-        roots = np.take_along_axis(c.roots, pos, axis=1)
+        # Where the tracks keep the classifier's order and its slots are a permutation, the
+        # roots and shares are the classifier's; elsewhere they are reordered.
+        seen = np.bitwise_or.reduce(np.left_shift(1, slots.T), axis=0)
+        moved = (rows != slots.T).any(axis=0) | (seen != 0b1111)
+        roots, share_f = c.roots, c.share
+        if moved.any():
+            k = np.flatnonzero(moved)
+            perm = np.argsort(slots[k], axis=1)  # raw index -> classifier slot
+            pos = np.take_along_axis(perm, final[k], axis=1)  # final slot -> classifier slot
+            roots, share_f = roots.copy(), share_f.copy()
+            roots[k] = np.take_along_axis(c.roots[k], pos, axis=1)
+            share_f[k] = np.take_along_axis(share[k], final[k], axis=1)
         classes = RootClasses(
             roots=roots,
             slots=final,
@@ -1081,10 +1143,10 @@ class Sweep:
             merged_roll_spiral=c.merged_roll_spiral,
             critical_dutch_roll=c.critical_dutch_roll,
             other_repeat=c.other_repeat,
-            share=np.take_along_axis(share, final, axis=1),
+            share=share_f,
             by_frequency=c.by_frequency,
         )
-        metrics = mode_metrics(roots, np.take_along_axis(pb, final, axis=1))
+        metrics = mode_metrics(roots, _take_rows(pb.T, rows).T)
         batch = ModeBatch(
             shape=(flat.size,),
             state_matrix=A,
