@@ -533,12 +533,16 @@ def _roll_factor(num_phi_da: np.ndarray, pattern) -> RollFactor:
             x = two_xw / (2 * w)
             if abs(x) < 1.0:
                 omega_rho, xi_rho = w, float(x)
+    from .modes import NEUTRAL_TOL
+
     dr = getattr(pattern, "dutch_roll", None)
     omega_D = xi_D = None
     if dr is not None and abs(complex(dr).imag) > 0:
         z = complex(dr)
         omega_D = abs(z)
-        xi_D = -z.real / omega_D
+        scale = max((abs(complex(r)) for r in getattr(pattern, "roots", ())), default=omega_D)
+        # an undamped (neutral) dutch roll: xi_D is zero, not the -4e-17 of rounding
+        xi_D = 0.0 if abs(z.real) <= NEUTRAL_TOL * scale else -z.real / omega_D
     w_ratio = x_ratio = cancels = None
     if omega_rho is not None and omega_D is not None:
         w_ratio = omega_rho / omega_D
@@ -557,6 +561,12 @@ def _roll_factor(num_phi_da: np.ndarray, pattern) -> RollFactor:
             "no dutch-roll pair among the roots ("
             + str(getattr(pattern, "description", ""))
             + "): the ratios are undefined"
+        )
+    elif xi_D == 0:
+        reading = (
+            f"omega_rho/omega_D = {w_ratio:.4g}; the dutch roll is undamped (xi_D = 0, a neutral "
+            f"pair), so xi_rho/xi_D is undefined: the zeros cancel its poles only if xi_rho is "
+            f"0 as well (here {xi_rho:.4g})"
         )
     else:
         dev = max(abs(w_ratio - 1), abs(x_ratio - 1) if x_ratio is not None else np.inf)

@@ -521,7 +521,8 @@ def modes(
                 "τ = -1/σ (negative: growing); cycles: to half amplitude, or to double when "
                 "UNSTABLE; |φ/β| from the eigenvector (rad/rad)",
                 "neutral: a real part zero to rounding (|σ| <= 1e-10 max|s|): τ, T½ and T2 are "
-                "infinite (∞, the amplitude neither halves nor doubles), ζ is not given; "
+                "infinite (∞, the amplitude neither halves nor doubles) and so are the cycles of "
+                "a neutral oscillation; a neutral real root has no ζ; "
                 "—: not applicable (T2 of a decaying mode, T½ of a growing one, the period and "
                 "cycles of a real root)",
             ],
