@@ -887,9 +887,12 @@ class ModeMetrics:
 
 
 def _div(a, b, where, fill):
-    """a / b where ``where``, else ``fill``, with no warning."""
+    """a / b where ``where``, else ``fill``, with no warning.
+
+    The result has the memory order of the operands (a column-major batch stays column-major).
+    """
     a, b = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
-    out = np.full(a.shape, fill, dtype=float)
+    out = np.full_like(b if all(b.strides) or not all(a.strides) else a, fill, dtype=float)
     np.divide(a, b, out=out, where=where)
     return out
 
