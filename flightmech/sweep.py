@@ -581,18 +581,19 @@ def _best_match(reference: np.ndarray, roots: np.ndarray) -> np.ndarray:
     collisions) search the 24 permutations.
     """
     m = reference.shape[1]
-    best = np.empty((4, m), dtype=np.intp)
+    best = np.zeros((4, m), dtype=np.intp)
     for k in range(0, m, MATCH_BLOCK):
         blk = slice(k, k + MATCH_BLOCK)
-        diff = reference[:, None, blk] - roots[None, :, blk]  # (4 references, 4 roots, b)
-        parts = diff.view(float).reshape(diff.shape + (2,))
-        np.multiply(parts, parts, out=parts)
-        dist = parts[..., 0] + parts[..., 1]  # squared distances
+        # squared distances (4 references, 4 roots, b), real and imaginary parts apart
+        dist = np.subtract(reference.real[:, None, blk], roots.real[None, :, blk])
+        np.square(dist, out=dist)
+        dim = np.subtract(reference.imag[:, None, blk], roots.imag[None, :, blk])
+        np.square(dim, out=dim)
+        dist += dim
         if np.isnan(dist).any():  # argmin's rule for NaN (the first NaN wins), on the block
             best[:, blk] = np.argmin(dist, axis=1)
         else:
             b = best[:, blk]
-            b[...] = 0
             low = dist[:, 0].copy()
             for j in (1, 2, 3):  # argmin over the roots, the first one on a tie
                 np.copyto(b, j, where=dist[:, j] < low)
@@ -769,7 +770,7 @@ def _phi_beta_components(E: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.n
     np.multiply(u, beta, out=phi)
     phi += np.multiply(e(1, 2), p, out=w)
     phi += np.multiply(e(1, 3), r, out=w)
-    np.divide(phi, -e(1, 0), out=phi)
+    phi *= -1.0 / e(1, 0)  # what complex division by a real does: times its reciprocal
     np.subtract(e(0, 0), S, out=u)
     np.multiply(u, phi, out=res)
     res += np.multiply(e(0, 1), beta, out=w)
@@ -798,8 +799,6 @@ def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """
     from .modes import eigen_batch, phi_beta_ratio, sideslip_share
 
-    if not np.isfinite(A).all():
-        eigen_batch(A)  # raises the modes module's AnalysisError
     n = A.shape[0]
     S = np.empty((4, n), dtype=complex)
     share = np.zeros((4, n))
@@ -807,7 +806,12 @@ def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     bad = np.empty(n, dtype=bool)
     for k in range(0, n, EIGEN_BLOCK):
         blk = slice(k, k + EIGEN_BLOCK)
-        S[:, blk] = np.linalg.eigvals(A[blk]).T
+        try:
+            S[:, blk] = np.linalg.eigvals(A[blk]).T
+        except np.linalg.LinAlgError:  # eigvals refuses non-finite matrices
+            if not np.isfinite(A).all():
+                eigen_batch(A)  # raises the modes module's AnalysisError
+            raise
         phi, beta, bad[blk] = _phi_beta_components(_entries(A[blk]), S[:, blk])
         total = phi + beta
         np.divide(beta, total, out=share[:, blk], where=total > 0)
