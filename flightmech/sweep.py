@@ -666,10 +666,13 @@ def _track(R: np.ndarray, passes: int = 8) -> np.ndarray:
         if length < 3:
             break
         prev = steps[..., :-1]  # raw index at k-1 -> raw index at k (k = 1 .. L-2)
-        inv = _inverse(prev)  # raw index at k -> raw index at k-1
         here = R[..., 1:-1]
-        before = _take_rows(R[..., :-2], inv)
-        predicted = 2 * here - before
+        predicted = 2 * here - R[..., :-2]  # right where prev is the identity
+        moved = np.any(prev != _ROOT.reshape((4,) + (1,) * (prev.ndim - 1)), axis=0)
+        if moved.any():  # elsewhere the root at k-1 of each raw index at k
+            inv = _inverse(prev[:, moved])  # raw index at k -> raw index at k-1
+            before = _take_rows(R[..., :-2][:, moved], inv)
+            predicted[:, moved] = 2 * here[:, moved] - before
         new = steps.copy()
         new[..., 1:] = match(predicted, R[..., 2:])
         if np.array_equal(new, steps):
