@@ -314,8 +314,10 @@ def _approx_table(res: ModeAnalysis, show_primed: bool) -> Table:
 
 
 def _bounds_text(r) -> str:
+    if r.bounds and all(b is not None and math.isinf(b) for b in r.bounds):
+        return "not permitted"  # e.g. a coupled roll-spiral mode in Category A (3.3.1.4)
     sign = "≤" if r.kind == "max" else ">"
-    parts = ["—" if b is None else f"{b:.3g}" for b in r.bounds]
+    parts = ["—" if b is None else ("∞" if math.isinf(b) else f"{b:.3g}") for b in r.bounds]
     return f"{sign} " + " / ".join(parts)
 
 

@@ -8,6 +8,7 @@ plotting and rich only for the table and the progress bar, so that ``fm --help``
 from __future__ import annotations
 
 import contextlib
+import itertools
 import json
 import math
 import os
@@ -646,13 +647,17 @@ def sweep(
             progress.close()
             _emit_table(plan, file, base, summary, shown, stride, output)
         else:
+            # the first chunk is computed before anything is written: a sweep that fails at once
+            # (no trim, a condition out of range) leaves stdout empty, not a lone header
+            chunks = plan.run(progress)
+            head = next(chunks, None)
             with _open_output(output, (file,)) as fh:
                 if fmt == "csv":
                     fh.write(",".join(header) + "\n")
                 else:
                     fh.write(_json_head(plan, file, header))
                 first = True
-                for chunk in plan.run(progress):
+                for chunk in itertools.chain([] if head is None else [head], chunks):
                     summary.add(chunk)
                     if sampler:
                         sampler.add(chunk)
