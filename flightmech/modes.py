@@ -280,22 +280,9 @@ def _mask_code(mask: np.ndarray) -> np.ndarray:
     return m[:, 0] | (m[:, 1] << 1) | (m[:, 2] << 2) | (m[:, 3] << 3)
 
 
-def _pick(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    """``a[i, idx[i]]`` for a column-major (N, 4) ``a`` and (N,) ``idx`` (as :func:`_take`)."""
-    n = a.shape[0]
-    return np.take(a.T.reshape(-1), idx * n + np.arange(n))
-
-
-def _gather(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    """``out[i, s] = a[i, idx[i, s]]`` for (N, 4) arrays; column-major result."""
-    a = np.asfortranarray(a)
-    n = a.shape[0]
-    flat = a.T.reshape(-1)
-    rows = np.arange(n)
-    out = np.empty((4, n), dtype=a.dtype)
-    for s in range(4):
-        np.take(flat, idx[:, s] * n + rows, out=out[s])
-    return out.T
+def _flat(a: np.ndarray) -> np.ndarray:
+    """The (4N,) flat view of a column-major (N, 4) array: element (i, s) at s N + i."""
+    return np.asfortranarray(a).T.reshape(-1)
 
 
 def _slots_general(lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nreal):
@@ -369,26 +356,32 @@ def _slots_notes(sh, shapes_used, isreal, upper, lower, absl):
     The closed form of the "2 real + 1 pair" branch of :func:`_slots_general` for points with
     exactly one upper and one lower root of moderate size: the pair's partner is then the only
     lower root, and the real roots ordered by |root| (ties in index order) are its stable sort.
-    Column-major (N, 4) arguments; the values at other points are meaningless.
+    Column-major (N, 4) arguments; the values at other points are meaningless. Returns
+    (slots (N, 4), base_kind (N,), pair_low (N,): the pair in slots 0-1).
     """
-    i = np.take(_FIRST, _mask_code(isreal))  # the two real roots, i < j
-    j = np.take(_LAST, _mask_code(isreal))
+    rows = np.arange(sh.shape[0])
+    n = rows.size
+    code = _mask_code(isreal)
+    i = np.take(_FIRST, code)  # the two real roots, i < j
+    j = np.take(_LAST, code)
     c_up = np.take(_FIRST, _mask_code(upper))
     c_lo = np.take(_FIRST, _mask_code(lower))
-    swap = _pick(absl, i) > _pick(absl, j)
+    at_i, at_j, at_up = i * n + rows, j * n + rows, c_up * n + rows  # positions in _flat
+    flat_absl, flat_sh = _flat(absl), _flat(sh)
+    swap = np.take(flat_absl, at_i) > np.take(flat_absl, at_j)
     r0, r1 = np.where(swap, j, i), np.where(swap, i, j)
-    sh_i, sh_j = _pick(sh, i), _pick(sh, j)
+    sh_i, sh_j = np.take(flat_sh, at_i), np.take(flat_sh, at_j)
     sh_r0, sh_r1 = np.where(swap, sh_j, sh_i), np.where(swap, sh_i, sh_j)
-    pair_share = _pick(sh, c_up)
+    pair_share = np.take(flat_sh, at_up)
     pair_low = shapes_used & (pair_share < np.minimum(sh_r0, sh_r1))
     between = shapes_used & ~pair_low & (pair_share < np.maximum(sh_r0, sh_r1))
-    slots = np.empty((4, i.size), dtype=np.intp)
+    slots = np.empty((4, n), dtype=np.intp)
     slots[0] = np.where(pair_low, c_up, r0)
     slots[1] = np.where(pair_low, c_lo, r1)
     slots[2] = np.where(pair_low, r0, c_up)
     slots[3] = np.where(pair_low, r1, c_lo)
     kind = np.select([pair_low, between], [RS_OVERDAMPED, MIXED], default=STANDARD)
-    return slots.T, kind
+    return slots.T, kind, pair_low
 
 
 def classify_roots(roots, share=None) -> RootClasses:
@@ -426,14 +419,15 @@ def classify_roots(roots, share=None) -> RootClasses:
     # Column-major: every operation below runs over the contiguous column of one root.
     lam = np.asfortranarray(lam)
     sh = np.zeros((n, 4), order="F") if share is None else np.asfortranarray(share, dtype=float)
-    scale = np.max(np.abs(lam), axis=1)
+    absv = np.abs(lam)
+    scale = np.max(absv, axis=1)
     tol = REAL_TOL * np.where(scale > 0, scale, 1.0)
     isreal = np.abs(lam.imag) <= tol[:, None]
-    snapped = np.where(isreal, lam.real + 0j, lam)
+    snapped = np.where(isreal, lam.real + 0.0, lam)  # (re + 0.0, +0.0) where real
     nreal = isreal.sum(axis=1)
     upper = ~isreal & (lam.imag > 0)
     lower = ~isreal & (lam.imag < 0)
-    absl = np.abs(snapped)
+    absl = np.where(isreal, np.abs(lam.real), absv)  # |snapped|: hypot(x, 0) = |x|
     case = np.select(
         [nreal == 2, nreal == 0, nreal == 4], [0, 1, 2], default=3
     )  # per point, which branch applies
@@ -444,9 +438,9 @@ def classify_roots(roots, share=None) -> RootClasses:
         & (lower.sum(axis=1) == 1)
         & (scale <= _MODERATE)  # also False for NaN
     )
-    slots, base_kind = _slots_notes(sh, shapes_used, isreal, upper, lower, absl)
-    if not notes.all():
-        k = np.flatnonzero(~notes)
+    slots, base_kind, pair_low = _slots_notes(sh, shapes_used, isreal, upper, lower, absl)
+    k = None if notes.all() else np.flatnonzero(~notes)
+    if k is not None:
         s_k, b_k = _slots_general(
             *(np.ascontiguousarray(a[k]) for a in (lam, sh)),
             shapes_used,
@@ -456,7 +450,8 @@ def classify_roots(roots, share=None) -> RootClasses:
         slots = np.asfortranarray(slots)
         slots[k] = s_k
         base_kind[k] = b_k
-    ordered = _gather(snapped, slots)
+    at = slots.T * n + np.arange(n)  # positions of the slots' roots in _flat
+    ordered = np.take(_flat(snapped), at).T
 
     named = (base_kind != UNCLASSIFIED) & (base_kind != MIXED)
     group_real = named & ((base_kind == STANDARD) | ((base_kind == FOUR_REAL) & shapes_used))
@@ -464,11 +459,23 @@ def classify_roots(roots, share=None) -> RootClasses:
     dr_osc = named & ((base_kind == STANDARD) | (base_kind == ROLL_SPIRAL_PAIR))
     dr_real = named & ((base_kind == RS_OVERDAMPED) | ((base_kind == FOUR_REAL) & shapes_used))
 
-    def same(i: int, j: int) -> np.ndarray:
-        return np.abs(ordered[:, i] - ordered[:, j]) <= tol
+    # Coincident roots (|difference| <= tol). In the notes' configuration only the two real
+    # roots can coincide: the pair's roots are more than 2 tol apart in Im, and a real root is
+    # more than tol from a non-real one in Im, while |z| >= |Im z|.
+    def real_pair(a: int, b: int) -> np.ndarray:
+        return np.abs(ordered[:, a].real - ordered[:, b].real) <= tol
 
-    eq01, eq23 = same(0, 1), same(2, 3)
-    cross = same(0, 2) | same(0, 3) | same(1, 2) | same(1, 3)
+    eq01 = ~pair_low & real_pair(0, 1)
+    eq23 = pair_low & real_pair(2, 3)
+    cross = np.zeros(n, dtype=bool)
+    if k is not None:
+        o_k, tol_k = ordered[k], tol[k]
+
+        def same(i: int, j: int) -> np.ndarray:
+            return np.abs(o_k[:, i] - o_k[:, j]) <= tol_k
+
+        eq01[k], eq23[k] = same(0, 1), same(2, 3)
+        cross[k] = same(0, 2) | same(0, 3) | same(1, 2) | same(1, 3)
     # For four_real without shapes the slots are just sorted reals: any equal pair is a repeat.
     repeated = (base_kind != UNCLASSIFIED) & (eq01 | eq23 | cross)
     merged = repeated & group_real & eq01
@@ -488,7 +495,7 @@ def classify_roots(roots, share=None) -> RootClasses:
         merged_roll_spiral=merged,
         critical_dutch_roll=critical,
         other_repeat=other,
-        share=_gather(sh, slots) if shapes_used else np.full(lam.shape, np.nan),
+        share=np.take(_flat(sh), at).T if shapes_used else np.full(lam.shape, np.nan),
         by_frequency=np.full(n, not shapes_used) & (case == 1),
     )
 
