@@ -35,6 +35,10 @@ How the points are computed (no Python loop per point)
    (:func:`flightmech.modes.mode_metrics`) and Levels (:func:`flightmech.modes.handling_batch`)
    are the modes module's own batched functions: the sweep has no classifier of its own, so a
    sweep point equals ``fm modes`` at that point.
+   The work arrays hold one row per root (shape (4, points), so that every operation runs over
+   long contiguous arrays); the eigenvector components and the matching of the tracker go block
+   by block (:data:`EIGEN_BLOCK`, :data:`MATCH_BLOCK` points) to stay in the cache. Layout and
+   blocks change the order in which the points are visited, not a result.
 4. **Tracking** (:func:`track_roots`). Names must not jump where two roots cross. The roots are
    followed from point to point along the sweep by the assignment (of the 24 permutations of 4
    roots) that is nearest to a linear extrapolation of the two previous points, a vectorised
@@ -720,7 +724,7 @@ ENTRY_BLOCK = 2048
 """Matrices per block when the state matrices are transposed to rows of entries (fits the cache)."""
 
 EIGEN_BLOCK = 4096
-"""Matrices per block of :func:`_eigen` (its work arrays then stay in the cache)."""
+"""Matrices per block of the eigenvector components in :func:`_eigen` (work arrays in the cache)."""
 
 
 def _entries(A: np.ndarray) -> np.ndarray:
@@ -797,24 +801,25 @@ def _phi_beta_components(E: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.n
 def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Eigenvalues, sideslip shares and |phi/beta| of (N, 4, 4) matrices (batched).
 
-    The work goes block by block (:data:`EIGEN_BLOCK` matrices, so that the work arrays stay in
-    the cache); the results are column-major (N, 4) arrays (transposes of one row per root).
+    One ``numpy.linalg.eigvals`` call; the eigenvector components go block by block
+    (:data:`EIGEN_BLOCK` matrices, so that their work arrays stay in the cache). The results are
+    column-major (N, 4) arrays (transposes of one row per root).
     """
     from .modes import eigen_batch, phi_beta_ratio, sideslip_share
 
+    try:
+        lam = np.linalg.eigvals(A)
+    except np.linalg.LinAlgError:  # eigvals refuses non-finite matrices
+        if not np.isfinite(A).all():
+            eigen_batch(A)  # raises the modes module's AnalysisError
+        raise
     n = A.shape[0]
-    S = np.empty((4, n), dtype=complex)
+    S = np.ascontiguousarray(np.asarray(lam, dtype=complex).T)  # (4, N)
     share = np.zeros((4, n))
     pb = np.full((4, n), np.inf)
     bad = np.empty(n, dtype=bool)
     for k in range(0, n, EIGEN_BLOCK):
         blk = slice(k, k + EIGEN_BLOCK)
-        try:
-            S[:, blk] = np.linalg.eigvals(A[blk]).T
-        except np.linalg.LinAlgError:  # eigvals refuses non-finite matrices
-            if not np.isfinite(A).all():
-                eigen_batch(A)  # raises the modes module's AnalysisError
-            raise
         phi, beta, bad[blk] = _phi_beta_components(_entries(A[blk]), S[:, blk])
         total = phi + beta
         np.divide(beta, total, out=share[:, blk], where=total > 0)
