@@ -691,7 +691,7 @@ def lateral_levels(
                 bounds=_SPIRAL_BOUNDS[cat],
                 level=_level_or_none(level),
                 reference="MIL-F-8785C 3.3.1.3, Table VIII",
-                note="stable spiral" if t2 == math.inf else "",
+                note="stable or neutral spiral" if t2 == math.inf else "",
             )
         )
 

@@ -236,7 +236,7 @@ def test_stable_spiral_is_level_1():
     r = req(lateral_levels("II-C", "B", spiral_time_to_double=math.inf), "T2_s")
     assert r.level == 1
     assert r.value == math.inf
-    assert r.note == "stable spiral"
+    assert r.note == "stable or neutral spiral"
 
 
 @pytest.mark.parametrize(("cat", "level"), list(itertools.product(("B", "C"), (1, 2, 3))))
