@@ -768,7 +768,8 @@ def _phi_beta_components(E: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.n
     w = np.subtract(e(3, 3), S)  # n_r - s
     np.multiply(u, w, out=beta)
     beta -= e(2, 3) * e(3, 2)  # beta = det2
-    # (-x means the same as k - x here: rounding is symmetric, only the sign of a zero differs)
+    # p = -(w l_beta - l_r n_beta) as l_r n_beta - w l_beta: the same value (rounding is
+    # symmetric; only the sign of a zero could differ, and only magnitudes are used), r alike
     np.multiply(w, e(2, 1), out=p)
     np.subtract(e(2, 3) * e(3, 1), p, out=p)
     np.multiply(u, e(3, 1), out=r)
