@@ -576,39 +576,88 @@ _ROOT = np.arange(4)[:, None]
 # of each point is then a (4, ...) int array: row s holds the image of s.
 
 
-def _best_match(reference: np.ndarray, roots: np.ndarray) -> np.ndarray:
+def _squared_distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """|a - b|^2 of complex arrays, as (Re a - Re b)^2 + (Im a - Im b)^2."""
+    d = np.subtract(a.real, b.real)
+    np.square(d, out=d)
+    di = np.subtract(a.imag, b.imag)
+    np.square(di, out=di)
+    d += di
+    return d
+
+
+def _separation(roots: np.ndarray) -> np.ndarray:
+    """Squared distance from each root to the nearest other root of its point: rows (4, ...)."""
+    q = {}
+    for i, j in itertools.combinations(range(4), 2):
+        q[i, j] = q[j, i] = _squared_distance(roots[i], roots[j])
+    sep = np.empty(roots.shape)
+    for s in range(4):
+        a, b, c = (q[s, j] for j in range(4) if j != s)
+        np.minimum(np.minimum(a, b), c, out=sep[s])
+    return sep
+
+
+CLEAR_MATCH = 0.05
+"""A point whose every root lies within sqrt(CLEAR_MATCH) ~ 0.22 of its gap to the other roots
+from its reference is matched by the identity without searching (see :func:`_best_match`)."""
+
+
+def _best_match(
+    reference: np.ndarray, roots: np.ndarray, separation: np.ndarray | None = None
+) -> np.ndarray:
     """Permutation p minimising sum_s |roots[p[s]] - reference[s]|^2, for every point.
 
     ``reference`` and ``roots`` are rows (4, M) (root s of point m at [s, m]); returns (4, M)
     int. Where the nearest root of every reference is a different one, that is the optimum (the
     nearest root is the first of the nearest in index order); only the other points (near
     collisions) search the 24 permutations.
+
+    A point where every reference s is within ``CLEAR_MATCH`` (squared) of the gap between root
+    s and the other roots (``separation``, :func:`_separation` of ``roots``) is the identity: root
+    s is then nearer to reference s than any other root by a factor above 3, far beyond
+    rounding, so the search would give the same. Only the other points are searched.
     """
     m = reference.shape[1]
-    best = np.zeros((4, m), dtype=np.intp)
+    best = np.empty((4, m), dtype=np.intp)
+    best[...] = _ROOT
+    if separation is None:
+        separation = _separation(roots)
+    clear = (_squared_distance(reference, roots) < CLEAR_MATCH * separation) & (separation > 1e-290)
+    clear &= separation < 1e290  # no overflow or underflow in the distances
+    search = ~np.logical_and.reduce(clear, axis=0)
+    if search.all():
+        _search(reference, roots, best)
+    elif search.any():
+        k = np.flatnonzero(search)
+        out = np.empty((4, k.size), dtype=np.intp)
+        _search(reference[:, k], roots[:, k], out)
+        best[:, k] = out
+    return best
+
+
+def _search(reference: np.ndarray, roots: np.ndarray, best: np.ndarray) -> None:
+    """:func:`_best_match` by distances, into ``best`` (4, M), block by block."""
+    m = reference.shape[1]
     for k in range(0, m, MATCH_BLOCK):
         blk = slice(k, k + MATCH_BLOCK)
         # squared distances (4 references, 4 roots, b), real and imaginary parts apart
-        dist = np.subtract(reference.real[:, None, blk], roots.real[None, :, blk])
-        np.square(dist, out=dist)
-        dim = np.subtract(reference.imag[:, None, blk], roots.imag[None, :, blk])
-        np.square(dim, out=dim)
-        dist += dim
+        dist = _squared_distance(reference[:, None, blk], roots[None, :, blk])
+        b = best[:, blk]
         if np.isnan(dist).any():  # argmin's rule for NaN (the first NaN wins), on the block
-            best[:, blk] = np.argmin(dist, axis=1)
+            b[...] = np.argmin(dist, axis=1)
         else:
-            b = best[:, blk]
+            b[...] = 0
             low = dist[:, 0].copy()
             for j in (1, 2, 3):  # argmin over the roots, the first one on a tie
                 np.copyto(b, j, where=dist[:, j] < low)
                 np.minimum(low, dist[:, j], out=low)
-        seen = np.bitwise_or.reduce(np.left_shift(1, best[:, blk]), axis=0)
+        seen = np.bitwise_or.reduce(np.left_shift(1, b), axis=0)
         clash = seen != 0b1111
         if clash.any():
             d = dist[:, :, clash].reshape(16, -1).T
             cost = d[:, _PERM_FLAT].sum(axis=-1)  # (K, 24)
-            best[:, blk][:, clash] = _PERMS[np.argmin(cost, axis=-1)].T
-    return best
+            b[:, clash] = _PERMS[np.argmin(cost, axis=-1)].T
 
 
 def _inverse(perm: np.ndarray) -> np.ndarray:
@@ -661,11 +710,14 @@ def _track(R: np.ndarray, passes: int = 8) -> np.ndarray:
     if length == 1:
         return np.broadcast_to(_ROOT.reshape((4,) + (1,) * (R.ndim - 1)), R.shape).copy()
 
-    def match(ref: np.ndarray, raw: np.ndarray) -> np.ndarray:
-        shape = ref.shape
-        return _best_match(ref.reshape(4, -1), raw.reshape(4, -1)).reshape(shape)
+    gap = _separation(R)  # of each root to the others of its point
 
-    steps = match(R[..., :-1], R[..., 1:])  # raw at k -> raw at k + 1
+    def match(ref: np.ndarray, first: int) -> np.ndarray:  # ref against the points first..L-1
+        shape = ref.shape
+        raw, sep = (x[..., first:].reshape(4, -1) for x in (R, gap))
+        return _best_match(ref.reshape(4, -1), raw, sep).reshape(shape)
+
+    steps = match(R[..., :-1], 1)  # raw at k -> raw at k + 1
     for _ in range(passes):
         if length < 3:
             break
@@ -678,7 +730,7 @@ def _track(R: np.ndarray, passes: int = 8) -> np.ndarray:
             before = _take_rows(R[..., :-2][:, moved], inv)
             predicted[:, moved] = 2 * here[:, moved] - before
         new = steps.copy()
-        new[..., 1:] = match(predicted, R[..., 2:])
+        new[..., 1:] = match(predicted, 2)
         if np.array_equal(new, steps):
             break
         steps = new
