@@ -46,7 +46,8 @@ construction, because :func:`analyse_modes` is :func:`analyse_modes_batch` at N 
 Conventions of the figures
 --------------------------
 * sigma = Re(s), omega_d = |Im(s)|, omega_n = |s|, zeta = -sigma/omega_n. A real root has
-  zeta = +1 (decaying) or -1 (growing). zeta is NaN for a root at exactly zero.
+  zeta = +1 (decaying) or -1 (growing). zeta is NaN for a neutral real root (|sigma| <=
+  NEUTRAL_TOL max|root|, zero to rounding).
 * time constant tau = -1/sigma [s]: negative for a growing mode, inf for a neutral one.
 * time to half amplitude ln 2/|sigma| for sigma < 0; time to double ln 2/sigma for sigma > 0. The
   other one is inf. A neutral root (``|sigma| <= NEUTRAL_TOL * max|root|``) has both inf: shown
@@ -932,7 +933,8 @@ def mode_metrics(roots, phi_beta=None) -> ModeMetrics:
     growing = sigma > ntol
     neutral = ~decaying & ~growing
     osc = omega_d > 0
-    zeta = _div(-sigma, omega_n, omega_n > 0, np.nan)
+    # a neutral real root has no damping ratio: -sigma/|sigma| would be the sign of rounding
+    zeta = _div(-sigma, omega_n, (omega_n > 0) & (osc | ~neutral), np.nan)
     tau = _div(-1.0, sigma, ~neutral, np.inf)
     t_half = _div(LN2, -sigma, decaying, np.inf)
     t_double = _div(LN2, sigma, growing, np.inf)
@@ -1838,19 +1840,41 @@ def _spiral_criterion(terms: PolynomialTerms, modes: tuple[Mode, ...]) -> Spiral
             head + exact + "; there is no separate spiral root to judge.",
         )
     stable = spiral.stability == "stable"
-    agrees = stable == predicts
     root = f"the spiral root is {spiral.sigma:+.5g} ({spiral.stability})"
+    if spiral.stability == "neutral":
+        return SpiralCriterion(
+            q,
+            predicts,
+            a4,
+            grav,
+            pitch,
+            float(terms.T_beta),
+            spiral.eigenvalue,
+            False,
+            None,
+            head
+            + exact
+            + f"; {root}: A4 is zero to rounding, so neither Q_rβ nor the sign of A4 decides the "
+            "spiral (the sign of a rounding error means nothing).",
+        )
+    agrees = stable == predicts
     if agrees:
         tail = (
             f"; {root}, as predicted. Q_rβ is only the approximation: A4 = a b ω_D², so with a "
             "decaying roll root the spiral is stable exactly when A4 > 0 (at q_e = 0, T_β < 0)."
         )
     else:
-        why = (
-            "the q_e tanθ_e part of A4 dominates"
-            if abs(pitch) > abs(grav) and np.sign(pitch) == np.sign(a4)
-            else "T_β = Q_rβ cosθ_e - Q_pβ sinθ_e, not Q_rβ, sets the sign of A4"
-        )
+        # A4 is the product of the four roots: another unstable real root flips its sign
+        others = [m for m in modes if m.key != "spiral" and not m.oscillatory and m.sigma > 0]
+        if len(others) % 2 == 1:
+            why = (
+                f"another real root is unstable too ({', '.join(m.name for m in others)}), and A4 "
+                "is the product of the four roots, so its sign is not the spiral's"
+            )
+        elif abs(pitch) > abs(grav) and np.sign(pitch) == np.sign(a4):
+            why = "the q_e tanθ_e part of A4 dominates"
+        else:
+            why = "T_β = Q_rβ cosθ_e - Q_pβ sinθ_e, not Q_rβ, sets the sign of A4"
         tail = (
             f"; yet {root}: {why}. Q_rβ is only the approximation (it drops q_e and takes "
             "φ' = p); judging the spiral by it would mislabel it."

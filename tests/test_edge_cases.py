@@ -379,11 +379,7 @@ def test_neutral_spiral_criterion_text_does_not_blame_t_beta():
     """The spiral criterion of fm modes for a spiral root zero to rounding."""
     data, _rows, _t = run_all_formats("modes", path("neutral_spiral"))
     text = data["spiral_criterion"]["text"]
-    if "judging the spiral by it would mislabel it" in text:
-        pytest.xfail(
-            "flightmech/modes.py _spiral_criterion explains a neutral spiral as a T_beta sign "
-            "(change proposed in the edge-case report; modes.py is being optimised)"
-        )
+    assert "judging the spiral by it would mislabel it" not in text
     assert "(neutral)" in text and "zero to rounding" in text
     assert data["spiral_criterion"]["agrees"] is None
 
@@ -394,12 +390,7 @@ def test_directional_divergence_spiral_criterion_reason():
     data, _rows, _t = run_all_formats("modes", path("directional_divergence"))
     assert data["polynomial"]["closed_form"][4] > 0
     text = data["spiral_criterion"]["text"]
-    if "not Q_rβ, sets the sign of A4" in text:
-        pytest.xfail(
-            "flightmech/modes.py _spiral_criterion gives T_beta as the reason although "
-            "theta_e = 0; the reason is the other unstable real root (change proposed in the "
-            "report)"
-        )
+    assert "not Q_rβ, sets the sign of A4" not in text
     assert "dutch roll, slow root" in text.split("yet the spiral root")[1]
 
 
