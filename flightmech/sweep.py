@@ -802,19 +802,19 @@ def _phi_beta_components(E: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.n
     ----------
     E : ndarray, (16, N)
         Entries of the state matrices (:func:`_entries`).
-    S : ndarray, complex, (4, N)
-        The roots of each point, one row per root [1/s].
+    S : ndarray, complex, (K, N)
+        The roots of each point, one row per root [1/s] (K = 4, or fewer: the rows wanted).
 
     Returns
     -------
-    (|phi| (4, N), |beta| (4, N), bad (N,) bool)
+    (|phi| (K, N), |beta| (K, N), bad (N,) bool)
     """
 
     def e(i, j):
         return E[4 * i + j]
 
-    m = S.shape[1]
-    Q = np.empty((5, 4, m), dtype=complex)
+    k, m = S.shape
+    Q = np.empty((5, k, m), dtype=complex)
     phi, beta, p, r, res = Q  # res: the residual of row 0
     u = np.subtract(e(2, 2), S)  # l_p - s
     w = np.subtract(e(3, 3), S)  # n_r - s
@@ -838,7 +838,7 @@ def _phi_beta_components(E: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.n
     res += np.multiply(e(0, 3), r, out=w)
 
     phi_abs, beta_abs = np.abs(Q[:2])
-    parts = Q.view(float).reshape(5, 4, m, 2)
+    parts = Q.view(float).reshape(5, k, m, 2)
     np.multiply(parts, parts, out=parts)  # (Q is not needed any more)
     sq = np.add(parts[..., 0], parts[..., 1])  # |z|^2 of phi, beta, p, r, res
     size2 = sq[0] + sq[1]  # |v|^2
@@ -849,6 +849,21 @@ def _phi_beta_components(E: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.n
     ok = (size2 > 0) & (sq[4] <= (VECTOR_RTOL * norm_a) ** 2 * size2)
     bad = ~structure | ~np.all(ok, axis=0)
     return phi_abs, beta_abs, bad
+
+
+def _distinct_rows(S: np.ndarray) -> tuple[list[int], list[int]]:
+    """Rows of roots (4, M) to compute, and for each root the computed row that gives it.
+
+    Where row j is the conjugate of row j - 1 at every point (numpy.linalg.eigvals returns a
+    complex pair as neighbours, in a fixed place along a smooth sweep), its components are
+    those of row j - 1: every operation of :func:`_phi_beta_components` commutes with
+    conjugation (rounding is symmetric), and only magnitudes are kept.
+    """
+    for j in (1, 2, 3):
+        if np.array_equal(S[j], np.conj(S[j - 1])):
+            rows = [i for i in range(4) if i != j]
+            return rows, [rows.index(i if i != j else j - 1) for i in range(4)]
+    return [0, 1, 2, 3], [0, 1, 2, 3]
 
 
 def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -873,7 +888,9 @@ def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     bad = np.empty(n, dtype=bool)
     for k in range(0, n, EIGEN_BLOCK):
         blk = slice(k, k + EIGEN_BLOCK)
-        phi, beta, bad[blk] = _phi_beta_components(_entries(A[blk]), S[:, blk])
+        rows = _distinct_rows(S[:, blk])
+        phi, beta, bad[blk] = _phi_beta_components(_entries(A[blk]), S[rows[0], blk])
+        phi, beta = phi[rows[1]], beta[rows[1]]
         total = phi + beta
         np.divide(beta, total, out=share[:, blk], where=total > 0)
         np.divide(phi, beta, out=pb[:, blk], where=beta > 0)
