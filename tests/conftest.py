@@ -39,3 +39,27 @@ def run_fm(*args: str) -> Run:
 def fm():
     """The in-process ``fm`` runner."""
     return run_fm
+
+
+@pytest.fixture(scope="session")
+def airbus():
+    """The bundled Airbus (frozen, so one load serves every test)."""
+    from flightmech.loader import load_aircraft
+
+    return load_aircraft(AIRBUS).aircraft
+
+
+@pytest.fixture(scope="session")
+def mirage():
+    """The bundled Mirage III."""
+    from flightmech.loader import load_aircraft
+
+    return load_aircraft(MIRAGE).aircraft
+
+
+@pytest.fixture(scope="session")
+def mach2():
+    """The bundled fictitious Mach-2 aircraft."""
+    from flightmech.loader import load_aircraft
+
+    return load_aircraft(MACH2).aircraft

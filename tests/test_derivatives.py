@@ -19,10 +19,7 @@ from flightmech.derivatives import (
     primed_derivatives,
     uncouple,
 )
-from flightmech.loader import load_aircraft
 from flightmech.model import LiftModel, MassProperties
-
-from .conftest import AIRBUS, MACH2, MIRAGE
 
 
 def close(value, printed, digits=4):
@@ -31,21 +28,6 @@ def close(value, printed, digits=4):
         return abs(value) < 10 ** (-digits)
     scale = 10 ** (math.floor(math.log10(abs(printed))) - digits + 1)
     return abs(value - printed) <= 0.5 * scale * 1.0001
-
-
-@pytest.fixture(scope="module")
-def airbus():
-    return load_aircraft(AIRBUS).aircraft
-
-
-@pytest.fixture(scope="module")
-def mirage():
-    return load_aircraft(MIRAGE).aircraft
-
-
-@pytest.fixture(scope="module")
-def mach2():
-    return load_aircraft(MACH2).aircraft
 
 
 # MODEL.md R1: "Derivatives as printed" (note 000, Airbus example)

@@ -48,16 +48,6 @@ def mirage_doc() -> dict:
     return yaml.safe_load(MIRAGE.read_text())
 
 
-@pytest.fixture(scope="module")
-def airbus():
-    return load_aircraft(AIRBUS).aircraft
-
-
-@pytest.fixture(scope="module")
-def mirage():
-    return load_aircraft(MIRAGE).aircraft
-
-
 def load_doc(tmp_path, doc: dict, name: str = "variant.yaml"):
     path = tmp_path / name
     path.write_text(yaml.safe_dump(doc, sort_keys=False, allow_unicode=True))

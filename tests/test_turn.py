@@ -92,16 +92,6 @@ def _half_unit(printed: float) -> float:
 
 
 @pytest.fixture(scope="module")
-def airbus():
-    return load_aircraft(AIRBUS).aircraft
-
-
-@pytest.fixture(scope="module")
-def mirage():
-    return load_aircraft(MIRAGE).aircraft
-
-
-@pytest.fixture(scope="module")
 def r1(airbus):
     return steady_turn(airbus, omega=OMEGA_R1)
 
