@@ -7,7 +7,7 @@ description: >-
 source: >-
   Note 001 §7, "avião fictício": m, inertias (body axes), S, l, drag polar, CL = alpha/30
   (alpha in deg), thrust line alpha_F = 2 deg, lateral coefficients. No corrections to the data;
-  altitude taken as geopotential (ISA rho 0.090683, the note rounds to 0.0907: erratum 9). The
+  altitude taken as geopotential (ISA rho 0.090683, the note rounds to 0.0907: correction 9). The
   note gives no control derivatives: they are zero here, so transfer functions are zero.
 
 conventions:

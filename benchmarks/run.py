@@ -19,7 +19,7 @@ Prints, measured side by side on this machine, the medians of several runs of:
    (``ss`` + ``damp`` per point, timed on a subset and scaled) (target >= 10x faster and < 1 s
    in all) and against a bare batched ``numpy.linalg.eigvals`` of the same matrices (target
    within 3x).
-4. A step response of all eight channels on 10^4 samples: ``flightmech.response.step_response``
+4. A step response of all eight channels on 10^4 samples: ``flightmech.timeresp.step_response``
    (with ``transfer_functions``) against ``control.step_response`` (target >= 20x faster).
 5. The peak memory (max RSS) and wall time of ``fm sweep mirage.yaml -n -1:6:1000000 --format
    csv`` writing to a temporary file (target < 1 GB).
@@ -101,7 +101,7 @@ CONTROL_SCRIPT = """
 import sys
 import control
 from flightmech.loader import load_aircraft
-from flightmech.derivatives import lateral_derivatives
+from flightmech.lateral import lateral_derivatives
 import numpy as np
 ac = load_aircraft("mirage.yaml").aircraft
 d, _ = lateral_derivatives(ac)
@@ -130,9 +130,9 @@ def bench_single(repeat: int) -> tuple[float, float | None]:
     """2. (in process): one analyse_modes against one ss + damp, same derivatives."""
     import numpy as np
 
-    from flightmech.derivatives import lateral_derivatives
+    from flightmech.lateral import lateral_derivatives
     from flightmech.loader import load_aircraft
-    from flightmech.modes import analyse_modes
+    from flightmech.modal import analyse_modes
 
     ac = load_aircraft("mirage.yaml").aircraft
     d, _ = lateral_derivatives(ac)
@@ -155,9 +155,9 @@ def bench_sweep(repeat: int, n: int, control_points: int) -> dict:
     """3. the 10^5-point load-factor sweep, per point, against python-control and eigvals."""
     import numpy as np
 
-    from flightmech.derivatives import lateral_derivatives
+    from flightmech.lateral import lateral_derivatives
     from flightmech.loader import load_aircraft
-    from flightmech.sweep import condition_axis, plan_sweep, sweep
+    from flightmech.sweeps import condition_axis, plan_sweep, sweep
 
     def ours():
         plan = plan_sweep("mirage.yaml", [condition_axis("load_factor", f"-1:6:{n}")])
@@ -192,7 +192,7 @@ def bench_step(repeat: int, samples: int) -> dict:
     """4. step response of all eight channels on ``samples`` times."""
     import numpy as np
 
-    from flightmech.derivatives import lateral_derivatives
+    from flightmech.lateral import lateral_derivatives
     from flightmech.loader import load_aircraft
 
     ac = load_aircraft("mirage.yaml").aircraft
@@ -200,10 +200,10 @@ def bench_step(repeat: int, samples: int) -> dict:
     t = np.linspace(0.0, 30.0, samples)
     out: dict = {"samples": samples}
     try:
-        from flightmech.response import step_response
+        from flightmech.timeresp import step_response
         from flightmech.transfer import transfer_functions
     except ImportError:
-        out["missing"] = "flightmech.response.step_response not found"
+        out["missing"] = "flightmech.timeresp.step_response not found"
         return out
     y = step_response(transfer_functions(d), t)
     out["ours"] = _timeit(lambda: step_response(transfer_functions(d), t), repeat * 5)

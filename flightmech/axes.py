@@ -13,7 +13,7 @@ transform as ``v_b = R v_s`` with ``R = [[cos a, -sin a], [sin a, cos a]]`` (so 
 References
 ----------
 Etkin & Reid, Dynamics of Flight, 3rd ed., §4.9 (transformation of stability derivatives);
-MODEL.md §1.
+docs/model.md §1.
 """
 
 from __future__ import annotations

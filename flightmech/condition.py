@@ -6,7 +6,7 @@ References
 ----------
 note 001 §7 "Influência da velocidade de arfagem q_e": q_e = g (n - 1) / V at the lowest point of
 the pull-up, theta_e = alpha_e (gamma = 0). note 001, fictitious aircraft: trim
-L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D (MODEL.md R8).
+L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D (docs/reference-cases.md, case R8).
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 References
 ----------
-MODEL.md §1: g = 9.80665 m/s² throughout; every printed digit of the notes that depends on g
+docs/model.md §1: g = 9.80665 m/s² throughout; every printed digit of the notes that depends on g
 fits it.
 """
 

@@ -494,10 +494,10 @@ for _section, _keys in SECTION_KEYS.items():
         SECTION_OF[_key] = (*SECTION_OF.get(_key, ()), _section or "the top level")
 
 NOT_MODELLED = {
-    "CY_p": "the model has no CY_p, CY_r (MODEL.md §1)",
-    "CY_r": "the model has no CY_p, CY_r (MODEL.md §1)",
-    "Y_p": "the model has no side force from p or r (MODEL.md §1)",
-    "Y_r": "the model has no side force from p or r (MODEL.md §1)",
+    "CY_p": "the model has no CY_p, CY_r (docs/model.md §1)",
+    "CY_r": "the model has no CY_p, CY_r (docs/model.md §1)",
+    "Y_p": "the model has no side force from p or r (docs/model.md §1)",
+    "Y_r": "the model has no side force from p or r (docs/model.md §1)",
 }
 """Keys of other models, refused with the reason."""
 
@@ -1170,7 +1170,7 @@ def _is_rate(key: str) -> bool:
 
 
 def _from_span(raw: dict[str, float], b: float, l: float) -> dict[str, float]:
-    """Coefficients on b with rates p b / 2V -> on l with rates p l / V (MODEL.md §1).
+    """Coefficients on b with rates p b / 2V -> on l with rates p l / V (docs/model.md §1).
 
     C(l) = C(b) b / l for beta and control moment derivatives; C(l) = C(b) b^2 / (2 l^2) for p and
     r moment derivatives; side-force derivatives unchanged.
@@ -1284,10 +1284,10 @@ def _aero_from_derivatives(
 
     The reference condition is level flight (q_e = 0), so the listed rate derivatives are the
     aerodynamic L'_p, N'_p, L'_r, N'_r. Unprimed values are per unit inertia (L_x / I_x,
-    N_x / I_z, note 001 §6); primed ones are uncoupled with MODEL.md §2's inverse.
+    N_x / I_z, note 001 §6); primed ones are uncoupled with docs/model.md §2's inverse.
     """
     from .condition import air_data
-    from .derivatives import uncouple
+    from .lateral import uncouple
 
     rho, V, _a, _m = air_data(reference)
     qbar = 0.5 * rho * V**2

@@ -7,7 +7,8 @@ into an :class:`Aircraft` with
 * inertias in **body axes** (x forward, y right, z down), ``Ixz`` as in the notes
   (``I_x p' - I_xz r' = L``);
 * lateral coefficients :class:`LateralAero` **per rad**, moments referred to the reference length
-  ``l`` and rates normalised by ``p l / V`` and ``r l / V`` (the notes' convention, MODEL.md §1);
+  ``l`` and rates normalised by ``p l / V`` and ``r l / V`` (the notes' convention, docs/model.md
+  §1);
 * the notes' control signs: ``delta_a > 0`` is stick to the left (``Cl_delta_a < 0``),
   ``delta_r > 0`` is left pedal (``Cn_delta_r < 0``).
 
@@ -88,7 +89,7 @@ class LateralAero:
     """Lateral aerodynamic coefficients, body axes, per rad, l-normalised rates, notes' signs.
 
     Rate derivatives are per unit of the non-dimensional rates ``p l / V`` and ``r l / V``.
-    The model has no ``CY_p``, ``CY_r`` (MODEL.md §1).
+    The model has no ``CY_p``, ``CY_r`` (docs/model.md §1).
     """
 
     CY_beta: float
@@ -113,7 +114,8 @@ class LiftModel:
     ``CL = CL0 + CL_alpha * alpha``; drag ``CD = CD0 + k CL^2`` when ``CD0`` is given; the thrust
     line at ``alpha + thrust_angle`` to the velocity (the notes' ``alpha_F``). Trim at the lowest
     point of a pull-up (gamma = 0): ``L + F sin(alpha + alpha_F) = n m g``,
-    ``F cos(alpha + alpha_F) = D`` (note 001, fictitious aircraft; MODEL.md R8). Without drag data
+    ``F cos(alpha + alpha_F) = D`` (note 001, fictitious aircraft; docs/reference-cases.md, case
+    R8). Without drag data
     the thrust is not modelled and ``L = n m g``.
 
     Attributes

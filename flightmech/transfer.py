@@ -4,7 +4,8 @@ Outputs x in (phi, beta, p, r), inputs delta in (delta_a, delta_r). Each numerat
 N(s) = N0 s^3 + N1 s^2 + N2 s + N3 is computed twice:
 
 * by the closed forms of note 001 §7 (with the intermediates Delta_theta, T_delta, Q_rdelta,
-  Q_pdelta, Q_betadelta, A_delta, Delta_alpha), with the corrections of MODEL.md erratum 10
+  Q_pdelta, Q_betadelta, A_delta, Delta_alpha), with the corrections of docs/reference-cases.md,
+  correction 10
   (T_delta_r uses Q_pdelta_r; in the p numerator cos(alpha_e) Q_betadelta, not cos(theta_e), in
   the s-coefficient and in the q_e part of N3; in the r numerator sin(alpha_e) Q_betadelta, not
   sin(theta_e), in the q_e part of N3 — the printed forms hold only when theta_e = alpha_e);
@@ -14,7 +15,7 @@ N(s) = N0 s^3 + N1 s^2 + N2 s + N3 is computed twice:
 
 The two routes must agree (:data:`CHECK_TOLERANCE`); a disagreement raises
 :class:`~flightmech.errors.AnalysisError`. The denominator D(s) = det(sI - A) is factored with
-the mode naming of :func:`flightmech.modes.name_roots` (spiral a, roll b, dutch roll u +- iv).
+the mode naming of :func:`flightmech.modal.name_roots` (spiral a, roll b, dutch roll u +- iv).
 For phi/delta_a the numerator is the quadratic K (s^2 + 2 xi_rho omega_rho s + omega_rho^2);
 omega_rho/omega_D and xi_rho/xi_D near 1 mean that the ailerons do not excite the dutch roll.
 
@@ -25,7 +26,8 @@ same numbers as deg/deg and (deg/s)/deg.
 References
 ----------
 note 001 §7 ("Resposta aos controles de aileron e leme": the transfer functions a)-d), the
-phi/delta_a factorisation and the Mirage numerator table); MODEL.md §5, case R6 and erratum 10.
+phi/delta_a factorisation and the Mirage numerator table); docs/model.md §5, case R6 and correction
+10.
 """
 
 from __future__ import annotations
@@ -35,8 +37,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .derivatives import LateralDerivatives
 from .errors import AnalysisError
+from .lateral import LateralDerivatives
 
 OUTPUTS = ("phi", "beta", "p", "r")
 """State variables, in the order of X = (phi, beta, p, r)."""
@@ -86,7 +88,8 @@ def closed_form_intermediates(d: LateralDerivatives) -> dict[str, np.ndarray]:
     References
     ----------
     note 001 §7 (definitions under the phi and r transfer functions; T_delta_r with Q_pdelta_r,
-    MODEL.md erratum 10); note 001 §7 (B_theta, Q_pr, Q_pbeta, Q_rbeta, T_beta of A1..A4).
+    docs/reference-cases.md, correction 10); note 001 §7 (B_theta, Q_pr, Q_pbeta, Q_rbeta, T_beta of
+    A1..A4).
     """
     al = np.asarray(d.alpha, dtype=float)
     th = np.asarray(d.theta, dtype=float)
@@ -108,7 +111,7 @@ def closed_form_intermediates(d: LateralDerivatives) -> dict[str, np.ndarray]:
     Q_pdelta = lp_ * nd - ld * np_  # Q_pdelta = l_p n_delta - l_delta n_p
     Q_betadelta = lb_ * nd - ld * nb_  # Q_betadelta = l_beta n_delta - l_delta n_beta
     Delta_theta = ld * ct_ + nd * st_  # Delta_theta = l_delta cos(theta_e) + n_delta sin(theta_e)
-    T_delta = Q_rdelta * ct_ - Q_pdelta * st_  # T_delta (erratum 10: with Q_pdelta of its input)
+    T_delta = Q_rdelta * ct_ - Q_pdelta * st_  # T_delta (correction 10: with Q_pdelta of its input)
     A_delta = Q_pdelta * ca_ + Q_rdelta * sa_  # A_delta = Q_pdelta cos(alpha) + Q_rdelta sin(alpha)
     Delta_alpha = ld * sa_ - nd * ca_  # Delta_alpha = l_delta sin(alpha_e) - n_delta cos(alpha_e)
     return {
@@ -156,13 +159,13 @@ def numerators_closed_form(d: LateralDerivatives) -> np.ndarray:
               + [Y Q_pd - sin(al) Q_bd - Yd Q_pb + qt (Y n_d + Q_pd - Yd n_b)] s
               - (g/V) cos(th) Q_bd + qt (Yd Q_pb + sin(al) Q_bd - Y Q_pd)
 
-    The cos(al) and sin(al) marked in p and r are erratum 10's corrections (the note prints
+    The cos(al) and sin(al) marked in p and r are correction 10's corrections (the note prints
     cos(th), sin(th)); they are checked against Cramer's rule for theta_e != alpha_e and q_e != 0
     in the tests.
 
     References
     ----------
-    note 001 §7, transfer functions a) phi, b) beta, c) p, d) r; MODEL.md §5 and erratum 10.
+    note 001 §7, transfer functions a) phi, b) beta, c) p, d) r; docs/model.md §5 and correction 10.
     """
     k = closed_form_intermediates(d)
     al = np.asarray(d.alpha, dtype=float)[..., None]
@@ -195,14 +198,14 @@ def numerators_closed_form(d: LateralDerivatives) -> np.ndarray:
     p = (
         ld,  # note 001 §7 c), s^3: l_delta
         Q_rd + Yd * lb - Y * ld - qt * ld,  # c), s^2
-        Yd * Q_rb - Y * Q_rd - ca * Q_bd + qt * (Y * ld - Yd * lb - Q_rd),  # c), s^1, erratum 10
-        gV * st * Q_bd + qt * (Y * Q_rd - Yd * Q_rb + ca * Q_bd),  # c), s^0, erratum 10
+        Yd * Q_rb - Y * Q_rd - ca * Q_bd + qt * (Y * ld - Yd * lb - Q_rd),  # c), s^1, correction 10
+        gV * st * Q_bd + qt * (Y * Q_rd - Yd * Q_rb + ca * Q_bd),  # c), s^0, correction 10
     )
     r = (
         nd,  # note 001 §7 d), s^3: n_delta
         Yd * nb - Y * nd - Q_pd - qt * nd,  # d), s^2
         Y * Q_pd - sa * Q_bd - Yd * Q_pb + qt * (Y * nd + Q_pd - Yd * nb),  # d), s^1
-        -gV * ct * Q_bd + qt * (Yd * Q_pb + sa * Q_bd - Y * Q_pd),  # d), s^0, erratum 10
+        -gV * ct * Q_bd + qt * (Yd * Q_pb + sa * Q_bd - Y * Q_pd),  # d), s^0, correction 10
     )
     rows = [np.stack(np.broadcast_arrays(*c), axis=-1) for c in (phi, beta, p, r)]
     return np.stack(np.broadcast_arrays(*rows), axis=-3)
@@ -253,7 +256,7 @@ def numerators_cramer(A: np.ndarray, B: np.ndarray, *, radius: float = 1.0) -> n
 
     References
     ----------
-    note 001 §7 (G_phi,delta as a ratio of determinants, Cramer's rule); MODEL.md §5.
+    note 001 §7 (G_phi,delta as a ratio of determinants, Cramer's rule); docs/model.md §5.
     """
     A = np.asarray(A, dtype=float)
     B = np.asarray(B, dtype=float)
@@ -460,7 +463,7 @@ class TransferSet:
         The same from det(sI - A) on a circle (independent check).
     roots : numpy.ndarray
         Eigenvalues of A [1/s] (complex, 4).
-    pattern : flightmech.modes.RootPattern
+    pattern : flightmech.modal.RootPattern
         The named roots (kind "standard": spiral a, roll b, dutch roll u + iv).
     numerators : numpy.ndarray
         (4, 2, 4) closed form, output x input x (N0..N3).
@@ -533,7 +536,7 @@ def _roll_factor(num_phi_da: np.ndarray, pattern) -> RollFactor:
             x = two_xw / (2 * w)
             if abs(x) < 1.0:
                 omega_rho, xi_rho = w, float(x)
-    from .modes import NEUTRAL_TOL
+    from .modal import NEUTRAL_TOL
 
     dr = getattr(pattern, "dutch_roll", None)
     omega_D = xi_D = None
@@ -604,11 +607,11 @@ def _roll_factor(num_phi_da: np.ndarray, pattern) -> RollFactor:
 def origin_roots(roots) -> int:
     """How many roots lie at the origin to rounding: ``|s| <= NEUTRAL_TOL max|s|``.
 
-    The tolerance is that of the neutral root of :mod:`flightmech.modes` (``NEUTRAL_TOL``
+    The tolerance is that of the neutral root of :mod:`flightmech.modal` (``NEUTRAL_TOL``
     = 1e-10): eigenvalues of A carry an absolute error of about 1e-16 max|s|, so a root below it
     is known to no better than 1e-6 of itself, and its sign is rounding.
     """
-    from .modes import NEUTRAL_TOL
+    from .modal import NEUTRAL_TOL
 
     r = np.abs(np.asarray(roots, dtype=complex))
     scale = float(np.max(r)) if r.size else 0.0
@@ -636,7 +639,7 @@ def static_gain(numerator, denominator, roots) -> float:
     roots : array_like
         Roots of the denominator [1/s].
     """
-    from .modes import NEUTRAL_TOL
+    from .modal import NEUTRAL_TOL
 
     n = np.asarray(numerator, dtype=float)
     den = np.asarray(denominator, dtype=float)
@@ -680,9 +683,9 @@ def transfer_functions(d: LateralDerivatives) -> TransferSet:
 
     References
     ----------
-    note 001 §7; MODEL.md §5 and case R6.
+    note 001 §7; docs/model.md §5 and case R6.
     """
-    from .modes import name_roots
+    from .modal import name_roots
 
     A = np.asarray(d.state_matrix(), dtype=float)
     B = np.asarray(d.input_matrix(), dtype=float)

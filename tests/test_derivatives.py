@@ -1,4 +1,5 @@
-"""Derivatives, pitch-rate terms, inertia coupling and trim against MODEL.md R1, R3, R5–R8.
+"""Derivatives, pitch-rate terms, inertia coupling and trim against docs/reference-cases.md, case
+R1, R3, R5–R8.
 
 Tolerances follow the printed digits: R1 within 1 % (the issue's bound; they agree to 0.02 %),
 the Mirage lists and R8 to 4 significant digits (relative 5e-4 of the printed value unless the
@@ -13,7 +14,7 @@ import numpy as np
 import pytest
 
 from flightmech.condition import resolve_condition, trim
-from flightmech.derivatives import (
+from flightmech.lateral import (
     couple,
     lateral_derivatives,
     primed_derivatives,
@@ -30,7 +31,7 @@ def close(value, printed, digits=4):
     return abs(value - printed) <= 0.5 * scale * 1.0001
 
 
-# MODEL.md R1: "Derivatives as printed" (note 000, Airbus example)
+# docs/reference-cases.md, case R1: "Derivatives as printed" (note 000, Airbus example)
 R1_PRINTED = {
     "l_r": 0.3329,
     "n_r": -0.3266,
@@ -51,7 +52,7 @@ R1_PRINTED = {
 @pytest.mark.parametrize("name,printed", sorted(R1_PRINTED.items()))
 def test_r1_airbus_derivatives_from_raw_table(airbus, name, printed):
     """R1: the raw coefficient table (Cl_p = -13, Ix 5.50e6, Iz 14.50e6) gives the printed list
-    within 1 % (MODEL.md: within 0.02 % with these inertias)."""
+    within 1 % (docs/reference-cases.md: within 0.02 % with these inertias)."""
     d, cond = lateral_derivatives(airbus)
     assert cond.speed == pytest.approx(242.54, abs=0.005)
     assert cond.density == pytest.approx(0.45831, abs=5e-6)
@@ -62,7 +63,7 @@ def test_r1_airbus_derivatives_from_raw_table(airbus, name, printed):
 
 def test_r5_airbus_dimensional_values(airbus):
     """R5: printed dimensional Airbus values (L_beta -3.0111e7, L_p -8.2079e6, N_p -9.47e5
-    (erratum 5), L_r 1.831e6, N_r -4.738e6, Y_beta -43.811 m/s^2)."""
+    (correction 5), L_r 1.831e6, N_r -4.738e6, Y_beta -43.811 m/s^2)."""
     d, _ = lateral_derivatives(airbus)
     assert d.L_beta == pytest.approx(-3.0111e7, rel=5e-4)
     assert d.L_p == pytest.approx(-8.2079e6, rel=5e-4)
@@ -76,7 +77,8 @@ def test_r5_airbus_dimensional_values(airbus):
 
 def test_r5_airbus_primed_list_needs_ixz(airbus):
     """R5: the complete-motion primed list is reproduced within 0.005 % only with
-    Ixz = -3.30e4 kg*m^2 (inferred in MODEL.md; the turn note's Ixz = 0 gives n_p 5 % off)."""
+    Ixz = -3.30e4 kg*m^2 (inferred in docs/reference-cases.md, case R5; the turn note's Ixz = 0
+    gives n_p 5 % off)."""
     from dataclasses import replace
 
     coupled = replace(airbus, mass=replace(airbus.mass, Ixz=-3.30e4))
@@ -96,7 +98,7 @@ def test_r5_airbus_primed_list_needs_ixz(airbus):
     assert abs(d0.n_p / printed["n_p"] - 1) > 0.04  # the Ixz = 0 list is not the printed one
 
 
-# MODEL.md R6 primed list and R3's Ixz-free list
+# docs/reference-cases.md, case R6 primed list and R3's Ixz-free list
 R3_UNCOUPLED = {
     "beta": (-14.184, 6.369),
     "p": (-1.532, 0.05055),
@@ -117,7 +119,7 @@ def test_r6_to_r3_mirage_ixz_free_list(mirage, x):
 
 def test_r2_mirage_ixz_free_aileron_derivative(mirage):
     """R2: the Ixz-free l_delta_a = -84.93; the pure-roll gain -l_delta_a / l_p = -55.44
-    (p = -55.44 (1 - exp(-1.532 t)) delta_a0; erratum 3)."""
+    (p = -55.44 (1 - exp(-1.532 t)) delta_a0; correction 3)."""
     d, _ = lateral_derivatives(mirage)
     lda, _n = d.uncoupled("delta_a")
     assert lda == pytest.approx(-84.925, abs=0.005)
@@ -161,7 +163,7 @@ R7_PRINTED = {
 def test_r6_to_r7_mirage_at_load_factor_4(mirage):
     """R6 -> R7: n = 4 through the q_e terms: alpha_e 15.3 deg (fitted lift), q_e 0.1213 rad/s,
     q_e tan(theta_e) 3.3184e-2, and the printed primed list to 4 significant digits (l_beta stays
-    -12.988: q_e does not touch it; R7 prints -12.958, 0.25 % apart — erratum 7)."""
+    -12.988: q_e does not touch it; R7 prints -12.958, 0.25 % apart — correction 7)."""
     d, cond = lateral_derivatives(mirage, mirage.condition.updated(load_factor=4))
     assert math.degrees(cond.alpha) == pytest.approx(15.3, abs=0.01)
     assert cond.pitch_rate == pytest.approx(0.1213, abs=5e-5)
@@ -169,7 +171,7 @@ def test_r6_to_r7_mirage_at_load_factor_4(mirage):
     for k, v in R7_PRINTED.items():
         assert close(getattr(d, k), v, 4) or getattr(d, k) == pytest.approx(v, rel=1e-3), k
     assert d.l_beta == pytest.approx(-12.988, rel=1e-12)
-    # printed dimensional values (erratum 7: N_r is -3.88e4, printed -3.4822e4)
+    # printed dimensional values (correction 7: N_r is -3.88e4, printed -3.4822e4)
     assert d.L_p == pytest.approx(-1.3569e4, rel=5e-4)
     assert d.L_r == pytest.approx(2.5811e3, rel=5e-4)
     assert d.N_p == pytest.approx(-2.4253e3, rel=5e-4)
@@ -224,7 +226,8 @@ def test_r8_fictitious_aircraft(mach2, n, alpha, thrust, q_e, printed):
 
 
 def test_r8_trim_unrounded(mach2):
-    """MODEL.md R8: trim alpha 5.8275 deg, F 12 987.9 N at n = 1; -5.8946 deg, 13 035.1 N at -1."""
+    """docs/reference-cases.md, case R8: trim alpha 5.8275 deg, F 12 987.9 N at n = 1; -5.8946 deg,
+    13 035.1 N at -1."""
     for n, a, f in ((1, 5.8275, 12987.9), (-1, -5.8946, 13035.1)):
         c = resolve_condition(mach2, mach2.condition.updated(load_factor=n))
         assert math.degrees(c.alpha) == pytest.approx(a, abs=5e-5)
@@ -246,7 +249,7 @@ def test_trim_satisfies_both_equations():
 
 
 def test_couple_uncouple_inverse():
-    """MODEL.md §2: L_x = Ix l_x - Ixz n_x, N_x = Iz n_x - Ixz l_x inverts the primed form."""
+    """docs/model.md §2: L_x = Ix l_x - Ixz n_x, N_x = Iz n_x - Ixz l_x inverts the primed form."""
     m = MassProperties(m=1, Ix=9000, Iy=54000, Iz=60000, Ixz=1800)
     L, N = uncouple(-12.988, 5.9807, m)
     lx, nx = couple(L, N, m)
@@ -255,7 +258,7 @@ def test_couple_uncouple_inverse():
 
 
 def test_state_matrix_layout_and_broadcasting(mirage):
-    """MODEL.md §3: A and B layout; arrays of conditions give stacked matrices equal to the
+    """docs/model.md §3: A and B layout; arrays of conditions give stacked matrices equal to the
     single-point ones."""
     d, _ = lateral_derivatives(mirage, mirage.condition.updated(load_factor=4))
     A, B = d.state_matrix(), d.input_matrix()

@@ -16,10 +16,10 @@ also at a speed near zero, and each run is checked for
   documented for it (an infinite time, cycles or static gain); in JSON no NaN and ``"inf"`` only
   under the documented keys;
 * the root pattern and mode names, and the numbers against an independent computation: the state
-  matrix built here from the file's numbers (note 001 §7, MODEL.md §3) and its eigenvalues by
+  matrix built here from the file's numbers (note 001 §7, docs/model.md §3) and its eigenvalues by
   ``numpy.linalg.eigvals``; static gains by ``-C A^-1 B`` (or ``(sI - A)^-1`` near s = 0); step
   responses by ``scipy.linalg.expm`` of the augmented matrix; trims by the trim equations of
-  note 001 (MODEL.md R8).
+  note 001 (docs/reference-cases.md, case R8).
 """
 
 from __future__ import annotations
@@ -40,11 +40,11 @@ import yaml
 from tests.conftest import run_fm
 
 EDGE = Path(__file__).resolve().parent / "edge_cases"
-G0 = 9.80665  # MODEL.md §1
+G0 = 9.80665  # docs/model.md §1
 
 # US 1976 standard atmosphere at 30 000 ft (9144 m, geopotential): T = 288.15 - 0.0065 h,
 # a = sqrt(1.4 R* T / M0) with R* = 8.31432 J/(mol K), M0 = 0.0289644 kg/mol (the standard's
-# values); MODEL.md erratum 9: a = 303.17 m/s, so Mach 0.8 is V = 242.54 m/s.
+# values); docs/reference-cases.md, correction 9: a = 303.17 m/s, so Mach 0.8 is V = 242.54 m/s.
 _T = 288.15 - 0.0065 * 9144.0
 V_REF = 0.8 * math.sqrt(1.4 * (8.31432 / 0.0289644) * _T)
 
@@ -255,7 +255,7 @@ def run_all_formats(*args: str, code: int = 0, err_has: str | None = None):
 
 
 # ------------------------------------------------------------------------------------------------
-# The independent model: the file's numbers into the state matrix (note 001 §7, MODEL.md §3)
+# The independent model: the file's numbers into the state matrix (note 001 §7, docs/model.md §3)
 # ------------------------------------------------------------------------------------------------
 
 
@@ -711,7 +711,8 @@ def test_speed_near_zero_with_a_lift_model_has_no_trim(name, speed):
 
 def _trim_equations(row: dict, n: float):
     """Residuals of note 001's trim, L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F)
-    = D, from the printed trim and the file's data (MODEL.md R8), relative to the weight."""
+    = D, from the printed trim and the file's data (docs/reference-cases.md, case R8), relative to
+    the weight."""
     rho, V = float(row["rho_kg_m3"]), float(row["V_m_s"])
     alpha, F = math.radians(float(row["alpha_e_deg"])), float(row["F_N"])
     q, S, m, af = 0.5 * rho * V**2, 25.0, 8000.0, math.radians(2.0)
@@ -731,7 +732,7 @@ def _derivatives_row(*args) -> dict:
 
 
 def test_trim_drag_polar_reproduces_r8_and_satisfies_the_equations():
-    """MODEL.md R8 (n = 1): alpha 5.8275 deg, F 12 987.9 N."""
+    """docs/reference-cases.md, case R8 (n = 1): alpha 5.8275 deg, F 12 987.9 N."""
     row = _derivatives_row(path("trim_drag_polar"))
     assert float(row["alpha_e_deg"]) == pytest.approx(5.8275, abs=5e-5)
     assert float(row["F_N"]) == pytest.approx(12987.9, abs=0.05)
@@ -810,7 +811,8 @@ def test_fitted_lift_trim_limits():
 
 @pytest.mark.parametrize("name", ["trim_drag_polar", "trim_fitted_lift"])
 def test_trim_files_every_command(name):
-    """The regular condition of the trim files through every command (roots: MODEL.md R8 for
+    """The regular condition of the trim files through every command (roots:
+    docs/reference-cases.md, case R8 for
     the drag polar, -0.023878, -0.50449, -0.084653 +- 1.5765i)."""
     data, _rows, _table = run_all_formats("modes", path(name))
     if name == "trim_drag_polar":

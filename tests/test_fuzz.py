@@ -29,8 +29,8 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from flightmech.derivatives import lateral_derivatives
 from flightmech.errors import FlightmechError, InputError
+from flightmech.lateral import lateral_derivatives
 from flightmech.loader import SECTION_KEYS, load_aircraft, load_text
 
 from .conftest import AIRBUS, MACH2, MIRAGE, run_fm

@@ -3,7 +3,7 @@
 Each test writes the same aircraft in another form (units in the values, per-deg basis, b/2V
 normalisation, stability axes, other control signs, per-unit-inertia or primed derivatives) and
 checks that the loaded :class:`~flightmech.model.Aircraft` is the bundled one to rounding, or
-checks a conversion against a hand computation. References: MODEL.md §1 (conventions, the b/2V
+checks a conversion against a hand computation. References: docs/model.md §1 (conventions, the b/2V
 conversion), §2 (coupling), R3 and R6 (the Mirage lists); Etkin & Reid §4.9 for the axes.
 """
 
@@ -20,8 +20,8 @@ import yaml
 from flightmech_cli.common import ConditionOptions, condition_spec
 
 from flightmech.axes import aero_to_body, aero_to_stability, inertia_to_body, inertia_to_stability
-from flightmech.derivatives import couple, lateral_derivatives, uncouple
 from flightmech.errors import InputError
+from flightmech.lateral import couple, lateral_derivatives, uncouple
 from flightmech.loader import load_aircraft, load_condition
 from flightmech.model import AERO_KEYS, ConditionSpec, LateralAero, MassProperties
 
@@ -121,7 +121,7 @@ def test_check_prints_si_values_and_sources():
 
 
 # ------------------------------------------------------------------------------------------------
-# Angle basis and rate normalisation (MODEL.md §1)
+# Angle basis and rate normalisation (docs/model.md §1)
 # ------------------------------------------------------------------------------------------------
 
 
@@ -146,7 +146,7 @@ def test_per_deg_basis_explicit_unit_wins(tmp_path, airbus_doc, airbus):
 
 
 def test_b2v_conversion_to_l_normalisation(tmp_path, airbus_doc, airbus):
-    """MODEL.md §1: C(l) = C(b) b / l for beta and control derivatives, C(l) = C(b) b^2/(2 l^2)
+    """docs/model.md §1: C(l) = C(b) b / l for beta and control derivatives, C(l) = C(b) b^2/(2 l^2)
     for p and r derivatives, side force unchanged."""
     b, l = 44.84, 6.61
     doc = json.loads(json.dumps(airbus_doc))
@@ -283,7 +283,8 @@ def test_modes_do_not_depend_on_the_axes(airbus):
     eb = eigenvalues(body)
     es = eigenvalues(stab, dataclasses.replace(airbus.condition, alpha=0.0, theta=0.0))
     assert es == pytest.approx(eb, rel=1e-12)
-    # and the roots are those of MODEL.md R5 (Ixz = -3.30e4): -0.00459, -1.4962, -0.2496 +- 1.7859i
+    # and the roots are those of docs/reference-cases.md, case R5 (Ixz = -3.30e4): -0.00459,
+    # -1.4962, -0.2496 +- 1.7859i
     assert eb == pytest.approx(
         np.sort_complex([-1.4962, -0.2496 - 1.7859j, -0.2496 + 1.7859j, -0.00459]), rel=2e-3
     )
@@ -304,7 +305,7 @@ def test_modes_same_from_stability_axes_file(tmp_path, airbus_doc, airbus):
 
 
 # ------------------------------------------------------------------------------------------------
-# Control sign conventions (MODEL.md §1: delta_a > 0 stick left, delta_r > 0 left pedal)
+# Control sign conventions (docs/model.md §1: delta_a > 0 stick left, delta_r > 0 left pedal)
 # ------------------------------------------------------------------------------------------------
 
 
@@ -330,7 +331,7 @@ def test_one_control_flipped_negates_its_input_column(tmp_path, airbus_doc, airb
 
 
 # ------------------------------------------------------------------------------------------------
-# Derivative-level files (MODEL.md §2, R3, R6)
+# Derivative-level files (docs/model.md §2, R3, R6)
 # ------------------------------------------------------------------------------------------------
 
 R6_PRIMED = {
@@ -348,7 +349,7 @@ R6_PRIMED = {
     "l_delta_r": 4.4001,
     "n_delta_r": -3.4773,
 }
-"""MODEL.md R6, the Mirage primed list of note 001 §7 (with erratum 6)."""
+"""docs/reference-cases.md, case R6, the Mirage primed list of note 001 §7 (with correction 6)."""
 
 
 def test_primed_file_gives_back_its_list(mirage):
@@ -374,7 +375,8 @@ def test_per_unit_inertia_file_exact(tmp_path, mirage_doc, mirage):
 
 
 def test_per_unit_inertia_r3_list_gives_r6(tmp_path, mirage_doc):
-    """MODEL.md R3's Ixz-free Mirage list with the R6 inertias gives the R6 primed list within
+    """docs/reference-cases.md, case R3's Ixz-free Mirage list with the R6 inertias gives the R6
+    primed list within
     0.1 % (R6: the two printed lists agree within 0.03 %; 4-5 printed digits add up to 0.05 %)."""
     doc = json.loads(json.dumps(mirage_doc))
     dd = doc["derivatives"]

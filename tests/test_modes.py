@@ -1,8 +1,11 @@
-"""Tests of flightmech.modes and ``fm modes``: reference cases R2-R8 of MODEL.md, invariants,
+"""Tests of flightmech.modal and ``fm modes``: reference cases R2-R8 of docs/reference-cases.md,
+invariants,
 constructed root patterns, the batched core, and the command line.
 
-Tolerances: 1 % on a root or coefficient printed in the notes (MODEL.md §6, "Tolerance to use
-against the printed seed values"), unless a case says otherwise; MODEL.md's "computed" values are
+Tolerances: 1 % on a root or coefficient printed in the notes (docs/reference-cases.md, "Tolerance
+to use
+against the printed seed values"), unless a case says otherwise; the reference cases' "computed"
+values are
 given to 4-5 significant digits from the same input lists, so they are checked to 0.05 % (half a
 unit in the 4th digit), or to the stated number of printed digits.
 """
@@ -19,12 +22,12 @@ import warnings
 import numpy as np
 import pytest
 
-from flightmech import modes as M
-from flightmech.derivatives import lateral_derivatives, primed_derivatives
+from flightmech import modal as M
 from flightmech.errors import AnalysisError, InputError
 from flightmech.handling import lateral_levels
+from flightmech.lateral import lateral_derivatives, primed_derivatives
 from flightmech.loader import load_aircraft
-from flightmech.modes import (
+from flightmech.modal import (
     analyse_modes,
     analyse_modes_batch,
     closed_form_polynomial,
@@ -62,7 +65,7 @@ def close(a, b, tol):
     assert rel(a, b) <= tol, f"{a!r} vs {b!r}: {rel(a, b):.3g} > {tol:g}"
 
 
-# R5 printed primed list (note 001 §7, Airbus, with erratum 5: l_r 0.33487).
+# R5 printed primed list (note 001 §7, Airbus, with correction 5: l_r 0.33487).
 R5_LIST = dict(
     V=242.54,
     alpha=3.838 * DEG,
@@ -74,7 +77,7 @@ R5_LIST = dict(
     l_r=0.33487,
     n_r=-0.32734,
 )
-# R7 printed list (note 001 §7, Mirage at n = 4, with erratum 7: l_beta -12.958).
+# R7 printed list (note 001 §7, Mirage at n = 4, with correction 7: l_beta -12.958).
 R7_LIST = dict(
     V=242.54,
     alpha=15.3 * DEG,
@@ -149,7 +152,7 @@ IDS = [c[0] for c in CASES]
 
 @pytest.mark.parametrize("d", [c[1] for c in CASES], ids=IDS)
 def test_closed_form_equals_numpy_poly(d):
-    """MODEL.md §3: the closed-form A1..A4 of note 001 §7 equal numpy.poly(A) to machine
+    """docs/model.md §3: the closed-form A1..A4 of note 001 §7 equal numpy.poly(A) to machine
     precision."""
     A = d.state_matrix()
     closed = closed_form_polynomial(d).coefficients
@@ -197,7 +200,8 @@ def test_non_finite_state_matrix_is_an_error():
 
 
 def test_R2_pure_roll():
-    """MODEL.md R2 and erratum 3: Mirage p = -55.44 (1 - e^{-1.532 t}) delta_a0 (I_xz-free
+    """docs/reference-cases.md, case R2 and correction 3: Mirage p = -55.44 (1 - e^{-1.532 t})
+    delta_a0 (I_xz-free
     l_delta_a = -84.93); Airbus exponent -1.492 and gain -0.9316 (printed -9.316)."""
     mir = analysed(MIRAGE).uncoupled
     close(mir.roll, -1.532, 5e-4)  # 4 printed digits
@@ -209,8 +213,9 @@ def test_R2_pure_roll():
 
 
 def test_R3_spiral_airbus():
-    """MODEL.md R3: Q_pr 0.5090, Q_pbeta -4.529, Q_rbeta -0.8577, W 247.46, a = -0.0075;
-    erratum 4: 1 + (Y_beta/V) Q_pr/Q_pbeta = 1.0203."""
+    """docs/reference-cases.md, case R3: Q_pr 0.5090, Q_pbeta -4.529, Q_rbeta -0.8577, W 247.46, a =
+    -0.0075;
+    correction 4: 1 + (Y_beta/V) Q_pr/Q_pbeta = 1.0203."""
     a = analysed(AIRBUS).uncoupled
     close(a.Q_pr, 0.5090, 5e-4)
     close(a.Q_pbeta, -4.529, 5e-4)
@@ -221,7 +226,8 @@ def test_R3_spiral_airbus():
 
 
 def test_R3_spiral_mirage_from_the_printed_list():
-    """MODEL.md R3, Mirage I_xz-free list: computed Q_pr 0.9671, Q_pbeta -9.0403, Q_rbeta
+    """docs/reference-cases.md, case R3, Mirage I_xz-free list: computed Q_pr 0.9671, Q_pbeta
+    -9.0403, Q_rbeta
     -6.7841, W factor 1.01735, W 246.71, a -0.0298 (the printed -9.0418, -6.7648, 1.01753, 246.77,
     -0.0297 are within 1 %)."""
     a = analyse_modes(primed_derivatives(**R3_MIRAGE)).uncoupled
@@ -265,7 +271,8 @@ def test_R3_spiral_mirage_from_the_file():
     ids=["airbus", "mirage"],
 )
 def test_R4_dutch_roll_approximation(path, omega_0, xi, u, v, period, period_tol):
-    """MODEL.md R4: Airbus s^2 + 0.3266 s + 2.796 (omega_0 1.672, xi 0.0977, -0.1633 +- 1.6641i,
+    """docs/reference-cases.md, case R4: Airbus s^2 + 0.3266 s + 2.796 (omega_0 1.672, xi 0.0977,
+    -0.1633 +- 1.6641i,
     T 3.8 s); Mirage s^2 + 0.6434 s + 6.369 (2.524, 0.1275, -0.3217 +- 2.5031i, T 2.5 s). The
     file's n_beta (6.3703 for the Mirage) moves v by 0.01 %."""
     a = analysed(path).uncoupled
@@ -300,9 +307,10 @@ def test_approximation_errors_against_full_roots():
 
 
 def test_R5_airbus_from_the_printed_primed_list():
-    """MODEL.md R5: s^4 + 2.0 s^3 + 4.0076 s^2 + 4.8836 s + 0.022331 (1 %); roots computed
+    """docs/reference-cases.md, case R5: s^4 + 2.0 s^3 + 4.0076 s^2 + 4.8836 s + 0.022331 (1 %);
+    roots computed
     -0.00459, -1.4962, -0.2496 +- 1.7859i; spiral T1/2 151 s, roll 0.46 s; period 3.52 s
-    (erratum 5: printed 2.52); 7.2 % amplitude after three dutch-roll periods."""
+    (correction 5: printed 2.52); 7.2 % amplitude after three dutch-roll periods."""
     res = analyse_modes(primed_derivatives(**R5_LIST))
     t = res.polynomial
     for got, printed in zip((t.A1, t.A2, t.A3, t.A4), (2.0, 4.0076, 4.8836, 0.022331), strict=True):
@@ -321,7 +329,8 @@ def test_R5_airbus_from_the_printed_primed_list():
 
 
 def test_R5_airbus_from_the_raw_table():
-    """MODEL.md R5 from the raw table with I_xz = 0 (5.50e6/14.50e6): roots -0.00459, -1.5002,
+    """docs/reference-cases.md, case R5 from the raw table with I_xz = 0 (5.50e6/14.50e6): roots
+    -0.00459, -1.5002,
     -0.2474 +- 1.7836i; the printed polynomial and roots within 1.1 %."""
     res = analysed(AIRBUS)
     p = res.pattern
@@ -338,7 +347,8 @@ def test_R5_airbus_from_the_raw_table():
 
 
 def test_R6_mirage():
-    """MODEL.md R6: computed roots -0.025088, -1.45538, -0.42448 +- 2.58604i, zeta 0.16198,
+    """docs/reference-cases.md, case R6: computed roots -0.025088, -1.45538, -0.42448 +- 2.58604i,
+    zeta 0.16198,
     omega_n 2.62064, T 2.4297 s; printed -2.5028e-2, -1.4559, -0.42423 +- 2.5853i, xi_D 0.16194,
     omega_D 2.6198, T 2.43 s (1 %)."""
     res = analysed(MIRAGE)
@@ -364,7 +374,8 @@ def test_R6_mirage():
 
 
 def test_R7_mirage_n4_through_the_qe_terms():
-    """MODEL.md R7 from the R6 data through the q_e terms: +0.01782, -1.3340, -0.4900 +- 2.9928i;
+    """docs/reference-cases.md, case R7 from the R6 data through the q_e terms: +0.01782, -1.3340,
+    -0.4900 +- 2.9928i;
     the printed polynomial s^4 + 2.2962 s^3 + 10.455 s^2 + 12.073 s - 0.2191 within 1 %; q_e
     tan(theta_e) = 3.3184e-2; Q_rbeta < 0 yet the spiral diverges (the q_e tan(theta_e) part of A4
     dominates)."""
@@ -395,7 +406,8 @@ def test_R7_mirage_n4_through_the_qe_terms():
 
 
 def test_R7_mirage_n4_from_the_printed_list():
-    """MODEL.md R7: the printed n = 4 list reproduces the printed polynomial to all its digits
+    """docs/reference-cases.md, case R7: the printed n = 4 list reproduces the printed polynomial to
+    all its digits
     and the roots +0.017873, -1.3343, -0.48993 +- 2.9915i; Q_rbeta = -7.38."""
     res = analyse_modes(primed_derivatives(**R7_LIST))
     t = res.polynomial
@@ -412,7 +424,8 @@ def test_R7_mirage_n4_from_the_printed_list():
 
 
 def test_R8_n1():
-    """MODEL.md R8, n = 1: s^4 + 0.69767 s^3 + 2.5939 s^2 + 1.3190 s + 3.0026e-2, roots -0.02388,
+    """docs/reference-cases.md, case R8, n = 1: s^4 + 0.69767 s^3 + 2.5939 s^2 + 1.3190 s +
+    3.0026e-2, roots -0.02388,
     -0.5045, -0.08465 +- 1.5765i, T 3.99 s — all to 4 digits with rho 0.090683."""
     res = analysed(MACH2)
     t = res.polynomial
@@ -428,8 +441,9 @@ def test_R8_n1():
     close(dr.period, 3.99, 2e-3)
 
 
-def test_R8_n_minus_1_erratum_8():
-    """MODEL.md erratum 8: from the derivatives s^4 + 0.69424 s^3 + 0.24698 s^2 + 0.62859 s +
+def test_R8_n_minus_1_correction_8():
+    """docs/reference-cases.md, correction 8: from the derivatives s^4 + 0.69424 s^3 + 0.24698 s^2 +
+    0.62859 s +
     0.029098, roots -1.02477, -0.047050, +0.18879 +- 0.75354i (T 8.33 s); the dutch roll
     diverges. The printed polynomial (0.70282, 0.2529, 0.6307, 0.032852) does not follow."""
     res = analysed(MACH2, -1.0)

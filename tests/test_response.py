@@ -1,8 +1,11 @@
-"""Time responses (note 001 §7, MODEL.md §5 and R6): step coefficients, shapes, two routes, CLI.
+"""Time responses (note 001 §7, docs/model.md §5 and R6): step coefficients, shapes, two routes,
+CLI.
 
-Tolerances: MODEL.md R6's step coefficients are the verified values (5 digits, from the
-printed list at V = 242.5 m/s; the bundled file has V = 242.54 m/s, erratum 9): rel 1e-3, psi
-abs 1e-3 rad. The seed's printed tables: 1 % except where MODEL.md marks them (1.3-1.4 %).
+Tolerances: docs/reference-cases.md, case R6's step coefficients are the verified values (5 digits,
+from the
+printed list at V = 242.5 m/s; the bundled file has V = 242.54 m/s, correction 9): rel 1e-3, psi
+abs 1e-3 rad. The seed's printed tables: 1 % except where docs/reference-cases.md marks them
+(1.3-1.4 %).
 Closed form against the numerical solution: both are exact to rounding, so 1e-9 relative (the
 command's own threshold is 1e-6).
 """
@@ -18,10 +21,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from flightmech.derivatives import lateral_derivatives, primed_derivatives
 from flightmech.errors import AnalysisError, InputError
+from flightmech.lateral import lateral_derivatives, primed_derivatives
 from flightmech.loader import load_aircraft
-from flightmech.response import (
+from flightmech.timeresp import (
     InputSignal,
     custom_input,
     numerical_response,
@@ -39,7 +42,7 @@ from .conftest import AIRBUS, MIRAGE, run_fm
 DATA = Path(__file__).parent / "data"
 DEG = math.pi / 180
 
-# MODEL.md R6, step coefficients per +1 deg: (A, B, K, psi [rad])
+# docs/reference-cases.md, case R6, step coefficients per +1 deg: (A, B, K, psi [rad])
 R6_STEP = {
     "delta_a": {
         "phi": (2249.9, -39.367, 0.67338, 1.9096),
@@ -56,7 +59,7 @@ R6_STEP = {
 }
 
 # note 001 §7 as printed (the delta_a table is labelled -0.1 deg but holds +1 deg figures;
-# r/delta_a A printed -85.828 is +85.6, erratum 6)
+# r/delta_a A printed -85.828 is +85.6, correction 6)
 SEED_STEP = {
     "delta_a": {
         "phi": (2255.5, -39.354, 0.66802, 1.9095),
@@ -71,7 +74,10 @@ SEED_STEP = {
         "r": (2.9037, 3.7120e-2, 1.2851, 3.0770),
     },
 }
-MARKED = {("beta", "delta_r", 1), ("r", "delta_r", 1)}  # MODEL.md R6 note 3: 1.3-1.4 % off
+MARKED = {
+    ("beta", "delta_r", 1),
+    ("r", "delta_r", 1),
+}  # docs/reference-cases.md, case R6 note 3: 1.3-1.4 % off
 
 
 def _ts(path, **cond):
@@ -117,7 +123,7 @@ def test_r6_step_coefficients_match_seed_tables(mirage, out, inp):
     got = (c.A[i, j], c.B[i, j], c.K[i, j], c.psi[i, j])
     for k, printed in enumerate(SEED_STEP[inp][out]):
         if (out, inp, k) == ("r", "delta_a", 0):
-            assert got[k] == pytest.approx(-printed, rel=1e-2)  # erratum 6: the sign
+            assert got[k] == pytest.approx(-printed, rel=1e-2)  # correction 6: the sign
         elif (out, inp, k) in MARKED:
             assert got[k] == pytest.approx(printed, rel=1.5e-2)
             assert got[k] != pytest.approx(printed, rel=1e-2)
@@ -126,13 +132,14 @@ def test_r6_step_coefficients_match_seed_tables(mirage, out, inp):
 
 
 def test_step_coefficients_sum_to_zero_and_p_is_the_static_gain(mirage, airbus):
-    """MODEL.md §5: P + A + B + K sin(psi) = 0 (x(0) = 0); P = N3 / (a b (u^2 + v^2)) = G(0)."""
+    """docs/model.md §5: P + A + B + K sin(psi) = 0 (x(0) = 0); P = N3 / (a b (u^2 + v^2)) =
+    G(0)."""
     for ts in (mirage, airbus):
         c = step_coefficients(ts)
         total = c.P + c.A + c.B + c.K * np.sin(c.psi)
         assert np.all(np.abs(total) <= 1e-12 * np.abs(c.P).max())
         np.testing.assert_allclose(c.P, ts.static_gains, rtol=1e-12)
-    # MODEL.md R6: phi settles at -2211 deg per +1 deg of delta_a
+    # docs/reference-cases.md, case R6: phi settles at -2211 deg per +1 deg of delta_a
     assert step_coefficients(mirage).P[0, 0] == pytest.approx(-2211, rel=5e-4)
 
 
@@ -181,7 +188,7 @@ def test_pulse_is_step_minus_shifted_step(mirage):
 
 def test_note_inputs_c_and_d_are_sums_of_shifted_steps(mirage):
     """note 001 §7 C: -0.1 deg for 1.25 s, 0 for 0.1 s, then +0.1 deg; D: the last part a
-    pulse of 1.25 s (MODEL.md R6 input shapes)."""
+    pulse of 1.25 s (docs/reference-cases.md, case R6 input shapes)."""
     t = time_grid(20, 0.01)
     amp, T, g = -0.1 * DEG, 1.25, 0.1
     S = lambda tau: step_response(mirage, tau)[:, 0]  # noqa: E731
@@ -529,7 +536,7 @@ def test_cli_bad_custom_file_exit_2():
 
 
 def test_cli_says_so_when_the_routes_disagree(monkeypatch):
-    import flightmech.response as R
+    import flightmech.timeresp as R
 
     monkeypatch.setattr(R, "AGREEMENT_TOLERANCE", 0.0)
     r = run_fm("response", "mirage.yaml", "--input", "aileron", "--duration", "5s")

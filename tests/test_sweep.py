@@ -1,9 +1,10 @@
-"""fm sweep and flightmech.sweep: vectorised sweeps equal the single-point analysis, root tracking,
+"""fm sweep and flightmech.sweeps: vectorised sweeps equal the single-point analysis, root tracking,
 --set fields, CSV/JSON/plot output.
 
-Reference values: MODEL.md R7 (Mirage at n = 4 from the R6 data through the q_e terms: +0.01782,
+Reference values: docs/reference-cases.md, case R7 (Mirage at n = 4 from the R6 data through the q_e
+terms: +0.01782,
 -1.3340, -0.4900 +- 2.9928i) and R8 (fictitious aircraft at n = 1: -0.02388, -0.5045,
--0.08465 +- 1.5765i; at n = -1, from the derivatives per erratum 8: -1.02477, -0.047050,
+-0.08465 +- 1.5765i; at n = -1, from the derivatives per correction 8: -1.02477, -0.047050,
 +0.18879 +- 0.75354i). Tolerances: half a unit of the last printed digit.
 """
 
@@ -17,11 +18,11 @@ import math
 import numpy as np
 import pytest
 
-from flightmech import sweep as S
-from flightmech.derivatives import lateral_derivatives
+from flightmech import sweeps as S
 from flightmech.errors import InputError
+from flightmech.lateral import lateral_derivatives
 from flightmech.loader import load_aircraft
-from flightmech.modes import analyse_modes, analyse_modes_batch
+from flightmech.modal import analyse_modes, analyse_modes_batch
 
 from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
 
@@ -138,7 +139,8 @@ def test_interpolated_fields_are_exact():
 
 
 def test_r7_and_r8_through_a_load_factor_sweep():
-    """MODEL.md R7 (Mirage n = 4 from R6) and R8 (n = 1 and n = -1) from sweeps."""
+    """docs/reference-cases.md, case R7 (Mirage n = 4 from R6) and R8 (n = 1 and n = -1) from
+    sweeps."""
     r = S.sweep(S.plan_sweep(str(MIRAGE), [S.condition_axis("load_factor", "1:4:7")]))
     k = 6  # n = 4
     assert r.mode("spiral")["eigenvalue"][k].real == pytest.approx(0.01782, abs=5e-6)
@@ -149,13 +151,13 @@ def test_r7_and_r8_through_a_load_factor_sweep():
     r = S.sweep(S.plan_sweep(str(MACH2), [S.condition_axis("load_factor", "-1:1:3")]))
     expect = {
         2: (-0.02388, -0.5045, complex(-0.08465, 1.5765)),  # n = 1
-        0: (-0.047050, -1.02477, complex(0.18879, 0.75354)),  # n = -1, erratum 8
+        0: (-0.047050, -1.02477, complex(0.18879, 0.75354)),  # n = -1, correction 8
     }
     for k, (spiral, roll, dutch) in expect.items():
         assert r.mode("spiral")["eigenvalue"][k].real == pytest.approx(spiral, abs=5e-6)
         assert r.mode("roll")["eigenvalue"][k].real == pytest.approx(roll, abs=5e-5)
         got = r.mode("dutch_roll")["eigenvalue"][k]
-        # MODEL.md's n = -1 roots come from the printed 4-5 digit derivative list, these from the
+        # The reference n = -1 roots come from the printed 4-5 digit derivative list, these from the
         # raw data: u agrees to 1e-5 (0.188783 against 0.18879)
         assert got.real == pytest.approx(dutch.real, abs=1e-5)
         assert got.imag == pytest.approx(dutch.imag, abs=5e-5)

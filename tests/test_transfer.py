@@ -1,9 +1,11 @@
-"""Transfer functions (note 001 §7, MODEL.md §5 and R6): closed forms, Cramer's rule, factors.
+"""Transfer functions (note 001 §7, docs/model.md §5 and R6): closed forms, Cramer's rule, factors.
 
-Tolerances: MODEL.md R6's computed values are given to 5 significant digits from the printed
+Tolerances: docs/reference-cases.md, case R6's computed values are given to 5 significant digits
+from the printed
 derivative list at V = 242.5 m/s; the bundled mirage.yaml takes V = 242.54 m/s from the ISA
-(erratum 9), which moves the g/V terms by 0.02 %. Against the verified values we use 0.1 %
-(rel 1e-3); against the seed's printed table 1 % (MODEL.md: "seed table agrees within 1 %
+(correction 9), which moves the g/V terms by 0.02 %. Against the verified values we use 0.1 %
+(rel 1e-3); against the seed's printed table 1 % (docs/reference-cases.md: "seed table agrees within
+1 %
 except where marked").
 """
 
@@ -17,8 +19,8 @@ import math
 import numpy as np
 import pytest
 
-from flightmech.derivatives import lateral_derivatives, primed_derivatives
 from flightmech.errors import AnalysisError
+from flightmech.lateral import lateral_derivatives, primed_derivatives
 from flightmech.loader import load_aircraft
 from flightmech.transfer import (
     INPUTS,
@@ -33,7 +35,8 @@ from flightmech.transfer import (
 
 from .conftest import AIRBUS, MIRAGE, run_fm
 
-# MODEL.md R6, numerators N0..N3 (computed), columns phi, beta, p, r for delta_a then delta_r
+# docs/reference-cases.md, case R6, numerators N0..N3 (computed), columns phi, beta, p, r for
+# delta_a then delta_r
 R6_NUMERATORS = {
     "delta_a": {
         "phi": (0.0, -85.610, -69.184, -554.47),
@@ -49,7 +52,7 @@ R6_NUMERATORS = {
     },
 }
 
-# note 001 §7, the seed's printed numerator table (as printed; r/delta_r N3 is erratum 6)
+# note 001 §7, the seed's printed numerator table (as printed; r/delta_r N3 is correction 6)
 SEED_NUMERATORS = {
     "delta_a": {
         "phi": (0.0, -85.610, -69.182, -554.39),
@@ -79,7 +82,7 @@ def airbus():
 
 
 def r6_printed_list(**over):
-    """The R6 primed list as printed (errata 6 applied), V 242.5, alpha = theta = 3.838 deg."""
+    """The R6 primed list as printed (corrections 6 applied), V 242.5, alpha = theta = 3.838 deg."""
     kw = dict(
         V=242.5,
         alpha=math.radians(3.838),
@@ -109,7 +112,8 @@ def r6_printed_list(**over):
 @pytest.mark.parametrize("inp", INPUTS)
 @pytest.mark.parametrize("out", OUTPUTS)
 def test_r6_numerators_match_model(mirage, out, inp):
-    """MODEL.md R6 numerator table (verified values), rel 1e-3 (V 242.54 vs 242.5)."""
+    """docs/reference-cases.md, case R6 numerator table (verified values), rel 1e-3 (V 242.54 vs
+    242.5)."""
     got = mirage.tf(out, inp).numerator
     want = R6_NUMERATORS[inp][out]
     for k in range(4):
@@ -122,7 +126,7 @@ def test_r6_numerators_match_model(mirage, out, inp):
 @pytest.mark.parametrize("inp", INPUTS)
 @pytest.mark.parametrize("out", OUTPUTS)
 def test_r6_numerators_match_seed_table_within_1_percent(mirage, out, inp):
-    """note 001 §7 printed table within 1 %, except r/delta_r N3 (erratum 6: -7.5621e-2 is
+    """note 001 §7 printed table within 1 %, except r/delta_r N3 (correction 6: -7.5621e-2 is
     -0.756, a digit lost)."""
     got = mirage.tf(out, inp).numerator
     printed = SEED_NUMERATORS[inp][out]
@@ -147,7 +151,8 @@ def test_r6_numerators_from_printed_list_at_v_242_5():
 
 
 def test_r6_roll_factor(mirage):
-    """MODEL.md R6: omega_rho 2.5449, xi_rho 0.15877, omega_rho/omega_D 0.9711, xi_rho/xi_D
+    """docs/reference-cases.md, case R6: omega_rho 2.5449, xi_rho 0.15877, omega_rho/omega_D 0.9711,
+    xi_rho/xi_D
     0.9802 (5 and 4 printed digits: rel 2e-4 and 5e-4); printed seed 2.5448, 0.15878, 0.97136,
     0.98047 within 1 %."""
     rf = mirage.roll_factor
@@ -175,7 +180,8 @@ def test_r6_roll_factor(mirage):
 
 
 def test_r6_denominator_roots_and_factored_form(mirage):
-    """MODEL.md R6 roots (computed): -0.025088, -1.45538, -0.42448 +- 2.58604i (rel 1e-3)."""
+    """docs/reference-cases.md, case R6 roots (computed): -0.025088, -1.45538, -0.42448 +- 2.58604i
+    (rel 1e-3)."""
     pat = mirage.pattern
     assert pat.kind == "standard"
     assert complex(pat.spiral).real == pytest.approx(-0.025088, rel=1e-3)
@@ -195,7 +201,7 @@ def test_static_gains_are_n3_over_a4(mirage):
     for f in mirage.functions:
         assert f.static_gain == pytest.approx(f.numerator[3] / den[4], rel=1e-14)
         assert f.static_gain == pytest.approx(float(f(0.0).real), rel=1e-12)
-    # MODEL.md R6: phi settles at -2211 deg per +1 deg of delta_a
+    # docs/reference-cases.md, case R6: phi settles at -2211 deg per +1 deg of delta_a
     assert mirage.tf("phi", "delta_a").static_gain == pytest.approx(-2211, rel=5e-4)
 
 
@@ -240,7 +246,7 @@ def _random_derivatives(rng, *, same_angles=False):
 
 
 def test_closed_forms_equal_cramer_with_theta_ne_alpha_and_pitch_rate():
-    """Erratum 10's corrected closed forms equal Cramer's rule for any theta_e, alpha_e, q_e."""
+    """Correction 10's corrected closed forms equal Cramer's rule for any theta_e, alpha_e, q_e."""
     rng = np.random.default_rng(2024)
     for _ in range(200):
         d = _random_derivatives(rng)
@@ -259,13 +265,14 @@ def _printed_p_N2(d):
     return (
         Yd * k["Q_rbeta"]
         - Y * k["Q_rdelta"]
-        - math.cos(d.theta) * k["Q_betadelta"]  # printed; erratum 10: cos(alpha_e)
+        - math.cos(d.theta) * k["Q_betadelta"]  # printed; correction 10: cos(alpha_e)
         + qt * (Y * ld - Yd * d.l_beta - k["Q_rdelta"])
     )
 
 
 def test_printed_p_form_fails_when_theta_ne_alpha():
-    """MODEL.md erratum 10: the note's cos(theta_e) Q_betadelta in the p numerator (s term) is
+    """docs/reference-cases.md, correction 10: the note's cos(theta_e) Q_betadelta in the p
+    numerator (s term) is
     cos(alpha_e). With theta = alpha both read the same; with theta != alpha the printed one
     disagrees with Cramer's rule and the corrected one does not."""
     d = _random_derivatives(np.random.default_rng(7))
@@ -335,7 +342,8 @@ def test_transfer_functions_agree_with_python_control(name, mirage, airbus):
 
 
 def test_airbus_transfer_functions_and_reading(airbus):
-    """Airbus from the raw table (I_xz = 0): both routes agree; roots as MODEL.md R5's raw-table
+    """Airbus from the raw table (I_xz = 0): both routes agree; roots as docs/reference-cases.md,
+    case R5's raw-table
     variant (-0.00459, -1.5002, -0.2474 +- 1.7836i, rel 1e-3)."""
     pat = airbus.pattern
     assert pat.kind == "standard"

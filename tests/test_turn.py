@@ -1,12 +1,14 @@
-"""Tests of the steady horizontal turn (note 000; MODEL.md §4 and R1): flightmech.turn and fm turn.
+"""Tests of the steady horizontal turn (note 000; docs/model.md §4 and R1): flightmech.turning and
+fm turn.
 
-Reference values are MODEL.md R1 (verified from the raw Airbus table of note 000 with
-I_x 5.50e6, I_z 14.50e6 and V = 242.54 m/s, erratum 9) and the ratios the note prints
-(with errata 2 and 11). Tolerances:
+Reference values are docs/reference-cases.md, case R1 (verified from the raw Airbus table of note
+000 with
+I_x 5.50e6, I_z 14.50e6 and V = 242.54 m/s, correction 9) and the ratios the note prints
+(with corrections 2 and 11). Tolerances:
 
-* angles: 0.05 deg, as MODEL.md §6 prescribes for turn angles;
+* angles: 0.05 deg, as docs/reference-cases.md prescribes for turn angles;
 * ratios computed from the raw table: 0.05 % relative — the raw table reproduces the printed
-  4-digit derivatives within 0.02 % (MODEL.md R1), and the spiral term
+  4-digit derivatives within 0.02 % (docs/reference-cases.md, case R1), and the spiral term
   n_beta l_r - n_r l_beta is a difference of products (0.93 - 1.79) that roughly doubles it;
 * ratios computed from the printed derivative list: half a unit of the last printed digit.
 """
@@ -22,11 +24,11 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from flightmech.derivatives import lateral_derivatives, primed_derivatives
 from flightmech.errors import InputError
+from flightmech.lateral import lateral_derivatives, primed_derivatives
 from flightmech.loader import load_aircraft
 from flightmech.model import ControlLimits, LiftModel
-from flightmech.turn import (
+from flightmech.turning import (
     CASES,
     TurnCoefficients,
     body_rates,
@@ -47,14 +49,14 @@ from .conftest import AIRBUS, MIRAGE, run_fm
 DEG = math.pi / 180
 OMEGA_R1 = math.pi / 120  # note 000: 90 deg/min = pi/120 rad/s = 1.5 deg/s
 
-# MODEL.md R1 table: (beta, phi, delta_a, delta_r) [deg]
+# docs/reference-cases.md, case R1 table: (beta, phi, delta_a, delta_r) [deg]
 R1_TABLE = {
     "a": (-8.30, 0.0, 33.08, -14.84),
     "b": (0.0, 32.92, 0.36, -0.31),
     "c": (0.175, 33.58, -0.331, 0.0),
     "d": (0.092, 33.26, 0.0, -0.147),
 }
-# note 000's printed ratios [s], signs per MODEL.md errata 2 and 11
+# note 000's printed ratios [s], signs per docs/reference-cases.md, correction 2 and 11
 R1_RATIOS = {
     ("a", "beta"): -5.537,
     ("a", "delta_r"): -9.893,
@@ -102,7 +104,8 @@ def r1(airbus):
 
 
 def test_r1_condition_uses_242_54(r1):
-    # MODEL.md erratum 9: V = 242.54 m/s (printed 242.84); tan(phi) = 0.6475, R = 9264 m need it
+    # docs/reference-cases.md, correction 9: V = 242.54 m/s (printed 242.84); tan(phi) = 0.6475, R =
+    # 9264 m need it
     assert r1.speed == pytest.approx(242.54, abs=0.005)
     assert math.tan(r1.phi_coordinated) == pytest.approx(0.6475, abs=5e-5)
     assert r1.radius == pytest.approx(9264, abs=0.5)
@@ -112,7 +115,7 @@ def test_r1_condition_uses_242_54(r1):
 
 @pytest.mark.parametrize("key", list(R1_TABLE))
 def test_r1_four_cases_within_005_deg(r1, key):
-    """MODEL.md R1 table, from the raw Airbus data (aircraft/airbus.yaml)."""
+    """docs/reference-cases.md, case R1 table, from the raw Airbus data (aircraft/airbus.yaml)."""
     s = r1.solution(key, "simplified")
     assert s.solved
     got = [math.degrees(getattr(s, v)) for v in ("beta", "phi", "delta_a", "delta_r")]
@@ -141,7 +144,7 @@ def test_r1_printed_ratios_from_printed_derivatives(key, var):
 
 
 def test_r1_coordinated_tan_phi_over_omega(r1):
-    # note 000 (b), erratum 2: tan(phi)/Omega = +V/g = 24.73 s
+    # note 000 (b), correction 2: tan(phi)/Omega = +V/g = 24.73 s
     s = r1.solution("b", "simplified")
     assert s.tan_phi_per_omega == pytest.approx(24.73, abs=0.005)
     assert s.tan_phi_per_omega == pytest.approx(r1.speed / r1.g, rel=1e-12)
@@ -162,7 +165,8 @@ def test_r1_single_control_banks_exceed_the_coordinated_bank(r1):
 
 
 def test_r1_spiral_term(r1, mirage):
-    # MODEL.md R3: Q_rbeta = l_r n_beta - l_beta n_r = -0.8577 (Airbus), -6.7841 (Mirage, I_xz
+    # docs/reference-cases.md, case R3: Q_rbeta = l_r n_beta - l_beta n_r = -0.8577 (Airbus),
+    # -6.7841 (Mirage, I_xz
     # ignored); note 000: < 0 is the stable case
     assert r1.spiral == pytest.approx(-0.8577, rel=5e-4)
     assert r1.spiral_stable
@@ -433,7 +437,7 @@ def test_small_omega_full_model_first_order_on_raw_airbus(airbus, key):
 
 
 def test_full_residuals_zero_at_solution(r1, airbus):
-    from flightmech.turn import full_turn_data
+    from flightmech.turning import full_turn_data
 
     d, _ = lateral_derivatives(airbus)
     data = full_turn_data(airbus, d, airbus.condition)
@@ -530,7 +534,7 @@ def test_aircraft_without_control_derivatives_is_flagged():
 
 
 def test_readings_right_and_left(r1, airbus):
-    from flightmech.turn import reading
+    from flightmech.turning import reading
 
     b = reading(r1.solution("b", "simplified"))
     assert "no sideslip" in b and "right wing down" in b

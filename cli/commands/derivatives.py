@@ -6,7 +6,7 @@ import math
 
 import typer
 
-from flightmech.derivatives import DIMENSIONAL, PRIMED, SIDE_FORCE, lateral_derivatives
+from flightmech.lateral import DIMENSIONAL, PRIMED, SIDE_FORCE, lateral_derivatives
 
 from ..common import (
     AlphaOpt,

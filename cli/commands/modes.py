@@ -9,9 +9,9 @@ from typing import Annotated
 import typer
 
 from flightmech import handling as hq
-from flightmech.derivatives import lateral_derivatives
 from flightmech.errors import InputError, Problem
-from flightmech.modes import NEUTRAL_TOL, POLY_RTOL, ModeAnalysis, analyse_modes
+from flightmech.lateral import lateral_derivatives
+from flightmech.modal import NEUTRAL_TOL, POLY_RTOL, ModeAnalysis, analyse_modes
 
 from ..common import (
     AlphaOpt,

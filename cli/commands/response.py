@@ -13,9 +13,9 @@ import numpy as np
 import typer
 
 from flightmech import units as U
-from flightmech.derivatives import lateral_derivatives
 from flightmech.errors import InputError, Problem
-from flightmech.response import (
+from flightmech.lateral import lateral_derivatives
+from flightmech.timeresp import (
     SHAPES,
     TimeResponse,
     plot_response,
@@ -323,7 +323,7 @@ def build_report(
                 notes=[
                     f"a = {c.spiral:.6g} (spiral), b = {c.roll:.6g} (roll), u ± iv = "
                     f"{z.real:.6g} ± {z.imag:.6g}i (dutch roll) [1/s]; P + A + B + K sin ψ = 0;"
-                    " P = static gain (MODEL.md §5: the exponential does not multiply sin ψ)"
+                    " P = static gain (docs/model.md §5: the exponential does not multiply sin ψ)"
                 ],
             )
         )
@@ -473,7 +473,7 @@ def response(
 ) -> None:
     """Time response of phi, beta, p, r to a step, pulse, pulse-step, doublet or custom
     control input: closed form (superposition of shifted steps, partial fractions of note 001
-    §7 / MODEL.md §5) checked against a matrix-exponential solution.
+    §7 / docs/model.md §5) checked against a matrix-exponential solution.
 
     Table: summary (peak, time of peak, final value, value at the end), the input as shifted
     steps, the step coefficients P, A, B, K, psi per +1 deg. CSV: the time series t_s, phi_deg,

@@ -1,7 +1,7 @@
 """``fm sweep FILE``: the modes over a range (or a grid) of load factor, Mach, speed, altitude or
 any numeric field of the aircraft file, vectorised, streamed, with a root-locus plot.
 
-The core (:mod:`flightmech.sweep`) is imported when the command runs, matplotlib only when
+The core (:mod:`flightmech.sweeps`) is imported when the command runs, matplotlib only when
 plotting and rich only for the table and the progress bar, so that ``fm --help`` stays fast.
 """
 
@@ -149,7 +149,7 @@ def _num(v: float) -> str:
 
 
 def _axes(load_factor, mach, speed, altitude, sets) -> list:
-    from flightmech.sweep import condition_axis, field_axis
+    from flightmech.sweeps import condition_axis, field_axis
 
     problems: list[Problem] = []
     axes = []
@@ -225,7 +225,7 @@ class _Columns:
 
 def _mode_rows(chunk):
     """(key, per-point mask, figures) for each mode present in the chunk, in row order."""
-    from flightmech.sweep import MODE_KEYS
+    from flightmech.sweeps import MODE_KEYS
 
     batch = chunk.batch
     out = []
@@ -238,7 +238,7 @@ def _mode_rows(chunk):
         c.has_spiral_roll | c.has_roll_spiral | c.dutch_roll_oscillatory | c.dutch_roll_real
     )
     if unnamed.any():
-        from flightmech.modes import mode_metrics
+        from flightmech.modal import mode_metrics
 
         roots = c.roots
         for slot in range(4):  # every real root and the upper root of each pair, not named
@@ -257,7 +257,7 @@ def _chunk_columns(chunk, plan, cols: _Columns) -> list:
     :meth:`_Columns.header`), sorted by point then mode; built with array operations."""
     import numpy as np
 
-    from flightmech.sweep import LEVEL_OF
+    from flightmech.sweeps import LEVEL_OF
 
     m = chunk.size
     h = chunk.handling
@@ -588,7 +588,7 @@ def sweep(
     The table shows a summary and up to 41 points; --plot FILE.png draws the root locus.
     """
     from flightmech import handling as hq
-    from flightmech.sweep import plan_sweep
+    from flightmech.sweeps import plan_sweep
 
     fmt = check_format(fmt)
     if plot is not None and Path(plot).suffix.lower() not in PLOT_SUFFIXES:
@@ -678,7 +678,7 @@ def sweep(
     finally:
         progress.close()
     if sampler:
-        from flightmech.sweep import plot_sweep
+        from flightmech.sweeps import plot_sweep
 
         plot_sweep(sampler.data(), plot, title=f"{base.name}: sweep of {_axes_text(plan)}")
         print(f"figure written to {plot}", file=sys.stderr)
@@ -776,7 +776,7 @@ def _sampled_rows(chunk, plan, stride: int) -> list:
 
 def _label(key: str) -> str:
     """Display name of a mode key (``root_2`` -> ``root 2 (not named)``)."""
-    from flightmech.sweep import MODE_LABELS
+    from flightmech.sweeps import MODE_LABELS
 
     if key in MODE_LABELS:
         return MODE_LABELS[key]
@@ -939,7 +939,7 @@ class _Sampler:
     def data(self):
         import numpy as np
 
-        from flightmech.sweep import SweepPlotData
+        from flightmech.sweeps import SweepPlotData
 
         params = {
             k: np.concatenate([p["params"][k] for p in self.parts]) for k in self.parts[0]["params"]

@@ -6,7 +6,7 @@ import math
 
 import typer
 
-from flightmech.derivatives import lateral_derivatives
+from flightmech.lateral import lateral_derivatives
 from flightmech.transfer import (
     INPUTS,
     OUTPUTS,
@@ -219,7 +219,7 @@ def build_report(ts: TransferSet, file: str, ac, fmt: str) -> Report:
             Table(
                 "numerators",
                 "Numerators N0 s^3 + N1 s^2 + N2 s + N3 (closed forms of note 001 §7, "
-                "with MODEL.md erratum 10), zeros and static gains",
+                "with docs/reference-cases.md, correction 10), zeros and static gains",
                 [
                     *num_cols,
                     Column("zeros", "zeros", "1/s"),

@@ -9,8 +9,8 @@ import typer
 
 from flightmech import units as U
 from flightmech.errors import InputError, Problem, TurnError
-from flightmech.turn import CASES, MODELS, TurnResult, TurnSolution, reading, spiral_remark
-from flightmech.turn import steady_turn as _steady_turn
+from flightmech.turning import CASES, MODELS, TurnResult, TurnSolution, reading, spiral_remark
+from flightmech.turning import steady_turn as _steady_turn
 
 from ..common import (
     AltitudeOpt,

@@ -199,7 +199,7 @@ non_string_key.yaml:
 not_modelled_CY_p.yaml:
   exit: 2
   stderr:
-    - 'not_modelled_CY_p.yaml:14:3: aerodynamics.CY_p: unknown key "CY_p" (expected a key of aerodynamics; the model has no CY_p, CY_r (MODEL.md §1))'
+    - 'not_modelled_CY_p.yaml:14:3: aerodynamics.CY_p: unknown key "CY_p" (expected a key of aerodynamics; the model has no CY_p, CY_r (docs/model.md §1))'
 not_utf8.yaml:
   exit: 2
   stderr:

@@ -1,6 +1,6 @@
 # Numerical edge case for tests/test_edge_cases.py and docs/edge-cases.md: a file whose own
 # condition has no trim. The aircraft of trim_drag_polar.yaml (note 001 fictitious Mach-2
-# aircraft, MODEL.md R8, with control derivatives added) at Mach 0.5 instead of 2: the lift needed
+# aircraft, docs/reference-cases.md, case R8, with control derivatives added) at Mach 0.5 instead of 2: the lift needed
 # at 65 000 ft (1/2 rho V^2 = 987 Pa) takes a no-drag alpha of 95 deg, and Newton's method on the
 # drag-polar trim finds no root with |alpha + alpha_F| < 90 deg from there.
 # Expected: every command exits 1 with "no longitudinal trim at n = 1 (1/2 rho V^2 = 986.9 Pa)";
@@ -10,7 +10,7 @@ description: >-
   R8 aircraft (note 001 fictitious Mach-2 aircraft) with control derivatives added, at Mach 0.5:
   too slow at 65 000 ft for the trim of its linear lift and drag polar.
 source: >-
-  aircraft/mach2.yaml (note 001, MODEL.md R8); the control derivatives are invented for the tests.
+  aircraft/mach2.yaml (note 001, docs/reference-cases.md, case R8); the control derivatives are invented for the tests.
 
 geometry:
   S: 25 m^2

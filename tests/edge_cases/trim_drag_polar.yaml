@@ -1,5 +1,5 @@
 # Numerical edge case for tests/test_edge_cases.py and docs/edge-cases.md: singular trims of a
-# drag polar. The fictitious Mach-2 aircraft of note 001 (aircraft/mach2.yaml, MODEL.md R8) with
+# drag polar. The fictitious Mach-2 aircraft of note 001 (aircraft/mach2.yaml, docs/reference-cases.md, case R8) with
 # control derivatives added, so that every command has something to compute.
 # Expected: at n = 1 the R8 trim (alpha 5.8275 deg, F 12 987.9 N); -n 0 trims (alpha -0.018 deg,
 # q_e = -g/V); -n 1000, -n 1e6 and --speed 1e-6 have no trim (exit 1; before the fix -n 1e6 gave
@@ -9,7 +9,7 @@ description: >-
   R8 aircraft (note 001 fictitious Mach-2 aircraft) with control derivatives added; used to drive
   the trim L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D to its singular cases.
 source: >-
-  aircraft/mach2.yaml (note 001, MODEL.md R8); the control derivatives are invented for the tests.
+  aircraft/mach2.yaml (note 001, docs/reference-cases.md, case R8); the control derivatives are invented for the tests.
 
 geometry:
   S: 25 m^2

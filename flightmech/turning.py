@@ -44,7 +44,8 @@ Q : note 000's spiral term n_beta l_r - n_r l_beta [1/s^3]
 
 References
 ----------
-note 000 §5 (eqs 1–26, the Airbus example); MODEL.md §4 and reference case R1, errata 2, 9, 11.
+note 000 §5 (eqs 1–26, the Airbus example); docs/model.md §4 and reference case R1, corrections 2,
+9, 11.
 """
 
 from __future__ import annotations
@@ -55,8 +56,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .condition import FlightCondition, trim
-from .derivatives import LateralDerivatives, lateral_derivatives
 from .errors import InputError, Problem, TrimError
+from .lateral import LateralDerivatives, lateral_derivatives
 from .model import Aircraft, ConditionSpec, ControlLimits, LiftModel
 
 MODELS = ("simplified", "full")
@@ -419,7 +420,8 @@ def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> Simplif
     References
     ----------
     note 000 eqs (11)–(13) and the case formulas: (a) β/Ω = V/Y_β and the δr/Ω, δa/Ω below
-    it (with MODEL.md erratum 11, the leading minus of δr/Ω); (b) eq (17) with erratum 2
+    it (with docs/reference-cases.md, correction 11, the leading minus of δr/Ω); (b) eq (17) with
+    correction 2
     (tan φ/Ω = +V/g); (c) eqs (20)–(22); (d) eqs (23)–(25).
     """
     case = turn_case(case) if isinstance(case, str) else case
@@ -437,11 +439,11 @@ def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> Simplif
     if case.key == "a":
         beta = om * c.V / c.Y_beta  # note 000 (a): beta/Omega = V / Y_beta
         phi = zero
-        delta_r = -(c.n_beta * beta + c.n_r * om) / c.n_delta_r  # (a) delta_r/Omega, erratum 11
+        delta_r = -(c.n_beta * beta + c.n_r * om) / c.n_delta_r  # (a) delta_r/Omega, correction 11
         delta_a = -(c.l_beta * beta + c.l_r * om) / c.l_delta_a  # (a) delta_a/Omega
     elif case.key == "b":
         beta = zero
-        phi = coordinated_bank(om, c.V, c.g)  # eq (17): tan(phi)/Omega = V/g (erratum 2)
+        phi = coordinated_bank(om, c.V, c.g)  # eq (17): tan(phi)/Omega = V/g (correction 2)
         delta_r = -c.n_r * om / c.n_delta_r  # (b) delta_r/Omega = -n_r / n_delta_r
         delta_a = -c.l_r * om / c.l_delta_a  # (b) delta_a/Omega = -l_r / l_delta_a
     elif case.key == "c":
@@ -1105,7 +1107,7 @@ def steady_turn(
 
     References
     ----------
-    note 000 §5, eqs (2)–(26); MODEL.md §4 and R1.
+    note 000 §5, eqs (2)–(26); docs/model.md §4 and R1.
     """
     models = _models(model)
     spec = aircraft.condition if spec is None else spec
@@ -1299,5 +1301,5 @@ def spiral_remark(result: TurnResult) -> str:
     return (
         f"Spiral: n_β l_r − n_r l_β = {Q:.4g} 1/s³ {verdict} (note 000); the single-control "
         f"turns (c) and (d) are {sense}. This is the approximate criterion; the exact one is "
-        "A4 > 0 of the lateral characteristic polynomial (note 001, MODEL.md §3)."
+        "A4 > 0 of the lateral characteristic polynomial (note 001, docs/model.md §3)."
     )

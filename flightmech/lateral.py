@@ -7,7 +7,7 @@ References
 note 000 §5 (definitions of l_x, n_x, Y_x with I_xz = 0); note 001 §7 (dimensional derivatives
 L_x, N_x, L'_p ..., the pitch-rate terms and the primed l_x, n_x; the state equation
 X' = A X + B U);
-MODEL.md §2 and §3.
+docs/model.md §2 and §3.
 """
 
 from __future__ import annotations
@@ -146,7 +146,7 @@ def couple(L, N, mass: MassProperties) -> tuple:
 
 
 def uncouple(l, n, mass: MassProperties) -> tuple:
-    """Unprimed dimensional derivatives from primed ones (MODEL.md §2, inverse).
+    """Unprimed dimensional derivatives from primed ones (docs/model.md §2, inverse).
 
     ``L_x = I_x l_x - I_xz n_x``, ``N_x = I_z n_x - I_xz l_x``.
     """
@@ -179,7 +179,7 @@ def derivatives_from_aero(
 
     References
     ----------
-    note 001 §7; MODEL.md §2.
+    note 001 §7; docs/model.md §2.
     """
     rho = condition.density
     V = condition.speed
@@ -376,7 +376,8 @@ def state_matrix(d: LateralDerivatives) -> np.ndarray:
         | 0                l_beta   l_p        l_r        |
         | 0                n_beta   n_p        n_r        |
 
-    (note 001 §7 with erratum 10: the (1,1) element has no /V_e; MODEL.md §3). Shape (..., 4, 4).
+    (note 001 §7 with correction 10: the (1,1) element has no /V_e; docs/model.md §3). Shape (...,
+    4, 4).
     """
     th = np.asarray(d.theta, dtype=float)
     al = np.asarray(d.alpha, dtype=float)

@@ -22,17 +22,17 @@ How the points are computed (no Python loop per point)
    the aircraft is rebuilt once per value of that parameter (a loop over the values of one
    parameter, not over the points of the grid).
 2. **Condition and derivatives.** The fields of :class:`~flightmech.model.ConditionSpec` and of
-   the aircraft become arrays over the points of a chunk; :func:`~flightmech.derivatives.
+   the aircraft become arrays over the points of a chunk; :func:`~flightmech.lateral.
    lateral_derivatives` (atmosphere, trim, q_e terms, primed derivatives) and
-   :meth:`~flightmech.derivatives.LateralDerivatives.state_matrix` broadcast over them.
+   :meth:`~flightmech.lateral.LateralDerivatives.state_matrix` broadcast over them.
 3. **Roots and names.** The eigenvalues of the chunk's (N, 4, 4) matrices come from one
    ``numpy.linalg.eigvals`` call. The eigenvectors are not needed in full: the naming of
-   :func:`flightmech.modes.classify_roots` uses the sideslip share ``|beta|/(|phi|+|beta|)`` and
+   :func:`flightmech.modal.classify_roots` uses the sideslip share ``|beta|/(|phi|+|beta|)`` and
    the Levels use ``|phi/beta|``, and both follow from the structure of A (rows 2 and 3 give p and
    r per unit beta, row 1 gives phi; :func:`_phi_beta_components`). Where that closed form is
    degenerate (a mode without sideslip, e.g. a decoupled roll) the point falls back to
-   ``numpy.linalg.eig``. Naming (:func:`flightmech.modes.classify_roots`), figures
-   (:func:`flightmech.modes.mode_metrics`) and Levels (:func:`flightmech.modes.handling_batch`)
+   ``numpy.linalg.eig``. Naming (:func:`flightmech.modal.classify_roots`), figures
+   (:func:`flightmech.modal.mode_metrics`) and Levels (:func:`flightmech.modal.handling_batch`)
    are the modes module's own batched functions: the sweep has no classifier of its own, so a
    sweep point equals ``fm modes`` at that point.
    The work arrays hold one row per root (shape (4, points), so that every operation runs over
@@ -54,8 +54,8 @@ How the points are computed (no Python loop per point)
 References
 ----------
 note 001 §7 (the state equation, the roots and their naming, the effect of q_e = g (n - 1)/V);
-MODEL.md §3 (a robust tool must not assume the pattern of the roots); MIL-F-8785C 3.3.1 through
-:mod:`flightmech.modes` and :mod:`flightmech.handling`.
+docs/model.md §3 (a robust tool must not assume the pattern of the roots); MIL-F-8785C 3.3.1 through
+:mod:`flightmech.modal` and :mod:`flightmech.handling`.
 """
 
 from __future__ import annotations
@@ -107,7 +107,7 @@ MODE_KEYS = (
     "dutch_roll_slow",
     "dutch_roll_fast",
 )
-"""Named modes, in the order of the rows of a point (as :func:`flightmech.modes.analyse_modes`)."""
+"""Named modes, in the order of the rows of a point (as :func:`flightmech.modal.analyse_modes`)."""
 
 MODE_LABELS = {
     "spiral": "spiral",
@@ -128,7 +128,7 @@ LEVEL_OF = {
     "dutch_roll_slow": "dutch_roll",
     "dutch_roll_fast": "dutch_roll",
 }
-"""Which Level of :class:`flightmech.modes.HandlingBatch` grades each mode."""
+"""Which Level of :class:`flightmech.modal.HandlingBatch` grades each mode."""
 
 
 # ------------------------------------------------------------------------------------------------
@@ -873,7 +873,7 @@ def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     (:data:`EIGEN_BLOCK` matrices, so that their work arrays stay in the cache). The results are
     column-major (N, 4) arrays (transposes of one row per root).
     """
-    from .modes import eigen_batch, phi_beta_ratio, sideslip_share
+    from .modal import eigen_batch, phi_beta_ratio, sideslip_share
 
     try:
         lam = np.linalg.eigvals(A)
@@ -915,12 +915,12 @@ class SweepChunk:
         Grid index of each point along each swept axis, (M,) each.
     parameters : dict
         Axis key -> (M,) values (SI for condition parameters, as typed for fields).
-    batch : flightmech.modes.ModeBatch
+    batch : flightmech.modal.ModeBatch
         The modes of the points, with the slots in the tracked order: ``batch.mode(key)`` gives
         the figures of one mode as (M,) arrays (NaN where absent), ``batch.kind`` the pattern.
         Its ``polynomial``, ``numeric_coefficients``, ``polynomial_error``, ``eigenvectors`` and
         approximations are not computed (None): they are ``fm modes``' business.
-    handling : flightmech.modes.HandlingBatch or None
+    handling : flightmech.modal.HandlingBatch or None
         MIL-F-8785C Levels when the aircraft has a class and a category.
     renamed : ndarray, bool, (M,)
         Points where the classifier regrouped the roots, so its names were taken instead of the
@@ -1001,7 +1001,7 @@ class Sweep:
     def derivatives(self, index: tuple[np.ndarray, ...]):
         """Derivatives (arrays over the points) at grid indices, one (M,) array per axis."""
         from .condition import trim
-        from .derivatives import lateral_derivatives
+        from .lateral import lateral_derivatives
 
         field_idx = tuple(index[i] for i in self._field_axes())
         ac = self.fields.aircraft(field_idx) if field_idx else self.fields.base
@@ -1108,7 +1108,7 @@ class Sweep:
         progress : callable, optional
             Called as ``progress(done, total)`` after each chunk.
         """
-        from .modes import STANDARD, classify_roots
+        from .modal import STANDARD, classify_roots
 
         shape = self.shape if self.axes else (1,)
         rows, cols = (1, shape[0]) if len(shape) == 1 else shape
@@ -1179,7 +1179,7 @@ class Sweep:
 
         ``tracked`` (4, M): the raw index of each track's root at every point.
         """
-        from .modes import (
+        from .modal import (
             ModeBatch,
             RootClasses,
             handling_batch,
@@ -1364,7 +1364,7 @@ class SweepResult:
         return np.concatenate([c.batch.kind for c in self.chunks])
 
     def levels(self, key: str) -> np.ndarray | None:
-        """A Level array of :class:`flightmech.modes.HandlingBatch` over all points, or None."""
+        """A Level array of :class:`flightmech.modal.HandlingBatch` over all points, or None."""
         if self.chunks[0].handling is None:
             return None
         return np.concatenate([getattr(c.handling, key) for c in self.chunks])

@@ -25,8 +25,8 @@ roots or the fixed patterns only. A sweep point therefore equals the single-poin
 construction, because :func:`analyse_modes` is :func:`analyse_modes_batch` at N = 1.
 
 * ``analyse_modes_batch(derivs) -> ModeBatch``. ``derivs`` is a
-  :class:`~flightmech.derivatives.LateralDerivatives` whose fields are scalars or arrays of one
-  common shape S (as :func:`~flightmech.derivatives.lateral_derivatives` returns for array
+  :class:`~flightmech.lateral.LateralDerivatives` whose fields are scalars or arrays of one
+  common shape S (as :func:`~flightmech.lateral.lateral_derivatives` returns for array
   conditions). The points are flattened to N = prod(S). ``ModeBatch`` holds, each with N rows:
   ``state_matrix`` (N, 4, 4); ``polynomial`` (:class:`PolynomialTerms`, fields (N,));
   ``numeric_coefficients`` (N, 5); ``polynomial_error`` (N, 4); ``classes``
@@ -109,7 +109,7 @@ References
 note 001 §6 (approximations: pure roll §6.1, spiral §6.2, dutch roll §6.3); note 001 §7 (the
 state equation, the closed-form A1..A4, and the three modes of the 4th-order equation: a large
 negative real root for the roll, a real root near zero for the spiral, a complex pair for the
-dutch roll); MODEL.md §3 (a robust tool must not assume the pattern; R7: Q_rbeta < 0 yet an
+dutch roll); docs/model.md §3 (a robust tool must not assume the pattern; R7: Q_rbeta < 0 yet an
 unstable spiral); MIL-F-8785C 3.3.1 (handling qualities, see :mod:`flightmech.handling`).
 """
 
@@ -410,7 +410,7 @@ def classify_roots(roots, share=None) -> RootClasses:
 
     References
     ----------
-    note 001 §7 (naming of the roots); MODEL.md §3.
+    note 001 §7 (naming of the roots); docs/model.md §3.
     """
     lam = np.asarray(roots, dtype=complex)
     if lam.ndim != 2 or lam.shape[1] != 4:
@@ -652,7 +652,7 @@ def name_roots(roots, state_matrix=None) -> RootPattern:
 
     References
     ----------
-    note 001 §7; MODEL.md §3.
+    note 001 §7; docs/model.md §3.
     """
     lam = np.asarray(roots, dtype=complex).ravel()
     if lam.shape != (4,) or not np.all(np.isfinite(lam)):
@@ -781,7 +781,8 @@ def closed_form_polynomial(d) -> PolynomialTerms:
     ----------
     note 001 §7, "Sendo os coeficientes das equações característica" (A0..A4 and B_alpha, Q_pr,
     B_theta, A_beta, Q_pbeta, Q_rbeta, T_beta), with the (1,1) element q_e tan(theta_e) without
-    /V_e (MODEL.md erratum 10). MODEL.md §3 checks them against numpy.poly(A).
+    /V_e (docs/reference-cases.md, correction 10). docs/model.md §3 checks them against
+    numpy.poly(A).
     """
     al = np.asarray(d.alpha, dtype=float)
     th = np.asarray(d.theta, dtype=float)
@@ -921,7 +922,7 @@ def mode_metrics(roots, phi_beta=None) -> ModeMetrics:
 
     References
     ----------
-    note 001 §7, Airbus application (T_1/2 = 0.693/|a|, T = 2 pi/omega); MODEL.md §3.
+    note 001 §7, Airbus application (T_1/2 = 0.693/|a|, T = 2 pi/omega); docs/model.md §3.
     """
     lam = np.asarray(roots, dtype=complex)
     sigma = lam.real
@@ -1046,7 +1047,7 @@ def approximations(d, basis: str = "uncoupled") -> Approximations:
     note 001 §6.1 (p = -(l_delta_a/l_p)(1 - e^{l_p t}) delta_a0), §6.2 (Q_pr, Q_pbeta, Q_rbeta,
     W = V + Y_beta Q_pr/Q_pbeta, a = -(g/W) Q_rbeta/Q_pbeta), §6.3 (the 3-state cubic, and without
     n_p: s = l_p and s^2 - n_r s + n_beta = 0, omega_0 = sqrt(n_beta), xi = -n_r/(2 sqrt(n_beta)));
-    MODEL.md §3, R2-R4.
+    docs/model.md §3, R2-R4.
     """
     if basis == "uncoupled":
         lb, nb = d.uncoupled("beta")
@@ -1229,7 +1230,7 @@ def analyse_modes_batch(d) -> ModeBatch:
 
     References
     ----------
-    note 001 §6 and §7; MODEL.md §3.
+    note 001 §6 and §7; docs/model.md §3.
     """
     A = np.asarray(d.state_matrix(), dtype=float)
     shape = A.shape[:-2]
@@ -2008,7 +2009,7 @@ def analyse_modes(d, *, aircraft_class: str | None = None, category: str | None 
     ----------
     d : LateralDerivatives
         Scalar fields (one condition), e.g. from
-        :func:`flightmech.derivatives.lateral_derivatives` (which applies the load factor: q_e =
+        :func:`flightmech.lateral.lateral_derivatives` (which applies the load factor: q_e =
         g (n - 1)/V, alpha_e trimmed at n, theta_e = alpha_e, and the q_e terms of L_p, L_r, N_p,
         N_r).
     aircraft_class, category : str, optional
@@ -2030,7 +2031,7 @@ def analyse_modes(d, *, aircraft_class: str | None = None, category: str | None 
     References
     ----------
     note 001 §6 (approximations), §7 (state equation, closed-form A1..A4, the modes and
-    T_1/2); MODEL.md §3 and R3-R8; MIL-F-8785C 3.3.1.1-3.3.1.4.
+    T_1/2); docs/model.md §3 and R3-R8; MIL-F-8785C 3.3.1.1-3.3.1.4.
     """
     if np.asarray(d.state_matrix()).shape != (4, 4):
         raise InputError("analyse_modes takes one condition; use analyse_modes_batch for arrays")

@@ -8,15 +8,15 @@ dutch roll)::
     A = N(a) / (a (a - b) ((a - u)^2 + v^2)),  B = N(b) / (b (b - a) ((b - u)^2 + v^2))
     K e^{i psi} = N(z) / (v z (z - a)(z - b)),  z = u + iv
 
-(MODEL.md §5: the note prints the last term as K e^{ut}[sin(vt + psi) - sin(psi)] and the
-quadratic as (s + u)^2 + v^2; both are misprints, erratum 10). These forms need the standard
-root pattern of :func:`flightmech.modes.name_roots` with distinct roots and a, b != 0; for any
+(docs/model.md §5: the note prints the last term as K e^{ut}[sin(vt + psi) - sin(psi)] and the
+quadratic as (s + u)^2 + v^2; both are misprints, correction 10). These forms need the standard
+root pattern of :func:`flightmech.modal.name_roots` with distinct roots and a, b != 0; for any
 other pattern of distinct non-zero roots the general residues r_k = N(s_k) / (s_k D'(s_k)) are
 used, x(t) = N3/A4 + Re sum_k r_k e^{s_k t}; with a repeated root (closer than
 :data:`SEPARATION_TOL` max|s|) or a root at or near the origin (|s| <= :data:`ORIGIN_TOL` max|s|,
 e.g. a neutral spiral) there is no closed form and only the numerical solution is given (the
 result says which root and why). No final value is given unless every root decays (a neutral root,
-in the sense of :mod:`flightmech.modes`, does not).
+in the sense of :mod:`flightmech.modal`, does not).
 
 Shapes other than a step are superpositions of shifted steps on the closed-form route (the note's
 inputs B, C, D); a piecewise-linear custom input adds shifted ramps, whose response is the
@@ -31,7 +31,7 @@ dimensionless ratios (rad/rad, (rad/s)/rad), the same numbers per +1 deg in deg 
 References
 ----------
 note 001 §7 ("Resposta aos controles": Laplace inversion of N(s)/(s D(s)), the partial fractions,
-the Mirage inputs A-D and coefficient tables); MODEL.md §5, case R6 and erratum 10.
+the Mirage inputs A-D and coefficient tables); docs/model.md §5, case R6 and correction 10.
 """
 
 from __future__ import annotations
@@ -84,7 +84,7 @@ class StepCoefficients:
     Attributes
     ----------
     form : str
-        ``"note"`` (the closed form of note 001 §7 / MODEL.md §5: P, A, B, K, psi) or
+        ``"note"`` (the closed form of note 001 §7 / docs/model.md §5: P, A, B, K, psi) or
         ``"residues"`` (general residues, any pattern of distinct non-zero roots).
     roots : numpy.ndarray
         The roots s_k of D(s) the residues refer to [1/s]; for ``"note"`` (a, b, z, conj(z)).
@@ -127,7 +127,7 @@ The partial-fraction coefficients grow as 1/|s| (P = N3/(a b omega^2) and A ~ -P
 root a -> 0), and their sum cancels back to the response: the rounding left is about
 1e-17 max|s|/|s| relative (measured: 1e-9 at |s| = 6e-9 max|s|, 1.5e-6 at 6e-12). At 1e-9 it is
 about 1e-8, two decades inside :data:`AGREEMENT_TOLERANCE`; below it only the matrix exponential
-is used. This covers the neutral spiral of :mod:`flightmech.modes` (``NEUTRAL_TOL`` = 1e-10)."""
+is used. This covers the neutral spiral of :mod:`flightmech.modal` (``NEUTRAL_TOL`` = 1e-10)."""
 
 
 def _separated(roots: np.ndarray, rel: float = SEPARATION_TOL) -> bool:
@@ -181,7 +181,7 @@ def step_coefficients(ts: TransferSet) -> StepCoefficients | None:
 
     References
     ----------
-    note 001 §7 (P, A, B, K, psi); MODEL.md §5 (the correct form).
+    note 001 §7 (P, A, B, K, psi); docs/model.md §5 (the correct form).
     """
     num = ts.numerators  # (4, 2, 4)
     den = ts.denominator
@@ -199,7 +199,9 @@ def step_coefficients(ts: TransferSet) -> StepCoefficients | None:
         z = complex(pat.dutch_roll)
         u, v = z.real, z.imag
         if v > 0 and _separated(np.array([a, b, z, z.conjugate()])):
-            P = num[..., 3] / (a * b * (u * u + v * v))  # MODEL.md §5, P = N3 / (a b (u^2+v^2))
+            P = num[..., 3] / (
+                a * b * (u * u + v * v)
+            )  # docs/model.md §5, P = N3 / (a b (u^2+v^2))
             A = N(a) / (a * (a - b) * ((a - u) ** 2 + v * v))  # A = N(a) / (a (a-b) ((a-u)^2+v^2))
             B = N(b) / (b * (b - a) * ((b - u) ** 2 + v * v))  # B = N(b) / (b (b-a) ((b-u)^2+v^2))
             Kc = N(z) / (v * z * (z - a) * (z - b))  # K e^{i psi} = N(z) / (v z (z-a)(z-b))
@@ -219,7 +221,7 @@ def step_coefficients(ts: TransferSet) -> StepCoefficients | None:
                 roll=b,
                 dutch_roll=z,
                 description=(
-                    "closed form of note 001 §7 (MODEL.md §5): "
+                    "closed form of note 001 §7 (docs/model.md §5): "
                     "x = P + A e^(at) + B e^(bt) + K e^(ut) sin(vt + psi)"
                 ),
             )
@@ -265,7 +267,7 @@ def step_response(ts: TransferSet, t, coefficients: StepCoefficients | None = No
 
     References
     ----------
-    note 001 §7; MODEL.md §5.
+    note 001 §7; docs/model.md §5.
     """
     c = coefficients if coefficients is not None else step_coefficients(ts)
     if c is None:
@@ -294,7 +296,7 @@ def _step_eval(c: StepCoefficients, t: np.ndarray) -> np.ndarray:
     else:
         E = np.exp(np.multiply.outer(c.roots, tau))  # (4 roots, n)
         out = c.P[..., None] + np.real(c.residues @ E)  # x = P + Re sum r_k e^(s_k t)
-    # x(0) = 0 exactly (P + A + B + K sin(psi) = 0, MODEL.md §5); rounding would leave ~1e-16 P
+    # x(0) = 0 exactly (P + A + B + K sin(psi) = 0, docs/model.md §5); rounding would leave ~1e-16 P
     return np.where(t > 0, out, 0.0)
 
 
@@ -474,7 +476,7 @@ def shaped_input(
 
     References
     ----------
-    note 001 §7, inputs A-D of the Mirage; MODEL.md R6 (seed input shapes).
+    note 001 §7, inputs A-D of the Mirage; docs/reference-cases.md, case R6 (seed input shapes).
     """
     shape = str(shape).strip().lower()
     if shape not in SHAPES or shape == "custom":
@@ -919,7 +921,7 @@ def closed_form_response(
     References
     ----------
     note 001 §7 (pulse = step(t) - step(t - T); inputs C and D as sums of shifted steps);
-    MODEL.md §5.
+    docs/model.md §5.
     """
     c = coefficients if coefficients is not None else step_coefficients(ts)
     if c is None:
@@ -942,11 +944,11 @@ def closed_form_response(
 
 
 def _summaries(ts: TransferSet, signal: InputSignal, t, x) -> tuple[OutputSummary, ...]:
-    from .modes import NEUTRAL_TOL
+    from .modal import NEUTRAL_TOL
 
     roots = np.asarray(ts.roots, dtype=complex)
     # a final value only when every root decays: a neutral root (|Re| within the rounding of
-    # flightmech.modes) does not settle, whatever the sign rounding gave it
+    # flightmech.modal) does not settle, whatever the sign rounding gave it
     stable = bool(np.all(roots.real < -NEUTRAL_TOL * float(np.max(np.abs(roots)))))
     gains = ts.static_gains  # (4, 2)
     fin = gains @ signal.final_value if stable else None
@@ -996,7 +998,7 @@ def simulate(
 
     References
     ----------
-    note 001 §7; MODEL.md §5.
+    note 001 §7; docs/model.md §5.
     """
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size == 0 or t[0] < 0 or np.any(np.diff(t) < 0):
