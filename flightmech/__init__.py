@@ -1,7 +1,58 @@
-"""flightmech: lateral-directional flight mechanics of an aircraft described in a YAML file.
+"""flightmech: the flight mechanics of an aircraft described in a YAML file.
 
-A library of pure functions over frozen dataclasses, SI units and radians inside. The command
-line lives in the separate ``flightmech_cli`` package (the ``fm`` command).
+A library of functions over frozen dataclasses, SI units and radians inside; values given to the
+public functions may carry unit strings (``"20000 ft"``, ``"1.5 deg/s"``). The command line lives
+in the separate ``flightmech_cli`` package (the ``fm`` command) and is built on exactly these
+functions. See docs/api.md.
+
+>>> import flightmech as fm
+>>> ac = fm.load("mirage.yaml")                      # bundled names resolve as in the CLI
+>>> m = fm.modes(ac, ac.condition.replace(load_factor=4))
+>>> round(m.spiral.root.real, 6)
+0.017822
+
+The names below are imported on first use, so that ``import flightmech`` stays cheap.
 """
 
+from __future__ import annotations
+
+import importlib
+
 __version__ = "0.1.0"
+
+_API = {
+    # name: module that defines it
+    "load": "loader",
+    "load_condition": "loader",
+    "bundled_aircraft": "loader",
+    "derivatives": "lateral",
+    "modes": "modal",
+    "turn": "turning",
+    "transfer_functions": "transfer",
+    "response": "timeresp",
+    "sweep": "sweeps",
+    "iter_sweep": "sweeps",
+    "Aircraft": "model",
+    "ConditionSpec": "model",
+    "FlightmechError": "errors",
+    "InputError": "errors",
+    "AnalysisError": "errors",
+    "MODES": "registry",
+    "REQUIREMENTS": "registry",
+    "FIGURES": "registry",
+}
+
+__all__ = ["__version__", *_API]
+
+
+def __getattr__(name: str):
+    module = _API.get(name)
+    if module is None:
+        raise AttributeError(f"module 'flightmech' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)

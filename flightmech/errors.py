@@ -35,6 +35,10 @@ class Problem:
         1-based position in the file (0 when unknown).
     severity : str
         ``"error"`` or ``"warning"``.
+    kind : str
+        ``"field"`` when ``path`` is a field of a file (``mass.Ix``), ``"parameter"`` when it is
+        the name of a parameter of a public function (``load_factor``): the command line shows a
+        parameter as its option (``--load-factor``).
     """
 
     message: str
@@ -43,6 +47,7 @@ class Problem:
     line: int = 0
     column: int = 0
     severity: str = "error"
+    kind: str = "field"
 
     def __str__(self) -> str:
         where = ""

@@ -67,7 +67,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from flightmech.constants import G0
-from flightmech.errors import Problem, UnitError
+from flightmech.errors import InputError, Problem, UnitError
 
 __all__ = [
     "Dimension",
@@ -686,3 +686,24 @@ def format_unit_suffix(unit: str) -> str:
     text = unit.strip().replace("**", "^").replace("°", "deg")
     text = text.replace("²", "2").replace("³", "3").replace("^", "")
     return re.sub(r"\s*[/*·]\s*|\s+", "_", text)
+
+
+def value_of(
+    value: str | float | None,
+    expected: Dimension | tuple[Dimension, ...],
+    parameter: str,
+    *,
+    default_unit: str | None = None,
+) -> float | None:
+    """The SI value of a public function's argument given as a number (SI) or a unit string.
+
+    ``value_of("1.5 deg/s", ANGULAR_RATE, "omega")`` -> 0.02618. None stays None. A bad value is
+    an :class:`~flightmech.errors.InputError` whose problem names the parameter
+    (``kind="parameter"``), so that the command line can name its option instead.
+    """
+    if value is None:
+        return None
+    try:
+        return parse_quantity(value, expected, default_unit=default_unit).value
+    except InputError as exc:
+        raise InputError(Problem(exc.problems[0].message, parameter, kind="parameter")) from None

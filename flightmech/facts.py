@@ -1,0 +1,64 @@
+"""Helpers that turn result dataclasses into JSON-ready records: one scheme for every command.
+
+The scheme (docs/api.md, "JSON"):
+
+* keys are ASCII snake case with the SI unit as a suffix, exactly as the CSV headers
+  (``t_half_s``, ``omega_n_rad_s``, ``zeta``); see :func:`unit_key`;
+* numbers are numbers: a value that does not apply (the period of a real root, the time to double
+  of a decaying mode) is NaN or None in the dataclass and is left out of its record; a value that
+  is infinite (the times of a neutral root) is ``null``;
+* complex numbers are ``{"re": ..., "im": ...}``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from typing import Any
+
+from .units import format_unit_suffix
+
+OMIT = object()
+"""Marker returned by :func:`json_value` for a value to leave out of its record."""
+
+
+def unit_key(name: str, unit: str) -> str:
+    """The key of a quantity in CSV headers and JSON records: ``t_half`` + ``s`` -> ``t_half_s``."""
+    suffix = format_unit_suffix(unit) if unit else ""
+    return f"{name}_{suffix}" if suffix else name
+
+
+def json_value(v: Any) -> Any:
+    """A JSON-ready value: NaN/None -> :data:`OMIT`, +-inf -> None, complex -> {re, im}."""
+    if v is None:
+        return OMIT
+    if isinstance(v, bool):
+        return v
+    if isinstance(v, complex):
+        if math.isnan(v.real) or math.isnan(v.imag):
+            return OMIT
+        return {"re": json_value(v.real), "im": json_value(v.imag)}
+    if isinstance(v, float) or type(v).__name__.startswith("float"):
+        x = float(v)
+        if math.isnan(x):
+            return OMIT
+        return None if math.isinf(x) else x
+    if hasattr(v, "to_dict"):
+        return v.to_dict()
+    if isinstance(v, dict):
+        return record(v.items())
+    if isinstance(v, (list, tuple)):
+        return [x for x in (json_value(e) for e in v) if x is not OMIT]
+    if hasattr(v, "item"):  # numpy scalar
+        return json_value(v.item())
+    return v
+
+
+def record(items: Iterable[tuple[str, Any]]) -> dict[str, Any]:
+    """A JSON record from (key, value) pairs, with the values that do not apply left out."""
+    out = {}
+    for k, v in items:
+        j = json_value(v)
+        if j is not OMIT:
+            out[k] = j
+    return out

@@ -1,0 +1,177 @@
+"""The one registry of modes, handling-qualities requirements and mode figures.
+
+Every list, label and order of modes in the library, the CSV columns and the JSON keys is derived
+from :data:`MODES`; every column of a mode figure from :data:`FIGURES`; every requirement family
+that grades a mode from :data:`REQUIREMENTS`. A new axis (the longitudinal short period and
+phugoid) adds rows here and nothing else changes shape.
+
+The entries are facts about the model (a mode's key, axis, canonical name, short symbol, which
+requirement family grades it), not words of an output: the command line builds its sentences
+from them.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+from typing import Literal
+
+Axis = Literal["lateral", "longitudinal"]
+"""The axes of the small-perturbation model."""
+
+AXES: tuple[Axis, ...] = ("lateral", "longitudinal")
+
+
+class Stability(enum.IntEnum):
+    """The sign of a root's real part: -1 decays, 0 neutral (zero to rounding), +1 diverges."""
+
+    STABLE = -1
+    NEUTRAL = 0
+    UNSTABLE = 1
+
+
+@dataclass(frozen=True)
+class RequirementInfo:
+    """A family of MIL-F-8785C requirements that grades one kind of mode.
+
+    Attributes
+    ----------
+    key : str
+        Canonical key (also the JSON key of its Level).
+    axis : Axis
+    clause : str
+        The paragraph and table of MIL-F-8785C the bounds come from.
+    figures : tuple of str
+        Keys of :data:`FIGURES` the requirement bounds.
+    """
+
+    key: str
+    axis: Axis
+    clause: str
+    figures: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class ModeInfo:
+    """One kind of mode.
+
+    Attributes
+    ----------
+    key : str
+        Canonical ASCII key, used in the API, CSV rows and JSON keys.
+    axis : Axis
+    name : str
+        Canonical name of the mode (lower case).
+    symbol : str
+        Short symbol for narrow columns and subscripts ("S", "R", "DR", ...).
+    oscillatory : bool
+        True when the mode is a complex pair (reported by its upper root).
+    requirement : str or None
+        Key of the :data:`REQUIREMENTS` family that grades it, None when none does.
+    part_of : str or None
+        The mode this one is a part of (the two real roots of an overdamped dutch roll are parts
+        of the dutch roll), None for a mode of its own.
+    """
+
+    key: str
+    axis: Axis
+    name: str
+    symbol: str
+    oscillatory: bool
+    requirement: str | None
+    part_of: str | None = None
+
+
+@dataclass(frozen=True)
+class FigureInfo:
+    """A figure of a mode: its key, symbol and SI unit ("" for dimensionless)."""
+
+    key: str
+    symbol: str
+    unit: str
+    applies_to: Literal["all", "real", "oscillatory"] = "all"
+
+
+REQUIREMENTS: tuple[RequirementInfo, ...] = (
+    RequirementInfo("dutch_roll", "lateral", "3.3.1.1, Table VI", ("zeta", "omega_n")),
+    RequirementInfo("roll", "lateral", "3.3.1.2, Table VIII", ("time_constant",)),
+    RequirementInfo("spiral", "lateral", "3.3.1.3, Table VII", ("t_double",)),
+    RequirementInfo("roll_spiral", "lateral", "3.3.1.4", ("zeta", "omega_n")),
+)
+
+MODES: tuple[ModeInfo, ...] = (
+    ModeInfo("spiral", "lateral", "spiral", "S", False, "spiral"),
+    ModeInfo("roll", "lateral", "roll subsidence", "R", False, "roll"),
+    ModeInfo("roll_spiral", "lateral", "coupled roll-spiral", "RS", True, "roll_spiral"),
+    ModeInfo("dutch_roll", "lateral", "dutch roll", "DR", True, "dutch_roll"),
+    ModeInfo(
+        "dutch_roll_slow",
+        "lateral",
+        "dutch roll, slow root",
+        "DR1",
+        False,
+        "dutch_roll",
+        "dutch_roll",
+    ),
+    ModeInfo(
+        "dutch_roll_fast",
+        "lateral",
+        "dutch roll, fast root",
+        "DR2",
+        False,
+        "dutch_roll",
+        "dutch_roll",
+    ),
+)
+"""The named modes, in the order of the rows of a sweep point and of ``fm modes``."""
+
+FIGURES: tuple[FigureInfo, ...] = (
+    FigureInfo("sigma", "σ", "1/s"),
+    FigureInfo("omega_d", "ω_d", "rad/s", "oscillatory"),
+    FigureInfo("omega_n", "ω_n", "rad/s"),
+    FigureInfo("zeta", "ζ", ""),
+    FigureInfo("time_constant", "τ", "s", "real"),
+    FigureInfo("t_half", "T½", "s"),
+    FigureInfo("t_double", "T2", "s"),
+    FigureInfo("period", "T", "s", "oscillatory"),
+    FigureInfo("cycles", "N½", "", "oscillatory"),
+    FigureInfo("phi_beta", "|φ/β|", ""),
+)
+"""The figures of a mode (:class:`flightmech.modal.Mode` has a field of each key)."""
+
+UNNAMED = "root"
+"""Key prefix of a root that could not be named: ``root_1``, ``root_2``, ..."""
+
+_MODE = {m.key: m for m in MODES}
+_REQUIREMENT = {r.key: r for r in REQUIREMENTS}
+_FIGURE = {f.key: f for f in FIGURES}
+
+
+def mode_info(key: str) -> ModeInfo | None:
+    """The registry entry of a mode key, None for an unnamed root (``root_k``)."""
+    return _MODE.get(key)
+
+
+def requirement_info(key: str) -> RequirementInfo:
+    """The registry entry of a requirement family (KeyError for an unknown key)."""
+    return _REQUIREMENT[key]
+
+
+def figure_info(key: str) -> FigureInfo:
+    """The registry entry of a mode figure (KeyError for an unknown key)."""
+    return _FIGURE[key]
+
+
+def mode_keys(axis: Axis | None = None) -> tuple[str, ...]:
+    """The mode keys of one axis (all axes when None), in registry order."""
+    return tuple(m.key for m in MODES if axis is None or m.axis == axis)
+
+
+def requirement_keys(axis: Axis | None = None) -> tuple[str, ...]:
+    """The requirement keys of one axis (all axes when None), in registry order."""
+    return tuple(r.key for r in REQUIREMENTS if axis is None or r.axis == axis)
+
+
+def unnamed_key(k: int) -> str:
+    """The key of the k-th (1-based) root that could not be named."""
+    return f"{UNNAMED}_{k}"
