@@ -32,11 +32,9 @@ MODEL_DOC = ROOT / "docs" / "model.md"
 # ------------------------------------------------------------------------------------------------
 
 CHANNELS = [(o, i) for i in ("delta_a", "delta_r") for o in ("phi", "beta", "p", "r")]
-DERIVATIVES = (
-    *("Yv_beta", "Yv_delta_a", "Yv_delta_r", "l_beta", "n_beta", "l_p", "n_p", "l_r", "n_r"),
-    *("l_delta_a", "n_delta_a", "l_delta_r", "n_delta_r"),
-    *("Y_beta", "L_beta", "N_beta", "L_p", "N_p", "L_r", "N_r"),
-)
+PRIMED = ("Yv_beta", "Yv_delta_a", "Yv_delta_r", "l_beta", "n_beta", "l_p", "n_p", "l_r", "n_r")
+PRIMED += ("l_delta_a", "n_delta_a", "l_delta_r", "n_delta_r")
+DERIVATIVES = (*PRIMED, "Y_beta", "L_beta", "N_beta", "L_p", "N_p", "L_r", "N_r")
 APPROXIMATIONS = ("roll", "roll_gain", "Q_pr", "Q_pbeta", "Q_rbeta", "W_factor", "W", "spiral")
 APPROXIMATIONS += ("omega_0", "xi", "dutch_roll_period")
 MODE_FIGURES = ("zeta", "omega_n", "period", "time_to_half", "time_to_double")
@@ -47,9 +45,10 @@ TURN_RATIOS = ("beta_per_omega", "delta_a_per_omega", "delta_r_per_omega", "tan_
 def computed(aircraft: str, params: tuple[tuple[str, str], ...] = ()) -> dict[str, float]:
     """Every figure the documents list for one run: bundled ``aircraft`` (name without .yaml),
     ``params`` from the key: ``n`` (load factor), ``omega`` (a steady turn at that rate, unit
-    string) and dotted file fields (``mass.Ixz``) set as overrides. Display units: degrees where
+    string), ``V`` (the primed derivatives at the condition, kept, with the speed set to V [m/s])
+    and dotted file fields (``mass.Ixz``) set as overrides. Display units: degrees where
     the key says ``_deg`` or is a turn angle; otherwise SI and radians."""
-    from flightmech.lateral import lateral_derivatives
+    from flightmech.lateral import lateral_derivatives, primed_derivatives
     from flightmech.loader import load_aircraft
     from flightmech.modal import analyse_modes
     from flightmech.timeresp import step_coefficients
@@ -62,6 +61,11 @@ def computed(aircraft: str, params: tuple[tuple[str, str], ...] = ()) -> dict[st
     ac = load_aircraft(f"{aircraft}.yaml", overrides=overrides).aircraft
     spec = ac.condition.updated(load_factor=float(p["n"])) if "n" in p else ac.condition
     d, cond = lateral_derivatives(ac, spec)
+    if "V" in p:  # the same primed list at another speed V [m/s]: how the notes computed it
+        listed = {k: getattr(d, k) for k in PRIMED}
+        d = primed_derivatives(
+            V=float(p["V"]), alpha=d.alpha, theta=d.theta, q_e=d.q_e, g=d.g, mass=ac.mass, **listed
+        )
     m = analyse_modes(d)
     ts = transfer_functions(d)
     steps = step_coefficients(ts)
