@@ -203,6 +203,64 @@ def test_agreement_column(row):
 
 
 # ------------------------------------------------------------------------------------------------
+# The commands of the document run, and print the figures of their case
+# ------------------------------------------------------------------------------------------------
+
+# What each command prints (quantity prefixes of the keys) and to how many significant digits
+PRINTS = {
+    "modes": (("A1", "A2", "A3", "A4", "spiral.re", "roll.re", "dutch_roll.", "approx."), 5),
+    "tf": (("tf.",), 5),
+    "turn": (("turn.a.", "turn.b.", "turn.c.", "turn.d."), 4),
+    "derivatives": (DERIVATIVES + ("alpha_deg", "q_e", "thrust"), 5),
+    "response": (("step.",), 5),
+}
+INPUT_OF = {"aileron": "delta_a", "rudder": "delta_r"}
+OPTIONS = {"--load-factor": "n", "--omega": "omega"}
+
+
+def commands() -> list[str]:
+    text = CASES_DOC.read_text(encoding="utf-8")
+    return sorted(set(re.findall(r"^    (fm .+)$", text, flags=re.MULTILINE)))
+
+
+def _run_key(words: list[str]) -> str:
+    """``fm modes mirage.yaml --load-factor 4`` -> ``mirage n=4``: the run part of a key."""
+    parts = [words[2].removesuffix(".yaml")]
+    for option, value in zip(words[3::2], words[4::2], strict=True):
+        if option in OPTIONS:
+            parts.append(f"{OPTIONS[option]}={value}")
+    return " ".join(parts)
+
+
+def test_the_document_lists_its_commands():
+    assert len(commands()) >= 10
+
+
+@pytest.mark.parametrize("command", commands())
+def test_command_runs_and_prints_the_figures_of_its_case(command):
+    from .conftest import run_fm
+
+    words = command.split()
+    r = run_fm(*words[1:])
+    assert r.code == 0, r.err
+    prefixes, digits = PRINTS.get(words[1], ((), 5))
+    run = _run_key(words)
+    out = r.out.replace("\u2212", "-")
+    checked = 0
+    for row in ROWS:
+        key = row["key"].strip("`")
+        run_part, _, quantity = key.rpartition(" ")
+        if run_part != run or not quantity.startswith(prefixes) or row["tool"] == "0":
+            continue
+        if words[1] == "response" and f".{INPUT_OF[words[-1]]}." not in quantity:
+            continue  # fm response prints the coefficients of its --input only
+        shown = format(value(key), f".{digits}g")
+        assert shown in out, (shown, row)
+        checked += 1
+    assert checked > 0
+
+
+# ------------------------------------------------------------------------------------------------
 # Self-contained: no reference outside the project
 # ------------------------------------------------------------------------------------------------
 
