@@ -45,8 +45,9 @@ def json_value(v: Any) -> Any:
         return None if math.isinf(x) else x
     if hasattr(v, "to_dict"):
         return v.to_dict()
-    if isinstance(v, dict):
-        return record(v.items())
+    if isinstance(v, dict):  # a record already built: its None values are nulls, kept
+        out = {k: None if e is None else json_value(e) for k, e in v.items()}
+        return {k: e for k, e in out.items() if e is not OMIT}
     if isinstance(v, (list, tuple)):
         return [x for x in (json_value(e) for e in v) if x is not OMIT]
     if hasattr(v, "item"):  # numpy scalar
