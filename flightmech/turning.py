@@ -50,13 +50,17 @@ note 000 §5 (eqs 1–26, the Airbus example); docs/model.md §4 and reference c
 
 from __future__ import annotations
 
+import enum
 import math
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
+from . import units as U
 from .condition import FlightCondition, trim
 from .errors import InputError, Problem, TrimError
+from .facts import record, unit_key
 from .lateral import LateralDerivatives, lateral_derivatives
 from .model import Aircraft, ConditionSpec, ControlLimits, LiftModel
 
@@ -66,11 +70,22 @@ MODELS = ("simplified", "full")
 TURN_INPUTS = ("omega", "bank", "radius", "load_factor")
 """The ways of specifying the turn (exactly one is given)."""
 
+_INPUT_DIMENSIONS = {
+    "omega": U.ANGULAR_RATE,
+    "bank": U.ANGLE,
+    "radius": U.LENGTH,
+    "load_factor": U.DIMENSIONLESS,
+}
+INPUT_UNITS = {"omega": "rad/s", "bank": "rad", "radius": "m", "load_factor": ""}
+"""The SI unit of each turn specification."""
+
 PHYSICAL_TRAVEL = math.pi / 2
 """A control deflection of 90 deg or more is flagged even when the aircraft gives no limit [rad]."""
 
 FULL_TOLERANCE = 1e-10
-"""Largest scaled residual accepted from the full model's solver [-]."""
+"""Largest residual accepted from the full model's solver, relative to the size of the terms of
+each equation (:func:`full_residual_scales`) and never finer than this value itself in the scaled
+units of :func:`full_residuals` (side force over g, moments over I_x, I_z, the flight path) [-]."""
 
 SPIRAL_ROUNDING = 64 * float(np.finfo(float).eps)
 """The spiral term n_beta l_r - n_r l_beta is taken as exactly zero when it is below this times
@@ -87,33 +102,28 @@ class TurnCase:
         Letter of the note: ``"a"``, ``"b"``, ``"c"``, ``"d"``.
     name : str
         Identifier: ``wings_level``, ``coordinated``, ``stick_only``, ``pedals_only``.
-    title : str
-        Short display title.
     fixed : str
         The variable held at zero: ``phi``, ``beta``, ``delta_r`` or ``delta_a``.
     """
 
     key: str
     name: str
-    title: str
     fixed: str
-
-    @property
-    def label(self) -> str:
-        """Display label such as ``(a) φ = 0``."""
-        sym = {"phi": "φ", "beta": "β", "delta_a": "δa", "delta_r": "δr"}[self.fixed]
-        return f"({self.key}) {sym} = 0"
 
 
 CASES: tuple[TurnCase, ...] = (
-    TurnCase("a", "wings_level", "wings level", "phi"),
-    TurnCase("b", "coordinated", "coordinated", "beta"),
-    TurnCase("c", "stick_only", "stick only", "delta_r"),
-    TurnCase("d", "pedals_only", "pedals only", "delta_a"),
+    TurnCase("a", "wings_level", "phi"),
+    TurnCase("b", "coordinated", "beta"),
+    TurnCase("c", "stick_only", "delta_r"),
+    TurnCase("d", "pedals_only", "delta_a"),
 )
 """The four cases, in the note's order."""
 
-_VARIABLES = ("beta", "phi", "delta_a", "delta_r")
+VARIABLES = ("beta", "phi", "delta_a", "delta_r")
+"""The four lateral variables of a turn, one of which each case holds at zero [rad]."""
+
+CONTROLS = ("delta_a", "delta_r")
+"""The controls whose deflection is checked against the aircraft's limits."""
 
 
 def turn_case(key: str) -> TurnCase:
@@ -122,6 +132,122 @@ def turn_case(key: str) -> TurnCase:
         if key in (c.key, c.name):
             return c
     raise KeyError(key)
+
+
+class Reason(enum.Enum):
+    """Why a case has no solution (:class:`NoSolution` gives the parameters it concerns)."""
+
+    MISSING_DERIVATIVE = "missing_derivative"
+    """Simplified model: a derivative the case divides by is zero (``parameters``: which)."""
+    NO_CONTROL_EFFECT = "no_control_effect"
+    """Full model: a control the case needs moves neither L nor N (``parameters``: the control)."""
+    SIDESLIP_BEYOND_90 = "sideslip_beyond_90"
+    """Simplified model: the case needs |beta| >= 90 deg (``value``: beta [rad], inf if it
+    overflows)."""
+    NO_BANK = "no_bank"
+    """Simplified cases (c), (d): eq (11) has no bank with |phi| < 90 deg, |Y_beta beta| >=
+    hypot(Omega V, g) (``value``: beta [rad])."""
+    NO_TRIM = "no_trim"
+    """Full model: no longitudinal trim at the turn's load factor (``message``: the trim's error,
+    ``value``: the load factor [-] when known)."""
+    NOT_FINITE = "not_finite"
+    """Full model: the equations overflow at this turn rate (no finite residual)."""
+    SOLVER_STALLED = "solver_stalled"
+    """Full model: the solver stopped with a residual above :data:`FULL_TOLERANCE`
+    (``residual``: the largest one, relative to the size of its equation's terms)."""
+    ALPHA_NOT_CONVERGED = "alpha_not_converged"
+    """Full model: alpha does not settle between the lateral and the lift equations."""
+    ATTITUDE_BEYOND_90 = "attitude_beyond_90"
+    """Full model: the only solution found has |beta|, |phi| or |theta| >= 90 deg
+    (``parameters``: which, ``value``: its value [rad])."""
+
+
+@dataclass(frozen=True)
+class NoSolution:
+    """Why a case has no solution, with the parameters it concerns.
+
+    Attributes
+    ----------
+    reason : Reason
+    parameters : tuple of str
+        The derivatives (``Y_beta``), controls (``delta_r``) or variables (``theta``) concerned.
+    value : float or None
+        The offending value (see :class:`Reason`) [rad or -].
+    residual : float or None
+        The full model's largest relative residual (:data:`Reason.SOLVER_STALLED`) [-].
+    message : str
+        The error of the longitudinal trim (:data:`Reason.NO_TRIM`); empty otherwise.
+    """
+
+    reason: Reason
+    parameters: tuple[str, ...] = ()
+    value: float | None = None
+    residual: float | None = None
+    message: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: ``reason``, ``parameters``, ``value``, ``residual``, ``message``."""
+        return record(
+            [
+                ("reason", self.reason.value),
+                ("parameters", list(self.parameters)),
+                ("value", self.value),
+                ("residual", self.residual),
+                ("message", self.message or None),
+            ]
+        )
+
+
+@dataclass(frozen=True)
+class Exceedance:
+    """A control deflected beyond its limit.
+
+    Attributes
+    ----------
+    control : str
+        ``delta_a`` or ``delta_r``.
+    value : float
+        The deflection [rad] (signed).
+    limit : float or None
+        The aircraft's limit [rad]; None when it gives none (then 90 deg is checked,
+        :data:`PHYSICAL_TRAVEL`).
+    """
+
+    control: str
+    value: float
+    limit: float | None
+
+    @property
+    def excess(self) -> float:
+        """By how much |value| passes the limit checked [rad]."""
+        return abs(self.value) - (PHYSICAL_TRAVEL if self.limit is None else self.limit)
+
+    @property
+    def beyond_travel(self) -> bool:
+        """|value| >= 90 deg: no physical deflection, the linear model means nothing there."""
+        return abs(self.value) >= PHYSICAL_TRAVEL
+
+    def to_dict(self) -> dict[str, Any]:
+        return record(
+            [
+                ("control", self.control),
+                ("value_rad", self.value),
+                ("limit_rad", self.limit),
+                ("excess_rad", self.excess),
+                ("beyond_travel", self.beyond_travel),
+            ]
+        )
+
+
+def exceedances(delta_a: float, delta_r: float, limits: ControlLimits) -> tuple[Exceedance, ...]:
+    """The controls beyond the aircraft's limits, or at 90 deg or more (:data:`PHYSICAL_TRAVEL`)."""
+    out = []
+    for name, value in zip(CONTROLS, (delta_a, delta_r), strict=True):
+        lim = getattr(limits, name)
+        checked = PHYSICAL_TRAVEL if lim is None else lim
+        if math.isfinite(value) and (abs(value) > checked or abs(value) >= PHYSICAL_TRAVEL):
+            out.append(Exceedance(name, float(value), lim))
+    return tuple(out)
 
 
 @dataclass(frozen=True)
@@ -251,7 +377,8 @@ def turn_rate(
     Raises
     ------
     InputError
-        None or several given, or a value out of range; the problem's path is the keyword.
+        None or several given, a value out of range, or a turn rate that is not a finite
+        number; the problem names the parameter (``kind="parameter"``).
     """
     given = {
         k: v
@@ -260,52 +387,64 @@ def turn_rate(
     }
     if len(given) != 1:
         got = ", ".join(given) if given else "none"
+        expected = ", ".join(TURN_INPUTS)
         raise InputError(
             Problem(
-                f"give exactly one turn specification (expected one of {', '.join(TURN_INPUTS)}, "
-                f"got {got})",
+                f"give exactly one turn specification (expected one of {expected}, got {got})",
                 "turn",
+                kind="parameter",
             )
         )
     ((name, value),) = given.items()
     value = float(value)
     if not math.isfinite(value):
-        raise InputError(Problem(f"not finite (expected a finite value, got {value})", name))
+        _refuse(name, f"not finite (expected a finite value, got {value})")
+    om = _rate_of(name, value, speed, g)
+    if not (math.isfinite(om) and om != 0):
+        _refuse(
+            name,
+            f"the turn rate is not a finite non-zero number (expected |Omega| between 0 and "
+            f"{np.finfo(float).max:.3g} rad/s, got {name} = {value:g} giving Omega = {om:g} "
+            f"rad/s at V = {speed:g} m/s)",
+        )
+    return om, name
+
+
+def _refuse(name: str, message: str) -> None:
+    raise InputError(Problem(message, name, kind="parameter"))
+
+
+def _rate_of(name: str, value: float, speed: float, g: float) -> float:
+    """The turn rate of one specification (see :func:`turn_rate`) [rad/s]."""
     if name == "omega":
         if value == 0:
-            raise InputError(
-                Problem(
-                    "zero turn rate is straight flight (expected Omega != 0; > 0 right, < 0 left)",
-                    name,
-                )
+            _refuse(
+                name, "zero turn rate is straight flight (expected Omega != 0; > 0 right, < 0 left)"
             )
-        return value, name
+        return value
     if name == "bank":
         if not 0 < abs(value) < math.pi / 2:
-            raise InputError(
-                Problem(
-                    "bank out of range (expected 0 < |bank| < 90 deg; > 0 right, < 0 left, got "
-                    f"{math.degrees(value):g} deg)",
-                    name,
-                )
+            _refuse(
+                name,
+                "bank out of range (expected 0 < |bank| < 90 deg; > 0 right, < 0 left, got "
+                f"{math.degrees(value):g} deg)",
             )
-        return g * math.tan(value) / speed, name  # note 000 eq (26): tan(phi) = Omega V / g
+        return g * math.tan(value) / speed  # note 000 eq (26): tan(phi) = Omega V / g
     if name == "radius":
         if value == 0:
-            raise InputError(
-                Problem("zero radius (expected R != 0; > 0 right, < 0 left, got 0)", name)
-            )
-        return speed / value, name  # R = V / Omega
+            _refuse(name, "zero radius (expected R != 0; > 0 right, < 0 left, got 0)")
+        return speed / value  # R = V / Omega
     if not abs(value) > 1:
-        raise InputError(
-            Problem(
-                "load factor out of range (expected |n| > 1, the sign giving the direction; "
-                f"|n| = 1 is straight flight, got {value:g})",
-                name,
-            )
+        _refuse(
+            name,
+            "load factor out of range (expected |n| > 1, the sign giving the direction; "
+            f"|n| = 1 is straight flight, got {value:g})",
         )
-    # coordinated: n = 1 / cos(phi), tan(phi) = sqrt(n^2 - 1) = Omega V / g
-    return math.copysign(g * math.sqrt(value**2 - 1.0) / speed, value), name
+    # coordinated: n = 1 / cos(phi), tan(phi) = sqrt(n^2 - 1) = Omega V / g; beyond 1e150,
+    # where n^2 would overflow, sqrt(n - 1) sqrt(n + 1)
+    n = abs(value)
+    root = math.sqrt(n**2 - 1.0) if n < 1e150 else math.sqrt(n - 1.0) * math.sqrt(n + 1.0)
+    return math.copysign(g * root / speed, value)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -325,8 +464,8 @@ class SimplifiedTurn:
         False where the case has no solution: a sideslip of 90 deg or more, or (cases c, d) no
         root of the bank equation (21)/(24) with |phi| < 90 deg, or a derivative the case
         divides by is zero.
-    reason : str
-        Why a scalar case has no solution ("" when solved, or for arrays).
+    failure : NoSolution or None
+        Why a scalar case has no solution (None when solved, or for arrays).
     """
 
     beta: float | np.ndarray
@@ -334,7 +473,7 @@ class SimplifiedTurn:
     delta_a: float | np.ndarray
     delta_r: float | np.ndarray
     solved: bool | np.ndarray
-    reason: str = ""
+    failure: NoSolution | None = None
 
 
 def _bank_with_sideslip(c: TurnCoefficients, omega: np.ndarray, beta: np.ndarray):
@@ -421,20 +560,34 @@ def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> Simplif
     ----------
     note 000 eqs (11)–(13) and the case formulas: (a) β/Ω = V/Y_β and the δr/Ω, δa/Ω below
     it (with docs/reference-cases.md, correction 11, the leading minus of δr/Ω); (b) eq (17) with
-    correction 2
-    (tan φ/Ω = +V/g); (c) eqs (20)–(22); (d) eqs (23)–(25).
+    correction 2 (tan φ/Ω = +V/g); (c) eqs (20)–(22); (d) eqs (23)–(25).
     """
     case = turn_case(case) if isinstance(case, str) else case
     om = np.asarray(omega, dtype=float)
-    zero = np.zeros_like(om)
     missing = missing_coefficients(c, case)
     if missing:
-        nan = np.full(om.shape, np.nan)
         if om.ndim == 0:
-            return SimplifiedTurn(
-                math.nan, math.nan, math.nan, math.nan, False, _missing_reason(missing)
-            )
+            failure = NoSolution(Reason.MISSING_DERIVATIVE, missing)
+            return SimplifiedTurn(math.nan, math.nan, math.nan, math.nan, False, failure)
+        nan = np.full(om.shape, np.nan)
         return SimplifiedTurn(nan, nan.copy(), nan.copy(), nan.copy(), np.zeros(om.shape, bool))
+    # an extreme turn rate may overflow the deflections: they are then flagged, not warned about
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        beta, phi, delta_a, delta_r, banked = _case_formulas(c, om, case)
+        # a sideslip of 90 deg or more is no steady flight, in any case (the linear set says
+        # nothing there): e.g. case (c) at a 89.9 deg bank asks beta = 133 deg
+        sideslip_ok = np.abs(np.asarray(beta, dtype=float)) < math.pi / 2
+    ok = np.asarray(sideslip_ok & np.asarray(banked, dtype=bool), dtype=bool)
+    out = [np.where(ok, np.asarray(x, dtype=float), np.nan) for x in (beta, phi, delta_a, delta_r)]
+    if om.ndim == 0:
+        failure = None if ok else _no_solution(float(beta))
+        return SimplifiedTurn(*(float(x) for x in out), bool(ok), failure)
+    return SimplifiedTurn(*out, ok)
+
+
+def _case_formulas(c: TurnCoefficients, om: np.ndarray, case: TurnCase) -> tuple:
+    """beta, phi, delta_a, delta_r [rad] and where the bank equation was solved, of one case."""
+    zero = np.zeros_like(om)
     banked = np.ones(om.shape, dtype=bool)
     if case.key == "a":
         beta = om * c.V / c.Y_beta  # note 000 (a): beta/Omega = V / Y_beta
@@ -456,45 +609,15 @@ def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> Simplif
         phi, banked = _bank_with_sideslip(c, om, beta)  # eq (24)
         delta_a = zero
         delta_r = c.spiral * om / (c.l_beta * c.n_delta_r)  # eq (25)
-    # a sideslip of 90 deg or more is no steady flight, in any case (the linear set says
-    # nothing there): e.g. case (c) at a 89.9 deg bank asks beta = 133 deg
-    sideslip_ok = np.abs(np.asarray(beta, dtype=float)) < math.pi / 2
-    ok = np.asarray(sideslip_ok & np.asarray(banked, dtype=bool), dtype=bool)
-    out = [np.where(ok, np.asarray(x, dtype=float), np.nan) for x in (beta, phi, delta_a, delta_r)]
-    if om.ndim == 0:
-        reason = "" if ok else _no_solution_reason(c, case, float(om), float(beta))
-        return SimplifiedTurn(*(float(x) for x in out), bool(ok), reason)
-    return SimplifiedTurn(*out, ok)
+    return beta, phi, delta_a, delta_r, banked
 
 
-_MISSING_WHY = {
-    "Y_beta": "no side force from sideslip: a wings-level turn gets its centripetal force from "
-    "Y_β β alone, β/Ω = V/Y_β",
-    "n_beta": "no weathercock stiffness: with δr = 0 the yaw balance n_β β + n_r Ω = 0 has no β, "
-    "eq 20",
-    "l_beta": "no dihedral effect: with δa = 0 the roll balance l_β β + l_r Ω = 0 has no β, eq 23",
-    "l_delta_a": "no aileron: the case needs it to balance the rolling moment",
-    "n_delta_r": "no rudder: the case needs it to balance the yawing moment",
-}
-
-
-def _missing_reason(missing: tuple[str, ...]) -> str:
-    """E.g. ``Y_beta = 0 (no side force from sideslip: ...): the case cannot be held``."""
-    parts = [f"{m} = 0 ({_MISSING_WHY[m]})" for m in missing]
-    return "; ".join(parts) + ": the case cannot be held"
-
-
-def _no_solution_reason(c: TurnCoefficients, case: TurnCase, omega: float, beta: float) -> str:
+def _no_solution(beta: float) -> NoSolution:
+    """Why a scalar case of the simplified model has no solution, from its sideslip [rad]."""
     if not math.isfinite(beta) or abs(beta) >= math.pi / 2:
-        if case.key == "a":
-            return f"sideslip |β| = |ΩV/Y_β| ≥ 90° (β/Ω = {c.V / c.Y_beta:.4g} s)"
-        formula = "-n_r Ω/n_β" if case.key == "c" else "-l_r Ω/l_β"
-        size = f"{abs(math.degrees(beta)):.4g}°" if math.isfinite(beta) else "beyond 90°"
-        return f"sideslip |β| = |{formula}| = {size} ≥ 90°"
-    return (
-        "the side-force equation (11) has no bank with |φ| < 90° "
-        f"(|Y_β β| ≥ hypot(ΩV, g) at β = {math.degrees(beta):.3g}°)"
-    )
+        value = beta if math.isfinite(beta) else math.inf
+        return NoSolution(Reason.SIDESLIP_BEYOND_90, ("beta",), value)
+    return NoSolution(Reason.NO_BANK, ("phi",), beta)
 
 
 def simplified_residuals(c: TurnCoefficients, omega, beta, phi, delta_a, delta_r) -> tuple:
@@ -670,6 +793,42 @@ def full_residuals(data: FullTurnData, omega, beta, phi, delta_a, delta_r, theta
     return side, roll, yaw, path
 
 
+def full_residual_scales(
+    data: FullTurnData, omega, beta, phi, delta_a, delta_r, theta, alpha
+) -> tuple:
+    """The size of each full equation, in the units of :func:`full_residuals`: the sum of the
+    magnitudes of its terms. A residual is judged against it (:data:`FULL_TOLERANCE`): at
+    Omega = 200 rad/s the Omega^2 inertia terms reach 1e4 1/s^2, and a residual of 1e-10 there
+    is the rounding of the terms, not a failure."""
+    d = data
+    V = d.V
+    p, q, r = body_rates(omega, theta, phi)
+    u = V * np.cos(alpha) * np.cos(beta)
+    w = V * np.sin(alpha) * np.cos(beta)
+    side = (
+        abs(r * u)
+        + abs(p * w)
+        + abs(d.Y_beta * beta)
+        + abs(d.Y_delta_a * delta_a)
+        + abs(d.Y_delta_r * delta_r)
+        + abs(d.g * np.cos(theta) * np.sin(phi))
+    ) / d.g
+    L = (abs(d.L_beta * beta) + abs(d.L_p * p) + abs(d.L_r * r) + abs(d.L_delta_a * delta_a)) + abs(
+        d.L_delta_r * delta_r
+    )
+    N = (abs(d.N_beta * beta) + abs(d.N_p * p) + abs(d.N_r * r) + abs(d.N_delta_a * delta_a)) + abs(
+        d.N_delta_r * delta_r
+    )
+    roll = (L + abs((d.Iz - d.Iy) * q * r) + abs(d.Ixz * p * q)) / d.Ix
+    yaw = (N + abs((d.Iy - d.Ix) * p * q) + abs(d.Ixz * q * r)) / d.Iz
+    path = (
+        abs(np.sin(theta) * np.cos(alpha) * np.cos(beta))
+        + abs(np.cos(theta) * np.sin(phi) * np.sin(beta))
+        + abs(np.cos(theta) * np.cos(phi) * np.sin(alpha) * np.cos(beta))
+    )
+    return side, roll, yaw, path
+
+
 def full_load_factors(data: FullTurnData, omega, beta, phi, theta, alpha) -> tuple:
     """Load factors of the full model: ``(n, n_y)`` [-].
 
@@ -713,32 +872,118 @@ class FullTurnState:
 
     Attributes
     ----------
-    values : dict
-        beta, phi, delta_a, delta_r [rad] (NaN when not solved).
+    beta, phi, delta_a, delta_r : float
+        [rad] (NaN when not solved).
     theta, alpha : float
-        [rad].
+        [rad] (NaN when not solved).
     load_factor, lateral_load_factor : float
-        n and n_y [-].
+        n and n_y [-] (NaN when not solved).
     iterations : int
         Lift/lateral iterations.
-    solved : bool
-    reason : str
-        Why not solved; empty when solved.
+    residual : float or None
+        The largest residual at the solution, relative to its equation's size [-].
+    failure : NoSolution or None
+        Why not solved; None when solved.
     """
 
-    values: dict
+    beta: float
+    phi: float
+    delta_a: float
+    delta_r: float
     theta: float
     alpha: float
     load_factor: float
     lateral_load_factor: float
-    iterations: int
-    solved: bool
-    reason: str
+    iterations: int = 0
+    residual: float | None = None
+    failure: NoSolution | None = None
+
+    @property
+    def solved(self) -> bool:
+        return self.failure is None
 
 
-def _nan_raw(reason: str) -> FullTurnState:
-    nan = float("nan")
-    return FullTurnState(dict.fromkeys(_VARIABLES, nan), nan, nan, nan, nan, 0, False, reason)
+def _unsolved(failure: NoSolution, iterations: int = 0) -> FullTurnState:
+    nan = math.nan
+    return FullTurnState(nan, nan, nan, nan, nan, nan, nan, nan, iterations, None, failure)
+
+
+@dataclass(frozen=True)
+class _Step:
+    """One solve of the lateral equations and gamma = 0 at a fixed alpha."""
+
+    x: np.ndarray  # the free variables of the case and theta [rad]
+    residual: float  # the largest relative residual [-] (inf when not finite)
+    failure: NoSolution | None
+
+
+def _start(data: FullTurnData, omega: float, case: TurnCase, guess: dict | None) -> dict:
+    """The starting values [rad]: the guess (e.g. the simplified solution) or the coordinated
+    bank, the fixed variable at zero."""
+    start = dict.fromkeys(VARIABLES, 0.0)
+    if guess:
+        start.update({k: float(v) for k, v in guess.items() if k in start and math.isfinite(v)})
+    start[case.fixed] = 0.0
+    if not (guess and math.isfinite(guess.get("phi", math.nan))):
+        start["phi"] = (
+            0.0 if case.fixed == "phi" else float(coordinated_bank(omega, data.V, data.g))
+        )
+    return start
+
+
+def _variables(case: TurnCase, free: list[str], xv: np.ndarray) -> dict[str, float]:
+    vals = dict.fromkeys(VARIABLES, 0.0)
+    vals.update(zip(free, xv[:3], strict=True))
+    vals[case.fixed] = 0.0
+    return vals
+
+
+def _relative_residual(data: FullTurnData, omega: float, vals: dict, theta, alpha) -> float:
+    """max_i |residual_i| / max(1, size_i) (:data:`FULL_TOLERANCE`); inf when not finite."""
+    args = (vals["beta"], vals["phi"], vals["delta_a"], vals["delta_r"], theta, alpha)
+    res = np.abs(np.array(full_residuals(data, omega, *args), dtype=float))
+    size = np.array(full_residual_scales(data, omega, *args), dtype=float)
+    if not (np.all(np.isfinite(res)) and np.all(np.isfinite(size))):
+        return math.inf
+    return float(np.max(res / np.maximum(1.0, size)))
+
+
+def _solve_at_alpha(
+    data: FullTurnData, omega: float, case: TurnCase, x: np.ndarray, alpha: float
+) -> _Step:
+    """Solve the lateral equations and gamma = 0 with :func:`scipy.optimize.root` (hybr)."""
+    from scipy.optimize import root
+
+    free = [v for v in VARIABLES if v != case.fixed]
+
+    def fun(xv):
+        vals = _variables(case, free, xv)
+        return np.array(
+            full_residuals(
+                data,
+                omega,
+                vals["beta"],
+                vals["phi"],
+                vals["delta_a"],
+                vals["delta_r"],
+                xv[3],
+                alpha,
+            )
+        )
+
+    sol = root(fun, x, method="hybr", options={"xtol": 1e-14})
+    if not np.all(np.isfinite(sol.x)):
+        return _Step(sol.x, math.inf, NoSolution(Reason.NOT_FINITE))
+    res = _relative_residual(data, omega, _variables(case, free, sol.x), sol.x[3], alpha)
+    if not math.isfinite(res):
+        return _Step(sol.x, res, NoSolution(Reason.NOT_FINITE))
+    if not res <= FULL_TOLERANCE:
+        return _Step(sol.x, res, NoSolution(Reason.SOLVER_STALLED, residual=res))
+    return _Step(sol.x, res, None)
+
+
+def _no_trim(exc: TrimError, n: float) -> NoSolution:
+    return NoSolution(Reason.NO_TRIM, ("load_factor",), n, message=str(exc))
 
 
 def full_turn(
@@ -754,7 +999,8 @@ def full_turn(
     The lateral equations and gamma = 0 (4 equations; unknowns: the three free variables of
     (beta, phi, delta_a, delta_r) and theta) are solved with :func:`scipy.optimize.root` at a
     fixed alpha; alpha is then re-trimmed at the resulting load factor, until it changes by less
-    than 1e-13 rad.
+    than 1e-13 rad. A solution is accepted when every residual is within
+    :data:`FULL_TOLERANCE` of its equation's size.
 
     Parameters
     ----------
@@ -768,95 +1014,93 @@ def full_turn(
     Returns
     -------
     FullTurnState
-        Internal record; :func:`steady_turn` turns it into a :class:`TurnSolution`.
+        :func:`turn` turns it into a :class:`TurnSolution`.
     """
-    from scipy.optimize import root
-
     case = turn_case(case) if isinstance(case, str) else case
     for ctl in _NEEDED_CONTROLS[case.key]:
         if getattr(data, f"L_{ctl}") == 0 and getattr(data, f"N_{ctl}") == 0:
-            word = "aileron" if ctl == "delta_a" else "rudder"
-            return _nan_raw(
-                f"the aircraft has no {word} effectiveness (L_{ctl} = N_{ctl} = 0) and the case "
-                f"needs the {word}"
-            )
-    free = [v for v in _VARIABLES if v != case.fixed]
-    start = {v: 0.0 for v in _VARIABLES}
-    if guess:
-        start.update({k: float(v) for k, v in guess.items() if k in start and math.isfinite(v)})
-    start[case.fixed] = 0.0
-    if not (guess and math.isfinite(guess.get("phi", math.nan))):
-        start["phi"] = (
-            0.0 if case.fixed == "phi" else float(coordinated_bank(omega, data.V, data.g))
-        )
+            return _unsolved(NoSolution(Reason.NO_CONTROL_EFFECT, (ctl,)))
     try:
         alpha = _trim_alpha(data, 1.0)
     except TrimError as exc:
-        return _nan_raw(str(exc))  # "no longitudinal trim at n = ...: why"
+        return _unsolved(_no_trim(exc, 1.0))
+    start = _start(data, omega, case, guess)
+    free = [v for v in VARIABLES if v != case.fixed]
     x = np.array([start[v] for v in free] + [alpha])  # theta starts at alpha (level, wings level)
-    values = dict(start)
+    # an extreme turn rate overflows the Omega^2 terms: reported as NOT_FINITE, not warned about
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
+        return _iterate_alpha(data, omega, case, x, alpha, max_iterations)
 
-    def unpack(xv):
-        vals = dict(values)
-        vals.update(zip(free, xv[:3], strict=True))
-        vals[case.fixed] = 0.0
-        return vals
 
-    it = 0
-    for it in range(1, max_iterations + 1):  # noqa: B007 (it is reported)
-        a = alpha
-
-        def fun(xv, a=a):
-            vals = unpack(xv)
-            return np.array(
-                full_residuals(
-                    data,
-                    omega,
-                    vals["beta"],
-                    vals["phi"],
-                    vals["delta_a"],
-                    vals["delta_r"],
-                    xv[3],
-                    a,
-                )
-            )
-
-        sol = root(fun, x, method="hybr", options={"xtol": 1e-14})
-        res = np.max(np.abs(fun(sol.x)))
-        if not np.all(np.isfinite(sol.x)) or not res <= FULL_TOLERANCE:
-            msg = " ".join(str(sol.message).split()).rstrip(".")
-            if "xtol" in msg or "not making good progress" in msg:
-                msg = "it made no further progress"
-            where = f"largest residual {res:.1e}" if math.isfinite(res) else "no finite residual"
-            return _nan_raw(f"no solution of the full equations (solver: {msg}; {where})")
-        x = sol.x
-        vals = unpack(x)
-        theta = float(x[3])
-        n, ny = full_load_factors(data, omega, vals["beta"], vals["phi"], theta, alpha)
+def _iterate_alpha(
+    data: FullTurnData, omega: float, case: TurnCase, x: np.ndarray, alpha: float, count: int
+) -> FullTurnState:
+    """Alternate the lateral solve and the trim of alpha at its load factor."""
+    free = [v for v in VARIABLES if v != case.fixed]
+    for it in range(1, count + 1):
+        step = _solve_at_alpha(data, omega, case, x, alpha)
+        if step.failure is not None:
+            return _unsolved(step.failure, it)
+        x = step.x
+        vals = _variables(case, free, x)
+        n, _ny = full_load_factors(data, omega, vals["beta"], vals["phi"], float(x[3]), alpha)
         try:
             alpha_new = _trim_alpha(data, float(n))
         except TrimError as exc:
-            return _nan_raw(str(exc))
+            return _unsolved(_no_trim(exc, float(n)), it)
         done = abs(alpha_new - alpha) < 1e-13
         alpha = alpha_new
         if done:
-            break
-    else:
-        return _nan_raw("alpha did not converge between the lateral and the lift equations")
-    # final consistency at the converged alpha
-    vals = unpack(x)
+            return _final(data, omega, vals, float(x[3]), alpha, it, step.residual)
+    return _unsolved(NoSolution(Reason.ALPHA_NOT_CONVERGED), count)
+
+
+def _final(
+    data: FullTurnData, omega: float, vals: dict, theta: float, alpha: float, it: int, res: float
+) -> FullTurnState:
+    """The state at the converged alpha, refused when an attitude is 90 deg or more."""
     n, ny = full_load_factors(data, omega, vals["beta"], vals["phi"], theta, alpha)
-    for name in ("beta", "phi"):
-        if not abs(vals[name]) < math.pi / 2:
-            return _nan_raw(f"no solution with |{name}| < 90 deg")
-    if not abs(theta) < math.pi / 2:
-        return _nan_raw("no solution with |theta| < 90 deg")
-    return FullTurnState(vals, theta, alpha, float(n), float(ny), it, True, "")
+    for name, value in (("beta", vals["beta"]), ("phi", vals["phi"]), ("theta", theta)):
+        if not abs(value) < math.pi / 2:
+            return _unsolved(NoSolution(Reason.ATTITUDE_BEYOND_90, (name,), float(value)), it)
+    return FullTurnState(
+        vals["beta"], vals["phi"], vals["delta_a"], vals["delta_r"], theta, alpha, float(n),
+        float(ny), it, res, None,
+    )  # fmt: skip
 
 
 # ------------------------------------------------------------------------------------------------
 # Results
 # ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Figure:
+    """A reported quantity of a turn solution: attribute, symbol and SI unit ("" for none)."""
+
+    key: str
+    symbol: str
+    unit: str
+
+
+SOLUTION_FIGURES: tuple[Figure, ...] = (
+    Figure("beta", "β", "rad"),
+    Figure("phi", "φ", "rad"),
+    Figure("delta_a", "δa", "rad"),
+    Figure("delta_r", "δr", "rad"),
+    Figure("beta_per_omega", "β/Ω", "s"),
+    Figure("delta_a_per_omega", "δa/Ω", "s"),
+    Figure("delta_r_per_omega", "δr/Ω", "s"),
+    Figure("tan_phi_per_omega", "tanφ/Ω", "s"),
+    Figure("load_factor", "n", ""),
+    Figure("lateral_load_factor", "n_y", ""),
+    Figure("theta", "θ", "rad"),
+    Figure("alpha", "α", "rad"),
+    Figure("p", "p", "rad/s"),
+    Figure("q", "q", "rad/s"),
+    Figure("r", "r", "rad/s"),
+)
+"""The figures of a :class:`TurnSolution`, in report order (JSON keys: ``unit_key``)."""
 
 
 @dataclass(frozen=True)
@@ -873,29 +1117,24 @@ class TurnSolution:
     beta, phi, delta_a, delta_r : float
         Sideslip, bank, aileron, rudder [rad] (NaN when not solved).
     theta, alpha : float or None
-        Pitch attitude and angle of attack [rad] of the full model; None for the simplified
-        one (which takes cos theta = cos alpha = 1).
+        Pitch attitude and angle of attack [rad] of the full model (NaN when not solved); None
+        for the simplified one (which takes cos theta = cos alpha = 1).
     p, q, r : float
         Body rates [rad/s] (simplified: 0, 0, Omega as the note's simplification).
     load_factor : float
         n, lift over weight [-].
     lateral_load_factor : float
         n_y, body side force over weight [-].
-    radius : float
-        Turn radius V / |Omega| [m].
-    phi_coordinated : float
-        Bank of the coordinated formula tan(phi) = Omega V / g [rad], for comparison.
-    solved : bool
-        False when the case has no solution (``reason`` says why).
-    reason : str
-        Why the case has no solution; empty when solved.
-    exceeded : tuple of str
-        The controls (``delta_a``, ``delta_r``) deflected beyond the aircraft's limits, or by
-        90 deg or more when the aircraft gives none (:data:`PHYSICAL_TRAVEL`).
-    limits : ControlLimits
-        The limits checked [rad].
+    failure : NoSolution or None
+        Why the case has no solution; None when solved.
+    exceeded : tuple of Exceedance
+        The controls deflected beyond the aircraft's limits, or by 90 deg or more when the
+        aircraft gives none (:data:`PHYSICAL_TRAVEL`).
     iterations : int
         Lift/lateral iterations of the full model (0 for the simplified one).
+    residual : float or None
+        The full model's largest residual relative to its equation's size [-]; None for the
+        simplified model (solved in closed form) or without a solution.
     """
 
     case: TurnCase
@@ -912,13 +1151,15 @@ class TurnSolution:
     r: float
     load_factor: float
     lateral_load_factor: float
-    radius: float
-    phi_coordinated: float
-    solved: bool
-    reason: str = ""
-    exceeded: tuple[str, ...] = ()
-    limits: ControlLimits = ControlLimits()
+    failure: NoSolution | None = None
+    exceeded: tuple[Exceedance, ...] = ()
     iterations: int = 0
+    residual: float | None = None
+
+    @property
+    def solved(self) -> bool:
+        """True when the case has a solution (see ``failure``)."""
+        return self.failure is None
 
     def _per_omega(self, x: float) -> float:
         return x / self.omega if self.omega != 0 else float("nan")
@@ -948,38 +1189,24 @@ class TurnSolution:
         """True when the case has no solution or exceeds a control limit."""
         return not self.solved or bool(self.exceeded)
 
-    @property
-    def status(self) -> str:
-        """``ok``, or the reason the case is flagged."""
-        if not self.solved:
-            return f"no solution: {self.reason}"
-        if not self.exceeded:
-            return "ok"
-        parts = []
-        beyond = False
-        for name in self.exceeded:
-            sym = "δa" if name == "delta_a" else "δr"
-            lim = getattr(self.limits, name)
-            value = math.degrees(abs(getattr(self, name)))
-            if lim is None:
-                parts.append(f"|{sym}| {value:.2f}° ≥ 90° (no limit given)")
-            else:
-                parts.append(f"|{sym}| {value:.2f}° exceeds the limit {math.degrees(lim):.4g}°")
-            beyond |= abs(getattr(self, name)) >= PHYSICAL_TRAVEL
-        text = "; ".join(parts)
-        if beyond:
-            text += " (beyond 90°: no physical solution, the linear model is meaningless there)"
-        return text
-
-
-def _exceeded(delta_a: float, delta_r: float, limits: ControlLimits) -> tuple[str, ...]:
-    out = []
-    for name, value in (("delta_a", delta_a), ("delta_r", delta_r)):
-        lim = getattr(limits, name)
-        lim = PHYSICAL_TRAVEL if lim is None else lim
-        if math.isfinite(value) and (abs(value) > lim or abs(value) >= PHYSICAL_TRAVEL):
-            out.append(name)
-    return tuple(out)
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready (facts.py): SI values with unit-suffixed keys, unsolved values left out."""
+        figures = [(unit_key(f.key, f.unit), getattr(self, f.key)) for f in SOLUTION_FIGURES]
+        return record(
+            [
+                ("case", self.case.key),
+                ("name", self.case.name),
+                ("fixed", self.case.fixed),
+                ("model", self.model),
+                ("solved", self.solved),
+                ("flagged", self.flagged),
+                *figures,
+                ("exceeded", [e.to_dict() for e in self.exceeded]),
+                ("failure", self.failure),
+                ("iterations", self.iterations if self.model == "full" else None),
+                ("residual", self.residual),
+            ]
+        )
 
 
 @dataclass(frozen=True)
@@ -995,7 +1222,7 @@ class TurnResult:
     given : str
         The specification used: ``omega``, ``bank``, ``radius`` or ``load_factor``.
     given_value : float
-        Its value [rad/s, rad, m or -].
+        Its value [rad/s, rad, m or -] (:data:`INPUT_UNITS`).
     speed : float
         True airspeed [m/s].
     g : float
@@ -1013,6 +1240,7 @@ class TurnResult:
     condition : FlightCondition
         The reference flight condition (n = 1) the derivatives were evaluated at.
     limits : ControlLimits
+        The control limits checked [rad].
     models : tuple of str
     solutions : tuple of TurnSolution
         Case by case, each model in :data:`MODELS` order.
@@ -1058,6 +1286,76 @@ class TurnResult:
         """The solutions without a solution or beyond a control limit."""
         return tuple(s for s in self.solutions if s.flagged)
 
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready (facts.py): the turn, the condition, the note's derivatives and spiral
+        term, the limits and every solution; SI values with unit-suffixed keys."""
+        c = self.coefficients
+        return record(
+            [
+                ("aircraft", self.aircraft),
+                ("turn", self._turn_record()),
+                ("condition", self._condition_record()),
+                ("coefficients", record(_coefficient_items(c))),
+                (
+                    "spiral",
+                    record(
+                        [
+                            ("n_beta_l_r_minus_n_r_l_beta_1_s3", self.spiral),
+                            ("stable", self.spiral_stable),
+                        ]
+                    ),
+                ),  # fmt: skip
+                ("limits", record((unit_key(k, "rad"), getattr(self.limits, k)) for k in CONTROLS)),
+                ("models", list(self.models)),
+                ("solutions", [s.to_dict() for s in self.solutions]),
+                ("flagged", [{"case": s.case.key, "model": s.model} for s in self.flagged]),
+            ]
+        )
+
+    def _turn_record(self) -> dict[str, Any]:
+        return record(
+            [
+                ("direction", self.direction),
+                ("omega_rad_s", self.omega),
+                ("given", self.given),
+                (unit_key(f"given_{self.given}", INPUT_UNITS[self.given]), self.given_value),
+                ("radius_m", self.radius),
+                ("phi_coordinated_rad", self.phi_coordinated),
+                ("load_factor_coordinated", self.load_factor_coordinated),
+            ]
+        )
+
+    def _condition_record(self) -> dict[str, Any]:
+        return record(
+            [
+                ("speed_m_s", self.speed),
+                ("density_kg_m3", float(self.condition.density)),
+                ("g_m_s2", self.g),
+            ]
+        )
+
+
+_COEFFICIENT_UNITS = (
+    ("V", "m/s"),
+    ("Y_beta", "m/s^2"),
+    ("l_beta", "1/s^2"),
+    ("l_r", "1/s"),
+    ("l_delta_a", "1/s^2"),
+    ("n_beta", "1/s^2"),
+    ("n_r", "1/s"),
+    ("n_delta_r", "1/s^2"),
+)
+"""The units of the :class:`TurnCoefficients` fields (besides g)."""
+
+
+def _coefficient_items(c: TurnCoefficients) -> list[tuple[str, float]]:
+    return [(unit_key(k, u), float(getattr(c, k))) for k, u in _COEFFICIENT_UNITS]
+
+
+# ------------------------------------------------------------------------------------------------
+# The public function
+# ------------------------------------------------------------------------------------------------
+
 
 def _models(model: str) -> tuple[str, ...]:
     if model == "both":
@@ -1065,18 +1363,39 @@ def _models(model: str) -> tuple[str, ...]:
     if model in MODELS:
         return (model,)
     raise InputError(
-        Problem(f"unknown model (expected simplified, full or both, got {model!r})", "model")
+        Problem(
+            f"unknown model (expected simplified, full or both, got {model!r})",
+            "model",
+            kind="parameter",
+        )
     )
 
 
-def steady_turn(
+def _level(aircraft: Aircraft, spec: ConditionSpec) -> ConditionSpec:
+    """The reference condition of the turn: level flight, n = 1."""
+    level = replace(spec, load_factor=1.0)
+    if aircraft.lift is not None:
+        return replace(level, alpha=None, theta=None)
+    if level.alpha is None:
+        # the simplified model takes cos(alpha) = cos(theta) = 1; the body-axis derivatives do
+        # not depend on alpha, so alpha = 0 only labels the reference condition
+        return replace(level, alpha=0.0, theta=0.0)
+    return level
+
+
+def _specification(kwargs: dict[str, Any]) -> dict[str, float | None]:
+    """The turn specifications in SI (numbers, or strings with units through value_of)."""
+    return {k: U.value_of(kwargs[k], _INPUT_DIMENSIONS[k], k) for k in TURN_INPUTS}
+
+
+def turn(
     aircraft: Aircraft,
-    spec: ConditionSpec | None = None,
+    condition: ConditionSpec | None = None,
     *,
-    omega: float | None = None,
-    bank: float | None = None,
-    radius: float | None = None,
-    load_factor: float | None = None,
+    omega: float | str | None = None,
+    bank: float | str | None = None,
+    radius: float | str | None = None,
+    load_factor: float | str | None = None,
     model: str = "both",
 ) -> TurnResult:
     """The four control cases of note 000's steady horizontal turn.
@@ -1084,13 +1403,14 @@ def steady_turn(
     Parameters
     ----------
     aircraft : Aircraft
-    spec : ConditionSpec, optional
+    condition : ConditionSpec, optional
         Flight condition (altitude, speed ...); defaults to the aircraft's. Its load factor and
         alpha are not used: the derivatives are evaluated in level flight (n = 1, no pull-up
         q_e terms) and the full model trims alpha at the turn's own load factor.
-    omega, bank, radius, load_factor : float, optional
+    omega, bank, radius, load_factor : float or str, optional
         Exactly one: turn rate [rad/s], coordinated bank [rad], radius [m] or coordinated load
-        factor [-]; negative for a left turn (see :func:`turn_rate`).
+        factor [-], as numbers in SI or strings with units (``"1.5 deg/s"``, ``"30 deg"``,
+        ``"2 km"``); negative for a left turn (see :func:`turn_rate`).
     model : str
         ``"simplified"``, ``"full"`` or ``"both"``.
 
@@ -1098,19 +1418,22 @@ def steady_turn(
     -------
     TurnResult
         Cases without a solution or beyond a control limit are flagged in their
-        :class:`TurnSolution`, not raised.
+        :class:`TurnSolution` (``failure``, ``exceeded``), not raised.
 
     Raises
     ------
     InputError
-        Bad turn specification or model name, or a condition that cannot be resolved.
+        Bad turn specification or model name (the problem names the parameter), or a condition
+        that cannot be resolved.
 
     References
     ----------
-    note 000 §5, eqs (2)–(26); docs/model.md §4 and R1.
+    note 000 §5, eqs (2)–(26); docs/model.md §4 and docs/reference-cases.md, case R1.
     """
+    spec_in = dict(omega=omega, bank=bank, radius=radius, load_factor=load_factor)
+    given = _specification(spec_in)
     models = _models(model)
-    spec = aircraft.condition if spec is None else spec
+    spec = aircraft.condition if condition is None else condition
     if "full" in models and aircraft.lift is None and spec.alpha is None:
         raise InputError(
             Problem(
@@ -1119,187 +1442,109 @@ def steady_turn(
                 "lift",
             )
         )
-    level = replace(spec, load_factor=1.0)
-    if aircraft.lift is not None:
-        level = replace(level, alpha=None, theta=None)
-    elif level.alpha is None:
-        # the simplified model takes cos(alpha) = cos(theta) = 1; the body-axis derivatives do
-        # not depend on alpha, so alpha = 0 only labels the reference condition
-        level = replace(level, alpha=0.0, theta=0.0)
-    d, cond = lateral_derivatives(aircraft, level)
+    d, cond = lateral_derivatives(aircraft, _level(aircraft, spec))
     c = turn_coefficients(d)
     V, g = float(d.V), float(d.g)
-    om, given = turn_rate(V, g, omega=omega, bank=bank, radius=radius, load_factor=load_factor)
-    given_value = {"omega": omega, "bank": bank, "radius": radius, "load_factor": load_factor}[
-        given
-    ]
-    R = V / abs(om)  # horizontal turn: R = V / Omega
+    om, name = turn_rate(V, g, **given)
     phi_c = float(coordinated_bank(om, V, g))
-    limits = aircraft.limits
     data = full_turn_data(aircraft, d, spec) if "full" in models else None
-    sols: list[TurnSolution] = []
-    for case in CASES:
-        s = simplified_turn(c, om, case)
-        guess = {"beta": s.beta, "phi": s.phi, "delta_a": s.delta_a, "delta_r": s.delta_r}
-        for m in models:
-            if m == "simplified":
-                if s.solved:
-                    n, ny = simplified_load_factors(om, V, g, s.phi, Y_beta=c.Y_beta, beta=s.beta)
-                else:
-                    n = ny = float("nan")
-                reason = s.reason
-                sols.append(
-                    TurnSolution(
-                        case=case,
-                        model=m,
-                        omega=om,
-                        beta=s.beta,
-                        phi=s.phi,
-                        delta_a=s.delta_a,
-                        delta_r=s.delta_r,
-                        theta=None,
-                        alpha=None,
-                        p=0.0 if s.solved else math.nan,
-                        q=0.0 if s.solved else math.nan,
-                        r=om if s.solved else math.nan,
-                        load_factor=float(n),
-                        lateral_load_factor=float(ny),
-                        radius=R,
-                        phi_coordinated=phi_c,
-                        solved=bool(s.solved),
-                        reason=reason,
-                        exceeded=_exceeded(s.delta_a, s.delta_r, limits),
-                        limits=limits,
-                    )
-                )
-            else:
-                raw = full_turn(data, om, case, guess=guess if s.solved else None)
-                v = raw.values
-                if raw.solved:
-                    p, q, r = (float(x) for x in body_rates(om, raw.theta, v["phi"]))
-                else:
-                    p = q = r = float("nan")
-                sols.append(
-                    TurnSolution(
-                        case=case,
-                        model=m,
-                        omega=om,
-                        beta=float(v["beta"]),
-                        phi=float(v["phi"]),
-                        delta_a=float(v["delta_a"]),
-                        delta_r=float(v["delta_r"]),
-                        theta=raw.theta,
-                        alpha=raw.alpha,
-                        p=p,
-                        q=q,
-                        r=r,
-                        load_factor=raw.load_factor,
-                        lateral_load_factor=raw.lateral_load_factor,
-                        radius=R,
-                        phi_coordinated=phi_c,
-                        solved=raw.solved,
-                        reason=raw.reason,
-                        exceeded=_exceeded(v["delta_a"], v["delta_r"], limits),
-                        limits=limits,
-                        iterations=raw.iterations,
-                    )
-                )
+    sols = [
+        s for case in CASES for s in _case_solutions(c, data, om, case, models, aircraft.limits)
+    ]
     return TurnResult(
         aircraft=aircraft.name,
         omega=om,
-        given=given,
-        given_value=float(given_value),
+        given=name,
+        given_value=float(given[name]),
         speed=V,
         g=g,
-        radius=R,
+        radius=V / abs(om),  # horizontal turn: R = V / Omega
         phi_coordinated=phi_c,
         load_factor_coordinated=1.0 / math.cos(phi_c),  # n = 1 / cos(phi)
         coefficients=c,
         spiral=float(c.spiral),
         condition=cond,
-        limits=limits,
+        limits=aircraft.limits,
         models=models,
         solutions=tuple(sols),
     )
 
 
-# ------------------------------------------------------------------------------------------------
-# Plain-language readings (note 000's explanations of the signs)
-# ------------------------------------------------------------------------------------------------
+def _case_solutions(
+    c: TurnCoefficients,
+    data: FullTurnData | None,
+    om: float,
+    case: TurnCase,
+    models: tuple[str, ...],
+    limits: ControlLimits,
+) -> list[TurnSolution]:
+    """One case for each model: the simplified solution, and the full one started from it."""
+    s = simplified_turn(c, om, case)
+    out = []
+    for m in models:
+        if m == "simplified":
+            out.append(_simplified_solution(c, om, case, s, limits))
+        else:
+            assert data is not None
+            guess = {"beta": s.beta, "phi": s.phi, "delta_a": s.delta_a, "delta_r": s.delta_r}
+            raw = full_turn(data, om, case, guess=guess if s.solved else None)
+            out.append(_full_solution(om, case, raw, limits))
+    return out
 
-_ZERO = 1e-12
 
-
-def _side(x: float) -> str:
-    return "right" if x > 0 else "left"
-
-
-def reading(sol: TurnSolution) -> str:
-    """What the signs of a solution mean, in the note's words.
-
-    β > 0: relative wind from the right; φ > 0: right wing down; δa > 0: stick to the LEFT;
-    δr > 0: LEFT pedal (note 000, cases a–d). "Into the turn" means stick or pedal on the side
-    the aircraft turns to.
-    """
-    if not sol.solved:
-        return "no steady turn in this configuration"
-    turn = _side(sol.omega)
-    parts = []
-    b = sol.beta
-    if abs(b) < _ZERO:
-        parts.append("no sideslip")
+def _simplified_solution(
+    c: TurnCoefficients, om: float, case: TurnCase, s: SimplifiedTurn, limits: ControlLimits
+) -> TurnSolution:
+    if s.solved:
+        with np.errstate(over="ignore", invalid="ignore"):
+            n, ny = simplified_load_factors(om, c.V, c.g, s.phi, Y_beta=c.Y_beta, beta=s.beta)
     else:
-        parts.append(f"relative wind from the {_side(b)} (β {math.degrees(b):+.3g}°)")
-    f = sol.phi
-    if abs(f) < _ZERO:
-        parts.append("wings level")
-    else:
-        more = abs(f) - abs(sol.phi_coordinated)
-        cmp = ""
-        if sol.case.key != "b" or sol.model == "full":
-            if abs(math.degrees(more)) >= 0.005:
-                cmp = (
-                    f", {abs(math.degrees(more)):.2f}° {'more' if more > 0 else 'less'} than "
-                    "the coordinated bank"
-                )
-            else:
-                cmp = ", the coordinated bank"
-        parts.append(f"{_side(f)} wing down {abs(math.degrees(f)):.2f}°{cmp}")
-    for name, word in (("delta_a", "stick"), ("delta_r", "pedal")):
-        x = getattr(sol, name)
-        if abs(x) < _ZERO:
-            parts.append("stick centred" if word == "stick" else "pedals neutral")
-            continue
-        side = "left" if x > 0 else "right"  # delta_a > 0 stick left, delta_r > 0 left pedal
-        sense = "into the turn" if side == turn else "against the turn"
-        what = f"stick to the {side.upper()}" if word == "stick" else f"{side} pedal"
-        parts.append(f"{what} {abs(math.degrees(x)):.3g}° ({sense})")
-    return "; ".join(parts)
+        n = ny = math.nan
+    nan = math.nan
+    return TurnSolution(
+        case=case,
+        model="simplified",
+        omega=om,
+        beta=float(s.beta),
+        phi=float(s.phi),
+        delta_a=float(s.delta_a),
+        delta_r=float(s.delta_r),
+        theta=None,
+        alpha=None,
+        p=0.0 if s.solved else nan,
+        q=0.0 if s.solved else nan,
+        r=om if s.solved else nan,
+        load_factor=float(n),
+        lateral_load_factor=float(ny),
+        failure=s.failure,
+        exceeded=exceedances(float(s.delta_a), float(s.delta_r), limits),
+    )
 
 
-def spiral_remark(result: TurnResult) -> str:
-    """Note 000's remark on n_beta l_r - n_r l_beta and the single-control turns (c), (d)."""
-    Q = result.spiral
-    turn = result.direction
-    other = "left" if turn == "right" else "right"
-    if Q < 0:
-        sense = (
-            f"held with the single control INTO the turn (for this {turn} turn: (c) stick to the "
-            f"{turn}, (d) {turn} pedal)"
-        )
-        verdict = "< 0: the stable case"
-    elif Q > 0:
-        sense = (
-            f"held with the single control AGAINST the turn (for this {turn} turn: (c) stick to "
-            f"the {other}, (d) {other} pedal): the turn tends to tighten and the pilot must "
-            "oppose it"
-        )
-        verdict = "> 0: the unstable case"
+def _full_solution(
+    om: float, case: TurnCase, raw: FullTurnState, limits: ControlLimits
+) -> TurnSolution:
+    if raw.solved:
+        p, q, r = (float(x) for x in body_rates(om, raw.theta, raw.phi))
     else:
-        sense = "held with the single control centred"
-        verdict = "= 0: neutral"
-    return (
-        f"Spiral: n_β l_r − n_r l_β = {Q:.4g} 1/s³ {verdict} (note 000); the single-control "
-        f"turns (c) and (d) are {sense}. This is the approximate criterion; the exact one is "
-        "A4 > 0 of the lateral characteristic polynomial (note 001, docs/model.md §3)."
+        p = q = r = math.nan
+    return TurnSolution(
+        case=case,
+        model="full",
+        omega=om,
+        beta=raw.beta,
+        phi=raw.phi,
+        delta_a=raw.delta_a,
+        delta_r=raw.delta_r,
+        theta=raw.theta,
+        alpha=raw.alpha,
+        p=p,
+        q=q,
+        r=r,
+        load_factor=raw.load_factor,
+        lateral_load_factor=raw.lateral_load_factor,
+        failure=raw.failure,
+        exceeded=exceedances(raw.delta_a, raw.delta_r, limits),
+        iterations=raw.iterations,
+        residual=raw.residual,
     )

@@ -23,6 +23,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from flightmech_cli.turn_render import reading, spiral_remark, status
 
 from flightmech.errors import InputError
 from flightmech.lateral import lateral_derivatives, primed_derivatives
@@ -30,6 +31,7 @@ from flightmech.loader import load_aircraft
 from flightmech.model import ControlLimits, LiftModel
 from flightmech.turning import (
     CASES,
+    Reason,
     TurnCoefficients,
     body_rates,
     coordinated_bank,
@@ -37,8 +39,7 @@ from flightmech.turning import (
     simplified_load_factors,
     simplified_residuals,
     simplified_turn,
-    spiral_remark,
-    steady_turn,
+    turn,
     turn_case,
     turn_coefficients,
     turn_rate,
@@ -95,7 +96,7 @@ def _half_unit(printed: float) -> float:
 
 @pytest.fixture(scope="module")
 def r1(airbus):
-    return steady_turn(airbus, omega=OMEGA_R1)
+    return turn(airbus, omega=OMEGA_R1)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -170,7 +171,7 @@ def test_r1_spiral_term(r1, mirage):
     # ignored); note 000: < 0 is the stable case
     assert r1.spiral == pytest.approx(-0.8577, rel=5e-4)
     assert r1.spiral_stable
-    m = steady_turn(mirage, omega=OMEGA_R1, model="simplified")
+    m = turn(mirage, omega=OMEGA_R1, model="simplified")
     assert m.spiral == pytest.approx(-6.7841, rel=2e-4)
 
 
@@ -337,7 +338,7 @@ def _check_newton_euler(ac, result, s):
 @pytest.mark.parametrize("which", ["airbus", "mirage"])
 def test_full_model_satisfies_newton_euler(airbus, mirage, which, key):
     ac = airbus if which == "airbus" else mirage
-    res = steady_turn(ac, omega=3 * DEG, model="full")
+    res = turn(ac, omega=3 * DEG, model="full")
     s = res.solution(key, "full")
     assert s.solved, s.reason
     _check_newton_euler(ac, res, s)
@@ -364,13 +365,15 @@ def test_full_attitude_and_rates(r1):
 
 @pytest.mark.parametrize("key", ["a", "b", "c", "d"])
 def test_full_left_turn_mirrors_right_turn(airbus, key):
-    right = steady_turn(airbus, omega=2 * DEG, model="full").solution(key)
-    left = steady_turn(airbus, omega=-2 * DEG, model="full").solution(key)
+    right_turn = turn(airbus, omega=2 * DEG, model="full")
+    left_turn = turn(airbus, omega=-2 * DEG, model="full")
+    right, left = right_turn.solution(key), left_turn.solution(key)
+    assert left_turn.radius == pytest.approx(right_turn.radius, rel=1e-15)
     # a mirror image in the plane of symmetry: lateral quantities change sign, the pitch rate
     # q = Omega cos(theta) sin(phi) and the longitudinal ones do not
     for v in ("beta", "phi", "delta_a", "delta_r", "p", "r", "lateral_load_factor"):
         assert getattr(left, v) == pytest.approx(-getattr(right, v), abs=1e-12)
-    for v in ("q", "theta", "alpha", "load_factor", "radius"):
+    for v in ("q", "theta", "alpha", "load_factor"):
         assert getattr(left, v) == pytest.approx(getattr(right, v), abs=1e-12)
 
 
@@ -393,7 +396,7 @@ def test_small_omega_full_agrees_with_simplified_to_first_order(airbus, key):
     ac = _bare_airbus(airbus)
     errs = []
     for om in (1e-2 * DEG, 1e-3 * DEG):
-        res = steady_turn(ac, omega=om)
+        res = turn(ac, omega=om)
         a, b = res.solution(key, "simplified"), res.solution(key, "full")
         scale = max(abs(a.beta), abs(a.phi), abs(a.delta_a), abs(a.delta_r))
         errs.append(
@@ -431,7 +434,7 @@ def test_small_omega_full_model_first_order_on_raw_airbus(airbus, key):
     slope = np.zeros(4)
     slope[free] = np.linalg.solve(M[:, free], rhs)
     om = 1e-4
-    s = steady_turn(airbus, omega=om, model="full").solution(key)
+    s = turn(airbus, omega=om, model="full").solution(key)
     got = np.array([getattr(s, n) for n in names]) / om
     np.testing.assert_allclose(got, slope, rtol=1e-3, atol=1e-3 * np.max(np.abs(slope)))
 
@@ -485,7 +488,7 @@ def test_turn_rate_rejects_nonsense(kwargs):
 
 
 def test_bank_spec_gives_coordinated_bank(mirage):
-    res = steady_turn(mirage, bank=60 * DEG)
+    res = turn(mirage, bank=60 * DEG)
     assert math.degrees(res.phi_coordinated) == pytest.approx(60.0, abs=1e-12)
     s = res.solution("b", "simplified")
     assert math.degrees(s.phi) == pytest.approx(60.0, abs=1e-12)
@@ -495,27 +498,36 @@ def test_bank_spec_gives_coordinated_bank(mirage):
 def test_limit_flags(r1, airbus):
     # aircraft/airbus.yaml: delta_a 25 deg, delta_r 30 deg; case (a) at 1.5 deg/s needs 33 deg
     a = r1.solution("a", "simplified")
-    assert a.exceeded == ("delta_a",)
+    assert [e.control for e in a.exceeded] == ["delta_a"]
+    (e,) = a.exceeded
+    assert e.limit == pytest.approx(math.radians(25), abs=1e-15)
+    assert e.value == a.delta_a and e.excess == pytest.approx(abs(a.delta_a) - e.limit)
+    assert not e.beyond_travel
     assert a.flagged and a.solved
-    assert "exceeds the limit 25°" in a.status
+    assert "exceeds the limit 25°" in status(a, r1)
     assert all(not r1.solution(k, m).flagged for k in "bcd" for m in ("simplified", "full"))
     assert {(s.case.key, s.model) for s in r1.flagged} == {("a", "simplified"), ("a", "full")}
-    slow = steady_turn(airbus, omega=0.5 * DEG)
+    slow = turn(airbus, omega=0.5 * DEG)
     assert not slow.flagged
     # without limits, only a deflection of 90 deg or more is flagged
     free = replace(airbus, limits=ControlLimits())
-    assert not steady_turn(free, omega=OMEGA_R1).flagged
-    fast = steady_turn(free, omega=10 * DEG, model="simplified").solution("a")
-    assert set(fast.exceeded) == {"delta_a", "delta_r"}
-    assert "no physical solution" in fast.status
+    assert not turn(free, omega=OMEGA_R1).flagged
+    fast_result = turn(free, omega=10 * DEG, model="simplified")
+    fast = fast_result.solution("a")
+    assert {e.control for e in fast.exceeded} == {"delta_a", "delta_r"}
+    assert all(e.limit is None for e in fast.exceeded)
+    assert any(e.beyond_travel for e in fast.exceeded)
+    assert "no physical solution" in status(fast, fast_result)
 
 
 def test_unsolvable_case_is_flagged_not_raised(airbus):
     # beta = Omega V / Y_beta beyond 90 deg: no wings-level turn
-    res = steady_turn(airbus, omega=20 * DEG, model="simplified")
+    res = turn(airbus, omega=20 * DEG, model="simplified")
     a = res.solution("a")
     assert not a.solved
-    assert a.status.startswith("no solution")
+    assert a.failure.reason is Reason.SIDESLIP_BEYOND_90 and a.failure.parameters == ("beta",)
+    assert a.failure.value == pytest.approx(res.omega * res.speed / res.coefficients.Y_beta)
+    assert status(a, res).startswith("no solution: sideslip |β| = |ΩV/Y_β| ≥ 90°")
     assert res.solution("b").solved
 
 
@@ -524,31 +536,34 @@ def test_aircraft_without_control_derivatives_is_flagged():
     from .conftest import MACH2
 
     ac = load_aircraft(MACH2).aircraft
-    res = steady_turn(ac, omega=1 * DEG)
+    res = turn(ac, omega=1 * DEG)
     assert len(res.flagged) == 8
     assert all(not s.solved for s in res.solutions)
-    assert "l_delta_a = 0" in res.solution("c", "simplified").status
-    assert "rudder" in res.solution("d", "full").status
+    c = res.solution("c", "simplified")
+    assert c.failure.reason is Reason.MISSING_DERIVATIVE
+    assert c.failure.parameters == ("l_delta_a",)  # n_beta is not zero
+    assert "l_delta_a = 0" in status(c, res)
+    d = res.solution("d", "full")
+    assert d.failure.reason is Reason.NO_CONTROL_EFFECT and d.failure.parameters == ("delta_r",)
+    assert "rudder" in status(d, res)
     assert run_fm("turn", MACH2, "--omega", "1").code == 0
     assert run_fm("turn", MACH2, "--omega", "1", "--strict").code == 1
 
 
 def test_readings_right_and_left(r1, airbus):
-    from flightmech.turning import reading
-
-    b = reading(r1.solution("b", "simplified"))
+    b = reading(r1.solution("b", "simplified"), r1)
     assert "no sideslip" in b and "right wing down" in b
     assert "stick to the LEFT" in b and "against the turn" in b  # note 000 (b)
     assert "right pedal" in b
-    a = reading(r1.solution("a", "simplified"))
+    a = reading(r1.solution("a", "simplified"), r1)
     assert "relative wind from the left" in a and "wings level" in a  # note 000 (a)
-    c = reading(r1.solution("c", "simplified"))
+    c = reading(r1.solution("c", "simplified"), r1)
     assert "relative wind from the right" in c and "stick to the RIGHT" in c
     assert "more than the coordinated bank" in c
-    d = reading(r1.solution("d", "simplified"))
+    d = reading(r1.solution("d", "simplified"), r1)
     assert "right pedal" in d and "stick centred" in d
-    left = steady_turn(airbus, omega=-OMEGA_R1, model="simplified")
-    lb = reading(left.solution("b"))
+    left = turn(airbus, omega=-OMEGA_R1, model="simplified")
+    lb = reading(left.solution("b"), left)
     assert "stick to the RIGHT" in lb and "left pedal" in lb and "left wing down" in lb
 
 
@@ -564,13 +579,13 @@ def test_spiral_remark_both_signs(r1):
 
 def test_bad_model_name(airbus):
     with pytest.raises(InputError):
-        steady_turn(airbus, omega=0.01, model="exact")
+        turn(airbus, omega=0.01, model="exact")
 
 
 def test_full_model_needs_lift(airbus):
     with pytest.raises(InputError, match="lift"):
-        steady_turn(replace(airbus, lift=None), omega=0.01, model="full")
-    res = steady_turn(replace(airbus, lift=None), omega=0.01, model="simplified")
+        turn(replace(airbus, lift=None), omega=0.01, model="full")
+    res = turn(replace(airbus, lift=None), omega=0.01, model="simplified")
     assert res.solution("b").solved
 
 
@@ -638,12 +653,15 @@ def test_cli_left_turn_mirrors():
 def test_cli_radius_and_load_factor():
     r = run_fm("turn", AIRBUS, "--radius", "9264.3m", "-f", "json")
     assert r.code == 0, r.err
-    assert json.loads(r.out)["turn"]["omega_deg_s"] == pytest.approx(1.5, rel=1e-4)
+    data = json.loads(r.out)
+    assert data["turn"]["omega_rad_s"] == pytest.approx(math.radians(1.5), rel=1e-4)
+    assert data["turn"]["given"] == "radius" and data["turn"]["given_radius_m"] == 9264.3
     r = run_fm("turn", MIRAGE, "--load-factor", "-2", "-f", "json")
     assert r.code == 0, r.err
     data = json.loads(r.out)
     assert data["turn"]["direction"] == "left"
-    assert data["turn"]["phi_coordinated_deg"] == pytest.approx(-60.0)
+    assert data["turn"]["phi_coordinated_rad"] == pytest.approx(-math.pi / 3)
+    assert data["turn"]["given_load_factor"] == -2.0
 
 
 def test_cli_mirage_bank_60():
