@@ -55,6 +55,17 @@ def fixed(x: float, decimals: int) -> str:
     return f"{x:.4g}"
 
 
+def g_format(x: float, digits: int) -> str:
+    """``x`` with ``digits`` significant digits; ``∞`` for an infinite value."""
+    if math.isinf(x):
+        return "∞" if x > 0 else "-∞"
+    return f"{x:.{digits}g}"
+
+
+def _infinite(x: float) -> str:
+    return " (infinite: beyond the largest double)" if math.isinf(x) else ""
+
+
 def deg(x: float | None) -> float | None:
     """An angle [rad] in degrees for a table cell; None when it does not apply or is NaN."""
     if x is None or not math.isfinite(x):
@@ -90,10 +101,10 @@ _MISSING_WHY = {
 _CONTROL_WORD = {"delta_a": "aileron", "delta_r": "rudder"}
 
 
-def _degrees(x: float | None) -> str:
+def _degrees(x: float | None, digits: int = 4) -> str:
     if x is None or not math.isfinite(x):
         return "beyond 90°"
-    return f"{abs(math.degrees(x)):.4g}°"
+    return f"{abs(math.degrees(x)):.{digits}g}°"
 
 
 def failure_text(f: NoSolution, case: TurnCase, result: TurnResult) -> str:
@@ -137,15 +148,15 @@ def _full_failure_text(f: NoSolution) -> str:
         )
     if r is Reason.SOLVER_STALLED:
         return (
-            "no solution of the full equations: the solver stopped short of one (largest "
-            f"residual {f.residual:.1e} of its equation's size, expected ≤ {FULL_TOLERANCE:.0e})"
+            "no solution of the full equations found: the solver stopped at a residual of "
+            f"{f.residual:.1e} of its equation's size (expected ≤ {FULL_TOLERANCE:.0e})"
         )
     if r is Reason.ALPHA_NOT_CONVERGED:
         return "alpha did not converge between the lateral and the lift equations"
     name = f.parameters[0] if f.parameters else "beta"
     return (
-        f"the full equations' solution has |{SYMBOLS[name]}| = {_degrees(f.value)} ≥ 90° "
-        "(no steady flight)"
+        f"the solution of the full equations has |{SYMBOLS[name]}| = {_degrees(f.value, 6)} "
+        "≥ 90°: no steady flight"
     )
 
 
@@ -477,11 +488,12 @@ def header(result: TurnResult, file: str, given_text: str) -> list[tuple[str, st
             f"V = {result.speed:.5g} m/s, ρ = {result.condition.density:.5g} kg/m^3, "
             f"g = {result.g:.6g} m/s^2, level flight",
         ),
-        ("radius", f"R = V/|Ω| = {result.radius:.5g} m"),
+        ("radius", f"R = V/|Ω| = {g_format(result.radius, 5)} m{_infinite(result.radius)}"),
         (
             "coordinated",
-            f"tan φ = ΩV/g = {math.tan(phi_c):.5g}: φ = {U.convert(phi_c, 'deg'):.4f}°, "
-            f"n = 1/cos φ = {result.load_factor_coordinated:.5g}",
+            f"tan φ = ΩV/g = {om * result.speed / result.g:.5g}: "
+            f"φ = {U.convert(phi_c, 'deg'):.4f}°, "
+            f"n = 1/cos φ = {g_format(result.load_factor_coordinated, 5)}",
         ),
         (
             "derivatives (note 000, Ixz dropped)",

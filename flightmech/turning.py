@@ -79,6 +79,14 @@ _INPUT_DIMENSIONS = {
 INPUT_UNITS = {"omega": "rad/s", "bank": "rad", "radius": "m", "load_factor": ""}
 """The SI unit of each turn specification."""
 
+MIN_TURN_RATE = float(np.finfo(float).tiny)
+"""The smallest turn rate analysed, the smallest normal double (2.2e-308 rad/s): below it the
+rate itself has lost digits to underflow [rad/s]."""
+
+MAX_TURN_RATE = float(np.finfo(float).max)
+"""The largest finite turn rate [rad/s] (beyond ~1e150 rad/s the full model overflows and says
+so case by case)."""
+
 PHYSICAL_TRAVEL = math.pi / 2
 """A control deflection of 90 deg or more is flagged even when the aircraft gives no limit [rad]."""
 
@@ -377,8 +385,9 @@ def turn_rate(
     Raises
     ------
     InputError
-        None or several given, a value out of range, or a turn rate that is not a finite
-        number; the problem names the parameter (``kind="parameter"``).
+        None or several given, a value out of range, or a turn rate outside
+        [:data:`MIN_TURN_RATE`, :data:`MAX_TURN_RATE`]; the problem names the parameter
+        (``kind="parameter"``).
     """
     given = {
         k: v
@@ -400,12 +409,13 @@ def turn_rate(
     if not math.isfinite(value):
         _refuse(name, f"not finite (expected a finite value, got {value})")
     om = _rate_of(name, value, speed, g)
-    if not (math.isfinite(om) and om != 0):
+    if not MIN_TURN_RATE <= abs(om) <= MAX_TURN_RATE:
+        unit = f" {INPUT_UNITS[name]}" if INPUT_UNITS[name] else ""
         _refuse(
             name,
-            f"the turn rate is not a finite non-zero number (expected |Omega| between 0 and "
-            f"{np.finfo(float).max:.3g} rad/s, got {name} = {value:g} giving Omega = {om:g} "
-            f"rad/s at V = {speed:g} m/s)",
+            "the turn rate is outside the numerical range (expected "
+            f"{MIN_TURN_RATE:.3g} <= |Omega| <= {MAX_TURN_RATE:.3g} rad/s, got {name} = "
+            f"{value:g}{unit} giving Omega = {om:g} rad/s at V = {speed:g} m/s)",
         )
     return om, name
 
@@ -1201,7 +1211,7 @@ class TurnSolution:
                 ("solved", self.solved),
                 ("flagged", self.flagged),
                 *figures,
-                ("exceeded", [e.to_dict() for e in self.exceeded]),
+                ("exceeded", list(self.exceeded)),
                 ("failure", self.failure),
                 ("iterations", self.iterations if self.model == "full" else None),
                 ("residual", self.residual),
@@ -1289,28 +1299,20 @@ class TurnResult:
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready (facts.py): the turn, the condition, the note's derivatives and spiral
         term, the limits and every solution; SI values with unit-suffixed keys."""
-        c = self.coefficients
-        return record(
-            [
-                ("aircraft", self.aircraft),
-                ("turn", self._turn_record()),
-                ("condition", self._condition_record()),
-                ("coefficients", record(_coefficient_items(c))),
-                (
-                    "spiral",
-                    record(
-                        [
-                            ("n_beta_l_r_minus_n_r_l_beta_1_s3", self.spiral),
-                            ("stable", self.spiral_stable),
-                        ]
-                    ),
-                ),  # fmt: skip
-                ("limits", record((unit_key(k, "rad"), getattr(self.limits, k)) for k in CONTROLS)),
-                ("models", list(self.models)),
-                ("solutions", [s.to_dict() for s in self.solutions]),
-                ("flagged", [{"case": s.case.key, "model": s.model} for s in self.flagged]),
-            ]
-        )
+        # records are built level by level (facts.record on an already JSON-ready dict would
+        # read the null of an infinite value as "not applicable" and drop it)
+        spiral = [("n_beta_l_r_minus_n_r_l_beta_1_s3", self.spiral), ("stable", self.spiral_stable)]
+        return {
+            "aircraft": self.aircraft,
+            "turn": self._turn_record(),
+            "condition": self._condition_record(),
+            "coefficients": record(_coefficient_items(self.coefficients)),
+            "spiral": record(spiral),
+            "limits": record((unit_key(k, "rad"), getattr(self.limits, k)) for k in CONTROLS),
+            "models": list(self.models),
+            "solutions": [s.to_dict() for s in self.solutions],
+            "flagged": [{"case": s.case.key, "model": s.model} for s in self.flagged],
+        }
 
     def _turn_record(self) -> dict[str, Any]:
         return record(
@@ -1460,7 +1462,7 @@ def turn(
         g=g,
         radius=V / abs(om),  # horizontal turn: R = V / Omega
         phi_coordinated=phi_c,
-        load_factor_coordinated=1.0 / math.cos(phi_c),  # n = 1 / cos(phi)
+        load_factor_coordinated=math.hypot(1.0, om * V / g),  # n = 1/cos(phi) = sqrt(1 + tan^2)
         coefficients=c,
         spiral=float(c.spiral),
         condition=cond,
