@@ -295,7 +295,7 @@ class TurnCoefficients:
     n_delta_r: float
 
     @property
-    def spiral(self):
+    def spiral(self) -> float | np.ndarray:
         """Note 000's spiral term ``n_beta l_r - n_r l_beta`` [1/s^3]; < 0 is the stable case.
 
         Its sign does not depend on I_xz: with the I_xz-coupled (primed) derivatives the same
@@ -927,7 +927,9 @@ class _Step:
     failure: NoSolution | None
 
 
-def _start(data: FullTurnData, omega: float, case: TurnCase, guess: dict | None) -> dict:
+def _start(
+    data: FullTurnData, omega: float, case: TurnCase, guess: dict[str, float] | None
+) -> dict[str, float]:
     """The starting values [rad]: the guess (e.g. the simplified solution) or the coordinated
     bank, the fixed variable at zero."""
     start = dict.fromkeys(VARIABLES, 0.0)
@@ -948,7 +950,9 @@ def _variables(case: TurnCase, free: list[str], xv: np.ndarray) -> dict[str, flo
     return vals
 
 
-def _relative_residual(data: FullTurnData, omega: float, vals: dict, theta, alpha) -> float:
+def _relative_residual(
+    data: FullTurnData, omega: float, vals: dict[str, float], theta: float, alpha: float
+) -> float:
     """max_i |residual_i| / max(1, size_i) (:data:`FULL_TOLERANCE`); inf when not finite."""
     args = (vals["beta"], vals["phi"], vals["delta_a"], vals["delta_r"], theta, alpha)
     res = np.abs(np.array(full_residuals(data, omega, *args), dtype=float))
@@ -1001,7 +1005,7 @@ def full_turn(
     omega: float,
     case: TurnCase | str,
     *,
-    guess: dict | None = None,
+    guess: dict[str, float] | None = None,
     max_iterations: int = 100,
 ) -> FullTurnState:
     """Solve one case of the full model at one turn rate.
@@ -1066,7 +1070,13 @@ def _iterate_alpha(
 
 
 def _final(
-    data: FullTurnData, omega: float, vals: dict, theta: float, alpha: float, it: int, res: float
+    data: FullTurnData,
+    omega: float,
+    vals: dict[str, float],
+    theta: float,
+    alpha: float,
+    it: int,
+    res: float,
 ) -> FullTurnState:
     """The state at the converged alpha, refused when an attitude is 90 deg or more."""
     n, ny = full_load_factors(data, omega, vals["beta"], vals["phi"], theta, alpha)
@@ -1111,6 +1121,10 @@ SOLUTION_FIGURES: tuple[Figure, ...] = (
     Figure("r", "r", "rad/s"),
 )
 """The figures of a :class:`TurnSolution`, in report order (JSON keys: ``unit_key``)."""
+
+
+def _no_negative_zero(x: float | None) -> float | None:
+    return None if x is None else x + 0.0
 
 
 @dataclass(frozen=True)
@@ -1201,7 +1215,8 @@ class TurnSolution:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready (facts.py): SI values with unit-suffixed keys, unsolved values left out."""
-        figures = [(unit_key(f.key, f.unit), getattr(self, f.key)) for f in SOLUTION_FIGURES]
+        figures = [(unit_key(f.key, f.unit), _no_negative_zero(getattr(self, f.key)))
+                   for f in SOLUTION_FIGURES]  # fmt: skip
         return record(
             [
                 ("case", self.case.key),
