@@ -142,6 +142,8 @@ def _full_failure_text(f: NoSolution) -> str:
 
     r = f.reason
     if r is Reason.NOT_FINITE:
+        if f.parameters:
+            return f"{SYMBOLS[f.parameters[0]]} overflows at this turn rate"
         return (
             "no solution of the full equations: their terms overflow at this turn rate (no "
             "finite residual)"

@@ -79,13 +79,19 @@ _INPUT_DIMENSIONS = {
 INPUT_UNITS = {"omega": "rad/s", "bank": "rad", "radius": "m", "load_factor": ""}
 """The SI unit of each turn specification."""
 
-MIN_TURN_RATE = float(np.finfo(float).tiny)
-"""The smallest turn rate analysed, the smallest normal double (2.2e-308 rad/s): below it the
-rate itself has lost digits to underflow [rad/s]."""
+_TINY = float(np.finfo(float).tiny)
+_HUGE = float(np.finfo(float).max)
 
-MAX_TURN_RATE = float(np.finfo(float).max)
-"""The largest finite turn rate [rad/s] (beyond ~1e150 rad/s the full model overflows and says
-so case by case)."""
+
+def turn_rate_range(speed: float, g: float) -> tuple[float, float]:
+    """The turn rates analysed at speed V [m/s] and gravity g [m/s^2]: (lowest, highest) |Omega|.
+
+    Omega itself a normal double (below 2.2e-308 it has lost digits to underflow), the radius
+    V/|Omega|, the centripetal acceleration Omega V and the coordinated tan(phi) = Omega V/g
+    finite [rad/s].
+    """
+    return max(_TINY, speed / _HUGE), min(_HUGE, _HUGE / speed, (_HUGE / speed) * g)
+
 
 PHYSICAL_TRAVEL = math.pi / 2
 """A control deflection of 90 deg or more is flagged even when the aircraft gives no limit [rad]."""
@@ -159,7 +165,8 @@ class Reason(enum.Enum):
     """Full model: no longitudinal trim at the turn's load factor (``message``: the trim's error,
     ``value``: the load factor [-] when known)."""
     NOT_FINITE = "not_finite"
-    """Full model: the equations overflow at this turn rate (no finite residual)."""
+    """The figures overflow at this turn rate: the full equations have no finite residual, or a
+    figure of the simplified model (``parameters``: which) is infinite."""
     SOLVER_STALLED = "solver_stalled"
     """Full model: the solver stopped with a residual above :data:`FULL_TOLERANCE`
     (``residual``: the largest one, relative to the size of its equation's terms)."""
@@ -386,8 +393,7 @@ def turn_rate(
     ------
     InputError
         None or several given, a value out of range, or a turn rate outside
-        [:data:`MIN_TURN_RATE`, :data:`MAX_TURN_RATE`]; the problem names the parameter
-        (``kind="parameter"``).
+        :func:`turn_rate_range`; the problem names the parameter (``kind="parameter"``).
     """
     given = {
         k: v
@@ -409,13 +415,17 @@ def turn_rate(
     if not math.isfinite(value):
         _refuse(name, f"not finite (expected a finite value, got {value})")
     om = _rate_of(name, value, speed, g)
-    if not MIN_TURN_RATE <= abs(om) <= MAX_TURN_RATE:
+    lo, hi = turn_rate_range(speed, g)
+    w = abs(om)
+    finite = math.isfinite(speed / w) and math.isfinite(w * speed) and math.isfinite(w * speed / g)
+    if not (lo <= w <= hi and finite):
         unit = f" {INPUT_UNITS[name]}" if INPUT_UNITS[name] else ""
         _refuse(
             name,
-            "the turn rate is outside the numerical range (expected "
-            f"{MIN_TURN_RATE:.3g} <= |Omega| <= {MAX_TURN_RATE:.3g} rad/s, got {name} = "
-            f"{value:g}{unit} giving Omega = {om:g} rad/s at V = {speed:g} m/s)",
+            f"the turn rate is outside the numerical range (expected {lo:.3g} <= |Omega| <= "
+            f"{hi:.3g} rad/s at V = {speed:g} m/s, where Omega, R = V/|Omega|, Omega V and "
+            f"Omega V/g are finite normal doubles; got {name} = {value:g}{unit} giving "
+            f"Omega = {om:g} rad/s)",
         )
     return om, name
 
@@ -587,10 +597,11 @@ def simplified_turn(c: TurnCoefficients, omega, case: TurnCase | str) -> Simplif
         # a sideslip of 90 deg or more is no steady flight, in any case (the linear set says
         # nothing there): e.g. case (c) at a 89.9 deg bank asks beta = 133 deg
         sideslip_ok = np.abs(np.asarray(beta, dtype=float)) < math.pi / 2
-    ok = np.asarray(sideslip_ok & np.asarray(banked, dtype=bool), dtype=bool)
+    finite = np.isfinite(np.asarray(delta_a, dtype=float)) & np.isfinite(delta_r)
+    ok = np.asarray(sideslip_ok & np.asarray(banked, dtype=bool) & finite, dtype=bool)
     out = [np.where(ok, np.asarray(x, dtype=float), np.nan) for x in (beta, phi, delta_a, delta_r)]
     if om.ndim == 0:
-        failure = None if ok else _no_solution(float(beta))
+        failure = None if ok else _no_solution(float(beta), bool(banked), float(delta_a))
         return SimplifiedTurn(*(float(x) for x in out), bool(ok), failure)
     return SimplifiedTurn(*out, ok)
 
@@ -622,12 +633,17 @@ def _case_formulas(c: TurnCoefficients, om: np.ndarray, case: TurnCase) -> tuple
     return beta, phi, delta_a, delta_r, banked
 
 
-def _no_solution(beta: float) -> NoSolution:
-    """Why a scalar case of the simplified model has no solution, from its sideslip [rad]."""
+def _no_solution(beta: float, banked: bool, delta_a: float) -> NoSolution:
+    """Why a scalar case of the simplified model has no solution, from its sideslip [rad],
+    whether the bank equation was solved and its aileron [rad]."""
     if not math.isfinite(beta) or abs(beta) >= math.pi / 2:
         value = beta if math.isfinite(beta) else math.inf
         return NoSolution(Reason.SIDESLIP_BEYOND_90, ("beta",), value)
-    return NoSolution(Reason.NO_BANK, ("phi",), beta)
+    if not banked:
+        return NoSolution(Reason.NO_BANK, ("phi",), beta)
+    return NoSolution(
+        Reason.NOT_FINITE, ("delta_a",) if not math.isfinite(delta_a) else ("delta_r",)
+    )
 
 
 def simplified_residuals(c: TurnCoefficients, omega, beta, phi, delta_a, delta_r) -> tuple:
@@ -1515,7 +1531,10 @@ def _simplified_solution(
     if s.solved:
         with np.errstate(over="ignore", invalid="ignore"):
             n, ny = simplified_load_factors(om, c.V, c.g, s.phi, Y_beta=c.Y_beta, beta=s.beta)
-    else:
+        if not (math.isfinite(n) and math.isfinite(ny)):
+            which = "load_factor" if not math.isfinite(n) else "lateral_load_factor"
+            s = SimplifiedTurn(*(math.nan,) * 4, False, NoSolution(Reason.NOT_FINITE, (which,)))
+    if not s.solved:
         n = ny = math.nan
     nan = math.nan
     return TurnSolution(

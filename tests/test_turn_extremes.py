@@ -27,16 +27,18 @@ from flightmech.errors import InputError
 from flightmech.loader import load_aircraft
 from flightmech.turning import (
     FULL_TOLERANCE,
-    MIN_TURN_RATE,
     Reason,
     full_residual_scales,
     full_residuals,
     full_turn_data,
     turn,
+    turn_rate_range,
 )
 
 from .conftest import AIRBUS, MIRAGE, run_fm
 from .test_edge_cases import path, run_all_formats
+
+MIN_TURN_RATE = 2.2250738585072014e-308  # the smallest normal double
 
 LONG_NUMBER = re.compile(r"\d{18,}")
 """A run of digits longer than any bounded figure (repr of a float has at most 17)."""
@@ -200,22 +202,50 @@ def test_out_of_range_turns_are_clean_usage_errors(option, value, says):
     _bounded(r.err, STDERR_WIDTH)
 
 
-def test_smallest_turn_rate_has_an_infinite_radius():
-    """At the smallest normal turn rate, R = V/|Omega| overflows: inf in the core, null in JSON,
-    ∞ (with the word infinite) in the table."""
-    ac = load_aircraft(AIRBUS).aircraft
-    res = turn(ac, omega=MIN_TURN_RATE, model="simplified")
-    assert res.radius == math.inf
-    assert res.to_dict()["turn"]["radius_m"] is None
-    assert res.solution("b").solved
-    with pytest.raises(InputError) as exc:
-        turn(ac, omega=MIN_TURN_RATE / 2)
-    (p,) = exc.value.problems
-    assert p.path == "omega" and p.kind == "parameter"
-    r = run_fm("turn", AIRBUS, "--omega", f"{MIN_TURN_RATE!r}rad/s")
-    assert r.code == 0, r.err
-    assert "R = V/|Ω| = ∞ m (infinite" in r.out
-    data = json.loads(
-        run_fm("turn", AIRBUS, "--omega", f"{MIN_TURN_RATE!r}rad/s", "-f", "json").out
-    )
-    assert data["turn"]["radius_m"] is None
+@pytest.mark.parametrize("scale", [1.0, 1.5, 10.0])
+def test_the_numerical_range_of_the_turn_rate(airbus, scale):
+    """From V/1.8e308 (R finite) to 1.8e308/V (Omega V finite): inside, every format gives
+    bounded, finite figures (an overflowing one is a reason, not an inf); outside, a usage error
+    naming the parameter or the option."""
+    lo, hi = turn_rate_range(242.53894215749028, 9.80665)
+    assert lo == pytest.approx(1.349e-306, rel=1e-3) and hi == pytest.approx(7.412e305, rel=1e-3)
+    for om in (lo * scale, -hi / scale):
+        res = turn(airbus, omega=om)
+        assert math.isfinite(res.radius) and math.isfinite(res.load_factor_coordinated)
+        json.dumps(res.to_dict(), allow_nan=False)
+        run_all_formats("turn", str(AIRBUS), "--omega", f"{om!r}rad/s")
+        r = run_fm("turn", str(AIRBUS), "--omega", f"{om!r}rad/s", "--detail")
+        _bounded(r.out, TABLE_WIDTH)
+        _bounded(r.err, STDERR_WIDTH)
+    for om in (lo / (2 * scale), -hi * 2 * scale, MIN_TURN_RATE):
+        with pytest.raises(InputError) as exc:
+            turn(airbus, omega=om)
+        (p,) = exc.value.problems
+        assert p.path == "omega" and p.kind == "parameter"
+        assert "outside the numerical range" in p.message
+        r = run_fm("turn", str(AIRBUS), "--omega", f"{om!r}rad/s")
+        assert r.code == 2 and r.err.startswith("--omega: the turn rate is outside")
+
+
+def test_an_overflowing_figure_is_a_reason(airbus):
+    """At 7e305 rad/s the wings-level sideslip overflows; the coordinated case's deflections are
+    finite and flagged: each in words, no inf anywhere."""
+    _lo, hi = turn_rate_range(242.53894215749028, 9.80665)
+    res = turn(airbus, omega=hi, model="simplified")
+    assert res.solution("a").failure.reason is Reason.SIDESLIP_BEYOND_90
+    for s in res.solutions:
+        assert s.solved or s.failure is not None
+        assert all(math.isfinite(getattr(s, k)) for k in ("beta", "delta_a") if s.solved)
+
+
+def test_an_overflowing_deflection_is_a_reason():
+    """A deflection of the simplified model beyond the largest double: NOT_FINITE, naming it."""
+    from flightmech.turning import TurnCoefficients, simplified_turn
+
+    c = TurnCoefficients(
+        V=100.0, g=9.81, Y_beta=-50.0, l_beta=-1.0, l_r=1e10, l_delta_a=-1e-10, n_beta=1.0,
+        n_r=-1.0, n_delta_r=-1.0,
+    )  # fmt: skip
+    s = simplified_turn(c, 1e300, "b")  # delta_a = -l_r Omega / l_delta_a = 1e320
+    assert not s.solved and math.isnan(s.delta_a)
+    assert s.failure.reason is Reason.NOT_FINITE and s.failure.parameters == ("delta_a",)
