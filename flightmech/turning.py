@@ -30,7 +30,11 @@ Two models:
     turn's load factor (:func:`flightmech.condition.trim`). Solved with :func:`scipy.optimize.root`
     from the simplified solution.
 
-Everything is SI with angles in radians; no function prints.
+The public function is :func:`turn` (``flightmech.turn``). Its :class:`TurnResult` holds facts:
+numbers (SI, radians), the case and model keys, a :class:`NoSolution` (a :class:`Reason` code with
+the parameters it concerns) for a case without a solution, the :class:`Exceedance` of each control
+beyond its limit, and ``to_dict()`` for JSON. The words (statuses, readings, the spiral remark)
+are built by the command line (``flightmech_cli.turn_render``). No function prints.
 
 Glossary
 --------
