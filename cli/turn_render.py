@@ -533,17 +533,15 @@ def build_report(
 ) -> Report:
     """The report of ``fm turn``.
 
-    ``table``: the header, the cases, the readings and the spiral remark; ``detail`` adds the
-    ratios, the difference full − simplified and the models' assumptions. ``csv``: the wide
+    ``table``: the header, the cases, the ratios (note 000 prints them for each case), the
+    readings and the spiral remark; ``detail`` adds the difference full − simplified and the
+    models' assumptions. ``csv``: the wide
     table of every value. ``json``: ``result.to_dict()`` (the spiral's record with the remark
     added) beside every table.
     """
     both = len(result.models) > 1
     full = detail or fmt == "json"
-    tables = [cases_table(result)]
-    if full:
-        tables.append(ratios_table(result))
-    tables.append(readings_table(result))
+    tables = [cases_table(result), ratios_table(result), readings_table(result)]
     if full and both:
         tables.append(difference_table(result))
     if fmt == "csv":
@@ -553,9 +551,9 @@ def build_report(
         notes += [MODEL_NOTES[m] for m in result.models]
     else:
         notes.append(
-            "--detail adds the ratios to the turn rate (β/Ω, δa/Ω, δr/Ω, tanφ/Ω), n_y, θ, α"
-            + (", the difference full − simplified" if both else "")
-            + " and the models' assumptions."
+            "--detail adds "
+            + ("the difference full − simplified and " if both else "")
+            + "the models' assumptions."
         )
     data = result.to_dict()
     data["spiral"]["remark"] = spiral_remark(result)

@@ -1588,3 +1588,7 @@ def _full_solution(
         iterations=raw.iterations,
         residual=raw.residual,
     )
+
+
+steady_turn = turn
+"""The former name of :func:`turn` (same arguments), for existing callers."""

@@ -205,12 +205,13 @@ def test_detail_adds_the_long_parts():
     short = run_fm("turn", AIRBUS, "--omega", "1.5deg/s")
     long = run_fm("turn", AIRBUS, "--omega", "1.5deg/s", "--detail")
     assert short.code == long.code == 0
-    for part in ("Ratios to the turn rate", "Full minus simplified", "full: note 000 eqs (5)-(7)"):
+    for part in ("Full minus simplified", "full: note 000 eqs (5)-(7)"):
         assert part not in short.out and part in long.out
-    assert "--detail adds the ratios" in short.out
-    assert len(short.out.splitlines()) <= 60 < len(long.out.splitlines())
-    # the short form's header and cases table open the long form
-    assert long.out.startswith(short.out.split("What the signs mean")[0])
+    assert "Ratios to the turn rate" in short.out  # note 000 prints them: R1's figures
+    assert "--detail adds the difference full − simplified" in short.out
+    assert len(short.out.splitlines()) <= 70 < len(long.out.splitlines())
+    # the short form's header, cases, ratios and readings open the long form
+    assert long.out.startswith(short.out.split("Spiral: ")[0])
     simplified = run_fm("turn", AIRBUS, "--omega", "1.5deg/s", "--model", "simplified", "--detail")
     assert "Full minus simplified" not in simplified.out
 

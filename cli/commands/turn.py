@@ -77,8 +77,7 @@ DetailOpt = Annotated[
     bool,
     typer.Option(
         "--detail",
-        help="Also show the ratios to the turn rate, n_y, theta, alpha, the difference full - "
-        "simplified and the models' assumptions.",
+        help="Also show the difference full - simplified and the models' assumptions.",
     ),
 ]
 StrictOpt = Annotated[
@@ -156,9 +155,9 @@ def turn(
     output: OutputOpt = None,
 ) -> None:
     """Steady horizontal turn (note 000): (a) wings level, (b) coordinated, (c) stick only,
-    (d) pedals only — sideslip, bank, aileron and rudder, the load factor and radius, and what
-    the signs mean; --detail adds their ratios to the turn rate and the full - simplified
-    difference.
+    (d) pedals only — sideslip, bank, aileron and rudder, their ratios to the turn rate, the
+    load factor and radius, and what the signs mean; --detail adds the difference full -
+    simplified and the models' assumptions.
 
     Give exactly one of --omega, --bank, --radius, --load-factor (negative: left turn).
     A case beyond the aircraft's control limits or without a solution is flagged (exit 0,
