@@ -458,3 +458,26 @@ def emit_many(
         for w in rep.warnings:
             print(w, file=sys.stderr)
     write_output(render_many(reports, fmt), output, inputs=inputs)
+
+
+# ------------------------------------------------------------------------------------------------
+# Roots and mode names (one formatter, one label for every command)
+# ------------------------------------------------------------------------------------------------
+
+
+def format_root(z: complex, digits: int = 5) -> str:
+    """A root as text: ``-0.025084`` (real), ``-0.42448 ± 2.586i`` (a pair, by either root)."""
+    z = complex(z)
+    re = f"{z.real + 0.0:.{digits}g}"  # + 0.0: no "-0"
+    return re if z.imag == 0 else f"{re} ± {abs(z.imag):.{digits}g}i"
+
+
+def mode_label(key: str) -> str:
+    """The display name of a mode key (registry name), ``root 1`` for an unnamed ``root_1``."""
+    from flightmech import registry
+
+    info = registry.mode_info(key)
+    if info is not None:
+        return info.name
+    prefix = registry.UNNAMED + "_"
+    return f"{registry.UNNAMED} {key[len(prefix) :]}" if key.startswith(prefix) else key

@@ -83,6 +83,8 @@ __all__ = [
     "spiral_levels",
     "roll_spiral_levels",
     "lateral_levels",
+    "divergent_overdamped_dutch_roll",
+    "roll_spiral_double_root_at_zero",
 ]
 
 AIRCRAFT_CLASSES = ("I", "II-C", "II-L", "III", "IV")
@@ -245,6 +247,64 @@ class Requirement:
     level: int | None
     reference: str
     note: str = ""
+
+    def to_dict(self) -> dict:
+        """JSON-ready record (flightmech.facts): the Level as a code, 4 worse than Level 3; the
+        bounds by Level, a Level without a requirement left out, an infinite bound null."""
+        from .facts import record
+
+        return record(
+            [
+                ("symbol", self.symbol),
+                ("unit", self.unit),
+                ("value", self.value),
+                ("kind", self.kind),
+                (
+                    "bounds",
+                    record(zip(("level_1", "level_2", "level_3"), self.bounds, strict=True)),
+                ),
+                ("level", WORSE_THAN_LEVEL_3 if self.level is None else self.level),
+                ("reference", self.reference),
+            ]
+        )
+
+
+def divergent_overdamped_dutch_roll() -> Requirement:
+    """The dutch-roll requirement of an overdamped dutch roll with a non-negative real root.
+
+    With s1 s2 <= 0 there is no natural frequency sqrt(s1 s2) to grade (3.3.1.1, Table VI): the
+    mode diverges in yaw, worse than Level 3.
+    """
+    return Requirement(
+        name="dutch roll",
+        symbol="zeta_d, omega_nd",
+        unit="",
+        value=float("nan"),
+        kind="min",
+        bounds=(None, None, None),
+        level=None,
+        reference="MIL-F-8785C 3.3.1.1, Table VI",
+        note="overdamped dutch roll with a non-negative real root (s1 s2 <= 0): no natural "
+        "frequency, divergent in yaw; worse than Level 3",
+    )
+
+
+def roll_spiral_double_root_at_zero() -> Requirement:
+    """The 3.3.1.4 requirement of roll and spiral merged into a double root at zero.
+
+    zeta_RS*omega_RS cannot be formed: not gradable, worse than Level 3.
+    """
+    return Requirement(
+        name="roll-spiral zeta*omega",
+        symbol="zeta_RS*omega_RS",
+        unit="rad/s",
+        value=0.0,
+        kind="min",
+        bounds=_ROLL_SPIRAL["B"],
+        level=None,
+        reference="MIL-F-8785C 3.3.1.4",
+        note="roll-spiral double root at zero: not gradable, taken as worse than Level 3",
+    )
 
 
 @dataclass(frozen=True)

@@ -33,8 +33,8 @@ construction, because :func:`analyse_modes` is :func:`analyse_modes_batch` at N 
   (:class:`RootClasses`: roots in slot order (N, 4), kind codes (N,), masks); ``metrics``
   (:class:`ModeMetrics`, fields (N, 4) in slot order); ``uncoupled`` and ``primed``
   (:class:`Approximations`, fields (N,)). ``ModeBatch.mode(name)`` gives the metrics of one named
-  mode as (N,) arrays, NaN where the point has no such mode. The names are "spiral", "roll",
-  "dutch_roll", "roll_spiral", "dutch_roll_slow" and "dutch_roll_fast".
+  mode as (N,) arrays, NaN where the point has no such mode; the names are the lateral keys of
+  :data:`flightmech.registry.MODES`.
   ``ModeBatch.pattern(i)`` gives the :class:`RootPattern` of point i.
 * ``handling_batch(batch, aircraft_class, category) -> HandlingBatch``: Level arrays (N,) per
   requirement. 0 means not graded (no such mode); 1, 2, 3 are the Levels; 4 is worse than
@@ -115,11 +115,23 @@ unstable spiral); MIL-F-8785C 3.3.1 (handling qualities, see :mod:`flightmech.ha
 
 from __future__ import annotations
 
+import enum
+import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import AnalysisError, InputError
+from . import registry
+from .errors import AnalysisError, InputError, Problem
+from .facts import json_value, record, unit_key
+from .registry import Stability
+
+if TYPE_CHECKING:
+    from .condition import FlightCondition
+    from .handling import HandlingQualities
+    from .lateral import LateralDerivatives
+    from .model import Aircraft, ConditionSpec
 
 REAL_TOL = 1e-6
 """Relative tolerance (to the largest root modulus) for a real root and for a repeated root [-]."""
@@ -153,6 +165,8 @@ KINDS = (
 class RootPattern:
     """The four roots of the lateral-directional characteristic equation, named.
 
+    Facts only: the command line words them (what was found, how it was named).
+
     Attributes
     ----------
     kind : str
@@ -174,8 +188,20 @@ class RootPattern:
         roll and spiral merge into a double root.
     roots : tuple of complex
         All four roots in slot order (see the module docstring) [1/s].
-    description : str
-        Plain words: what was found, how it was named, which roots are unstable.
+    base_kind : str
+        The pattern before any repeated-root override (one of :data:`KINDS`).
+    shapes_used : bool
+        The names were decided from the eigenvectors (a state matrix was given).
+    share : tuple of 4 float, or None
+        Sideslip share ``|beta|/(|phi| + |beta|)`` of each slot's eigenvector; None without
+        the state matrix.
+    merged_roll_spiral, critical_dutch_roll : bool
+        The repeated-root cases of rule 4 (roll and spiral merged into a double root; a
+        critically damped dutch roll).
+    other_repeat : bool
+        Any other coincidence of two roots.
+    by_frequency : bool
+        Two pairs without eigenvectors: the dutch roll was taken as the higher-frequency pair.
     """
 
     kind: str
@@ -184,7 +210,31 @@ class RootPattern:
     dutch_roll: complex | None
     roll_spiral: complex | None
     roots: tuple[complex, ...]
-    description: str
+    base_kind: str = "unclassified"
+    shapes_used: bool = False
+    share: tuple[float, ...] | None = None
+    merged_roll_spiral: bool = False
+    critical_dutch_roll: bool = False
+    other_repeat: bool = False
+    by_frequency: bool = False
+
+    def stabilities(self) -> tuple[tuple[complex, Stability], ...]:
+        """Each root with Im >= 0 (a pair once, by its upper root) and its :class:`Stability`.
+
+        A root is neutral when ``|Re| <= NEUTRAL_TOL * max|root|`` (zero to rounding).
+        """
+        scale = max((abs(z) for z in self.roots), default=0.0) or 1.0
+        out = []
+        for z in self.roots:
+            if z.imag < 0:
+                continue
+            if z.real > NEUTRAL_TOL * scale:
+                out.append((z, Stability.UNSTABLE))
+            elif z.real < -NEUTRAL_TOL * scale:
+                out.append((z, Stability.STABLE))
+            else:
+                out.append((z, Stability.NEUTRAL))
+        return tuple(out)
 
 
 @dataclass(frozen=True)
@@ -266,31 +316,11 @@ def sideslip_share(vectors: np.ndarray) -> np.ndarray:
     return np.divide(beta, total, out=np.zeros_like(total), where=total > 0)
 
 
-_FIRST = np.array([(c & -c).bit_length() - 1 if c else 0 for c in range(16)], dtype=np.intp)
-"""Index of the lowest set bit of a 4-bit root mask (0 for an empty mask)."""
-_LAST = np.array([c.bit_length() - 1 if c else 0 for c in range(16)], dtype=np.intp)
-"""Index of the highest set bit of a 4-bit root mask (0 for an empty mask)."""
-_MODERATE = 1e300
-"""Largest root modulus of the closed-form branch of :func:`classify_roots` [1/s] (distances
-between such roots cannot overflow)."""
-
-
-def _mask_code(mask: np.ndarray) -> np.ndarray:
-    """4-bit code (N,) of an (N, 4) boolean mask: bit k set when column k is True."""
-    m = mask.view(np.uint8)
-    return m[:, 0] | (m[:, 1] << 1) | (m[:, 2] << 2) | (m[:, 3] << 3)
-
-
-def _flat(a: np.ndarray) -> np.ndarray:
-    """The (4N,) flat view of a column-major (N, 4) array: element (i, s) at s N + i."""
-    return np.asfortranarray(a).T.reshape(-1)
-
-
 def _slots_general(lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nreal):
-    """Slots and base pattern of points of any configuration (rules 2 and 3, every branch).
+    """Slots and base pattern of each point (rules 2 and 3, every branch).
 
-    All arguments are (K, 4) (``nreal`` (K,)) for the K points given; returns (slots (K, 4),
-    base_kind (K,)).
+    All arguments are (N, 4) (``nreal`` (N,)); returns (slots (N, 4), base_kind (N,)). Every
+    branch is computed for every point and the one that applies is picked per point.
     """
     n = lam.shape[0]
 
@@ -335,9 +365,7 @@ def _slots_general(lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nr
     # -- odd count (not closed under conjugation): by real part -------------------------------
     slots_odd = np.argsort(lam.real, axis=1, kind="stable")
 
-    case = np.select(
-        [nreal == 2, nreal == 0, nreal == 4], [0, 1, 2], default=3
-    )  # per point, which branch applies
+    case = np.select([nreal == 2, nreal == 0, nreal == 4], [0, 1, 2], default=3)
     slots = np.select(
         [case[:, None] == 0, case[:, None] == 1, case[:, None] == 2],
         [slots_2r, slots_0r, slots_4r],
@@ -349,40 +377,6 @@ def _slots_general(lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nr
         default=UNCLASSIFIED,
     )
     return slots, base_kind
-
-
-def _slots_notes(sh, shapes_used, isreal, upper, lower, absl):
-    """Slots and base pattern where the roots are 2 real ones and one conjugate pair.
-
-    The closed form of the "2 real + 1 pair" branch of :func:`_slots_general` for points with
-    exactly one upper and one lower root of moderate size: the pair's partner is then the only
-    lower root, and the real roots ordered by |root| (ties in index order) are its stable sort.
-    Column-major (N, 4) arguments; the values at other points are meaningless. Returns
-    (slots (N, 4), base_kind (N,), pair_low (N,): the pair in slots 0-1).
-    """
-    rows = np.arange(sh.shape[0])
-    n = rows.size
-    code = _mask_code(isreal)
-    i = np.take(_FIRST, code)  # the two real roots, i < j
-    j = np.take(_LAST, code)
-    c_up = np.take(_FIRST, _mask_code(upper))
-    c_lo = np.take(_FIRST, _mask_code(lower))
-    at_i, at_j, at_up = i * n + rows, j * n + rows, c_up * n + rows  # positions in _flat
-    flat_absl, flat_sh = _flat(absl), _flat(sh)
-    swap = np.take(flat_absl, at_i) > np.take(flat_absl, at_j)
-    r0, r1 = np.where(swap, j, i), np.where(swap, i, j)
-    sh_i, sh_j = np.take(flat_sh, at_i), np.take(flat_sh, at_j)
-    sh_r0, sh_r1 = np.where(swap, sh_j, sh_i), np.where(swap, sh_i, sh_j)
-    pair_share = np.take(flat_sh, at_up)
-    pair_low = shapes_used & (pair_share < np.minimum(sh_r0, sh_r1))
-    between = shapes_used & ~pair_low & (pair_share < np.maximum(sh_r0, sh_r1))
-    slots = np.empty((4, n), dtype=np.intp)
-    slots[0] = np.where(pair_low, c_up, r0)
-    slots[1] = np.where(pair_low, c_lo, r1)
-    slots[2] = np.where(pair_low, r0, c_up)
-    slots[3] = np.where(pair_low, r1, c_lo)
-    kind = np.select([pair_low, between], [RS_OVERDAMPED, MIXED], default=STANDARD)
-    return slots.T, kind, pair_low
 
 
 def classify_roots(roots, share=None) -> RootClasses:
@@ -399,14 +393,6 @@ def classify_roots(roots, share=None) -> RootClasses:
     Returns
     -------
     RootClasses
-        Its (N, 4) arrays are column-major (each slot's column contiguous).
-
-    Notes
-    -----
-    The points with the notes' configuration (2 real roots and one conjugate pair) take a closed
-    form of rule 2 (:func:`_slots_notes`); every other point goes through the general branches
-    (:func:`_slots_general`). Both give the same slots there, so the result does not depend on
-    which points are batched together.
 
     References
     ----------
@@ -417,9 +403,7 @@ def classify_roots(roots, share=None) -> RootClasses:
         raise ValueError(f"roots must have shape (N, 4), got {lam.shape}")
     n = lam.shape[0]
     shapes_used = share is not None
-    # Column-major: every operation below runs over the contiguous column of one root.
-    lam = np.asfortranarray(lam)
-    sh = np.zeros((n, 4), order="F") if share is None else np.asfortranarray(share, dtype=float)
+    sh = np.zeros((n, 4)) if share is None else np.asarray(share, dtype=float)
     absv = np.abs(lam)
     scale = np.max(absv, axis=1)
     tol = REAL_TOL * np.where(scale > 0, scale, 1.0)
@@ -428,31 +412,11 @@ def classify_roots(roots, share=None) -> RootClasses:
     nreal = isreal.sum(axis=1)
     upper = ~isreal & (lam.imag > 0)
     lower = ~isreal & (lam.imag < 0)
-    absl = np.where(isreal, np.abs(lam.real), absv)  # |snapped|: hypot(x, 0) = |x|
-    case = np.select(
-        [nreal == 2, nreal == 0, nreal == 4], [0, 1, 2], default=3
-    )  # per point, which branch applies
-
-    notes = (
-        (case == 0)
-        & (upper.sum(axis=1) == 1)
-        & (lower.sum(axis=1) == 1)
-        & (scale <= _MODERATE)  # also False for NaN
+    absl = np.abs(snapped)
+    slots, base_kind = _slots_general(
+        lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nreal
     )
-    slots, base_kind, pair_low = _slots_notes(sh, shapes_used, isreal, upper, lower, absl)
-    k = None if notes.all() else np.flatnonzero(~notes)
-    if k is not None:
-        s_k, b_k = _slots_general(
-            *(np.ascontiguousarray(a[k]) for a in (lam, sh)),
-            shapes_used,
-            *(np.ascontiguousarray(a[k]) for a in (isreal, snapped, upper, lower, absl)),
-            nreal[k],
-        )
-        slots = np.asfortranarray(slots)
-        slots[k] = s_k
-        base_kind[k] = b_k
-    at = slots.T * n + np.arange(n)  # positions of the slots' roots in _flat
-    ordered = np.take(_flat(snapped), at).T
+    ordered = np.take_along_axis(snapped, slots, axis=1)
 
     named = (base_kind != UNCLASSIFIED) & (base_kind != MIXED)
     group_real = named & ((base_kind == STANDARD) | ((base_kind == FOUR_REAL) & shapes_used))
@@ -460,23 +424,12 @@ def classify_roots(roots, share=None) -> RootClasses:
     dr_osc = named & ((base_kind == STANDARD) | (base_kind == ROLL_SPIRAL_PAIR))
     dr_real = named & ((base_kind == RS_OVERDAMPED) | ((base_kind == FOUR_REAL) & shapes_used))
 
-    # Coincident roots (|difference| <= tol). In the notes' configuration only the two real
-    # roots can coincide: the pair's roots are more than 2 tol apart in Im, and a real root is
-    # more than tol from a non-real one in Im, while |z| >= |Im z|.
-    def real_pair(a: int, b: int) -> np.ndarray:
-        return np.abs(ordered[:, a].real - ordered[:, b].real) <= tol
+    def same(i: int, j: int) -> np.ndarray:
+        """Slots i and j hold coincident roots (|difference| <= tol)."""
+        return np.abs(ordered[:, i] - ordered[:, j]) <= tol
 
-    eq01 = ~pair_low & real_pair(0, 1)
-    eq23 = pair_low & real_pair(2, 3)
-    cross = np.zeros(n, dtype=bool)
-    if k is not None:
-        o_k, tol_k = ordered[k], tol[k]
-
-        def same(i: int, j: int) -> np.ndarray:
-            return np.abs(o_k[:, i] - o_k[:, j]) <= tol_k
-
-        eq01[k], eq23[k] = same(0, 1), same(2, 3)
-        cross[k] = same(0, 2) | same(0, 3) | same(1, 2) | same(1, 3)
+    eq01, eq23 = same(0, 1), same(2, 3)
+    cross = same(0, 2) | same(0, 3) | same(1, 2) | same(1, 3)
     # For four_real without shapes the slots are just sorted reals: any equal pair is a repeat.
     repeated = (base_kind != UNCLASSIFIED) & (eq01 | eq23 | cross)
     merged = repeated & group_real & eq01
@@ -496,107 +449,9 @@ def classify_roots(roots, share=None) -> RootClasses:
         merged_roll_spiral=merged,
         critical_dutch_roll=critical,
         other_repeat=other,
-        share=np.take(_flat(sh), at).T if shapes_used else np.full(lam.shape, np.nan),
-        by_frequency=np.full(n, not shapes_used) & (case == 1),
+        share=np.take_along_axis(sh, slots, axis=1) if shapes_used else np.full(lam.shape, np.nan),
+        by_frequency=np.full(n, not shapes_used) & (nreal == 0),
     )
-
-
-def _fmt_root(z: complex, digits: int = 5) -> str:
-    if z.imag == 0:
-        return f"{z.real:.{digits}g}"
-    return f"{z.real:.{digits}g} ± {abs(z.imag):.{digits}g}i"
-
-
-def _describe(c: RootClasses, i: int) -> str:
-    """Plain-words description of point i of a classification."""
-    r = c.roots[i]
-    base = KINDS[int(c.base_kind[i])]
-    shapes = bool(c.shapes_used[i])
-    parts: list[str] = []
-    sh = c.share[i]
-    if base == "standard" and c.merged_roll_spiral[i]:
-        parts.append(
-            f"a double real root and 1 complex pair: roll-spiral {_fmt_root(r[0])} (double), "
-            f"dutch roll {_fmt_root(r[2])}"
-        )
-    elif base == "standard":
-        parts.append(
-            f"2 real roots and 1 complex pair, the notes' pattern: spiral {_fmt_root(r[0])}, "
-            f"roll {_fmt_root(r[1])}, dutch roll {_fmt_root(r[2])}"
-        )
-        if not shapes:
-            parts.append("named by the notes' pattern (no state matrix given to check mode shapes)")
-    elif base == "mixed":
-        parts.append(
-            f"2 real roots ({_fmt_root(r[0])}, {_fmt_root(r[1])}) and 1 complex pair "
-            f"({_fmt_root(r[2])}) whose mode shapes do not separate: the sideslip share "
-            f"|beta|/(|phi|+|beta|) of the pair, {sh[2]:.3g}, lies between those of the real "
-            f"roots ({sh[0]:.3g}, {sh[1]:.3g}); the modes are strongly coupled and none is named"
-        )
-    elif base == "roll_spiral_pair":
-        parts.append(
-            f"two complex pairs: a coupled roll-spiral oscillation (lateral phugoid) "
-            f"{_fmt_root(r[0])} and the dutch roll {_fmt_root(r[2])}; there are no separate roll "
-            "and spiral modes"
-        )
-        if shapes:
-            parts.append(
-                f"the dutch roll is the pair with more sideslip in its eigenvector (sideslip "
-                f"share {sh[2]:.3g} against {sh[0]:.3g})"
-            )
-        if c.by_frequency[i]:
-            parts.append(
-                "assumed: the higher-frequency pair is taken as the dutch roll (no state matrix "
-                "given to decide by mode shape)"
-            )
-    elif base == "four_real":
-        if shapes:
-            parts.append(
-                f"four real roots: the dutch roll is overdamped ({_fmt_root(r[2])} and "
-                f"{_fmt_root(r[3])}, the two roots with the most sideslip: share {sh[2]:.3g}, "
-                f"{sh[3]:.3g}); spiral {_fmt_root(r[0])}, roll {_fmt_root(r[1])} (share "
-                f"{sh[0]:.3g}, {sh[1]:.3g})"
-            )
-        else:
-            parts.append(
-                "four real roots ("
-                + ", ".join(_fmt_root(z) for z in r)
-                + "): without the state matrix the overdamped dutch-roll roots cannot be told "
-                "from the roll and spiral roots, so none is named"
-            )
-    elif base == "roll_spiral_pair_overdamped_dutch_roll":
-        parts.append(
-            f"one complex pair with little sideslip, a coupled roll-spiral oscillation "
-            f"{_fmt_root(r[0])} (sideslip share {sh[0]:.3g}), and two real roots with more, an "
-            f"overdamped dutch roll ({_fmt_root(r[2])} and {_fmt_root(r[3])}: {sh[2]:.3g}, "
-            f"{sh[3]:.3g})"
-        )
-    else:
-        parts.append(
-            "roots not closed under complex conjugation: not named ("
-            + ", ".join(_fmt_root(z) for z in r)
-            + ")"
-        )
-    if c.merged_roll_spiral[i]:
-        parts.append(
-            f"roll and spiral have merged into a double root {_fmt_root(r[0])} (a critically "
-            "damped roll-spiral pair)"
-        )
-    if c.critical_dutch_roll[i]:
-        parts.append(f"the dutch roll is critically damped (double root {_fmt_root(r[2])})")
-    if c.other_repeat[i]:
-        parts.append("two or more roots coincide (repeated root)")
-    scale = float(np.max(np.abs(r))) or 1.0
-    unstable = [z for z in r if z.real > NEUTRAL_TOL * scale and z.imag >= 0]
-    neutral = [z for z in r if abs(z.real) <= NEUTRAL_TOL * scale and z.imag >= 0]
-    if unstable:
-        word = "root" if len(unstable) == 1 else "roots"
-        parts.append(f"unstable {word}: " + ", ".join(_fmt_root(z) for z in unstable))
-    if neutral:
-        parts.append("neutral (zero real part): " + ", ".join(_fmt_root(z) for z in neutral))
-    if not unstable and not neutral:
-        parts.append("all roots stable")
-    return "; ".join(parts)
 
 
 def _pattern_at(c: RootClasses, i: int) -> RootPattern:
@@ -611,6 +466,7 @@ def _pattern_at(c: RootClasses, i: int) -> RootPattern:
         dutch = r[2] if r[2].imag > 0 else r[3]
     elif c.critical_dutch_roll[i]:
         dutch = complex(r[2].real, 0.0)
+    shapes = bool(c.shapes_used[i])
     return RootPattern(
         kind=KINDS[int(c.kind[i])],
         spiral=spiral,
@@ -618,7 +474,13 @@ def _pattern_at(c: RootClasses, i: int) -> RootPattern:
         dutch_roll=dutch,
         roll_spiral=rs,
         roots=r,
-        description=_describe(c, i),
+        base_kind=KINDS[int(c.base_kind[i])],
+        shapes_used=shapes,
+        share=tuple(float(x) for x in c.share[i]) if shapes else None,
+        merged_roll_spiral=bool(c.merged_roll_spiral[i]),
+        critical_dutch_roll=bool(c.critical_dutch_roll[i]),
+        other_repeat=bool(c.other_repeat[i]),
+        by_frequency=bool(c.by_frequency[i]),
     )
 
 
@@ -896,12 +758,9 @@ class ModeMetrics:
 
 
 def _div(a, b, where, fill):
-    """a / b where ``where``, else ``fill``, with no warning.
-
-    The result has the memory order of the operands (a column-major batch stays column-major).
-    """
+    """a / b where ``where``, else ``fill``, with no warning."""
     a, b = np.broadcast_arrays(np.asarray(a, dtype=float), np.asarray(b, dtype=float))
-    out = np.full_like(b if all(b.strides) or not all(a.strides) else a, fill, dtype=float)
+    out = np.full(b.shape, fill, dtype=float)
     np.divide(a, b, out=out, where=where)
     return out
 
@@ -1119,9 +978,6 @@ def approximations(d, basis: str = "uncoupled") -> Approximations:
 # The batch
 # ================================================================================================
 
-MODE_NAMES = ("spiral", "roll", "dutch_roll", "roll_spiral", "dutch_roll_slow", "dutch_roll_fast")
-"""Names accepted by :meth:`ModeBatch.mode`."""
-
 
 @dataclass(frozen=True)
 class ModeBatch:
@@ -1142,19 +998,22 @@ class ModeBatch:
     classes : RootClasses
     metrics : ModeMetrics, slot order
     uncoupled, primed : Approximations, fields (N,)
+
+    A sweep builds batches without the polynomial, the eigenvectors and the approximations: those
+    fields are then None.
     """
 
     shape: tuple
     state_matrix: np.ndarray
-    polynomial: PolynomialTerms
-    numeric_coefficients: np.ndarray
-    polynomial_error: np.ndarray
+    polynomial: PolynomialTerms | None
+    numeric_coefficients: np.ndarray | None
+    polynomial_error: np.ndarray | None
     eigenvalues: np.ndarray
-    eigenvectors: np.ndarray
+    eigenvectors: np.ndarray | None
     classes: RootClasses
     metrics: ModeMetrics
-    uncoupled: Approximations
-    primed: Approximations
+    uncoupled: Approximations | None
+    primed: Approximations | None
 
     @property
     def size(self) -> int:
@@ -1178,7 +1037,8 @@ class ModeBatch:
             "dutch_roll_fast": (c.dutch_roll_real, 3),
         }
         if name not in masks:
-            raise InputError(f"unknown mode {name!r} (expected one of {', '.join(MODE_NAMES)})")
+            keys = ", ".join(registry.mode_keys("lateral"))
+            raise InputError(f"unknown mode {name!r} (expected one of {keys})")
         return masks[name]
 
     def mode(self, name: str) -> dict[str, np.ndarray]:
@@ -1440,79 +1300,162 @@ def handling_batch(batch: ModeBatch, aircraft_class: str, category: str) -> Hand
 # ================================================================================================
 
 
+class ModeForm(enum.Enum):
+    """How a mode's roots come: one real root, a complex pair, a double real root, or one real
+    root of an overdamped pair."""
+
+    REAL = "real"
+    PAIR = "pair"
+    DOUBLE_ROOT = "double_root"
+    """A critically damped dutch roll, or roll and spiral merged into a double real root."""
+    OVERDAMPED = "overdamped"
+    """One of the two real roots of an overdamped dutch roll (``dutch_roll_slow``/``_fast``)."""
+
+
 @dataclass(frozen=True)
 class Mode:
     """One mode of one condition (a complex pair is one mode, reported by its upper root).
 
+    The figure fields are the keys of :data:`flightmech.registry.FIGURES`. A figure that does not
+    apply is None (the period of a real root, T2 of a decaying mode, T½ of a growing one, ζ of a
+    neutral real root); an infinite one is ``math.inf`` (T½ and T2 of a neutral root, the
+    cycles of a neutral oscillation, |φ/β| with no sideslip).
+
     Attributes
     ----------
     key : str
-        "spiral", "roll", "dutch_roll", "roll_spiral", "dutch_roll_slow", "dutch_roll_fast", or
-        "root_1".. for roots that could not be named.
-    name : str
-        Display name, e.g. "dutch roll" or "dutch roll (critically damped)".
+        A key of :data:`flightmech.registry.MODES`, or :func:`flightmech.registry.unnamed_key`
+        (``root_1``, ...) for a root that could not be named.
+    form : ModeForm
     roots : tuple of complex
         The root, or the pair (upper first) [1/s].
-    eigenvalue : complex
+    root : complex
         The root (upper root of a pair) [1/s].
-    oscillatory : bool
-    sigma, omega_d, omega_n, zeta, time_constant, time_to_half, time_to_double, period, cycles :
-        float, see :class:`ModeMetrics` [1/s, rad/s, rad/s, -, s, s, s, s, -]
-    stability : str
-        "stable", "neutral" or "UNSTABLE".
-    phi_beta : float
-        |phi/beta| of the eigenvector [-].
+    stability : Stability
+        The sign of the real part (neutral when ``|sigma| <= NEUTRAL_TOL max|root|``).
+    sigma : float
+        Real part [1/s].
+    omega_d : float or None
+        Damped frequency |Im| [rad/s] of a pair.
+    omega_n : float
+        Natural frequency |root| [rad/s].
+    zeta : float or None
+        Damping ratio -sigma/omega_n [-] (+1 or -1 for a real root).
+    time_constant : float or None
+        -1/sigma [s] of a real root (negative when growing, inf when neutral).
+    t_half, t_double : float or None
+        Time to half amplitude ln 2/(-sigma) of a decaying mode, to double ln 2/sigma of a
+        growing one [s].
+    period : float or None
+        2 pi/omega_d [s] of a pair.
+    cycles : float or None
+        Cycles to half (or double) amplitude of a pair [-].
+    phi_beta : float or None
+        |phi/beta| of the eigenvector [rad/rad].
     """
 
     key: str
-    name: str
+    form: ModeForm
     roots: tuple[complex, ...]
-    eigenvalue: complex
-    oscillatory: bool
+    root: complex
+    stability: Stability
     sigma: float
-    omega_d: float
+    omega_d: float | None
     omega_n: float
-    zeta: float
-    time_constant: float
-    time_to_half: float
-    time_to_double: float
-    period: float
-    cycles: float
-    stability: str
-    phi_beta: float
+    zeta: float | None
+    time_constant: float | None
+    t_half: float | None
+    t_double: float | None
+    period: float | None
+    cycles: float | None
+    phi_beta: float | None
+
+    @property
+    def oscillatory(self) -> bool:
+        """True for a complex pair."""
+        return self.form is ModeForm.PAIR
+
+    def to_dict(self) -> dict:
+        """JSON-ready record (flightmech.facts): ``root``, then the figures (``t_half_s``, ...)."""
+        head = [
+            ("form", self.form.value),
+            ("stability", self.stability.name.lower()),
+            ("root", self.root),
+        ]
+        figures = [(unit_key(f.key, f.unit), getattr(self, f.key)) for f in registry.FIGURES]
+        return record(head + figures)
+
+
+COMPARISON_METHODS = ("pure_roll", "spiral", "dutch_roll", "cubic")
+"""The approximations of note 001 §6 compared: pure roll (§6.1), spiral (§6.2), the 2nd-order
+dutch roll (§6.3) and the 3-state dutch-roll cubic (§6.3, keeps n_p)."""
 
 
 @dataclass(frozen=True)
 class ApproxComparison:
-    """One row of the approximations table: the note 001 §6 formula beside the full model.
+    """One quantity of an approximation of note 001 §6 beside the full model.
 
     Attributes
     ----------
-    key, quantity, symbol, unit : str
-    uncoupled, primed : float
-        The approximation with I_xz ignored (as the notes) and with the primed derivatives.
+    method : str
+        One of :data:`COMPARISON_METHODS`.
+    key : (str, str)
+        (mode key, quantity): the quantity is a key of :data:`flightmech.registry.FIGURES`
+        (``("roll", "sigma")``, ``("dutch_roll", "omega_n")``) or an intermediate of the
+        approximation (``("roll", "gain")``, ``("spiral", "Q_rbeta")``, ``("spiral", "W")``).
+    unit : str
+        SI unit ("" for dimensionless).
+    uncoupled, primed : float or None
+        The approximation with I_xz ignored (as the notes) and with the primed derivatives; None
+        where it does not exist (e.g. no complex root of the dutch-roll quadratic).
     full : float or None
         The same quantity from the full 4th-order roots; None when there is none to compare.
     error_uncoupled, error_primed : float or None
-        100 (approximation - full)/|full| [%].
-    reference : str
+        100 (approximation - full)/|full| [%]; None without a full value or when the full value
+        is zero to rounding (``full_is_zero``).
+    full_is_zero : bool
+        The full-model value is zero to rounding (``|full| <= NEUTRAL_TOL max|root|``, a neutral
+        root): a relative error means nothing there.
     """
 
-    key: str
-    quantity: str
-    symbol: str
+    method: str
+    key: tuple[str, str]
     unit: str
-    uncoupled: float
-    primed: float
+    uncoupled: float | None
+    primed: float | None
     full: float | None
     error_uncoupled: float | None
     error_primed: float | None
-    reference: str
+    full_is_zero: bool = False
+
+    def to_dict(self) -> dict:
+        """JSON-ready record."""
+        return record(
+            [
+                ("method", self.method),
+                ("mode", self.key[0]),
+                ("quantity", self.key[1]),
+                ("unit", self.unit),
+                ("uncoupled", self.uncoupled),
+                ("primed", self.primed),
+                ("full", self.full),
+                ("error_uncoupled_percent", self.error_uncoupled),
+                ("error_primed_percent", self.error_primed),
+                ("full_is_zero", self.full_is_zero),
+            ]
+        )
+
+
+SPIRAL_REASONS = ("other_unstable_root", "pitch_rate", "T_beta")
+"""Why the approximate spiral criterion can disagree with the spiral root
+(:attr:`SpiralCriterion.reason`): another real root is unstable too (A4 is the product of the four
+roots, so its sign is not the spiral's); the q_e tan(theta_e) part of A4 dominates; or
+T_beta = Q_rbeta cos(theta_e) - Q_pbeta sin(theta_e), not Q_rbeta, sets the sign of A4."""
 
 
 @dataclass(frozen=True)
 class SpiralCriterion:
-    """The notes' spiral criterion beside the exact sign of A4.
+    """The notes' spiral criterion Q_rbeta < 0 beside the exact sign of A4 and the spiral root.
 
     Attributes
     ----------
@@ -1521,10 +1464,15 @@ class SpiralCriterion:
     A4, A4_gravity, A4_pitch_rate : A4 = -(g/V) T_beta + q_e tan(theta_e)(A_beta + (Y_beta/V) Q_pr)
         and its two parts [1/s^4]
     T_beta : [1/s^3]
-    spiral : complex or None, the full model's spiral root [1/s]
-    stable : bool or None, whether that root decays (None when there is no spiral root)
+    spiral : complex or None, the full model's spiral root [1/s] (None: no spiral root)
+    stability : Stability or None, that root's
     agrees : bool or None
-    text : str
+        Whether the prediction matches the root; None without a spiral root or for a neutral one
+        (A4 zero to rounding: its sign means nothing).
+    reason : str or None
+        One of :data:`SPIRAL_REASONS` when they disagree.
+    other_unstable : tuple of str
+        Keys of the other unstable real roots (for ``reason == "other_unstable_root"``).
     """
 
     Q_rbeta: float
@@ -1534,44 +1482,88 @@ class SpiralCriterion:
     A4_pitch_rate: float
     T_beta: float
     spiral: complex | None
-    stable: bool | None
+    stability: Stability | None
     agrees: bool | None
-    text: str
+    reason: str | None = None
+    other_unstable: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict:
+        """JSON-ready record."""
+        return record(
+            [
+                ("Q_rbeta_1_s3", self.Q_rbeta),
+                ("predicts_stable", self.predicts_stable),
+                ("A4_1_s4", self.A4),
+                ("A4_gravity_1_s4", self.A4_gravity),
+                ("A4_pitch_rate_1_s4", self.A4_pitch_rate),
+                ("T_beta_1_s3", self.T_beta),
+                ("spiral", self.spiral),
+                ("stability", None if self.stability is None else self.stability.name.lower()),
+                ("agrees", self.agrees),
+                ("reason", self.reason),
+                ("other_unstable", list(self.other_unstable) or None),
+            ]
+        )
 
 
 @dataclass(frozen=True)
-class Verdict:
-    """Which modes are stable (names from :attr:`Mode.name`)."""
+class Levels:
+    """MIL-F-8785C Level of each requirement family (keys of
+    :data:`flightmech.registry.REQUIREMENTS`) and the worst of them.
 
-    stable: tuple[str, ...]
-    neutral: tuple[str, ...]
-    unstable: tuple[str, ...]
-    text: str
+    1, 2, 3 are the Levels, :data:`flightmech.handling.WORSE_THAN_LEVEL_3` (4) is worse than
+    Level 3, None is not graded (no class and category, or no such mode at the condition).
+    """
+
+    dutch_roll: int | None = None
+    roll: int | None = None
+    spiral: int | None = None
+    roll_spiral: int | None = None
+    overall: int | None = None
+
+    def get(self, requirement: str) -> int | None:
+        """The Level of one requirement family (a key of registry.REQUIREMENTS)."""
+        registry.requirement_info(requirement)
+        return getattr(self, requirement)
+
+    def to_dict(self) -> dict:
+        """JSON-ready record: requirement key -> Level code, not graded left out."""
+        keys = (*registry.requirement_keys("lateral"), "overall")
+        return record((k, getattr(self, k)) for k in keys)
+
+
+STATES = ("phi", "beta", "p", "r")
+"""The states of the state matrix, in order (X = (phi, beta, p, r))."""
 
 
 @dataclass(frozen=True)
 class ModeAnalysis:
-    """Everything :func:`analyse_modes` finds at one condition.
+    """Everything :func:`modes` (or :func:`analyse_modes`) finds at one condition.
 
     Attributes
     ----------
     derivatives : LateralDerivatives
-    state_matrix : ndarray (4, 4) [SI]
+    condition : FlightCondition or None
+        The resolved condition (None from :func:`analyse_modes`, which starts from derivatives).
+    state_matrix : ndarray (4, 4) [SI], X = :data:`STATES`
     polynomial : PolynomialTerms (floats)
     numeric_coefficients : tuple of 5 floats, det(sI - A) from the eigenvalues
     polynomial_error : tuple of 4 floats, relative differences of A1..A4 (:data:`POLY_RTOL`)
     pattern : RootPattern
-    modes : tuple of Mode
+    modes : tuple of Mode, in the order of :data:`flightmech.registry.MODES`, then unnamed roots
     uncoupled, primed : Approximations
     comparisons : tuple of ApproxComparison
     spiral_criterion : SpiralCriterion
-    verdict : Verdict
+    aircraft_class, category : str or None
+        The MIL-F-8785C class and category graded against (None: not graded).
     handling : HandlingQualities or None
-    handling_note : str, why handling qualities were not graded, or caveats
+        Each graded requirement; None when nothing was graded.
+    levels : Levels
     batch : ModeBatch, the N = 1 batch this was built from
     """
 
-    derivatives: object
+    derivatives: LateralDerivatives
+    condition: FlightCondition | None
     state_matrix: np.ndarray
     polynomial: PolynomialTerms
     numeric_coefficients: tuple[float, ...]
@@ -1582,428 +1574,297 @@ class ModeAnalysis:
     primed: Approximations
     comparisons: tuple[ApproxComparison, ...]
     spiral_criterion: SpiralCriterion
-    verdict: Verdict
-    handling: object
-    handling_note: str
+    aircraft_class: str | None
+    category: str | None
+    handling: HandlingQualities | None
+    levels: Levels
     batch: ModeBatch
 
     def mode(self, key: str) -> Mode | None:
         """The mode with this key, or None."""
-        for m in self.modes:
-            if m.key == key:
-                return m
-        return None
+        return next((m for m in self.modes if m.key == key), None)
+
+    @property
+    def spiral(self) -> Mode | None:
+        """The spiral mode, or None."""
+        return self.mode("spiral")
+
+    @property
+    def roll(self) -> Mode | None:
+        """The roll subsidence, or None."""
+        return self.mode("roll")
+
+    @property
+    def dutch_roll(self) -> Mode | None:
+        """The dutch roll (a pair, or a critically damped double root), or None."""
+        return self.mode("dutch_roll")
+
+    @property
+    def roll_spiral(self) -> Mode | None:
+        """A coupled roll-spiral pair (or merged double root), or None."""
+        return self.mode("roll_spiral")
+
+    def keys_by_stability(self, stability: Stability) -> tuple[str, ...]:
+        """Keys of the modes of one stability, in order."""
+        return tuple(m.key for m in self.modes if m.stability is stability)
+
+    def to_dict(self) -> dict:
+        """JSON-ready record (flightmech.facts scheme), the core of ``fm modes --format json``."""
+        return _analysis_dict(self)
 
 
-_STABILITY = {-1: "stable", 0: "neutral", 1: "UNSTABLE"}
-
-
-def _mode_at(batch: ModeBatch, slot: int, key: str, name: str, pair: bool) -> Mode:
+def _mode_at(batch: ModeBatch, slot: int, key: str, form: ModeForm) -> Mode:
+    """The :class:`Mode` in one slot of point 0 of a batch."""
     m = batch.metrics
+
+    def fig(a: np.ndarray) -> float | None:
+        x = float(a[0, slot])
+        return None if math.isnan(x) else x
+
     z = complex(m.eigenvalue[0, slot])
+    pair = form is ModeForm.PAIR
     if pair:
         z = complex(z.real, abs(z.imag))
-        roots = (z, z.conjugate())
-    else:
-        roots = (z,)
+    stability = Stability(int(m.stability[0, slot]))
     return Mode(
         key=key,
-        name=name,
-        roots=roots,
-        eigenvalue=z,
-        oscillatory=bool(m.omega_d[0, slot] > 0),
+        form=form,
+        roots=(z, z.conjugate()) if pair else (z,),
+        root=z,
+        stability=stability,
         sigma=float(m.sigma[0, slot]),
-        omega_d=float(m.omega_d[0, slot]),
+        omega_d=fig(m.omega_d) if pair else None,
         omega_n=float(m.omega_n[0, slot]),
-        zeta=float(m.zeta[0, slot]),
-        time_constant=float(m.time_constant[0, slot]),
-        time_to_half=float(m.time_to_half[0, slot]),
-        time_to_double=float(m.time_to_double[0, slot]),
-        period=float(m.period[0, slot]),
-        cycles=float(m.cycles[0, slot]),
-        stability=_STABILITY[int(m.stability[0, slot])],
-        phi_beta=float(m.phi_beta[0, slot]),
+        zeta=fig(m.zeta),
+        time_constant=None if pair else fig(m.time_constant),
+        t_half=None if stability is Stability.UNSTABLE else fig(m.time_to_half),
+        t_double=None if stability is Stability.STABLE else fig(m.time_to_double),
+        period=fig(m.period) if pair else None,
+        cycles=fig(m.cycles) if pair else None,
+        phi_beta=fig(m.phi_beta),
     )
+
+
+def _named_slots(c: RootClasses) -> dict[str, tuple[int, ModeForm]]:
+    """Mode key -> (slot, form) of the modes named at point 0."""
+    out: dict[str, tuple[int, ModeForm]] = {}
+    if c.has_spiral_roll[0]:
+        out["spiral"] = (0, ModeForm.REAL)
+        out["roll"] = (1, ModeForm.REAL)
+    if c.has_roll_spiral[0]:
+        double = bool(c.merged_roll_spiral[0])
+        out["roll_spiral"] = (0, ModeForm.DOUBLE_ROOT if double else ModeForm.PAIR)
+    if c.dutch_roll_oscillatory[0]:
+        out["dutch_roll"] = (2, ModeForm.PAIR)
+    elif c.critical_dutch_roll[0]:
+        out["dutch_roll"] = (2, ModeForm.DOUBLE_ROOT)
+    elif c.dutch_roll_real[0]:
+        out["dutch_roll_slow"] = (2, ModeForm.OVERDAMPED)
+        out["dutch_roll_fast"] = (3, ModeForm.OVERDAMPED)
+    return out
 
 
 def _modes(batch: ModeBatch) -> tuple[Mode, ...]:
-    c = batch.classes
-    out: list[Mode] = []
-    if c.has_spiral_roll[0]:
-        out += [_mode_at(batch, 0, "spiral", "spiral", False)]
-        out += [_mode_at(batch, 1, "roll", "roll subsidence", False)]
-    if c.has_roll_spiral[0]:
-        if c.merged_roll_spiral[0]:
-            out.append(_mode_at(batch, 0, "roll_spiral", "roll-spiral (double real root)", False))
-        else:
-            out.append(_mode_at(batch, 0, "roll_spiral", "coupled roll-spiral", True))
-    if c.dutch_roll_oscillatory[0]:
-        out.append(_mode_at(batch, 2, "dutch_roll", "dutch roll", True))
-    elif c.critical_dutch_roll[0]:
-        out.append(_mode_at(batch, 2, "dutch_roll", "dutch roll (critically damped)", False))
-    elif c.dutch_roll_real[0]:
-        out.append(
-            _mode_at(batch, 2, "dutch_roll_slow", "dutch roll, slow root (overdamped)", False)
-        )
-        out.append(
-            _mode_at(batch, 3, "dutch_roll_fast", "dutch roll, fast root (overdamped)", False)
-        )
+    """The modes of point 0: the named ones in registry order, else every root unnamed."""
+    named = _named_slots(batch.classes)
+    out = [
+        _mode_at(batch, *named[key][:1], key, named[key][1])
+        for key in registry.mode_keys("lateral")
+        if key in named
+    ]
     if not out:  # nothing named: every real root and every pair, unnamed
         k = 0
         for slot in range(4):
-            z = complex(c.roots[0, slot])
+            z = complex(batch.classes.roots[0, slot])
             if z.imag < 0:
                 continue
             k += 1
-            pair = z.imag > 0
-            what = "complex pair" if pair else "real root"
-            out.append(_mode_at(batch, slot, f"root_{k}", f"{what} {k} (not named)", pair))
+            form = ModeForm.PAIR if z.imag > 0 else ModeForm.REAL
+            out.append(_mode_at(batch, slot, registry.unnamed_key(k), form))
     return tuple(out)
 
 
-def _err(approx: float, full: float | None) -> float | None:
-    if full is None or not np.isfinite(full) or full == 0 or not np.isfinite(approx):
+# The comparison rows: (method, mode, quantity, unit, approximation field (or a callable), the
+# full model's mode and figure (None: nothing to compare)). Units of the figures from the registry.
+def _fig_unit(key: str) -> str:
+    return registry.figure_info(key).unit
+
+
+_COMPARISONS = (
+    ("pure_roll", "roll", "sigma", _fig_unit("sigma"), "roll", ("roll", "sigma")),
+    ("pure_roll", "roll", "gain", "1/s", "roll_gain", None),
+    ("spiral", "spiral", "Q_pr", "1/s^2", "Q_pr", None),
+    ("spiral", "spiral", "Q_pbeta", "1/s^3", "Q_pbeta", None),
+    ("spiral", "spiral", "Q_rbeta", "1/s^3", "Q_rbeta", None),
+    ("spiral", "spiral", "W_factor", "", "W_factor", None),
+    ("spiral", "spiral", "W", "m/s", "W", None),
+    ("spiral", "spiral", "sigma", _fig_unit("sigma"), "spiral", ("spiral", "sigma")),
+    ("dutch_roll", "dutch_roll", "omega_n", _fig_unit("omega_n"), "omega_0", ("dr", "omega_n")),
+    ("dutch_roll", "dutch_roll", "zeta", _fig_unit("zeta"), "xi", ("dr", "zeta")),
+    ("dutch_roll", "dutch_roll", "sigma", _fig_unit("sigma"), "dutch_roll.re", ("dr", "sigma")),
+    (
+        "dutch_roll",
+        "dutch_roll",
+        "omega_d",
+        _fig_unit("omega_d"),
+        "dutch_roll.im",
+        ("dr", "omega_d"),
+    ),
+    (
+        "dutch_roll",
+        "dutch_roll",
+        "period",
+        _fig_unit("period"),
+        "dutch_roll_period",
+        ("dr", "period"),
+    ),
+    ("cubic", "roll", "sigma", _fig_unit("sigma"), "cubic_roll", ("roll", "sigma")),
+    ("cubic", "dutch_roll", "sigma", _fig_unit("sigma"), "cubic_dutch_roll.re", ("dr", "sigma")),
+    (
+        "cubic",
+        "dutch_roll",
+        "omega_d",
+        _fig_unit("omega_d"),
+        "cubic_dutch_roll.im",
+        ("dr", "omega_d"),
+    ),
+)
+
+
+def _approx_value(a: Approximations, field: str) -> float | None:
+    name, _, part = field.partition(".")
+    v = getattr(a, name)
+    x = float(getattr(v, "real" if part == "re" else "imag")) if part else float(v)
+    return None if math.isnan(x) else x
+
+
+def _err(approx: float | None, full: float | None) -> float | None:
+    if approx is None or full is None or not math.isfinite(full) or full == 0:
         return None
-    return float(100.0 * (approx - full) / abs(full))
+    return 100.0 * (approx - full) / abs(full)
 
 
-def _comparisons(batch: ModeBatch, modes: tuple[Mode, ...]) -> tuple[ApproxComparison, ...]:
+def _comparisons(
+    u: Approximations, p: Approximations, modes: tuple[Mode, ...], scale: float
+) -> tuple[ApproxComparison, ...]:
     by = {m.key: m for m in modes}
-    spiral, roll, dr = by.get("spiral"), by.get("roll"), by.get("dutch_roll")
-    dr_osc = dr if dr is not None and dr.oscillatory else None
-    u, p = batch.uncoupled, batch.primed
-
-    def val(a: Approximations, k: str):
-        return getattr(a, k)[0]
-
-    def row(key, quantity, symbol, unit, f, full, ref):
-        vu, vp = float(f(u)), float(f(p))
-        return ApproxComparison(
-            key, quantity, symbol, unit, vu, vp, full, _err(vu, full), _err(vp, full), ref
-        )
-
-    def full_of(m: Mode | None, attr: str) -> float | None:
-        return None if m is None else float(getattr(m, attr))
-
-    s61, s62, s63 = "note 001 §6.1", "note 001 §6.2", "note 001 §6.3"
-    rows = [
-        row(
-            "roll",
-            "roll root",
-            "s = l_p",
-            "1/s",
-            lambda a: val(a, "roll"),
-            full_of(roll, "sigma"),
-            s61,
-        ),
-        row(
-            "roll_gain",
-            "roll gain",
-            "-l_δa/l_p",
-            "1/s",
-            lambda a: val(a, "roll_gain"),
-            None,
-            s61,
-        ),
-        row("Q_pr", "Q_pr", "l_p n_r - l_r n_p", "1/s^2", lambda a: val(a, "Q_pr"), None, s62),
-        row(
-            "Q_pbeta", "Q_pβ", "l_p n_β - l_β n_p", "1/s^3", lambda a: val(a, "Q_pbeta"), None, s62
-        ),
-        row(
-            "Q_rbeta", "Q_rβ", "l_r n_β - l_β n_r", "1/s^3", lambda a: val(a, "Q_rbeta"), None, s62
-        ),
-        row(
-            "W_factor",
-            "W/V",
-            "1 + (Y_β/V) Q_pr/Q_pβ",
-            "",
-            lambda a: val(a, "W_factor"),
-            None,
-            s62,
-        ),
-        row("W", "W", "V + Y_β Q_pr/Q_pβ", "m/s", lambda a: val(a, "W"), None, s62),
-        row(
-            "spiral",
-            "spiral root",
-            "a = -(g/W) Q_rβ/Q_pβ",
-            "1/s",
-            lambda a: val(a, "spiral"),
-            full_of(spiral, "sigma"),
-            s62,
-        ),
-        row(
-            "omega_0",
-            "DR ω_0",
-            "sqrt(n_β)",
-            "rad/s",
-            lambda a: val(a, "omega_0"),
-            full_of(dr_osc, "omega_n"),
-            s63,
-        ),
-        row(
-            "xi",
-            "DR ξ",
-            "-n_r/(2 sqrt(n_β))",
-            "",
-            lambda a: val(a, "xi"),
-            full_of(dr_osc, "zeta"),
-            s63,
-        ),
-        row(
-            "dutch_roll_u",
-            "DR u",
-            "n_r/2",
-            "1/s",
-            lambda a: val(a, "dutch_roll").real,
-            full_of(dr_osc, "sigma"),
-            s63,
-        ),
-        row(
-            "dutch_roll_v",
-            "DR v",
-            "sqrt(n_β - n_r²/4)",
-            "rad/s",
-            lambda a: val(a, "dutch_roll").imag,
-            full_of(dr_osc, "omega_d"),
-            s63,
-        ),
-        row(
-            "dutch_roll_period",
-            "DR period",
-            "2π/v",
-            "s",
-            lambda a: val(a, "dutch_roll_period"),
-            full_of(dr_osc, "period"),
-            s63,
-        ),
-        row(
-            "cubic_roll",
-            "roll (cubic)",
-            "3-state cubic",
-            "1/s",
-            lambda a: val(a, "cubic_roll"),
-            full_of(roll, "sigma"),
-            s63,
-        ),
-        row(
-            "cubic_dutch_roll_u",
-            "DR u (cubic)",
-            "3-state cubic",
-            "1/s",
-            lambda a: val(a, "cubic_dutch_roll").real,
-            full_of(dr_osc, "sigma"),
-            s63,
-        ),
-        row(
-            "cubic_dutch_roll_v",
-            "DR v (cubic)",
-            "3-state cubic",
-            "rad/s",
-            lambda a: val(a, "cubic_dutch_roll").imag,
-            full_of(dr_osc, "omega_d"),
-            s63,
-        ),
-    ]
+    dr = by.get("dutch_roll")
+    by["dr"] = dr if dr is not None and dr.oscillatory else None  # the pair only
+    rows = []
+    for method, mode, quantity, unit, field, full_of in _COMPARISONS:
+        vu, vp = _approx_value(u, field), _approx_value(p, field)
+        full = None
+        if full_of is not None and by.get(full_of[0]) is not None:
+            full = getattr(by[full_of[0]], full_of[1])
+        zero = full is not None and math.isfinite(full) and abs(full) <= NEUTRAL_TOL * scale
+        errors = (None, None) if zero else (_err(vu, full), _err(vp, full))
+        rows.append(ApproxComparison(method, (mode, quantity), unit, vu, vp, full, *errors, zero))
     return tuple(rows)
 
 
-def _g(x: float) -> str:
-    return f"{x + 0.0:.5g}"  # + 0.0: no "-0"
-
-
 def _spiral_criterion(terms: PolynomialTerms, modes: tuple[Mode, ...]) -> SpiralCriterion:
-    q = float(terms.Q_rbeta)
-    a4 = float(terms.A4)
-    grav = float(terms.A4_gravity)
-    pitch = float(terms.A4_pitch_rate)
+    q, a4 = float(terms.Q_rbeta), float(terms.A4)
+    grav, pitch = float(terms.A4_gravity), float(terms.A4_pitch_rate)
+    facts = (q, q < 0, a4, grav, pitch, float(terms.T_beta))
     spiral = next((m for m in modes if m.key == "spiral"), None)
-    predicts = q < 0
-    head = (
-        f"spiral criterion of the approximation (note 001 §6.2): Q_rβ = l_r n_β - l_β n_r = "
-        f"{_g(q)} {'<' if q < 0 else '>='} 0, which predicts a "
-        f"{'stable' if predicts else 'divergent'} spiral. "
-    )
-    exact = (
-        f"Exactly, A4 = -(g/V) T_β + q_e tanθ_e (A_β + (Y_β/V) Q_pr) = {_g(grav)} + "
-        f"({_g(pitch)}) = {_g(a4)}"
-    )
     if spiral is None:
-        return SpiralCriterion(
-            q,
-            predicts,
-            a4,
-            grav,
-            pitch,
-            float(terms.T_beta),
-            None,
-            None,
-            None,
-            head + exact + "; there is no separate spiral root to judge.",
-        )
-    stable = spiral.stability == "stable"
-    root = f"the spiral root is {spiral.sigma:+.5g} ({spiral.stability})"
-    if spiral.stability == "neutral":
-        return SpiralCriterion(
-            q,
-            predicts,
-            a4,
-            grav,
-            pitch,
-            float(terms.T_beta),
-            spiral.eigenvalue,
-            False,
-            None,
-            head
-            + exact
-            + f"; {root}: A4 is zero to rounding, so neither Q_rβ nor the sign of A4 decides the "
-            "spiral (the sign of a rounding error means nothing).",
-        )
-    agrees = stable == predicts
+        return SpiralCriterion(*facts, None, None, None)
+    if spiral.stability is Stability.NEUTRAL:
+        return SpiralCriterion(*facts, spiral.root, spiral.stability, None)
+    agrees = (spiral.stability is Stability.STABLE) == (q < 0)
     if agrees:
-        tail = (
-            f"; {root}, as predicted. Q_rβ is only the approximation: A4 = a b ω_D², so with a "
-            "decaying roll root the spiral is stable exactly when A4 > 0 (at q_e = 0, T_β < 0)."
-        )
+        return SpiralCriterion(*facts, spiral.root, spiral.stability, True)
+    # A4 is the product of the four roots: another unstable real root flips its sign
+    others = tuple(m.key for m in modes if m.key != "spiral" and not m.oscillatory and m.sigma > 0)
+    if len(others) % 2 == 1:
+        reason = "other_unstable_root"
+    elif abs(pitch) > abs(grav) and np.sign(pitch) == np.sign(a4):
+        reason = "pitch_rate"
     else:
-        # A4 is the product of the four roots: another unstable real root flips its sign
-        others = [m for m in modes if m.key != "spiral" and not m.oscillatory and m.sigma > 0]
-        if len(others) % 2 == 1:
-            why = (
-                f"another real root is unstable too ({', '.join(m.name for m in others)}), and A4 "
-                "is the product of the four roots, so its sign is not the spiral's"
-            )
-        elif abs(pitch) > abs(grav) and np.sign(pitch) == np.sign(a4):
-            why = "the q_e tanθ_e part of A4 dominates"
-        else:
-            why = "T_β = Q_rβ cosθ_e - Q_pβ sinθ_e, not Q_rβ, sets the sign of A4"
-        tail = (
-            f"; yet {root}: {why}. Q_rβ is only the approximation (it drops q_e and takes "
-            "φ' = p); judging the spiral by it would mislabel it."
-        )
-    return SpiralCriterion(
-        q,
-        predicts,
-        a4,
-        grav,
-        pitch,
-        float(terms.T_beta),
-        spiral.eigenvalue,
-        stable,
-        agrees,
-        head + exact + tail,
-    )
+        reason = "T_beta"
+    return SpiralCriterion(*facts, spiral.root, spiral.stability, False, reason, others)
 
 
-def _verdict(modes: tuple[Mode, ...]) -> Verdict:
-    groups: dict[str, list[str]] = {"stable": [], "neutral": [], "UNSTABLE": []}
-    details: list[str] = []
-    for m in modes:
-        groups[m.stability].append(m.name)
-        if m.stability == "UNSTABLE":
-            details.append(f"{m.name}: time to double {m.time_to_double:.3g} s")
-    parts = []
-    if groups["UNSTABLE"]:
-        parts.append("UNSTABLE: " + "; ".join(details))
-    if groups["neutral"]:
-        parts.append("neutral: " + ", ".join(groups["neutral"]))
-    if groups["stable"]:
-        parts.append("stable: " + ", ".join(groups["stable"]))
-    text = (
-        ("all modes stable: " + ", ".join(groups["stable"]))
-        if not (groups["UNSTABLE"] or groups["neutral"])
-        else " | ".join(parts)
-    )
-    return Verdict(
-        tuple(groups["stable"]), tuple(groups["neutral"]), tuple(groups["UNSTABLE"]), text
-    )
-
-
-def _handling(batch: ModeBatch, aircraft_class, category):
-    """HandlingQualities of point 0 (through handling.lateral_levels), and a note."""
+def _grading(aircraft_class: str | None, category: str | None) -> tuple[str, str] | None:
+    """The normalised (class, category), None when neither is given."""
     from . import handling as hq
 
     if aircraft_class is None and category is None:
-        return None, (
-            "handling qualities not graded: no MIL-F-8785C class and category (give them in the "
-            "aircraft file's handling section or with --class and --category)"
-        )
+        return None
     if aircraft_class is None or category is None:
-        missing = "class" if aircraft_class is None else "category"
+        missing = "aircraft_class" if aircraft_class is None else "category"
         raise InputError(
-            f"MIL-F-8785C grading needs both a class and a category (the {missing} is missing)"
+            Problem(
+                "MIL-F-8785C grading needs both a class and a category (expected both, or "
+                f"neither, got no {missing})",
+                missing,
+                kind="parameter",
+            )
         )
-    cls, cat = hq.normalise_class(aircraft_class), hq.normalise_category(category)
+    checked = []
+    for name, value, norm in (
+        ("aircraft_class", aircraft_class, hq.normalise_class),
+        ("category", category, hq.normalise_category),
+    ):
+        try:
+            checked.append(norm(value))
+        except InputError as exc:
+            raise InputError(Problem(exc.problems[0].message, name, kind="parameter")) from None
+    return checked[0], checked[1]
+
+
+def _levels(batch: ModeBatch, cls: str, cat: str) -> Levels:
+    """The Levels of point 0 from :func:`handling_batch` (the sweep's grading, by construction)."""
+    hb = handling_batch(batch, cls, cat)
+
+    def code(a: np.ndarray) -> int | None:
+        lv = int(a[0])
+        return None if lv == NOT_GRADED else lv
+
+    return Levels(
+        *(code(getattr(hb, k)) for k in (*registry.requirement_keys("lateral"), "overall"))
+    )
+
+
+def _handling(batch: ModeBatch, cls: str, cat: str):
+    """HandlingQualities of point 0 (through handling.lateral_levels), None if nothing named."""
+    from . import handling as hq
+
     v = {k: x[0] for k, x in _graded_values(batch).items()}
     kwargs: dict = {}
     extra: list = []
-    notes: list[str] = []
     if v["dr_ok"]:
         kwargs["dutch_roll"] = (float(v["dr_zeta"]), float(v["dr_omega"]), float(v["dr_pb"]))
-        if batch.classes.dutch_roll_real[0]:
-            notes.append(
-                "overdamped dutch roll graded with omega_nd = sqrt(s1 s2), "
-                "zeta_d = -(s1 + s2)/(2 omega_nd) and the larger |phi/beta| of the two roots"
-            )
     elif v["dr_present"]:
-        extra.append(
-            hq.Requirement(
-                name="dutch roll",
-                symbol="zeta_d, omega_nd",
-                unit="",
-                value=float("nan"),
-                kind="min",
-                bounds=(None, None, None),
-                level=None,
-                reference="MIL-F-8785C 3.3.1.1, Table VI",
-                note="overdamped dutch roll with a non-negative real root (s1 s2 <= 0): no "
-                "natural frequency, divergent in yaw; worse than Level 3",
-            )
-        )
+        extra.append(hq.divergent_overdamped_dutch_roll())
     if v["sr"]:
         kwargs["roll_time_constant"] = float(v["tau"])
         kwargs["spiral_time_to_double"] = float(v["t2"])
     if v["rs_ok"]:
         kwargs["roll_spiral"] = (float(v["rs_zeta"]), float(v["rs_omega"]))
     elif v["rs"]:
-        extra.append(
-            hq.Requirement(
-                name="roll-spiral zeta*omega",
-                symbol="zeta_RS*omega_RS",
-                unit="rad/s",
-                value=0.0,
-                kind="min",
-                bounds=(0.5, 0.3, 0.15),
-                level=None,
-                reference="MIL-F-8785C 3.3.1.4",
-                note="roll-spiral double root at zero: not gradable, taken as worse than Level 3",
-            )
-        )
+        extra.append(hq.roll_spiral_double_root_at_zero())
     if not kwargs and not extra:
-        return None, (
-            "handling qualities not graded: the roots could not be named as modes ("
-            + batch.pattern(0).kind
-            + ")"
-        )
-    if kwargs:
-        hqr = hq.lateral_levels(cls, cat, **kwargs)
-    else:
-        hqr = hq.HandlingQualities(cls, cat, (), 1, ())
+        return None
+    hqr = (
+        hq.lateral_levels(cls, cat, **kwargs)
+        if kwargs
+        else hq.HandlingQualities(cls, cat, (), 1, ())
+    )
     reqs = hqr.requirements + tuple(extra)
     levels = [r.level for r in reqs]
     overall = None if any(lv is None for lv in levels) else max(levels)
-    missing = []
-    if not v["dr_present"]:
-        missing.append("dutch roll")
-    if not (v["sr"] or v["rs"]):
-        missing.append("roll and spiral")
-    if missing:
-        notes.append("not graded (modes not named): " + ", ".join(missing))
-    result = hq.HandlingQualities(cls, cat, reqs, overall, hqr.notes + tuple(notes))
-    return result, "; ".join(notes)
+    return hq.HandlingQualities(cls, cat, reqs, overall, hqr.notes)
 
 
-def analyse_modes(d, *, aircraft_class: str | None = None, category: str | None = None):
-    """Lateral-directional modes of one flight condition.
+def analyse_modes(
+    d: LateralDerivatives,
+    *,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+    condition: FlightCondition | None = None,
+) -> ModeAnalysis:
+    """Lateral-directional modes of one flight condition, from its derivatives.
 
     Parameters
     ----------
@@ -2015,6 +1876,8 @@ def analyse_modes(d, *, aircraft_class: str | None = None, category: str | None 
     aircraft_class, category : str, optional
         MIL-F-8785C Class (I, II-C, II-L, III, IV) and Flight Phase Category (A, B, C). Give both
         to grade the handling qualities, or neither.
+    condition : FlightCondition, optional
+        The resolved condition of ``d``, kept in the result.
 
     Returns
     -------
@@ -2025,8 +1888,8 @@ def analyse_modes(d, *, aircraft_class: str | None = None, category: str | None 
     AnalysisError
         Non-finite state matrix, or closed-form polynomial disagreeing with det(sI - A).
     InputError
-        Bad class or category, or only one of them given, or array-valued derivatives (use
-        :func:`analyse_modes_batch`).
+        Bad class or category, or only one of them given (the problem names the parameter), or
+        array-valued derivatives (use :func:`analyse_modes_batch`).
 
     References
     ----------
@@ -2035,34 +1898,210 @@ def analyse_modes(d, *, aircraft_class: str | None = None, category: str | None 
     """
     if np.asarray(d.state_matrix()).shape != (4, 4):
         raise InputError("analyse_modes takes one condition; use analyse_modes_batch for arrays")
+    grading = _grading(aircraft_class, category)
     batch = analyse_modes_batch(d)
     modes = _modes(batch)
     terms = PolynomialTerms(
         *(float(getattr(batch.polynomial, k)[0]) for k in PolynomialTerms.__dataclass_fields__)
     )
-
-    def one(a: Approximations) -> Approximations:
-        vals = {}
-        for k in Approximations.__dataclass_fields__:
-            x = getattr(a, k)
-            vals[k] = x if k == "basis" else (complex(x[0]) if np.iscomplexobj(x) else float(x[0]))
-        return Approximations(**vals)
-
-    handling, note = _handling(batch, aircraft_class, category)
+    u, p = _one_point(batch.uncoupled), _one_point(batch.primed)
+    pattern = batch.pattern(0)
+    scale = max(abs(z) for z in pattern.roots)
     return ModeAnalysis(
         derivatives=d,
+        condition=condition,
         state_matrix=batch.state_matrix[0].copy(),
         polynomial=terms,
         numeric_coefficients=tuple(float(x) for x in batch.numeric_coefficients[0]),
         polynomial_error=tuple(float(x) for x in batch.polynomial_error[0]),
-        pattern=batch.pattern(0),
+        pattern=pattern,
         modes=modes,
-        uncoupled=one(batch.uncoupled),
-        primed=one(batch.primed),
-        comparisons=_comparisons(batch, modes),
+        uncoupled=u,
+        primed=p,
+        comparisons=_comparisons(u, p, modes, scale),
         spiral_criterion=_spiral_criterion(terms, modes),
-        verdict=_verdict(modes),
-        handling=handling,
-        handling_note=note,
+        aircraft_class=None if grading is None else grading[0],
+        category=None if grading is None else grading[1],
+        handling=None if grading is None else _handling(batch, *grading),
+        levels=Levels() if grading is None else _levels(batch, *grading),
         batch=batch,
     )
+
+
+def _one_point(a: Approximations) -> Approximations:
+    """Point 0 of batched approximations, as floats and complex numbers."""
+    vals = {}
+    for k in Approximations.__dataclass_fields__:
+        x = getattr(a, k)
+        vals[k] = x if k == "basis" else (complex(x[0]) if np.iscomplexobj(x) else float(x[0]))
+    return Approximations(**vals)
+
+
+def modes(
+    aircraft: Aircraft,
+    condition: ConditionSpec | None = None,
+    *,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+) -> ModeAnalysis:
+    """The lateral-directional modes of an aircraft at a flight condition.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+        From :func:`flightmech.load`.
+    condition : ConditionSpec, optional
+        The flight condition as stated; ``aircraft.condition`` when None. It is resolved
+        (atmosphere, trim at the load factor) as by
+        :func:`flightmech.lateral.lateral_derivatives`.
+    aircraft_class, category : str, optional
+        MIL-F-8785C Class and Flight Phase Category; each defaults to the aircraft file's
+        ``handling`` section. Neither (anywhere): no grading.
+
+    Returns
+    -------
+    ModeAnalysis
+        ``.spiral``, ``.roll``, ``.dutch_roll`` (Mode or None), ``.levels.overall``,
+        ``.to_dict()``.
+
+    Raises
+    ------
+    InputError
+        A bad condition, class or category (the problem names the parameter).
+    AnalysisError
+        No trim, a non-finite state matrix, or a closed-form polynomial out of step.
+
+    Examples
+    --------
+    >>> import flightmech as fm
+    >>> m = fm.modes(fm.load("mirage.yaml"))
+    >>> round(m.dutch_roll.zeta, 5), m.levels.overall
+    (0.16198, 2)
+    """
+    from .lateral import lateral_derivatives
+
+    cls = aircraft_class if aircraft_class is not None else aircraft.handling.aircraft_class
+    cat = category if category is not None else aircraft.handling.category
+    _grading(cls, cat)  # before the trim: a bad class is an input error of the call
+    d, cond = lateral_derivatives(aircraft, condition)
+    return analyse_modes(d, aircraft_class=cls, category=cat, condition=cond)
+
+
+# ------------------------------------------------------------------------------------------------
+# JSON
+# ------------------------------------------------------------------------------------------------
+
+_APPROX_UNITS = {
+    "l_beta": "1/s^2",
+    "l_p": "1/s",
+    "l_r": "1/s",
+    "l_delta_a": "1/s^2",
+    "n_beta": "1/s^2",
+    "n_p": "1/s",
+    "n_r": "1/s",
+    "roll": "1/s",
+    "roll_gain": "1/s",
+    "Q_pr": "1/s^2",
+    "Q_pbeta": "1/s^3",
+    "Q_rbeta": "1/s^3",
+    "W_factor": "",
+    "W": "m/s",
+    "spiral": "1/s",
+    "omega_0": "rad/s",
+    "xi": "",
+    "dutch_roll": "1/s",
+    "dutch_roll_period": "s",
+    "cubic_roll": "1/s",
+    "cubic_dutch_roll": "1/s",
+}
+"""SI unit of each field of :class:`Approximations` (its JSON key is :func:`unit_key`)."""
+
+_TERM_UNITS = {
+    "qe_tan_theta": "1/s",
+    "g_over_V": "1/s",
+    "Yv_beta": "1/s",
+    "B_alpha": "1/s^2",
+    "Q_pr": "1/s^2",
+    "B_theta": "1/s^2",
+    "A_beta": "1/s^3",
+    "Q_pbeta": "1/s^3",
+    "Q_rbeta": "1/s^3",
+    "T_beta": "1/s^3",
+}
+"""SI unit of each intermediate of :class:`PolynomialTerms`."""
+
+
+def _approx_dict(a: Approximations) -> dict:
+    return record((unit_key(k, u), getattr(a, k)) for k, u in _APPROX_UNITS.items())
+
+
+def _condition_dict(d: LateralDerivatives, cond: FlightCondition | None) -> dict:
+    items = [
+        ("V_m_s", d.V),
+        ("rho_kg_m3", d.rho),
+        ("alpha_e_rad", d.alpha),
+        ("theta_e_rad", d.theta),
+        ("load_factor", d.load_factor),
+        ("q_e_rad_s", d.q_e),
+        ("g_m_s2", d.g),
+    ]
+    if cond is not None:
+        items += [("altitude_m", cond.altitude), ("mach", cond.mach)]
+    return record(items)
+
+
+def _pattern_dict(p: RootPattern) -> dict:
+    return record(
+        [
+            ("kind", p.kind),
+            ("base_kind", p.base_kind),
+            ("roots", list(p.roots)),
+            ("shapes_used", p.shapes_used),
+            ("sideslip_share", None if p.share is None else list(p.share)),
+            ("merged_roll_spiral", p.merged_roll_spiral),
+            ("critical_dutch_roll", p.critical_dutch_roll),
+            ("other_repeat", p.other_repeat),
+            ("by_frequency", p.by_frequency),
+        ]
+    )
+
+
+def _handling_dict(res: ModeAnalysis) -> dict:
+    reqs = () if res.handling is None else res.handling.requirements
+    return {
+        "aircraft_class": res.aircraft_class,
+        "category": res.category,
+        "levels": res.levels.to_dict(),
+        "requirements": [r.to_dict() for r in reqs],
+    }
+
+
+def _analysis_dict(res: ModeAnalysis) -> dict:
+    """The JSON record of a ModeAnalysis. Each part is made JSON-ready once, by its own
+    ``record`` (a record passed through ``record`` again would lose its nulls)."""
+    t = res.polynomial
+    out = {
+        "condition": _condition_dict(res.derivatives, res.condition),
+        "state_matrix": {"states": list(STATES), "A": json_value(res.state_matrix.tolist())},
+        "polynomial": {
+            "closed_form": json_value([1.0, t.A1, t.A2, t.A3, t.A4]),
+            "numeric": json_value(list(res.numeric_coefficients)),
+            "relative_difference": json_value(list(res.polynomial_error)),
+            "tolerance": POLY_RTOL,
+            "intermediates": record(
+                (unit_key(k, u), getattr(t, k)) for k, u in _TERM_UNITS.items()
+            ),
+        },
+        "pattern": _pattern_dict(res.pattern),
+        "modes": {m.key: m.to_dict() for m in res.modes},
+        "stability": {s.name.lower(): list(res.keys_by_stability(s)) for s in Stability},
+        "approximations": {
+            "uncoupled": _approx_dict(res.uncoupled),
+            "primed": _approx_dict(res.primed),
+            "comparison": [c.to_dict() for c in res.comparisons],
+        },
+        "spiral_criterion": res.spiral_criterion.to_dict(),
+    }
+    if res.aircraft_class is not None:
+        out["handling"] = _handling_dict(res)
+    return out

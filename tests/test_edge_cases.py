@@ -130,7 +130,7 @@ def path(name: str) -> str:
 
 TOKENS = re.compile(r"(?<![\w.])(nan|NaN|-?inf|Infinity|n/a)(?![\w])")
 CSV_INF_COLUMNS = {
-    "modes": {"tau_s", "t_half_s", "t_double_s", "cycles"},
+    "modes": {"time_constant_s", "t_half_s", "t_double_s", "cycles", "phi_beta"},
     "sweep": {"tau_s", "t_half_s", "t_double_s", "cycles"},
     "tf": {"static_gain"},
 }
@@ -335,53 +335,63 @@ def test_modes_roots_and_names(name):
     assert_same_roots(_roots_of(data), np.linalg.eigvals(A), _rel_for(name))
     kind, rs, dr = EXPECTED[name]
     assert data["pattern"]["kind"] == kind
-    modes = {m["key"]: m for m in data["modes"]}
+    modes = data["modes"]
     assert set(modes) == set(rs) | set(dr)
     for key, (stability, root) in {**rs, **dr}.items():
         m = modes[key]
-        assert m["stability"] == stability, key
-        z = complex(m["eigenvalue"]["re"], m["eigenvalue"]["im"])
+        assert m["stability"] == stability.lower(), key
+        z = complex(m["root"]["re"], m["root"]["im"])
         # the 5 printed digits of the file's header (0 means zero to rounding, below 1e-12)
         assert abs(z - root) <= (5e-5 * abs(root) if root else 1e-12), (key, z)
     # CSV rows: one per mode, the stability and times from sigma (modes docstring conventions)
-    assert [r["mode"] for r in rows] == [m["key"] for m in data["modes"]]
+    assert [r["mode"] for r in rows] == list(data["modes"])
     for r in rows:
         sigma = float(r["sigma_1_s"])
         assert r["pattern"] == kind
+        real = r["form"] != "pair"
+        assert (r["time_constant_s"] == "") == (not real)  # a time constant of a real root only
         if r["stability"] == "neutral":
-            assert r["t_half_s"] == r["t_double_s"] == r["tau_s"] == "inf"
+            assert r["t_half_s"] == r["t_double_s"] == "inf"
+            assert r["time_constant_s"] == ("inf" if real else "")
             assert r["zeta"] == "" or float(r["omega_d_rad_s"]) > 0  # no zeta for a real one
         elif r["stability"] == "stable":
             assert float(r["t_half_s"]) == pytest.approx(math.log(2) / -sigma, rel=1e-12)
-            assert r["t_double_s"] == "inf"
+            assert r["t_double_s"] == ""  # not applicable
         else:
             assert float(r["t_double_s"]) == pytest.approx(math.log(2) / sigma, rel=1e-12)
-            assert r["t_half_s"] == "inf"
+            assert r["t_half_s"] == ""
     # the table names what was found
     assert f"roots: {kind}:" in table.replace("\n    ", " ")
 
 
 def test_neutral_spiral_is_neutral_not_a_sign_of_rounding():
     data, rows, table = run_all_formats("modes", path("neutral_spiral"))
-    spiral = next(m for m in data["modes"] if m["key"] == "spiral")
-    assert abs(spiral["sigma"]) < 1e-12
-    assert spiral["zeta"] is None  # -sigma/|sigma| would be +-1 by rounding
-    assert spiral["time_to_half"] == spiral["time_to_double"] == "inf"
+    spiral = data["modes"]["spiral"]
+    assert abs(spiral["sigma_1_s"]) < 1e-12
+    assert "zeta" not in spiral  # -sigma/|sigma| would be +-1 by rounding: not applicable
+    assert spiral["t_half_s"] is None and spiral["t_double_s"] is None  # infinite: null
     row = next(r for r in rows if r["mode"] == "spiral")
     assert row["zeta"] == ""
-    comparison = next(c for c in data["approximations"]["comparison"] if c["key"] == "spiral")
-    assert comparison["error_uncoupled"] is None and comparison["error_primed"] is None
+    comparison = next(
+        c
+        for c in data["approximations"]["comparison"]
+        if (c["method"], c["mode"], c["quantity"]) == ("spiral", "spiral", "sigma")
+    )
+    assert comparison["full_is_zero"] is True
+    assert "error_uncoupled_percent" not in comparison and "error_primed_percent" not in comparison
     assert "neutral: a real part zero to rounding" in table.replace("\n    ", " ")
-    assert "neutral: spiral" in data["verdict"]["text"]
+    assert data["stability"]["neutral"] == ["spiral"]
+    assert "neutral: spiral" in table
 
 
 def test_neutral_spiral_criterion_text_does_not_blame_t_beta():
     """The spiral criterion of fm modes for a spiral root zero to rounding."""
     data, _rows, _t = run_all_formats("modes", path("neutral_spiral"))
-    text = data["spiral_criterion"]["text"]
+    text = " ".join(fm("modes", path("neutral_spiral"), "--detail").out.split())
     assert "judging the spiral by it would mislabel it" not in text
     assert "(neutral)" in text and "zero to rounding" in text
-    assert data["spiral_criterion"]["agrees"] is None
+    assert data["spiral_criterion"]["stability"] == "neutral"
+    assert "agrees" not in data["spiral_criterion"]  # not applicable to a neutral spiral
 
 
 def test_directional_divergence_spiral_criterion_reason():
@@ -389,27 +399,30 @@ def test_directional_divergence_spiral_criterion_reason():
     not because of T_beta (theta_e = 0 here, T_beta = Q_rbeta)."""
     data, _rows, _t = run_all_formats("modes", path("directional_divergence"))
     assert data["polynomial"]["closed_form"][4] > 0
-    text = data["spiral_criterion"]["text"]
+    assert data["spiral_criterion"]["reason"] == "other_unstable_root"
+    assert data["spiral_criterion"]["other_unstable"] == ["dutch_roll_slow"]
+    text = " ".join(fm("modes", path("directional_divergence"), "--detail").out.split())
     assert "not Q_rβ, sets the sign of A4" not in text
     assert "dutch roll, slow root" in text.split("yet the spiral root")[1]
 
 
 def test_three_unstable_roots_all_reported():
     data, _rows, table = run_all_formats("modes", path("unstable_spiral_dutch_roll"))
-    unstable = [m for m in data["modes"] if m["stability"] == "UNSTABLE"]
-    assert {m["key"] for m in unstable} == {"spiral", "dutch_roll"}  # 1 real + 1 pair = 3 roots
-    assert sum(len(m["roots"]) for m in unstable) == 3
-    for m in unstable:
-        assert m["time_to_double"] == pytest.approx(math.log(2) / m["sigma"], rel=1e-12)
-    assert data["verdict"]["unstable"] == ["spiral", "dutch roll"]
+    unstable = {k: m for k, m in data["modes"].items() if m["stability"] == "unstable"}
+    assert set(unstable) == {"spiral", "dutch_roll"}  # 1 real + 1 pair = 3 roots
+    assert sum(2 if m["form"] == "pair" else 1 for m in unstable.values()) == 3
+    for m in unstable.values():
+        assert m["t_double_s"] == pytest.approx(math.log(2) / m["sigma_1_s"], rel=1e-12)
+    assert data["stability"]["unstable"] == ["spiral", "dutch_roll"]
+    assert "verdict: UNSTABLE: spiral: time to double" in table
     assert "unstable roots: 0.032369, 0.07529 ± 2.2391i" in table.replace("\n    ", " ")
 
 
 def test_neutral_dutch_roll_has_infinite_cycles():
     data, rows, table = run_all_formats("modes", path("neutral_dutch_roll"))
-    dr = next(m for m in data["modes"] if m["key"] == "dutch_roll")
-    assert dr["stability"] == "neutral" and dr["oscillatory"]
-    assert dr["cycles"] == "inf" and dr["period"] == pytest.approx(2 * math.pi / 2.2381, rel=5e-5)
+    dr = data["modes"]["dutch_roll"]
+    assert dr["stability"] == "neutral" and dr["form"] == "pair"
+    assert dr["cycles"] is None and dr["period_s"] == pytest.approx(2 * math.pi / 2.2381, rel=5e-5)
     assert next(r for r in rows if r["mode"] == "dutch_roll")["cycles"] == "inf"
     assert "cycles of a neutral oscillation" in table.replace("\n    ", " ")
 
@@ -551,7 +564,7 @@ def test_response_spiral_between_the_thresholds_uses_the_matrix_exponential(tmp_
     assert "DISAGREE" not in table
     assert all(row["final"] is None for row in data["tables"]["summary"]["rows"])
     modes = json.loads(fm("modes", str(f), "-f", "json").out)
-    assert next(m for m in modes["modes"] if m["key"] == "spiral")["stability"] == "neutral"
+    assert modes["modes"]["spiral"]["stability"] == "neutral"
 
 
 # ------------------------------------------------------------------------------------------------
@@ -660,7 +673,7 @@ def test_speed_near_zero_with_a_stated_alpha(name, speed):
     V = 1e-6 if speed == "1e-6" else 0.01 * 1852 / 3600
     d = listed(name)
     data, _rows, _table = run_all_formats("modes", path(name), "--speed", speed)
-    assert data["condition"]["V"] == pytest.approx(V, rel=1e-12)
+    assert data["condition"]["V_m_s"] == pytest.approx(V, rel=1e-12)
     assert_same_roots(_roots_of(data), np.linalg.eigvals(state_matrix(d, V)), 1e-6)
     for cmd in (["derivatives"], ["tf"], ["response", "-i", "aileron"], ["turn", "--omega", "1"]):
         run_all_formats(cmd[0], path(name), *cmd[1:], "--speed", speed)

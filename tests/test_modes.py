@@ -21,10 +21,12 @@ import warnings
 
 import numpy as np
 import pytest
+from flightmech_cli.modes_render import describe_pattern, spiral_text
 
 from flightmech import modal as M
 from flightmech.errors import AnalysisError, InputError
-from flightmech.handling import lateral_levels
+from flightmech.facts import unit_key
+from flightmech.handling import WORSE_THAN_LEVEL_3, lateral_levels
 from flightmech.lateral import lateral_derivatives, primed_derivatives
 from flightmech.loader import load_aircraft
 from flightmech.modal import (
@@ -34,6 +36,7 @@ from flightmech.modal import (
     handling_batch,
     name_roots,
 )
+from flightmech.registry import FIGURES, Stability
 
 from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
 
@@ -286,14 +289,20 @@ def test_R4_dutch_roll_approximation(path, omega_0, xi, u, v, period, period_tol
 def test_approximation_errors_against_full_roots():
     """The % error column is 100 (approximation - full)/|full| against the named full roots."""
     res = analysed(AIRBUS)
-    rows = {c.key: c for c in res.comparisons}
+    rows = {(c.method, *c.key): c for c in res.comparisons}
+    assert len(rows) == len(res.comparisons) == 16
     spiral = res.mode("spiral").sigma
-    assert rows["spiral"].full == spiral
-    assert rows["spiral"].error_uncoupled == pytest.approx(
-        100 * (res.uncoupled.spiral - spiral) / abs(spiral)
-    )
-    assert rows["omega_0"].full == res.mode("dutch_roll").omega_n
-    assert rows["roll_gain"].full is None and rows["roll_gain"].error_uncoupled is None
+    row = rows[("spiral", "spiral", "sigma")]
+    assert row.full == spiral and row.unit == "1/s"
+    assert row.error_uncoupled == pytest.approx(100 * (res.uncoupled.spiral - spiral) / abs(spiral))
+    assert rows[("dutch_roll", "dutch_roll", "omega_n")].full == res.mode("dutch_roll").omega_n
+    assert rows[("dutch_roll", "dutch_roll", "omega_n")].uncoupled == res.uncoupled.omega_0
+    gain = rows[("pure_roll", "roll", "gain")]
+    assert gain.full is None and gain.error_uncoupled is None
+    assert gain.uncoupled == res.uncoupled.roll_gain
+    cubic = rows[("cubic", "dutch_roll", "omega_d")]
+    assert cubic.uncoupled == res.uncoupled.cubic_dutch_roll.imag
+    assert cubic.full == res.mode("dutch_roll").omega_d
     # the 3-state cubic keeps n_p: its roots solve (l_p - s)[s(n_r - s) - n_beta] + n_p(...) = 0
     a = res.uncoupled
     for s in (a.cubic_roll, a.cubic_dutch_roll):
@@ -321,8 +330,8 @@ def test_R5_airbus_from_the_printed_primed_list():
     close(p.roll.real, -1.4962, COMPUTED)
     close(p.dutch_roll.real, -0.2496, COMPUTED)
     close(p.dutch_roll.imag, 1.7859, COMPUTED)
-    close(res.mode("spiral").time_to_half, 151, 5e-3)
-    close(res.mode("roll").time_to_half, 0.46, 0.01)
+    close(res.mode("spiral").t_half, 151, 5e-3)
+    close(res.mode("roll").t_half, 0.46, 0.01)
     dr = res.mode("dutch_roll")
     close(dr.period, 3.52, 2e-3)
     close(math.exp(dr.sigma * 3 * dr.period), 0.072, 0.01)
@@ -370,7 +379,8 @@ def test_R6_mirage():
         (dr.period, 2.43),
     ):
         close(got, printed, ONE_PERCENT)
-    assert res.verdict.unstable == ()
+    assert res.keys_by_stability(Stability.UNSTABLE) == ()
+    assert (res.spiral, res.roll, res.dutch_roll) == (s, r, dr)
 
 
 def test_R7_mirage_n4_through_the_qe_terms():
@@ -393,14 +403,15 @@ def test_R7_mirage_n4_through_the_qe_terms():
         (t.A1, t.A2, t.A3, t.A4), (2.2962, 10.455, 12.073, -0.2191), strict=True
     ):
         close(got, printed, ONE_PERCENT)
-    assert s.stability == "UNSTABLE" and math.isinf(s.time_to_half)
-    close(s.time_to_double, math.log(2) / 0.01782, COMPUTED)
+    assert s.stability is Stability.UNSTABLE and s.t_half is None  # T½ of a growing mode: n/a
+    close(s.t_double, math.log(2) / 0.01782, COMPUTED)
     sc = res.spiral_criterion
     assert sc.Q_rbeta < 0 and sc.predicts_stable
-    assert sc.stable is False and sc.agrees is False
+    assert sc.stability is Stability.UNSTABLE and sc.agrees is False
     assert sc.A4 < 0 and sc.A4_gravity > 0 and sc.A4_pitch_rate < 0
-    assert "q_e tanθ_e part of A4 dominates" in sc.text
-    assert res.verdict.unstable == ("spiral",)
+    assert sc.reason == "pitch_rate" and sc.other_unstable == ()
+    assert "q_e tanθ_e part of A4 dominates" in spiral_text(sc)
+    assert res.keys_by_stability(Stability.UNSTABLE) == ("spiral",)
     # period 2.1 s (printed)
     close(dr.period, 2.1, 0.01)
 
@@ -459,9 +470,11 @@ def test_R8_n_minus_1_correction_8():
     close(dr.sigma, 0.18879, COMPUTED)
     close(dr.omega_d, 0.75354, COMPUTED)
     close(dr.period, 8.33, 2e-3)
-    assert dr.stability == "UNSTABLE" and res.verdict.unstable == ("dutch roll",)
-    assert dr.time_to_double == pytest.approx(math.log(2) / dr.sigma)
+    assert dr.stability is Stability.UNSTABLE
+    assert res.keys_by_stability(Stability.UNSTABLE) == ("dutch_roll",)
+    assert dr.t_double == pytest.approx(math.log(2) / dr.sigma) and dr.t_half is None
     assert res.handling.level is None  # an unstable dutch roll is worse than Level 3
+    assert res.levels.overall == res.levels.dutch_roll == WORSE_THAN_LEVEL_3
 
 
 # ------------------------------------------------------------------------------------------------
@@ -489,8 +502,10 @@ def test_name_roots_standard_without_and_with_the_state_matrix():
         assert p.roll_spiral is None
         assert p.roots[0] == p.spiral and p.roots[1] == p.roll and p.roots[2] == p.dutch_roll
         assert p.roots[3] == p.dutch_roll.conjugate()
-    assert "no state matrix" in bare.description
-    assert "no state matrix" not in shaped.description
+    assert not bare.shapes_used and bare.share is None
+    assert shaped.shapes_used and len(shaped.share) == 4
+    assert "no state matrix" in describe_pattern(bare)
+    assert "no state matrix" not in describe_pattern(shaped)
 
 
 def test_name_roots_rejects_bad_input():
@@ -511,10 +526,12 @@ def test_coupled_roll_spiral_pair():
     assert p.roll_spiral.imag > 0 and p.dutch_roll.imag > 0
     assert abs(p.dutch_roll) > abs(p.roll_spiral)
     assert p.roots[0] == p.roll_spiral and p.roots[2] == p.dutch_roll
-    assert "roll-spiral" in p.description and "sideslip" in p.description
+    assert p.share[2] > p.share[0]  # the dutch roll has more sideslip
+    assert "roll-spiral" in describe_pattern(p) and "sideslip" in describe_pattern(p)
     assert [m.key for m in res.modes] == ["roll_spiral", "dutch_roll"]
-    rows = {c.key: c for c in res.comparisons}
-    assert rows["spiral"].full is None and rows["roll"].full is None
+    rows = {(c.method, *c.key): c for c in res.comparisons}
+    assert rows[("spiral", "spiral", "sigma")].full is None
+    assert rows[("pure_roll", "roll", "sigma")].full is None
     # Category B: 3.3.1.4 applies; Category A: not permitted (worse than Level 3)
     hb = analyse_modes(
         primed_derivatives(**ROLL_SPIRAL), aircraft_class="IV", category="B"
@@ -529,7 +546,8 @@ def test_coupled_roll_spiral_pair():
     assert ha.level is None
     # Without the state matrix: by frequency, and it says so.
     bare = name_roots(p.roots)
-    assert bare.kind == "roll_spiral_pair" and "assumed" in bare.description
+    assert bare.kind == "roll_spiral_pair" and bare.by_frequency
+    assert "assumed" in describe_pattern(bare)
     assert bare.dutch_roll == p.dutch_roll
 
 
@@ -543,8 +561,9 @@ def test_overdamped_dutch_roll():
     assert p.roll == pytest.approx(-5.9897, rel=1e-3)
     slow, fast = p.roots[2], p.roots[3]
     assert slow.imag == fast.imag == 0 and abs(slow) < abs(fast)
-    assert "overdamped" in p.description
+    assert "overdamped" in describe_pattern(p)
     keys = [m.key for m in res.modes]
+    assert [m.form for m in res.modes][2:] == [M.ModeForm.OVERDAMPED] * 2
     assert keys == ["spiral", "roll", "dutch_roll_slow", "dutch_roll_fast"]
     # graded with omega_n = sqrt(s1 s2), zeta = -(s1 + s2)/(2 omega_n) >= 1
     h = analyse_modes(primed_derivatives(**OVERDAMPED), aircraft_class="IV", category="B").handling
@@ -555,7 +574,7 @@ def test_overdamped_dutch_roll():
     # without the state matrix four real roots cannot be named honestly
     bare = name_roots(p.roots)
     assert bare.kind == "four_real" and bare.spiral is None and bare.roll is None
-    assert "cannot be told" in bare.description
+    assert not bare.shapes_used and "cannot be told" in describe_pattern(bare)
 
 
 def test_roll_spiral_pair_with_overdamped_dutch_roll():
@@ -571,9 +590,16 @@ def test_mixed_modes_are_not_named():
     p, res = pattern_of(MIXED)
     assert p.kind == "mixed"
     assert (p.spiral, p.roll, p.dutch_roll, p.roll_spiral) == (None, None, None, None)
-    assert "strongly coupled" in p.description
-    assert all(m.key.startswith("root_") for m in res.modes)
-    assert res.handling is None and "not graded" in res.handling_note
+    assert (
+        p.base_kind == "mixed"
+        and p.share[0] < p.share[2] < p.share[1]
+        or (p.share[1] < p.share[2] < p.share[0])
+    )
+    assert "strongly coupled" in describe_pattern(p)
+    assert [m.key for m in res.modes] == ["root_1", "root_2", "root_3"]
+    graded = analyse_modes(primed_derivatives(**MIXED), aircraft_class="IV", category="A")
+    assert graded.handling is None and graded.levels == M.Levels()
+    assert graded.aircraft_class == "IV"  # asked for, but nothing could be graded
 
 
 def test_repeated_roots():
@@ -581,7 +607,7 @@ def test_repeated_roots():
     assert merged.kind == "repeated"
     assert merged.roll_spiral == -1.0 and merged.spiral is None and merged.roll is None
     assert merged.dutch_roll == -0.2 + 1j
-    assert "merged" in merged.description
+    assert merged.merged_roll_spiral and "merged" in describe_pattern(merged)
     # a pair that close to the real axis is a double root broken by rounding
     split = name_roots([-0.01, -2.0, -0.5 + 1e-9j, -0.5 - 1e-9j])
     assert split.kind == "repeated"
@@ -603,7 +629,7 @@ def test_repeated_roots():
     assert p.kind == "repeated"
     assert p.dutch_roll is not None and p.dutch_roll.imag == 0
     assert p.dutch_roll.real == pytest.approx(-0.5, abs=1e-6)
-    assert "critically damped" in p.description
+    assert p.critical_dutch_roll and "critically damped" in describe_pattern(p)
 
 
 def test_neutral_spiral_gives_finite_documented_output():
@@ -614,16 +640,19 @@ def test_neutral_spiral_gives_finite_documented_output():
         warnings.simplefilter("error")
         res = analyse_modes(d, aircraft_class="IV", category="A")
     s = res.mode("spiral")
-    assert s.stability == "neutral"
-    assert math.isinf(s.time_to_half) and math.isinf(s.time_to_double)
-    assert math.isinf(s.time_constant) and math.isnan(s.zeta) and math.isnan(s.period)
-    assert res.verdict.neutral == ("spiral",)
+    assert s.stability is Stability.NEUTRAL
+    assert math.isinf(s.t_half) and math.isinf(s.t_double) and math.isinf(s.time_constant)
+    assert s.zeta is None and s.period is None and s.cycles is None  # not applicable
+    assert res.keys_by_stability(Stability.NEUTRAL) == ("spiral",)
     spiral_req = next(r for r in res.handling.requirements if r.symbol == "T2_s")
-    assert spiral_req.level == 1
-    from flightmech_cli.commands.modes import _time_rows
+    assert spiral_req.level == 1 and res.levels.spiral == 1
+    record = res.to_dict()["modes"]["spiral"]
+    assert record["t_half_s"] is None and record["t_double_s"] is None  # infinite: null
+    assert "zeta" not in record and "period_s" not in record  # not applicable: left out
+    from flightmech_cli.modes_render import times_table
 
-    row = next(r for r in _time_rows(res) if r[0] == "spiral")
-    assert row[1:4] == ["neutral", "neutral", "neutral"]
+    row = next(r for r in times_table(res).rows if r[0] == "spiral")
+    assert row[1:5] == [math.inf, math.inf, None, None]  # shown as ∞ ∞ — —
 
 
 def test_metrics_of_a_neutral_oscillation_and_growing_modes():
@@ -656,7 +685,7 @@ def test_dutch_roll_phi_beta_from_the_eigenvector():
 def test_handling_uses_the_handling_module():
     res = analysed(AIRBUS)
     dr, roll = res.mode("dutch_roll"), res.mode("roll")
-    assert res.mode("spiral").stability == "stable"
+    assert res.mode("spiral").stability is Stability.STABLE
     expect = lateral_levels(
         "III",
         "B",
@@ -666,15 +695,21 @@ def test_handling_uses_the_handling_module():
     )
     assert res.handling == expect
     assert res.handling.level == 1
+    assert res.levels == M.Levels(dutch_roll=1, roll=1, spiral=1, roll_spiral=None, overall=1)
+    assert (res.aircraft_class, res.category) == ("III", "B")  # from the file
 
 
 def test_handling_needs_both_class_and_category():
     d = at(MIRAGE)[0]
     assert analyse_modes(d).handling is None
-    with pytest.raises(InputError, match="category"):
+    with pytest.raises(InputError, match="category") as exc:
         analyse_modes(d, aircraft_class="IV")
-    with pytest.raises(InputError):
+    assert (exc.value.problems[0].path, exc.value.problems[0].kind) == ("category", "parameter")
+    with pytest.raises(InputError) as exc:
         analyse_modes(d, aircraft_class="V", category="A")
+    assert exc.value.problems[0].path == "aircraft_class"
+    assert exc.value.problems[0].kind == "parameter"
+    assert "--" not in str(exc.value)  # the core names parameters, never options
 
 
 # ------------------------------------------------------------------------------------------------
@@ -700,7 +735,9 @@ def test_batch_sweep_equals_single_points():
             assert got["present"][i]
             assert got["sigma"][i] == mode.sigma
             assert got["omega_n"][i] == mode.omega_n
-            assert got["time_to_double"][i] == mode.time_to_double
+            assert got["time_to_double"][i] == (
+                math.inf if mode.t_double is None else mode.t_double
+            )
         assert batch.uncoupled.spiral[i] == one.uncoupled.spiral
         assert batch.polynomial.A4[i] == one.polynomial.A4
         levels = {r.reference: r.level or 4 for r in one.handling.requirements}
@@ -709,7 +746,7 @@ def test_batch_sweep_equals_single_points():
         assert hb.roll[i] == levels["MIL-F-8785C 3.3.1.2, Table VII"]
         assert hb.spiral[i] == levels["MIL-F-8785C 3.3.1.3, Table VIII"]
         assert hb.roll_spiral[i] == 0
-        assert hb.overall[i] == (one.handling.level or 4)
+        assert hb.overall[i] == (one.handling.level or 4) == one.levels.overall
     # absent modes are NaN, not garbage
     assert np.all(np.isnan(batch.mode("roll_spiral")["sigma"]))
 
@@ -758,7 +795,7 @@ def test_against_python_control(d):
     theirs = sorted(poles, key=lambda z: (round(z.real, 9), z.imag))
     np.testing.assert_allclose(ours, theirs, rtol=1e-9, atol=1e-12)
     for m in res.modes:
-        k = int(np.argmin(np.abs(poles - m.eigenvalue)))
+        k = int(np.argmin(np.abs(poles - m.root)))
         assert m.omega_n == pytest.approx(wn[k], rel=1e-9)
         if m.omega_n > 0:
             assert m.zeta == pytest.approx(zeta[k], rel=1e-9, abs=1e-12)
@@ -773,14 +810,37 @@ def test_cli_mirage_n4_table():
     r = run_fm("modes", MIRAGE, "--load-factor", "4")
     assert r.code == 0, r.err
     out = r.out
-    assert "s^4 + 2.2962 s^3 + 10.463 s^2 + 12.082 s - 0.21866" in out
     assert "UNSTABLE" in out and "0.017822" in out and "38.892" in out
-    assert "q_e tanθ_e part of A4 dominates" in out
-    assert "verdict: UNSTABLE: spiral" in out
-    assert "3.3.1.3, Table VIII" in out
-    for word in ("B_α", "Q_pr", "B_θ", "A_β", "Q_pβ", "Q_rβ", "T_β"):
-        assert word in out
-    assert "Class IV, Category A" in out
+    assert "verdict: UNSTABLE: spiral: time to double 38.9 s" in out
+    assert "mislabels this spiral (--detail says why)" in out
+    assert "3.3.1.3 Table VIII" in out
+    assert "Class IV, Category A: Level 2" in out
+    # the short form: no polynomial, no approximations
+    assert "s^4 + 2.2962" not in out and "Approximations" not in out
+    detail = run_fm("modes", MIRAGE, "--load-factor", "4", "--detail").out
+    assert "s^4 + 2.2962 s^3 + 10.463 s^2 + 12.082 s - 0.21866" in detail
+    assert "q_e tanθ_e part of A4 dominates" in " ".join(detail.split())
+    for word in ("B_α", "Q_pr", "B_θ", "A_β", "Q_pβ", "Q_rβ", "T_β", "Approximations"):
+        assert word in detail
+    assert detail.startswith(out.split("\n")[0])
+
+
+def test_cli_default_output_is_short_and_fits_80_columns():
+    """The short form: about 40 lines, the tables within 80 columns (the render at width 80)."""
+    from flightmech_cli.commands.modes import build_report
+    from flightmech_cli.output import render_table
+
+    from flightmech.loader import load_aircraft as load_ac
+
+    for path in (AIRBUS, MIRAGE, MACH2):
+        ac = load_ac(str(path)).aircraft
+        report = build_report(M.modes(ac), ac, path.name, detail=False)
+        text = render_table(report, width=80)
+        lines = text.splitlines()
+        assert len(lines) <= 48, text
+        assert max(len(line) for line in lines) <= 80, text
+        for word in ("ζ", "ω_n", "T½", "T2", "period", "cycles", "|φ/β|", "Level", "verdict"):
+            assert word in text
 
 
 def test_cli_csv_one_row_per_mode():
@@ -788,10 +848,13 @@ def test_cli_csv_one_row_per_mode():
     assert r.code == 0, r.err
     rows = list(csv.DictReader(io.StringIO(r.out)))
     assert [row["mode"] for row in rows] == ["spiral", "roll", "dutch_roll"]
+    header = list(rows[0])
+    assert header[8:] == [unit_key(f.key, f.unit) for f in FIGURES]  # the registry's figures
     for col in ("sigma_1_s", "omega_n_rad_s", "t_half_s", "t_double_s", "period_s", "zeta"):
         assert col in rows[0]
     assert float(rows[0]["t_half_s"]) == pytest.approx(150.99, rel=1e-4)
-    assert rows[0]["period_s"] == ""  # not oscillatory
+    assert rows[0]["period_s"] == "" and rows[0]["t_double_s"] == ""  # not applicable
+    assert rows[0]["stability"] == "stable" and rows[0]["form"] == "real"
     assert float(rows[2]["period_s"]) == pytest.approx(3.5227, rel=1e-4)
 
 
@@ -802,11 +865,21 @@ def test_cli_json_everything():
     assert data["polynomial"]["closed_form"][4] == pytest.approx(0.029098, rel=COMPUTED)
     assert len(data["state_matrix"]["A"]) == 4
     assert data["pattern"]["kind"] == "standard"
-    assert data["verdict"]["unstable"] == ["dutch roll"]
-    assert data["modes"][2]["time_to_half"] == "inf"
-    assert data["handling"]["level"] is None
+    assert data["stability"]["unstable"] == ["dutch_roll"]
+    assert list(data["modes"]) == ["spiral", "roll", "dutch_roll"]
+    dr = data["modes"]["dutch_roll"]
+    assert "t_half_s" not in dr and dr["t_double_s"] == pytest.approx(math.log(2) / 0.18879, 1e-4)
+    assert dr["stability"] == "unstable" and dr["form"] == "pair"
+    assert data["handling"]["levels"]["overall"] == WORSE_THAN_LEVEL_3
+    assert data["handling"]["levels"]["dutch_roll"] == WORSE_THAN_LEVEL_3
     assert "intermediates" in data["polynomial"]
-    assert data["approximations"]["uncoupled"]["spiral"] < 0
+    assert data["approximations"]["uncoupled"]["spiral_1_s"] < 0
+    # the JSON core is the API's to_dict()
+    ac = load_aircraft(str(MACH2)).aircraft
+    api = M.modes(ac, dataclasses.replace(ac.condition, load_factor=-1.0))
+    core = json.loads(json.dumps(api.to_dict()))
+    assert {k: data[k] for k in core} == core
+    assert '"inf"' not in r.out and not data["tables"]  # no printed table in JSON
 
 
 def test_cli_class_and_category_options(tmp_path):

@@ -23,6 +23,7 @@ from flightmech.errors import InputError
 from flightmech.lateral import lateral_derivatives
 from flightmech.loader import load_aircraft
 from flightmech.modal import analyse_modes, analyse_modes_batch
+from flightmech.registry import Stability
 
 from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
 
@@ -62,17 +63,37 @@ def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
         if key not in keys:
             continue
         mode = single.mode(key)
-        assert _close(fig["eigenvalue"][flat], mode.eigenvalue), (key, flat)
+        assert _close(fig["eigenvalue"][flat], mode.root), (key, flat)
         for f in FIGURES:
-            assert _close(fig[f][flat], getattr(mode, f), rel=1e-8), (key, f, flat)
-        assert (
-            int(fig["stability"][flat])
-            == {"stable": -1, "neutral": 0, "UNSTABLE": 1}[mode.stability]
-        )
-    if single.handling is not None:
-        worse = 4
-        overall = single.handling.level if single.handling.level is not None else worse
-        assert int(result.levels("overall")[flat]) == overall
+            _same_figure(fig[f][flat], mode, f)
+        assert int(fig["stability"][flat]) == int(mode.stability)
+    if single.aircraft_class is not None:
+        assert int(result.levels("overall")[flat]) == (single.levels.overall or 0)
+
+
+SCALAR = {"time_to_half": "t_half", "time_to_double": "t_double"}
+"""Batch figure name -> Mode field, where they differ."""
+
+
+def _same_figure(got, mode, f: str) -> None:
+    """A batch figure (NaN not applicable) against the Mode's (None not applicable): the same
+    value, or where the Mode has None, the batch's value for that reason."""
+    want = getattr(mode, SCALAR.get(f, f))
+    if want is not None:
+        assert _close(got, want, rel=1e-8), (mode.key, f)
+        return
+    if f == "time_constant":  # only for a real root; the batch has -1/sigma of a pair too
+        assert mode.oscillatory and _close(got, -1 / mode.sigma), (mode.key, f)
+    elif f == "omega_d":
+        assert not mode.oscillatory and got == 0, (mode.key, f)
+    elif f in ("period", "cycles"):
+        assert not mode.oscillatory and np.isnan(got), (mode.key, f)
+    elif f == "time_to_half":
+        assert mode.stability is Stability.UNSTABLE and np.isinf(got), (mode.key, f)
+    elif f == "time_to_double":
+        assert mode.stability is Stability.STABLE and np.isinf(got), (mode.key, f)
+    else:  # zeta of a neutral real root, phi_beta without eigenvectors
+        assert np.isnan(got), (mode.key, f)
 
 
 @pytest.mark.parametrize("path", [AIRBUS, MIRAGE, MACH2], ids=lambda p: p.name)
@@ -319,12 +340,17 @@ def test_csv_equals_fm_modes_at_a_point():
     md = run_fm("modes", "mirage.yaml", "-n", "2", "--format", "csv")
     single = list(csv.DictReader(io.StringIO(md.out)))
     assert [row["mode"] for row in rows] == [row["mode"] for row in single]
+    # fm modes column -> fm sweep column (the sweep keeps its own names for now)
+    same = {"root_re_1_s": "eigenvalue_re_1_s", "root_im_1_s": "eigenvalue_im_1_s"}
+    same |= {"zeta": "zeta", "t_half_s": "t_half_s", "phi_beta": "phi_beta"}
     for a, b in zip(rows, single, strict=True):
-        for col in ("eigenvalue_re_1_s", "eigenvalue_im_1_s", "zeta", "t_half_s", "phi_beta"):
-            if b[col] in ("", "inf"):
-                assert a[col] == b[col]
+        for col, sweep_col in same.items():
+            if b[col] == "" and col == "t_half_s":  # not applicable: a growing mode
+                assert b["stability"] == "unstable" and a[sweep_col] == "inf"
+            elif b[col] in ("", "inf"):
+                assert a[sweep_col] == b[col]
             else:
-                assert float(a[col]) == pytest.approx(float(b[col]), rel=1e-9), col
+                assert float(a[sweep_col]) == pytest.approx(float(b[col]), rel=1e-9), col
 
 
 def test_grid_csv_with_set_and_units():

@@ -46,6 +46,7 @@ from ..common import (
     load,
     parse_option,
 )
+from ..modes_render import describe_pattern
 from ..output import Column, Report, Table, emit
 from .tf import condition_line
 
@@ -415,7 +416,7 @@ def build_report(
                 "tolerance": resp.tolerance,
             },
             "coefficients": coef_data,
-            "root_pattern": {"kind": ts.pattern.kind, "description": ts.pattern.description},
+            "root_pattern": {"kind": ts.pattern.kind, "description": describe_pattern(ts.pattern)},
         },
         csv_table="series",
         warnings=warnings,

@@ -35,6 +35,7 @@ from ..common import (
     conventions_lines,
     load,
 )
+from ..modes_render import describe_pattern
 from ..output import Column, Report, Table, emit
 
 SYMBOL = {"phi": "φ", "beta": "β", "p": "p", "r": "r", "delta_a": "δa", "delta_r": "δr"}
@@ -200,7 +201,7 @@ def build_report(ts: TransferSet, file: str, ac, fmt: str) -> Report:
             ("condition", condition_line(ts)),
             ("D(s)", polynomial_text(den)),
             ("factored", ts.factored_denominator),
-            ("roots", f"{pattern.kind}: {pattern.description}"),
+            ("roots", f"{pattern.kind}: {describe_pattern(pattern)}"),
             ("units", "SI, angles in rad: N_k multiplies s^(3-k); gains rad/rad = deg/deg"),
         ],
         tables=[
@@ -264,7 +265,7 @@ def build_report(ts: TransferSet, file: str, ac, fmt: str) -> Report:
                 "factored": ts.factored_denominator,
                 "pattern": {
                     "kind": pattern.kind,
-                    "description": pattern.description,
+                    "description": describe_pattern(pattern),
                     "spiral": pattern.spiral,
                     "roll": pattern.roll,
                     "dutch_roll": pattern.dutch_roll,

@@ -1,0 +1,524 @@
+"""The words of ``fm modes``: tables, titles, legends and sentences built from a ModeAnalysis.
+
+The core (:mod:`flightmech.modal`) returns facts: mode keys, stabilities, pattern codes and flags,
+comparison keys, the spiral criterion's reason code. Every sentence a reader sees is made here, so
+that another renderer (an HTML report) reuses the same words.
+"""
+
+from __future__ import annotations
+
+import math
+
+from flightmech import registry
+from flightmech.modal import (
+    POLY_RTOL,
+    ApproxComparison,
+    Mode,
+    ModeAnalysis,
+    ModeForm,
+    RootPattern,
+    SpiralCriterion,
+)
+from flightmech.registry import Stability
+
+from .output import Column, Table, format_root, mode_label
+
+STABILITY_WORDS = {
+    Stability.STABLE: "stable",
+    Stability.NEUTRAL: "neutral",
+    Stability.UNSTABLE: "UNSTABLE",
+}
+"""How a stability reads in the tables and sentences."""
+
+_FORM_SUFFIX = {
+    ModeForm.OVERDAMPED: " (overdamped)",
+}
+
+
+def mode_name(m: Mode) -> str:
+    """The display name of a mode: the registry name, qualified by its form where it is not the
+    usual one ("dutch roll (critically damped)", "coupled roll-spiral (double real root)")."""
+    base = mode_label(m.key)
+    if m.form is ModeForm.DOUBLE_ROOT:
+        return base + (" (critically damped)" if m.key == "dutch_roll" else " (double real root)")
+    if m.key.startswith(registry.UNNAMED + "_"):
+        return base + (" (complex pair)" if m.oscillatory else " (real root)")
+    return base + _FORM_SUFFIX.get(m.form, "")
+
+
+def _g(x: float) -> str:
+    return f"{x + 0.0:.5g}"  # + 0.0: no "-0"
+
+
+# ------------------------------------------------------------------------------------------------
+# The root pattern in words
+# ------------------------------------------------------------------------------------------------
+
+
+def _pattern_found(p: RootPattern) -> str:
+    """What was found, by base pattern."""
+    r, sh, f = p.roots, p.share, format_root
+    base = p.base_kind
+    if base == "standard" and p.merged_roll_spiral:
+        return (
+            f"a double real root and 1 complex pair: roll-spiral {f(r[0])} (double), "
+            f"dutch roll {f(r[2])}"
+        )
+    if base == "standard":
+        text = (
+            f"2 real roots and 1 complex pair, the notes' pattern: spiral {f(r[0])}, "
+            f"roll {f(r[1])}, dutch roll {f(r[2])}"
+        )
+        if not p.shapes_used:
+            text += "; named by the notes' pattern (no state matrix given to check mode shapes)"
+        return text
+    if base == "mixed":
+        return (
+            f"2 real roots ({f(r[0])}, {f(r[1])}) and 1 complex pair ({f(r[2])}) whose mode "
+            f"shapes do not separate: the sideslip share |beta|/(|phi|+|beta|) of the pair, "
+            f"{sh[2]:.3g}, lies between those of the real roots ({sh[0]:.3g}, {sh[1]:.3g}); "
+            "the modes are strongly coupled and none is named"
+        )
+    if base == "roll_spiral_pair":
+        text = (
+            f"two complex pairs: a coupled roll-spiral oscillation (lateral phugoid) {f(r[0])} "
+            f"and the dutch roll {f(r[2])}; there are no separate roll and spiral modes"
+        )
+        if p.shapes_used:
+            text += (
+                f"; the dutch roll is the pair with more sideslip in its eigenvector (sideslip "
+                f"share {sh[2]:.3g} against {sh[0]:.3g})"
+            )
+        if p.by_frequency:
+            text += (
+                "; assumed: the higher-frequency pair is taken as the dutch roll (no state "
+                "matrix given to decide by mode shape)"
+            )
+        return text
+    if base == "four_real" and p.shapes_used:
+        return (
+            f"four real roots: the dutch roll is overdamped ({f(r[2])} and {f(r[3])}, the two "
+            f"roots with the most sideslip: share {sh[2]:.3g}, {sh[3]:.3g}); spiral {f(r[0])}, "
+            f"roll {f(r[1])} (share {sh[0]:.3g}, {sh[1]:.3g})"
+        )
+    if base == "four_real":
+        return (
+            "four real roots ("
+            + ", ".join(f(z) for z in r)
+            + "): without the state matrix the overdamped dutch-roll roots cannot be told "
+            "from the roll and spiral roots, so none is named"
+        )
+    if base == "roll_spiral_pair_overdamped_dutch_roll":
+        return (
+            f"one complex pair with little sideslip, a coupled roll-spiral oscillation {f(r[0])} "
+            f"(sideslip share {sh[0]:.3g}), and two real roots with more, an overdamped dutch "
+            f"roll ({f(r[2])} and {f(r[3])}: {sh[2]:.3g}, {sh[3]:.3g})"
+        )
+    return (
+        "roots not closed under complex conjugation: not named (" + ", ".join(f(z) for z in r) + ")"
+    )
+
+
+def describe_pattern(p: RootPattern) -> str:
+    """Plain words: what was found, how it was named, which roots are unstable or neutral."""
+    parts = [_pattern_found(p)]
+    if p.merged_roll_spiral:
+        parts.append(
+            f"roll and spiral have merged into a double root {format_root(p.roots[0])} (a "
+            "critically damped roll-spiral pair)"
+        )
+    if p.critical_dutch_roll:
+        parts.append(f"the dutch roll is critically damped (double root {format_root(p.roots[2])})")
+    if p.other_repeat:
+        parts.append("two or more roots coincide (repeated root)")
+    by = p.stabilities()
+    unstable = [z for z, s in by if s is Stability.UNSTABLE]
+    neutral = [z for z, s in by if s is Stability.NEUTRAL]
+    if unstable:
+        word = "root" if len(unstable) == 1 else "roots"
+        parts.append(f"unstable {word}: " + ", ".join(format_root(z) for z in unstable))
+    if neutral:
+        parts.append("neutral (zero real part): " + ", ".join(format_root(z) for z in neutral))
+    if not unstable and not neutral:
+        parts.append("all roots stable")
+    return "; ".join(parts)
+
+
+# ------------------------------------------------------------------------------------------------
+# Sentences: spiral criterion, verdict, grading
+# ------------------------------------------------------------------------------------------------
+
+_REASONS = {
+    "pitch_rate": "the q_e tanθ_e part of A4 dominates",
+    "T_beta": "T_β = Q_rβ cosθ_e - Q_pβ sinθ_e, not Q_rβ, sets the sign of A4",
+}
+
+
+def spiral_text(sc: SpiralCriterion) -> str:
+    """The spiral criterion of the approximation beside the exact sign of A4, in words."""
+    q = sc.Q_rbeta
+    head = (
+        f"spiral criterion of the approximation (note 001 §6.2): Q_rβ = l_r n_β - l_β n_r = "
+        f"{_g(q)} {'<' if q < 0 else '>='} 0, which predicts a "
+        f"{'stable' if sc.predicts_stable else 'divergent'} spiral. "
+        f"Exactly, A4 = -(g/V) T_β + q_e tanθ_e (A_β + (Y_β/V) Q_pr) = {_g(sc.A4_gravity)} + "
+        f"({_g(sc.A4_pitch_rate)}) = {_g(sc.A4)}"
+    )
+    if sc.spiral is None:
+        return head + "; there is no separate spiral root to judge."
+    root = f"the spiral root is {sc.spiral.real:+.5g} ({STABILITY_WORDS[sc.stability]})"
+    if sc.stability is Stability.NEUTRAL:
+        return (
+            head + f"; {root}: A4 is zero to rounding, so neither Q_rβ nor the sign of A4 decides "
+            "the spiral (the sign of a rounding error means nothing)."
+        )
+    if sc.agrees:
+        return head + (
+            f"; {root}, as predicted. Q_rβ is only the approximation: A4 = a b ω_D², so with a "
+            "decaying roll root the spiral is stable exactly when A4 > 0 (at q_e = 0, T_β < 0)."
+        )
+    if sc.reason == "other_unstable_root":
+        names = ", ".join(mode_label(k) for k in sc.other_unstable)
+        why = (
+            f"another real root is unstable too ({names}), and A4 is the product of the four "
+            "roots, so its sign is not the spiral's"
+        )
+    else:
+        why = _REASONS[sc.reason]
+    return head + (
+        f"; yet {root}: {why}. Q_rβ is only the approximation (it drops q_e and takes φ' = p); "
+        "judging the spiral by it would mislabel it."
+    )
+
+
+def verdict_text(res: ModeAnalysis) -> str:
+    """Which modes are stable, neutral and unstable (with each unstable one's T2)."""
+    names = {s: [mode_name(m) for m in res.modes if m.stability is s] for s in Stability}
+    if not names[Stability.UNSTABLE] and not names[Stability.NEUTRAL]:
+        return "all modes stable: " + ", ".join(names[Stability.STABLE])
+    parts = []
+    unstable = [m for m in res.modes if m.stability is Stability.UNSTABLE]
+    if unstable:
+        parts.append(
+            "UNSTABLE: "
+            + "; ".join(f"{mode_name(m)}: time to double {m.t_double:.3g} s" for m in unstable)
+        )
+    if names[Stability.NEUTRAL]:
+        parts.append("neutral: " + ", ".join(names[Stability.NEUTRAL]))
+    if names[Stability.STABLE]:
+        parts.append("stable: " + ", ".join(names[Stability.STABLE]))
+    return " | ".join(parts)
+
+
+def grading_notes(res: ModeAnalysis) -> list[str]:
+    """Why the handling qualities were not graded, or what was not graded, or how."""
+    if res.aircraft_class is None:
+        return [
+            "handling qualities not graded: no MIL-F-8785C class and category (give them in the "
+            "aircraft file's handling section or with --class and --category)"
+        ]
+    if res.handling is None:
+        return [
+            "handling qualities not graded: the roots could not be named as modes ("
+            + res.pattern.kind
+            + ")"
+        ]
+    notes = []
+    if res.mode("dutch_roll_slow") is not None and res.levels.dutch_roll != 4:
+        notes.append(
+            "overdamped dutch roll graded with omega_nd = sqrt(s1 s2), "
+            "zeta_d = -(s1 + s2)/(2 omega_nd) and the larger |phi/beta| of the two roots"
+        )
+    missing = []
+    if res.levels.dutch_roll is None:
+        missing.append("dutch roll")
+    if res.levels.roll is None and res.levels.roll_spiral is None:
+        missing.append("roll and spiral")
+    if missing:
+        notes.append("not graded (modes not named): " + ", ".join(missing))
+    return notes
+
+
+# ------------------------------------------------------------------------------------------------
+# Tables
+# ------------------------------------------------------------------------------------------------
+
+
+def _fig(key: str, label: str | None = None) -> Column:
+    """A column of a registry figure: its symbol and unit."""
+    f = registry.figure_info(key)
+    return Column(key, label or f.symbol, f.unit)
+
+
+def modes_table(res: ModeAnalysis) -> Table:
+    """The roots: root, ζ, ω_n, stability."""
+    cols = [Column("mode"), Column("root", "root", "1/s"), _fig("zeta"), _fig("omega_n")]
+    cols.append(Column("status"))
+    rows = [
+        [mode_name(m), format_root(m.root), m.zeta, m.omega_n, STABILITY_WORDS[m.stability]]
+        for m in res.modes
+    ]
+    return Table("roots", "Modes", cols, rows)
+
+
+def times_table(res: ModeAnalysis) -> Table:
+    """T½ or T2, period, cycles, |φ/β|."""
+    cols = [
+        Column("mode"),
+        _fig("t_half"),
+        _fig("t_double"),
+        _fig("period", "period"),
+        _fig("cycles", "cycles"),
+        _fig("phi_beta"),
+    ]
+    rows = [[mode_name(m), m.t_half, m.t_double, m.period, m.cycles, m.phi_beta] for m in res.modes]
+    notes = [
+        "T½: time to half amplitude; T2: time to double (UNSTABLE); cycles: to half (or double) "
+        "amplitude; |φ/β| of the eigenvector (rad/rad)",
+        "—: not applicable (T2 of a decaying mode, T½ of a growing one, the period and cycles "
+        "of a real root)",
+    ]
+    if any(m.stability is Stability.NEUTRAL for m in res.modes):
+        notes.append(
+            "neutral: a real part zero to rounding (|σ| <= 1e-10 max|s|): T½ and T2 are "
+            "infinite (∞, the amplitude neither halves nor doubles) and so are the cycles of a "
+            "neutral oscillation; a neutral real root has no ζ"
+        )
+    return Table("times", "Times and mode shapes", cols, rows, notes=notes)
+
+
+def roots_detail_table(res: ModeAnalysis) -> Table:
+    """Every figure of every mode (``--detail``): σ, ω_d, τ beside the short tables."""
+    cols = [Column("mode"), _fig("sigma"), _fig("omega_d"), _fig("time_constant")]
+    rows = [[mode_name(m), m.sigma, m.omega_d, m.time_constant] for m in res.modes]
+    return Table(
+        "parts",
+        "Modes: real part σ, damped frequency ω_d, time constant τ = -1/σ",
+        cols,
+        rows,
+        notes=["τ of a real root (negative: growing; ∞: neutral)"],
+    )
+
+
+def polynomial_table(res: ModeAnalysis) -> Table:
+    """The closed form of note 001 §7 beside det(sI - A)."""
+    t = res.polynomial
+    cols = [
+        Column("symbol"),
+        Column("closed_form", "closed form"),
+        Column("numeric", "det(sI - A)"),
+        Column("rel_diff", "rel. diff."),
+        Column("unit"),
+        Column("description"),
+    ]
+    inter = [
+        ("q_e tanθ_e", t.qe_tan_theta, "1/s", "A[0,0]"),
+        ("B_α", t.B_alpha, "1/s^2", "l_β sinα_e - n_β cosα_e"),
+        ("Q_pr", t.Q_pr, "1/s^2", "l_p n_r - l_r n_p"),
+        ("B_θ", t.B_theta, "1/s^2", "l_β cosθ_e + n_β sinθ_e"),
+        ("A_β", t.A_beta, "1/s^3", "Q_pβ cosα_e + Q_rβ sinα_e"),
+        ("Q_pβ", t.Q_pbeta, "1/s^3", "l_p n_β - l_β n_p"),
+        ("Q_rβ", t.Q_rbeta, "1/s^3", "l_r n_β - l_β n_r"),
+        ("T_β", t.T_beta, "1/s^3", "Q_rβ cosθ_e - Q_pβ sinθ_e"),
+    ]
+    rows = [[s, v, None, None, u, desc] for s, v, u, desc in inter]
+    desc = {
+        1: "-(Y_β/V + n_r + l_p) - q_e tanθ_e",
+        2: "note 001 §7",
+        3: "note 001 §7",
+        4: "-(g/V) T_β + q_e tanθ_e (A_β + (Y_β/V) Q_pr)",
+    }
+    for k in range(1, 5):
+        unit = f"1/s^{k}" if k > 1 else "1/s"
+        closed = float(getattr(t, f"A{k}"))
+        num, err = res.numeric_coefficients[k], res.polynomial_error[k - 1]
+        rows.append([f"A{k}", closed, num, err, unit, desc[k]])
+    return Table(
+        "polynomial",
+        "Characteristic polynomial s^4 + A1 s^3 + A2 s^2 + A3 s + A4 (closed form: note 001 §7)",
+        cols,
+        rows,
+        notes=[
+            f"closed form and det(sI - A) agree within {max(res.polynomial_error):.2g} "
+            f"(tolerance {POLY_RTOL:g}, relative to the size of each coefficient)"
+        ],
+    )
+
+
+_APPROX_LABELS = {
+    ("roll", "gain"): ("roll gain", "-l_δa/l_p"),
+    ("spiral", "Q_pr"): ("Q_pr", "l_p n_r - l_r n_p"),
+    ("spiral", "Q_pbeta"): ("Q_pβ", "l_p n_β - l_β n_p"),
+    ("spiral", "Q_rbeta"): ("Q_rβ", "l_r n_β - l_β n_r"),
+    ("spiral", "W_factor"): ("W/V", "1 + (Y_β/V) Q_pr/Q_pβ"),
+    ("spiral", "W"): ("W", "V + Y_β Q_pr/Q_pβ"),
+}
+"""Labels and formulas of the intermediates of the approximations (not mode figures)."""
+
+_FORMULAS = {
+    ("pure_roll", "roll", "sigma"): "s = l_p",
+    ("spiral", "spiral", "sigma"): "a = -(g/W) Q_rβ/Q_pβ",
+    ("dutch_roll", "dutch_roll", "omega_n"): "ω_0 = sqrt(n_β)",
+    ("dutch_roll", "dutch_roll", "zeta"): "ξ = -n_r/(2 sqrt(n_β))",
+    ("dutch_roll", "dutch_roll", "sigma"): "u = n_r/2",
+    ("dutch_roll", "dutch_roll", "omega_d"): "v = sqrt(n_β - n_r²/4)",
+    ("dutch_roll", "dutch_roll", "period"): "2π/v",
+}
+"""The notes' formula of each mode figure an approximation gives (the cubic: its roots)."""
+
+
+def comparison_label(c: ApproxComparison) -> tuple[str, str]:
+    """(quantity, formula) of a comparison row: a mode figure is named by the mode and the
+    figure's registry symbol ("dutch roll ζ"), an intermediate by its own label."""
+    if c.key in _APPROX_LABELS:
+        return _APPROX_LABELS[c.key]
+    mode, quantity = c.key
+    label = f"{mode_label(mode)} {registry.figure_info(quantity).symbol}"
+    if c.method == "cubic":
+        return label + " (cubic)", "3-state cubic"
+    return label, _FORMULAS[(c.method, mode, quantity)]
+
+
+def approximations_table(res: ModeAnalysis, show_primed: bool) -> Table:
+    """The approximations of note 001 §6 beside the full roots, with their % error."""
+    cols = [
+        Column("quantity"),
+        Column("symbol", "formula"),
+        Column("uncoupled", "§6, Ixz=0"),
+        Column("error_uncoupled", "error", "%"),
+    ]
+    if show_primed:
+        cols += [Column("primed", "primed l, n"), Column("error_primed", "error", "%")]
+    cols += [Column("full", "full model"), Column("unit")]
+    rows, zero = [], []
+    for c in res.comparisons:
+        label, formula = comparison_label(c)
+        if c.full_is_zero:
+            zero.append(label)
+        row = [label, formula, c.uncoupled, c.error_uncoupled]
+        if show_primed:
+            row += [c.primed, c.error_primed]
+        rows.append(row + [c.full, c.unit])
+    notes = [
+        "note §6: L_x/I_x and N_x/I_z (I_xz ignored, as the notes' simplified study assumes); "
+        "'primed': the I_xz-coupled derivatives of the state matrix"
+        if show_primed
+        else "I_xz = 0: the note §6 and the primed derivatives are the same"
+    ]
+    if zero:
+        notes.append(
+            f"error — for {', '.join(zero)}: the full-model value is zero to rounding (a neutral "
+            "root), so a relative error means nothing"
+        )
+    notes.append(
+        "note 001 §6.1 pure roll (p = -(l_δa/l_p)(1 - e^(l_p t)) δa0), §6.2 spiral, §6.3 dutch "
+        "roll; the 3-state cubic (l_p - s)[s(n_r - s) - n_β] + n_p(l_β - s l_r) = 0 keeps n_p"
+    )
+    return Table(
+        "approximations",
+        "Approximations of note 001 §6 against the full 4th-order roots",
+        cols,
+        rows,
+        notes=notes,
+    )
+
+
+_REQUIREMENT_LABELS = {
+    "zeta_d": "dutch roll ζ",
+    "zeta_d*omega_nd": "dutch roll ζω_n",
+    "omega_nd": "dutch roll ω_n",
+    "zeta_d, omega_nd": "dutch roll",
+    "tau_R": "roll τ_R",
+    "T2_s": "spiral T2",
+    "zeta_RS*omega_RS": "roll-spiral ζω_n",
+}
+"""Short labels of the graded requirements (by their symbol in flightmech.handling)."""
+
+
+def _bounds_text(r) -> str:
+    if r.bounds and all(b is not None and math.isinf(b) for b in r.bounds):
+        return "not permitted"  # e.g. a coupled roll-spiral mode in Category A (3.3.1.4)
+    sign = "≤" if r.kind == "max" else ">"
+    parts = ["—" if b is None else ("∞" if math.isinf(b) else f"{b:.3g}") for b in r.bounds]
+    return f"{sign} " + " / ".join(parts)
+
+
+def _level_text(level: int | None) -> str:
+    return "worse than Level 3" if level in (None, 4) else f"Level {level}"
+
+
+def handling_table(res: ModeAnalysis) -> Table | None:
+    """The graded MIL-F-8785C requirements, None when nothing was graded."""
+    h = res.handling
+    if h is None:
+        return None
+    cols = [
+        Column("requirement"),
+        Column("value"),
+        Column("unit"),
+        Column("bounds", "Level 1 / 2 / 3"),
+        Column("level", "Level"),
+        Column("reference", "§"),
+    ]
+    rows = []
+    for r in h.requirements:
+        value = None if math.isnan(r.value) else r.value
+        level = ">3" if r.level is None else r.level
+        paragraph = r.reference.replace("MIL-F-8785C ", "").split(",")[0]
+        label = _REQUIREMENT_LABELS.get(r.symbol, r.name)
+        rows.append([label, value, r.unit, _bounds_text(r), level, paragraph])
+    notes = ["MIL-F-8785C 3.3.1.1 Table VI, 3.3.1.2 Table VII, 3.3.1.3 Table VIII, 3.3.1.4"]
+    notes += [
+        f"{_REQUIREMENT_LABELS.get(r.symbol, r.name)}: {r.note}" for r in h.requirements if r.note
+    ]
+    if any(r.value is not None and math.isinf(r.value) for r in h.requirements):
+        notes.append(
+            "∞: an infinite time (the mode never doubles: it decays or is neutral), which meets "
+            "every Level's minimum"
+        )
+    return Table(
+        "handling",
+        f"MIL-F-8785C Levels, Class {h.aircraft_class}, Category {h.category}: "
+        f"{_level_text(res.levels.overall)}",
+        cols,
+        rows,
+        notes=notes + list(h.notes),
+    )
+
+
+def csv_table(res: ModeAnalysis) -> Table:
+    """One row per mode, the figures under their registry keys with unit suffixes."""
+    d = res.derivatives
+    cols = [
+        Column("mode"),
+        Column("form"),
+        Column("stability"),
+        Column("pattern"),
+        Column("load_factor"),
+        Column("V", unit="m/s"),
+        Column("root_re", unit="1/s"),
+        Column("root_im", unit="1/s"),
+        *(Column(f.key, unit=f.unit) for f in registry.FIGURES),
+    ]
+    rows = []
+    for m in res.modes:
+        head = [m.key, m.form.value, m.stability.name.lower(), res.pattern.kind]
+        head += [float(d.load_factor), float(d.V), m.root.real, m.root.imag]
+        rows.append(head + [getattr(m, f.key) for f in registry.FIGURES])
+    return Table("csv", "Modes (one row per mode)", cols, rows)
+
+
+def condition_columns() -> list[Column]:
+    """Columns of the flight-condition table (``--detail``)."""
+    return [Column("symbol"), Column("value"), Column("unit"), Column("description")]
+
+
+def polynomial_text(coeffs) -> str:
+    """``s^4 + 2.3294 s^3 + ...`` from the coefficients (1, A1, A2, A3, A4)."""
+    a = [float(c) for c in coeffs]
+    text = "s^4"
+    for k, c in enumerate(a[1:], start=1):
+        power = 4 - k
+        term = f"{abs(c):.5g}" + (f" s^{power}" if power > 1 else " s" if power == 1 else "")
+        text += f" {'-' if c < 0 else '+'} {term}"
+    return text
