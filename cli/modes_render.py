@@ -41,8 +41,6 @@ def mode_name(m: Mode) -> str:
     base = mode_label(m.key)
     if m.form is ModeForm.DOUBLE_ROOT:
         return base + (" (critically damped)" if m.key == "dutch_roll" else " (double real root)")
-    if m.key.startswith(registry.UNNAMED + "_"):
-        return base + (" (complex pair)" if m.oscillatory else " (real root)")
     return base + _FORM_SUFFIX.get(m.form, "")
 
 

@@ -657,6 +657,60 @@ def _dutch_roll_requirements(cls: str, cat: str, dutch_roll) -> list[Requirement
     ]
 
 
+def _roll_requirement(cls: str, cat: str, roll_time_constant) -> Requirement:
+    """3.3.1.2, Table VII: the roll-mode time constant."""
+    tau = _scalar(roll_time_constant, "roll_time_constant")
+    return Requirement(
+        name="roll-mode time constant",
+        symbol="tau_R",
+        unit="s",
+        value=tau,
+        kind="max",
+        bounds=_ROLL_BOUNDS[(cls, cat)],
+        level=_level_or_none(roll_levels(tau, cls, cat)),
+        reference="MIL-F-8785C 3.3.1.2, Table VII",
+        note="unstable roll mode (tau_R <= 0)" if tau <= 0 else "",
+    )
+
+
+def _spiral_requirement(cls: str, cat: str, spiral_time_to_double) -> Requirement:
+    """3.3.1.3, Table VIII: the spiral's time to double."""
+    t2 = _scalar(spiral_time_to_double, "spiral_time_to_double")
+    return Requirement(
+        name="spiral time to double",
+        symbol="T2_s",
+        unit="s",
+        value=t2,
+        kind="min",
+        bounds=_SPIRAL_BOUNDS[cat],
+        level=_level_or_none(spiral_levels(t2, cls, cat)),
+        reference="MIL-F-8785C 3.3.1.3, Table VIII",
+        note="stable or neutral spiral" if t2 == math.inf else "",
+    )
+
+
+def _roll_spiral_requirement(cat: str, roll_spiral) -> Requirement:
+    """3.3.1.4: a coupled roll-spiral oscillation."""
+    zeta_rs, omega_rs = _floats(roll_spiral, 2, "roll_spiral", "(zeta, omega_n)")
+    note = ""
+    if cat == "A":
+        note = (
+            "not permitted in Category A: 3.3.1.4 forbids it for Flight Phases with more than "
+            "gentle maneuvering (such as CO and GA) and permits it for Categories B and C only"
+        )
+    return Requirement(
+        name="roll-spiral zeta*omega",
+        symbol="zeta_RS*omega_RS",
+        unit="rad/s",
+        value=zeta_rs * omega_rs,
+        kind="min",
+        bounds=_ROLL_SPIRAL[cat],
+        level=_level_or_none(roll_spiral_levels(zeta_rs, omega_rs, cat)),
+        reference="MIL-F-8785C 3.3.1.4",
+        note=note,
+    )
+
+
 def lateral_levels(
     aircraft_class: str,
     category: str,
@@ -722,61 +776,11 @@ def lateral_levels(
             )
 
     if roll_time_constant is not None:
-        tau = _scalar(roll_time_constant, "roll_time_constant")
-        level = roll_levels(tau, cls, cat)
-        requirements.append(
-            Requirement(
-                name="roll-mode time constant",
-                symbol="tau_R",
-                unit="s",
-                value=tau,
-                kind="max",
-                bounds=_ROLL_BOUNDS[(cls, cat)],
-                level=_level_or_none(level),
-                reference="MIL-F-8785C 3.3.1.2, Table VII",
-                note="unstable roll mode (tau_R <= 0)" if tau <= 0 else "",
-            )
-        )
-
+        requirements.append(_roll_requirement(cls, cat, roll_time_constant))
     if spiral_time_to_double is not None:
-        t2 = _scalar(spiral_time_to_double, "spiral_time_to_double")
-        level = spiral_levels(t2, cls, cat)
-        requirements.append(
-            Requirement(
-                name="spiral time to double",
-                symbol="T2_s",
-                unit="s",
-                value=t2,
-                kind="min",
-                bounds=_SPIRAL_BOUNDS[cat],
-                level=_level_or_none(level),
-                reference="MIL-F-8785C 3.3.1.3, Table VIII",
-                note="stable or neutral spiral" if t2 == math.inf else "",
-            )
-        )
-
+        requirements.append(_spiral_requirement(cls, cat, spiral_time_to_double))
     if roll_spiral is not None:
-        zeta_rs, omega_rs = _floats(roll_spiral, 2, "roll_spiral", "(zeta, omega_n)")
-        level = roll_spiral_levels(zeta_rs, omega_rs, cat)
-        note = ""
-        if cat == "A":
-            note = (
-                "not permitted in Category A: 3.3.1.4 forbids it for Flight Phases with more than "
-                "gentle maneuvering (such as CO and GA) and permits it for Categories B and C only"
-            )
-        requirements.append(
-            Requirement(
-                name="roll-spiral zeta*omega",
-                symbol="zeta_RS*omega_RS",
-                unit="rad/s",
-                value=zeta_rs * omega_rs,
-                kind="min",
-                bounds=_ROLL_SPIRAL[cat],
-                level=_level_or_none(level),
-                reference="MIL-F-8785C 3.3.1.4",
-                note=note,
-            )
-        )
+        requirements.append(_roll_spiral_requirement(cat, roll_spiral))
         notes.append(
             "coupled roll-spiral oscillation found: roll and spiral requirements replaced by "
             "3.3.1.4"

@@ -1,6 +1,12 @@
 """Lateral-directional modes: characteristic polynomial, named roots, mode figures, approximations.
 
-What :func:`analyse_modes` does for one flight condition:
+The public function is :func:`modes` (``flightmech.modes``)::
+
+    m = modes(aircraft, condition=None, *, aircraft_class=None, category=None)
+    m.spiral.t_double, m.dutch_roll.zeta, m.levels.overall, m.to_dict()
+
+It resolves the condition (``aircraft.condition`` when None), builds the derivatives and calls
+:func:`analyse_modes`, which does for one flight condition:
 
 * the characteristic polynomial det(sI - A) = s^4 + A1 s^3 + A2 s^2 + A3 s + A4 by the closed
   forms of note 001 §7 (:func:`closed_form_polynomial`, with the intermediate B_alpha, Q_pr,
@@ -8,15 +14,20 @@ What :func:`analyse_modes` does for one flight condition:
   eigenvalues of A (what ``numpy.poly(A)`` computes). A disagreement beyond :data:`POLY_RTOL`
   raises :class:`~flightmech.errors.AnalysisError`;
 * the four roots, named robustly (:func:`name_roots`, rules below);
-* for each mode: eigenvalue, real part, damped and natural frequency, damping ratio, time
-  constant, time to half (or double) amplitude, period, cycles, |phi/beta| from the eigenvector
-  (:func:`mode_metrics`);
+* for each mode (:class:`Mode`, its figures named by :data:`flightmech.registry.FIGURES`): root,
+  real part, damped and natural frequency, damping ratio, time constant, time to half (or double)
+  amplitude, period, cycles, |phi/beta| from the eigenvector (:func:`mode_metrics`);
 * the approximations of note 001 §6 (pure roll, spiral, 2nd-order dutch roll, and the 3-state
   dutch-roll cubic) beside the full roots with the % error (:func:`approximations`). Two sets are
   computed: "uncoupled" (I_xz ignored, L_x/I_x and N_x/I_z, as the notes' §6 does) and "primed"
   (the I_xz-coupled derivatives of the state matrix);
-* the spiral criterion Q_rbeta < 0 of the approximation beside the exact sign of A4;
-* the verdict (which modes are stable) and the MIL-F-8785C Levels (:mod:`flightmech.handling`).
+* the spiral criterion Q_rbeta < 0 of the approximation beside the exact sign of A4, with a
+  reason code where they disagree (:class:`SpiralCriterion`);
+* each mode's :class:`~flightmech.registry.Stability` and the MIL-F-8785C Levels
+  (:class:`Levels`, through :mod:`flightmech.handling`).
+
+The results are facts (numbers, enumerations, codes, keys): the command line words them
+(``flightmech_cli.modes_render``).
 
 Batched API (for sweeps)
 ------------------------
@@ -78,27 +89,24 @@ X = (phi, beta, p, r). It returns a :class:`RootPattern`. The rules:
      that of both real roots. When it is below both, the pair is a roll-spiral oscillation and
      the real roots are an overdamped dutch roll ("roll_spiral_pair_overdamped_dutch_roll"). When
      it lies between them, no assignment is consistent: the modes are strongly coupled and none
-     is named ("mixed"; the description gives the shares). Without A, the notes' pattern is
-     assumed and the description says so.
+     is named ("mixed"; ``RootPattern.share`` gives the shares). Without A, the notes' pattern
+     is assumed (``shapes_used`` False).
    * 2 pairs ("roll_spiral_pair"): the pair of larger share is the dutch roll, the other the
      coupled roll-spiral (lateral phugoid). Without A, the pair of higher natural frequency is
-     taken as the dutch roll, and the description says it is an assumption.
+     taken as the dutch roll (``by_frequency``: an assumption).
    * 4 real roots ("four_real"): the two of larger share are the overdamped dutch roll. Without A
-     the roots cannot be told apart honestly. ``spiral`` and ``roll`` are then None and the
-     description says so.
+     the roots cannot be told apart honestly. ``spiral`` and ``roll`` are then None.
 3. **Roll and spiral.** Of the two real roots that are not the dutch roll, the spiral is the one
    nearest zero (``a``) and the roll the other (``b``). Two real roots are a two-time-scale pair
    (roll and spiral) whatever their signs, so an unstable roll or spiral keeps its name.
 4. **Repeated roots** ("repeated"): two roots closer than ``REAL_TOL * max|root|``. The
-   underlying pattern is named as above (see :attr:`RootPattern.description`), with two
+   underlying pattern is named as above (:attr:`RootPattern.base_kind`), with two
    exceptions. Roll and spiral merged into a double root give ``roll_spiral = complex(s, 0)``
    (a critically damped roll-spiral pair), and ``spiral`` and ``roll`` are None. A critically
    damped dutch roll gives ``dutch_roll = complex(s, 0)``. These are the only cases where
    ``dutch_roll`` or ``roll_spiral`` has a zero imaginary part.
 5. Anything else ("unclassified"; e.g. the roots are not closed under conjugation) is named
    nothing.
-
-The description always lists what was found, including every unstable root.
 
 ``RootPattern.roots`` holds the four roots in a fixed *slot* order. Slots 0-1 are the roll/spiral
 group: (spiral, roll), or (roll-spiral upper, lower). Slots 2-3 are the dutch roll: (upper,
@@ -288,7 +296,7 @@ class RootClasses:
 
 def _take(a: np.ndarray, idx: np.ndarray) -> np.ndarray:
     """``a[i, idx[i]]`` for (N, 4) ``a`` and (N,) ``idx``."""
-    return np.take_along_axis(a, idx[:, None], axis=1)[:, 0]
+    return a[np.arange(idx.size), idx]
 
 
 def _sort2(lam: np.ndarray, i: np.ndarray, j: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -316,66 +324,70 @@ def sideslip_share(vectors: np.ndarray) -> np.ndarray:
     return np.divide(beta, total, out=np.zeros_like(total), where=total > 0)
 
 
-def _slots_general(lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nreal):
-    """Slots and base pattern of each point (rules 2 and 3, every branch).
+def _partner(lam: np.ndarray, lower: np.ndarray, i: np.ndarray, taken=None) -> np.ndarray:
+    """Index of the conjugate (a lower root) of the upper root at i, other than ``taken``."""
+    free = lower if taken is None else lower & (np.arange(4) != taken[:, None])
+    dist = np.where(free, np.abs(lam - np.conj(_take(lam, i))[:, None]), np.inf)
+    return np.argmin(dist, axis=1)
 
-    All arguments are (N, 4) (``nreal`` (N,)); returns (slots (N, 4), base_kind (N,)). Every
-    branch is computed for every point and the one that applies is picked per point.
-    """
-    n = lam.shape[0]
 
-    def partner(i: np.ndarray) -> np.ndarray:
-        """Index of the conjugate (a lower root) of the upper root at i."""
-        target = np.conj(_take(lam, i))
-        dist = np.where(lower, np.abs(lam - target[:, None]), np.inf)
-        return np.argmin(dist, axis=1)
-
-    # Real roots by increasing |root|; non-real ones last.
+def _two_real(lam, sh, shapes_used, isreal, upper, lower, absl):
+    """2 real roots + 1 pair: standard, roll-spiral pair + overdamped dutch roll, or mixed."""
     real_order = np.argsort(np.where(isreal, absl, np.inf), axis=1, kind="stable")
-    r0, r1 = real_order[:, 0], real_order[:, 1]
-
-    # -- 2 real + 1 pair -----------------------------------------------------------------------
+    r0, r1 = real_order[:, 0], real_order[:, 1]  # by increasing |root|
     c_up = np.argmax(upper, axis=1)
-    c_lo = partner(c_up)
-    pair_share = _take(sh, c_up)
-    pair_low = shapes_used & (pair_share < np.minimum(_take(sh, r0), _take(sh, r1)))
-    between = shapes_used & ~pair_low & (pair_share < np.maximum(_take(sh, r0), _take(sh, r1)))
-    slots_2r = np.where(
+    c_lo = _partner(lam, lower, c_up)
+    pair_share, sh0, sh1 = _take(sh, c_up), _take(sh, r0), _take(sh, r1)
+    pair_low = shapes_used & (pair_share < np.minimum(sh0, sh1))
+    between = shapes_used & ~pair_low & (pair_share < np.maximum(sh0, sh1))
+    slots = np.where(
         pair_low[:, None],
         np.stack([c_up, c_lo, r0, r1], axis=1),
         np.stack([r0, r1, c_up, c_lo], axis=1),
     )
-    kind_2r = np.select([pair_low, between], [RS_OVERDAMPED, MIXED], default=STANDARD)
+    return slots, np.select([pair_low, between], [RS_OVERDAMPED, MIXED], default=STANDARD)
 
-    # -- 2 pairs ---------------------------------------------------------------------------------
+
+def _two_pairs(lam, sh, shapes_used, upper, lower, absl):
+    """2 pairs: the one of larger sideslip share (or, without shapes, |root|) is the dutch roll."""
     key = -(sh if shapes_used else absl)
     up_order = np.argsort(np.where(upper, key, np.inf), axis=1, kind="stable")
     u_dr, u_rs = up_order[:, 0], up_order[:, 1]
-    slots_0r = np.stack([u_rs, partner(u_rs), u_dr, partner(u_dr)], axis=1)
+    l_dr = _partner(lam, lower, u_dr)
+    l_rs = _partner(lam, lower, u_rs, l_dr)  # not l_dr again when the pairs coincide
+    return np.stack([u_rs, l_rs, u_dr, l_dr], axis=1), ROLL_SPIRAL_PAIR
 
-    # -- 4 real ------------------------------------------------------------------------------------
-    if shapes_used:
-        sh_order = np.argsort(-sh, axis=1, kind="stable")
-        d0, d1 = _sort2(snapped, sh_order[:, 0], sh_order[:, 1])
-        s0, s1 = _sort2(snapped, sh_order[:, 2], sh_order[:, 3])
-        slots_4r = np.stack([s0, s1, d0, d1], axis=1)
-    else:
-        slots_4r = real_order
 
-    # -- odd count (not closed under conjugation): by real part -------------------------------
-    slots_odd = np.argsort(lam.real, axis=1, kind="stable")
+def _four_real(sh, shapes_used, snapped, absl):
+    """4 real roots: the two of larger share are the overdamped dutch roll (slower first)."""
+    if not shapes_used:
+        return np.argsort(absl, axis=1, kind="stable"), FOUR_REAL
+    sh_order = np.argsort(-sh, axis=1, kind="stable")
+    d0, d1 = _sort2(snapped, sh_order[:, 0], sh_order[:, 1])
+    s0, s1 = _sort2(snapped, sh_order[:, 2], sh_order[:, 3])
+    return np.stack([s0, s1, d0, d1], axis=1), FOUR_REAL
 
-    case = np.select([nreal == 2, nreal == 0, nreal == 4], [0, 1, 2], default=3)
-    slots = np.select(
-        [case[:, None] == 0, case[:, None] == 1, case[:, None] == 2],
-        [slots_2r, slots_0r, slots_4r],
-        default=slots_odd,
-    )
-    base_kind = np.select(
-        [case == 0, case == 1, case == 2],
-        [kind_2r, np.full(n, ROLL_SPIRAL_PAIR), np.full(n, FOUR_REAL)],
-        default=UNCLASSIFIED,
-    )
+
+def _slots_general(lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nreal):
+    """Slots and base pattern of each point (rules 2 and 3).
+
+    All arguments are (N, 4) (``nreal`` (N,)); returns (slots (N, 4), base_kind (N,)). The
+    points are grouped by their count of real roots and each group goes through its branch.
+    """
+    slots = np.argsort(lam.real, axis=1, kind="stable")  # odd count: not closed, not named
+    base_kind = np.full(lam.shape[0], UNCLASSIFIED)
+    finite = np.isfinite(lam).all(axis=1)  # a NaN root: nothing is named
+    for count in (2, 0, 4):
+        k = np.flatnonzero((nreal == count) & finite)
+        if k.size == 0:
+            continue
+        if count == 2:
+            got = _two_real(lam[k], sh[k], shapes_used, isreal[k], upper[k], lower[k], absl[k])
+        elif count == 0:
+            got = _two_pairs(lam[k], sh[k], shapes_used, upper[k], lower[k], absl[k])
+        else:
+            got = _four_real(sh[k], shapes_used, snapped[k], absl[k])
+        slots[k], base_kind[k] = got
     return slots, base_kind
 
 

@@ -1,0 +1,215 @@
+"""Property tests of the batched root classifier and mode figures of flightmech.modal.
+
+:func:`flightmech.modal.classify_roots` is array code over N points. It is pinned here against a
+per-point reference written straight from the naming rules of the module docstring (a loop over
+the roots, no array tricks), on random and degenerate root sets: coincident roots, pairs on the
+real axis to rounding, a root at zero, scales from 1e-200 to 1e200, NaN rows in a batch.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from flightmech import modal as M
+
+TOL = M.REAL_TOL
+
+
+def reference_slots(roots, share):
+    """(slots, base_kind, kind) of one point by the rules of the module docstring, one root at a
+    time. ``share`` None: the names follow the magnitudes only."""
+    lam = [complex(z) for z in roots]
+    scale = max(abs(z) for z in lam)
+    tol = TOL * (scale if scale > 0 else 1.0)
+    real = [abs(z.imag) <= tol for z in lam]
+    snapped = [complex(z.real, 0.0) if r else z for z, r in zip(lam, real, strict=True)]
+    mag = [abs(z) for z in snapped]
+    sh = share if share is not None else [0.0] * 4
+    nreal = sum(real)
+    reals = sorted((k for k in range(4) if real[k]), key=lambda k: mag[k])  # stable
+    uppers = [k for k in range(4) if not real[k] and lam[k].imag > 0]
+    lowers = [k for k in range(4) if not real[k] and lam[k].imag < 0]
+
+    def partner(k, taken=None):
+        free = [j for j in lowers if j != taken]
+        return min(free, key=lambda j: abs(lam[j] - lam[k].conjugate()))
+
+    def slower_first(i, j):
+        return (j, i) if mag[i] > mag[j] else (i, j)
+
+    if nreal == 2:
+        r0, r1 = reals
+        up = uppers[0]
+        lo = partner(up)
+        if share is not None and sh[up] < min(sh[r0], sh[r1]):
+            return [up, lo, r0, r1], M.RS_OVERDAMPED
+        if share is not None and sh[up] < max(sh[r0], sh[r1]):
+            return [r0, r1, up, lo], M.MIXED
+        return [r0, r1, up, lo], M.STANDARD
+    if nreal == 0:
+        key = sh if share is not None else mag
+        dr, rs = sorted(uppers, key=lambda k: -key[k])  # stable
+        lo = partner(dr)  # the first lower root nearest the conjugate, then the other
+        return [rs, partner(rs, lo), dr, lo], M.ROLL_SPIRAL_PAIR
+    if nreal == 4:
+        if share is None:
+            return reals, M.FOUR_REAL
+        by_share = sorted(range(4), key=lambda k: -sh[k])  # stable
+        d0, d1 = slower_first(by_share[0], by_share[1])
+        s0, s1 = slower_first(by_share[2], by_share[3])
+        return [s0, s1, d0, d1], M.FOUR_REAL
+    return sorted(range(4), key=lambda k: lam[k].real), M.UNCLASSIFIED
+
+
+def reference_kind(roots, slots, base):
+    """The pattern after the repeated-root rule (rule 4)."""
+    lam = [complex(z) for z in roots]
+    scale = max(abs(z) for z in lam)
+    tol = TOL * (scale if scale > 0 else 1.0)
+    snapped = [complex(z.real, 0.0) if abs(z.imag) <= tol else z for z in lam]
+    o = [snapped[k] for k in slots]
+    pairs = [(0, 1), (2, 3), (0, 2), (0, 3), (1, 2), (1, 3)]
+    repeated = base != M.UNCLASSIFIED and any(abs(o[i] - o[j]) <= tol for i, j in pairs)
+    named = base not in (M.UNCLASSIFIED, M.MIXED)
+    return M.REPEATED if repeated and named else base
+
+
+# ------------------------------------------------------------------------------------------------
+# Root sets: closed under conjugation, with degenerate cases
+# ------------------------------------------------------------------------------------------------
+
+finite = st.floats(-10.0, 10.0, allow_nan=False, allow_infinity=False)
+positive = st.floats(1e-3, 10.0, allow_nan=False, allow_infinity=False)
+
+
+@st.composite
+def root_sets(draw):
+    """Four roots (in a random order) and their sideslip shares (or None)."""
+    pairs = draw(st.sampled_from([0, 1, 1, 2]))
+    roots: list[complex] = []
+    shares: list[float] = []
+    for _ in range(pairs):
+        z = complex(draw(finite), draw(positive))
+        s = draw(st.floats(0.0, 1.0))
+        roots += [z, z.conjugate()]
+        shares += [s, s]  # conjugate eigenvectors have the same share
+    while len(roots) < 4:
+        roots.append(complex(draw(finite), 0.0))
+        shares.append(draw(st.floats(0.0, 1.0)))
+    case = draw(st.sampled_from(["plain", "coincident", "zero", "near_real", "scaled"]))
+    if case == "coincident" and pairs < 2:  # two equal real roots
+        roots[3] = roots[2]
+    elif case == "coincident":  # two equal pairs
+        roots[2], roots[3] = roots[0], roots[1]
+    elif case == "zero":
+        roots[-1] = 0j
+    elif case == "near_real" and pairs >= 1:
+        im = roots[0].imag * 1e-9
+        roots[0], roots[1] = complex(roots[0].real, im), complex(roots[0].real, -im)
+    if case == "scaled" or draw(st.booleans()):
+        factor = 10.0 ** draw(st.integers(-200, 200))
+        roots = [z * factor for z in roots]
+    order = draw(st.permutations(range(4)))
+    with_share = draw(st.booleans())
+    return [roots[k] for k in order], ([shares[k] for k in order] if with_share else None)
+
+
+def classify(points, with_share):
+    lam = np.array([p[0] for p in points], dtype=complex)
+    share = np.array([p[1] for p in points], dtype=float) if with_share else None
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        return M.classify_roots(lam, share)
+
+
+@settings(max_examples=400, deadline=None)
+@given(root_sets())
+def test_classify_roots_follows_the_rules(point):
+    roots, share = point
+    c = classify([(roots, share if share is not None else [0.0] * 4)], share is not None)
+    slots, base = reference_slots(roots, share)
+    assert c.slots[0].tolist() == slots
+    assert int(c.base_kind[0]) == base
+    assert int(c.kind[0]) == reference_kind(roots, slots, base)
+    assert sorted(c.slots[0].tolist()) == [0, 1, 2, 3]  # a permutation
+    scale = max(abs(z) for z in roots)
+    for k in range(4):  # the slot's root is the input root, snapped to the real axis if real
+        z = roots[c.slots[0, k]]
+        want = z.real if abs(z.imag) <= TOL * (scale or 1.0) else z
+        assert c.roots[0, k] == want
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(root_sets(), min_size=2, max_size=6), st.booleans(), st.data())
+def test_a_point_does_not_depend_on_its_batch(points, with_share, data):
+    """Each point of a batch (NaN rows included) is classified as if it were alone."""
+    rows = [(r, s if s is not None else [0.5] * 4) for r, s in points]
+    if data.draw(st.booleans()):
+        rows.insert(data.draw(st.integers(0, len(rows))), ([complex("nan")] * 4, [0.5] * 4))
+    batch = classify(rows, with_share)
+    for i, row in enumerate(rows):
+        alone = classify([row], with_share)
+        for field in M.RootClasses.__dataclass_fields__:
+            a, b = getattr(batch, field)[i], getattr(alone, field)[0]
+            np.testing.assert_array_equal(a, b, err_msg=field)
+
+
+@settings(max_examples=200, deadline=None)
+@given(root_sets(), st.integers(-150, 150))
+def test_names_do_not_depend_on_the_scale(point, exponent):
+    """Multiplying the roots by a power of ten changes no name (1e-200..1e200)."""
+    roots, share = point
+    factor = 10.0**exponent
+    sizes = [abs(z) for z in roots if z != 0]
+    if not sizes or not all(1e-280 < x < 1e280 and 1e-280 < x * factor < 1e280 for x in sizes):
+        return  # a root would underflow or overflow: another root set
+    sh = share if share is not None else [0.0] * 4
+    a = classify([(roots, sh)], share is not None)
+    b = classify([([z * factor for z in roots], sh)], share is not None)
+    assert a.slots.tolist() == b.slots.tolist()
+    assert a.kind.tolist() == b.kind.tolist()
+
+
+@settings(max_examples=200, deadline=None)
+@given(root_sets())
+def test_mode_metrics_never_warn_and_follow_the_conventions(point):
+    roots, _ = point
+    lam = np.array([roots], dtype=complex)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        m = M.mode_metrics(lam)
+    for k, z in enumerate(roots):
+        if not np.isfinite(z):
+            continue
+        st_ = int(m.stability[0, k])
+        if st_ == -1:
+            assert m.time_to_double[0, k] == math.inf and m.time_to_half[0, k] > 0
+        elif st_ == 1:
+            assert m.time_to_half[0, k] == math.inf and m.time_to_double[0, k] > 0
+        else:
+            assert m.time_to_half[0, k] == m.time_to_double[0, k] == math.inf
+        if z.imag == 0:
+            assert math.isnan(m.period[0, k]) and math.isnan(m.cycles[0, k])
+
+
+def test_nan_roots_are_not_named():
+    """Regression: NaN roots (a NaN has Im = 0, so it looked real) were named four_real."""
+    c = classify([([complex("nan")] * 4, [0.5] * 4)], True)
+    assert int(c.kind[0]) == M.UNCLASSIFIED
+    assert not (c.has_spiral_roll[0] or c.dutch_roll_oscillatory[0] or c.dutch_roll_real[0])
+
+
+def test_two_coincident_pairs_take_both_conjugates():
+    """Regression: two equal complex pairs once took the same lower root twice (slots not a
+    permutation, one root lost)."""
+    roots = [1j - 0.1, -1j - 0.1, 1j - 0.1, -1j - 0.1]
+    for share in (None, [0.2, 0.2, 0.2, 0.2]):
+        c = M.classify_roots(np.array([roots]), None if share is None else np.array([share]))
+        assert sorted(c.slots[0].tolist()) == [0, 1, 2, 3]
+        assert sorted(c.roots[0].imag.tolist()) == [-1.0, -1.0, 1.0, 1.0]
+        assert int(c.kind[0]) == M.REPEATED
