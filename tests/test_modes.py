@@ -38,7 +38,7 @@ from flightmech.modal import (
 )
 from flightmech.registry import FIGURES, Stability
 
-from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
+from .conftest import AIRBUS, MACH2, MIRAGE, ROOT, run_fm
 
 DEG = math.pi / 180
 G = 9.80665
@@ -902,3 +902,33 @@ def test_cli_help_states_units():
     text = " ".join(r.out.split())
     for phrase in ("--load-factor", "Load factor n [-]", "--class", "--category", "[deg"):
         assert phrase in text
+
+
+def test_cli_unnamed_roots_are_root_k(tmp_path):
+    """Issue 15, item 22: an unnamed root is "root 1" as in fm sweep (cli.output.mode_label),
+    not "real root 1 (not named)"; its key is root_1 in CSV and JSON."""
+    from flightmech_cli.output import mode_label
+
+    text = (ROOT / "tests" / "edge_cases" / "overdamped_dutch_roll.yaml").read_text("utf-8")
+    for old, new in (
+        ("n_beta: 1 1/s^2", "n_beta: 0.5 1/s^2"),
+        ("l_beta: -0.5 1/s^2", "l_beta: -12.988 1/s^2"),
+        ("l_p: -4 1/s", "l_p: -1.531 1/s"),
+        ("l_r: 0.1 1/s", "l_r: 0.24 1/s"),
+    ):
+        assert old in text
+        text = text.replace(old, new)
+    f = tmp_path / "mixed.yaml"
+    f.write_text(text, encoding="utf-8")
+    r = run_fm("modes", f)
+    assert r.code == 0, r.err
+    assert "roots: mixed:" in r.out
+    rows = [line.split() for line in r.out.splitlines() if line.strip().startswith("root ")]
+    assert [row[:2] for row in rows][:3] == [["root", "1"], ["root", "2"], ["root", "3"]]
+    assert "not named" not in r.out
+    assert mode_label("root_1") == "root 1" and mode_label("dutch_roll") == "dutch roll"
+    data = json.loads(run_fm("modes", f, "-f", "json").out)
+    assert list(data["modes"]) == ["root_1", "root_2", "root_3"]
+    assert data["modes"]["root_3"]["form"] == "pair"
+    csv_rows = list(csv.DictReader(io.StringIO(run_fm("modes", f, "-f", "csv").out)))
+    assert [row["mode"] for row in csv_rows] == ["root_1", "root_2", "root_3"]
