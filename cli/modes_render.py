@@ -365,13 +365,17 @@ _FORMULAS = {
 """The notes' formula of each mode figure an approximation gives (the cubic: its roots)."""
 
 
+_SYMBOLS_USED = ("roll", "spiral", "dutch_roll")
+"""The modes whose registry symbol labels a comparison row."""
+
+
 def comparison_label(c: ApproxComparison) -> tuple[str, str]:
-    """(quantity, formula) of a comparison row: a mode figure is named by the mode and the
-    figure's registry symbol ("dutch roll ζ"), an intermediate by its own label."""
+    """(quantity, formula) of a comparison row: a mode figure is named by the registry symbols
+    of the mode and the figure ("DR ζ"), an intermediate by its own label."""
     if c.key in _APPROX_LABELS:
         return _APPROX_LABELS[c.key]
     mode, quantity = c.key
-    label = f"{mode_label(mode)} {registry.figure_info(quantity).symbol}"
+    label = f"{registry.mode_info(mode).symbol} {registry.figure_info(quantity).symbol}"
     if c.method == "cubic":
         return label + " (cubic)", "3-state cubic"
     return label, _FORMULAS[(c.method, mode, quantity)]
@@ -410,7 +414,8 @@ def approximations_table(res: ModeAnalysis, show_primed: bool) -> Table:
         )
     notes.append(
         "note 001 §6.1 pure roll (p = -(l_δa/l_p)(1 - e^(l_p t)) δa0), §6.2 spiral, §6.3 dutch "
-        "roll; the 3-state cubic (l_p - s)[s(n_r - s) - n_β] + n_p(l_β - s l_r) = 0 keeps n_p"
+        "roll; the 3-state cubic (l_p - s)[s(n_r - s) - n_β] + n_p(l_β - s l_r) = 0 keeps n_p; "
+        + ", ".join(f"{m.symbol} {m.name}" for m in registry.MODES if m.key in _SYMBOLS_USED)
     )
     return Table(
         "approximations",
