@@ -427,15 +427,61 @@ def approximations_table(res: ModeAnalysis, show_primed: bool) -> Table:
 
 
 _REQUIREMENT_LABELS = {
-    "zeta_d": "dutch roll ζ",
-    "zeta_d*omega_nd": "dutch roll ζω_n",
-    "omega_nd": "dutch roll ω_n",
-    "zeta_d, omega_nd": "dutch roll",
-    "tau_R": "roll τ_R",
-    "T2_s": "spiral T2",
-    "zeta_RS*omega_RS": "roll-spiral ζω_n",
+    "dutch_roll_zeta": "dutch roll ζ",
+    "dutch_roll_zeta_omega_n": "dutch roll ζω_n",
+    "dutch_roll_omega_n": "dutch roll ω_n",
+    "dutch_roll": "dutch roll",
+    "roll_time_constant": "roll τ_R",
+    "spiral_t_double": "spiral T2",
+    "roll_spiral_zeta_omega_n": "roll-spiral ζω_n",
 }
-"""Short labels of the graded requirements (by their symbol in flightmech.handling)."""
+"""Short labels of the graded requirements (by :attr:`flightmech.handling.Requirement.key`)."""
+
+_REQUIREMENT_NOTES = {
+    "unstable_dutch_roll": "unstable dutch roll (zeta_d < 0)",
+    "overdamped_pair": "overdamped pair: omega_nd taken as sqrt of the product of the two real "
+    "roots",
+    "class_iii_zeta_cap": "Class III: zeta_d of 0.7 is the maximum required (Table VI footnote *), "
+    "so the zeta_d*omega_nd minimum is met",
+    "class_iii_omega_exception": "Class III may be excepted from the minimum omega_nd, subject to "
+    "approval (Table VI footnote **); not applied",
+    "unstable_roll": "unstable roll mode (tau_R <= 0)",
+    "spiral_never_doubles": "stable or neutral spiral",
+    "not_permitted_category_a": "not permitted in Category A: 3.3.1.4 forbids it for Flight Phases "
+    "with more than gentle maneuvering (such as CO and GA) and permits it for Categories B and C "
+    "only",
+    "divergent_overdamped_dutch_roll": "overdamped dutch roll with a non-negative real root "
+    "(s1 s2 <= 0): no natural frequency, divergent in yaw; worse than Level 3",
+    "roll_spiral_double_root_at_zero": "roll-spiral double root at zero: not gradable, taken as "
+    "worse than Level 3",
+}
+"""The words of each note code of flightmech.handling.REQUIREMENT_NOTES (phi_beta_increase is
+built from the requirement's numbers)."""
+
+_GRADING_NOTES = {
+    "class_iv_co_ga_row": "Table VI also requires zeta_d > 0.4 at Level 1 for Class IV in Flight "
+    "Phases CO and GA; not applied: the Flight Phase is not an input",
+    "roll_spiral_replaces_roll_and_spiral": "coupled roll-spiral oscillation found: roll and "
+    "spiral requirements replaced by 3.3.1.4",
+}
+"""The words of each code of flightmech.handling.GRADING_NOTES."""
+
+
+def requirement_note(r, code: str) -> str:
+    """One note of a requirement in words."""
+    if code == "phi_beta_increase":
+        x = r.phi_beta_product
+        deltas = "/".join(f"{k * (x - 20.0):.3g}" for k in (0.014, 0.009, 0.005))
+        return (
+            f"omega_nd^2*|phi/beta|_d = {x:.4g} (rad/s)^2 > 20: zeta_d*omega_nd minima raised by "
+            f"0.014/0.009/0.005*({x:.4g}-20) = {deltas} rad/s (Level 1/2/3)"
+        )
+    return _REQUIREMENT_NOTES[code]
+
+
+def grading_note(code: str) -> str:
+    """A note of the whole grading in words."""
+    return _GRADING_NOTES[code]
 
 
 def _bounds_text(r) -> str:
@@ -468,11 +514,13 @@ def handling_table(res: ModeAnalysis) -> Table | None:
         value = None if math.isnan(r.value) else r.value
         level = ">3" if r.level is None else r.level
         paragraph = r.reference.replace("MIL-F-8785C ", "").split(",")[0]
-        label = _REQUIREMENT_LABELS.get(r.symbol, r.name)
+        label = _REQUIREMENT_LABELS[r.key]
         rows.append([label, value, r.unit, _bounds_text(r), level, paragraph])
     notes = ["MIL-F-8785C 3.3.1.1 Table VI, 3.3.1.2 Table VII, 3.3.1.3 Table VIII, 3.3.1.4"]
     notes += [
-        f"{_REQUIREMENT_LABELS.get(r.symbol, r.name)}: {r.note}" for r in h.requirements if r.note
+        f"{_REQUIREMENT_LABELS[r.key]}: {requirement_note(r, code)}"
+        for r in h.requirements
+        for code in r.notes
     ]
     if any(r.value is not None and math.isinf(r.value) for r in h.requirements):
         notes.append(
@@ -485,7 +533,7 @@ def handling_table(res: ModeAnalysis) -> Table | None:
         f"{_level_text(res.levels.overall)}",
         cols,
         rows,
-        notes=notes + list(h.notes),
+        notes=notes + [grading_note(code) for code in h.notes],
     )
 
 

@@ -215,16 +215,60 @@ def _index_tables() -> tuple[dict, dict, dict]:
 _DUTCH_ROLL_BOUNDS, _ROLL_BOUNDS, _SPIRAL_BOUNDS = _index_tables()
 
 
+REQUIREMENT_NOTES = (
+    "unstable_dutch_roll",
+    "overdamped_pair",
+    "phi_beta_increase",
+    "class_iii_zeta_cap",
+    "class_iii_omega_exception",
+    "unstable_roll",
+    "spiral_never_doubles",
+    "not_permitted_category_a",
+    "divergent_overdamped_dutch_roll",
+    "roll_spiral_double_root_at_zero",
+)
+"""Codes of :attr:`Requirement.notes`, the adjustments and caveats of one requirement:
+
+* ``unstable_dutch_roll``: zeta_d < 0;
+* ``overdamped_pair``: zeta_d >= 1, omega_nd taken as sqrt of the product of the two real roots;
+* ``phi_beta_increase``: omega_nd^2 |phi/beta|_d (:attr:`Requirement.phi_beta_product`) > 20
+  (rad/s)^2, the zeta_d*omega_nd minima raised by 0.014/0.009/0.005 times the excess (3.3.1.1);
+* ``class_iii_zeta_cap``: Class III, zeta_d >= 0.7 is the maximum required (Table VI footnote *),
+  so the zeta_d*omega_nd minimum is met;
+* ``class_iii_omega_exception``: Class III may be excepted from the minimum omega_nd, subject to
+  approval (Table VI footnote **); not applied;
+* ``unstable_roll``: tau_R <= 0;
+* ``spiral_never_doubles``: T2 = inf, a stable or neutral spiral;
+* ``not_permitted_category_a``: a coupled roll-spiral mode in Category A (3.3.1.4 permits it for
+  Categories B and C only);
+* ``divergent_overdamped_dutch_roll``: an overdamped dutch roll with a non-negative real root
+  (s1 s2 <= 0): no natural frequency, divergent in yaw, worse than Level 3;
+* ``roll_spiral_double_root_at_zero``: not gradable, taken as worse than Level 3.
+"""
+
+GRADING_NOTES = ("class_iv_co_ga_row", "roll_spiral_replaces_roll_and_spiral")
+"""Codes of :attr:`HandlingQualities.notes`: the Table VI row for Class IV in Flight Phases CO and
+GA (zeta_d > 0.4 at Level 1) is not applied, the Flight Phase not being an input; a coupled
+roll-spiral oscillation replaces the roll and spiral requirements by 3.3.1.4."""
+
+
 @dataclass(frozen=True)
 class Requirement:
     """One graded requirement.
 
     Attributes
     ----------
-    name, symbol, unit : str
-        What is graded, e.g. ``"roll-mode time constant"``, ``"tau_R"``, ``"s"``.
+    key : str
+        What is graded: ``dutch_roll_zeta``, ``dutch_roll_zeta_omega_n``, ``dutch_roll_omega_n``,
+        ``dutch_roll`` (an ungradable dutch roll), ``roll_time_constant``, ``spiral_t_double``,
+        ``roll_spiral_zeta_omega_n``.
+    family : str
+        The requirement family (a key of :data:`flightmech.registry.REQUIREMENTS`).
+    symbol, unit : str
+        ASCII symbol and SI unit, e.g. ``"tau_R"``, ``"s"``.
     value : float
-        The aircraft's value (``math.inf`` for a stable spiral's time to double).
+        The aircraft's value (``math.inf`` for a stable spiral's time to double, NaN when there is
+        no value to grade).
     kind : str
         ``"min"`` (the value must exceed the bound) or ``"max"`` (must not exceed it).
     bounds : tuple
@@ -234,11 +278,14 @@ class Requirement:
         Best Level reached (1, 2 or 3), ``None`` if worse than Level 3.
     reference : str
         Paragraph and table, e.g. ``"MIL-F-8785C 3.3.1.1, Table VI"``.
-    note : str
-        Adjustments and caveats that apply to this requirement.
+    notes : tuple of str
+        Codes of :data:`REQUIREMENT_NOTES` that apply.
+    phi_beta_product : float or None
+        omega_nd^2 |phi/beta|_d [(rad/s)^2] of the zeta_d*omega_nd requirement.
     """
 
-    name: str
+    key: str
+    family: str
     symbol: str
     unit: str
     value: float
@@ -246,7 +293,8 @@ class Requirement:
     bounds: tuple[float | None, float | None, float | None]
     level: int | None
     reference: str
-    note: str = ""
+    notes: tuple[str, ...] = ()
+    phi_beta_product: float | None = None
 
     def to_dict(self) -> dict:
         """JSON-ready record (flightmech.facts): the Level as a code, 4 worse than Level 3; the
@@ -255,6 +303,8 @@ class Requirement:
 
         return record(
             [
+                ("key", self.key),
+                ("family", self.family),
                 ("symbol", self.symbol),
                 ("unit", self.unit),
                 ("value", self.value),
@@ -265,6 +315,8 @@ class Requirement:
                 ),
                 ("level", WORSE_THAN_LEVEL_3 if self.level is None else self.level),
                 ("reference", self.reference),
+                ("notes", list(self.notes) or None),
+                ("phi_beta_product_rad2_s2", self.phi_beta_product),
             ]
         )
 
@@ -276,7 +328,8 @@ def divergent_overdamped_dutch_roll() -> Requirement:
     mode diverges in yaw, worse than Level 3.
     """
     return Requirement(
-        name="dutch roll",
+        key="dutch_roll",
+        family="dutch_roll",
         symbol="zeta_d, omega_nd",
         unit="",
         value=float("nan"),
@@ -284,8 +337,7 @@ def divergent_overdamped_dutch_roll() -> Requirement:
         bounds=(None, None, None),
         level=None,
         reference="MIL-F-8785C 3.3.1.1, Table VI",
-        note="overdamped dutch roll with a non-negative real root (s1 s2 <= 0): no natural "
-        "frequency, divergent in yaw; worse than Level 3",
+        notes=("divergent_overdamped_dutch_roll",),
     )
 
 
@@ -295,7 +347,8 @@ def roll_spiral_double_root_at_zero() -> Requirement:
     zeta_RS*omega_RS cannot be formed: not gradable, worse than Level 3.
     """
     return Requirement(
-        name="roll-spiral zeta*omega",
+        key="roll_spiral_zeta_omega_n",
+        family="roll_spiral",
         symbol="zeta_RS*omega_RS",
         unit="rad/s",
         value=0.0,
@@ -303,7 +356,7 @@ def roll_spiral_double_root_at_zero() -> Requirement:
         bounds=_ROLL_SPIRAL["B"],
         level=None,
         reference="MIL-F-8785C 3.3.1.4",
-        note="roll-spiral double root at zero: not gradable, taken as worse than Level 3",
+        notes=("roll_spiral_double_root_at_zero",),
     )
 
 
@@ -320,6 +373,7 @@ class HandlingQualities:
     requirements: tuple[Requirement, ...]
     level: int | None
     notes: tuple[str, ...]
+    """Codes of :data:`GRADING_NOTES`."""
 
 
 # --------------------------------------------------------------------------------------------
@@ -588,21 +642,12 @@ def _dutch_roll_requirements(cls: str, cat: str, dutch_roll) -> list[Requirement
     ref = "MIL-F-8785C 3.3.1.1, Table VI"
     x = float(x)
 
-    zeta_note = ""
+    zeta_notes: tuple[str, ...] = ()
     if zeta < 0:
-        zeta_note = "unstable dutch roll (zeta_d < 0)"
+        zeta_notes = ("unstable_dutch_roll",)
     elif zeta >= 1:
-        zeta_note = "overdamped pair: omega_nd taken as sqrt of the product of the two real roots"
-
-    zw_notes = []
-    if x > _PHI_BETA_THRESHOLD:
-        deltas = [s * (x - _PHI_BETA_THRESHOLD) for s in _PHI_BETA_SLOPE]
-        zw_notes.append(
-            f"omega_nd^2*|phi/beta|_d = {x:.4g} (rad/s)^2 > 20: zeta_d*omega_nd minima raised by "
-            f"0.014/0.009/0.005*({x:.4g}-20) = "
-            + "/".join(f"{d:.3g}" for d in deltas)
-            + " rad/s (Level 1/2/3)"
-        )
+        zeta_notes = ("overdamped_pair",)
+    zw_notes = ["phi_beta_increase"] if x > _PHI_BETA_THRESHOLD else []
     zw = zeta * omega_n
     bounds_zw = tuple(None if float(b) == -math.inf else float(b) for b in zw_bounds)
     if (
@@ -610,49 +655,40 @@ def _dutch_roll_requirements(cls: str, cat: str, dutch_roll) -> list[Requirement
         and zeta >= _CLASS_III_ZETA_CAP
         and any(b is not None and not zw > b for b in bounds_zw)
     ):
-        zw_notes.append(
-            "Class III: zeta_d of 0.7 is the maximum required (Table VI footnote *), so the "
-            "zeta_d*omega_nd minimum is met"
-        )
-    w_note = ""
-    if cls == "III":
-        w_note = (
-            "Class III may be excepted from the minimum omega_nd, subject to approval "
-            "(Table VI footnote **); not applied"
-        )
+        zw_notes.append("class_iii_zeta_cap")
+    w_notes = ("class_iii_omega_exception",) if cls == "III" else ()
+    common = {"family": "dutch_roll", "kind": "min", "reference": ref}
     return [
         Requirement(
-            name="dutch roll damping ratio",
+            key="dutch_roll_zeta",
             symbol="zeta_d",
             unit="",
             value=zeta,
-            kind="min",
             bounds=tuple(r[0] for r in rows),
             level=_level_or_none(level_z),
-            reference=ref,
-            note=zeta_note,
+            notes=zeta_notes,
+            **common,
         ),
         Requirement(
-            name="dutch roll zeta*omega_n",
+            key="dutch_roll_zeta_omega_n",
             symbol="zeta_d*omega_nd",
             unit="rad/s",
             value=zw,
-            kind="min",
             bounds=bounds_zw,
             level=_level_or_none(level_zw),
-            reference=ref,
-            note="; ".join(zw_notes),
+            notes=tuple(zw_notes),
+            phi_beta_product=x,
+            **common,
         ),
         Requirement(
-            name="dutch roll natural frequency",
+            key="dutch_roll_omega_n",
             symbol="omega_nd",
             unit="rad/s",
             value=omega_n,
-            kind="min",
             bounds=tuple(r[2] for r in rows),
             level=_level_or_none(level_w),
-            reference=ref,
-            note=w_note,
+            notes=w_notes,
+            **common,
         ),
     ]
 
@@ -661,7 +697,8 @@ def _roll_requirement(cls: str, cat: str, roll_time_constant) -> Requirement:
     """3.3.1.2, Table VII: the roll-mode time constant."""
     tau = _scalar(roll_time_constant, "roll_time_constant")
     return Requirement(
-        name="roll-mode time constant",
+        key="roll_time_constant",
+        family="roll",
         symbol="tau_R",
         unit="s",
         value=tau,
@@ -669,7 +706,7 @@ def _roll_requirement(cls: str, cat: str, roll_time_constant) -> Requirement:
         bounds=_ROLL_BOUNDS[(cls, cat)],
         level=_level_or_none(roll_levels(tau, cls, cat)),
         reference="MIL-F-8785C 3.3.1.2, Table VII",
-        note="unstable roll mode (tau_R <= 0)" if tau <= 0 else "",
+        notes=("unstable_roll",) if tau <= 0 else (),
     )
 
 
@@ -677,7 +714,8 @@ def _spiral_requirement(cls: str, cat: str, spiral_time_to_double) -> Requiremen
     """3.3.1.3, Table VIII: the spiral's time to double."""
     t2 = _scalar(spiral_time_to_double, "spiral_time_to_double")
     return Requirement(
-        name="spiral time to double",
+        key="spiral_t_double",
+        family="spiral",
         symbol="T2_s",
         unit="s",
         value=t2,
@@ -685,21 +723,16 @@ def _spiral_requirement(cls: str, cat: str, spiral_time_to_double) -> Requiremen
         bounds=_SPIRAL_BOUNDS[cat],
         level=_level_or_none(spiral_levels(t2, cls, cat)),
         reference="MIL-F-8785C 3.3.1.3, Table VIII",
-        note="stable or neutral spiral" if t2 == math.inf else "",
+        notes=("spiral_never_doubles",) if t2 == math.inf else (),
     )
 
 
 def _roll_spiral_requirement(cat: str, roll_spiral) -> Requirement:
     """3.3.1.4: a coupled roll-spiral oscillation."""
     zeta_rs, omega_rs = _floats(roll_spiral, 2, "roll_spiral", "(zeta, omega_n)")
-    note = ""
-    if cat == "A":
-        note = (
-            "not permitted in Category A: 3.3.1.4 forbids it for Flight Phases with more than "
-            "gentle maneuvering (such as CO and GA) and permits it for Categories B and C only"
-        )
     return Requirement(
-        name="roll-spiral zeta*omega",
+        key="roll_spiral_zeta_omega_n",
+        family="roll_spiral",
         symbol="zeta_RS*omega_RS",
         unit="rad/s",
         value=zeta_rs * omega_rs,
@@ -707,7 +740,7 @@ def _roll_spiral_requirement(cat: str, roll_spiral) -> Requirement:
         bounds=_ROLL_SPIRAL[cat],
         level=_level_or_none(roll_spiral_levels(zeta_rs, omega_rs, cat)),
         reference="MIL-F-8785C 3.3.1.4",
-        note=note,
+        notes=("not_permitted_category_a",) if cat == "A" else (),
     )
 
 
@@ -770,10 +803,7 @@ def lateral_levels(
     if dutch_roll is not None:
         requirements.extend(_dutch_roll_requirements(cls, cat, dutch_roll))
         if cls == "IV" and cat == "A":
-            notes.append(
-                "Table VI also requires zeta_d > 0.4 at Level 1 for Class IV in Flight Phases CO "
-                "and GA; not applied: the Flight Phase is not an input"
-            )
+            notes.append("class_iv_co_ga_row")
 
     if roll_time_constant is not None:
         requirements.append(_roll_requirement(cls, cat, roll_time_constant))
@@ -781,10 +811,7 @@ def lateral_levels(
         requirements.append(_spiral_requirement(cls, cat, spiral_time_to_double))
     if roll_spiral is not None:
         requirements.append(_roll_spiral_requirement(cat, roll_spiral))
-        notes.append(
-            "coupled roll-spiral oscillation found: roll and spiral requirements replaced by "
-            "3.3.1.4"
-        )
+        notes.append("roll_spiral_replaces_roll_and_spiral")
 
     levels = [r.level for r in requirements]
     overall = None if any(lev is None for lev in levels) else max(levels)

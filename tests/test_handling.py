@@ -11,11 +11,14 @@ import math
 
 import numpy as np
 import pytest
+from flightmech_cli.modes_render import grading_note, requirement_note
 
+from flightmech import registry
 from flightmech.errors import InputError
 from flightmech.handling import (
     AIRCRAFT_CLASSES,
     CATEGORIES,
+    REQUIREMENT_NOTES,
     WORSE_THAN_LEVEL_3,
     HandlingQualities,
     Requirement,
@@ -114,7 +117,7 @@ def test_table_vi_level3_has_no_zeta_omega_minimum(cls, cat):
     r = req(hq, "zeta_d*omega_nd")
     assert r.bounds[2] is None
     assert r.level == 3
-    assert r.note == ""
+    assert r.notes == ()
 
 
 @pytest.mark.parametrize(("cls", "cat", "level"), CELLS)
@@ -146,7 +149,8 @@ def test_phi_beta_increase_worked_number():
     assert r.value == pytest.approx(0.2)
     assert r.bounds == pytest.approx((0.206, 0.086, 0.02))
     assert r.level == 2
-    assert r.note == (
+    assert r.notes == ("phi_beta_increase",) and r.phi_beta_product == pytest.approx(24.0)
+    assert requirement_note(r, "phi_beta_increase") == (
         "omega_nd^2*|phi/beta|_d = 24 (rad/s)^2 > 20: zeta_d*omega_nd minima raised by "
         "0.014/0.009/0.005*(24-20) = 0.056/0.036/0.02 rad/s (Level 1/2/3)"
     )
@@ -172,7 +176,8 @@ def test_class_iii_zeta_cap():
     hq = lateral_levels("III", "A", dutch_roll=(0.75, 0.42, 0.0))
     r = req(hq, "zeta_d*omega_nd")
     assert r.level == 1
-    assert "footnote *" in r.note
+    assert r.notes == ("class_iii_zeta_cap",)
+    assert "footnote *" in requirement_note(r, "class_iii_zeta_cap")
     assert (
         req(lateral_levels("III", "A", dutch_roll=(0.69, 0.42, 0.0)), "zeta_d*omega_nd").level == 2
     )
@@ -185,14 +190,18 @@ def test_unstable_dutch_roll_fails_level_3():
     """MIL-F-8785C 3.3.1.1, Table VI: the Level 3 minimum zeta_d is 0, so zeta_d < 0 fails."""
     hq = lateral_levels("IV", "B", dutch_roll=(-0.05, 2.0, 1.0))
     assert req(hq, "zeta_d").level is None
-    assert req(hq, "zeta_d").note == "unstable dutch roll (zeta_d < 0)"
+    assert req(hq, "zeta_d").notes == ("unstable_dutch_roll",)
+    assert requirement_note(req(hq, "zeta_d"), "unstable_dutch_roll") == (
+        "unstable dutch roll (zeta_d < 0)"
+    )
     assert hq.level is None
 
 
 def test_class_iv_category_a_co_ga_row_is_noted():
     """MIL-F-8785C Table VI: the Class IV CO/GA row (zeta_d 0.4) needs the Flight Phase."""
     hq = lateral_levels("IV", "A", dutch_roll=(0.3, 2.0, 1.0))
-    assert any("CO" in note and "0.4" in note for note in hq.notes)
+    assert hq.notes == ("class_iv_co_ga_row",)
+    assert "CO" in grading_note(hq.notes[0]) and "0.4" in grading_note(hq.notes[0])
     assert hq.level == 1
 
 
@@ -236,7 +245,8 @@ def test_stable_spiral_is_level_1():
     r = req(lateral_levels("II-C", "B", spiral_time_to_double=math.inf), "T2_s")
     assert r.level == 1
     assert r.value == math.inf
-    assert r.note == "stable or neutral spiral"
+    assert r.notes == ("spiral_never_doubles",)
+    assert requirement_note(r, r.notes[0]) == "stable or neutral spiral"
 
 
 @pytest.mark.parametrize(("cat", "level"), list(itertools.product(("B", "C"), (1, 2, 3))))
@@ -247,8 +257,9 @@ def test_roll_spiral_cell(cat, level):
     below = lateral_levels("III", cat, roll_spiral=(0.5, (b - EPS) / 0.5))
     assert req(above, "zeta_RS*omega_RS").level == level
     assert req(below, "zeta_RS*omega_RS").level == (level + 1 if level < 3 else None)
-    assert above.notes == (
-        "coupled roll-spiral oscillation found: roll and spiral requirements replaced by 3.3.1.4",
+    assert above.notes == ("roll_spiral_replaces_roll_and_spiral",)
+    assert grading_note(above.notes[0]) == (
+        "coupled roll-spiral oscillation found: roll and spiral requirements replaced by 3.3.1.4"
     )
 
 
@@ -258,7 +269,8 @@ def test_roll_spiral_not_permitted_in_category_a():
     r = req(hq, "zeta_RS*omega_RS")
     assert r.level is None
     assert r.bounds == (math.inf, math.inf, math.inf)
-    assert "Category A" in r.note
+    assert r.notes == ("not_permitted_category_a",)
+    assert "Category A" in requirement_note(r, r.notes[0])
     assert hq.level is None
 
 
@@ -294,19 +306,23 @@ def test_overall_level_is_the_worst():
 
 
 def test_requirement_fields():
-    """MIL-F-8785C 3.3.1.1-3.3.1.3: names, symbols, units and references of the requirements."""
+    """MIL-F-8785C 3.3.1.1-3.3.1.3: keys, families, symbols, units and references."""
     hq = lateral_levels(
         "ii-l", " c ", dutch_roll=(0.2, 1.5, 2.0), roll_time_constant=1.0, spiral_time_to_double=30
     )
-    got = [(r.name, r.symbol, r.unit, r.kind, r.reference) for r in hq.requirements]
-    table_vi_ref = "MIL-F-8785C 3.3.1.1, Table VI"
+    got = [(r.key, r.family, r.symbol, r.unit, r.kind, r.reference) for r in hq.requirements]
+    vi, dr = "MIL-F-8785C 3.3.1.1, Table VI", "dutch_roll"
     assert got == [
-        ("dutch roll damping ratio", "zeta_d", "", "min", table_vi_ref),
-        ("dutch roll zeta*omega_n", "zeta_d*omega_nd", "rad/s", "min", table_vi_ref),
-        ("dutch roll natural frequency", "omega_nd", "rad/s", "min", table_vi_ref),
-        ("roll-mode time constant", "tau_R", "s", "max", "MIL-F-8785C 3.3.1.2, Table VII"),
-        ("spiral time to double", "T2_s", "s", "min", "MIL-F-8785C 3.3.1.3, Table VIII"),
+        ("dutch_roll_zeta", dr, "zeta_d", "", "min", vi),
+        ("dutch_roll_zeta_omega_n", dr, "zeta_d*omega_nd", "rad/s", "min", vi),
+        ("dutch_roll_omega_n", dr, "omega_nd", "rad/s", "min", vi),
+        ("roll_time_constant", "roll", "tau_R", "s", "max", "MIL-F-8785C 3.3.1.2, Table VII"),
+        ("spiral_t_double", "spiral", "T2_s", "s", "min", "MIL-F-8785C 3.3.1.3, Table VIII"),
     ]
+    assert {r.family for r in hq.requirements} <= set(registry.requirement_keys("lateral"))
+    for r in hq.requirements:  # every note code has words in the command line
+        for code in r.notes:
+            assert code in REQUIREMENT_NOTES and requirement_note(r, code)
     assert (hq.aircraft_class, hq.category) == ("II-L", "C")
     with pytest.raises(AttributeError):
         hq.level = 1  # frozen
