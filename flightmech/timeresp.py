@@ -1020,7 +1020,7 @@ def simulate(
         why = _why_no_closed_form(np.asarray(ts.roots)) or "a repeated root"
         desc = (
             f"matrix exponential only: D(s) has {why}, so no partial-fraction closed form "
-            "applies (roots: " + str(getattr(ts.pattern, "description", "")) + ")"
+            "applies (roots: " + str(getattr(ts.pattern, "kind", "")) + ")"
         )
     dev = agrees = None
     if xn is not None:

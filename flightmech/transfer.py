@@ -562,7 +562,7 @@ def _roll_factor(num_phi_da: np.ndarray, pattern) -> RollFactor:
     elif omega_D is None:
         reading = (
             "no dutch-roll pair among the roots ("
-            + str(getattr(pattern, "description", ""))
+            + str(getattr(pattern, "kind", ""))
             + "): the ratios are undefined"
         )
     elif xi_D == 0:
