@@ -5,7 +5,10 @@ Exit status (documented in ``fm --help`` and the README):
 * 0 — success (also when a reader closes stdout early, ``fm ... | head``);
 * 1 — the input is valid but the analysis could not be done (no trim, no turn solution, a limit
   exceeded under ``--strict``), or an internal error;
-* 2 — bad input or usage: a file, a field or an option (every problem located on stderr).
+* 2 — bad input or usage: a file, a field or an option (every problem located on stderr:
+  ``file:line:col: field.path: problem (expected …, got …)``, or ``--option: problem``);
+* 128 + N — ended by signal N: 130 for Ctrl-C (SIGINT), 143 for SIGTERM, 129 for SIGHUP (an
+  output file being written is left as it was).
 
 No traceback reaches the user: an unexpected exception is reported in one line as an internal
 error (exit 1); ``FM_DEBUG=1`` shows the traceback instead.
@@ -13,13 +16,17 @@ error (exit 1); ``FM_DEBUG=1`` shows the traceback instead.
 
 from __future__ import annotations
 
+import contextlib
+import dataclasses
 import os
+import signal
 import sys
+import threading
 import warnings
 
 import typer
 
-from flightmech.errors import AnalysisError, InputError
+from flightmech.errors import AnalysisError, InputError, Problem
 
 from .output import quiet_stdout
 
@@ -28,24 +35,90 @@ INTERNAL_ERROR = "internal error"
 """Start of the message of an unexpected exception (the tests look for it)."""
 
 
+PARAMETER_OPTIONS = {
+    "aircraft_class": "--class",
+    "input": "--input",
+    "input_file": "--input-file",
+    "fields": "--set",
+    "g": "--g",
+}
+"""Parameters of the public API whose command-line option is not ``--`` + the name with ``-``."""
+
+
+def option_name(parameter: str) -> str:
+    """The option of a parameter: ``load_factor`` -> ``--load-factor``, ``aircraft_class`` ->
+    ``--class`` (:data:`PARAMETER_OPTIONS`), ``fields.mass.Ix`` -> ``--set mass.Ix``; a name
+    that already is an option is kept."""
+    if parameter.startswith("-"):
+        return parameter
+    head, dot, rest = parameter.partition(".")
+    option = PARAMETER_OPTIONS.get(head) or "--" + head.replace("_", "-")
+    return option + (" " + rest if rest else "")
+
+
+def problem_text(p: Problem) -> str:
+    """One problem as printed: ``file:line:col: field.path: problem (expected …, got …)``; a
+    parameter of the public API is shown as its option (``--load-factor: …``)."""
+    if p.kind == "parameter" and p.path:
+        p = dataclasses.replace(p, path=option_name(p.path), kind="field")
+    return str(p)
+
+
 def report_problems(exc: InputError) -> None:
     """Print every problem of an InputError on stderr, one per line."""
     for p in exc.problems:
-        print(str(p), file=sys.stderr)
+        print(problem_text(p), file=sys.stderr)
+
+
+class Terminated(BaseException):
+    """Raised by the SIGTERM/SIGHUP handler of :func:`run`, so that every ``with`` block unwinds
+    (a temporary output file is removed, the old file stays) before fm exits with 128 + signum.
+    A BaseException, like KeyboardInterrupt: ``except Exception`` does not swallow it."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _terminate(signum, _frame) -> None:
+    raise Terminated(signum)
+
+
+@contextlib.contextmanager
+def _signals_raise():
+    """SIGTERM and SIGHUP raise :class:`Terminated` inside the block; the handlers in force
+    before are restored afterwards (only the main thread can install handlers)."""
+    saved = {}
+    if threading.current_thread() is threading.main_thread():
+        for name in ("SIGTERM", "SIGHUP"):
+            sig = getattr(signal, name, None)
+            if sig is not None:
+                saved[sig] = signal.signal(sig, _terminate)
+    try:
+        yield
+    finally:
+        for sig, handler in saved.items():
+            signal.signal(sig, handler)
 
 
 def run(app, argv: list[str] | None = None) -> int:
     """Run a typer app; map errors to exit statuses; never show a traceback."""
     import numpy as np
 
-    from flightmech.loader import forget_files_read
+    from flightmech import loader
 
-    forget_files_read()
+    forget = getattr(loader, "forget_files_read", None)  # transitional (see output._loader_record)
+    if forget:
+        forget()
     old = np.seterr(all="ignore")  # numerical edge cases are reported explicitly, not as warnings
     try:
-        with warnings.catch_warnings():
+        with _signals_raise(), warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
-            return _run(app, argv)
+            try:
+                return _run(app, argv)
+            except Terminated as exc:
+                print(f"terminated ({signal.Signals(exc.signum).name})", file=sys.stderr)
+                return 128 + exc.signum
     finally:
         np.seterr(**old)
 

@@ -12,10 +12,13 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import errno
 import io
 import json
 import math
 import os
+import re
+import stat
 import sys
 import tempfile
 from dataclasses import dataclass, field
@@ -262,29 +265,184 @@ def render(report: Report, fmt: str) -> str:
     return render_table(report)
 
 
-def _refuse_inputs(target: Path, inputs: tuple, shown: str) -> None:
-    """Refuse an output path that is one of the command's input files."""
-    try:
-        from flightmech.loader import files_read
+# ------------------------------------------------------------------------------------------------
+# The one writer: stdout, a file (temporary file + rename) or a special file (written in place)
+# ------------------------------------------------------------------------------------------------
 
-        read = files_read()
-    except ImportError:  # pragma: no cover
-        read = ()
-    if not target.exists():
-        return
-    for inp in (*inputs, *read):
+NAME_MAX = 255
+"""Longest name of one path component on the usual file systems [bytes]."""
+
+_FD_PATH = re.compile(r"^/(?:dev/fd|proc/(?:self|thread-self|(\d+))/fd)/(\d+)$")
+_STD_STREAMS = {"/dev/stdout": 1, "/dev/stderr": 2}
+
+
+@dataclass(frozen=True)
+class _Target:
+    """Where an output goes, once checked: an open descriptor (``/dev/stdout``), a special file
+    written in place (a FIFO, a device), or a regular file replaced through a temporary file
+    (``path`` is the final target of a symbolic link)."""
+
+    shown: str
+    option: str
+    kind: str  # "fd", "special" or "file"
+    path: Path
+    fd: int = -1
+    identity: tuple = ()  # (st_dev, st_ino) of an existing file; (folder dev, ino, name) if new
+
+
+def _problem(option: str, message: str) -> InputError:
+    return InputError(Problem(message, option))
+
+
+def _quoted(shown: str) -> str:
+    """A path for a message, shortened when it is absurdly long."""
+    return (
+        f'"{shown}"' if len(shown) <= 80 else f'"{shown[:40]}…{shown[-20:]}" ({len(shown)} chars)'
+    )
+
+
+def _open_descriptor(shown: str) -> int | None:
+    """The descriptor that ``shown`` names, if it is one of this process's open descriptors
+    (``/dev/stdout``, ``/dev/fd/N``, ``/proc/self/fd/N``, or a link to one of them)."""
+    p = os.path.abspath(shown)
+    for _ in range(40):
+        fd = _STD_STREAMS.get(p)
+        m = _FD_PATH.match(p)
+        if m and (m.group(1) is None or int(m.group(1)) == os.getpid()):
+            fd = int(m.group(2))
+        if fd is not None:
+            try:
+                os.fstat(fd)
+            except OSError:
+                return None
+            return fd
+        if not os.path.islink(p):
+            return None
+        p = os.path.normpath(os.path.join(os.path.dirname(p), os.readlink(p)))
+    return None
+
+
+def _os_problem(option: str, shown: str, exc: OSError) -> InputError:
+    if exc.errno == errno.ENAMETOOLONG:
+        return _problem(
+            option,
+            f"file name too long (expected at most {NAME_MAX} bytes per folder or file name, "
+            f"got {_quoted(shown)})",
+        )
+    if exc.errno == errno.ENOTDIR:
+        return _problem(
+            option,
+            f"not a folder on the way (expected a path through folders, got {_quoted(shown)})",
+        )
+    return _problem(option, f"cannot write {_quoted(shown)} ({exc.strerror or exc})")
+
+
+def _check_name(shown: str, option: str) -> None:
+    if "\0" in shown or not shown.strip():
+        raise _problem(
+            option, "not a valid file name (expected a path, got an empty name or a NUL)"
+        )
+    if shown.endswith(("/", os.sep)) or os.path.basename(shown) in (".", ".."):
+        raise _problem(option, f"is a folder path (expected a file path, got {_quoted(shown)})")
+    if any(len(os.fsencode(part)) > NAME_MAX for part in Path(shown).parts):
+        raise _os_problem(option, shown, OSError(errno.ENAMETOOLONG, "File name too long"))
+
+
+def resolve_output(path: str | os.PathLike, option: str = "--output") -> _Target:
+    """Check an output path and say how it will be written, without writing anything.
+
+    Raises
+    ------
+    InputError
+        (naming ``option``) for an empty name or a NUL, a folder (``DIR/`` or an existing
+        folder), a missing folder, a name too long, or a place that cannot be written.
+    """
+    shown = os.fspath(path)
+    shown = shown.decode(errors="replace") if isinstance(shown, bytes) else shown
+    _check_name(shown, option)
+    fd = _open_descriptor(shown)
+    if fd is not None:
+        st = os.fstat(fd)
+        return _Target(shown, option, "fd", Path(shown), fd, (st.st_dev, st.st_ino))
+    try:
+        st = os.stat(shown)
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        raise _os_problem(option, shown, exc) from None
+    if st is not None and stat.S_ISDIR(st.st_mode):
+        raise _problem(
+            option, f"is a directory (expected a file path, got the directory {_quoted(shown)})"
+        )
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        return _Target(shown, option, "special", Path(shown), -1, (st.st_dev, st.st_ino))
+    real = Path(os.path.realpath(shown))  # a symbolic link: its target is replaced, not the link
+    folder = real.parent
+    try:
+        fst = os.stat(folder)
+    except OSError as exc:
+        if exc.errno not in (errno.ENOENT, errno.ENOTDIR):
+            raise _os_problem(option, shown, exc) from None
+        fst = None
+    if fst is None or not stat.S_ISDIR(fst.st_mode):
+        shown_folder = os.path.dirname(shown) or "."
+        raise _problem(
+            option,
+            f"folder does not exist (expected an existing folder, got {_quoted(shown_folder)})",
+        )
+    ident = (st.st_dev, st.st_ino) if st is not None else (fst.st_dev, fst.st_ino, real.name)
+    return _Target(shown, option, "file", real, -1, ident)
+
+
+def _refuse_inputs(
+    target: Path | _Target, inputs: tuple = (), shown: str = "", option: str = "--output"
+) -> None:
+    """Refuse an output that is one of the command's input files (same device and inode, through
+    any path or link)."""
+    t = target if isinstance(target, _Target) else resolve_output(target, option)
+    if len(t.identity) != 2 or t.kind == "fd":
+        return  # a new file, or a stream the shell opened: not an input
+    for inp in inputs:
         try:
-            same = os.path.samefile(target, inp)
-        except OSError:
+            st = os.stat(inp)
+        except (OSError, ValueError, TypeError):
             continue
-        if same:
-            raise InputError(
-                Problem(
-                    "refusing to overwrite an input file (expected a new output path, got "
-                    f'"{shown}", which this command reads)',
-                    "--output",
-                )
+        if (st.st_dev, st.st_ino) == t.identity:
+            raise _problem(
+                t.option,
+                "refusing to overwrite an input file (expected a new output path, got "
+                f'"{shown or t.shown}", which this command reads)',
             )
+
+
+def check_outputs(outputs: dict[str, str | os.PathLike | None], inputs: tuple = ()) -> None:
+    """Check a command's outputs before computing: each a valid place to write, none of them an
+    input, no two the same file (``--plot F -o F``). ``outputs`` maps an option to its path
+    (None: not given, or stdout)."""
+    seen: dict[tuple, str] = {}
+    for option, path in outputs.items():
+        if path is None:
+            continue
+        t = resolve_output(path, option)
+        _refuse_inputs(t, tuple(inputs) + _loader_record())
+        if t.kind == "file" and t.identity in seen:
+            raise _problem(
+                option,
+                f"same file as {seen[t.identity]} (expected two different files, got "
+                f"{_quoted(t.shown)} for both)",
+            )
+        seen[t.identity] = option
+
+
+def _loader_record() -> tuple:
+    """Transitional: the files flightmech.loader recorded as read, while it still keeps that
+    record (the loader is to hand the files to the commands instead; then this returns ())."""
+    try:
+        from flightmech import loader
+    except ImportError:  # pragma: no cover
+        return ()
+    record = getattr(loader, "files_read", None)
+    return tuple(record()) if record else ()
 
 
 def _new_file_mode(existing: Path) -> int:
@@ -297,92 +455,104 @@ def _new_file_mode(existing: Path) -> int:
         return 0o666 & ~mask
 
 
-def atomic_write(path: str | os.PathLike, text: str, *, inputs: tuple = ()) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder, then rename.
-
-    The temporary file (``.NAME.XXXX.tmp``) is written, flushed and synced, given the permissions
-    of the file it replaces (or the usual ones for a new file), and renamed over ``path`` with
-    :func:`os.replace`, which is atomic on POSIX and Windows. If anything fails or the run is
-    interrupted before the rename, the temporary file is removed and an existing ``path`` is left
-    as it was. A symbolic link is written through (the link is kept, its target replaced). A
-    device or a named pipe (``/dev/null``, ``/dev/stdout``) is written into, never replaced.
-
-    Parameters
-    ----------
-    path : str or os.PathLike
-        The output file.
-    text : str
-        Its complete content.
-    inputs : tuple
-        Input files of the command; the input files read by :mod:`flightmech.loader` since the
-        start of the command are refused as well.
-
-    Raises
-    ------
-    InputError
-        When ``path`` is an input file, a directory, in a folder that does not exist, or cannot
-        be written (the message names ``--output``).
-    """
-    shown = str(path)
-    if "\0" in shown or not shown.strip():
-        raise InputError(
-            Problem(
-                "not a valid file name (expected a path, got an empty name or a NUL)", "--output"
-            )
-        )
-    if shown.endswith(("/", os.sep)):
-        raise InputError(
-            Problem(f'is a folder path (expected a file path, got "{shown}")', "--output")
-        )
-    p = Path(path)
-    target = Path(os.path.realpath(p)) if p.is_symlink() else p
-    _refuse_inputs(target, inputs, shown)
-    if target.exists() and not target.is_dir() and not target.is_file():
-        # a device or a pipe (/dev/null, /dev/stdout, a FIFO): written into, never replaced
-        try:
-            with open(target, "w", encoding="utf-8", newline="") as fh:
-                fh.write(text)
-        except OSError as exc:
-            raise InputError(
-                Problem(f'cannot write "{shown}" ({exc.strerror or exc})', "--output")
-            ) from None
-        return
-    if target.is_dir():
-        raise InputError(
-            Problem(
-                f'is a directory (expected a file path, got the directory "{shown}")', "--output"
-            )
-        )
-    folder = target.parent if str(target.parent) else Path(".")
-    if not folder.is_dir():
-        raise InputError(
-            Problem(
-                f'folder does not exist (expected an existing folder, got "{folder}")', "--output"
-            )
-        )
-    mode = _new_file_mode(target)
+@contextlib.contextmanager
+def _in_place(t: _Target, binary: bool):
+    """A special file or an open descriptor: written into where it is, never replaced."""
+    mode = "wb" if binary else "w"
+    text = {} if binary else {"encoding": "utf-8", "newline": ""}
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(Exception):
+            stream.flush()
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+        fd = os.dup(t.fd) if t.kind == "fd" else os.open(t.path, os.O_WRONLY)
+        fh = os.fdopen(fd, mode, **text)
     except OSError as exc:
-        raise InputError(
-            Problem(f'cannot write in "{folder}" ({exc.strerror or exc})', "--output")
-        ) from None
+        raise _os_problem(t.option, t.shown, exc) from None
+    with fh:
+        try:
+            yield fh
+            fh.flush()
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            raise _os_problem(t.option, t.shown, exc) from None
+
+
+@contextlib.contextmanager
+def _replaced(t: _Target, binary: bool):
+    """A regular file: a temporary file in the same folder, renamed over the target when the
+    body ends normally, removed otherwise (the old file stays as it was)."""
+    mode = _new_file_mode(t.path)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
+        fd, tmp = tempfile.mkstemp(
+            prefix=f".{t.path.name[:100]}.", suffix=".tmp", dir=t.path.parent
+        )
+    except OSError as exc:
+        if exc.errno in (errno.EACCES, errno.EPERM, errno.EROFS):
+            raise _problem(
+                t.option, f'cannot write in "{t.path.parent}" ({exc.strerror or exc})'
+            ) from None
+        raise _os_problem(t.option, t.shown, exc) from None
+    try:
+        text = {} if binary else {"encoding": "utf-8", "newline": ""}
+        with os.fdopen(fd, "wb" if binary else "w", **text) as fh:
+            yield fh
             fh.flush()
             os.fsync(fh.fileno())
         with contextlib.suppress(OSError):
             os.chmod(tmp, mode)
-        os.replace(tmp, target)
+        os.replace(tmp, t.path)
     except BaseException as exc:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
-        if isinstance(exc, OSError):
-            raise InputError(
-                Problem(f'cannot write "{shown}" ({exc.strerror or exc})', "--output")
-            ) from None
+        if isinstance(exc, OSError) and not isinstance(exc, BrokenPipeError):
+            raise _os_problem(t.option, t.shown, exc) from None
         raise
+
+
+@contextlib.contextmanager
+def open_output(
+    path: str | os.PathLike | None,
+    *,
+    inputs: tuple = (),
+    option: str = "--output",
+    binary: bool = False,
+):
+    """The one writer of the command line: a context manager yielding a file object.
+
+    ``None`` writes to stdout. A path is checked first (:func:`resolve_output`: a clean
+    :class:`InputError` naming ``option`` for a folder, a missing folder, a name too long, an
+    empty name or a NUL; nothing is written) and refused when it is one of ``inputs`` (same
+    device and inode, through any path or link). Then:
+
+    * a regular file (new, or the target of a symbolic link, which stays a link) is written to a
+      temporary file ``.NAME.XXXX.tmp`` in the same folder, flushed, synced, given the mode of
+      the file it replaces (or ``0o666`` less the umask for a new file) and renamed over it with
+      :func:`os.replace` when the body ends normally; on any exception (``KeyboardInterrupt``
+      and the error boundary's SIGTERM/SIGHUP included) the temporary file is removed and the
+      old file is left as it was;
+    * a special file (a FIFO, a device, ``/dev/null``) is written in place, never replaced, and
+      a descriptor this process already has open (``/dev/stdout``, ``/dev/fd/N``) is written
+      through, at its current position.
+
+    ``binary=True`` yields a binary file (for figures: ``fig.savefig(fh, format="png")``).
+    """
+    if path is None:
+        stream = sys.stdout.buffer if binary else sys.stdout
+        yield stream
+        stream.flush()
+        return
+    t = resolve_output(path, option)
+    _refuse_inputs(t, tuple(inputs))
+    writer = _replaced if t.kind == "file" else _in_place
+    with writer(t, binary) as fh:
+        yield fh
+
+
+def atomic_write(path: str | os.PathLike, text: str, *, inputs: tuple = ()) -> None:
+    """Write ``text`` to ``path`` with :func:`open_output` (``inputs`` are refused)."""
+    with open_output(path, inputs=tuple(inputs) + _loader_record()) as fh:
+        fh.write(text)
 
 
 def quiet_stdout() -> None:
@@ -397,15 +567,15 @@ def quiet_stdout() -> None:
 
 
 def write_output(text: str, output: str | None = None, *, inputs: tuple = ()) -> None:
-    """Write rendered output to ``output`` (atomically) or to stdout.
+    """Write rendered output to ``output`` (through :func:`open_output`) or to stdout.
 
     A reader that closes stdout early (``fm ... | head``) ends the output quietly: the broken pipe
     is not an error.
     """
-    if output:
-        atomic_write(output, text, inputs=inputs)
-        return
     try:
+        if output is not None:
+            atomic_write(output, text, inputs=inputs)
+            return
         sys.stdout.write(text)
         sys.stdout.flush()
     except BrokenPipeError:

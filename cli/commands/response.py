@@ -46,7 +46,7 @@ from ..common import (
     load,
     parse_option,
 )
-from ..output import Column, Report, Table, emit
+from ..output import Column, Report, Table, check_outputs, emit, resolve_output
 from .tf import condition_line
 
 SHAPE_ALIASES = {"a": "step", "b": "pulse", "c": "pulse-step", "d": "doublet"}
@@ -426,13 +426,14 @@ def build_report(
 
 
 def _save_plot(resp: TimeResponse, path: str, angles: str, title: str, inputs: tuple) -> None:
-    """Write the figure through a temporary file in the same folder, then rename."""
-    p = Path(path)
-    for inp in inputs:
-        with contextlib.suppress(OSError):
-            if p.exists() and os.path.samefile(p, inp):
-                raise InputError(Problem("refusing to overwrite an input file", "--plot", path))
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.stem}.", suffix=p.suffix, dir=p.parent or ".")
+    """Write the figure through a temporary file in the same folder, then rename (a special file
+    in place; a symbolic link's target)."""
+    t = resolve_output(path, "--plot")
+    if t.kind != "file":
+        plot_response(resp, path, angles=angles, title=title)
+        return
+    p = t.path
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.stem[:100]}.", suffix=p.suffix, dir=p.parent)
     os.close(fd)
     try:
         plot_response(resp, tmp, angles=angles, title=title)
@@ -487,8 +488,6 @@ def response(
         pp = Path(plot)
         if pp.suffix.lower() not in PLOT_SUFFIXES:
             raise _bad(f"expected a .png or .svg file name, got {plot!r}", "--plot")
-        if not (pp.parent if str(pp.parent) else Path(".")).is_dir():
-            raise _bad(f"folder does not exist: {str(pp.parent)!r}", "--plot")
     T = _seconds(duration, "--duration")
     h = _seconds(dt, "--dt")
     if not T > 0:
@@ -507,6 +506,8 @@ def response(
         ac,
         ConditionOptions(condition, altitude, mach, speed, density, alpha, theta, load_factor, g),
     )
+    inputs = (file,) + ((input_file,) if input_file else ())
+    check_outputs({"--output": output, "--plot": plot}, inputs)
     d, _cond = lateral_derivatives(ac, spec)
     ts = transfer_functions(d)
     resp = simulate(ts, signal, t, verify=check)
@@ -520,7 +521,7 @@ def response(
     report = build_report(resp, ts, file, ac, angles, fmt, description)
     if plot is not None:
         _save_plot(resp, plot, angles, f"{ac.name} — {description}", (file,))
-    emit(report, fmt, output, inputs=(file,) + ((input_file,) if input_file else ()))
+    emit(report, fmt, output, inputs=inputs)
 
 
 def register(app: typer.Typer) -> None:

@@ -11,9 +11,7 @@ import contextlib
 import itertools
 import json
 import math
-import os
 import sys
-import tempfile
 import time
 from pathlib import Path
 from typing import Annotated
@@ -37,6 +35,7 @@ from ..common import (
     conventions_lines,
     load,
 )
+from ..output import check_outputs, open_output
 
 RANGE = "a value or START:STOP:COUNT"
 
@@ -438,36 +437,9 @@ class _Summary:
 
 @contextlib.contextmanager
 def _open_output(output: str | None, inputs: tuple):
-    """stdout, or a temporary file in the folder of ``output`` renamed when complete."""
-    if not output:
-        yield sys.stdout
-        sys.stdout.flush()
-        return
-    p = Path(output)
-    for inp in inputs:
-        with contextlib.suppress(OSError):
-            if p.exists() and os.path.samefile(p, inp):
-                raise InputError(
-                    Problem(
-                        "refusing to overwrite an input file (expected a new output path)",
-                        "--output",
-                        output,
-                    )
-                )
-    folder = p.parent if str(p.parent) else Path(".")
-    if not folder.is_dir():
-        raise InputError(Problem("folder does not exist", "--output", output))
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            yield fh
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, p)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    """stdout, or ``output`` through the one writer (:func:`flightmech_cli.output.open_output`)."""
+    with open_output(output, inputs=inputs) as fh:
+        yield fh
 
 
 def _json_value(v):
@@ -624,6 +596,7 @@ def sweep(
             g,
         ),
     )
+    check_outputs({"--output": output, "--plot": plot}, (file,))
     plan = plan_sweep(file, axes, spec, aircraft_class=cls, category=cat)
     seen = {str(w) for w in load_aircraft_warnings(file)}
     for w in plan.fields.warnings:

@@ -1,0 +1,54 @@
+"""The error boundary (cli/errors.py): problems shown with option names, exit statuses."""
+
+from __future__ import annotations
+
+import pytest
+from flightmech_cli import errors as boundary
+
+from flightmech.errors import AnalysisError, InputError, Problem
+
+
+@pytest.mark.parametrize(
+    ("parameter", "option"),
+    [
+        ("load_factor", "--load-factor"),
+        ("altitude", "--altitude"),
+        ("aircraft_class", "--class"),
+        ("input", "--input"),
+        ("fields", "--set"),
+        ("fields.mass.Ix", "--set mass.Ix"),
+        ("--mach", "--mach"),
+    ],
+)
+def test_parameter_is_shown_as_its_option(parameter, option):
+    p = Problem("must be positive (expected a value > 0, got -1)", parameter, kind="parameter")
+    assert boundary.problem_text(p) == f"{option}: must be positive (expected a value > 0, got -1)"
+
+
+def test_field_problem_keeps_its_location():
+    p = Problem("unknown unit (expected an area, got m)", "geometry.S", "a.yaml", 3, 6)
+    assert (
+        boundary.problem_text(p) == "a.yaml:3:6: geometry.S: unknown unit (expected an area, got m)"
+    )
+
+
+class _App:
+    """A stand-in for the typer app that raises what it is given."""
+
+    def __init__(self, exc: BaseException):
+        self.exc = exc
+
+    def __call__(self, **kwargs):
+        raise self.exc
+
+
+def test_exit_statuses_and_messages(capsys):
+    bad = InputError(
+        Problem("must be a number (expected 1.5, got x)", "load_factor", kind="parameter")
+    )
+    assert boundary.run(_App(bad), []) == 2
+    assert capsys.readouterr().err == "--load-factor: must be a number (expected 1.5, got x)\n"
+    assert boundary.run(_App(AnalysisError("no trim at n = 15")), []) == 1
+    assert capsys.readouterr().err == "error: no trim at n = 15\n"
+    assert boundary.run(_App(boundary.Terminated(15)), []) == 143
+    assert capsys.readouterr().err == "terminated (SIGTERM)\n"
