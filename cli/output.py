@@ -1,11 +1,41 @@
-"""Output plumbing shared by every command: one report, three formats, safe files.
+"""Output of the command line: the report model, its renderers, and the one writer.
 
-A command builds a :class:`Report` (header lines, tables of display-unit values, extra JSON
-data) and calls :func:`emit`. ``table`` renders with rich; ``csv`` writes the report's CSV table
-with unit-suffixed headers (``l_beta_1_s2``: ``/`` and ``*`` become ``_``, ``^`` is dropped);
-``json``
-writes everything with full precision and units. Data go to stdout (or ``--output FILE``, written to
-a temporary file in the same folder and renamed); messages go to stderr.
+The report model (neutral: a terminal renderer today, an HTML renderer later reuse it)
+--------------------------------------------------------------------------------------
+A command's render step builds a :class:`Report` from the API result:
+
+* ``title`` and ``header``: the report's title and its header lines, ``(label, text)`` pairs;
+* ``tables``: :class:`Table` objects, each with a ``key`` (for JSON), a ``title``, typed
+  :class:`Column` objects (``name`` for CSV/JSON, ``label`` and ``unit`` for display, ``digits``
+  for numbers, ``text`` for the alignment) and rows of cells: numbers in the column's display
+  unit, strings, ``None`` (not applicable), NaN (not applicable, from an array) or ±inf
+  (infinite); ``notes`` under the table; ``detail=True`` for a table shown only with
+  ``--detail`` (:func:`emit` ``detail=``);
+* ``notes`` (after the tables), ``warnings`` (to stderr), ``data`` (the JSON core, normally the
+  API result's ``to_dict()``) and ``csv_table`` (the key of the table that CSV writes).
+
+It holds words and numbers, no layout: widths, wrapping and styles belong to the renderers.
+
+The renderers
+-------------
+* ``table`` (:func:`render_table`): every table with rich's ``Table`` through one ``Console``;
+  the width is ``COLUMNS``, else the terminal's, else 100 columns; text cells wrap, numbers are
+  right-aligned and kept whole; headers are bold on a terminal, plain text (no ANSI codes) when
+  piped, written to a file or with ``NO_COLOR``. rich is imported only here.
+* ``csv`` (:func:`render_csv`): the ``csv_table`` with unit-suffixed headers
+  (:func:`flightmech.facts.unit_key`: ``t_half_s``), numbers at full precision, an empty cell for
+  a value that does not apply, ``inf`` for an infinite one.
+* ``json`` (:func:`render_json`): title, header, the tables as records and the ``data``, all
+  through :func:`flightmech.facts.json_value`: numbers as numbers, a value that does not apply
+  left out of its record, an infinite one ``null``.
+
+One formatter (:func:`fmt_number`) makes every table cell: ``—`` for not applicable, ``∞`` and
+``-∞`` for infinite, ``a ± bi`` for a complex root, numbers with the column's significant digits.
+
+The writer
+----------
+Data go to stdout or ``--output FILE`` through :func:`open_output` (also for streams and
+figures); messages go to stderr. See :func:`open_output` for the file-safety rules.
 """
 
 from __future__ import annotations
@@ -21,50 +51,60 @@ import re
 import stat
 import sys
 import tempfile
+import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from flightmech.errors import InputError, Problem
-from flightmech.units import format_unit_suffix
+from flightmech.facts import OMIT, json_value, unit_key
 
 FORMATS = ("table", "csv", "json")
+DEFAULT_WIDTH = 100
+"""Width of the tables when the output is not a terminal and COLUMNS is not set."""
 
 
 @dataclass
 class Column:
-    """A table column: ``name`` (CSV/JSON key base), ``label`` (display), ``unit`` (display)."""
+    """A table column: ``name`` (CSV/JSON key base), ``label`` and ``unit`` (display), ``digits``
+    (significant digits of its numbers), ``text`` (left-aligned text; None: decided from the
+    name, see :data:`TEXT_COLUMNS`)."""
 
     name: str
     label: str = ""
     unit: str = ""
     digits: int = 5
+    text: bool | None = None
 
     @property
     def csv_name(self) -> str:
-        suffix = format_unit_suffix(self.unit) if self.unit else ""
-        return f"{self.name}_{suffix}" if suffix else self.name
+        return unit_key(self.name, self.unit)
 
     @property
     def heading(self) -> str:
         lab = self.label or self.name
         return f"{lab} [{self.unit}]" if self.unit else lab
 
+    @property
+    def is_text(self) -> bool:
+        return self.name in TEXT_COLUMNS if self.text is None else self.text
+
 
 @dataclass
 class Table:
-    """Rows of values in the columns' display units (numbers, strings or None)."""
+    """Rows of cells in the columns' display units (numbers, strings, None, NaN, ±inf)."""
 
     key: str
     title: str
     columns: list[Column]
     rows: list[list[Any]] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    detail: bool = False  # shown only with --detail (JSON has every table)
 
 
 @dataclass
 class Report:
-    """What a command produced."""
+    """What a command produced (see the module docstring)."""
 
     title: str
     header: list[tuple[str, str]] = field(default_factory=list)  # (label, text) lines
@@ -81,188 +121,362 @@ class Report:
         raise KeyError(key)
 
 
+TEXT_COLUMNS = frozenset(
+    {
+        "symbol",
+        "name",
+        "description",
+        "case",
+        "mode",
+        "reading",
+        "status",
+        "file",
+        "quantity",
+        "requirement",
+        "reference",
+        "path",
+        "from",
+        "note",
+        "output",
+        "input",
+        "kind",
+        "verdict",
+    }
+)
+"""Column names that are left-aligned text when a Column does not say (``text=None``)."""
+
+
+# ------------------------------------------------------------------------------------------------
+# Cells
+# ------------------------------------------------------------------------------------------------
+
+
 def fmt_number(v: Any, digits: int = 5) -> str:
-    """Display a value: numbers with ``digits`` significant digits, None as an em dash."""
+    """One table cell: None and NaN (not applicable) as ``—``, ±inf as ``∞``/``-∞``, a complex
+    root as ``a ± bi``, numbers with ``digits`` significant digits, a flag as yes/no."""
     if v is None:
         return "—"
     if isinstance(v, bool):
         return "yes" if v else "no"
     if isinstance(v, int):
         return str(v)
-    if isinstance(v, float):
-        if math.isnan(v):
-            return "n/a"
-        if math.isinf(v):
-            return "∞" if v > 0 else "-∞"
-        if v == 0:
-            return "0"
-        return f"{v:.{digits}g}"
     if isinstance(v, complex):
+        if math.isnan(v.real) or math.isnan(v.imag):
+            return "—"
+        if v.imag == 0:
+            return fmt_number(v.real, digits)
         sign = "+" if v.imag >= 0 else "-"
         return f"{fmt_number(v.real, digits)} {sign} {fmt_number(abs(v.imag), digits)}i"
+    if isinstance(v, float) or hasattr(v, "dtype"):
+        x = complex(v) if "complex" in str(getattr(v, "dtype", "")) else float(v)
+        if isinstance(x, complex):
+            return fmt_number(x, digits)
+        if math.isnan(x):
+            return "—"
+        if math.isinf(x):
+            return "∞" if x > 0 else "-∞"
+        return "0" if x == 0 else f"{x:.{digits}g}"
     return str(v)
 
 
-def _json_value(v: Any) -> Any:
-    if isinstance(v, complex):
-        return {"re": _json_value(v.real), "im": _json_value(v.imag)}
-    if isinstance(v, float) and not math.isfinite(v):
-        return None if math.isnan(v) else ("inf" if v > 0 else "-inf")
-    if hasattr(v, "tolist"):
-        return _json_value(v.tolist())
-    if isinstance(v, (list, tuple)):
-        return [_json_value(x) for x in v]
+def _lists(v: Any) -> Any:
+    """Arrays (anywhere in dicts and lists) as lists, for :func:`flightmech.facts.json_value`."""
+    if hasattr(v, "tolist") and getattr(v, "ndim", 0) > 0:
+        return v.tolist()
     if isinstance(v, dict):
-        return {str(k): _json_value(x) for k, x in v.items()}
+        return {str(k): _lists(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_lists(x) for x in v]
     return v
 
 
+def _json_value(v: Any) -> Any:
+    """:func:`flightmech.facts.json_value` (arrays included); None for a top-level omission."""
+    j = json_value(_lists(v))
+    return None if j is OMIT else j
+
+
+def _csv_cell(v: Any) -> Any:
+    """One CSV cell: full precision, empty when not applicable, ``inf`` when infinite."""
+    if v is None:
+        return ""
+    if isinstance(v, float):
+        return "" if math.isnan(v) else repr(v)
+    if hasattr(v, "dtype") and getattr(v, "ndim", 1) == 0:
+        return _csv_cell(v.item())
+    return v
+
+
+# ------------------------------------------------------------------------------------------------
+# JSON and CSV
+# ------------------------------------------------------------------------------------------------
+
+
+def _json_table(t: Table) -> dict:
+    rows = [
+        json_value({c.name: _lists(v) for c, v in zip(t.columns, row, strict=False)})
+        for row in t.rows
+    ]
+    return {
+        "title": t.title,
+        "units": {c.name: c.unit for c in t.columns},
+        "rows": rows,
+        "notes": t.notes,
+    }
+
+
 def render_json(report: Report) -> str:
-    """The report as JSON: header, tables as lists of records with units, extra data."""
+    """The report as JSON: title, header, every table as records with units, notes, warnings and
+    the ``data`` (:func:`flightmech.facts.json_value`: NaN/None left out, inf as null)."""
     out: dict[str, Any] = {
         "title": report.title,
         "header": {k: v for k, v in report.header},
-        "tables": {},
+        "tables": {t.key: _json_table(t) for t in report.tables},
     }
-    for t in report.tables:
-        out["tables"][t.key] = {
-            "title": t.title,
-            "units": {c.name: c.unit for c in t.columns},
-            "rows": [
-                {c.name: _json_value(v) for c, v in zip(t.columns, row, strict=False)}
-                for row in t.rows
-            ],
-            "notes": t.notes,
-        }
     if report.notes:
         out["notes"] = report.notes
     if report.warnings:
         out["warnings"] = report.warnings
-    out.update(_json_value(report.data))
+    out.update(_json_value(report.data) or {})
     return json.dumps(out, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+
+
+def _csv_source(report: Report) -> Table | None:
+    if not report.tables:
+        return None
+    return report.table(report.csv_table) if report.csv_table else report.tables[0]
 
 
 def render_csv(report: Report) -> str:
     """The report's CSV table: unit-suffixed header, full-precision values."""
-    if not report.tables:
+    t = _csv_source(report)
+    if t is None:
         return ""
-    t = report.table(report.csv_table) if report.csv_table else report.tables[0]
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow([c.csv_name for c in t.columns])
     for row in t.rows:
-        w.writerow(["" if v is None else (repr(v) if isinstance(v, float) else v) for v in row])
+        w.writerow([_csv_cell(v) for v in row])
     return buf.getvalue()
 
 
-def _wrap(text: str, width: int, indent: str = "") -> list[str]:
-    """Wrap one line of prose at ``width``, continuation lines indented like the first."""
-    import textwrap
+# ------------------------------------------------------------------------------------------------
+# Tables with rich
+# ------------------------------------------------------------------------------------------------
 
+
+def terminal_width(default: int = DEFAULT_WIDTH) -> int:
+    """The width to render for: ``COLUMNS`` when set, else the terminal's (stdout), else
+    ``default``."""
+    cols = os.environ.get("COLUMNS", "").strip()
+    if cols.isdigit() and int(cols) > 0:
+        return max(int(cols), 20)
+    try:
+        if sys.stdout.isatty():
+            return max(os.get_terminal_size(sys.stdout.fileno()).columns, 20)
+    except (OSError, ValueError, AttributeError):
+        pass
+    return default
+
+
+def styled_terminal() -> bool:
+    """Whether stdout is a terminal that takes styles (not piped, no ``NO_COLOR``, not dumb)."""
+    if os.environ.get("NO_COLOR") or os.environ.get("TERM") == "dumb":
+        return False
+    try:
+        return sys.stdout.isatty()
+    except (AttributeError, ValueError):
+        return False
+
+
+def _wrap(text: str, width: int, indent: str = "") -> list[str]:
+    """Wrap one line of prose at ``width``, continuation lines indented two more."""
     lead = indent + " " * (len(text) - len(text.lstrip(" ")))
     return textwrap.wrap(
         text.strip(), width=width, initial_indent=lead, subsequent_indent=lead + "  "
     ) or [""]
 
 
-def _cell_lines(text: str, width: int) -> list[str]:
-    import textwrap
+def _longest_word(text: str) -> int:
+    from rich.cells import cell_len
 
-    if len(text) <= width:
-        return [text]
-    return textwrap.wrap(text, width=width, break_long_words=True) or [""]
+    return max((cell_len(w) for w in text.split()), default=0)
 
 
-def _render_one(t: Table, width: int) -> list[str]:
-    heads = [c.heading for c in t.columns]
-    body = [
-        [fmt_number(v, c.digits) for c, v in zip(t.columns, row, strict=False)] for row in t.rows
-    ]
-    widths = [max([len(h)] + [len(r[i]) for r in body]) for i, h in enumerate(heads)]
-    text_cols = [i for i, c in enumerate(t.columns) if c.name in _TEXT_COLUMNS]
-    gap = 3
+def _pieces(cell: str) -> list[str]:
+    """The items of a cell that lists numbers (``-1.2, 0.5 ± 2i``), each kept on one line."""
+    parts = cell.split(", ")
+    return [p + "," for p in parts[:-1]] + parts[-1:]
 
-    def total() -> int:
-        return sum(widths) + gap * (len(widths) - 1) + 4
 
-    # narrow the widest text columns (wrapping their cells) until the table fits
-    while total() > width and text_cols:
-        i = max(text_cols, key=lambda k: widths[k])
-        floor = max(12, len(heads[i]) if len(heads[i]) < 24 else 12)
-        if widths[i] <= floor:
+def _longest_piece(cell: str) -> int:
+    from rich.cells import cell_len
+
+    return max(cell_len(p) for p in _pieces(cell))
+
+
+def _pack(cell: str, width: int) -> str:
+    """A number column's cell on lines of at most ``width``, broken only after its commas."""
+    from rich.cells import cell_len
+
+    lines: list[str] = []
+    for piece in _pieces(cell):
+        if lines and cell_len(lines[-1]) + 1 + cell_len(piece) <= width:
+            lines[-1] += " " + piece
+        else:
+            lines.append(piece)
+    return "\n".join(lines)
+
+
+def _shrink(widths: list[int], floor: list[int], room: int) -> None:
+    """Narrow the widest columns that are above their floor, one character at a time, until the
+    widths fit ``room`` or every column is at its floor."""
+    while sum(widths) > room:
+        i = max(range(len(widths)), key=lambda k: (widths[k] > floor[k], widths[k]))
+        if widths[i] <= floor[i]:
+            return
+        widths[i] -= 1
+
+
+def column_widths(columns: list[Column], cells: list[list[str]], width: int) -> tuple[list, int]:
+    """Widths of the columns of a table, and the gap between them (3, or 2 when narrow), that fit
+    ``width``: the natural widths when they fit; else the widest columns are narrowed in stages
+    (text to 20 characters, the headers of number columns to their longest word, text to 12,
+    text to its longest word, and only then, with a gap of 2, words broken). A number is never
+    broken: a table of numbers too wide for ``width`` is wider than ``width``."""
+    from rich.cells import cell_len
+
+    n = len(columns)
+    text = [c.is_text for c in columns]
+    data = [max((_longest_piece(r[i]) for r in cells), default=0) for i in range(n)]
+    full = [max((cell_len(r[i]) for r in cells), default=0) for i in range(n)]
+    natural = [max(cell_len(c.heading), full[i], 1) for i, c in enumerate(columns)]
+    head_word = [_longest_word(c.heading) for c in columns]
+    words = [max(head_word[i], *(_longest_word(r[i]) for r in cells), 1) for i in range(n)]
+    number_floor = [max(data[i], head_word[i], 1) for i in range(n)]
+
+    def text_floor(least: int) -> list[int]:
+        return [
+            min(natural[i], max(words[i], least)) if text[i] else number_floor[i] for i in range(n)
+        ]
+
+    floors = (  # in turn: text to 20, number headers to a word, text to 12, to a word, broken
+        [min(natural[i], max(words[i], 20)) if text[i] else natural[i] for i in range(n)],
+        text_floor(20),
+        text_floor(12),
+        text_floor(0),
+        [min(4, natural[i]) if text[i] else max(data[i], 1) for i in range(n)],
+    )
+    for gap in (3, 2):
+        widths = list(natural)
+        for floor in floors[:3] if gap == 3 else floors:
+            _shrink(widths, floor, width - gap * n)
+        if sum(widths) <= width - gap * n:
             break
-        widths[i] = max(floor, widths[i] - (total() - width))
-
-    def line(cells: list[str]) -> list[str]:
-        split = [_cell_lines(c, widths[i]) for i, c in enumerate(cells)]
-        out = []
-        for k in range(max(len(x) for x in split)):
-            parts = []
-            for i, col in enumerate(t.columns):
-                piece = split[i][k] if k < len(split[i]) else ""
-                left = col.name in _TEXT_COLUMNS
-                parts.append(piece.ljust(widths[i]) if left else piece.rjust(widths[i]))
-            out.append(("  " + (" " * gap).join(parts)).rstrip())
-        return out
-
-    lines = _wrap(t.title, width) + [""]
-    lines += line(heads)
-    lines.append(" " + "━" * (total() - 2))
-    for r in body:
-        lines += line(r)
-    lines.append("")
-    for n in t.notes:
-        lines += _wrap(n, width, "  ")
-    return lines
+    return widths, gap
 
 
-def render_table(report: Report, *, width: int | None = None) -> str:
-    """The report as aligned text tables (title, header row, a heavy rule, rows).
+class _Renderer:
+    """Prose and rich tables through one rich Console writing into a string."""
 
-    Numbers are right-aligned with :func:`fmt_number`'s significant digits; text columns wrap so
-    that a table fits ``width`` characters (default 110). Plain text, so it reads the same in a
-    terminal, a file or a pipe (and costs no import of a layout library at start-up).
+    def __init__(self, width: int, styled: bool):
+        from rich.console import Console
+
+        self.width = width
+        self.styled = styled
+        self.buf = io.StringIO()
+        self.console = Console(
+            file=self.buf,
+            width=width,
+            force_terminal=styled,
+            no_color=not styled,
+            color_system="auto" if styled else None,
+            highlight=False,
+            markup=False,
+            emoji=False,
+            legacy_windows=False,
+        )
+
+    def prose(self, text: str, indent: str = "", style: str = "") -> None:
+        from rich.text import Text
+
+        for line in _wrap(text, self.width, indent):
+            self.console.print(Text(line, style=style if self.styled else ""), crop=False)
+
+    def table(self, t: Table) -> None:
+        from rich import box
+        from rich.padding import Padding
+        from rich.table import Table as RichTable
+        from rich.text import Text
+
+        self.prose(t.title, style="bold")
+        self.console.print()
+        cells = [
+            [fmt_number(v, c.digits) for c, v in zip(t.columns, row, strict=False)]
+            for row in t.rows
+        ]
+        widths, gap = column_widths(t.columns, cells, self.width)
+        rt = RichTable(
+            box=box.SIMPLE_HEAVY,
+            show_edge=False,
+            pad_edge=True,
+            padding=(0, 1) if gap == 3 else (0, 0, 0, 1),
+            highlight=False,
+            header_style="bold" if self.styled else "",
+        )
+        for c, w in zip(t.columns, widths, strict=True):
+            rt.add_column(
+                Text(c.heading), justify="left" if c.is_text else "right", width=w, overflow="fold"
+            )
+        for row in cells:
+            rt.add_row(
+                *(
+                    Text(x if c.is_text else _pack(x, w))
+                    for c, w, x in zip(t.columns, widths, row, strict=True)
+                )
+            )
+        # a table of numbers too wide for the width is printed wider, its numbers whole
+        self.console.width = max(self.width, 1 + sum(widths) + gap * len(widths))
+        self.console.print(Padding(rt, (0, 0, 0, 1)))
+        self.console.width = self.width
+        self.console.print()
+        for n in t.notes:
+            self.prose(n, "  ")
+
+    def text(self) -> str:
+        lines = self.buf.getvalue().splitlines()
+        return "\n".join(line.rstrip() for line in lines) + "\n"
+
+
+def render_table(
+    report: Report, *, width: int | None = None, styled: bool = False, detail: bool = False
+) -> str:
+    """The report as text: title, header lines, each table (title, header row, a heavy rule,
+    rows) and notes, fitted to ``width`` columns (default :func:`terminal_width`).
+
+    Numbers are right-aligned with :func:`fmt_number`'s significant digits; text cells wrap.
+    ``styled``: bold titles and headers (ANSI codes, for a terminal); otherwise plain text.
+    ``detail``: include the tables marked ``detail``.
     """
-    width = width or 110
-    lines = _wrap(report.title, width)
+    r = _Renderer(width or terminal_width(), styled)
+    r.prose(report.title, style="bold")
     for label, text in report.header:
-        lines += _wrap(f"{label}: {text}", width, "  ")
+        r.prose(f"{label}: {text}", "  ")
     for t in report.tables:
-        lines += _render_one(t, width)
+        if detail or not t.detail:
+            r.table(t)
     for n in report.notes:
-        lines += _wrap(n, width)
-    return "\n".join(lines) + "\n"
+        r.prose(n)
+    return r.text()
 
 
-_TEXT_COLUMNS = {
-    "symbol",
-    "name",
-    "description",
-    "case",
-    "mode",
-    "reading",
-    "status",
-    "file",
-    "quantity",
-    "requirement",
-    "reference",
-    "path",
-    "from",
-    "note",
-    "output",
-    "input",
-    "kind",
-    "verdict",
-}
-
-
-def render(report: Report, fmt: str) -> str:
+def render(report: Report, fmt: str, *, styled: bool = False, detail: bool = False) -> str:
     """Render a report in one of :data:`FORMATS`."""
     if fmt == "json":
         return render_json(report)
     if fmt == "csv":
         return render_csv(report)
-    return render_table(report)
+    return render_table(report, styled=styled, detail=detail)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -582,14 +796,24 @@ def write_output(text: str, output: str | None = None, *, inputs: tuple = ()) ->
         quiet_stdout()
 
 
-def emit(report: Report, fmt: str, output: str | None = None, *, inputs: tuple = ()) -> None:
+def emit(
+    report: Report,
+    fmt: str,
+    output: str | None = None,
+    *,
+    inputs: tuple = (),
+    detail: bool = False,
+) -> None:
     """Render and write a report to stdout or ``output``; warnings to stderr."""
     for w in report.warnings:
         print(w, file=sys.stderr)
-    write_output(render(report, fmt), output, inputs=inputs)
+    styled = output is None and styled_terminal()
+    write_output(render(report, fmt, styled=styled, detail=detail), output, inputs=inputs)
 
 
-def render_many(reports: list[tuple[str, Report]], fmt: str) -> str:
+def render_many(
+    reports: list[tuple[str, Report]], fmt: str, *, styled: bool = False, detail: bool = False
+) -> str:
     """Several reports (one per input file) as one document.
 
     ``table``: the reports one after the other; ``csv``: the CSV tables of the reports (which must
@@ -597,9 +821,7 @@ def render_many(reports: list[tuple[str, Report]], fmt: str) -> str:
     with one report object per file, each with its ``file``.
     """
     if fmt == "json":
-        files = []
-        for name, rep in reports:
-            files.append({"file": name, **json.loads(render_json(rep))})
+        files = [{"file": name, **json.loads(render_json(rep))} for name, rep in reports]
         doc = {"title": "; ".join(rep.title for _n, rep in reports), "files": files}
         return json.dumps(doc, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
     if fmt == "csv":
@@ -607,24 +829,30 @@ def render_many(reports: list[tuple[str, Report]], fmt: str) -> str:
         w = csv.writer(buf, lineterminator="\n")
         header_written = False
         for name, rep in reports:
-            if not rep.tables:
+            t = _csv_source(rep)
+            if t is None:
                 continue
-            t = rep.table(rep.csv_table) if rep.csv_table else rep.tables[0]
             if not header_written:
                 w.writerow(["file", *(c.csv_name for c in t.columns)])
                 header_written = True
             for row in t.rows:
-                cells = ["" if v is None else (repr(v) if isinstance(v, float) else v) for v in row]
-                w.writerow([name, *cells])
+                w.writerow([name, *(_csv_cell(v) for v in row)])
         return buf.getvalue()
-    return "\n".join(render_table(rep) for _n, rep in reports)
+    return "\n".join(render_table(rep, styled=styled, detail=detail) for _n, rep in reports)
 
 
 def emit_many(
-    reports: list[tuple[str, Report]], fmt: str, output: str | None = None, *, inputs: tuple = ()
+    reports: list[tuple[str, Report]],
+    fmt: str,
+    output: str | None = None,
+    *,
+    inputs: tuple = (),
+    detail: bool = False,
 ) -> None:
     """Render several reports (``(file, report)`` pairs) as one output; warnings to stderr."""
     for _name, rep in reports:
         for w in rep.warnings:
             print(w, file=sys.stderr)
-    write_output(render_many(reports, fmt), output, inputs=inputs)
+    styled = output is None and styled_terminal()
+    text = render_many(reports, fmt, styled=styled, detail=detail)
+    write_output(text, output, inputs=inputs)

@@ -81,7 +81,8 @@ def test_derivatives_json_has_units_matrices_and_conventions():
 def test_derivatives_table_echoes_conventions():
     r = run_fm("derivatives", "airbus.yaml")
     assert r.code == 0
-    assert "δa>0 stick left" in r.out and "body axes" in r.out
+    flat = " ".join(r.out.split())  # header lines wrap at the width
+    assert "δa>0 stick left" in flat and "body axes" in flat
     assert "State matrix A" in r.out
 
 

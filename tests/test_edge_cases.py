@@ -365,12 +365,13 @@ def test_neutral_spiral_is_neutral_not_a_sign_of_rounding():
     data, rows, table = run_all_formats("modes", path("neutral_spiral"))
     spiral = next(m for m in data["modes"] if m["key"] == "spiral")
     assert abs(spiral["sigma"]) < 1e-12
-    assert spiral["zeta"] is None  # -sigma/|sigma| would be +-1 by rounding
-    assert spiral["time_to_half"] == spiral["time_to_double"] == "inf"
+    assert "zeta" not in spiral  # does not apply (-sigma/|sigma| would be +-1 by rounding)
+    assert spiral["time_to_half"] is None and spiral["time_to_double"] is None  # infinite: null
+    assert "time_to_half" in spiral and "time_to_double" in spiral
     row = next(r for r in rows if r["mode"] == "spiral")
     assert row["zeta"] == ""
     comparison = next(c for c in data["approximations"]["comparison"] if c["key"] == "spiral")
-    assert comparison["error_uncoupled"] is None and comparison["error_primed"] is None
+    assert "error_uncoupled" not in comparison and "error_primed" not in comparison
     assert "neutral: a real part zero to rounding" in table.replace("\n    ", " ")
     assert "neutral: spiral" in data["verdict"]["text"]
 
@@ -381,7 +382,7 @@ def test_neutral_spiral_criterion_text_does_not_blame_t_beta():
     text = data["spiral_criterion"]["text"]
     assert "judging the spiral by it would mislabel it" not in text
     assert "(neutral)" in text and "zero to rounding" in text
-    assert data["spiral_criterion"]["agrees"] is None
+    assert "agrees" not in data["spiral_criterion"]  # does not apply: left out
 
 
 def test_directional_divergence_spiral_criterion_reason():
@@ -409,7 +410,8 @@ def test_neutral_dutch_roll_has_infinite_cycles():
     data, rows, table = run_all_formats("modes", path("neutral_dutch_roll"))
     dr = next(m for m in data["modes"] if m["key"] == "dutch_roll")
     assert dr["stability"] == "neutral" and dr["oscillatory"]
-    assert dr["cycles"] == "inf" and dr["period"] == pytest.approx(2 * math.pi / 2.2381, rel=5e-5)
+    assert "cycles" in dr and dr["cycles"] is None  # infinite: null
+    assert dr["period"] == pytest.approx(2 * math.pi / 2.2381, rel=5e-5)
     assert next(r for r in rows if r["mode"] == "dutch_roll")["cycles"] == "inf"
     assert "cycles of a neutral oscillation" in table.replace("\n    ", " ")
 
@@ -454,7 +456,7 @@ def test_tf_static_gains(name):
         s = 1e-7
         G = np.linalg.solve(s * np.eye(4) - A, B)
         for o in ("phi", "beta", "r"):
-            assert gains[OUT[o]] == ["inf", "inf"]
+            assert gains[OUT[o]] == [None, None]  # infinite: null
             assert np.all(np.abs(G[OUT[o]]) > 1e4)
         np.testing.assert_allclose(gains[OUT["p"]], G[OUT["p"]], rtol=1e-5)
         assert gains[OUT["p"]][0] == pytest.approx(-53.269, rel=5e-5)  # steady roll rate
@@ -469,7 +471,7 @@ def test_tf_static_gains(name):
 def test_tf_undamped_dutch_roll():
     data, _rows, table = run_all_formats("tf", path("neutral_dutch_roll"))
     rf = data["roll_factor"]
-    assert rf["xi_D"] == 0.0 and rf["xi_ratio"] is None
+    assert rf["xi_D"] == 0.0 and "xi_ratio" not in rf  # does not apply: left out
     assert rf["omega_D"] == pytest.approx(2.2381, rel=5e-5)
     assert "the dutch roll is undamped (xi_D = 0" in rf["reading"]
 
@@ -527,7 +529,7 @@ def test_response_final_value_only_when_every_root_decays(name):
     )
     assert r.code == 0, r.err
     data = json.loads(r.out)
-    finals = [row["final"] for row in data["tables"]["summary"]["rows"]]
+    finals = [row.get("final") for row in data["tables"]["summary"]["rows"]]  # absent: n/a
     decays = all(
         stab == "stable" for stab, _ in (*EXPECTED[name][1].values(), *EXPECTED[name][2].values())
     )
@@ -549,7 +551,7 @@ def test_response_spiral_between_the_thresholds_uses_the_matrix_exponential(tmp_
     data, _rows, table = run_all_formats("response", str(f), "-i", "aileron")
     assert data["method"] == "numerical"
     assert "DISAGREE" not in table
-    assert all(row["final"] is None for row in data["tables"]["summary"]["rows"])
+    assert all("final" not in row for row in data["tables"]["summary"]["rows"])
     modes = json.loads(fm("modes", str(f), "-f", "json").out)
     assert next(m for m in modes["modes"] if m["key"] == "spiral")["stability"] == "neutral"
 

@@ -775,7 +775,7 @@ def test_cli_mirage_n4_table():
     out = r.out
     assert "s^4 + 2.2962 s^3 + 10.463 s^2 + 12.082 s - 0.21866" in out
     assert "UNSTABLE" in out and "0.017822" in out and "38.892" in out
-    assert "q_e tanθ_e part of A4 dominates" in out
+    assert "q_e tanθ_e part of A4 dominates" in " ".join(out.split())  # the text may wrap
     assert "verdict: UNSTABLE: spiral" in out
     assert "3.3.1.3, Table VIII" in out
     for word in ("B_α", "Q_pr", "B_θ", "A_β", "Q_pβ", "Q_rβ", "T_β"):
@@ -803,8 +803,8 @@ def test_cli_json_everything():
     assert len(data["state_matrix"]["A"]) == 4
     assert data["pattern"]["kind"] == "standard"
     assert data["verdict"]["unstable"] == ["dutch roll"]
-    assert data["modes"][2]["time_to_half"] == "inf"
-    assert data["handling"]["level"] is None
+    assert "time_to_half" in data["modes"][2] and data["modes"][2]["time_to_half"] is None  # inf
+    assert "level" not in data["handling"]  # None: left out of the record
     assert "intermediates" in data["polynomial"]
     assert data["approximations"]["uncoupled"]["spiral"] < 0
 

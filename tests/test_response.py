@@ -548,7 +548,7 @@ def test_cli_load_factor_unstable_spiral_has_no_final_value():
     r = run_fm("response", "mirage.yaml", "--input", "aileron", "-n", "4", "-f", "json")
     assert r.code == 0, r.err
     data = json.loads(r.out)
-    assert all(row["final"] is None for row in data["tables"]["summary"]["rows"])
+    assert all("final" not in row for row in data["tables"]["summary"]["rows"])
     assert data["check"]["agrees"] is True
 
 

@@ -583,7 +583,7 @@ def test_cli_table():
     r = run_fm("turn", AIRBUS, "--omega", "1.5deg/s")
     assert r.code == 0, r.err
     assert "(a) φ = 0" in r.out and "(d) δa = 0" in r.out
-    assert "exceeds the limit" in r.out  # the table may wrap the rest of the reason
+    assert "exceeds the limit" in " ".join(r.out.split())  # the table may wrap the reason
     assert "Spiral" in r.out and "stick to the LEFT" in r.out
     assert "warning" in r.err and "|δa| 33.07° exceeds the limit 25°" in r.err
 
