@@ -299,25 +299,29 @@ class Requirement:
     def to_dict(self) -> dict:
         """JSON-ready record (flightmech.facts): the Level as a code, 4 worse than Level 3; the
         bounds by Level, a Level without a requirement left out, an infinite bound null."""
-        from .facts import record
+        from .facts import Record, record
 
-        return record(
-            [
-                ("key", self.key),
-                ("family", self.family),
-                ("symbol", self.symbol),
-                ("unit", self.unit),
-                ("value", self.value),
-                ("kind", self.kind),
-                (
-                    "bounds",
-                    record(zip(("level_1", "level_2", "level_3"), self.bounds, strict=True)),
-                ),
-                ("level", WORSE_THAN_LEVEL_3 if self.level is None else self.level),
-                ("reference", self.reference),
-                ("notes", list(self.notes) or None),
-                ("phi_beta_product_rad2_s2", self.phi_beta_product),
-            ]
+        return Record(
+            record(
+                [
+                    ("key", self.key),
+                    ("family", self.family),
+                    ("symbol", self.symbol),
+                    ("unit", self.unit),
+                    ("value", self.value),
+                    ("kind", self.kind),
+                    (
+                        "bounds",
+                        Record(
+                            record(zip(("level_1", "level_2", "level_3"), self.bounds, strict=True))
+                        ),
+                    ),
+                    ("level", WORSE_THAN_LEVEL_3 if self.level is None else self.level),
+                    ("reference", self.reference),
+                    ("notes", list(self.notes) or None),
+                    ("phi_beta_product_rad2_s2", self.phi_beta_product),
+                ]
+            )
         )
 
 

@@ -132,7 +132,7 @@ import numpy as np
 
 from . import registry
 from .errors import AnalysisError, InputError, Problem
-from .facts import json_value, record, unit_key
+from .facts import Record, json_value, record, unit_key
 from .registry import Stability
 
 if TYPE_CHECKING:
@@ -1395,7 +1395,7 @@ class Mode:
             ("root", self.root),
         ]
         figures = [(unit_key(f.key, f.unit), getattr(self, f.key)) for f in registry.FIGURES]
-        return record(head + figures)
+        return _record(head + figures)
 
 
 COMPARISON_METHODS = ("pure_roll", "spiral", "dutch_roll", "cubic")
@@ -1442,7 +1442,7 @@ class ApproxComparison:
 
     def to_dict(self) -> dict:
         """JSON-ready record."""
-        return record(
+        return _record(
             [
                 ("method", self.method),
                 ("mode", self.key[0]),
@@ -1501,7 +1501,7 @@ class SpiralCriterion:
 
     def to_dict(self) -> dict:
         """JSON-ready record."""
-        return record(
+        return _record(
             [
                 ("Q_rbeta_1_s3", self.Q_rbeta),
                 ("predicts_stable", self.predicts_stable),
@@ -1541,7 +1541,7 @@ class Levels:
     def to_dict(self) -> dict:
         """JSON-ready record: requirement key -> Level code, not graded left out."""
         keys = (*registry.requirement_keys("lateral"), "overall")
-        return record((k, getattr(self, k)) for k in keys)
+        return _record((k, getattr(self, k)) for k in keys)
 
 
 STATES = ("phi", "beta", "p", "r")
@@ -2043,8 +2043,13 @@ _TERM_UNITS = {
 """SI unit of each intermediate of :class:`PolynomialTerms`."""
 
 
+def _record(items) -> Record:
+    """A JSON-ready record (flightmech.facts) that keeps its nulls when nested in another."""
+    return Record(record(items))
+
+
 def _approx_dict(a: Approximations) -> dict:
-    return record((unit_key(k, u), getattr(a, k)) for k, u in _APPROX_UNITS.items())
+    return _record((unit_key(k, u), getattr(a, k)) for k, u in _APPROX_UNITS.items())
 
 
 def _condition_dict(d: LateralDerivatives, cond: FlightCondition | None) -> dict:
@@ -2059,11 +2064,11 @@ def _condition_dict(d: LateralDerivatives, cond: FlightCondition | None) -> dict
     ]
     if cond is not None:
         items += [("altitude_m", cond.altitude), ("mach", cond.mach)]
-    return record(items)
+    return _record(items)
 
 
 def _pattern_dict(p: RootPattern) -> dict:
-    return record(
+    return _record(
         [
             ("kind", p.kind),
             ("base_kind", p.base_kind),
@@ -2080,12 +2085,12 @@ def _pattern_dict(p: RootPattern) -> dict:
 
 def _handling_dict(res: ModeAnalysis) -> dict:
     reqs = () if res.handling is None else res.handling.requirements
-    return {
-        "aircraft_class": res.aircraft_class,
-        "category": res.category,
-        "levels": res.levels.to_dict(),
-        "requirements": [r.to_dict() for r in reqs],
-    }
+    return Record(
+        aircraft_class=res.aircraft_class,
+        category=res.category,
+        levels=res.levels.to_dict(),
+        requirements=[r.to_dict() for r in reqs],
+    )
 
 
 def _analysis_dict(res: ModeAnalysis) -> dict:
@@ -2116,4 +2121,4 @@ def _analysis_dict(res: ModeAnalysis) -> dict:
     }
     if res.aircraft_class is not None:
         out["handling"] = _handling_dict(res)
-    return out
+    return Record(out)

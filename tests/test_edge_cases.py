@@ -467,7 +467,7 @@ def test_tf_static_gains(name):
         s = 1e-7
         G = np.linalg.solve(s * np.eye(4) - A, B)
         for o in ("phi", "beta", "r"):
-            assert gains[OUT[o]] == ["inf", "inf"]
+            assert gains[OUT[o]] == [None, None]  # infinite: null
             assert np.all(np.abs(G[OUT[o]]) > 1e4)
         np.testing.assert_allclose(gains[OUT["p"]], G[OUT["p"]], rtol=1e-5)
         assert gains[OUT["p"]][0] == pytest.approx(-53.269, rel=5e-5)  # steady roll rate
@@ -482,7 +482,7 @@ def test_tf_static_gains(name):
 def test_tf_undamped_dutch_roll():
     data, _rows, table = run_all_formats("tf", path("neutral_dutch_roll"))
     rf = data["roll_factor"]
-    assert rf["xi_D"] == 0.0 and rf["xi_ratio"] is None
+    assert rf["xi_D"] == 0.0 and "xi_ratio" not in rf  # does not apply: left out
     assert rf["omega_D"] == pytest.approx(2.2381, rel=5e-5)
     assert "the dutch roll is undamped (xi_D = 0" in rf["reading"]
 
@@ -540,7 +540,7 @@ def test_response_final_value_only_when_every_root_decays(name):
     )
     assert r.code == 0, r.err
     data = json.loads(r.out)
-    finals = [row["final"] for row in data["tables"]["summary"]["rows"]]
+    finals = [row.get("final") for row in data["tables"]["summary"]["rows"]]  # absent: n/a
     decays = all(
         stab == "stable" for stab, _ in (*EXPECTED[name][1].values(), *EXPECTED[name][2].values())
     )
@@ -562,7 +562,7 @@ def test_response_spiral_between_the_thresholds_uses_the_matrix_exponential(tmp_
     data, _rows, table = run_all_formats("response", str(f), "-i", "aileron")
     assert data["method"] == "numerical"
     assert "DISAGREE" not in table
-    assert all(row["final"] is None for row in data["tables"]["summary"]["rows"])
+    assert all("final" not in row for row in data["tables"]["summary"]["rows"])
     modes = json.loads(fm("modes", str(f), "-f", "json").out)
     assert modes["modes"]["spiral"]["stability"] == "neutral"
 

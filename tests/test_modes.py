@@ -809,7 +809,7 @@ def test_against_python_control(d):
 def test_cli_mirage_n4_table():
     r = run_fm("modes", MIRAGE, "--load-factor", "4")
     assert r.code == 0, r.err
-    out = r.out
+    out = " ".join(r.out.split())  # text wraps at the width
     assert "UNSTABLE" in out and "0.017822" in out and "38.892" in out
     assert "verdict: UNSTABLE: spiral: time to double 38.9 s" in out
     assert "mislabels this spiral (--detail says why)" in out
@@ -817,30 +817,29 @@ def test_cli_mirage_n4_table():
     assert "Class IV, Category A: Level 2" in out
     # the short form: no polynomial, no approximations
     assert "s^4 + 2.2962" not in out and "Approximations" not in out
-    detail = run_fm("modes", MIRAGE, "--load-factor", "4", "--detail").out
+    detail = " ".join(run_fm("modes", MIRAGE, "--load-factor", "4", "--detail").out.split())
     assert "s^4 + 2.2962 s^3 + 10.463 s^2 + 12.082 s - 0.21866" in detail
-    assert "q_e tanθ_e part of A4 dominates" in " ".join(detail.split())
+    assert "q_e tanθ_e part of A4 dominates" in detail
     for word in ("B_α", "Q_pr", "B_θ", "A_β", "Q_pβ", "Q_rβ", "T_β", "Approximations"):
         assert word in detail
-    assert detail.startswith(out.split("\n")[0])
+    assert detail.startswith(r.out.split("\n")[0])
 
 
-def test_cli_default_output_is_short_and_fits_80_columns():
-    """The short form: about 40 lines, the tables within 80 columns (the render at width 80)."""
-    from flightmech_cli.commands.modes import build_report
-    from flightmech_cli.output import render_table
-
-    from flightmech.loader import load_aircraft as load_ac
-
-    for path in (AIRBUS, MIRAGE, MACH2):
-        ac = load_ac(str(path)).aircraft
-        report = build_report(M.modes(ac), ac, path.name, detail=False)
-        text = render_table(report, width=80)
-        lines = text.splitlines()
-        assert len(lines) <= 48, text
-        assert max(len(line) for line in lines) <= 80, text
-        for word in ("ζ", "ω_n", "T½", "T2", "period", "cycles", "|φ/β|", "Level", "verdict"):
-            assert word in text
+@pytest.mark.parametrize("path", [AIRBUS, MIRAGE, MACH2], ids=lambda p: p.name)
+def test_cli_default_output_is_short_and_fits_80_columns(path, monkeypatch):
+    """`COLUMNS=80 fm modes FILE`: about 40 lines, none longer than 80 characters, with what a
+    user looks for first."""
+    monkeypatch.setenv("COLUMNS", "80")
+    r = run_fm("modes", path.name)
+    assert r.code == 0, r.err
+    lines = r.out.splitlines()
+    assert len(lines) <= 48, r.out
+    assert max(len(line) for line in lines) <= 80, r.out
+    for word in ("condition:", "ζ", "ω_n", "T½", "T2", "period", "cycles", "|φ/β|", "Level"):
+        assert word in r.out
+    assert "verdict:" in r.out
+    detail = run_fm("modes", path.name, "--detail")
+    assert max(len(line) for line in detail.out.splitlines()) <= 80, detail.out
 
 
 def test_cli_csv_one_row_per_mode():

@@ -181,7 +181,7 @@ def modes(
         report.tables = [words.csv_table(res)]
     elif fmt == "json":  # the API's facts (to_dict) under the title and header, no printed table
         report.tables, report.notes = [], []
-    emit(report, fmt, output, inputs=(file,))
+    emit(report, fmt, output, inputs=(file,), detail=detail)
 
 
 def register(app: typer.Typer) -> None:
