@@ -271,10 +271,8 @@ def times_table(res: ModeAnalysis) -> Table:
     ]
     rows = [[mode_name(m), m.t_half, m.t_double, m.period, m.cycles, m.phi_beta] for m in res.modes]
     notes = [
-        "T½: time to half amplitude; T2: time to double (UNSTABLE); cycles: to half (or double) "
-        "amplitude; |φ/β| of the eigenvector (rad/rad)",
-        "—: not applicable (T2 of a decaying mode, T½ of a growing one, the period and cycles "
-        "of a real root)",
+        "T½ time to half amplitude, T2 to double (UNSTABLE); cycles to half (or double) "
+        "amplitude; |φ/β| of the eigenvector (rad/rad); —: not applicable"
     ]
     if any(m.stability is Stability.NEUTRAL for m in res.modes):
         notes.append(
@@ -517,12 +515,14 @@ def handling_table(res: ModeAnalysis) -> Table | None:
         label = _REQUIREMENT_LABELS[r.key]
         rows.append([label, value, r.unit, _bounds_text(r), level, paragraph])
     notes = ["MIL-F-8785C 3.3.1.1 Table VI, 3.3.1.2 Table VII, 3.3.1.3 Table VIII, 3.3.1.4"]
+    infinite = any(r.value is not None and math.isinf(r.value) for r in h.requirements)
     notes += [
         f"{_REQUIREMENT_LABELS[r.key]}: {requirement_note(r, code)}"
         for r in h.requirements
         for code in r.notes
+        if not (infinite and code == "spiral_never_doubles")  # the ∞ note says it
     ]
-    if any(r.value is not None and math.isinf(r.value) for r in h.requirements):
+    if infinite:
         notes.append(
             "∞: an infinite time (the mode never doubles: it decays or is neutral), which meets "
             "every Level's minimum"
