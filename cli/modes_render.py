@@ -189,6 +189,15 @@ def spiral_text(sc: SpiralCriterion) -> str:
     )
 
 
+def spiral_warning(sc: SpiralCriterion) -> str:
+    """One line for the short form, when the approximation's criterion mislabels the spiral."""
+    sign = "< 0" if sc.predicts_stable else ">= 0"
+    return (
+        f"spiral: the approximation's criterion Q_rβ = l_r n_β - l_β n_r {sign} mislabels this "
+        "spiral (--detail says why)"
+    )
+
+
 def verdict_text(res: ModeAnalysis) -> str:
     """Which modes are stable, neutral and unstable (with each unstable one's T2)."""
     names = {s: [mode_name(m) for m in res.modes if m.stability is s] for s in Stability}

@@ -121,11 +121,7 @@ def build_report(res: ModeAnalysis, ac, file: str, *, detail: bool) -> Report:
     if detail:
         notes.append(words.spiral_text(res.spiral_criterion))
     elif res.spiral_criterion.agrees is False:
-        notes.append(
-            "spiral: the approximation's criterion Q_rβ = l_r n_β - l_β n_r "
-            f"{'< 0' if res.spiral_criterion.predicts_stable else '>= 0'} mislabels this spiral "
-            "(--detail says why)"
-        )
+        notes.append(words.spiral_warning(res.spiral_criterion))
     notes.append(f"verdict: {words.verdict_text(res)}")
     notes += words.grading_notes(res)
     return Report(
