@@ -931,3 +931,41 @@ def test_cli_unnamed_roots_are_root_k(tmp_path):
     assert data["modes"]["root_3"]["form"] == "pair"
     csv_rows = list(csv.DictReader(io.StringIO(run_fm("modes", f, "-f", "csv").out)))
     assert [row["mode"] for row in csv_rows] == ["root_1", "root_2", "root_3"]
+
+
+def test_cli_is_one_api_call_then_render(monkeypatch):
+    """fm modes calls flightmech.modal.modes exactly once, with the class and category of the
+    options, and its JSON core is that call's to_dict()."""
+    from flightmech_cli.commands import modes as command
+
+    calls = []
+
+    def counted(*args, **kwargs):
+        calls.append(kwargs)
+        return M.modes(*args, **kwargs)
+
+    monkeypatch.setattr(command, "analyse", counted)
+    r = run_fm("modes", MIRAGE, "-n", "2", "--class", "II-L", "--category", "C", "-f", "json")
+    assert r.code == 0, r.err
+    assert calls == [{"aircraft_class": "II-L", "category": "C"}]
+    data = json.loads(r.out)
+    assert data["handling"]["aircraft_class"] == "II-L" and data["condition"]["load_factor"] == 2
+
+
+def test_modes_api_class_from_the_file_unless_given():
+    ac = load_aircraft(str(MIRAGE)).aircraft
+    m = M.modes(ac)
+    assert (m.aircraft_class, m.category) == (ac.handling.aircraft_class, ac.handling.category)
+    assert m.condition is not None and m.derivatives.load_factor == 1.0
+    other = M.modes(ac, aircraft_class="II-L", category="C")
+    assert (other.aircraft_class, other.category) == ("II-L", "C")
+    assert other.levels.overall is not None and other.levels.get("roll") == other.levels.roll
+    with pytest.raises(InputError) as exc:  # checked before the trim, named as the parameter
+        M.modes(ac, aircraft_class="2")
+    assert (exc.value.problems[0].path, exc.value.problems[0].kind) == (
+        "aircraft_class",
+        "parameter",
+    )
+    # the same figures as analyse_modes of the same derivatives
+    d, _ = lateral_derivatives(ac, ac.condition)
+    assert M.analyse_modes(d, aircraft_class="IV", category="A").modes == m.modes
