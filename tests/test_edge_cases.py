@@ -136,17 +136,7 @@ CSV_INF_COLUMNS = {
 }
 """CSV columns where docs/edge-cases.md allows ``inf`` (an infinite time, cycles or gain)."""
 JSON_INF_KEYS = {
-    "modes": {
-        "time_constant",
-        "time_to_half",
-        "time_to_double",
-        "cycles",
-        "tau",
-        "t_half",
-        "t_double",
-        "value",
-        "bounds",
-    },
+    "modes": set(),  # infinite is null in fm modes' JSON: never the string "inf"
     "sweep": {"tau_s", "t_half_s", "t_double_s", "cycles"},
     "tf": {"static_gain", "static_gains"},
 }
