@@ -63,3 +63,15 @@ def record(items: Iterable[tuple[str, Any]]) -> dict[str, Any]:
         if j is not OMIT:
             out[k] = j
     return out
+
+
+class Record(dict):
+    """A record that is already JSON-ready, nulls included (``Record(record(items))``).
+
+    It is its own ``to_dict()``, so that :func:`json_value` passes it through unchanged when it
+    is nested in another record or list (a plain dict there would go through :func:`record`
+    again, which would read its nulls as values that do not apply and leave them out).
+    """
+
+    def to_dict(self) -> Record:
+        return self
