@@ -398,19 +398,22 @@ class _Renderer:
         )
 
     def prose(self, text: str, indent: str = "", style: str = "") -> None:
+        lines = _wrap(text, self.width, indent)
+        if not (self.styled and style):  # plain text needs no layout: written as it is
+            self.buf.write("\n".join(lines) + "\n")
+            return
         from rich.text import Text
 
-        for line in _wrap(text, self.width, indent):
-            self.console.print(Text(line, style=style if self.styled else ""), crop=False)
+        for line in lines:
+            self.console.print(Text(line, style=style), crop=False)
 
     def table(self, t: Table) -> None:
         from rich import box
-        from rich.padding import Padding
         from rich.table import Table as RichTable
         from rich.text import Text
 
         self.prose(t.title, style="bold")
-        self.console.print()
+        self.buf.write("\n")
         cells = [
             [fmt_number(v, c.digits) for c, v in zip(t.columns, row, strict=False)]
             for row in t.rows
@@ -436,10 +439,11 @@ class _Renderer:
                 )
             )
         # a table of numbers too wide for the width is printed wider, its numbers whole
-        self.console.width = max(self.width, 1 + sum(widths) + gap * len(widths))
-        self.console.print(Padding(rt, (0, 0, 0, 1)))
+        self.console.width = max(self.width, sum(widths) + gap * len(widths))
+        with self.console.capture() as cap:
+            self.console.print(rt)
         self.console.width = self.width
-        self.console.print()
+        self.buf.write("".join(" " + line for line in cap.get().splitlines(True)) + "\n")
         for n in t.notes:
             self.prose(n, "  ")
 
