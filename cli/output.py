@@ -265,14 +265,14 @@ def render_csv(report: Report) -> str:
 # ------------------------------------------------------------------------------------------------
 
 
-def terminal_width(default: int = DEFAULT_WIDTH) -> int:
-    """The width to render for: ``COLUMNS`` when set, else the terminal's (stdout), else
-    ``default``."""
+def terminal_width(default: int = DEFAULT_WIDTH, *, to_terminal: bool = True) -> int:
+    """The width to render for: ``COLUMNS`` when set, else the terminal's (when the output goes
+    to stdout and stdout is a terminal), else ``default``."""
     cols = os.environ.get("COLUMNS", "").strip()
     if cols.isdigit() and int(cols) > 0:
         return max(int(cols), 20)
     try:
-        if sys.stdout.isatty():
+        if to_terminal and sys.stdout.isatty():
             return max(os.get_terminal_size(sys.stdout.fileno()).columns, 20)
     except (OSError, ValueError, AttributeError):
         pass
@@ -474,13 +474,20 @@ def render_table(
     return r.text()
 
 
-def render(report: Report, fmt: str, *, styled: bool = False, detail: bool = False) -> str:
+def render(
+    report: Report,
+    fmt: str,
+    *,
+    styled: bool = False,
+    detail: bool = False,
+    width: int | None = None,
+) -> str:
     """Render a report in one of :data:`FORMATS`."""
     if fmt == "json":
         return render_json(report)
     if fmt == "csv":
         return render_csv(report)
-    return render_table(report, styled=styled, detail=detail)
+    return render_table(report, styled=styled, detail=detail, width=width)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -812,11 +819,18 @@ def emit(
     for w in report.warnings:
         print(w, file=sys.stderr)
     styled = output is None and styled_terminal()
-    write_output(render(report, fmt, styled=styled, detail=detail), output, inputs=inputs)
+    width = terminal_width(to_terminal=output is None)
+    text = render(report, fmt, styled=styled, detail=detail, width=width)
+    write_output(text, output, inputs=inputs)
 
 
 def render_many(
-    reports: list[tuple[str, Report]], fmt: str, *, styled: bool = False, detail: bool = False
+    reports: list[tuple[str, Report]],
+    fmt: str,
+    *,
+    styled: bool = False,
+    detail: bool = False,
+    width: int | None = None,
 ) -> str:
     """Several reports (one per input file) as one document.
 
@@ -842,7 +856,9 @@ def render_many(
             for row in t.rows:
                 w.writerow([name, *(_csv_cell(v) for v in row)])
         return buf.getvalue()
-    return "\n".join(render_table(rep, styled=styled, detail=detail) for _n, rep in reports)
+    return "\n".join(
+        render_table(rep, styled=styled, detail=detail, width=width) for _n, rep in reports
+    )
 
 
 def emit_many(
@@ -858,5 +874,6 @@ def emit_many(
         for w in rep.warnings:
             print(w, file=sys.stderr)
     styled = output is None and styled_terminal()
-    text = render_many(reports, fmt, styled=styled, detail=detail)
+    width = terminal_width(to_terminal=output is None)
+    text = render_many(reports, fmt, styled=styled, detail=detail, width=width)
     write_output(text, output, inputs=inputs)

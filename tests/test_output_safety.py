@@ -559,6 +559,26 @@ def test_plot_path_problems_are_clean_errors(tmp_path, cmd, monkeypatch):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["dd.png"]
 
 
+@pytest.mark.parametrize("cmd", WITH_PLOT)
+def test_plot_through_a_symlink_and_with_the_umask(tmp_path, cmd):
+    real = tmp_path / "sub" / "real.png"
+    real.parent.mkdir()
+    real.write_text(OLD)
+    link = tmp_path / "link.png"
+    os.symlink(real, link)
+    new = tmp_path / "new.png"
+    mask = os.umask(0o022)
+    try:
+        assert run_fm(*_csv(cmd, "--plot", str(link), "-o", os.devnull)).code == 0
+        assert run_fm(*_csv(cmd, "--plot", str(new), "-o", os.devnull)).code == 0
+    finally:
+        os.umask(mask)
+    assert link.is_symlink() and os.readlink(link) == str(real)
+    assert real.read_bytes().startswith(b"\x89PNG") and new.read_bytes().startswith(b"\x89PNG")
+    assert stat.S_IMODE(new.stat().st_mode) == 0o644
+    assert leftovers(tmp_path) == leftovers(real.parent) == []
+
+
 def _links(tmp_path: Path, src: Path) -> dict[str, str]:
     """The same file under other names: the path itself, ./path, a symlink, a hard link."""
     os.symlink(src, tmp_path / "sym.yaml")

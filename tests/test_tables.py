@@ -172,13 +172,21 @@ def test_width_follows_columns_and_defaults_to_100(cmd, monkeypatch):
     assert max(len(line) for line in run_fm(*TABLE_COMMANDS[cmd]).out.splitlines()) > 100
 
 
-def _in_a_terminal(args, env_extra: dict) -> str:
-    """Run fm with stdout on a pseudo-terminal; return what it wrote there."""
+def _in_a_terminal(args, env_extra: dict, columns: int | None = None) -> str:
+    """Run fm with stdout on a pseudo-terminal (``columns`` wide, else COLUMNS=100); return what
+    it wrote there."""
+    import fcntl
     import pty
+    import struct
+    import termios
 
     master, slave = pty.openpty()
-    env = {k: v for k, v in os.environ.items() if k != "NO_COLOR"}
-    env.update({"COLUMNS": "100", "TERM": "xterm", **env_extra})
+    env = {k: v for k, v in os.environ.items() if k not in ("NO_COLOR", "COLUMNS", "LINES")}
+    env.update({"TERM": "xterm", **env_extra})
+    if columns:
+        fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 50, columns, 0, 0))
+    else:
+        env["COLUMNS"] = "100"
     p = subprocess.Popen([*FM, *args], stdout=slave, stderr=subprocess.PIPE, env=env)
     os.close(slave)
     chunks = []
@@ -195,13 +203,26 @@ def _in_a_terminal(args, env_extra: dict) -> str:
     return b"".join(chunks).decode()
 
 
+def test_the_terminal_width_for_the_terminal_100_for_a_file(tmp_path):
+    args = TABLE_COMMANDS["derivatives"]
+    shown = _in_a_terminal(args, {"NO_COLOR": "1"}, columns=64).replace("\r", "").splitlines()
+    assert max(len(line) for line in shown) <= 64 and "Flight condition and trim" in shown
+    target = tmp_path / "t.txt"
+    assert _in_a_terminal([*args, "-o", str(target)], {}, columns=64) == ""
+    text = target.read_text()
+    assert "\x1b" not in text  # a file gets plain text, even from a terminal
+    assert 64 < max(len(line) for line in text.splitlines()) <= 100
+
+
 def test_styles_on_a_terminal_plain_with_no_color_or_a_pipe():
     args = TABLE_COMMANDS["derivatives"]
     styled = _in_a_terminal(args, {})
     assert "\x1b[1m" in styled  # bold title and headers
     plain = _in_a_terminal(args, {"NO_COLOR": "1"})
     assert "\x1b" not in plain and "Flight condition and trim" in plain
-    piped = subprocess.run([*FM, *args], capture_output=True, text=True, timeout=60)
+    env = {k: v for k, v in os.environ.items() if k != "NO_COLOR"}
+    env["COLUMNS"] = "100"
+    piped = subprocess.run([*FM, *args], capture_output=True, text=True, timeout=60, env=env)
     assert "\x1b" not in piped.stdout and piped.stdout.replace("\r", "") == plain.replace("\r", "")
 
 
