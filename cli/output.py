@@ -30,7 +30,9 @@ The renderers
   left out of its record, an infinite one ``null``.
 
 One formatter (:func:`fmt_number`) makes every table cell: ``—`` for not applicable, ``∞`` and
-``-∞`` for infinite, ``a ± bi`` for a complex root, numbers with the column's significant digits.
+``-∞`` for infinite, ``a + bi`` for a complex number, numbers with the column's significant
+digits. Roots and polynomials in words: :func:`fmt_root` (``a ± bi`` for a pair),
+:func:`fmt_roots`, :func:`fmt_polynomial`.
 
 The writer
 ----------
@@ -177,6 +179,64 @@ def fmt_number(v: Any, digits: int = 5) -> str:
             return "∞" if x > 0 else "-∞"
         return "0" if x == 0 else f"{x:.{digits}g}"
     return str(v)
+
+
+def _g(x: float, digits: int) -> str:
+    return fmt_number(float(x) + 0.0, digits)  # + 0.0: no "-0"
+
+
+def fmt_root(z: complex, digits: int = 5) -> str:
+    """A root: a real one as a number, one of a complex pair as ``a ± bi`` (the pair's two
+    roots in one text); ``—`` when it does not apply (NaN)."""
+    z = complex(z)
+    if math.isnan(z.real) or math.isnan(z.imag):
+        return "—"
+    if z.imag == 0:
+        return _g(z.real, digits)
+    return f"{_g(z.real, digits)} ± {_g(abs(z.imag), digits)}i"
+
+
+def fmt_roots(roots, digits: int = 5, *, none: str = "none") -> str:
+    """Roots as ``-0.40 ± 2.51i, -1.2``: each complex pair once (the root with ``im > 0``, or an
+    unpaired one as it is), in the given order; ``none`` when there are none."""
+    zs = [complex(z) for z in roots]
+    parts, used = [], [False] * len(zs)
+    for k, z in enumerate(zs):
+        if used[k]:
+            continue
+        used[k] = True
+        if z.imag != 0:
+            tol = 1e-9 * abs(z)
+            mate = next(
+                (
+                    m
+                    for m in range(k + 1, len(zs))
+                    if not used[m] and abs(zs[m] - z.conjugate()) <= tol
+                ),
+                None,
+            )
+            if mate is not None:
+                used[mate] = True
+        parts.append(fmt_root(z, digits))
+    return ", ".join(parts) if parts else none
+
+
+def fmt_polynomial(coefs, var: str = "s", digits: int = 5) -> str:
+    """A polynomial from its coefficients, highest power first: ``s^4 + 2.3294 s^3 - 0.21866``
+    (a coefficient 1 is not written before a power of ``var``; zero terms are left out)."""
+    c = [float(a) for a in coefs]
+    deg = len(c) - 1
+    parts: list[str] = []
+    for i, a in enumerate(c):
+        if a == 0.0:
+            continue
+        p = deg - i
+        mag = _g(abs(a), digits)
+        power = "" if p == 0 else var + (f"^{p}" if p > 1 else "")
+        term = mag if p == 0 else (power if mag == "1" else f"{mag} {power}")
+        sign = "-" if a < 0 else "+"
+        parts.append(f"{sign} {term}" if parts else (f"-{term}" if a < 0 else term))
+    return " ".join(parts) if parts else "0"
 
 
 def _lists(v: Any) -> Any:
