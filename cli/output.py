@@ -261,7 +261,7 @@ def _csv_cell(v: Any) -> Any:
     if v is None:
         return ""
     if isinstance(v, float):
-        return "" if math.isnan(v) else repr(v)
+        return "" if math.isnan(v) else repr(float(v))  # float(): numpy's repr is np.float64(…)
     if hasattr(v, "dtype") and getattr(v, "ndim", 1) == 0:
         return _csv_cell(v.item())
     return v

@@ -137,6 +137,11 @@ def test_csv_from_the_same_model():
     assert lines[2].startswith("neutral,inf,")
     assert lines[3].startswith("dutch roll,,")  # NaN: empty, not "nan"
     assert lines[3].endswith(",")  # None: empty
+    import numpy as np
+
+    cols = [out.Column("x", unit="m/s"), out.Column("y")]
+    t = out.Table("t", "t", cols, [[np.float64(1.5), np.float64("nan")]])
+    assert out.render_csv(out.Report("r", tables=[t])) == "x_m_s,y\n1.5,\n"
 
 
 WIDE_TABLES = {"tf": "Numerators N0 s^3"}
