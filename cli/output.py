@@ -30,7 +30,9 @@ The renderers
   left out of its record, an infinite one ``null``.
 
 One formatter (:func:`fmt_number`) makes every table cell: ``—`` for not applicable, ``∞`` and
-``-∞`` for infinite, ``a ± bi`` for a complex root, numbers with the column's significant digits.
+``-∞`` for infinite, ``a + bi`` for a complex number, numbers with the column's significant
+digits. Roots and polynomials in words: :func:`fmt_root` (``a ± bi`` for a pair),
+:func:`fmt_roots`, :func:`fmt_polynomial`.
 
 The writer
 ----------
@@ -179,6 +181,64 @@ def fmt_number(v: Any, digits: int = 5) -> str:
     return str(v)
 
 
+def _g(x: float, digits: int) -> str:
+    return fmt_number(float(x) + 0.0, digits)  # + 0.0: no "-0"
+
+
+def fmt_root(z: complex, digits: int = 5) -> str:
+    """A root: a real one as a number, one of a complex pair as ``a ± bi`` (the pair's two
+    roots in one text); ``—`` when it does not apply (NaN)."""
+    z = complex(z)
+    if math.isnan(z.real) or math.isnan(z.imag):
+        return "—"
+    if z.imag == 0:
+        return _g(z.real, digits)
+    return f"{_g(z.real, digits)} ± {_g(abs(z.imag), digits)}i"
+
+
+def fmt_roots(roots, digits: int = 5, *, none: str = "none") -> str:
+    """Roots as ``-0.40 ± 2.51i, -1.2``: each complex pair once (the root with ``im > 0``, or an
+    unpaired one as it is), in the given order; ``none`` when there are none."""
+    zs = [complex(z) for z in roots]
+    parts, used = [], [False] * len(zs)
+    for k, z in enumerate(zs):
+        if used[k]:
+            continue
+        used[k] = True
+        if z.imag != 0:
+            tol = 1e-9 * abs(z)
+            mate = next(
+                (
+                    m
+                    for m in range(k + 1, len(zs))
+                    if not used[m] and abs(zs[m] - z.conjugate()) <= tol
+                ),
+                None,
+            )
+            if mate is not None:
+                used[mate] = True
+        parts.append(fmt_root(z, digits))
+    return ", ".join(parts) if parts else none
+
+
+def fmt_polynomial(coefs, var: str = "s", digits: int = 5) -> str:
+    """A polynomial from its coefficients, highest power first: ``s^4 + 2.3294 s^3 - 0.21866``
+    (a coefficient 1 is not written before a power of ``var``; zero terms are left out)."""
+    c = [float(a) for a in coefs]
+    deg = len(c) - 1
+    parts: list[str] = []
+    for i, a in enumerate(c):
+        if a == 0.0:
+            continue
+        p = deg - i
+        mag = _g(abs(a), digits)
+        power = "" if p == 0 else var + (f"^{p}" if p > 1 else "")
+        term = mag if p == 0 else (power if mag == "1" else f"{mag} {power}")
+        sign = "-" if a < 0 else "+"
+        parts.append(f"{sign} {term}" if parts else (f"-{term}" if a < 0 else term))
+    return " ".join(parts) if parts else "0"
+
+
 def _lists(v: Any) -> Any:
     """Arrays (anywhere in dicts and lists) as lists, for :func:`flightmech.facts.json_value`.
     A :class:`flightmech.facts.Record` is JSON-ready already: kept as it is (with its nulls)."""
@@ -204,7 +264,7 @@ def _csv_cell(v: Any) -> Any:
     if v is None:
         return ""
     if isinstance(v, float):
-        return "" if math.isnan(v) else repr(v)
+        return "" if math.isnan(v) else repr(float(v))  # float(): numpy's repr is np.float64(…)
     if hasattr(v, "dtype") and getattr(v, "ndim", 1) == 0:
         return _csv_cell(v.item())
     return v
@@ -268,14 +328,14 @@ def render_csv(report: Report) -> str:
 # ------------------------------------------------------------------------------------------------
 
 
-def terminal_width(default: int = DEFAULT_WIDTH) -> int:
-    """The width to render for: ``COLUMNS`` when set, else the terminal's (stdout), else
-    ``default``."""
+def terminal_width(default: int = DEFAULT_WIDTH, *, to_terminal: bool = True) -> int:
+    """The width to render for: ``COLUMNS`` when set, else the terminal's (when the output goes
+    to stdout and stdout is a terminal), else ``default``."""
     cols = os.environ.get("COLUMNS", "").strip()
     if cols.isdigit() and int(cols) > 0:
         return max(int(cols), 20)
     try:
-        if sys.stdout.isatty():
+        if to_terminal and sys.stdout.isatty():
             return max(os.get_terminal_size(sys.stdout.fileno()).columns, 20)
     except (OSError, ValueError, AttributeError):
         pass
@@ -401,19 +461,22 @@ class _Renderer:
         )
 
     def prose(self, text: str, indent: str = "", style: str = "") -> None:
+        lines = _wrap(text, self.width, indent)
+        if not (self.styled and style):  # plain text needs no layout: written as it is
+            self.buf.write("\n".join(lines) + "\n")
+            return
         from rich.text import Text
 
-        for line in _wrap(text, self.width, indent):
-            self.console.print(Text(line, style=style if self.styled else ""), crop=False)
+        for line in lines:
+            self.console.print(Text(line, style=style), crop=False)
 
     def table(self, t: Table) -> None:
         from rich import box
-        from rich.padding import Padding
         from rich.table import Table as RichTable
         from rich.text import Text
 
         self.prose(t.title, style="bold")
-        self.console.print()
+        self.buf.write("\n")
         cells = [
             [fmt_number(v, c.digits) for c, v in zip(t.columns, row, strict=False)]
             for row in t.rows
@@ -439,10 +502,11 @@ class _Renderer:
                 )
             )
         # a table of numbers too wide for the width is printed wider, its numbers whole
-        self.console.width = max(self.width, 1 + sum(widths) + gap * len(widths))
-        self.console.print(Padding(rt, (0, 0, 0, 1)))
+        self.console.width = max(self.width, sum(widths) + gap * len(widths))
+        with self.console.capture() as cap:
+            self.console.print(rt)
         self.console.width = self.width
-        self.console.print()
+        self.buf.write("".join(" " + line for line in cap.get().splitlines(True)) + "\n")
         for n in t.notes:
             self.prose(n, "  ")
 
@@ -473,13 +537,20 @@ def render_table(
     return r.text()
 
 
-def render(report: Report, fmt: str, *, styled: bool = False, detail: bool = False) -> str:
+def render(
+    report: Report,
+    fmt: str,
+    *,
+    styled: bool = False,
+    detail: bool = False,
+    width: int | None = None,
+) -> str:
     """Render a report in one of :data:`FORMATS`."""
     if fmt == "json":
         return render_json(report)
     if fmt == "csv":
         return render_csv(report)
-    return render_table(report, styled=styled, detail=detail)
+    return render_table(report, styled=styled, detail=detail, width=width)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -811,11 +882,18 @@ def emit(
     for w in report.warnings:
         print(w, file=sys.stderr)
     styled = output is None and styled_terminal()
-    write_output(render(report, fmt, styled=styled, detail=detail), output, inputs=inputs)
+    width = terminal_width(to_terminal=output is None)
+    text = render(report, fmt, styled=styled, detail=detail, width=width)
+    write_output(text, output, inputs=inputs)
 
 
 def render_many(
-    reports: list[tuple[str, Report]], fmt: str, *, styled: bool = False, detail: bool = False
+    reports: list[tuple[str, Report]],
+    fmt: str,
+    *,
+    styled: bool = False,
+    detail: bool = False,
+    width: int | None = None,
 ) -> str:
     """Several reports (one per input file) as one document.
 
@@ -841,7 +919,9 @@ def render_many(
             for row in t.rows:
                 w.writerow([name, *(_csv_cell(v) for v in row)])
         return buf.getvalue()
-    return "\n".join(render_table(rep, styled=styled, detail=detail) for _n, rep in reports)
+    return "\n".join(
+        render_table(rep, styled=styled, detail=detail, width=width) for _n, rep in reports
+    )
 
 
 def emit_many(
@@ -857,7 +937,8 @@ def emit_many(
         for w in rep.warnings:
             print(w, file=sys.stderr)
     styled = output is None and styled_terminal()
-    text = render_many(reports, fmt, styled=styled, detail=detail)
+    width = terminal_width(to_terminal=output is None)
+    text = render_many(reports, fmt, styled=styled, detail=detail, width=width)
     write_output(text, output, inputs=inputs)
 
 

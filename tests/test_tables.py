@@ -137,6 +137,11 @@ def test_csv_from_the_same_model():
     assert lines[2].startswith("neutral,inf,")
     assert lines[3].startswith("dutch roll,,")  # NaN: empty, not "nan"
     assert lines[3].endswith(",")  # None: empty
+    import numpy as np
+
+    cols = [out.Column("x", unit="m/s"), out.Column("y")]
+    t = out.Table("t", "t", cols, [[np.float64(1.5), np.float64("nan")]])
+    assert out.render_csv(out.Report("r", tables=[t])) == "x_m_s,y\n1.5,\n"
 
 
 WIDE_TABLES = {"tf": "Numerators N0 s^3"}
@@ -172,13 +177,21 @@ def test_width_follows_columns_and_defaults_to_100(cmd, monkeypatch):
     assert max(len(line) for line in run_fm(*TABLE_COMMANDS[cmd]).out.splitlines()) > 100
 
 
-def _in_a_terminal(args, env_extra: dict) -> str:
-    """Run fm with stdout on a pseudo-terminal; return what it wrote there."""
+def _in_a_terminal(args, env_extra: dict, columns: int | None = None) -> str:
+    """Run fm with stdout on a pseudo-terminal (``columns`` wide, else COLUMNS=100); return what
+    it wrote there."""
+    import fcntl
     import pty
+    import struct
+    import termios
 
     master, slave = pty.openpty()
-    env = {k: v for k, v in os.environ.items() if k != "NO_COLOR"}
-    env.update({"COLUMNS": "100", "TERM": "xterm", **env_extra})
+    env = {k: v for k, v in os.environ.items() if k not in ("NO_COLOR", "COLUMNS", "LINES")}
+    env.update({"TERM": "xterm", **env_extra})
+    if columns:
+        fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 50, columns, 0, 0))
+    else:
+        env["COLUMNS"] = "100"
     p = subprocess.Popen([*FM, *args], stdout=slave, stderr=subprocess.PIPE, env=env)
     os.close(slave)
     chunks = []
@@ -195,13 +208,26 @@ def _in_a_terminal(args, env_extra: dict) -> str:
     return b"".join(chunks).decode()
 
 
+def test_the_terminal_width_for_the_terminal_100_for_a_file(tmp_path):
+    args = TABLE_COMMANDS["derivatives"]
+    shown = _in_a_terminal(args, {"NO_COLOR": "1"}, columns=64).replace("\r", "").splitlines()
+    assert max(len(line) for line in shown) <= 64 and "Flight condition and trim" in shown
+    target = tmp_path / "t.txt"
+    assert _in_a_terminal([*args, "-o", str(target)], {}, columns=64) == ""
+    text = target.read_text()
+    assert "\x1b" not in text  # a file gets plain text, even from a terminal
+    assert 64 < max(len(line) for line in text.splitlines()) <= 100
+
+
 def test_styles_on_a_terminal_plain_with_no_color_or_a_pipe():
     args = TABLE_COMMANDS["derivatives"]
     styled = _in_a_terminal(args, {})
     assert "\x1b[1m" in styled  # bold title and headers
     plain = _in_a_terminal(args, {"NO_COLOR": "1"})
     assert "\x1b" not in plain and "Flight condition and trim" in plain
-    piped = subprocess.run([*FM, *args], capture_output=True, text=True, timeout=60)
+    env = {k: v for k, v in os.environ.items() if k != "NO_COLOR"}
+    env["COLUMNS"] = "100"
+    piped = subprocess.run([*FM, *args], capture_output=True, text=True, timeout=60, env=env)
     assert "\x1b" not in piped.stdout and piped.stdout.replace("\r", "") == plain.replace("\r", "")
 
 
@@ -216,3 +242,23 @@ def test_rich_only_on_the_table_path(fmt, imported):
     )
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert p.stdout.split() == ["0", str(imported)], p.stderr
+
+
+def test_roots_and_polynomials_in_words():
+    """The shared formatters match what fm modes and fm tf print today."""
+    from flightmech_cli.commands.tf import zeros_text
+
+    assert out.fmt_polynomial([1, 2.2962, 10.463, 12.082, -0.21866]) == (
+        "s^4 + 2.2962 s^3 + 10.463 s^2 + 12.082 s - 0.21866"
+    )
+    assert out.fmt_polynomial([0, -85.61, -69.184, -554.47]) == "-85.61 s^2 - 69.184 s - 554.47"
+    assert out.fmt_polynomial([1.0, -1.0, 0.0, 3e-9]) == "s^3 - s^2 + 3e-09"
+    assert out.fmt_polynomial([0.0, 0.0]) == "0"
+    pair = [complex(-0.40407, 2.5127), complex(-0.40407, -2.5127), -1.2]
+    assert out.fmt_roots(pair) == "-0.40407 ± 2.5127i, -1.2" == zeros_text(pair)
+    assert out.fmt_roots([]) == "none"
+    assert out.fmt_root(complex(-0.0, -2.0)) == "0 ± 2i"
+    assert out.fmt_root(complex(-0.025084, 0.0)) == "-0.025084"
+    assert out.fmt_root(complex("nan+nanj")) == "—"
+    r = run_fm("modes", "mirage.yaml", "-n", "4")
+    assert "s^4 + 2.2962 s^3 + 10.463 s^2 + 12.082 s - 0.21866" in r.out
