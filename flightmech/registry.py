@@ -94,8 +94,8 @@ class FigureInfo:
 
 REQUIREMENTS: tuple[RequirementInfo, ...] = (
     RequirementInfo("dutch_roll", "lateral", "3.3.1.1, Table VI", ("zeta", "omega_n")),
-    RequirementInfo("roll", "lateral", "3.3.1.2, Table VIII", ("time_constant",)),
-    RequirementInfo("spiral", "lateral", "3.3.1.3, Table VII", ("t_double",)),
+    RequirementInfo("roll", "lateral", "3.3.1.2, Table VII", ("time_constant",)),
+    RequirementInfo("spiral", "lateral", "3.3.1.3, Table VIII", ("t_double",)),
     RequirementInfo("roll_spiral", "lateral", "3.3.1.4", ("zeta", "omega_n")),
 )
 
