@@ -207,18 +207,19 @@ def trim(
 
     Solves ``L + F sin(alpha + alpha_F) = n m g`` and ``F cos(alpha + alpha_F) = D`` with
     ``L = q S CL``, ``D = q S CD`` (note 001, fictitious aircraft). Eliminating F gives one
-    equation in alpha, ``q S [CL + CD tan(alpha + alpha_F)] = n m g``, solved by Newton's method
-    from the no-drag alpha, vectorised over arrays. Without drag data
-    ``alpha = (n m g / (q S) - CL0) / CL_alpha``.
+    equation in alpha, ``f(alpha) = CL + CD tan(alpha + alpha_F) - n m g / (q S) = 0``, solved by
+    Newton's method from the no-drag alpha, vectorised over arrays. Where Newton's method does
+    not end on a root of the physical range (``|alpha + alpha_F| < 90 deg``, ``|alpha| < 90 deg``,
+    ``F >= 0``), for instance because the no-drag alpha lies beyond 90 deg while the thrust can
+    carry part of the weight, f is bracketed over the whole physical range and the bracket
+    nearest the no-drag alpha is bisected to the root (:func:`_bracketed_roots`). Without drag
+    data ``alpha = (n m g / (q S) - CL0) / CL_alpha``.
 
-    Singular cases are trim errors, never floating-point warnings or a wrong trim: a dynamic
-    pressure too low to carry ``n m g`` (speed near zero), a load factor the lift curve reaches
-    only beyond 90 deg, a Newton iteration that diverges or stops on a root outside the principal
-    branch of ``tan(alpha + alpha_F)`` (|alpha + alpha_F| >= 90 deg: e.g. alpha = 6e6 deg at
-    n = 1e6, which this function once returned). The message gives n and 1/2 rho V^2. With a drag
-    polar (CD > 0) the equation always has a root somewhere below alpha + alpha_F = 90 deg, where
-    the thrust ``D / cos(alpha + alpha_F)`` grows without bound; Newton's method from the no-drag
-    alpha finds the one of the linear lift range and does not search for the others.
+    Singular cases are trim errors, never floating-point warnings or a wrong trim: a load factor
+    whose equation has no root in the physical range (the message states the range searched), a
+    linear lift curve that reaches n only beyond 90 deg, a dynamic pressure of zero. A root of
+    ``tan`` outside the principal branch (alpha = 6e6 deg at n = 1e6, which this function once
+    returned) is never a trim. The message gives n and 1/2 rho V^2.
 
     Parameters
     ----------
@@ -241,7 +242,8 @@ def trim(
     Raises
     ------
     TrimError
-        When the equations have no solution with |alpha + alpha_F| < 90 deg and F >= 0.
+        When the equations have no solution with |alpha + alpha_F| < 90 deg, |alpha| < 90 deg
+        and F >= 0.
     """
     q = np.asarray(dynamic_pressure, dtype=float)
     n = np.asarray(load_factor, dtype=float)
@@ -251,27 +253,63 @@ def trim(
         cl_needed = n * mass * g / (q * area)  # note 001: L = n m g
         alpha = (cl_needed - lift.CL0) / lift.CL_alpha
     if lift.CD0 is None:
-        cl = lift.CL0 + lift.CL_alpha * alpha
-        bad = ~np.isfinite(alpha) | (np.abs(alpha) >= np.pi / 2)
-        if np.any(bad):
-            i = int(np.argmax(np.ravel(bad)))
-            ni = float(np.ravel(n * np.ones_like(alpha))[i])
-            ai = float(np.ravel(alpha)[i])
-            needs = (
-                f"needs alpha = {math.degrees(ai):.4g} deg"
-                if math.isfinite(ai)
-                else "would need an infinite alpha"
-            )
-            raise TrimError(
-                f"no longitudinal trim at n = {ni:g}{_lift_context(q, np.shape(alpha), i)}: the "
-                f"linear lift curve {needs} (expected |alpha| < 90 deg)"
-            )
-        return Trim(_scalar(alpha), None, _scalar(cl), None, True)
-    af = lift.thrust_angle
+        return _trim_without_drag(lift, alpha, n, q)
     start = alpha
+    alpha = _newton(lift, start, cl_needed, tolerance, max_iterations)
+    bad = ~_physical(lift, alpha, cl_needed)
+    if np.any(bad):
+        alpha = np.array(np.broadcast_to(alpha, np.shape(bad)), dtype=float)
+        need = np.broadcast_to(cl_needed, np.shape(bad))[bad]
+        first = np.broadcast_to(start, np.shape(bad))[bad]
+        alpha[bad] = _bracketed_roots(lift, need, first)
+        bad = ~_physical(lift, alpha, cl_needed)
+    if np.any(bad):
+        i = int(np.argmax(np.ravel(bad)))
+        nb = float(np.ravel(n * np.ones(np.shape(alpha)))[i])
+        lo, hi = _physical_range(lift.thrust_angle)
+        raise TrimError(
+            f"no longitudinal trim at n = {nb:g}{_lift_context(q, np.shape(alpha), i)}: "
+            "L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D has no root with "
+            "positive thrust in the physical range |alpha + alpha_F| < 90 deg, |alpha| < 90 deg "
+            f"(searched alpha from {math.degrees(lo):.4g} to {math.degrees(hi):.4g} deg)"
+        )
+    cl, cd, thrust = _lift_drag_thrust(lift, alpha, q * area)
+    return Trim(_scalar(alpha), _scalar(thrust), _scalar(cl), _scalar(cd), True)
+
+
+def _trim_without_drag(lift: LiftModel, alpha, n, q) -> Trim:
+    """The trim of a lift model without drag data: L = n m g, thrust not modelled."""
+    cl = lift.CL0 + lift.CL_alpha * alpha
+    bad = ~np.isfinite(alpha) | (np.abs(alpha) >= np.pi / 2)
+    if np.any(bad):
+        i = int(np.argmax(np.ravel(bad)))
+        ni = float(np.ravel(n * np.ones_like(alpha))[i])
+        ai = float(np.ravel(alpha)[i])
+        needs = (
+            f"needs alpha = {math.degrees(ai):.4g} deg"
+            if math.isfinite(ai)
+            else "would need an infinite alpha"
+        )
+        raise TrimError(
+            f"no longitudinal trim at n = {ni:g}{_lift_context(q, np.shape(alpha), i)}: the "
+            f"linear lift curve {needs} (expected |alpha| < 90 deg)"
+        )
+    return Trim(_scalar(alpha), None, _scalar(cl), None, True)
+
+
+def _residual(lift: LiftModel, alpha, cl_needed):
+    """f(alpha) = CL + CD tan(alpha + alpha_F) - n m g / (q S): zero at the trim."""
+    cl = lift.CL0 + lift.CL_alpha * alpha
+    cd = lift.CD0 + lift.k * cl**2
+    return cl + cd * np.tan(alpha + lift.thrust_angle) - cl_needed
+
+
+def _newton(lift: LiftModel, alpha, cl_needed, tolerance: float, max_iterations: int):
+    """Newton's method on :func:`_residual` from ``alpha``; NaN where it does not converge."""
+    af = lift.thrust_angle
     converged = np.zeros(np.shape(alpha), dtype=bool)
     # the iteration may wander (a singular slope df = 0, a start beyond 90 deg): non-finite
-    # steps are caught below as a failed trim, not reported as floating-point warnings
+    # steps are caught by the caller as a failed trim, not reported as floating-point warnings
     with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         for _ in range(max_iterations):
             cl = lift.CL0 + lift.CL_alpha * alpha
@@ -284,34 +322,87 @@ def trim(
             converged = np.abs(step) < tolerance * np.maximum(1.0, np.abs(alpha))
             if np.all(converged | ~np.isfinite(alpha)):
                 break
+    return np.where(converged, alpha, np.nan)
+
+
+def _lift_drag_thrust(lift: LiftModel, alpha, q_area):
+    """CL, CD and the thrust F = D / cos(alpha + alpha_F) at ``alpha`` [-, -, N]."""
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         cl = lift.CL0 + lift.CL_alpha * alpha
         cd = lift.CD0 + lift.k * cl**2
-        c = np.cos(alpha + af)
-        thrust = q * area * cd / c  # F cos(alpha + alpha_F) = D
-    # tan(alpha + alpha_F) repeats every 180 deg: a root found outside the principal branch
-    # (|alpha + alpha_F| >= 90 deg, e.g. alpha = 6e6 deg at n = 1e6) is not a trim
-    bad = (
-        ~converged
-        | ~np.isfinite(alpha)
-        | ~np.isfinite(thrust)
-        | (np.abs(alpha + af) >= np.pi / 2)
-        | (np.abs(alpha) >= np.pi / 2)
-        | (c <= 0)
-        | (thrust < 0)
-    )
-    if np.any(bad):
-        i = int(np.argmax(np.ravel(bad)))
-        nb = float(np.ravel(n * np.ones(np.shape(alpha)))[i])
-        a0 = float(np.ravel(np.broadcast_to(start, np.shape(alpha)))[i])
-        start_text = f"{math.degrees(a0):.4g} deg" if math.isfinite(a0) else "infinite"
-        raise TrimError(
-            f"no longitudinal trim at n = {nb:g}{_lift_context(q, np.shape(alpha), i)}: Newton's "
-            f"method on L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D, from the "
-            f"no-drag alpha ({start_text}), finds no root with |alpha + alpha_F| < 90 deg and "
-            "positive thrust (a root with the thrust carrying most of the weight may exist near "
-            "alpha + alpha_F = 90 deg; it is not searched for)"
-        )
-    return Trim(_scalar(alpha), _scalar(thrust), _scalar(cl), _scalar(cd), True)
+        return cl, cd, q_area * cd / np.cos(alpha + lift.thrust_angle)
+
+
+def _physical_range(af: float) -> tuple[float, float]:
+    """The open interval of alpha with |alpha + alpha_F| < 90 deg and |alpha| < 90 deg [rad]."""
+    return max(-np.pi / 2, -np.pi / 2 - af), min(np.pi / 2, np.pi / 2 - af)
+
+
+def _physical(lift: LiftModel, alpha, cl_needed):
+    """True where ``alpha`` (a converged root, NaN where none) is a trim of the physical range.
+
+    Finite, |alpha + alpha_F| < 90 deg and |alpha| < 90 deg (a root of another branch of tan is
+    not a trim), and CD >= 0, so that the thrust D / cos(alpha + alpha_F) is not negative.
+    """
+    lo, hi = _physical_range(lift.thrust_angle)
+    with np.errstate(over="ignore", invalid="ignore"):
+        cd = lift.CD0 + lift.k * (lift.CL0 + lift.CL_alpha * alpha) ** 2
+        return np.isfinite(alpha) & (alpha > lo) & (alpha < hi) & (cd >= 0)
+
+
+TRIM_GRID = 4097
+"""Points of the uniform grid in alpha on which the trim equation is bracketed [-]."""
+
+
+def _bracket_grid(af: float) -> np.ndarray:
+    """Sorted alphas covering the physical range: uniform, plus points ever closer to its ends.
+
+    Near alpha + alpha_F = +-90 deg, tan grows without bound and a root may lie within 1e-12 rad
+    of the end (a load factor of 1e6 carried by the thrust): the tail points, equally spaced in
+    log(tan(alpha + alpha_F)), reach the last doubles below the ends.
+    """
+    lo, hi = _physical_range(af)
+    uniform = np.linspace(lo, hi, TRIM_GRID)[1:-1]
+    tail = np.arctan(np.logspace(0, 17, 341))  # alpha + alpha_F from 45 deg to pi/2 - 1e-17
+    both = np.concatenate([uniform, tail - af, -tail - af])
+    both = both[(both > lo) & (both < hi)]
+    return np.unique(np.concatenate([both, np.nextafter([hi, lo], [lo, hi])]))
+
+
+def _bracketed_roots(lift: LiftModel, cl_needed, start, chunk: int = 256) -> np.ndarray:
+    """Roots of :func:`_residual` found by bracketing over the physical range, then bisection.
+
+    For each point, of the sign changes of f on :func:`_bracket_grid`, the one nearest ``start``
+    (the no-drag alpha) is bisected to the last double; NaN where f does not change sign.
+    """
+    grid = _bracket_grid(lift.thrust_angle)
+    out = np.full(np.shape(cl_needed), np.nan)
+    for s in range(0, out.size, chunk):
+        need = np.ravel(cl_needed)[s : s + chunk, None]
+        with np.errstate(over="ignore", invalid="ignore"):
+            f = _residual(lift, grid[None, :], need)
+            change = np.isfinite(f[:, :-1]) & np.isfinite(f[:, 1:])
+            change &= np.sign(f[:, :-1]) != np.sign(f[:, 1:])
+        found = np.any(change, axis=1)
+        mid = 0.5 * (grid[:-1] + grid[1:])
+        to_start = np.abs(mid[None, :] - np.clip(np.ravel(start)[s : s + chunk, None], -9, 9))
+        k = np.argmin(np.where(change, to_start, np.inf), axis=1)
+        a, b = grid[k], grid[k + 1]
+        out.flat[s : s + need.shape[0]] = np.where(found, _bisect(lift, a, b, need[:, 0]), np.nan)
+    return out
+
+
+def _bisect(lift: LiftModel, a, b, cl_needed, iterations: int = 200) -> np.ndarray:
+    """Bisection of f on brackets [a, b] (f(a), f(b) of opposite signs) to the last double."""
+    fa = np.sign(_residual(lift, a, cl_needed))
+    for _ in range(iterations):
+        m = 0.5 * (a + b)
+        if np.all((m == a) | (m == b)):
+            break  # no double left between a and b
+        left = np.sign(_residual(lift, m, cl_needed)) == fa
+        a, b = np.where(left, m, a), np.where(left, b, m)
+    fa, fb = np.abs(_residual(lift, a, cl_needed)), np.abs(_residual(lift, b, cl_needed))
+    return np.where(fa <= fb, a, b)
 
 
 def _lift_context(q, shape: tuple, i: int) -> str:

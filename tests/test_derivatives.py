@@ -248,6 +248,69 @@ def test_trim_satisfies_both_equations():
     np.testing.assert_allclose(t.thrust * np.cos(t.alpha + lift.thrust_angle), q * 30 * cd)
 
 
+def test_trim_at_n_15_where_newton_fails(mach2):
+    """Issue 15 item 4: `fm modes mach2.yaml -n 15` said "no trim" (the no-drag alpha is 89.4 deg,
+    beyond 90 deg - alpha_F, so Newton's method from there fails), while n = 14.5 trims at 48.31
+    deg; bracketing the physical range finds n = 15 at alpha 49.06 deg, F 683 kN."""
+    c = resolve_condition(mach2, mach2.condition.updated(load_factor=15))
+    assert f"{math.degrees(c.alpha):.2f}" == "49.06"
+    assert f"{c.trim.thrust / 1e3:.0f}" == "683"
+    q, S, W = c.dynamic_pressure, 25.0, 8000.0 * 9.80665
+    af = mach2.lift.thrust_angle
+    L, D = q * S * c.trim.CL, q * S * c.trim.CD
+    assert L + c.trim.thrust * math.sin(c.alpha + af) == pytest.approx(15 * W, rel=1e-12)
+    assert c.trim.thrust * math.cos(c.alpha + af) == pytest.approx(D, rel=1e-12)
+    r14 = resolve_condition(mach2, mach2.condition.updated(load_factor=14.5))
+    assert f"{math.degrees(r14.alpha):.2f}" == "48.31"  # Newton's root, unchanged
+
+
+def test_trim_sweep_of_n_is_continuous_up_to_the_largest_trimmable_n(mach2):
+    """alpha(n) from n = 1 to the largest n that trims: increasing, no jump where the solver passes
+    from Newton's method to the bracketing (n ~ 14.9), the same as point by point; beyond, no
+    double resolves a root and the trim is refused."""
+    trims = [n for n in np.geomspace(1, 1e300, 301) if _trims(mach2, n)]
+    largest = trims[-1]
+    assert 1e15 < largest < 1e300
+    assert all(_trims(mach2, n) for n in np.geomspace(1, largest, 50))  # no hole below it
+    n = np.linspace(1.0, 40.0, 391)
+    c = resolve_condition(mach2, mach2.condition.updated(load_factor=n))
+    alpha = np.degrees(c.alpha)
+    assert np.all(np.diff(alpha) > 0) and np.max(np.diff(alpha)) < 0.6
+    assert alpha[-1] < 88.0  # alpha + alpha_F < 90 deg
+    for k in (0, 134, 135, 140, 390):  # n = 1, 14.4, 14.5, 15, 40: each as a single point
+        single = resolve_condition(mach2, mach2.condition.updated(load_factor=float(n[k])))
+        assert single.alpha == pytest.approx(c.alpha[k], rel=1e-13, abs=1e-15)
+    n_big = np.geomspace(40, largest, 200)
+    big = np.degrees(resolve_condition(mach2, mach2.condition.updated(load_factor=n_big)).alpha)
+    assert np.all(np.diff(big) >= 0) and big[-1] < 88.0
+
+
+def _trims(aircraft, n: float) -> bool:
+    from flightmech.errors import TrimError
+
+    try:
+        resolve_condition(aircraft, aircraft.condition.updated(load_factor=float(n)))
+    except TrimError:
+        return False
+    return True
+
+
+def test_no_root_in_the_physical_range_is_refused_with_the_range(mach2):
+    """n = -40 at Mach 0.5: f(alpha) = CL + CD tan(alpha + alpha_F) - n m g/(q S) > 0 over the
+    whole physical range: refused, saying so and which range was searched."""
+    from flightmech.errors import TrimError
+
+    spec = mach2.condition.updated(load_factor=-40, mach=0.5)
+    with pytest.raises(TrimError) as info:
+        resolve_condition(mach2, spec)
+    msg = str(info.value)
+    assert msg.startswith("no longitudinal trim at n = -40 (1/2 rho V^2 = 986.9 Pa): ")
+    assert "has no root with positive thrust in the physical range" in msg
+    assert msg.endswith(
+        "|alpha + alpha_F| < 90 deg, |alpha| < 90 deg (searched alpha from -90 to 88 deg)"
+    )
+
+
 def test_couple_uncouple_inverse():
     """docs/model.md §2: L_x = Ix l_x - Ixz n_x, N_x = Iz n_x - Ixz l_x inverts the primed form."""
     m = MassProperties(m=1, Ix=9000, Iy=54000, Iz=60000, Ixz=1800)

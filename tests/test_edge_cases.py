@@ -605,13 +605,18 @@ def test_turn_at_a_bank_the_aircraft_cannot_hold():
     assert all("nan" not in r["status"] for r in rows)
 
 
-def test_turn_full_model_cannot_trim_at_the_turn_load_factor():
-    """trim_drag_polar at 89.99 deg: the full model trims alpha at n = 5730 and cannot."""
+def test_turn_full_model_trims_at_the_turn_load_factor():
+    """trim_drag_polar at 89.99 deg: the full model trims alpha at n = 5730 (issue 15 item 4: the
+    root with the thrust carrying most of the weight, alpha 87.83 deg, is found), and the case is
+    then graded by its controls; before the fix, 'no longitudinal trim at n = 5729.58'."""
     data, rows, _table = run_all_formats("turn", path("trim_drag_polar"), "--bank", "89.99")
     t = _turn_rows(rows)
-    status = t[("b", "full")]["status"]
-    assert status.startswith("no solution: no longitudinal trim at n = 5729.58")
-    assert status.count("no longitudinal trim") == 1
+    b = t[("b", "full")]
+    assert "no longitudinal trim" not in b["status"]
+    assert b["status"] == "|δr| 76.58° exceeds the limit 25°"
+    assert float(b["n"]) == pytest.approx(5729.58, abs=0.01)
+    assert float(b["alpha_deg"]) == pytest.approx(87.83, abs=0.005)
+    assert 0 < float(b["alpha_deg"]) + 2.0 < 90.0  # alpha + alpha_F in the principal branch
     r = fm("turn", path("trim_drag_polar"), "--bank", "89.99", "--strict")
     assert r.code == 1
 
@@ -692,8 +697,10 @@ def test_speed_below_the_numerical_range_is_an_analysis_error(speed):
     )
 
 
-@pytest.mark.parametrize("speed", ["1e-6", "0.01kt"])
-@pytest.mark.parametrize("name", ["trim_drag_polar", "trim_fitted_lift"])
+@pytest.mark.parametrize(
+    "name,speed",
+    [("trim_drag_polar", "1e-6"), ("trim_fitted_lift", "1e-6"), ("trim_fitted_lift", "0.01kt")],
+)
 def test_speed_near_zero_with_a_lift_model_has_no_trim(name, speed):
     for cmd in (["derivatives"], ["modes"], ["tf"], ["response", "-i", "aileron"]):
         run_all_formats(
@@ -702,6 +709,17 @@ def test_speed_near_zero_with_a_lift_model_has_no_trim(name, speed):
     r = fm("modes", path(name), "--speed", speed)
     assert "inf" not in r.err and "nan" not in r.err
     assert "(1/2 rho V^2 = " in r.err
+
+
+def test_drag_polar_at_a_speed_near_zero_hangs_on_its_thrust():
+    """0.01 kt with the drag polar: a root exists with alpha + alpha_F just below 90 deg, the
+    thrust carrying the weight (issue 15 item 4: found, not refused)."""
+    row = _derivatives_row(path("trim_drag_polar"), "--speed", "0.01kt")
+    # the root lies 1.3e-9 rad below alpha + alpha_F = 90 deg, where one double of alpha
+    # (2.2e-16 rad) changes tan(alpha + alpha_F) by 1.7e-7 of itself: that is the best residual
+    assert _trim_equations(row, 1.0) == pytest.approx((0.0, 0.0), abs=1e-6)
+    assert 87.9 < float(row["alpha_e_deg"]) < 88.0  # alpha_F = 2 deg: alpha + alpha_F < 90 deg
+    assert float(row["F_N"]) == pytest.approx(8000 * G0, rel=1e-3)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -747,9 +765,10 @@ def test_trim_at_zero_load_factor():
     assert float(row["q_e_rad_s"]) == pytest.approx(-G0 / float(row["V_m_s"]), rel=1e-12)
 
 
-@pytest.mark.parametrize("n", ["1000", "1e6", "-1e6", "1e300"])
+@pytest.mark.parametrize("n", ["-1000", "-1e6", "1e300"])
 def test_drag_polar_trim_beyond_reach_is_refused(n):
-    """Before the fix, n = 1e6 'trimmed' at alpha = 5.96e6 deg (a root of tan outside the
+    """No root in the physical range: refused, the message says the range searched. Before the
+    principal-branch check, n = 1e6 'trimmed' at alpha = 5.96e6 deg (a root of tan outside the
     principal branch) and every command printed it."""
     for cmd in (["derivatives"], ["modes"], ["tf"], ["response", "-i", "aileron"]):
         run_all_formats(
@@ -757,16 +776,32 @@ def test_drag_polar_trim_beyond_reach_is_refused(n):
         )
     r = fm("derivatives", path("trim_drag_polar"), "-n", n)
     assert "|alpha + alpha_F| < 90 deg" in r.err
+    assert "(searched alpha from -90 to 88 deg)" in r.err
 
 
-def test_trim_core_refuses_roots_outside_the_principal_branch():
+@pytest.mark.parametrize("n", ["1000", "1e6"])
+def test_drag_polar_trim_with_the_thrust_carrying_the_weight(n):
+    """n = 1000 and 1e6: the root lies just below alpha + alpha_F = 90 deg (issue 15 item 4: found
+    by bracketing the physical range, where Newton's method from the no-drag alpha fails)."""
+    row = _derivatives_row(path("trim_drag_polar"), "-n", n)
+    residuals = _trim_equations(row, float(n))  # relative to the weight m g
+    assert residuals == pytest.approx((0.0, 0.0), abs=1e-11 * float(n))  # relative to n m g
+    assert 86.0 < float(row["alpha_e_deg"]) < 88.0
+
+
+def test_trim_core_finds_roots_only_in_the_principal_branch():
     from flightmech.condition import trim
     from flightmech.errors import TrimError
     from flightmech.model import LiftModel
 
     lift = LiftModel(CL0=0.0, CL_alpha=180 / math.pi / 30, CD0=0.0175, k=0.4, thrust_angle=0.0349)
-    for n in (1e6, np.array([1.0, 1e6])):
-        with pytest.raises(TrimError, match="no longitudinal trim at n = 1e"):
+    tr = trim(lift, mass=8000, area=25, dynamic_pressure=15790.0, load_factor=1e6, g=G0)
+    assert 0 < tr.alpha + lift.thrust_angle < math.pi / 2  # never 6e6 deg
+    W = 8000 * G0
+    L = 15790.0 * 25 * tr.CL
+    assert (L + tr.thrust * math.sin(tr.alpha + 0.0349)) / W == pytest.approx(1e6, rel=1e-9)
+    for n in (1e300, np.array([1.0, -1e6])):
+        with pytest.raises(TrimError, match="no longitudinal trim at n = [-]?1e"):
             trim(lift, mass=8000, area=25, dynamic_pressure=15790.0, load_factor=n, g=G0)
 
 
@@ -788,7 +823,10 @@ def test_file_whose_own_condition_has_no_trim():
         )
     run_all_formats("sweep", path("no_trim"), "-n", "1:2:2", code=1, err_has="no longitudinal")
     row = _derivatives_row(path("no_trim"), "--mach", "2")
-    assert _trim_equations(row, 1.0) == pytest.approx((0.0, 0.0), abs=1e-12)
+    q, S, m = float(row["qbar_Pa"]), 25.0, 8000.0  # no drag data: L = q S CL = n m g
+    assert math.degrees(m * G0 / (q * S)) * 30 / (180 / math.pi) == pytest.approx(
+        float(row["alpha_e_deg"]), rel=1e-12
+    )  # CL = alpha / 30, alpha in degrees
 
 
 def test_fitted_lift_trim_limits():

@@ -390,7 +390,8 @@ def test_no_progress_bar_when_stderr_is_not_a_terminal(monkeypatch):
 
 
 def test_trim_failure_names_the_sweep_point():
-    """mach2 at 65 000 ft cannot trim at Mach 0.5 (CL ~ 3): exit 1, the point named."""
-    r = run_fm("sweep", "mach2.yaml", "--mach", "0.5:2:4")
+    """mach2 at 65 000 ft cannot trim at n = -40 at Mach 0.5 (no root of the trim equations with
+    |alpha + alpha_F| < 90 deg): exit 1, the point named."""
+    r = run_fm("sweep", "mach2.yaml", "--mach", "0.5:2:4", "-n", "-40")
     assert r.code == 1
     assert "no longitudinal trim" in r.err and "M = 0.5" in r.err

@@ -1,14 +1,16 @@
 # Numerical edge case for tests/test_edge_cases.py and docs/edge-cases.md: a file whose own
 # condition has no trim. The aircraft of trim_drag_polar.yaml (note 001 fictitious Mach-2
-# aircraft, docs/reference-cases.md, case R8, with control derivatives added) at Mach 0.5 instead of 2: the lift needed
-# at 65 000 ft (1/2 rho V^2 = 987 Pa) takes a no-drag alpha of 95 deg, and Newton's method on the
-# drag-polar trim finds no root with |alpha + alpha_F| < 90 deg from there.
+# aircraft, docs/reference-cases.md, case R8, with control derivatives added) at Mach 0.5 instead of 2, and without
+# its drag polar: the lift needed at 65 000 ft (1/2 rho V^2 = 987 Pa) takes an alpha of 95 deg on
+# the linear lift curve, and without drag data no thrust can carry part of the weight. (With the
+# drag polar the aircraft trims at Mach 0.5, alpha 50.5 deg, the thrust carrying part of the
+# weight.)
 # Expected: every command exits 1 with "no longitudinal trim at n = 1 (1/2 rho V^2 = 986.9 Pa)";
 # with --mach 2 they all succeed (R8 trim).
 name: "edge case: no trim at its own condition"
 description: >-
   R8 aircraft (note 001 fictitious Mach-2 aircraft) with control derivatives added, at Mach 0.5:
-  too slow at 65 000 ft for the trim of its linear lift and drag polar.
+  too slow at 65 000 ft for the trim of its linear lift (no drag data: the thrust is not modelled).
 source: >-
   aircraft/mach2.yaml (note 001, docs/reference-cases.md, case R8); the control derivatives are invented for the tests.
 
@@ -40,13 +42,6 @@ aerodynamics:
 lift:
   CL0: 0
   CL_alpha: 0.0333333333333333333 per deg   # CL = alpha / 30, alpha in degrees
-
-drag:
-  CD0: 0.0175
-  k: 0.4
-
-thrust:
-  angle: 2 deg
 
 limits:
   delta_a: 20 deg
