@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import sys
 from dataclasses import dataclass
 from typing import Annotated
@@ -11,7 +12,8 @@ import typer
 
 from flightmech import units as U
 from flightmech.errors import InputError, Problem
-from flightmech.loader import Loaded, load_aircraft, load_condition
+from flightmech.loader import load as load_aircraft
+from flightmech.loader import load_condition
 from flightmech.model import Aircraft, ConditionSpec
 
 from .output import FORMATS
@@ -128,79 +130,97 @@ def check_format(fmt: str) -> str:
     return f
 
 
-def condition_spec(aircraft: Aircraft, opts: ConditionOptions) -> ConditionSpec:
-    """The aircraft's condition with a condition file and single-value options applied.
+CONDITION_OPTIONS = {
+    "altitude": "--altitude",
+    "mach": "--mach",
+    "speed": "--speed",
+    "density": "--density",
+    "alpha": "--alpha",
+    "theta": "--theta",
+    "load_factor": "--load-factor",
+    "g": "--g",
+}
+"""The option of each condition parameter of :meth:`ConditionSpec.replace`."""
 
-    Rules: a condition file replaces the values it gives. Options then replace single values;
-    ``--altitude`` drops an explicit density or speed of sound of the file, ``--speed`` drops its
-    Mach and ``--mach`` its speed, and ``--load-factor`` without ``--alpha`` drops a stated
-    alpha (so that alpha is trimmed at the new load factor).
-    """
-    spec = aircraft.condition
-    if opts.condition:
-        spec = load_condition(opts.condition, base=spec)
-    problems: list[Problem] = []
+DEGREES = ("alpha", "theta")
+"""Condition options whose bare numbers are degrees (the API takes radians)."""
 
-    def get(text, name, expected, default_unit=None):
+
+def as_options(exc: InputError, options: dict[str, str] = CONDITION_OPTIONS) -> InputError:
+    """The problems of an API call with each parameter shown as its option (``--load-factor``)."""
+    return InputError(
+        [
+            Problem(p.message, options.get(p.path, p.path), p.file, p.line, p.column, p.severity)
+            if p.kind == "parameter"
+            else p
+            for p in exc.problems
+        ]
+    )
+
+
+def _option_text(name: str, text: str) -> str:
+    """An option's text for :meth:`ConditionSpec.replace`: a bare angle is in degrees."""
+    if name in DEGREES:
         try:
-            return parse_option(text, name, expected, default_unit)
-        except InputError as exc:
-            problems.extend(exc.problems)
-            return None
+            if math.isfinite(float(text)):
+                return f"{text} deg"
+        except ValueError:
+            pass
+    return text
 
-    alt = get(opts.altitude, "--altitude", U.LENGTH)
-    mach = get(opts.mach, "--mach", (U.DIMENSIONLESS, U.MACH))
-    speed = get(opts.speed, "--speed", (U.SPEED, U.MACH))
-    rho = get(opts.density, "--density", U.DENSITY)
-    alpha = get(opts.alpha, "--alpha", U.ANGLE, "deg")
-    theta = get(opts.theta, "--theta", U.ANGLE, "deg")
-    n = get(opts.load_factor, "--load-factor", U.DIMENSIONLESS)
-    g = get(opts.g, "--g", U.ACCELERATION)
-    if problems:
-        raise InputError(problems)
-    changes: dict = {}
-    fields = spec.__dict__.copy()
-    if alt is not None:
-        fields.update(altitude=alt.value, density=None, speed_of_sound=None)
-    if speed is not None:
-        if speed.dimension == U.MACH:
-            fields.update(mach=speed.value, speed=None)
-        else:
-            fields.update(speed=speed.value, mach=None)
-    if mach is not None:
-        fields.update(mach=mach.value, speed=None)
-    if rho is not None:
-        fields.update(density=rho.value)
-    if n is not None:
-        fields.update(load_factor=n.value)
-        if alpha is None:
-            fields.update(alpha=None, theta=None)
-    if alpha is not None:
-        fields.update(alpha=alpha.value, theta=None)  # gamma = 0 unless --theta follows
-    if theta is not None:
-        fields.update(theta=theta.value)
-    if g is not None:
-        fields.update(g=g.value)
-    for key, q, lo in (("--mach", mach, 0.0), ("--g", g, 0.0), ("--density", rho, 0.0)):
-        if q is not None and not q.value > lo:
-            problems.append(Problem(f"must be positive (expected a value > 0, got {q.text})", key))
-    for key, q in (("--alpha", alpha), ("--theta", theta)):
-        if q is not None and abs(q.value) >= math.pi / 2:
-            problems.append(
-                Problem(f"angle out of range (expected |angle| < 90 deg, got {q.text})", key)
-            )
-    if problems:
-        raise InputError(problems)
-    fields.update(changes)
-    return ConditionSpec(**fields)
+
+def apply_condition(aircraft: Aircraft, opts: ConditionOptions) -> Aircraft:
+    """The aircraft flying at its condition with a condition file and the options applied.
+
+    A condition file replaces the values it gives and is added to ``aircraft.files`` (never
+    overwritten by ``--output``); the options then change single values with the rules of
+    :meth:`ConditionSpec.replace` (``--altitude`` drops an explicit density or speed of sound,
+    ``--speed`` drops the Mach number and ``--mach`` the speed, ``--load-factor`` without
+    ``--alpha`` drops a stated alpha so that alpha is trimmed at the new load factor; ``--mach``
+    and ``--speed`` together are refused). Problems name the options.
+    """
+    ac = aircraft
+    if opts.condition:
+        spec = load_condition(opts.condition, base=ac.condition)
+        ac = ac.with_condition(spec, file=os.path.abspath(opts.condition))
+    changes = {
+        name: _option_text(name, text)
+        for name in CONDITION_OPTIONS
+        if (text := getattr(opts, name)) is not None
+    }
+    try:
+        return ac.with_condition(ac.condition.replace(**changes))
+    except InputError as exc:
+        raise as_options(exc) from None
+
+
+def condition_spec(aircraft: Aircraft, opts: ConditionOptions) -> ConditionSpec:
+    """The condition of :func:`apply_condition` (the commands that pass ``inputs=aircraft.files``
+    to the writer use :func:`apply_condition`, which also records the condition file)."""
+    return apply_condition(aircraft, opts).condition
+
+
+@dataclass(frozen=True)
+class Loaded:
+    """An aircraft as a command loaded it: ``inputs`` are the files the writer must refuse."""
+
+    aircraft: Aircraft
+
+    @property
+    def warnings(self) -> tuple[Problem, ...]:
+        return self.aircraft.warnings
+
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        return self.aircraft.files
 
 
 def load(path: str, *, overrides: dict | None = None) -> Loaded:
-    """Load an aircraft file; warnings go to stderr."""
-    loaded = load_aircraft(path, overrides=overrides)
-    for w in loaded.warnings:
+    """Load an aircraft file (bare names resolve to the bundled files); warnings go to stderr."""
+    aircraft = load_aircraft(path, overrides=overrides)
+    for w in aircraft.warnings:
         print(str(w), file=sys.stderr)
-    return loaded
+    return Loaded(aircraft)
 
 
 def conventions_lines(aircraft: Aircraft) -> list[tuple[str, str]]:

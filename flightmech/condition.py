@@ -18,6 +18,7 @@ import numpy as np
 
 from .atmosphere import isa
 from .errors import InputError, Problem, TrimError
+from .facts import record, unit_key
 from .model import Aircraft, ConditionSpec, LiftModel
 
 MACH_SPEED_TOLERANCE = 0.005
@@ -47,6 +48,41 @@ class Trim:
     CL: float | np.ndarray | None
     CD: float | np.ndarray | None
     solved: bool
+
+    def to_dict(self) -> dict:
+        """JSON-ready record (docs/api.md, "JSON"): ``alpha_e_rad``, ``F_N``, ``CL``, ``CD``,
+        ``solved``; a thrust or drag that is not modelled is left out."""
+        return record(
+            [
+                ("alpha_e_rad", _plain(self.alpha)),
+                ("F_N", _plain(self.thrust)),
+                ("CL", _plain(self.CL)),
+                ("CD", _plain(self.CD)),
+                ("solved", self.solved),
+            ]
+        )
+
+
+def _plain(v):
+    """A number, a list of numbers for an array, or None."""
+    return np.asarray(v, dtype=float).tolist() if isinstance(v, np.ndarray) else v
+
+
+CONDITION_QUANTITIES = (
+    ("altitude", "altitude", "m"),
+    ("rho", "density", "kg/m^3"),
+    ("V", "speed", "m/s"),
+    ("a", "speed_of_sound", "m/s"),
+    ("M", "mach", ""),
+    ("qbar", "dynamic_pressure", "Pa"),
+    ("n", "load_factor", ""),
+    ("alpha_e", "alpha", "rad"),
+    ("theta_e", "theta", "rad"),
+    ("q_e", "pitch_rate", "rad/s"),
+    ("g", "g", "m/s^2"),
+)
+"""(key, field of :class:`FlightCondition`, SI unit): the keys of its record (``V_m_s``), the same
+names as the columns of ``fm derivatives --format csv``."""
 
 
 @dataclass(frozen=True)
@@ -91,6 +127,17 @@ class FlightCondition:
     pitch_rate: float | np.ndarray
     g: float
     trim: Trim
+
+    def to_dict(self) -> dict:
+        """JSON-ready record: ``altitude_m``, ``rho_kg_m3``, ``V_m_s``, ``a_m_s``, ``M``,
+        ``qbar_Pa``, ``n``, ``alpha_e_rad``, ``theta_e_rad``, ``q_e_rad_s``, ``g_m_s2`` and
+        ``trim`` (:meth:`Trim.to_dict`); a value that does not apply (no altitude) is left
+        out."""
+        items = [
+            (unit_key(key, unit), _plain(getattr(self, name)))
+            for key, name, unit in CONDITION_QUANTITIES
+        ]
+        return record([*items, ("trim", self.trim.to_dict())])
 
 
 def _scalar(x):

@@ -18,6 +18,7 @@ import numpy as np
 
 from .condition import FlightCondition, resolve_condition
 from .errors import AnalysisError
+from .facts import record, unit_key
 from .model import Aircraft, ConditionSpec, LateralAero, MassProperties
 
 CONTROLS = ("delta_a", "delta_r")
@@ -92,6 +93,9 @@ class LateralDerivatives:
     n_r: float
     n_delta_a: float
     n_delta_r: float
+    condition: FlightCondition | None = None
+    """The resolved condition (atmosphere, trim) the derivatives were computed at; None for a
+    list built from printed values (:func:`primed_derivatives`)."""
 
     # -- convenience ---------------------------------------------------------------------------
     @property
@@ -123,8 +127,34 @@ class LateralDerivatives:
         return input_matrix(self)
 
     def as_dict(self) -> dict[str, float]:
-        """All fields as a plain mapping."""
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        """All numeric fields as a plain mapping (without :attr:`condition`)."""
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "condition"}
+
+    def to_dict(self) -> dict:
+        """JSON-ready record (docs/api.md, "JSON"), keys as the CSV columns of ``fm derivatives``:
+        ``condition`` (:meth:`FlightCondition.to_dict`), the mass and inertias (``m_kg``,
+        ``Ix_kg_m2`` ...), the side-force, primed and dimensional derivatives of
+        :data:`SIDE_FORCE`, :data:`PRIMED`, :data:`DIMENSIONAL` (``Yv_beta_1_s``,
+        ``l_beta_1_s2``, ``L_p_N_m_s``; per rad), and the state and input matrices ``A``
+        (X = phi, beta, p, r) and ``B`` (U = delta_a, delta_r) [SI, rad]."""
+        items = [("condition", self.condition)]
+        items += [(unit_key(k, u), _plain(getattr(self, k))) for k, u in MASS_QUANTITIES]
+        items += [
+            (unit_key(q.name, q.unit), _plain(getattr(self, q.name)))
+            for q in SIDE_FORCE + PRIMED + DIMENSIONAL
+        ]
+        items += [("A", self.state_matrix().tolist()), ("B", self.input_matrix().tolist())]
+        return record(items)
+
+
+def _plain(v):
+    """A number, or a list of numbers for an array."""
+    return np.asarray(v, dtype=float).tolist() if isinstance(v, np.ndarray) else v
+
+
+MASS_QUANTITIES = (("m", "kg"), ("Ix", "kg*m^2"), ("Iy", "kg*m^2"), ("Iz", "kg*m^2"))
+MASS_QUANTITIES += (("Ixz", "kg*m^2"),)
+"""(field, SI unit) of the mass and body-axis inertias in :meth:`LateralDerivatives.to_dict`."""
 
 
 def _dimensional(d: LateralDerivatives, x: str) -> tuple:
@@ -239,6 +269,7 @@ def derivatives_from_aero(
         Iz=mass.Iz,
         Ixz=mass.Ixz,
         **conv,
+        condition=condition,
     )
 
 
@@ -264,30 +295,61 @@ def _check_range(V, rho, factors: dict) -> None:
         )
 
 
-def lateral_derivatives(
-    aircraft: Aircraft, spec: ConditionSpec | None = None
-) -> tuple[LateralDerivatives, FlightCondition]:
-    """Resolve the condition (atmosphere, trim) and compute the derivatives of an aircraft.
+def derivatives(aircraft: Aircraft, condition: ConditionSpec | None = None) -> LateralDerivatives:
+    """The lateral derivatives of an aircraft at a condition: the public API (docs/api.md).
+
+    The condition is resolved (atmosphere, speed, the longitudinal trim at the load factor and
+    the pitch rate q_e = g (n - 1) / V, note 001 §7), then the dimensional derivatives with the
+    pitch-rate terms and the primed (Ixz-coupled) ones are computed (docs/model.md §2).
 
     Parameters
     ----------
     aircraft : Aircraft
-    spec : ConditionSpec, optional
-        Defaults to the aircraft's own condition.
+        From :func:`flightmech.load`.
+    condition : ConditionSpec, optional
+        ``aircraft.condition`` when None; change it with :meth:`ConditionSpec.replace`
+        (``ac.condition.replace(load_factor=4)``). Array fields give arrays of derivatives.
 
     Returns
     -------
-    (LateralDerivatives, FlightCondition)
+    LateralDerivatives
+        With :attr:`~LateralDerivatives.condition` the resolved condition and trim, and
+        ``state_matrix()``, ``input_matrix()``, ``to_dict()``.
+
+    Raises
+    ------
+    InputError
+        The condition does not determine density and speed, or is out of range.
+    TrimError
+        No longitudinal trim at the load factor.
+    AnalysisError
+        The condition leaves the numerical range of the analysis.
+
+    Examples
+    --------
+    >>> import flightmech as fm
+    >>> ac = fm.load("mirage.yaml")
+    >>> d = fm.derivatives(ac, ac.condition.replace(load_factor=4))
+    >>> round(d.l_beta, 3), round(d.condition.alpha, 4)
+    (-12.988, 0.267)
     """
-    cond = resolve_condition(aircraft, spec)
-    d = derivatives_from_aero(
+    cond = resolve_condition(aircraft, condition)
+    return derivatives_from_aero(
         aircraft.aero,
         S=aircraft.geometry.S,
         l=aircraft.geometry.l,
         mass=aircraft.mass,
         condition=cond,
     )
-    return d, cond
+
+
+def lateral_derivatives(
+    aircraft: Aircraft, spec: ConditionSpec | None = None
+) -> tuple[LateralDerivatives, FlightCondition]:
+    """``(derivatives(aircraft, spec), its resolved condition)``: the older form, kept for the
+    callers that unpack the pair."""
+    d = derivatives(aircraft, spec)
+    return d, d.condition
 
 
 def primed_derivatives(

@@ -23,12 +23,11 @@ The file format is documented in ``docs/aircraft-format.md``.
 
 from __future__ import annotations
 
-import contextlib
 import difflib
 import math
 import os
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -222,20 +221,9 @@ def _mark(mark) -> tuple[int, int]:
     return (mark.line + 1, mark.column + 1) if mark is not None else (0, 0)
 
 
-_FILES_READ: list[Path] = []
-
-
-def files_read() -> tuple[Path, ...]:
-    """The input files read since the last :func:`forget_files_read` (resolved paths).
-
-    The command line refuses to write ``--output`` over any of them.
-    """
-    return tuple(_FILES_READ)
-
-
 def forget_files_read() -> None:
-    """Start a new record of the input files read (called at the start of each command)."""
-    _FILES_READ.clear()
+    """Deprecated no-op, kept until the callers switch: the loader keeps no record of the files
+    it read (an :class:`~flightmech.model.Aircraft` carries its own, ``Aircraft.files``)."""
 
 
 def _location(data: bytes, pos: int) -> tuple[int, int]:
@@ -291,8 +279,6 @@ def read_text(path: str | os.PathLike, display: str | None = None) -> str:
                 file=display,
             )
         ) from None
-    with contextlib.suppress(OSError):
-        _FILES_READ.append(p.resolve())
     if len(data) > MAX_BYTES:
         raise InputError(
             Problem(f"file too large (expected at most {MAX_BYTES} bytes, got more)", file=display)
@@ -748,87 +734,126 @@ _SI_NAMES = {
 }
 
 
+class _Section:
+    """One section of the file: its mapping node (None when absent or not a mapping) and its
+    dotted path; each field is named once, by its key, and its path built from the section's."""
+
+    def __init__(self, r: _Reader, node: Node | None, path: str):
+        self.r, self.node, self.path = r, node, path
+
+    def path_of(self, key: str) -> str:
+        return f"{self.path}.{key}" if self.path else key
+
+    def has(self, key: str) -> bool:
+        return self.node is not None and key in self.node.value
+
+    def where(self, key: str) -> tuple[int, int]:
+        """Location of a field already read."""
+        return self.r.where[self.path_of(key)]
+
+    def section(self, key: str, allowed, *, required=False, needs=None) -> _Section:
+        node = None
+        if self.node is not None:
+            node = self.r.mapping(self.node, key, self.path_of(key), allowed, required, needs)
+        return _Section(self.r, node, self.path_of(key))
+
+    def quantity(self, key: str, expected, **kw) -> U.Quantity | None:
+        return self.r.quantity(self.node, key, self.path_of(key), expected, **kw)
+
+    def value(self, key: str, expected, default=None, **kw):
+        """The SI value of a field, ``default`` when absent or invalid."""
+        q = self.quantity(key, expected, **kw)
+        return default if q is None else q.value
+
+    def text(self, key: str, required=False) -> str | None:
+        return self.r.text(self.node, key, self.path_of(key), required)
+
+    def choice(self, key: str, choices, default: str) -> str:
+        return self.r.choice(self.node, key, self.path_of(key), choices, default)
+
+    def boolean(self, key: str, required=False) -> bool | None:
+        return self.r.boolean(self.node, key, self.path_of(key), required)
+
+    def require(self, keys) -> None:
+        self.r.require(self.node, keys, self.path)
+
+    def missing(self, message: str, key: str) -> None:
+        """A required field absent: reported at this section (unless already reported)."""
+        self.r.missing(message, self.path_of(key), self.node)
+
+    def error(self, message: str, key: str | None = None, at=None) -> None:
+        """A problem of a field (at its value) or of the section (at its key)."""
+        path = self.path_of(key) if key else self.path
+        if at is None:
+            at = self.r.where.get(path) or (self.node.at if self.node is not None else None)
+        self.r.error(message, path, at)
+
+
 # ------------------------------------------------------------------------------------------------
 # Sections
 # ------------------------------------------------------------------------------------------------
 
 
-def _condition(r: _Reader, node: Node | None, path: str, allowed=CONDITION_KEYS) -> ConditionSpec:
-    if node is None:
+def _condition(sec: _Section, allowed=CONDITION_KEYS) -> ConditionSpec:
+    """A ``condition`` section (also ``derivatives.reference`` and a condition file)."""
+    if sec.node is None:
         return ConditionSpec()
-    pre = f"{path}." if path else ""
     vals: dict[str, float | None] = {}
-
-    def get(key, expected, **kw):
-        q = r.quantity(node, key, f"{pre}{key}", expected, **kw)
-        return q
-
-    alt = get("altitude", U.LENGTH)
+    alt = sec.quantity("altitude", U.LENGTH)
     if alt is not None:
-        vals["altitude"] = alt.value
-        try:
-            from .atmosphere import isa
+        from .atmosphere import isa
 
+        try:
             isa(alt.value)
+            vals["altitude"] = alt.value
         except AtmosphereRangeError as exc:
-            r.error(exc.problems[0].message, f"{pre}altitude", r.where[f"{pre}altitude"])
-            vals.pop("altitude")
-    mach = get("mach", (U.DIMENSIONLESS, U.MACH), positive=True)
-    if mach is not None:
-        vals["mach"] = mach.value
-    spd = get("speed", (U.SPEED, U.MACH), positive=True, display_unit="m/s")
-    speed_text, speed_unit = "", ""
-    if spd is not None:
-        if spd.dimension == U.MACH:
-            if "mach" in vals:
-                r.error(
-                    "Mach given twice (expected one of mach or speed in Mach, got both)",
-                    f"{pre}speed",
-                    r.where[f"{pre}speed"],
-                )
-            vals["mach"] = spd.value
-        else:
-            vals["speed"] = spd.value
-            speed_text, speed_unit = spd.text, spd.unit
-    for key, dim, unit in (("density", U.DENSITY, "kg/m^3"), ("speed_of_sound", U.SPEED, "m/s")):
-        q = get(key, dim, positive=True, display_unit=unit)
+            sec.error(exc.problems[0].message, "altitude")
+    _speeds(sec, vals)
+    for key in ("alpha", "theta"):
+        q = sec.quantity(key, U.ANGLE, default_unit="deg") if key in allowed else None
+        if q is not None and abs(q.value) >= math.pi / 2:
+            sec.error(
+                f"angle out of range (expected |{key}| < 90 deg, got "
+                f"{math.degrees(q.value):g} deg)",
+                key,
+            )
+        elif q is not None:
+            vals[key] = q.value
+    for key, dim, kw in (
+        ("load_factor", U.DIMENSIONLESS, {}),
+        ("g", U.ACCELERATION, {"positive": True}),
+        ("thrust", U.FORCE, {}),
+    ):
+        q = sec.quantity(key, dim, **kw) if key in allowed or key == "g" else None
         if q is not None:
             vals[key] = q.value
-    if "mach" in vals and "speed" in vals:
-        _mach_speed(r, path, vals, speed_text, speed_unit)
-    for key in ("alpha", "theta"):
-        if key in allowed:
-            q = get(key, U.ANGLE, default_unit="deg")
-            if q is not None:
-                if abs(q.value) >= math.pi / 2:
-                    r.error(
-                        f"angle out of range (expected |{key}| < 90 deg, got "
-                        f"{math.degrees(q.value):g} deg)",
-                        f"{pre}{key}",
-                        r.where[f"{pre}{key}"],
-                    )
-                else:
-                    vals[key] = q.value
-    if "load_factor" in allowed:
-        q = get("load_factor", U.DIMENSIONLESS)
-        if q is not None:
-            vals["load_factor"] = q.value
-    q = get("g", U.ACCELERATION, positive=True)
-    if q is not None:
-        vals["g"] = q.value
-    if "thrust" in allowed:
-        q = get("thrust", U.FORCE)
-        if q is not None:
-            vals["thrust"] = q.value
     return ConditionSpec(**vals)
 
 
-def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None], text: str, unit: str) -> None:
+def _speeds(sec: _Section, vals: dict[str, float | None]) -> None:
+    """Mach, speed (a speed in Mach is a Mach number), density and speed of sound."""
+    mach = sec.quantity("mach", (U.DIMENSIONLESS, U.MACH), positive=True)
+    if mach is not None:
+        vals["mach"] = mach.value
+    spd = sec.quantity("speed", (U.SPEED, U.MACH), positive=True, display_unit="m/s")
+    if spd is not None and spd.dimension == U.MACH:
+        if "mach" in vals:
+            sec.error("Mach given twice (expected one of mach or speed in Mach, got both)", "speed")
+        vals["mach"] = spd.value
+    elif spd is not None:
+        vals["speed"] = spd.value
+    for key, dim, unit in (("density", U.DENSITY, "kg/m^3"), ("speed_of_sound", U.SPEED, "m/s")):
+        q = sec.quantity(key, dim, positive=True, display_unit=unit)
+        if q is not None:
+            vals[key] = q.value
+    if "mach" in vals and "speed" in vals:
+        _mach_speed(sec, vals, spd)
+
+
+def _mach_speed(sec: _Section, vals: dict[str, float | None], spd: U.Quantity) -> None:
     """Both Mach and speed given: they must agree within the tolerance of the condition module."""
     from .atmosphere import isa
     from .condition import MACH_SPEED_TOLERANCE
-
-    pre = f"{path}." if path else ""
 
     a = vals.get("speed_of_sound")
     if a is None and vals.get("altitude") is not None:
@@ -838,52 +863,73 @@ def _mach_speed(r: _Reader, path: str, vals: dict[str, float | None], text: str,
     mach, speed = vals["mach"], vals["speed"]
     expected = mach * a
     if abs(speed - expected) > MACH_SPEED_TOLERANCE * expected:
-        mach_line = r.where.get(f"{pre}mach", r.where.get(f"{pre}speed"))[0]
-        written = f' from "{U.display_text(text)}"' if unit not in ("", "m/s") else ""
-        r.error(
+        mach_line = sec.r.where.get(sec.path_of("mach"), sec.where("speed"))[0]
+        written = f' from "{U.display_text(spd.text)}"' if spd.unit not in ("", "m/s") else ""
+        sec.error(
             f"Mach and speed disagree (expected speed = mach * a = {mach:g} * {a:.2f} m/s = "
             f"{expected:.2f} m/s within {MACH_SPEED_TOLERANCE:.1%} of the Mach number at line "
             f"{mach_line}, or only one of them, got {speed:.2f} m/s{written})",
-            f"{pre}speed",
-            r.where[f"{pre}speed"],
+            "speed",
         )
 
 
-def _check_air(r: _Reader, spec: ConditionSpec, path: str, anchor: Node | None) -> bool:
+def _check_air(r: _Reader, spec: ConditionSpec, sec: _Section) -> bool:
     """Validate that a condition gives density and speed; report located problems."""
     from .condition import air_data
 
-    if r.failed_under(path):
+    if r.failed_under(sec.path):
         return False  # a field of the section was reported: the combined checks would repeat it
     try:
         air_data(spec)
     except InputError as exc:
         for p in exc.problems:
             sub = p.path.split(".", 1)[1] if "." in p.path else p.path
-            full = f"{path}.{sub}"
-            loc = r.where.get(full) or (anchor.at if anchor is not None else r.root_at)
+            full = sec.path_of(sub)
+            loc = r.where.get(full) or (sec.node.at if sec.node is not None else r.root_at)
             r.error(p.message, full, loc)
         return False
     return True
 
 
-def _axes(r: _Reader, node: Node, path: str) -> tuple[str, float | None]:
-    axes = r.choice(node, "axes", f"{path}.axes", ("body", "stability"), "body")
-    alpha = r.quantity(node, "axes_alpha", f"{path}.axes_alpha", U.ANGLE, default_unit="deg")
+def _axes(sec: _Section) -> tuple[str, float | None]:
+    """``axes`` and ``axes_alpha`` of the mass, aerodynamics or derivatives section."""
+    axes = sec.choice("axes", ("body", "stability"), "body")
+    alpha = sec.value("axes_alpha", U.ANGLE, default_unit="deg")
     if axes == "stability" and alpha is None:
-        r.missing(
+        sec.missing(
             "missing (expected the alpha of the stability axes, e.g. axes_alpha: 3.8 deg, "
             "got nothing)",
-            f"{path}.axes_alpha",
-            node,
+            "axes_alpha",
         )
     if axes == "body" and alpha is not None:
-        r.error(
+        sec.error(
             "axes_alpha given for body axes (expected axes: stability, got axes: body)",
-            f"{path}.axes_alpha",
-            r.where[f"{path}.axes_alpha"],
+            "axes_alpha",
         )
-    return axes, (alpha.value if alpha is not None else None)
+    return axes, alpha
+
+
+@dataclass
+class _Parts:
+    """What the sections give, as they are read (None: absent or reported)."""
+
+    top: _Section
+    conventions: dict[str, str]
+    geometry: _Section
+    S: float | None = None
+    l: float | None = None
+    b: float | None = None
+    c: float | None = None
+    mass: MassProperties | None = None  # body axes, checked
+    mass_axes: tuple[str, float | None] = ("body", None)
+    condition: ConditionSpec = field(default_factory=ConditionSpec)
+    condition_section: _Section | None = None
+    aero: LateralAero | None = None
+    model_geometry: Geometry | None = None
+    reference: ConditionSpec | None = None
+    primed: bool | None = None
+    given_derivatives: dict[str, float] | None = None
+    source_key: dict[str, str] = field(default_factory=dict)
 
 
 def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
@@ -896,81 +942,23 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
         return None
     r.root_at = (root.line, root.column)
     r.keys(root, "", TOP_KEYS)
-    name = r.text(root, "name", "name", required=True)
-    description = r.text(root, "description", "description") or ""
-    source = r.text(root, "source", "source") or ""
-
-    conv = r.mapping(root, "conventions", "conventions", CONVENTION_KEYS)
-    norm = r.choice(
-        conv, "rate_normalisation", "conventions.rate_normalisation", ("l/V", "b/2V"), "l/V"
+    top = _Section(r, root, "")
+    name = top.text("name", required=True)
+    description = top.text("description") or ""
+    source = top.text("source") or ""
+    parts = _Parts(top, _conventions(top), top.section("geometry", GEOMETRY_KEYS))
+    for key in GEOMETRY_KEYS:
+        unit = "m^2" if key == "S" else "m"
+        dim = U.AREA if key == "S" else U.LENGTH
+        setattr(parts, key, parts.geometry.value(key, dim, positive=True, display_unit=unit))
+    parts.mass = _mass(parts)
+    csec = top.section(
+        "condition", CONDITION_KEYS, required=True, needs=("altitude", "mach or speed")
     )
-    basis = r.choice(
-        conv, "angle_basis", "conventions.angle_basis", ("per_rad", "per_deg"), "per_rad"
-    )
-    aileron = r.choice(
-        conv, "aileron", "conventions.aileron", ("stick_left", "stick_right"), "stick_left"
-    )
-    rudder = r.choice(
-        conv, "rudder", "conventions.rudder", ("left_pedal", "right_pedal"), "left_pedal"
-    )
-
-    geo = r.mapping(root, "geometry", "geometry", GEOMETRY_KEYS)
-    S = r.quantity(geo, "S", "geometry.S", U.AREA, positive=True, display_unit="m^2")
-    lref = r.quantity(geo, "l", "geometry.l", U.LENGTH, positive=True, display_unit="m")
-    b = r.quantity(geo, "b", "geometry.b", U.LENGTH, positive=True, display_unit="m")
-    c = r.quantity(geo, "c", "geometry.c", U.LENGTH, positive=True, display_unit="m")
-
-    derivative_level = r.present(root, "derivatives") and not r.present(root, "aerodynamics")
-    mnode = r.mapping(
-        root,
-        "mass",
-        "mass",
-        MASS_KEYS,
-        required=True,
-        needs=("Ix", "Iy", "Iz") if derivative_level else ("m", "Ix", "Iy", "Iz"),
-    )
-    r.require(mnode, ("Ix", "Iy", "Iz") if derivative_level else ("m", "Ix", "Iy", "Iz"), "mass")
-    m = r.quantity(
-        mnode,
-        "m",
-        "mass.m",
-        U.MASS,
-        required=not derivative_level,
-        positive=True,
-        display_unit="kg",
-    )
-    if m is None and derivative_level and not r.present(mnode, "m"):
-        # A derivative-level file gives side force per unit mass: the mass cancels.
-        m = U.Quantity(1.0, U.MASS, "not given", "")
-        r.provenance.append(
-            Provenance(
-                "mass.m", 1.0, "kg", "not given", 0, "unit mass: cancels at derivative level"
-            )
-        )
-    inertias = {}
-    for k in ("Ix", "Iy", "Iz"):
-        q = r.quantity(
-            mnode, k, f"mass.{k}", U.INERTIA, required=True, positive=True, display_unit="kg*m^2"
-        )
-        inertias[k] = q.value if q else None
-    q = r.quantity(mnode, "Ixz", "mass.Ixz", U.INERTIA)
-    inertias["Ixz"] = q.value if q else 0.0
-    inertia_axes, inertia_alpha = _axes(r, mnode, "mass") if mnode is not None else ("body", None)
-
-    cnode = r.mapping(
-        root,
-        "condition",
-        "condition",
-        CONDITION_KEYS,
-        required=True,
-        needs=("altitude", "mach or speed"),
-    )
-    cond = _condition(r, cnode, "condition")
-
-    has_coeff = r.present(root, "aerodynamics")
-    has_deriv = r.present(root, "derivatives")
+    parts.condition, parts.condition_section = _condition(csec), csec
+    has_coeff, has_deriv = top.has("aerodynamics"), top.has("derivatives")
     if has_coeff and has_deriv:
-        r.error(
+        top.error(
             "both aerodynamics and derivatives given (expected one form of the lateral data, "
             "got both)",
             "derivatives",
@@ -983,185 +971,208 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
             "aerodynamics",
             None,
         )
-
-    mass_ok = m is not None and all(v is not None for v in inertias.values())
-    if mass_ok:
-        given = MassProperties(m=m.value, **inertias)
-        det = given.Ix * given.Iz - given.Ixz**2
-        if det <= 0:
-            r.error(
-                f"inertia tensor not positive definite (expected Ix*Iz - Ixz^2 > 0, got "
-                f"{given.Ix:g}*{given.Iz:g} - {given.Ixz:g}^2 = {det:g} kg^2*m^4)",
-                "mass.Ixz",
-                r.where.get("mass.Ixz", mnode.at),
-            )
-            mass_ok = False
-        else:
-            body_mass = (
-                inertia_to_body(given, inertia_alpha)
-                if inertia_axes == "stability" and inertia_alpha is not None
-                else given
-            )
-
-    aero: LateralAero | None = None
-    geometry: Geometry | None = None
-    reference: ConditionSpec | None = None
-    primed = None
-    deriv_vals: dict[str, float] | None = None
-    source_key: dict[str, str] = {}
-    coeff_unit = "per deg" if basis == "per_deg" else None
     if has_coeff:
-        anode = r.mapping(root, "aerodynamics", "aerodynamics", (*AXES_KEYS, *AERO_KEYS))
-        if anode is not None:
-            aaxes, aalpha = _axes(r, anode, "aerodynamics")
-            r.require(anode, STABILITY_COEFFS, "aerodynamics")
-            raw: dict[str, float | None] = {}
-            for k in AERO_KEYS:
-                is_rate = _is_rate(k)
-                q = r.quantity(
-                    anode,
-                    k,
-                    f"aerodynamics.{k}",
-                    (U.DIMENSIONLESS, U.PER_ANGLE) if is_rate else (U.PER_ANGLE, U.DIMENSIONLESS),
-                    default_unit=None if is_rate else coeff_unit,
-                    required=k in STABILITY_COEFFS,
-                )
-                raw[k] = q.value if q is not None else (None if k in STABILITY_COEFFS else 0.0)
-                source_key[k] = f"aerodynamics.{k}"
-            lval = lref.value if lref else None
-            bval = b.value if b else None
-            if geo is None:
-                r.missing(
-                    "missing section (expected a mapping with S and "
-                    f"{'b' if norm == 'b/2V' else 'l'}, got nothing)",
-                    "geometry",
-                    None,
-                )
-            if S is None:
-                r.missing(
-                    "missing (expected the reference area S [m^2], got nothing)", "geometry.S", geo
-                )
-            if norm == "b/2V" and bval is None:
-                r.missing(
-                    "missing (expected the span b [m] for rate_normalisation b/2V, got nothing)",
-                    "geometry.b",
-                    geo,
-                )
-            if lval is None:
-                if norm == "b/2V" and bval is not None:
-                    lval = bval  # moments and rates referred to the span
-                elif norm != "b/2V":
-                    r.missing(
-                        "missing (expected the reference length l [m], got nothing)",
-                        "geometry.l",
-                        geo,
-                    )
-            if all(v is not None for v in raw.values()) and lval and S is not None:
-                if norm == "b/2V" and bval:
-                    raw = _from_span(raw, bval, lval)
-                raw = _signs(raw, aileron, rudder)
-                aero = LateralAero(**raw)
-                if aaxes == "stability" and aalpha is not None:
-                    aero = aero_to_body(aero, aalpha)
-                geometry = Geometry(
-                    S=S.value, l=lval, b=bval, c=c.value if c else None, unit_reference=False
-                )
+        _coefficients(parts)
     elif has_deriv:
-        dnode = r.mapping(root, "derivatives", "derivatives", DERIV_KEYS)
-        if dnode is not None:
-            primed = r.boolean(dnode, "primed", "derivatives.primed", required=True)
-            daxes, dalpha = _axes(r, dnode, "derivatives")
-            rnode = r.mapping(dnode, "reference", "derivatives.reference", REFERENCE_KEYS)
-            reference = (
-                _condition(r, rnode, "derivatives.reference", REFERENCE_KEYS)
-                if rnode is not None
-                else ConditionSpec(
-                    altitude=cond.altitude,
-                    mach=cond.mach,
-                    speed=cond.speed,
-                    density=cond.density,
-                    speed_of_sound=cond.speed_of_sound,
-                    g=cond.g,
-                )
-            )
-            ref_ok = _check_air(
-                r, reference, "derivatives.reference" if rnode else "condition", rnode or cnode
-            )
-            vals = _read_derivatives(r, dnode, basis, source_key)
-            deriv_vals = vals
-            if (
-                vals is not None
-                and ref_ok
-                and mass_ok
-                and primed is not None
-                and (S is None) == (lref is None)
-            ):
-                # the inertias in the axes of the derivatives (primed ones are uncoupled there)
-                axes_mass = (
-                    inertia_to_body(body_mass, -dalpha)
-                    if daxes == "stability" and dalpha is not None
-                    else body_mass
-                )
-                geometry = Geometry(
-                    S=S.value if S else 1.0,
-                    l=lref.value if lref else 1.0,
-                    b=b.value if b else None,
-                    c=c.value if c else None,
-                    unit_reference=S is None,
-                )
-                aero = _aero_from_derivatives(vals, primed, axes_mass, geometry, reference)
-                aero = LateralAero(**_signs(aero.__dict__.copy(), aileron, rudder))
-                if daxes == "stability" and dalpha is not None:
-                    aero = aero_to_body(aero, dalpha)
-            has_S, has_l = r.present(geo, "S"), r.present(geo, "l")
-            if has_S != has_l:
-                r.error(
-                    "geometry incomplete (expected both S and l, or neither for a "
-                    f"derivative-level file, got only {'S' if has_S else 'l'})",
-                    "geometry",
-                    geo.at,
-                )
-
-    lift = _lift(r, root, geometry, mass_ok and m.value, reference or cond, cnode)
-    limits = _limits(r, root)
-    handling = _handling(r, root)
-
-    if cnode is not None:
-        _check_air(r, cond, "condition", cnode)
-
-    if r.errors or aero is None or geometry is None or not mass_ok:
+        _derivative_level(parts)
+    mass_value = parts.mass.m if parts.mass is not None else False
+    lift = _lift(top, parts.model_geometry, mass_value, parts.reference or parts.condition)
+    limits, handling = _limits(top), _handling(top)
+    if csec.node is not None:
+        _check_air(r, parts.condition, csec)
+    if r.errors or parts.aero is None or parts.model_geometry is None or parts.mass is None:
         return None
-    _plausibility(r, aero, source_key, deriv_vals)
-    conventions = Conventions(
-        form="coefficients" if has_coeff else "derivatives",
-        rate_normalisation=norm,
-        angle_basis=basis,
-        inertia_axes=inertia_axes,
-        aero_axes=(
-            ("stability" if r.where.get("aerodynamics.axes_alpha") else "body")
-            if has_coeff
-            else ("stability" if r.where.get("derivatives.axes_alpha") else "body")
-        ),
-        stability_alpha=inertia_alpha,
-        aileron=aileron,
-        rudder=rudder,
-        primed=primed,
-    )
+    _plausibility(r, parts.aero, parts.source_key, parts.given_derivatives)
     return Aircraft(
         name=name or "",
         description=description,
         source=source,
-        geometry=geometry,
-        mass=body_mass,
-        aero=aero,
+        geometry=parts.model_geometry,
+        mass=parts.mass,
+        aero=parts.aero,
         lift=lift,
-        condition=cond,
+        condition=parts.condition,
         limits=limits,
         handling=handling,
-        conventions=conventions,
+        conventions=_declared(parts, has_coeff),
         provenance=tuple(r.provenance),
         origin=origin,
     )
+
+
+def _conventions(top: _Section) -> dict[str, str]:
+    """The ``conventions`` section: the four declared conventions, with their defaults."""
+    sec = top.section("conventions", CONVENTION_KEYS)
+    return {
+        "rate_normalisation": sec.choice("rate_normalisation", ("l/V", "b/2V"), "l/V"),
+        "angle_basis": sec.choice("angle_basis", ("per_rad", "per_deg"), "per_rad"),
+        "aileron": sec.choice("aileron", ("stick_left", "stick_right"), "stick_left"),
+        "rudder": sec.choice("rudder", ("left_pedal", "right_pedal"), "left_pedal"),
+    }
+
+
+def _declared(parts: _Parts, has_coeff: bool) -> Conventions:
+    """The conventions the file declared, echoed in outputs."""
+    form = "aerodynamics" if has_coeff else "derivatives"
+    return Conventions(
+        form="coefficients" if has_coeff else "derivatives",
+        rate_normalisation=parts.conventions["rate_normalisation"],
+        angle_basis=parts.conventions["angle_basis"],
+        inertia_axes=parts.mass_axes[0],
+        aero_axes="stability" if parts.top.r.where.get(f"{form}.axes_alpha") else "body",
+        stability_alpha=parts.mass_axes[1],
+        aileron=parts.conventions["aileron"],
+        rudder=parts.conventions["rudder"],
+        primed=parts.primed,
+    )
+
+
+def _mass(parts: _Parts) -> MassProperties | None:
+    """The ``mass`` section: mass and inertias, rotated to body axes; None if incomplete."""
+    top, r = parts.top, parts.top.r
+    derivative_level = top.has("derivatives") and not top.has("aerodynamics")
+    needs = ("Ix", "Iy", "Iz") if derivative_level else ("m", "Ix", "Iy", "Iz")
+    sec = top.section("mass", MASS_KEYS, required=True, needs=needs)
+    sec.require(needs)
+    m = sec.value("m", U.MASS, required=not derivative_level, positive=True, display_unit="kg")
+    if m is None and derivative_level and not sec.has("m"):
+        # A derivative-level file gives side force per unit mass: the mass cancels.
+        m = 1.0
+        r.provenance.append(
+            Provenance(
+                "mass.m", 1.0, "kg", "not given", 0, "unit mass: cancels at derivative level"
+            )
+        )
+    inertias = {
+        k: sec.value(k, U.INERTIA, required=True, positive=True, display_unit="kg*m^2")
+        for k in ("Ix", "Iy", "Iz")
+    }
+    inertias["Ixz"] = sec.value("Ixz", U.INERTIA, 0.0)
+    if sec.node is not None:
+        parts.mass_axes = _axes(sec)
+    if m is None or any(v is None for v in inertias.values()):
+        return None
+    given = MassProperties(m=m, **inertias)
+    det = given.Ix * given.Iz - given.Ixz**2
+    if det <= 0:
+        sec.error(
+            f"inertia tensor not positive definite (expected Ix*Iz - Ixz^2 > 0, got "
+            f"{given.Ix:g}*{given.Iz:g} - {given.Ixz:g}^2 = {det:g} kg^2*m^4)",
+            "Ixz",
+        )
+        return None
+    axes, alpha = parts.mass_axes
+    return inertia_to_body(given, alpha) if axes == "stability" and alpha is not None else given
+
+
+def _coefficients(parts: _Parts) -> None:
+    """The ``aerodynamics`` section (non-dimensional coefficients) and the geometry it needs."""
+    sec = parts.top.section("aerodynamics", (*AXES_KEYS, *AERO_KEYS))
+    if sec.node is None:
+        return
+    axes, alpha = _axes(sec)
+    sec.require(STABILITY_COEFFS)
+    per = "per deg" if parts.conventions["angle_basis"] == "per_deg" else None
+    raw: dict[str, float | None] = {}
+    for k in AERO_KEYS:
+        rate = _is_rate(k)
+        raw[k] = sec.value(
+            k,
+            (U.DIMENSIONLESS, U.PER_ANGLE) if rate else (U.PER_ANGLE, U.DIMENSIONLESS),
+            None if k in STABILITY_COEFFS else 0.0,
+            default_unit=None if rate else per,
+            required=k in STABILITY_COEFFS,
+        )
+        parts.source_key[k] = sec.path_of(k)
+    lref = _coefficient_geometry(parts)
+    if all(v is not None for v in raw.values()) and lref and parts.S is not None:
+        span = parts.conventions["rate_normalisation"] == "b/2V"
+        if span and parts.b:
+            raw = _from_span(raw, parts.b, lref)
+        aero = LateralAero(**_signs(raw, parts.conventions["aileron"], parts.conventions["rudder"]))
+        stability = axes == "stability" and alpha is not None
+        parts.aero = aero_to_body(aero, alpha) if stability else aero
+        parts.model_geometry = Geometry(S=parts.S, l=lref, b=parts.b, c=parts.c)
+
+
+def _coefficient_geometry(parts: _Parts) -> float | None:
+    """The reference length of coefficients (the span for b/2V without l); reports what is
+    missing of the geometry."""
+    geo, span = parts.geometry, parts.conventions["rate_normalisation"] == "b/2V"
+    if geo.node is None:
+        parts.top.r.missing(
+            f"missing section (expected a mapping with S and {'b' if span else 'l'}, got nothing)",
+            "geometry",
+            None,
+        )
+    if parts.S is None:
+        geo.missing("missing (expected the reference area S [m^2], got nothing)", "S")
+    if span and parts.b is None:
+        geo.missing(
+            "missing (expected the span b [m] for rate_normalisation b/2V, got nothing)", "b"
+        )
+    if parts.l is not None:
+        return parts.l
+    if span:
+        return parts.b  # moments and rates referred to the span
+    geo.missing("missing (expected the reference length l [m], got nothing)", "l")
+    return None
+
+
+def _derivative_level(parts: _Parts) -> None:
+    """The ``derivatives`` section (dimensional derivatives at a reference condition)."""
+    top, r = parts.top, parts.top.r
+    sec = top.section("derivatives", DERIV_KEYS)
+    if sec.node is None:
+        return
+    parts.primed = sec.boolean("primed", required=True)
+    axes, alpha = _axes(sec)
+    rsec = sec.section("reference", REFERENCE_KEYS)
+    cond = parts.condition
+    if rsec.node is not None:
+        reference = _condition(rsec, REFERENCE_KEYS)
+    else:
+        reference = ConditionSpec(
+            altitude=cond.altitude,
+            mach=cond.mach,
+            speed=cond.speed,
+            density=cond.density,
+            speed_of_sound=cond.speed_of_sound,
+            g=cond.g,
+        )
+    parts.reference = reference
+    ref_ok = _check_air(r, reference, rsec if rsec.node is not None else parts.condition_section)
+    vals = _read_derivatives(sec, parts.conventions["angle_basis"], parts.source_key)
+    parts.given_derivatives = vals
+    complete = vals is not None and ref_ok and parts.mass is not None
+    if complete and parts.primed is not None and (parts.S is None) == (parts.l is None):
+        _derivative_aero(parts, vals, axes, alpha)
+    geo = parts.geometry
+    if geo.has("S") != geo.has("l"):
+        geo.error(
+            "geometry incomplete (expected both S and l, or neither for a "
+            f"derivative-level file, got only {'S' if geo.has('S') else 'l'})"
+        )
+
+
+def _derivative_aero(parts: _Parts, vals: dict[str, float], axes: str, alpha) -> None:
+    """Equivalent coefficients of the derivatives, referred to the file's geometry or to a unit
+    one, in body axes with the notes' control signs."""
+    stability = axes == "stability" and alpha is not None
+    # the inertias in the axes of the derivatives (primed ones are uncoupled there)
+    axes_mass = inertia_to_body(parts.mass, -alpha) if stability else parts.mass
+    geometry = Geometry(
+        S=parts.S if parts.S else 1.0,
+        l=parts.l if parts.l else 1.0,
+        b=parts.b,
+        c=parts.c,
+        unit_reference=parts.S is None,
+    )
+    aero = _aero_from_derivatives(vals, parts.primed, axes_mass, geometry, parts.reference)
+    signs = _signs(aero.__dict__.copy(), parts.conventions["aileron"], parts.conventions["rudder"])
+    aero = LateralAero(**signs)
+    parts.aero = aero_to_body(aero, alpha) if stability else aero
+    parts.model_geometry = geometry
 
 
 def _is_rate(key: str) -> bool:
@@ -1200,77 +1211,62 @@ def _signs(raw: dict[str, float], aileron: str, rudder: str) -> dict[str, float]
 
 
 def _read_derivatives(
-    r: _Reader, dnode: Node, basis: str, source_key: dict[str, str]
+    sec: _Section, basis: str, source_key: dict[str, str]
 ) -> dict[str, float] | None:
     """Read the dimensional derivatives: returns l_x, n_x (as given) and Y_x / V [1/s]."""
-    per = "1/(s^2*deg)" if basis == "per_deg" else None
-    per1 = None
+    per_deg = basis == "per_deg"
     vals: dict[str, float] = {}
     ok = True
-    r.require(dnode, [k for k in DERIV_MOMENT_KEYS if "delta" not in k], "derivatives")
+    sec.require([k for k in DERIV_MOMENT_KEYS if "delta" not in k])
     for k in DERIV_MOMENT_KEYS:
         rate = _is_rate(k)
-        q = r.quantity(
-            dnode,
+        optional = k.endswith(("delta_a", "delta_r"))
+        q = sec.quantity(
             k,
-            f"derivatives.{k}",
             (PER_S, PER_S_RAD) if rate else (PER_S2, PER_S2_RAD),
-            default_unit=per1 if rate else per,
-            required=not k.endswith(("delta_a", "delta_r")),
+            default_unit="1/(s^2*deg)" if per_deg and not rate else None,
+            required=not optional,
         )
-        if q is None and not k.endswith(("delta_a", "delta_r")):
-            ok = False
+        ok = ok and (q is not None or optional)
         vals[k] = q.value if q is not None else 0.0
-        source_key[{"l": "Cl", "n": "Cn"}[k[0]] + k[1:]] = f"derivatives.{k}"
-    # side force: Y_x_V [1/s] (= Y_v for beta) or Y_x [m/s^2]
+        source_key[{"l": "Cl", "n": "Cn"}[k[0]] + k[1:]] = sec.path_of(k)
     for x in ("beta", "delta_a", "delta_r"):
-        names = [f"Y_{x}_V", f"Y_{x}"] + (["Y_v"] if x == "beta" else [])
-        given = [n for n in names if n in dnode.value]
-        source_key[f"CY_{x}"] = f"derivatives.{given[0]}" if given else f"derivatives.Y_{x}_V"
-        if len(given) > 1:
-            r.error(
-                f"given twice (expected one of {', '.join(names)}, got {', '.join(given)})",
-                f"derivatives.{given[1]}",
-                dnode.keys[given[1]],
-            )
-            ok = False
-            continue
-        if not given:
-            if x == "beta":
-                r.missing(
-                    "missing (expected Y_beta_V or Y_v [1/s], or Y_beta [m/s^2], got nothing)",
-                    "derivatives.Y_beta_V",
-                    dnode,
-                )
-                ok = False
-            vals[f"Yv_{x}"] = 0.0
-            continue
-        key = given[0]
-        if key == f"Y_{x}":
-            q = r.quantity(
-                dnode,
-                key,
-                f"derivatives.{key}",
-                (U.ACCELERATION, U.Dimension(length=1, time=-2, angle=-1)),
-                default_unit="m/(s^2*deg)" if basis == "per_deg" else None,
-            )
-            if q is None:
-                ok = False
-                continue
-            vals[f"Y_{x}"] = q.value
-        else:
-            q = r.quantity(
-                dnode,
-                key,
-                f"derivatives.{key}",
-                (PER_S, PER_S_RAD),
-                default_unit="1/(s*deg)" if basis == "per_deg" else None,
-            )
-            if q is None:
-                ok = False
-                continue
-            vals[f"Yv_{x}"] = q.value
+        ok = _side_force(sec, x, per_deg, vals, source_key) and ok
     return vals if ok else None
+
+
+def _side_force(
+    sec: _Section, x: str, per_deg: bool, vals: dict[str, float], source_key: dict[str, str]
+) -> bool:
+    """One side-force derivative: Y_x_V [1/s] (= Y_v for beta) or Y_x [m/s^2]; False if bad."""
+    names = [f"Y_{x}_V", f"Y_{x}"] + (["Y_v"] if x == "beta" else [])
+    given = [n for n in names if sec.has(n)]
+    source_key[f"CY_{x}"] = sec.path_of(given[0] if given else f"Y_{x}_V")
+    if len(given) > 1:
+        sec.error(
+            f"given twice (expected one of {', '.join(names)}, got {', '.join(given)})",
+            given[1],
+            sec.node.keys[given[1]],
+        )
+        return False
+    if not given:
+        if x == "beta":
+            sec.missing(
+                "missing (expected Y_beta_V or Y_v [1/s], or Y_beta [m/s^2], got nothing)",
+                "Y_beta_V",
+            )
+        vals[f"Yv_{x}"] = 0.0
+        return x != "beta"
+    key = given[0]
+    if key == f"Y_{x}":
+        dims = (U.ACCELERATION, U.Dimension(length=1, time=-2, angle=-1))
+        q = sec.quantity(key, dims, default_unit="m/(s^2*deg)" if per_deg else None)
+    else:
+        q = sec.quantity(key, (PER_S, PER_S_RAD), default_unit="1/(s*deg)" if per_deg else None)
+    if q is None:
+        return False
+    vals[f"Y_{x}" if key == f"Y_{x}" else f"Yv_{x}"] = q.value
+    return True
 
 
 def _aero_from_derivatives(
@@ -1308,78 +1304,62 @@ def _aero_from_derivatives(
     return LateralAero(**out)
 
 
-def _lift(r: _Reader, root: Node, geometry, mass, reference: ConditionSpec, cnode):
-    lnode = r.mapping(root, "lift", "lift", LIFT_KEYS)
-    dnode = r.mapping(root, "drag", "drag", DRAG_KEYS)
-    tnode = r.mapping(root, "thrust", "thrust", THRUST_KEYS)
-    if lnode is None:
-        if dnode is not None:
-            r.error(
-                "drag given without lift (expected a lift section too, got none)", "drag", dnode.at
-            )
+def _lift(top: _Section, geometry, mass, reference: ConditionSpec) -> LiftModel | None:
+    """The ``lift``, ``drag`` and ``thrust`` sections: the model of the longitudinal trim."""
+    lsec = top.section("lift", LIFT_KEYS)
+    dsec = top.section("drag", DRAG_KEYS)
+    tsec = top.section("thrust", THRUST_KEYS)
+    if lsec.node is None:
+        if dsec.node is not None:
+            dsec.error("drag given without lift (expected a lift section too, got none)")
         return None
-    cla = r.quantity(lnode, "CL_alpha", "lift.CL_alpha", (U.PER_ANGLE, U.DIMENSIONLESS))
-    cl0 = r.quantity(lnode, "CL0", "lift.CL0", U.DIMENSIONLESS)
-    a1 = r.quantity(lnode, "alpha_1g", "lift.alpha_1g", U.ANGLE, default_unit="deg")
-    a0 = r.quantity(lnode, "alpha_zero_lift", "lift.alpha_zero_lift", U.ANGLE, default_unit="deg")
-    has_cla, has_a1 = r.present(lnode, "CL_alpha"), r.present(lnode, "alpha_1g")
+    cla = lsec.quantity("CL_alpha", (U.PER_ANGLE, U.DIMENSIONLESS))
+    cl0 = lsec.quantity("CL0", U.DIMENSIONLESS)
+    a1 = lsec.quantity("alpha_1g", U.ANGLE, default_unit="deg")
+    a0 = lsec.quantity("alpha_zero_lift", U.ANGLE, default_unit="deg")
+    has_cla, has_a1 = lsec.has("CL_alpha"), lsec.has("alpha_1g")
     if has_cla == has_a1:
-        if has_cla or not ({"lift.CL_alpha", "lift.alpha_1g"} & r.suggested):
-            r.error(
+        if has_cla or not ({"lift.CL_alpha", "lift.alpha_1g"} & top.r.suggested):
+            lsec.error(
                 "lift model ambiguous (expected CL_alpha [with CL0], or alpha_1g [with "
-                f"alpha_zero_lift], got {'both' if has_cla else 'neither'})",
-                "lift",
-                lnode.at,
+                f"alpha_zero_lift], got {'both' if has_cla else 'neither'})"
             )
         return None
     if cla is None and a1 is None:
         return None  # the value given was reported
     if cla is not None and a0 is not None:
-        r.error(
-            "alpha_zero_lift goes with alpha_1g (expected CL0 with CL_alpha)",
-            "lift.alpha_zero_lift",
-            r.where["lift.alpha_zero_lift"],
+        lsec.error(
+            "alpha_zero_lift goes with alpha_1g (expected CL0 with CL_alpha)", "alpha_zero_lift"
         )
     if a1 is not None and cl0 is not None:
-        r.error(
-            "CL0 goes with CL_alpha (expected alpha_zero_lift with alpha_1g)",
-            "lift.CL0",
-            r.where["lift.CL0"],
-        )
-    cd0 = r.quantity(dnode, "CD0", "drag.CD0", U.DIMENSIONLESS, required=dnode is not None)
-    k = r.quantity(dnode, "k", "drag.k", U.DIMENSIONLESS)
-    for name, q in (("CD0", cd0), ("k", k)):
-        if q is not None and q.value < 0:
-            r.error(
-                f"must not be negative (expected {name} >= 0, got {q.value:g})",
-                f"drag.{name}",
-                r.where[f"drag.{name}"],
-            )
-    af = r.quantity(tnode, "angle", "thrust.angle", U.ANGLE, default_unit="deg")
+        lsec.error("CL0 goes with CL_alpha (expected alpha_zero_lift with alpha_1g)", "CL0")
+    drag = {
+        "CD0": dsec.value("CD0", U.DIMENSIONLESS, required=dsec.node is not None),
+        "k": dsec.value("k", U.DIMENSIONLESS),
+    }
+    for name, v in drag.items():
+        if v is not None and v < 0:
+            dsec.error(f"must not be negative (expected {name} >= 0, got {v:g})", name)
+    common = {
+        "CD0": drag["CD0"],
+        "k": drag["k"] if drag["k"] is not None else 0.0,
+        "thrust_angle": tsec.value("angle", U.ANGLE, 0.0, default_unit="deg"),
+    }
     if cla is not None:
         if cla.value == 0:
-            r.error(
-                "zero lift-curve slope (expected CL_alpha != 0, got 0)",
-                "lift.CL_alpha",
-                r.where["lift.CL_alpha"],
-            )
+            lsec.error("zero lift-curve slope (expected CL_alpha != 0, got 0)", "CL_alpha")
             return None
-        return LiftModel(
-            CL0=cl0.value if cl0 else 0.0,
-            CL_alpha=cla.value,
-            CD0=cd0.value if cd0 else None,
-            k=k.value if k else 0.0,
-            thrust_angle=af.value if af else 0.0,
-        )
-    # fitted: alpha_1g at the reference condition, lift proportional to alpha - alpha_0
+        return LiftModel(CL0=cl0.value if cl0 else 0.0, CL_alpha=cla.value, **common)
     alpha0 = a0.value if a0 else 0.0
     if a1.value == alpha0:
-        r.error(
-            "alpha_1g equals alpha_zero_lift (expected a lift slope, got none)",
-            "lift.alpha_1g",
-            r.where["lift.alpha_1g"],
-        )
+        lsec.error("alpha_1g equals alpha_zero_lift (expected a lift slope, got none)", "alpha_1g")
         return None
+    return _fitted_lift(a1.value, alpha0, geometry, mass, reference, common)
+
+
+def _fitted_lift(alpha_1g, alpha0, geometry, mass, reference, common) -> LiftModel | None:
+    """The lift curve through alpha_1g at the reference condition (n = 1), proportional to
+    alpha - alpha_0: q S CL_alpha (alpha_1g - alpha_0) = m g."""
     if geometry is None or not mass:
         return None
     from .condition import air_data
@@ -1390,33 +1370,25 @@ def _lift(r: _Reader, root: Node, geometry, mass, reference: ConditionSpec, cnod
         return None
     qbar = 0.5 * rho * V**2
     g = reference.g if reference.g else G0
-    cla_fit = (
-        mass * g / (qbar * geometry.S * (a1.value - alpha0))
-    )  # n = 1: q S CL_a (a1 - a0) = m g
-    return LiftModel(
-        CL0=-cla_fit * alpha0,
-        CL_alpha=cla_fit,
-        CD0=cd0.value if cd0 else None,
-        k=k.value if k else 0.0,
-        thrust_angle=af.value if af else 0.0,
-        fitted=True,
+    cla_fit = mass * g / (qbar * geometry.S * (alpha_1g - alpha0))
+    return LiftModel(CL0=-cla_fit * alpha0, CL_alpha=cla_fit, fitted=True, **common)
+
+
+def _limits(top: _Section) -> ControlLimits:
+    """The ``limits`` section: maximum control deflections (bare numbers in degrees)."""
+    sec = top.section("limits", LIMIT_KEYS)
+    return ControlLimits(
+        **{
+            k: sec.value(k, U.ANGLE, default_unit="deg", positive=True, display_unit="deg")
+            for k in LIMIT_KEYS
+        }
     )
 
 
-def _limits(r: _Reader, root: Node) -> ControlLimits:
-    node = r.mapping(root, "limits", "limits", LIMIT_KEYS)
-    out = {}
-    for k in LIMIT_KEYS:
-        q = r.quantity(
-            node, k, f"limits.{k}", U.ANGLE, default_unit="deg", positive=True, display_unit="deg"
-        )
-        out[k] = q.value if q else None
-    return ControlLimits(**out)
-
-
-def _handling(r: _Reader, root: Node) -> HandlingSpec:
-    node = r.mapping(root, "handling", "handling", HANDLING_KEYS)
-    if node is None:
+def _handling(top: _Section) -> HandlingSpec:
+    """The ``handling`` section: MIL-F-8785C class and flight-phase category."""
+    sec = top.section("handling", HANDLING_KEYS)
+    if sec.node is None:
         return HandlingSpec()
     from . import handling as hq
 
@@ -1425,7 +1397,7 @@ def _handling(r: _Reader, root: Node) -> HandlingSpec:
         ("class", hq.normalise_class, "aircraft_class"),
         ("category", hq.normalise_category, "category"),
     ):
-        t = r.text(node, key, f"handling.{key}")
+        t = sec.text(key)
         if t is None:
             continue
         try:
@@ -1437,11 +1409,10 @@ def _handling(r: _Reader, root: Node) -> HandlingSpec:
             extra = f", did you mean {hint.group(1).replace(chr(39), chr(34))}?" if hint else ""
             choices = hq.AIRCRAFT_CLASSES if key == "class" else hq.CATEGORIES
             what = "MIL-F-8785C class" if key == "class" else "MIL-F-8785C flight phase category"
-            r.error(
+            sec.error(
                 f"not a valid {what} (expected one of {', '.join(choices)}, "
                 f'got "{U.display_text(t)}"{extra})',
-                f"handling.{key}",
-                r.where[f"handling.{key}"],
+                key,
             )
     return HandlingSpec(**out)
 
@@ -1556,6 +1527,8 @@ def load_text(
     Returns
     -------
     Loaded
+        The aircraft (with its :attr:`~flightmech.model.Aircraft.warnings`, no files) and the
+        warnings.
 
     Raises
     ------
@@ -1570,7 +1543,8 @@ def load_text(
     if r.errors or ac is None:
         errors = _relabel(r.errors, overrides)
         raise InputError(_sorted(errors) or [Problem("invalid aircraft file", file=display)])
-    return Loaded(ac, tuple(_sorted(_relabel(r.warnings, overrides))))
+    warnings = tuple(_sorted(_relabel(r.warnings, overrides)))
+    return Loaded(replace(ac, warnings=warnings), warnings)
 
 
 def _relabel(problems: list[Problem], overrides: dict | None) -> list[Problem]:
@@ -1603,10 +1577,14 @@ def bundled_dir() -> Path:
         return here / "aircraft"
 
 
-def bundled_aircraft() -> list[Path]:
-    """The bundled aircraft files, sorted by name."""
+def bundled_aircraft() -> tuple[str, ...]:
+    """The names of the bundled aircraft files, sorted (``("airbus.yaml", "mach2.yaml", ...)``).
+
+    :func:`load` resolves each name when no file of that name is in the working folder;
+    ``bundled_dir() / name`` is the file itself.
+    """
     d = bundled_dir()
-    return sorted(d.glob("*.yaml")) if d.is_dir() else []
+    return tuple(sorted(p.name for p in d.glob("*.yaml"))) if d.is_dir() else ()
 
 
 def resolve_path(name: str | os.PathLike) -> Path:
@@ -1622,29 +1600,71 @@ def resolve_path(name: str | os.PathLike) -> Path:
     return p
 
 
-def load_aircraft(
-    path: str | os.PathLike, *, overrides: dict[str, str | float] | None = None
-) -> Loaded:
-    """Load an aircraft file (a bare name not found resolves to the bundled files)."""
-    display = _one_line(str(path))
-    real = resolve_path(path)
-    return load_text(read_text(real, display), display, overrides=overrides)
+def load(path: str | os.PathLike, *, overrides: dict[str, str | float] | None = None) -> Aircraft:
+    """Load and validate an aircraft file: the public API (docs/api.md).
 
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file; a bare name that is not in the working folder is taken from the bundled
+        aircraft (:func:`bundled_aircraft`), as on the command line (``"mirage.yaml"``).
+    overrides : dict, optional
+        Field values by dotted path, applied before validation (``{"mass.Ix": "9000 kg*m^2"}``);
+        a problem of an overridden value names ``--set PATH``.
 
-def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -> ConditionSpec:
-    """Load a condition file.
-
-    The file holds the keys of an aircraft file's ``condition`` section, at its top level or under
-    ``condition:``. The values it gives replace those of ``base`` with the rules of the
-    command-line options: ``altitude`` drops a stated ``density`` and ``speed_of_sound`` of the
-    base, ``speed`` drops its Mach number and ``mach`` its speed, ``load_factor`` without
-    ``alpha`` drops a stated alpha and theta (so that alpha is trimmed at the new load factor),
-    ``alpha`` without ``theta`` drops a stated theta (gamma = 0: theta_e = alpha_e).
+    Returns
+    -------
+    Aircraft
+        In the internal convention (docs/model.md §1), with its plausibility
+        :attr:`~flightmech.model.Aircraft.warnings` and the absolute path of its file in
+        :attr:`~flightmech.model.Aircraft.files`.
 
     Raises
     ------
     InputError
-        With every problem of the file, located.
+        With every problem of the file, located (``FILE:LINE:COL: field.path: ...``).
+
+    Examples
+    --------
+    >>> import flightmech as fm
+    >>> ac = fm.load("airbus.yaml")
+    >>> ac.name, round(ac.mass.Ix), ac.warnings
+    ('Airbus', 5500000, ())
+    """
+    display = _one_line(str(path))
+    real = resolve_path(path)
+    loaded = load_text(read_text(real, display), display, overrides=overrides)
+    return replace(loaded.aircraft, files=(os.path.abspath(real),))
+
+
+def load_aircraft(
+    path: str | os.PathLike, *, overrides: dict[str, str | float] | None = None
+) -> Loaded:
+    """``Loaded(load(path), its warnings)``: the older form, kept for its callers."""
+    ac = load(path, overrides=overrides)
+    return Loaded(ac, ac.warnings)
+
+
+AIRCRAFT_ONLY_KEYS = tuple(k for k in TOP_KEYS if k not in (*CONDITION_KEYS, "condition"))
+"""Top-level keys of an aircraft file that a condition file never has."""
+
+
+def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -> ConditionSpec:
+    """Load a condition file: the public API (docs/api.md).
+
+    The file holds the keys of an aircraft file's ``condition`` section, at its top level or under
+    ``condition:``. Without ``base`` the condition as given is returned (fields not given are
+    None, ``load_factor`` 1). With ``base``, the values the file gives replace those of ``base``
+    with the rules of :meth:`ConditionSpec.replace`: ``altitude`` drops a stated ``density`` and
+    ``speed_of_sound`` of the base, ``speed`` drops its Mach number and ``mach`` its speed,
+    ``load_factor`` without ``alpha`` drops a stated alpha and theta (so that alpha is trimmed at
+    the new load factor), ``alpha`` without ``theta`` drops a stated theta (gamma = 0).
+
+    Raises
+    ------
+    InputError
+        With every problem of the file, located; an aircraft file given instead is said so
+        once.
     """
     display = _one_line(str(path))
     root = parse_yaml(read_text(path, display), display)
@@ -1660,17 +1680,41 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
                 column=root.column,
             )
         )
+    _refuse_aircraft_file(root, display)
+    top = _Section(r, root, "")
     if "condition" in root.value and len(root.value) == 1:
-        node, prefix = r.mapping(root, "condition", "condition", CONDITION_KEYS), "condition"
+        sec = top.section("condition", CONDITION_KEYS)
     else:
         r.keys(root, "", CONDITION_KEYS)
-        node, prefix = root, ""
-    spec = _condition(r, node, prefix)
+        sec = top
+    spec = _condition(sec)
     if r.errors:
         raise InputError(_sorted(r.errors))
-    given = {k for k in CONDITION_KEYS if node is not None and k in node.value}
     if base is None:
         return spec
+    given = {k for k in CONDITION_KEYS if sec.has(k)}
+    return _over(base, spec, given)
+
+
+def _refuse_aircraft_file(root: Node, display: str) -> None:
+    """An aircraft file given as a condition file: one problem, not one per aircraft key."""
+    found = [k for k in root.value if k in AIRCRAFT_ONLY_KEYS]
+    if len(found) < 2:
+        return
+    raise InputError(
+        Problem(
+            "this looks like an aircraft file, not a condition file (expected the keys of a "
+            "condition section, such as altitude and mach, got the aircraft sections "
+            f"{', '.join(found[:4])}{', ...' if len(found) > 4 else ''})",
+            file=display,
+            line=root.line,
+            column=root.column,
+        )
+    )
+
+
+def _over(base: ConditionSpec, spec: ConditionSpec, given: set[str]) -> ConditionSpec:
+    """``base`` with the fields ``given`` by ``spec``, with the rules of the options."""
     fields = dict(base.__dict__)
     if "altitude" in given:
         fields.update(density=None, speed_of_sound=None)

@@ -20,7 +20,14 @@ the same coefficients referred to its geometry, or, when the file gives none, to
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, fields, replace
+from typing import Any
+
+import numpy as np
+
+from . import units as U
+from .errors import AtmosphereRangeError, InputError, Problem
 
 AERO_KEYS = (
     "CY_beta",
@@ -199,8 +206,146 @@ class ConditionSpec:
     thrust: float | None = None
 
     def updated(self, **changes: float | None) -> ConditionSpec:
-        """Return a copy with the given fields replaced (None values are ignored)."""
+        """Return a copy with the given fields replaced as they are (SI; None values ignored).
+
+        No rules and no checks: see :meth:`replace` for the changes a user asks for.
+        """
         return replace(self, **{k: v for k, v in changes.items() if v is not None})
+
+    def replace(self, **changes: str | float | np.ndarray | None) -> ConditionSpec:
+        """A copy with some fields changed, with the rules of the command line's options.
+
+        Values are numbers in SI (radians for ``alpha`` and ``theta``), arrays of them, or unit
+        strings: ``replace(altitude="20000 ft", load_factor=4)``, ``speed="250 kt"``,
+        ``altitude="FL300"``, ``mach="0.8 Mach"``, ``alpha="4 deg"``. A value None leaves its
+        field as it is. Rules: ``altitude`` drops a stated density and speed of sound; ``speed``
+        drops the Mach number and ``mach`` the speed (a speed in Mach, ``speed="0.8 Mach"``, is a
+        Mach number); ``load_factor`` without ``alpha`` drops a stated alpha and theta (alpha is
+        trimmed at the new load factor); ``alpha`` without ``theta`` drops a stated theta
+        (gamma = 0: theta_e = alpha_e).
+
+        Raises
+        ------
+        InputError
+            Every bad value at once, each problem naming its parameter (``kind="parameter"``):
+            not a number, a wrong unit, mach and speed given together, a Mach number, g,
+            density, speed or speed of sound not positive, an angle of 90 deg or more, an
+            altitude outside the atmosphere model.
+        TypeError
+            A name that is not a field of the condition.
+        """
+        return _replace_condition(self, changes)
+
+
+CONDITION_PARAMETERS: dict[str, tuple[U.Dimension, ...]] = {
+    "altitude": (U.LENGTH,),
+    "mach": (U.DIMENSIONLESS, U.MACH),
+    "speed": (U.SPEED, U.MACH),
+    "density": (U.DENSITY,),
+    "speed_of_sound": (U.SPEED,),
+    "alpha": (U.ANGLE,),
+    "theta": (U.ANGLE,),
+    "load_factor": (U.DIMENSIONLESS,),
+    "g": (U.ACCELERATION,),
+    "thrust": (U.FORCE,),
+}
+"""The fields of :class:`ConditionSpec` and the dimensions their values may have."""
+
+POSITIVE = ("mach", "speed", "density", "speed_of_sound", "g")
+"""Condition parameters that must be > 0."""
+
+
+def _parameter_value(name: str, value: Any) -> tuple[Any, bool]:
+    """The SI value of one condition parameter, and whether it was given in Mach units."""
+    if isinstance(value, (list, tuple, np.ndarray)):
+        a = np.asarray(value, dtype=float)
+        if not np.all(np.isfinite(a)):
+            raise InputError(
+                Problem(
+                    "not a finite number (expected finite numbers, got nan or inf)",
+                    name,
+                    kind="parameter",
+                )
+            )
+        return a, False
+    q = U.quantity_of(value, CONDITION_PARAMETERS[name], name)
+    return q.value, q.dimension == U.MACH
+
+
+def _parameter_problems(values: dict[str, Any], given: dict[str, Any]) -> list[Problem]:
+    """Range checks of the changed parameters (positive values, angles, altitude)."""
+    problems = []
+    for name, v in values.items():
+        raw = given[name]
+        shown = U.display_text(raw if np.ndim(raw) == 0 else np.min(raw))
+        if name in POSITIVE and not np.all(np.asarray(v) > 0):
+            problems.append(
+                Problem(
+                    f"must be positive (expected a value > 0, got {shown})", name, kind="parameter"
+                )
+            )
+        elif name in ("alpha", "theta") and np.any(np.abs(np.asarray(v)) >= math.pi / 2):
+            problems.append(
+                Problem(
+                    f"angle out of range (expected |angle| < 90 deg, got {shown})",
+                    name,
+                    kind="parameter",
+                )
+            )
+        elif name == "altitude":
+            from .atmosphere import isa
+
+            try:
+                isa(v)
+            except AtmosphereRangeError as exc:
+                problems.append(Problem(exc.problems[0].message, name, kind="parameter"))
+    return problems
+
+
+def _replace_condition(spec: ConditionSpec, changes: dict[str, Any]) -> ConditionSpec:
+    """:meth:`ConditionSpec.replace`: parse, check, then apply the rules of the options."""
+    unknown = [k for k in changes if k not in CONDITION_PARAMETERS]
+    if unknown:
+        raise TypeError(
+            f"ConditionSpec.replace() got an unexpected parameter {unknown[0]!r} (expected one "
+            f"of {', '.join(CONDITION_PARAMETERS)})"
+        )
+    given = {k: v for k, v in changes.items() if v is not None}
+    problems: list[Problem] = []
+    values: dict[str, Any] = {}
+    in_mach: set[str] = set()
+    for name, value in given.items():
+        try:
+            values[name], mach_unit = _parameter_value(name, value)
+        except InputError as exc:
+            problems.extend(exc.problems)
+            continue
+        if mach_unit:
+            in_mach.add(name)
+    if "mach" in given and "speed" in given:
+        problems.append(
+            Problem(
+                "Mach and speed given together (expected one of them, got both)",
+                "speed",
+                kind="parameter",
+            )
+        )
+    problems += _parameter_problems(values, given)
+    if problems:
+        raise InputError(problems)
+    fields_ = dict(spec.__dict__)
+    if "altitude" in values:
+        fields_.update(density=None, speed_of_sound=None)
+    if "speed" in values or "mach" in values:
+        fields_.update(speed=None, mach=None)
+    if "load_factor" in values and "alpha" not in values:
+        fields_.update(alpha=None, theta=None)
+    if "alpha" in values and "theta" not in values:
+        fields_.update(theta=None)  # gamma = 0: theta_e follows the new alpha_e
+    fields_.update(values)
+    if "speed" in in_mach:  # a speed given in Mach units is a Mach number
+        fields_.update(mach=fields_.pop("speed"), speed=None)
+    return ConditionSpec(**fields_)
 
 
 @dataclass(frozen=True)
@@ -232,7 +377,13 @@ class Provenance:
 
 @dataclass(frozen=True)
 class Aircraft:
-    """A complete aircraft model, in the internal convention (see the module docstring)."""
+    """A complete aircraft model, in the internal convention (see the module docstring).
+
+    ``origin`` is the file name as the user gave it; ``files`` the absolute paths of the files
+    the model was read from (the aircraft file, and a condition file applied with
+    :meth:`with_condition`), which a writer must never overwrite; ``warnings`` the plausibility
+    warnings of the file (located :class:`~flightmech.errors.Problem` records).
+    """
 
     name: str
     geometry: Geometry
@@ -247,10 +398,16 @@ class Aircraft:
     conventions: Conventions = field(default_factory=Conventions)
     provenance: tuple[Provenance, ...] = ()
     origin: str = ""
+    warnings: tuple[Problem, ...] = ()
+    files: tuple[str, ...] = ()
 
-    def with_condition(self, condition: ConditionSpec) -> Aircraft:
-        """Return a copy flying at another default condition."""
-        return replace(self, condition=condition)
+    def with_condition(self, condition: ConditionSpec, *, file: str | None = None) -> Aircraft:
+        """Return a copy flying at another default condition.
+
+        ``file``: the condition file it was read from (absolute path), added to :attr:`files`.
+        """
+        files = self.files + ((file,) if file and file not in self.files else ())
+        return replace(self, condition=condition, files=files)
 
 
 def aero_from_mapping(values: dict[str, float]) -> LateralAero:

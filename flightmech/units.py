@@ -707,3 +707,18 @@ def value_of(
         return parse_quantity(value, expected, default_unit=default_unit).value
     except InputError as exc:
         raise InputError(Problem(exc.problems[0].message, parameter, kind="parameter")) from None
+
+
+def quantity_of(
+    value: str | float,
+    expected: Dimension | tuple[Dimension, ...],
+    parameter: str,
+    *,
+    default_unit: str | None = None,
+) -> Quantity:
+    """As :func:`value_of`, but the parsed :class:`Quantity` (its dimension tells a speed given in
+    ``"0.8 Mach"`` from one in m/s); a bad value names the parameter (``kind="parameter"``)."""
+    try:
+        return parse_quantity(value, expected, default_unit=default_unit)
+    except InputError as exc:
+        raise InputError(Problem(exc.problems[0].message, parameter, kind="parameter")) from None

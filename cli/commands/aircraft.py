@@ -5,7 +5,7 @@ from __future__ import annotations
 import typer
 
 from flightmech.errors import InputError
-from flightmech.loader import bundled_aircraft, load_aircraft
+from flightmech.loader import bundled_aircraft, bundled_dir, load
 
 from ..common import FormatOpt, OutputOpt, check_format
 from ..output import Column, Report, Table, emit
@@ -15,12 +15,12 @@ def aircraft(fmt: FormatOpt = "table", output: OutputOpt = None) -> None:
     """List the bundled aircraft: a bare name such as airbus.yaml resolves to these files."""
     fmt = check_format(fmt)
     rows = []
-    for path in bundled_aircraft():
+    for name in bundled_aircraft():
         try:
-            ac = load_aircraft(path).aircraft
-            rows.append([path.name, ac.name, ac.conventions.form, ac.description])
+            ac = load(bundled_dir() / name)
+            rows.append([name, ac.name, ac.conventions.form, ac.description])
         except InputError as exc:  # a broken bundled file is shown, not hidden
-            rows.append([path.name, "(invalid)", "", str(exc).splitlines()[0]])
+            rows.append([name, "(invalid)", "", str(exc).splitlines()[0]])
     table = Table(
         "aircraft",
         "Bundled aircraft",

@@ -1,143 +1,225 @@
-"""``fm check FILE...``: validate files and print the resolved model with provenance."""
+"""``fm check FILE...``: validate files; a short summary of each, ``--detail`` the full resolved
+model with the provenance of every value."""
 
 from __future__ import annotations
 
+import math
 import sys
 from typing import Annotated
 
 import typer
 
-from flightmech.condition import resolve_condition
+from flightmech.condition import FlightCondition, resolve_condition
 from flightmech.errors import FlightmechError, InputError
-from flightmech.loader import load_aircraft
+from flightmech.loader import load
+from flightmech.model import Aircraft
 
 from ..common import FormatOpt, OutputOpt, check_format, conventions_lines
 from ..errors import EXIT_INPUT, report_problems
 from ..output import Column, Report, Table, emit, emit_many
 
+DetailOpt = Annotated[
+    bool,
+    typer.Option(
+        "--detail",
+        help="Show the full resolved model and every value with its source (the CSV and JSON "
+        "outputs always hold them).",
+    ),
+]
 
-def _report(loaded) -> Report:
-    ac = loaded.aircraft
+COLUMNS = [Column("quantity"), Column("value"), Column("unit"), Column("from", "as written")]
+COLUMNS.append(Column("note"))
+
+
+def _summary(ac: Aircraft, cond: FlightCondition | None, problem: str) -> Table:
+    """What a user checks first: geometry, mass, lift, handling and the default condition."""
+    written = {p.path: p.text for p in ac.provenance}
     g, m = ac.geometry, ac.mass
-    model = [
-        ["geometry.S", g.S, "m^2", "unit reference" if g.unit_reference else ""],
-        ["geometry.l", g.l, "m", "unit reference" if g.unit_reference else ""],
+    unit_ref = "unit reference (derivative-level file)" if g.unit_reference else ""
+    rows = [
+        ["geometry.S", g.S, "m^2", written.get("geometry.S"), unit_ref],
+        ["geometry.l", g.l, "m", written.get("geometry.l"), unit_ref],
+        ["mass.m", m.m, "kg", written.get("mass.m"), ""],
+        *(
+            [f"mass.{k} (body)", getattr(m, k), "kg*m^2", written.get(f"mass.{k}"), ""]
+            for k in ("Ix", "Iy", "Iz", "Ixz")
+        ),
+    ]
+    if ac.lift is not None:
+        fitted = f"fitted to alpha_1g = {written.get('lift.alpha_1g')}" if ac.lift.fitted else ""
+        rows.append(
+            ["lift.CL_alpha", ac.lift.CL_alpha, "1/rad", written.get("lift.CL_alpha"), fitted]
+        )
+        if ac.lift.CD0 is not None:
+            rows.append(["drag.CD0", ac.lift.CD0, "", written.get("drag.CD0"), ""])
+    h = ac.handling
+    if h.aircraft_class or h.category:
+        rows.append(["handling", f"class {h.aircraft_class or '—'}, category {h.category or '—'}"])
+        rows[-1] += ["", "", "MIL-F-8785C"]
+    rows += _condition_summary(ac, cond, written, problem)
+    return Table("summary", "Summary (--detail: every value and the resolved model)", COLUMNS, rows)
+
+
+def _condition_summary(ac: Aircraft, cond, written: dict, problem: str) -> list[list]:
+    """The default condition as given and resolved (or why it cannot be resolved)."""
+    if cond is None:
+        return [["condition", None, "", "", f"not resolved: {problem}"]]
+    trimmed = "trimmed" if cond.trim.solved else "stated"
+    rows = [
+        ["condition.altitude", cond.altitude, "m", written.get("condition.altitude"), ""],
+        ["Mach", cond.mach, "", written.get("condition.mach"), ""],
+        ["V", cond.speed, "m/s", written.get("condition.speed"), "true airspeed"],
+        ["load factor n", cond.load_factor, "", written.get("condition.load_factor"), ""],
+        ["alpha_e", math.degrees(cond.alpha), "deg", written.get("condition.alpha"), trimmed],
+    ]
+    if cond.trim.thrust is not None:
+        rows.append(["thrust F", cond.trim.thrust, "N", written.get("condition.thrust"), ""])
+    return rows
+
+
+def _model_rows(ac: Aircraft) -> list[list]:
+    """The resolved model in the internal convention (``--detail``)."""
+    g, m = ac.geometry, ac.mass
+    unit_ref = "unit reference" if g.unit_reference else ""
+    rows = [
+        ["geometry.S", g.S, "m^2", unit_ref],
+        ["geometry.l", g.l, "m", unit_ref],
         ["geometry.b", g.b, "m", ""],
         ["mass.m", m.m, "kg", ""],
-        ["mass.Ix (body)", m.Ix, "kg*m^2", ""],
-        ["mass.Iy (body)", m.Iy, "kg*m^2", ""],
-        ["mass.Iz (body)", m.Iz, "kg*m^2", ""],
-        ["mass.Ixz (body)", m.Ixz, "kg*m^2", ""],
+        *([f"mass.{k} (body)", getattr(m, k), "kg*m^2", ""] for k in ("Ix", "Iy", "Iz", "Ixz")),
     ]
     for k, v in ac.aero.__dict__.items():
         rate = k.split("_", 1)[1] in ("p", "r")
-        model.append([f"coefficient {k}", v, "-" if rate else "1/rad", "body axes, l/V"])
+        rows.append([f"coefficient {k}", v, "-" if rate else "1/rad", "body axes, l/V"])
     if ac.lift:
         lf = ac.lift
-        model += [
-            ["lift.CL0", lf.CL0, "-", "fitted" if lf.fitted else ""],
-            ["lift.CL_alpha", lf.CL_alpha, "1/rad", "fitted" if lf.fitted else ""],
+        fitted = "fitted" if lf.fitted else ""
+        rows += [
+            ["lift.CL0", lf.CL0, "-", fitted],
+            ["lift.CL_alpha", lf.CL_alpha, "1/rad", fitted],
             ["drag.CD0", lf.CD0, "-", ""],
             ["drag.k", lf.k, "-", ""],
             ["thrust.angle", lf.thrust_angle, "rad", "alpha_F"],
         ]
-    model += [
+    return rows + [
         ["limits.delta_a", ac.limits.delta_a, "rad", ""],
         ["limits.delta_r", ac.limits.delta_r, "rad", ""],
         ["handling.class", ac.handling.aircraft_class, "", ""],
         ["handling.category", ac.handling.category, "", ""],
     ]
-    prov = [[p.path, p.line or None, p.text, p.value, p.unit, p.note] for p in ac.provenance]
-    cond_rows = []
+
+
+def _condition_rows(cond: FlightCondition | None, problem: str) -> list[list]:
+    """The resolved default condition (``--detail``)."""
+    if cond is None:
+        return [["(not resolved)", None, problem]]
+    return [
+        ["altitude", cond.altitude, "m"],
+        ["density", cond.density, "kg/m^3"],
+        ["speed", cond.speed, "m/s"],
+        ["speed of sound", cond.speed_of_sound, "m/s"],
+        ["Mach", cond.mach, "-"],
+        ["alpha_e", cond.alpha, "rad"],
+        ["theta_e", cond.theta, "rad"],
+        ["load factor", cond.load_factor, "-"],
+        ["q_e", cond.pitch_rate, "rad/s"],
+        ["thrust", cond.trim.thrust, "N"],
+    ]
+
+
+def build_report(ac: Aircraft, detail: bool) -> Report:
+    """The report of one file: the summary, or with ``detail`` the values with their sources,
+    the resolved model and the default condition (the CSV table is the values)."""
+    try:
+        cond, problem = resolve_condition(ac), ""
+    except FlightmechError as exc:
+        cond, problem = None, str(exc)
     header = [("file", ac.origin), ("name", ac.name)]
-    if ac.source:
+    if ac.source and detail:
         header.append(("source", ac.source))
     header += conventions_lines(ac)
-    try:
-        c = resolve_condition(ac)
-        cond_rows = [
-            ["altitude", c.altitude, "m"],
-            ["density", c.density, "kg/m^3"],
-            ["speed", c.speed, "m/s"],
-            ["speed of sound", c.speed_of_sound, "m/s"],
-            ["Mach", c.mach, "-"],
-            ["alpha_e", c.alpha, "rad"],
-            ["theta_e", c.theta, "rad"],
-            ["load factor", c.load_factor, "-"],
-            ["q_e", c.pitch_rate, "rad/s"],
-            ["thrust", c.trim.thrust, "N"],
-        ]
-    except FlightmechError as exc:
-        cond_rows = [["(not resolved)", None, str(exc)]]
+    values = Table(
+        "values",
+        "Values as given, in SI",
+        [
+            Column("path"),
+            Column("line"),
+            Column("from", "as written"),
+            Column("value", "SI value"),
+            Column("unit", "SI unit"),
+            Column("note"),
+        ],
+        [[p.path, p.line or None, p.text, p.value, p.unit, p.note] for p in ac.provenance],
+    )
+    if not detail:
+        return Report(
+            f"fm check: {ac.name}",
+            header=header,
+            tables=[_summary(ac, cond, problem)],
+            warnings=[str(w) for w in ac.warnings],
+        )
+    tables = [
+        values,
+        Table(
+            "model",
+            "Resolved model (internal convention)",
+            [Column("quantity"), Column("value"), Column("unit"), Column("note")],
+            _model_rows(ac),
+        ),
+        Table(
+            "condition",
+            "Default condition",
+            [Column("quantity"), Column("value"), Column("unit")],
+            _condition_rows(cond, problem),
+        ),
+    ]
     return Report(
         f"fm check: {ac.name}",
         header=header,
-        tables=[
-            Table(
-                "values",
-                "Values as given, in SI",
-                [
-                    Column("path"),
-                    Column("line"),
-                    Column("from", "as written"),
-                    Column("value", "SI value"),
-                    Column("unit", "SI unit"),
-                    Column("note"),
-                ],
-                prov,
-            ),
-            Table(
-                "model",
-                "Resolved model (internal convention)",
-                [Column("quantity"), Column("value"), Column("unit"), Column("note")],
-                model,
-            ),
-            Table(
-                "condition",
-                "Default condition",
-                [Column("quantity"), Column("value"), Column("unit")],
-                cond_rows,
-            ),
-        ],
-        warnings=[str(w) for w in loaded.warnings],
+        tables=tables,
+        warnings=[str(w) for w in ac.warnings],
         csv_table="values",
     )
 
 
 def check(
     files: Annotated[list[str], typer.Argument(help="Aircraft YAML files to validate.")],
+    detail: DetailOpt = False,
     fmt: FormatOpt = "table",
     output: OutputOpt = None,
 ) -> None:
-    """Validate aircraft files; print each resolved model, every value in SI with its source.
+    """Validate aircraft files; print a summary of each (--detail: the resolved model, every
+    value in SI with its source).
 
     All problems of a file are reported at once on stderr, one per line, sorted by position:
     FILE:LINE:COL: field.path: what is wrong (expected ..., got ...). Plausibility warnings
     (signs of Cl_p, Cn_r, Cn_beta, Cl_beta, CY_beta) are located the same way and do not fail
     the check. Exit status 2 if any file is invalid; then --output is not written.
 
-    Several files: table output shows them in turn, CSV adds a leading file column, JSON is
-    {"files": [...]}.
+    Several files: table output shows them in turn, CSV (the values with their sources) adds a
+    leading file column, JSON is {"files": [...]}; CSV and JSON always hold every value.
     """
     fmt = check_format(fmt)
     reports: list[tuple[str, Report]] = []
+    inputs: list[str] = []
     failed = 0
     for f in files:
         try:
-            loaded = load_aircraft(f)
+            ac = load(f)
         except InputError as exc:
             report_problems(exc)
             failed += 1
             continue
-        reports.append((f, _report(loaded)))
+        inputs += ac.files
+        reports.append((f, build_report(ac, detail or fmt != "table")))
     if failed and output:
         print(f"--output: not written ({failed} of {len(files)} files invalid)", file=sys.stderr)
         output = None
         reports = []
     if len(reports) == 1 and len(files) == 1:
-        emit(reports[0][1], fmt, output, inputs=tuple(files))
+        emit(reports[0][1], fmt, output, inputs=tuple(inputs))
     elif reports:
-        emit_many(reports, fmt, output, inputs=tuple(files))
+        emit_many(reports, fmt, output, inputs=tuple(inputs))
     if failed:
         sys.stderr.flush()
         raise typer.Exit(EXIT_INPUT)

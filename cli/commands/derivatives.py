@@ -6,7 +6,9 @@ import math
 
 import typer
 
-from flightmech.lateral import DIMENSIONAL, PRIMED, SIDE_FORCE, lateral_derivatives
+from flightmech.lateral import DIMENSIONAL, PRIMED, SIDE_FORCE, LateralDerivatives
+from flightmech.lateral import derivatives as lateral_derivatives
+from flightmech.model import Aircraft
 
 from ..common import (
     AlphaOpt,
@@ -22,8 +24,8 @@ from ..common import (
     OutputOpt,
     SpeedOpt,
     ThetaOpt,
+    apply_condition,
     check_format,
-    condition_spec,
     conventions_lines,
     load,
 )
@@ -88,56 +90,52 @@ def derivatives(
     CSV: one row, columns with unit suffixes (l_beta_1_s2, Yv_beta_1_s, L_p_N_m_s ...).
     """
     fmt = check_format(fmt)
-    ac = load(file).aircraft
-    spec = condition_spec(
-        ac,
+    ac = apply_condition(
+        load(file).aircraft,
         ConditionOptions(condition, altitude, mach, speed, density, alpha, theta, load_factor, g),
     )
-    d, cond = lateral_derivatives(ac, spec)
-    A, B = d.state_matrix(), d.input_matrix()
+    d = lateral_derivatives(ac)
+    report = build_report(d, ac, file)
+    if fmt == "table":
+        report.tables = [t for t in report.tables if t.key != "wide"]
+    emit(report, fmt, output, inputs=ac.files)
 
-    crow = condition_rows(cond)
-    sym_cols = [Column("symbol"), Column("value"), Column("unit"), Column("description")]
+
+SYMBOL_COLUMNS = [Column("symbol"), Column("value"), Column("unit"), Column("description")]
+
+
+def build_report(d: LateralDerivatives, ac: Aircraft, file: str) -> Report:
+    """The report of ``fm derivatives``: condition and trim, the derivatives, A and B."""
+    A, B = d.state_matrix(), d.input_matrix()
+    crow = condition_rows(d.condition)
     primed_rows = [
         [q.symbol, getattr(d, q.name), q.unit, q.description] for q in SIDE_FORCE + PRIMED
     ]
-    uncoupled_rows = []
-    for x in ("beta", "p", "r", "delta_a", "delta_r"):
-        lx, nx = d.uncoupled(x)
-        unit = "1/s" if x in ("p", "r") else "1/s^2"
-        uncoupled_rows.append([f"L_{x}/Ix", lx, unit, "Ixz-free (note 001 §6)"])
-        uncoupled_rows.append([f"N_{x}/Iz", nx, unit, "Ixz-free (note 001 §6)"])
     dim_rows = [
         [q.symbol, getattr(d, q.name), q.unit + ("/rad" if q.unit else ""), q.description]
         for q in DIMENSIONAL
     ]
-    wide_cols, wide_row = [], []
-    for sym, val, unit, _desc in crow:
-        name = {"H": "altitude", "qbar": "qbar", "q_e*tan(theta_e)": "qe_tan_theta_e"}.get(sym, sym)
-        wide_cols.append(Column(name, sym, unit))
-        wide_row.append(val)
-    for q in SIDE_FORCE + PRIMED + DIMENSIONAL:
-        wide_cols.append(Column(q.name, q.symbol, q.unit))
-        wide_row.append(getattr(d, q.name))
     matrix_cols = [Column("row")] + [Column(s) for s in STATE]
     a_rows = [[f"d{s}/dt"] + list(map(float, A[i])) for i, s in enumerate(STATE)]
     b_rows = [[f"d{s}/dt"] + list(map(float, B[i])) for i, s in enumerate(STATE)]
-    report = Report(
+    return Report(
         f"fm derivatives: {ac.name}",
         header=[("file", file), *conventions_lines(ac)],
         tables=[
-            Table("condition", "Flight condition and trim", sym_cols, crow),
+            Table("condition", "Flight condition and trim", SYMBOL_COLUMNS, crow),
             Table(
                 "primed",
                 "Derivatives of the state equation (primed, Ixz-coupled)",
-                sym_cols,
+                SYMBOL_COLUMNS,
                 primed_rows,
             ),
-            Table("uncoupled", "Ixz-free derivatives L_x/Ix, N_x/Iz", sym_cols, uncoupled_rows),
+            Table(
+                "uncoupled", "Ixz-free derivatives L_x/Ix, N_x/Iz", SYMBOL_COLUMNS, _uncoupled(d)
+            ),
             Table(
                 "dimensional",
                 "Dimensional derivatives (per rad; p, r derivatives per rad/s)",
-                sym_cols,
+                SYMBOL_COLUMNS,
                 dim_rows,
             ),
             Table("A", "State matrix A, X = (phi, beta, p, r) [SI, rad]", matrix_cols, a_rows),
@@ -147,7 +145,7 @@ def derivatives(
                 [Column("row")] + [Column(s) for s in INPUTS],
                 b_rows,
             ),
-            Table("wide", "All values (one row)", wide_cols, [wide_row]),
+            _wide(d, crow),
         ],
         data={
             "conventions": {
@@ -160,12 +158,33 @@ def derivatives(
             },
             "state_matrix": {"states": list(STATE), "A": A, "unit": "SI (rad, s)"},
             "input_matrix": {"inputs": list(INPUTS), "B": B},
+            "derivatives": d.to_dict(),
         },
         csv_table="wide",
     )
-    if fmt == "table":
-        report.tables = [t for t in report.tables if t.key != "wide"]
-    emit(report, fmt, output, inputs=(file,))
+
+
+def _uncoupled(d: LateralDerivatives) -> list[list]:
+    rows = []
+    for x in ("beta", "p", "r", "delta_a", "delta_r"):
+        lx, nx = d.uncoupled(x)
+        unit = "1/s" if x in ("p", "r") else "1/s^2"
+        rows.append([f"L_{x}/Ix", lx, unit, "Ixz-free (note 001 §6)"])
+        rows.append([f"N_{x}/Iz", nx, unit, "Ixz-free (note 001 §6)"])
+    return rows
+
+
+def _wide(d: LateralDerivatives, crow: list[list]) -> Table:
+    """Every value in one row (the CSV output), columns with unit suffixes."""
+    cols, row = [], []
+    for sym, val, unit, _desc in crow:
+        name = {"H": "altitude", "qbar": "qbar", "q_e*tan(theta_e)": "qe_tan_theta_e"}.get(sym, sym)
+        cols.append(Column(name, sym, unit))
+        row.append(val)
+    for q in SIDE_FORCE + PRIMED + DIMENSIONAL:
+        cols.append(Column(q.name, q.symbol, q.unit))
+        row.append(getattr(d, q.name))
+    return Table("wide", "All values (one row)", cols, [row])
 
 
 def register(app: typer.Typer) -> None:
