@@ -1704,8 +1704,9 @@ def _refuse_aircraft_file(root: Node, display: str) -> None:
     raise InputError(
         Problem(
             "this looks like an aircraft file, not a condition file (expected the keys of a "
-            "condition section, such as altitude and mach, got the aircraft sections "
-            f"{', '.join(found[:4])}{', ...' if len(found) > 4 else ''})",
+            "condition section such as altitude and mach, at the top level or under "
+            f"condition:, got the aircraft-file keys {', '.join(found[:4])}"
+            f"{', ...' if len(found) > 4 else ''})",
             file=display,
             line=root.line,
             column=root.column,

@@ -169,3 +169,113 @@ def test_overflowing_condition_is_an_analysis_error_not_a_crash():
     r = run_fm("tf", "airbus.yaml", "--alpha", "4deg", "--mach", "5.3861839156218836e+76")
     assert r.code == 1
     assert "Traceback" not in r.err and "internal error" not in r.err
+
+
+# ------------------------------------------------------------------------------------------------
+# Issue 15 items 16 and 19; fm check summary and --detail
+# ------------------------------------------------------------------------------------------------
+
+
+def test_aircraft_file_given_as_condition_file_is_said_once():
+    """Issue 15 item 16: `fm modes mirage.yaml --condition airbus.yaml` printed 11 lines
+    `name: unknown key "name" ...`; it says once that this is an aircraft file."""
+    from .conftest import AIRBUS
+
+    for cmd in ("modes", "derivatives"):
+        r = run_fm(cmd, "mirage.yaml", "--condition", str(AIRBUS))
+        assert r.code == 2 and r.out == ""
+        (line,) = r.err.splitlines()
+        assert line.startswith(f"{AIRBUS}:4:1: this looks like an aircraft file, not a condition ")
+        assert "got the aircraft-file keys name, description, source, conventions, ...)" in line
+        assert "unknown key" not in line
+
+
+@pytest.mark.parametrize("cmd", ["derivatives", "modes", "tf", "turn"])
+@pytest.mark.parametrize("order", ["speed first", "mach first"])
+def test_speed_and_mach_together_are_refused(cmd, order):
+    """Issue 15 item 19: `fm modes mirage.yaml --speed 250kt --mach 0.5` silently used Mach 0.5
+    (either order); every command refuses both, exit 2, naming the option."""
+    both = ["--speed", "250kt", "--mach", "0.5"]
+    if order == "mach first":
+        both = both[2:] + both[:2]
+    extra = ["--omega", "1"] if cmd == "turn" else []
+    r = run_fm(cmd, "mirage.yaml", *both, *extra)
+    assert r.code == 2
+    assert r.err == "--speed: Mach and speed given together (expected one of them, got both)\n"
+    assert r.out == ""
+    r = run_fm(cmd, "mirage.yaml", "--speed", "0.5 Mach", "--mach", "0.5", *extra)  # Mach twice
+    assert r.code == 2 and "--speed: Mach and speed given together" in r.err
+
+
+def test_condition_options_name_the_option_through_the_boundary():
+    """The core names parameters (altitude, load_factor); the CLI shows the options."""
+    cases = {
+        ("--load-factor", "abc"): '--load-factor: not a number (expected a number or "NUMBER UNIT"',
+        ("--altitude", "200 km"): "--altitude: altitude outside the atmosphere model (expected "
+        "-5000 m to 84852 m geopotential, got 200000 m)",
+        ("--mach", "0"): "--mach: must be positive (expected a value > 0, got 0)",
+        ("--speed", "-5"): "--speed: must be positive (expected a value > 0, got -5)",
+        ("--density", "1 kg"): "--density: wrong dimension (expected density [kg/m^3]",
+        ("--alpha", "95"): "--alpha: angle out of range (expected |angle| < 90 deg, got 95 deg)",
+        ("--theta", "2 rad"): "--theta: angle out of range (expected |angle| < 90 deg, got 2 rad)",
+        ("--g", "-9.8"): "--g: must be positive (expected a value > 0, got -9.8)",
+    }
+    for (opt, value), message in cases.items():
+        r = run_fm("derivatives", "airbus.yaml", opt, value)
+        assert r.code == 2, (opt, r.err)
+        assert r.err.startswith(message), (opt, r.err)
+        assert len(r.err.splitlines()) == 1
+    r = run_fm("derivatives", "airbus.yaml", "--g", "-1", "--alpha", "x")  # all at once
+    assert r.code == 2 and len(r.err.splitlines()) == 2
+    assert {x.split(":")[0] for x in r.err.splitlines()} == {"--g", "--alpha"}
+
+
+def test_alpha_option_bare_number_is_degrees():
+    r = run_fm("derivatives", "mach2.yaml", "--alpha", "4", "-f", "csv")
+    s = run_fm("derivatives", "mach2.yaml", "--alpha", "0.06981317007977318 rad", "-f", "csv")
+    assert r.code == s.code == 0
+    a, b = next(csv.DictReader(io.StringIO(r.out))), next(csv.DictReader(io.StringIO(s.out)))
+    assert float(a["alpha_e_deg"]) == pytest.approx(4.0, rel=1e-15)
+    assert a["l_beta_1_s2"] == b["l_beta_1_s2"]
+
+
+def test_check_default_is_a_summary_detail_the_full_model():
+    """Issue 10 item 10: `fm check` printed 82 lines; by default it shows a summary (under 30
+    lines per file), --detail the values with their sources, the model and the condition."""
+    short = run_fm("check", "airbus.yaml")
+    full = run_fm("check", "airbus.yaml", "--detail")
+    assert short.code == full.code == 0
+    assert len(short.out.splitlines()) < 30 < len(full.out.splitlines())
+    assert "Summary" in short.out and "Values as given, in SI" not in short.out
+    for title in ("Values as given, in SI", "Resolved model", "Default condition"):
+        assert title in full.out
+    for text in ("30000 ft", "9144", "5.50e6 kg*m^2", "3.838", "trimmed", "85057"):
+        assert text in short.out, text
+    # CSV and JSON always hold every value with its source, with or without --detail
+    for fmt in ("csv", "json"):
+        a = run_fm("check", "airbus.yaml", "-f", fmt)
+        b = run_fm("check", "airbus.yaml", "-f", fmt, "--detail")
+        assert a.out == b.out
+
+
+def test_check_summary_says_why_a_condition_is_not_resolved(tmp_path):
+    from .conftest import MACH2
+
+    f = tmp_path / "slow.yaml"
+    f.write_text(MACH2.read_text().replace("load_factor: 1", "load_factor: -1000"))
+    r = run_fm("check", str(f))
+    assert r.code == 0, r.err
+    assert "not resolved: no longitudinal trim at n = -1000" in " ".join(r.out.split())
+
+
+def test_check_refuses_to_overwrite_a_bundled_input(tmp_path):
+    """The aircraft records the absolute path of its file: `-o` onto the bundled file that a bare
+    name resolved to is refused (no record of the files read in the loader)."""
+    from flightmech.loader import bundled_dir
+
+    target = bundled_dir() / "mach2.yaml"
+    before = target.read_text()
+    for cmd in ("check", "derivatives"):
+        r = run_fm(cmd, "mach2.yaml", "-f", "csv", "-o", str(target))
+        assert r.code == 2 and "refusing to overwrite an input file" in r.err, (cmd, r.err)
+    assert target.read_text() == before

@@ -361,3 +361,57 @@ def test_primed_derivatives_builder_round_trip():
     )
     assert d.l_beta == -12.988 and d.Yv_beta == pytest.approx(-0.16223)
     assert couple(d.L_beta, d.N_beta, m)[0] == pytest.approx(-12.988)
+
+
+def test_derivatives_api(mirage):
+    """fm.derivatives(aircraft, condition=None): the aircraft's condition by default, the
+    resolved condition and trim attached, the same numbers as the older pair form."""
+    import flightmech as fm
+
+    d = fm.derivatives(mirage)
+    assert d.condition.load_factor == 1.0 and d.condition.trim.solved
+    d4 = fm.derivatives(mirage, mirage.condition.replace(load_factor=4))
+    old, cond = lateral_derivatives(mirage, mirage.condition.updated(load_factor=4))
+    assert d4.as_dict() == old.as_dict() and d4.condition == cond
+    assert round(d4.l_beta, 3) == -12.988 and round(math.degrees(d4.condition.alpha), 1) == 15.3
+    assert d4.to_dict()["l_beta_1_s2"] == d4.l_beta
+
+
+def test_derivatives_to_dict_follows_the_json_scheme(mach2):
+    """Keys as the CSV columns of fm derivatives (unit suffixes), numbers as numbers, values that
+    do not apply left out (no thrust without drag data), arrays as lists."""
+    import csv
+    import io
+    import json
+
+    import flightmech as fm
+    from flightmech.facts import unit_key
+    from flightmech.lateral import DIMENSIONAL, PRIMED, SIDE_FORCE
+
+    from .conftest import run_fm
+
+    d = fm.derivatives(mach2)
+    rec = d.to_dict()
+    json.dumps(rec, allow_nan=False)
+    header = next(csv.reader(io.StringIO(run_fm("derivatives", "mach2.yaml", "-f", "csv").out)))
+    keys = {unit_key(q.name, q.unit) for q in SIDE_FORCE + PRIMED + DIMENSIONAL}
+    assert len(keys) == 30 and keys <= set(header) and keys <= set(rec)
+    assert all(rec[unit_key(q.name, q.unit)] == getattr(d, q.name) for q in PRIMED)
+    cond = rec["condition"]
+    for key in ("altitude_m", "rho_kg_m3", "V_m_s", "a_m_s", "M", "qbar_Pa", "n", "q_e_rad_s"):
+        assert key in header and key in cond
+    assert cond["alpha_e_rad"] == pytest.approx(math.radians(5.8275), abs=1e-6)
+    assert cond["trim"] == {
+        "alpha_e_rad": d.condition.alpha,
+        "F_N": d.condition.trim.thrust,
+        "CL": d.condition.trim.CL,
+        "CD": d.condition.trim.CD,
+        "solved": True,
+    }
+    assert len(rec["A"]) == 4 and len(rec["B"][0]) == 2
+    stated = fm.derivatives(mach2, mach2.condition.replace(alpha="4 deg"))
+    assert set(stated.to_dict()["condition"]["trim"]) == {"alpha_e_rad", "solved"}  # no F, CL
+    sweep = fm.derivatives(mach2, mach2.condition.replace(load_factor=np.array([1.0, 2.0])))
+    out = sweep.to_dict()
+    assert out["condition"]["n"] == [1.0, 2.0] and len(out["l_p_1_s"]) == 2  # q_e terms
+    json.dumps(out, allow_nan=False)

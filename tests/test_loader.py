@@ -571,3 +571,100 @@ def test_override_errors_all_at_once(airbus):
         _spec(airbus, mach="-1", alpha="95 deg", g="0")
     paths = sorted(p.path for p in info.value.problems)
     assert paths == ["--alpha", "--g", "--mach"]
+
+
+# ------------------------------------------------------------------------------------------------
+# The public API: load, load_condition, bundled_aircraft, ConditionSpec.replace
+# ------------------------------------------------------------------------------------------------
+
+
+def test_load_records_its_file_and_warnings_no_module_state(tmp_path, monkeypatch):
+    """Issue 10 item 1: no module-level record of the files read; the aircraft carries its own."""
+    import os
+
+    import flightmech
+    from flightmech import loader
+
+    assert not hasattr(loader, "_FILES_READ") and not hasattr(loader, "files_read")
+    monkeypatch.chdir(tmp_path)
+    ac = flightmech.load("mirage.yaml")  # a bare name: the bundled file
+    assert ac.files == (str(loader.bundled_dir() / "mirage.yaml"),)
+    assert os.path.isabs(ac.files[0]) and ac.warnings == () and ac.origin == "mirage.yaml"
+    local = tmp_path / "mirage.yaml"  # a file of that name here wins
+    local.write_text(MIRAGE.read_text())
+    assert flightmech.load("mirage.yaml").files == (str(local),)
+    warn = tmp_path / "warn.yaml"
+    warn.write_text(AIRBUS.read_text().replace("Cn_r: -7.5", "Cn_r: 7.5"))
+    w = flightmech.load(warn)
+    (p,) = w.warnings
+    assert p.severity == "warning" and p.path == "aerodynamics.Cn_r" and p.line == 45
+    assert "implausible sign: yaw damping not negative" in p.message
+    assert flightmech.load("airbus.yaml").warnings == ()  # nothing carried from call to call
+    loader.forget_files_read()  # deprecated no-op, kept for its callers
+
+
+def test_bundled_aircraft_names_load():
+    import flightmech
+
+    names = flightmech.bundled_aircraft()
+    assert isinstance(names, tuple) and {"airbus.yaml", "mach2.yaml", "mirage.yaml"} <= set(names)
+    assert names == tuple(sorted(names))
+    for name in names:
+        assert flightmech.load(name).files[0].endswith(name)
+
+
+def test_load_condition_and_with_condition_record_the_file(tmp_path, airbus):
+    import flightmech
+
+    f = tmp_path / "c.yaml"
+    f.write_text("altitude: FL200\nmach: 0.6\n")
+    spec = flightmech.load_condition(f)
+    assert spec.altitude == pytest.approx(20000 * FT) and spec.mach == 0.6
+    ac = airbus.with_condition(spec, file=str(f))
+    assert ac.files == (*airbus.files, str(f)) and ac.condition is spec
+    assert ac.with_condition(spec, file=str(f)).files == ac.files  # recorded once
+
+
+def test_condition_replace_accepts_unit_strings(airbus):
+    """Issue 10 item 9: ac.condition.replace(altitude="20000 ft", load_factor=4)."""
+    c = airbus.condition
+    s = c.replace(altitude="20000 ft", load_factor=4)
+    assert s.altitude == pytest.approx(20000 * FT) and s.load_factor == 4.0 and s.mach == 0.8
+    assert c.replace(speed="250 kt").speed == pytest.approx(250 * 1852 / 3600)
+    assert c.replace(speed="250 kt").mach is None
+    s = c.replace(speed="0.7 Mach")
+    assert s.mach == 0.7 and s.speed is None
+    assert c.replace(mach="0.8 Mach").mach == 0.8
+    assert c.replace(altitude="FL300").altitude == pytest.approx(9144.0)
+    assert c.replace(altitude=1000).altitude == 1000.0  # numbers are SI
+    assert c.replace(alpha=0.05).alpha == 0.05 and c.replace(alpha="3 deg").alpha == 3 * DEG
+    assert c.replace(load_factor=None) == c  # None leaves a field as it is
+    n = np.array([1.0, 2.0, 4.0])
+    assert c.replace(load_factor=n).load_factor is not None
+    np.testing.assert_array_equal(c.replace(load_factor=n).load_factor, n)
+    stated = c.updated(alpha=0.05, theta=0.05, density=0.4)
+    s = stated.replace(load_factor=2)
+    assert s.alpha is None and s.theta is None  # trimmed again at the new load factor
+    s = stated.replace(alpha="4 deg")
+    assert s.alpha == pytest.approx(4 * DEG) and s.theta is None  # gamma = 0
+    assert stated.replace(altitude="5 km").density is None
+
+
+def test_condition_replace_errors_name_the_parameter(airbus):
+    c = airbus.condition
+    with pytest.raises(InputError) as info:
+        c.replace(speed="250 kt", mach=0.5)  # issue 15 item 19
+    (p,) = info.value.problems
+    assert (p.path, p.kind) == ("speed", "parameter")
+    assert p.message == "Mach and speed given together (expected one of them, got both)"
+    with pytest.raises(InputError) as info:
+        c.replace(altitude="3 fet", mach=-1, alpha="95 deg", g=0, density="1 kg")
+    got = {(p.path, p.kind) for p in info.value.problems}
+    assert got == {(k, "parameter") for k in ("altitude", "mach", "alpha", "g", "density")}
+    assert str(info.value).startswith('altitude: unknown unit "fet"')
+    with pytest.raises(InputError, match="altitude: altitude outside the atmosphere model"):
+        c.replace(altitude="100 km")
+    with pytest.raises(InputError, match="load_factor: not a finite number"):
+        c.replace(load_factor=[1.0, float("nan")])
+    with pytest.raises(TypeError, match="unexpected parameter 'mass'"):
+        c.replace(mass=3)

@@ -357,6 +357,10 @@ zero_speed.yaml:
   exit: 2
   stderr:
     - 'zero_speed.yaml:26:10: condition.speed: must be positive (expected a value > 0, got 0 kt)'
+conditions/aircraft_file.yaml:
+  exit: 2
+  stderr:
+    - 'conditions/aircraft_file.yaml:2:1: this looks like an aircraft file, not a condition file (expected the keys of a condition section such as altitude and mach, at the top level or under condition:, got the aircraft-file keys name, geometry, mass, aerodynamics)'
 conditions/inconsistent.yaml:
   exit: 2
   stderr:
