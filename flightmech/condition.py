@@ -204,6 +204,20 @@ def air_data(spec: ConditionSpec) -> tuple:
         problems.append(Problem("missing (expected mach or speed, got neither)", "condition.mach"))
     if problems:
         raise InputError(problems)
+    _check_speed_density(speed, density)
+    mach = None
+    if a is not None:
+        mach = np.asarray(speed) / a
+    return (
+        _scalar(density),
+        _scalar(speed),
+        (None if a is None else _scalar(a)),
+        (None if mach is None else _scalar(mach)),
+    )
+
+
+def _check_speed_density(speed, density) -> None:
+    """A finite dynamic pressure, a positive speed and density, or an InputError."""
     if not np.all(np.isfinite(speed)) or not np.all(
         np.isfinite(0.5 * np.asarray(density) * np.asarray(speed) ** 2)
     ):
@@ -228,15 +242,6 @@ def air_data(spec: ConditionSpec) -> tuple:
                 "condition.density",
             )
         )
-    mach = None
-    if a is not None:
-        mach = np.asarray(speed) / a
-    return (
-        _scalar(density),
-        _scalar(speed),
-        (None if a is None else _scalar(a)),
-        (None if mach is None else _scalar(mach)),
-    )
 
 
 def trim(

@@ -400,23 +400,8 @@ def _unknown(
     return _fail(f'unknown unit "{display_text(word)}" ({what})')
 
 
-def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[float, Dimension]:
-    """Factor to SI and dimension of a unit expression (see the module docstring)."""
-    text = unit.strip()
-    if not text:
-        return 1.0, DIMENSIONLESS
-    if text.lower() == "mach":
-        return 1.0, MACH
-
-    body = text
-    invert = False
-    if re.match(r"per\s", body):
-        body, invert = body[3:].lstrip(), True
-    elif body.startswith("/"):
-        body, invert = body[1:].lstrip(), True
-    elif re.match(r"1\s*/", body):
-        body, invert = body[body.index("/") + 1 :].lstrip(), True
-
+def _unit_tokens(body: str, text: str) -> list[tuple[str, str]]:
+    """The tokens of a unit expression, a space kept only as a product between two factors."""
     tokens: list[tuple[str, str]] = []
     pos = 0
     while pos < len(body):
@@ -437,8 +422,11 @@ def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[floa
                 cleaned.append(("mul", " "))
         else:
             cleaned.append((kind, value))
+    return cleaned
 
-    # factor [power] ((mul | div) factor [power])*, applied left to right.
+
+def _unit_factors(cleaned: list[tuple[str, str]], text: str) -> list[tuple[str, int]]:
+    """factor [power] ((mul | div) factor [power])*, applied left to right: (name, power)."""
     factors: list[tuple[str, int]] = []
     sign, i = 1, 0
     while True:
@@ -454,11 +442,31 @@ def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[floa
             i += 1
         factors.append((name, sign * power))
         if i == len(cleaned):
-            break
+            return factors
         if cleaned[i][0] not in ("mul", "div"):
             raise _fail(f'invalid unit "{display_text(text)}" ({_GRAMMAR_HINT})')
         sign = -1 if cleaned[i][0] == "div" else 1
         i += 1
+
+
+def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[float, Dimension]:
+    """Factor to SI and dimension of a unit expression (see the module docstring)."""
+    text = unit.strip()
+    if not text:
+        return 1.0, DIMENSIONLESS
+    if text.lower() == "mach":
+        return 1.0, MACH
+
+    body = text
+    invert = False
+    if re.match(r"per\s", body):
+        body, invert = body[3:].lstrip(), True
+    elif body.startswith("/"):
+        body, invert = body[1:].lstrip(), True
+    elif re.match(r"1\s*/", body):
+        body, invert = body[body.index("/") + 1 :].lstrip(), True
+
+    factors = _unit_factors(_unit_tokens(body, text), text)
 
     if any(name.lower() == "mach" for name, _ in factors):
         raise _fail(

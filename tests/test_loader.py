@@ -668,3 +668,41 @@ def test_condition_replace_errors_name_the_parameter(airbus):
         c.replace(load_factor=[1.0, float("nan")])
     with pytest.raises(TypeError, match="unexpected parameter 'mass'"):
         c.replace(mass=3)
+
+
+# ------------------------------------------------------------------------------------------------
+# The examples of docs/aircraft-format.md
+# ------------------------------------------------------------------------------------------------
+
+FORMAT_DOC = AIRBUS.parent.parent / "docs" / "aircraft-format.md"
+
+
+def _doc_blocks(language: str) -> list[str]:
+    import re
+
+    return re.findall(rf"```{language}\n(.*?)```", FORMAT_DOC.read_text(encoding="utf-8"), re.S)
+
+
+def test_aircraft_format_annotated_example_is_the_bundled_airbus(tmp_path, airbus):
+    """The annotated example of docs/aircraft-format.md loads, checks and is the bundled Airbus."""
+    (example,) = _doc_blocks("yaml")
+    f = tmp_path / "example.yaml"
+    f.write_text(example)
+    ac = load_aircraft(f).aircraft
+    assert ac.warnings == ()
+    assert_same_aero(ac.aero, airbus.aero, rel=0)
+    assert_same_mass(ac.mass, airbus.mass, rel=0, abs=0)
+    assert ac.condition == airbus.condition and ac.lift == airbus.lift
+    assert ac.limits == airbus.limits and ac.handling == airbus.handling
+    r = run_fm("check", str(f))
+    assert r.code == 0 and r.err == "" and "30000 ft" in r.out
+
+
+def test_aircraft_format_python_example_prints_what_it_shows(capsys):
+    """Each Python block of docs/aircraft-format.md runs and prints its ``# ...`` lines."""
+    blocks = _doc_blocks("python")
+    assert blocks
+    for code in blocks:
+        shown = [line[2:] for line in code.splitlines() if line.startswith("# ")]
+        exec(compile(code, str(FORMAT_DOC), "exec"), {})
+        assert capsys.readouterr().out.splitlines() == shown

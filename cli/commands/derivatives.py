@@ -6,8 +6,8 @@ import math
 
 import typer
 
+from flightmech import lateral
 from flightmech.lateral import DIMENSIONAL, PRIMED, SIDE_FORCE, LateralDerivatives
-from flightmech.lateral import derivatives as lateral_derivatives
 from flightmech.model import Aircraft
 
 from ..common import (
@@ -94,7 +94,7 @@ def derivatives(
         load(file).aircraft,
         ConditionOptions(condition, altitude, mach, speed, density, alpha, theta, load_factor, g),
     )
-    d = lateral_derivatives(ac)
+    d = lateral.derivatives(ac)
     report = build_report(d, ac, file)
     if fmt == "table":
         report.tables = [t for t in report.tables if t.key != "wide"]
