@@ -21,6 +21,9 @@ from .errors import AnalysisError
 from .facts import record, unit_key
 from .model import Aircraft, ConditionSpec, LateralAero, MassProperties
 
+Value = float | np.ndarray
+"""A number, or an array of them for a sweep of conditions (every field broadcasts)."""
+
 CONTROLS = ("delta_a", "delta_r")
 MOMENT_VARS = ("beta", "p", "r", "delta_a", "delta_r")
 
@@ -53,46 +56,46 @@ class LateralDerivatives:
         [1/s^2 for beta and controls, 1/s for p and r]
     """
 
-    V: float
-    rho: float
-    qbar: float
-    alpha: float
-    theta: float
-    q_e: float
-    g: float
-    load_factor: float
-    m: float
-    Ix: float
-    Iy: float
-    Iz: float
-    Ixz: float
-    Y_beta: float
-    Y_delta_a: float
-    Y_delta_r: float
-    L_beta: float
-    N_beta: float
-    L_delta_a: float
-    N_delta_a: float
-    L_delta_r: float
-    N_delta_r: float
-    Lp_aero: float
-    Lr_aero: float
-    Np_aero: float
-    Nr_aero: float
-    L_p: float
-    L_r: float
-    N_p: float
-    N_r: float
-    l_beta: float
-    l_p: float
-    l_r: float
-    l_delta_a: float
-    l_delta_r: float
-    n_beta: float
-    n_p: float
-    n_r: float
-    n_delta_a: float
-    n_delta_r: float
+    V: Value
+    rho: Value
+    qbar: Value
+    alpha: Value
+    theta: Value
+    q_e: Value
+    g: Value
+    load_factor: Value
+    m: Value
+    Ix: Value
+    Iy: Value
+    Iz: Value
+    Ixz: Value
+    Y_beta: Value
+    Y_delta_a: Value
+    Y_delta_r: Value
+    L_beta: Value
+    N_beta: Value
+    L_delta_a: Value
+    N_delta_a: Value
+    L_delta_r: Value
+    N_delta_r: Value
+    Lp_aero: Value
+    Lr_aero: Value
+    Np_aero: Value
+    Nr_aero: Value
+    L_p: Value
+    L_r: Value
+    N_p: Value
+    N_r: Value
+    l_beta: Value
+    l_p: Value
+    l_r: Value
+    l_delta_a: Value
+    l_delta_r: Value
+    n_beta: Value
+    n_p: Value
+    n_r: Value
+    n_delta_a: Value
+    n_delta_r: Value
     condition: FlightCondition | None = None
     """The resolved condition (atmosphere, trim) the derivatives were computed at; None for a
     list built from printed values (:func:`primed_derivatives`)."""
@@ -226,7 +229,7 @@ def derivatives_from_aero(
         }
     _check_range(V, rho, factors)
     q_e = condition.pitch_rate
-    out: dict[str, object] = {}
+    out: dict[str, Value] = {}
     for x in ("beta", "delta_a", "delta_r"):
         out[f"Y_{x}"] = qS * getattr(aero, f"CY_{x}") / mass.m  # Y_x = q S C_Yx / m
         out[f"L_{x}"] = qSl * getattr(aero, f"Cl_{x}")  # L_x = q S l C_lx

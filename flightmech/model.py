@@ -29,6 +29,9 @@ import numpy as np
 from . import units as U
 from .errors import AtmosphereRangeError, InputError, Problem
 
+Value = float | np.ndarray
+"""A number, or an array of them (a condition of a sweep)."""
+
 AERO_KEYS = (
     "CY_beta",
     "CY_delta_a",
@@ -168,7 +171,7 @@ class ConditionSpec:
     """A flight condition as stated (before the atmosphere and trim are applied).
 
     Any field may be None; :func:`flightmech.condition.resolve_condition` fills what it can and
-    reports what is missing.
+    reports what is missing. A field may be an array (a sweep): the analyses broadcast.
 
     Attributes
     ----------
@@ -194,16 +197,16 @@ class ConditionSpec:
         Thrust [N] stated as an input (echoed; used only when the lift model has no drag).
     """
 
-    altitude: float | None = None
-    mach: float | None = None
-    speed: float | None = None
-    density: float | None = None
-    speed_of_sound: float | None = None
-    alpha: float | None = None
-    theta: float | None = None
-    load_factor: float = 1.0
+    altitude: Value | None = None
+    mach: Value | None = None
+    speed: Value | None = None
+    density: Value | None = None
+    speed_of_sound: Value | None = None
+    alpha: Value | None = None
+    theta: Value | None = None
+    load_factor: Value = 1.0
     g: float = 9.80665
-    thrust: float | None = None
+    thrust: Value | None = None
 
     def updated(self, **changes: float | None) -> ConditionSpec:
         """Return a copy with the given fields replaced as they are (SI; None values ignored).
