@@ -421,27 +421,70 @@ def _bracket_grid(af: float) -> np.ndarray:
     return np.unique(np.concatenate([both, np.nextafter([hi, lo], [lo, hi])]))
 
 
-def _bracketed_roots(lift: LiftModel, cl_needed, start, chunk: int = 256) -> np.ndarray:
+def _bracketed_roots(lift: LiftModel, cl_needed, start) -> np.ndarray:
     """Roots of :func:`_residual` found by bracketing over the physical range, then bisection.
 
-    For each point, of the sign changes of f on :func:`_bracket_grid`, the one nearest ``start``
-    (the no-drag alpha) is bisected to the last double; NaN where f does not change sign.
+    f(alpha) = G(alpha) - n m g / (q S) with G = CL + CD tan(alpha + alpha_F) the same for every
+    point, so G is evaluated once on :func:`_bracket_grid` and cut into monotonic runs; in each
+    run a sorted search finds the bracket of each point (at most one per run). Of a point's
+    brackets, the one nearest ``start`` (the no-drag alpha) is bisected to the last double; NaN
+    where f does not change sign on the grid.
     """
     grid = _bracket_grid(lift.thrust_angle)
-    out = np.full(np.shape(cl_needed), np.nan)
-    for s in range(0, out.size, chunk):
-        need = np.ravel(cl_needed)[s : s + chunk, None]
-        with np.errstate(over="ignore", invalid="ignore"):
-            f = _residual(lift, grid[None, :], need)
-            change = np.isfinite(f[:, :-1]) & np.isfinite(f[:, 1:])
-            change &= np.sign(f[:, :-1]) != np.sign(f[:, 1:])
-        found = np.any(change, axis=1)
-        mid = 0.5 * (grid[:-1] + grid[1:])
-        to_start = np.abs(mid[None, :] - np.clip(np.ravel(start)[s : s + chunk, None], -9, 9))
-        k = np.argmin(np.where(change, to_start, np.inf), axis=1)
-        a, b = grid[k], grid[k + 1]
-        out.flat[s : s + need.shape[0]] = np.where(found, _bisect(lift, a, b, need[:, 0]), np.nan)
-    return out
+    with np.errstate(over="ignore", invalid="ignore"):
+        G = _residual(lift, grid, 0.0)
+    need = np.ravel(np.asarray(cl_needed, dtype=float))
+    first = np.clip(np.ravel(np.broadcast_to(start, np.shape(cl_needed))), -9.0, 9.0)
+    a = np.full(need.shape, np.nan)
+    b = np.full(need.shape, np.nan)
+    best = np.full(need.shape, np.inf)
+    for i0, i1 in _monotonic_runs(G):
+        run = G[i0 : i1 + 1]
+        rising = run[-1] >= run[0]
+        ordered = run if rising else run[::-1]
+        j = np.searchsorted(ordered, need)  # ordered[j - 1] < need <= ordered[j]
+        inside = (j > 0) & (j < ordered.size)
+        j = np.clip(j, 1, ordered.size - 1)
+        lo = i0 + (j - 1 if rising else ordered.size - 1 - j)
+        hi = lo + 1
+        distance = np.abs(0.5 * (grid[lo] + grid[hi]) - first)
+        take = inside & (distance < best)
+        a, b, best = (
+            np.where(take, grid[lo], a),
+            np.where(take, grid[hi], b),
+            np.where(take, distance, best),
+        )
+    found = np.isfinite(a)
+    roots = np.full(need.shape, np.nan)
+    if np.any(found):
+        roots[found] = _bisect(lift, a[found], b[found], need[found])
+    return roots.reshape(np.shape(cl_needed))
+
+
+def _monotonic_runs(values: np.ndarray) -> list[tuple[int, int]]:
+    """(first, last) indices of the runs over which ``values`` neither rises then falls nor falls
+    then rises (non-finite values end a run and belong to none)."""
+    finite = np.isfinite(values)
+    step = np.sign(np.diff(values))
+    runs, i0, direction = [], None, 0.0
+    for k in range(values.size):
+        if not finite[k]:
+            if i0 is not None and k - 1 > i0:
+                runs.append((i0, k - 1))
+            i0, direction = None, 0.0
+            continue
+        if i0 is None:
+            i0 = k
+            continue
+        s = step[k - 1]
+        if direction == 0.0 or s == 0.0 or s == direction:
+            direction = direction or s
+            continue
+        runs.append((i0, k - 1))
+        i0, direction = k - 1, s
+    if i0 is not None and values.size - 1 > i0:
+        runs.append((i0, values.size - 1))
+    return runs
 
 
 def _bisect(lift: LiftModel, a, b, cl_needed, iterations: int = 200) -> np.ndarray:

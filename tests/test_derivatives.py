@@ -415,3 +415,38 @@ def test_derivatives_to_dict_follows_the_json_scheme(mach2):
     out = sweep.to_dict()
     assert out["condition"]["n"] == [1.0, 2.0] and len(out["l_p_1_s"]) == 2  # q_e terms
     json.dumps(out, allow_nan=False)
+
+
+def test_bracketed_trim_roots_against_a_plain_scan():
+    """The bracketing of condition._bracketed_roots (G evaluated once, a sorted search per
+    monotonic run) against the plain version: for each point, every sign change of f on the same
+    grid, the one nearest the no-drag alpha, solved by scipy's brentq. Random lift models and
+    load factors, both signs, including ones without a root (NaN in both)."""
+    from scipy.optimize import brentq
+
+    from flightmech.condition import _bracket_grid, _bracketed_roots, _residual
+
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        lift = LiftModel(
+            CL0=rng.uniform(-0.2, 0.3),
+            CL_alpha=rng.uniform(2.0, 7.0),
+            CD0=rng.uniform(0.0, 0.05),
+            k=rng.uniform(0.0, 0.5),
+            thrust_angle=math.radians(rng.uniform(-5, 5)),
+        )
+        need = rng.choice([-1, 1], 40) * 10 ** rng.uniform(-2, 4, 40)
+        start = (need - lift.CL0) / lift.CL_alpha
+        fast = _bracketed_roots(lift, need, start)
+        grid = _bracket_grid(lift.thrust_angle)
+        for c, s0, got in zip(need, start, fast, strict=True):
+            f = _residual(lift, grid, c)
+            k = np.nonzero(np.sign(f[:-1]) != np.sign(f[1:]))[0]
+            if k.size == 0:
+                assert math.isnan(got)
+                continue
+            mid = 0.5 * (grid[k] + grid[k + 1])
+            j = k[np.argmin(np.abs(mid - np.clip(s0, -9, 9)))]
+            fj = lambda a, c=c, lift=lift: _residual(lift, a, c)  # noqa: E731
+            want = brentq(fj, grid[j], grid[j + 1], xtol=1e-15)
+            assert got == pytest.approx(want, abs=1e-13), (lift, c)
