@@ -5,7 +5,7 @@ composed by PyYAML's safe loader with aliases and tags refused (no expansion bom
 at most :data:`MAX_NODES` nodes and :data:`MAX_DEPTH` levels, and walked node by node so that
 every problem carries its location and field path. All problems of a file are collected and
 raised together as one :class:`~flightmech.errors.InputError`, sorted by position, one per cause;
-plausibility warnings are returned beside the model. Each problem reads::
+plausibility warnings are carried by the model (``Aircraft.warnings``). Each problem reads::
 
     FILE:LINE:COL: field.path: what is wrong (expected ..., got ...)
 
@@ -18,7 +18,12 @@ plausibility warnings are returned beside the model. Each problem reads::
   key's "did you mean" names;
 * a value set by ``fm sweep --set PATH=...`` is reported as ``--set PATH: ...``.
 
-The file format is documented in ``docs/aircraft-format.md``.
+The file format is documented in ``docs/aircraft-format.md``. The public functions are
+:func:`load`, :func:`load_condition` and :func:`bundled_aircraft`. Each section of the file is
+read by one function (``_mass``, ``_coefficients``, ``_lift``, ...) through a :class:`_Section`,
+which builds the dotted path of a field from the section's, so that a field is named once. The
+loader keeps no state between calls: an aircraft records the files it was read from
+(``Aircraft.files``).
 """
 
 from __future__ import annotations
@@ -613,9 +618,6 @@ class _Reader:
                 f"{path}.{shown}" if path else shown,
                 (line, col),
             )
-
-    def present(self, node: Node | None, key: str) -> bool:
-        return node is not None and key in node.value
 
     def text(self, node: Node | None, key: str, path: str, required=False) -> str | None:
         if node is None or key not in node.value:

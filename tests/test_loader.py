@@ -706,3 +706,29 @@ def test_aircraft_format_python_example_prints_what_it_shows(capsys):
         shown = [line[2:] for line in code.splitlines() if line.startswith("# ")]
         exec(compile(code, str(FORMAT_DOC), "exec"), {})
         assert capsys.readouterr().out.splitlines() == shown
+
+
+def test_no_function_body_over_80_lines_in_the_model_building_modules():
+    """Issue 10 item 6 (loader._build was 275 lines): no function body below its docstring over
+    80 lines in the loader package's modules."""
+    import ast
+
+    root = AIRBUS.parent.parent
+    files = [
+        *(root / "flightmech" / f"{m}.py" for m in ("loader", "condition", "model", "units")),
+        *(root / "flightmech" / f"{m}.py" for m in ("atmosphere", "axes", "lateral")),
+        root / "cli" / "common.py",
+        *(root / "cli" / "commands" / f"{m}.py" for m in ("check", "derivatives", "aircraft")),
+    ]
+    long = []
+    for path in files:
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if not isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                continue
+            body = node.body
+            if isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+                body = body[1:] or body
+            lines = body[-1].end_lineno - body[0].lineno + 1
+            if lines > 80:
+                long.append(f"{path.name}:{node.lineno} {node.name} ({lines} lines)")
+    assert long == []
