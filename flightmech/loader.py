@@ -1631,7 +1631,7 @@ def load(path: str | os.PathLike, *, overrides: dict[str, str | float] | None = 
     >>> import flightmech as fm
     >>> ac = fm.load("airbus.yaml")
     >>> ac.name, round(ac.mass.Ix), ac.warnings
-    ('Airbus', 5500000, ())
+    ('Airbus (turn note)', 5500000, ())
     """
     display = _one_line(str(path))
     real = resolve_path(path)

@@ -732,3 +732,14 @@ def test_no_function_body_over_80_lines_in_the_model_building_modules():
             if lines > 80:
                 long.append(f"{path.name}:{node.lineno} {node.name} ({lines} lines)")
     assert long == []
+
+
+def test_docstring_examples_of_the_api_run():
+    """The examples in the docstrings of flightmech.load and flightmech.derivatives."""
+    import doctest
+
+    from flightmech import lateral, loader
+
+    for module in (loader, lateral):
+        result = doctest.testmod(module, optionflags=doctest.ELLIPSIS)
+        assert result.attempted >= 2 and result.failed == 0, module.__name__
