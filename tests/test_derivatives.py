@@ -248,6 +248,69 @@ def test_trim_satisfies_both_equations():
     np.testing.assert_allclose(t.thrust * np.cos(t.alpha + lift.thrust_angle), q * 30 * cd)
 
 
+def test_trim_at_n_15_where_newton_fails(mach2):
+    """Issue 15 item 4: `fm modes mach2.yaml -n 15` said "no trim" (the no-drag alpha is 89.4 deg,
+    beyond 90 deg - alpha_F, so Newton's method from there fails), while n = 14.5 trims at 48.31
+    deg; bracketing the physical range finds n = 15 at alpha 49.06 deg, F 683 kN."""
+    c = resolve_condition(mach2, mach2.condition.updated(load_factor=15))
+    assert f"{math.degrees(c.alpha):.2f}" == "49.06"
+    assert f"{c.trim.thrust / 1e3:.0f}" == "683"
+    q, S, W = c.dynamic_pressure, 25.0, 8000.0 * 9.80665
+    af = mach2.lift.thrust_angle
+    L, D = q * S * c.trim.CL, q * S * c.trim.CD
+    assert L + c.trim.thrust * math.sin(c.alpha + af) == pytest.approx(15 * W, rel=1e-12)
+    assert c.trim.thrust * math.cos(c.alpha + af) == pytest.approx(D, rel=1e-12)
+    r14 = resolve_condition(mach2, mach2.condition.updated(load_factor=14.5))
+    assert f"{math.degrees(r14.alpha):.2f}" == "48.31"  # Newton's root, unchanged
+
+
+def test_trim_sweep_of_n_is_continuous_up_to_the_largest_trimmable_n(mach2):
+    """alpha(n) from n = 1 to the largest n that trims: increasing, no jump where the solver passes
+    from Newton's method to the bracketing (n ~ 14.9), the same as point by point; beyond, no
+    double resolves a root and the trim is refused."""
+    trims = [n for n in np.geomspace(1, 1e300, 301) if _trims(mach2, n)]
+    largest = trims[-1]
+    assert 1e15 < largest < 1e300
+    assert all(_trims(mach2, n) for n in np.geomspace(1, largest, 50))  # no hole below it
+    n = np.linspace(1.0, 40.0, 391)
+    c = resolve_condition(mach2, mach2.condition.updated(load_factor=n))
+    alpha = np.degrees(c.alpha)
+    assert np.all(np.diff(alpha) > 0) and np.max(np.diff(alpha)) < 0.6
+    assert alpha[-1] < 88.0  # alpha + alpha_F < 90 deg
+    for k in (0, 134, 135, 140, 390):  # n = 1, 14.4, 14.5, 15, 40: each as a single point
+        single = resolve_condition(mach2, mach2.condition.updated(load_factor=float(n[k])))
+        assert single.alpha == pytest.approx(c.alpha[k], rel=1e-13, abs=1e-15)
+    n_big = np.geomspace(40, largest, 200)
+    big = np.degrees(resolve_condition(mach2, mach2.condition.updated(load_factor=n_big)).alpha)
+    assert np.all(np.diff(big) >= 0) and big[-1] < 88.0
+
+
+def _trims(aircraft, n: float) -> bool:
+    from flightmech.errors import TrimError
+
+    try:
+        resolve_condition(aircraft, aircraft.condition.updated(load_factor=float(n)))
+    except TrimError:
+        return False
+    return True
+
+
+def test_no_root_in_the_physical_range_is_refused_with_the_range(mach2):
+    """n = -40 at Mach 0.5: f(alpha) = CL + CD tan(alpha + alpha_F) - n m g/(q S) > 0 over the
+    whole physical range: refused, saying so and which range was searched."""
+    from flightmech.errors import TrimError
+
+    spec = mach2.condition.updated(load_factor=-40, mach=0.5)
+    with pytest.raises(TrimError) as info:
+        resolve_condition(mach2, spec)
+    msg = str(info.value)
+    assert msg.startswith("no longitudinal trim at n = -40 (1/2 rho V^2 = 986.9 Pa): ")
+    assert "has no root with positive thrust in the physical range" in msg
+    assert msg.endswith(
+        "|alpha + alpha_F| < 90 deg, |alpha| < 90 deg (searched alpha from -90 to 88 deg)"
+    )
+
+
 def test_couple_uncouple_inverse():
     """docs/model.md §2: L_x = Ix l_x - Ixz n_x, N_x = Iz n_x - Ixz l_x inverts the primed form."""
     m = MassProperties(m=1, Ix=9000, Iy=54000, Iz=60000, Ixz=1800)
@@ -298,3 +361,92 @@ def test_primed_derivatives_builder_round_trip():
     )
     assert d.l_beta == -12.988 and d.Yv_beta == pytest.approx(-0.16223)
     assert couple(d.L_beta, d.N_beta, m)[0] == pytest.approx(-12.988)
+
+
+def test_derivatives_api(mirage):
+    """fm.derivatives(aircraft, condition=None): the aircraft's condition by default, the
+    resolved condition and trim attached, the same numbers as the older pair form."""
+    import flightmech as fm
+
+    d = fm.derivatives(mirage)
+    assert d.condition.load_factor == 1.0 and d.condition.trim.solved
+    d4 = fm.derivatives(mirage, mirage.condition.replace(load_factor=4))
+    old, cond = lateral_derivatives(mirage, mirage.condition.updated(load_factor=4))
+    assert d4.as_dict() == old.as_dict() and d4.condition == cond
+    assert round(d4.l_beta, 3) == -12.988 and round(math.degrees(d4.condition.alpha), 1) == 15.3
+    assert d4.to_dict()["l_beta_1_s2"] == d4.l_beta
+
+
+def test_derivatives_to_dict_follows_the_json_scheme(mach2):
+    """Keys as the CSV columns of fm derivatives (unit suffixes), numbers as numbers, values that
+    do not apply left out (no thrust without drag data), arrays as lists."""
+    import csv
+    import io
+    import json
+
+    import flightmech as fm
+    from flightmech.facts import unit_key
+    from flightmech.lateral import DIMENSIONAL, PRIMED, SIDE_FORCE
+
+    from .conftest import run_fm
+
+    d = fm.derivatives(mach2)
+    rec = d.to_dict()
+    json.dumps(rec, allow_nan=False)
+    header = next(csv.reader(io.StringIO(run_fm("derivatives", "mach2.yaml", "-f", "csv").out)))
+    keys = {unit_key(q.name, q.unit) for q in SIDE_FORCE + PRIMED + DIMENSIONAL}
+    assert len(keys) == 30 and keys <= set(header) and keys <= set(rec)
+    assert all(rec[unit_key(q.name, q.unit)] == getattr(d, q.name) for q in PRIMED)
+    cond = rec["condition"]
+    for key in ("altitude_m", "rho_kg_m3", "V_m_s", "a_m_s", "M", "qbar_Pa", "n", "q_e_rad_s"):
+        assert key in header and key in cond
+    assert cond["alpha_e_rad"] == pytest.approx(math.radians(5.8275), abs=1e-6)
+    assert cond["trim"] == {
+        "alpha_e_rad": d.condition.alpha,
+        "F_N": d.condition.trim.thrust,
+        "CL": d.condition.trim.CL,
+        "CD": d.condition.trim.CD,
+        "solved": True,
+    }
+    assert len(rec["A"]) == 4 and len(rec["B"][0]) == 2
+    stated = fm.derivatives(mach2, mach2.condition.replace(alpha="4 deg"))
+    assert set(stated.to_dict()["condition"]["trim"]) == {"alpha_e_rad", "solved"}  # no F, CL
+    sweep = fm.derivatives(mach2, mach2.condition.replace(load_factor=np.array([1.0, 2.0])))
+    out = sweep.to_dict()
+    assert out["condition"]["n"] == [1.0, 2.0] and len(out["l_p_1_s"]) == 2  # q_e terms
+    json.dumps(out, allow_nan=False)
+
+
+def test_bracketed_trim_roots_against_a_plain_scan():
+    """The bracketing of condition._bracketed_roots (G evaluated once, a sorted search per
+    monotonic run) against the plain version: for each point, every sign change of f on the same
+    grid, the one nearest the no-drag alpha, solved by scipy's brentq. Random lift models and
+    load factors, both signs, including ones without a root (NaN in both)."""
+    from scipy.optimize import brentq
+
+    from flightmech.condition import _bracket_grid, _bracketed_roots, _residual
+
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        lift = LiftModel(
+            CL0=rng.uniform(-0.2, 0.3),
+            CL_alpha=rng.uniform(2.0, 7.0),
+            CD0=rng.uniform(0.0, 0.05),
+            k=rng.uniform(0.0, 0.5),
+            thrust_angle=math.radians(rng.uniform(-5, 5)),
+        )
+        need = rng.choice([-1, 1], 40) * 10 ** rng.uniform(-2, 4, 40)
+        start = (need - lift.CL0) / lift.CL_alpha
+        fast = _bracketed_roots(lift, need, start)
+        grid = _bracket_grid(lift.thrust_angle)
+        for c, s0, got in zip(need, start, fast, strict=True):
+            f = _residual(lift, grid, c)
+            k = np.nonzero(np.sign(f[:-1]) != np.sign(f[1:]))[0]
+            if k.size == 0:
+                assert math.isnan(got)
+                continue
+            mid = 0.5 * (grid[k] + grid[k + 1])
+            j = k[np.argmin(np.abs(mid - np.clip(s0, -9, 9)))]
+            fj = lambda a, c=c, lift=lift: _residual(lift, a, c)  # noqa: E731
+            want = brentq(fj, grid[j], grid[j + 1], xtol=1e-15)
+            assert got == pytest.approx(want, abs=1e-13), (lift, c)
