@@ -45,9 +45,8 @@ def json_value(v: Any) -> Any:
         return None if math.isinf(x) else x
     if hasattr(v, "to_dict"):
         return v.to_dict()
-    if isinstance(v, dict):  # a record already built: its None values are nulls, kept
-        out = {k: None if e is None else json_value(e) for k, e in v.items()}
-        return {k: e for k, e in out.items() if e is not OMIT}
+    if isinstance(v, dict):
+        return record(v.items())
     if isinstance(v, (list, tuple)):
         return [x for x in (json_value(e) for e in v) if x is not OMIT]
     if hasattr(v, "item"):  # numpy scalar
@@ -55,9 +54,13 @@ def json_value(v: Any) -> Any:
     return v
 
 
-def record(items: Iterable[tuple[str, Any]]) -> dict[str, Any]:
-    """A JSON record from (key, value) pairs, with the values that do not apply left out."""
-    out = {}
+def record(items: Iterable[tuple[str, Any]]) -> Record:
+    """A JSON record from (key, value) pairs, with the values that do not apply left out.
+
+    The result is a :class:`Record`: nested in another record it keeps its nulls (infinite
+    values), where a plain dict's None values are read as values that do not apply.
+    """
+    out = Record()
     for k, v in items:
         j = json_value(v)
         if j is not OMIT:

@@ -37,7 +37,7 @@ PRIMED += ("l_delta_a", "n_delta_a", "l_delta_r", "n_delta_r")
 DERIVATIVES = (*PRIMED, "Y_beta", "L_beta", "N_beta", "L_p", "N_p", "L_r", "N_r")
 APPROXIMATIONS = ("roll", "roll_gain", "Q_pr", "Q_pbeta", "Q_rbeta", "W_factor", "W", "spiral")
 APPROXIMATIONS += ("omega_0", "xi", "dutch_roll_period")
-MODE_FIGURES = ("zeta", "omega_n", "period", "time_to_half", "time_to_double")
+MODE_FIGURES = ("zeta", "omega_n", "period", "t_half", "t_double")
 TURN_RATIOS = ("beta_per_omega", "delta_a_per_omega", "delta_r_per_omega", "tan_phi_per_omega")
 
 
@@ -48,19 +48,18 @@ def computed(aircraft: str, params: tuple[tuple[str, str], ...] = ()) -> dict[st
     string), ``V`` (the primed derivatives at the condition, kept, with the speed set to V [m/s])
     and dotted file fields (``mass.Ixz``) set as overrides. Display units: degrees where
     the key says ``_deg`` or is a turn angle; otherwise SI and radians."""
-    from flightmech.lateral import lateral_derivatives, primed_derivatives
-    from flightmech.loader import load_aircraft
+    import flightmech as fm
+    from flightmech.lateral import primed_derivatives
     from flightmech.modal import analyse_modes
     from flightmech.timeresp import step_coefficients
     from flightmech.transfer import INPUTS, OUTPUTS, transfer_functions
-    from flightmech.turning import steady_turn
-    from flightmech.units import ANGULAR_RATE, value_of
 
     p = dict(params)
     overrides = {k: v for k, v in p.items() if "." in k} or None
-    ac = load_aircraft(f"{aircraft}.yaml", overrides=overrides).aircraft
-    spec = ac.condition.updated(load_factor=float(p["n"])) if "n" in p else ac.condition
-    d, cond = lateral_derivatives(ac, spec)
+    ac = fm.load(f"{aircraft}.yaml", overrides=overrides)
+    spec = ac.condition.replace(load_factor=float(p["n"])) if "n" in p else ac.condition
+    d = fm.derivatives(ac, spec)
+    cond = d.condition
     if "V" in p:  # the same primed list at another speed V [m/s]: how the notes computed it
         listed = {k: getattr(d, k) for k in PRIMED}
         d = primed_derivatives(
@@ -78,7 +77,7 @@ def computed(aircraft: str, params: tuple[tuple[str, str], ...] = ()) -> dict[st
     t = m.polynomial
     out |= {"A1": t.A1, "A2": t.A2, "A3": t.A3, "A4": t.A4, "Q_rbeta": t.Q_rbeta}
     for mode in m.modes:
-        out[f"{mode.key}.re"], out[f"{mode.key}.im"] = mode.eigenvalue.real, mode.eigenvalue.imag
+        out[f"{mode.key}.re"], out[f"{mode.key}.im"] = mode.root.real, mode.root.imag
         out |= {f"{mode.key}.{f}": getattr(mode, f) for f in MODE_FIGURES}
     out |= {f"approx.{f}": getattr(m.uncoupled, f) for f in APPROXIMATIONS}
     out["approx.dutch_roll.re"] = m.uncoupled.dutch_roll.real
@@ -91,9 +90,7 @@ def computed(aircraft: str, params: tuple[tuple[str, str], ...] = ()) -> dict[st
     rf = ts.roll_factor
     out |= {f"tf.{f}": getattr(rf, f) for f in ("omega_rho", "xi_rho", "omega_ratio", "xi_ratio")}
     if "omega" in p:
-        turn = steady_turn(
-            ac, omega=value_of(p["omega"], ANGULAR_RATE, "omega"), model="simplified"
-        )
+        turn = fm.turn(ac, omega=p["omega"], model="simplified")
         out["turn.radius"], out["turn.tan_phi"] = turn.radius, math.tan(turn.phi_coordinated)
         for case in "abcd":
             s = turn.solution(case, "simplified")
@@ -223,8 +220,13 @@ def commands() -> list[str]:
     return sorted(set(re.findall(r"^    (fm .+)$", text, flags=re.MULTILINE)))
 
 
+FLAGS = ("--detail",)
+"""Options without a value that the document's commands may carry."""
+
+
 def _run_key(words: list[str]) -> str:
     """``fm modes mirage.yaml --load-factor 4`` -> ``mirage n=4``: the run part of a key."""
+    words = [w for w in words if w not in FLAGS]  # flags take no value
     parts = [words[2].removesuffix(".yaml")]
     for option, value in zip(words[3::2], words[4::2], strict=True):
         if option in OPTIONS:

@@ -260,5 +260,5 @@ def test_roots_and_polynomials_in_words():
     assert out.fmt_root(complex(-0.0, -2.0)) == "0 ± 2i"
     assert out.fmt_root(complex(-0.025084, 0.0)) == "-0.025084"
     assert out.fmt_root(complex("nan+nanj")) == "—"
-    r = run_fm("modes", "mirage.yaml", "-n", "4")
+    r = run_fm("modes", "mirage.yaml", "-n", "4", "--detail")  # the polynomial is a detail
     assert "s^4 + 2.2962 s^3 + 10.463 s^2 + 12.082 s - 0.21866" in r.out

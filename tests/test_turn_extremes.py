@@ -117,7 +117,9 @@ def test_item_18_a_real_failure_says_why():
     assert "maxfev" not in r.err and "progress" not in r.err
     big = run_fm("turn", AIRBUS, "--radius", "1e-300", "--model", "full")
     assert "their terms overflow at this turn rate" in big.err
-    trim = run_fm("turn", path("trim_drag_polar"), "--bank", "89.99", "--model", "full")
+    # a linear lift curve without drag has no trim at n = 1/cos(89.99 deg) (with a drag polar a
+    # thrust-borne trim exists there: the trim brackets the physical range)
+    trim = run_fm("turn", path("trim_fitted_lift"), "--bank", "89.99", "--model", "full")
     assert "no solution: no longitudinal trim at n = 5729.58" in trim.err
 
 

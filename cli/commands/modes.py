@@ -30,8 +30,8 @@ from ..common import (
     OutputOpt,
     SpeedOpt,
     ThetaOpt,
+    apply_condition,
     check_format,
-    condition_spec,
     conventions_lines,
     load,
 )
@@ -164,12 +164,12 @@ def modes(
     cls = _option_checked(aircraft_class, "--class", hq.normalise_class)
     cat = _option_checked(category, "--category", hq.normalise_category)
     ac = load(file).aircraft
-    spec = condition_spec(
+    ac = apply_condition(
         ac,
         ConditionOptions(condition, altitude, mach, speed, density, alpha, theta, load_factor, g),
     )
     try:
-        res = analyse(ac, spec, aircraft_class=cls, category=cat)
+        res = analyse(ac, ac.condition, aircraft_class=cls, category=cat)
     except InputError as exc:
         raise _as_options(exc) from None
     report = build_report(res, ac, file, detail=detail)
@@ -177,7 +177,7 @@ def modes(
         report.tables = [words.csv_table(res)]
     elif fmt == "json":  # the API's facts (to_dict) under the title and header, no printed table
         report.tables, report.notes = [], []
-    emit(report, fmt, output, inputs=(file,), detail=detail)
+    emit(report, fmt, output, inputs=ac.files, detail=detail)
 
 
 def register(app: typer.Typer) -> None:

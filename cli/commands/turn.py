@@ -22,8 +22,8 @@ from ..common import (
     MachOpt,
     OutputOpt,
     SpeedOpt,
+    apply_condition,
     check_format,
-    condition_spec,
     conventions_lines,
     load,
     parse_option,
@@ -168,11 +168,11 @@ def turn(
     texts = {"omega": omega, "bank": bank, "radius": radius, "load_factor": load_factor}
     values = _parse_turn(texts, model)
     ac = load(file).aircraft
-    spec = condition_spec(
+    ac = apply_condition(
         ac, ConditionOptions(condition, altitude, mach, speed, density, None, None, None, g)
     )
     try:
-        result: TurnResult = turn_api(ac, spec, model=model, **values)
+        result: TurnResult = turn_api(ac, ac.condition, model=model, **values)
     except InputError as exc:
         raise _rename(exc) from None
     given_text = next(t for t in texts.values() if t is not None)
@@ -184,7 +184,7 @@ def turn(
         fmt=fmt,
         detail=detail,
     )
-    emit(report, fmt, output, inputs=(file,))
+    emit(report, fmt, output, inputs=ac.files)
     if strict and result.flagged:
         raise TurnError(strict_message(result))
 
