@@ -15,14 +15,17 @@ other pattern of distinct non-zero roots the general residues r_k = N(s_k) / (s_
 used, x(t) = N3/A4 + Re sum_k r_k e^{s_k t}; with a repeated root (closer than
 :data:`SEPARATION_TOL` max|s|) or a root at or near the origin (|s| <= :data:`ORIGIN_TOL` max|s|,
 e.g. a neutral spiral) there is no closed form and only the numerical solution is given (the
-result says which root and why). No final value is given unless every root decays (a neutral root,
-in the sense of :mod:`flightmech.modal`, does not).
+result says which root and why, :class:`NoClosedForm`). No final value is given unless every
+root decays (a neutral root, in the sense of :mod:`flightmech.modal`, does not).
 
-Shapes other than a step are superpositions of shifted steps on the closed-form route (the note's
-inputs B, C, D); a piecewise-linear custom input adds shifted ramps, whose response is the
-integral of the step response (P t + A (e^{at} - 1)/a + ...). Independently, the same response
-is computed by exact matrix-exponential propagation of X' = A X + B U (an augmented exponential,
-exact for inputs linear between breakpoints), and the two are compared: they must agree to
+Every input is a sum of shifted steps and shifted ramps (the note's inputs B, C, D; a
+piecewise-linear custom input). On the closed-form route their responses are summed mode by
+mode: x(t) = P u(t) - Re sum_k (r_k / s_k) u'(t) + Re sum_k r_k F_k(t), with
+F_k(t) = sum_(t_e < t) (jump_e + slope_change_e / s_k) e^{s_k (t - t_e)} — the same partial
+fractions, at a cost of one exponential per sample and per event rather than one per pair.
+Independently, the same response is computed by exact matrix-exponential propagation of
+X' = A X + B U (the exact discretisation of an input linear between samples, with the
+breakpoints inside an interval added exactly), and the two are compared: they must agree to
 :data:`AGREEMENT_TOLERANCE` relative.
 
 Everything is SI inside: time [s], angles [rad], rates [rad/s]; the step coefficients are
@@ -38,13 +41,17 @@ from __future__ import annotations
 
 import csv
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import InputError, Problem
+from .errors import AnalysisError, InputError, Problem
 from .transfer import INPUTS, OUTPUTS, TransferSet
+
+if TYPE_CHECKING:
+    from .model import Aircraft, ConditionSpec
 
 AGREEMENT_TOLERANCE = 1e-6
 """Largest admitted difference between the closed-form and the numerical time series, relative
@@ -58,8 +65,29 @@ MAX_SAMPLES = 2_000_000
 """Largest number of time samples of one response (memory guard)."""
 
 MAX_BREAKPOINTS = 10_000
-"""Largest number of breakpoints of a custom input (the closed-form route costs one shifted
-step or ramp response per breakpoint)."""
+"""Largest number of rows of a custom input file."""
+
+DEFAULT_DURATION = 20.0
+"""Length of the time series when none is given [s]."""
+DEFAULT_DT = 0.01
+"""Time step of the series when none is given [s]."""
+DEFAULT_AMPLITUDE = math.radians(1.0)
+"""Control deflection of a shaped input when none is given [rad] (1 deg)."""
+
+STEP_FRACTION = 1e-6
+"""Breakpoints of an input closer than this fraction of the time step are one jump [-].
+
+A segment of length g between two such times would be a ramp of slope (jump / g): at g = 5e-17 s
+(``0.3`` then ``0.30000000000000004``) its response cancels to nothing. Read as a jump at the
+first of the times, the response moves by about g |s| max|x| — below 1e-8 of the peak at
+1e-6 dt for any aircraft whose roots are resolved by the time step (|s| dt < 10)."""
+
+OVERFLOW_LIMIT = 1e300
+"""Largest magnitude of a state or control value [rad, rad/s]; beyond it the response is
+reported as an overflow (AnalysisError), with room left for unit conversions (x 57.3 to deg)."""
+
+_BLOCK_EXPONENT = 200.0
+"""Largest |Re s| (t - t_ref) inside one block of the modal sums (e^200 ~ 7e86: no overflow)."""
 
 _CONTROL_NAMES = {
     "delta_a": "delta_a",
@@ -99,8 +127,6 @@ class StepCoefficients:
         a, b [1/s] (``"note"`` only).
     dutch_roll : complex or None
         z = u + iv, v > 0 [1/s] (``"note"`` only).
-    description : str
-        Which form and why.
     """
 
     form: str
@@ -114,7 +140,32 @@ class StepCoefficients:
     spiral: float | None = None
     roll: float | None = None
     dutch_roll: complex | None = None
-    description: str = ""
+
+    def to_dict(self) -> dict:
+        """JSON record: arrays output (phi, beta, p, r) x input (delta_a, delta_r)."""
+        from .facts import json_value, record
+
+        if self.form == "note":
+            items = [
+                ("form", self.form),
+                ("P", self.P.tolist()),
+                ("A", self.A.tolist()),
+                ("B", self.B.tolist()),
+                ("K", self.K.tolist()),
+                ("psi_rad", self.psi.tolist()),
+                ("spiral_1_s", self.spiral),
+                ("roll_1_s", self.roll),
+                ("dutch_roll_1_s", self.dutch_roll),
+            ]
+        else:
+            res = [[[json_value(complex(z)) for z in ij] for ij in i] for i in self.residues]
+            items = [
+                ("form", self.form),
+                ("P", self.P.tolist()),
+                ("residues", res),
+                ("roots_1_s", [complex(z) for z in self.roots]),
+            ]
+        return record(items)
 
 
 SEPARATION_TOL = 1e-7
@@ -130,37 +181,84 @@ about 1e-8, two decades inside :data:`AGREEMENT_TOLERANCE`; below it only the ma
 is used. This covers the neutral spiral of :mod:`flightmech.modal` (``NEUTRAL_TOL`` = 1e-10)."""
 
 
-def _separated(roots: np.ndarray, rel: float = SEPARATION_TOL) -> bool:
-    """True when the roots are pairwise distinct and none is near the origin (relative tests)."""
-    return not _why_no_closed_form(roots, rel)
+@dataclass(frozen=True)
+class NoClosedForm:
+    """Why the partial fractions do not apply to a set of roots.
+
+    Attributes
+    ----------
+    reason : str
+        ``"root_at_origin"`` (a root with |s| <= ``limit`` max|s|: the partial-fraction terms, of
+        size 1/|s|, would cancel to more than the check's tolerance) or ``"repeated_root"`` (two
+        roots closer than ``limit`` max|s|).
+    roots : tuple of complex
+        The root at the origin, or the two roots that coincide [1/s].
+    ratio : float
+        |s| / max|s| or |s_i - s_j| / max|s| [-].
+    limit : float
+        :data:`ORIGIN_TOL` or :data:`SEPARATION_TOL` [-].
+    """
+
+    reason: str
+    roots: tuple[complex, ...]
+    ratio: float
+    limit: float
+
+    def to_dict(self) -> dict:
+        from .facts import record
+
+        return record(
+            [
+                ("reason", self.reason),
+                ("roots_1_s", list(self.roots)),
+                ("ratio", self.ratio),
+                ("limit", self.limit),
+            ]
+        )
 
 
-def _why_no_closed_form(roots: np.ndarray, rel: float = SEPARATION_TOL) -> str:
-    """Why the partial fractions do not apply to ``roots`` ("" when they do)."""
+def no_closed_form(roots, rel: float = SEPARATION_TOL) -> NoClosedForm | None:
+    """Why the partial fractions do not apply to ``roots`` (None when they do)."""
     roots = np.asarray(roots, dtype=complex)
     scale = max(float(np.max(np.abs(roots))), 1e-300)
     near = np.abs(roots) <= ORIGIN_TOL * scale
     if np.any(near):
         z = complex(roots[np.argmax(near)])
-        return (
-            f"a root at or near the origin ({_root_text(z)} 1/s, |s| <= {ORIGIN_TOL:g} max|s|: "
-            "the partial-fraction terms, of size 1/|s|, would cancel to more than the check's "
-            "tolerance)"
-        )
+        return NoClosedForm("root_at_origin", (z,), abs(z) / scale, ORIGIN_TOL)
     diff = np.abs(roots[:, None] - roots[None, :]) + np.eye(len(roots)) * scale
     if np.any(diff <= rel * scale):
         i, j = np.unravel_index(int(np.argmin(diff)), diff.shape)
-        return (
-            f"a repeated root ({_root_text(complex(roots[i]))} and {_root_text(complex(roots[j]))}"
-            f" 1/s, closer than {rel:g} max|s|)"
-        )
-    return ""
+        pair = (complex(roots[i]), complex(roots[j]))
+        return NoClosedForm("repeated_root", pair, float(diff[i, j]) / scale, rel)
+    return None
 
 
-def _root_text(z: complex) -> str:
-    if abs(z.imag) > 0:
-        return f"{z.real:.5g} {'+' if z.imag > 0 else '-'} {abs(z.imag):.5g}i"
-    return f"{z.real:.5g}"
+def _numerator_values(num: np.ndarray, s) -> np.ndarray:
+    """N(s) of all eight numerators (4, 2) at one complex s."""
+    return ((num[..., 0] * s + num[..., 1]) * s + num[..., 2]) * s + num[..., 3]
+
+
+def _note_coefficients(num: np.ndarray, a: float, b: float, z: complex) -> StepCoefficients:
+    """The note's P, A, B, K, psi (docs/model.md §5) for roots a, b, z, conj(z)."""
+    u, v = z.real, z.imag
+    P = num[..., 3] / (a * b * (u * u + v * v))  # docs/model.md §5, P = N3 / (a b (u^2+v^2))
+    A = _numerator_values(num, a) / (a * (a - b) * ((a - u) ** 2 + v * v))  # A = N(a) / (...)
+    B = _numerator_values(num, b) / (b * (b - a) * ((b - u) ** 2 + v * v))  # B = N(b) / (...)
+    Kc = _numerator_values(num, z) / (v * z * (z - a) * (z - b))  # K e^{i psi}
+    rz = Kc / 2j  # K e^{ut} sin(vt + psi) = 2 Re[(K e^{i psi} / 2i) e^{zt}]
+    return StepCoefficients(
+        form="note",
+        roots=np.array([a, b, z, z.conjugate()]),
+        P=P,
+        residues=np.stack([A + 0j, B + 0j, rz, np.conj(rz)], axis=-1),
+        A=A,
+        B=B,
+        K=np.abs(Kc),
+        psi=np.angle(Kc),
+        spiral=a,
+        roll=b,
+        dutch_roll=z,
+    )
 
 
 def step_coefficients(ts: TransferSet) -> StepCoefficients | None:
@@ -184,61 +282,21 @@ def step_coefficients(ts: TransferSet) -> StepCoefficients | None:
     note 001 §7 (P, A, B, K, psi); docs/model.md §5 (the correct form).
     """
     num = ts.numerators  # (4, 2, 4)
-    den = ts.denominator
     pat = ts.pattern
     roots = np.asarray(ts.roots, dtype=complex)
-    if not _separated(roots):
+    if no_closed_form(roots) is not None or pat.kind == "repeated":
         return None
-    N = lambda s: (  # noqa: E731 - N(s) for all eight numerators at once
-        ((num[..., 0] * s + num[..., 1]) * s + num[..., 2]) * s + num[..., 3]
-    )
-    if getattr(pat, "kind", None) == "repeated":
-        return None
-    if getattr(pat, "kind", None) == "standard":
+    if pat.kind == "standard":
         a, b = complex(pat.spiral).real, complex(pat.roll).real
         z = complex(pat.dutch_roll)
-        u, v = z.real, z.imag
-        if v > 0 and _separated(np.array([a, b, z, z.conjugate()])):
-            P = num[..., 3] / (
-                a * b * (u * u + v * v)
-            )  # docs/model.md §5, P = N3 / (a b (u^2+v^2))
-            A = N(a) / (a * (a - b) * ((a - u) ** 2 + v * v))  # A = N(a) / (a (a-b) ((a-u)^2+v^2))
-            B = N(b) / (b * (b - a) * ((b - u) ** 2 + v * v))  # B = N(b) / (b (b-a) ((b-u)^2+v^2))
-            Kc = N(z) / (v * z * (z - a) * (z - b))  # K e^{i psi} = N(z) / (v z (z-a)(z-b))
-            K, psi = np.abs(Kc), np.angle(Kc)
-            rz = Kc / 2j  # K e^{ut} sin(vt + psi) = 2 Re[(K e^{i psi} / 2i) e^{zt}]
-            res = np.stack([A + 0j, B + 0j, rz, np.conj(rz)], axis=-1)
-            return StepCoefficients(
-                form="note",
-                roots=np.array([a, b, z, z.conjugate()]),
-                P=P,
-                residues=res,
-                A=A,
-                B=B,
-                K=K,
-                psi=psi,
-                spiral=a,
-                roll=b,
-                dutch_roll=z,
-                description=(
-                    "closed form of note 001 §7 (docs/model.md §5): "
-                    "x = P + A e^(at) + B e^(bt) + K e^(ut) sin(vt + psi)"
-                ),
-            )
-    dD = np.polyder(den)
-    res = np.stack([N(s) / (s * np.polyval(dD, s)) for s in roots], axis=-1)  # r_k = N/(s D')
-    P = num[..., 3] / den[4]
+        if z.imag > 0 and no_closed_form(np.array([a, b, z, z.conjugate()])) is None:
+            return _note_coefficients(num, a, b, z)
+    dD = np.polyder(ts.denominator)
+    res = np.stack(  # r_k = N(s_k) / (s_k D'(s_k))
+        [_numerator_values(num, s) / (s * np.polyval(dD, s)) for s in roots], axis=-1
+    )
     return StepCoefficients(
-        form="residues",
-        roots=roots,
-        P=P,
-        residues=res,
-        description=(
-            "general residues (root pattern: "
-            + str(getattr(pat, "description", getattr(pat, "kind", "?")))
-            + "): x = P + Re sum r_k e^(s_k t); the note's P, A, B, K, psi need two real roots "
-            "and one complex pair"
-        ),
+        form="residues", roots=roots, P=num[..., 3] / ts.denominator[4], residues=res
     )
 
 
@@ -261,9 +319,8 @@ def step_response(ts: TransferSet, t, coefficients: StepCoefficients | None = No
 
     Raises
     ------
-    ArithmeticError
-        (:class:`~flightmech.errors.AnalysisError`) when there is no closed form (repeated root
-        or a root at the origin).
+    AnalysisError
+        When there is no closed form (repeated root or a root at the origin).
 
     References
     ----------
@@ -271,8 +328,6 @@ def step_response(ts: TransferSet, t, coefficients: StepCoefficients | None = No
     """
     c = coefficients if coefficients is not None else step_coefficients(ts)
     if c is None:
-        from .errors import AnalysisError
-
         raise AnalysisError(
             "no closed-form step response: a root of D(s) is repeated or at the origin "
             "(use numerical_response)"
@@ -300,21 +355,13 @@ def _step_eval(c: StepCoefficients, t: np.ndarray) -> np.ndarray:
     return np.where(t > 0, out, 0.0)
 
 
-def _ramp_eval(c: StepCoefficients, t: np.ndarray) -> np.ndarray:
-    """(4, 2, n) unit-ramp responses (integral of the step response; 0 for t < 0)."""
-    tau = np.maximum(t, 0.0)
-    s = c.roots
-    # integral of P + sum r_k e^(s_k tau): P tau + sum r_k (e^(s_k tau) - 1) / s_k
-    E = np.expm1(np.multiply.outer(s, tau)) / s[:, None]
-    out = c.P[..., None] * tau + np.real(c.residues @ E)
-    if np.any(t < 0):
-        out = np.where(t >= 0, out, 0.0)
-    return out
-
-
 # ------------------------------------------------------------------------------------------------
 # Inputs
 # ------------------------------------------------------------------------------------------------
+
+
+def _signal_problem(message: str) -> InputError:
+    return InputError(Problem(message, "signal", kind="parameter"))
 
 
 @dataclass(frozen=True)
@@ -332,25 +379,44 @@ class InputSignal:
         (m, 2) control values at the breakpoints [rad].
     shape : str
         One of :data:`SHAPES`.
-    description : str
-        Human-readable description.
+    control : str or None
+        The control a shaped input moves (``delta_a`` or ``delta_r``); None for ``custom``.
+    amplitude, width, gap : float or None
+        The parameters of a shaped input [rad, s, s] (None where the shape has none).
+    source : str or None
+        The file a custom input was read from, as given.
     """
 
     times: np.ndarray
     values: np.ndarray
     shape: str = "custom"
-    description: str = ""
+    control: str | None = None
+    amplitude: float | None = None
+    width: float | None = None
+    gap: float | None = None
+    source: str | None = None
 
     def __post_init__(self):
-        t = np.asarray(self.times, dtype=float)
-        v = np.asarray(self.values, dtype=float).reshape(len(t), 2)
+        t = np.asarray(self.times, dtype=float).ravel()
+        v = np.asarray(self.values, dtype=float)
         if t.size == 0:
-            raise InputError(Problem("an input needs at least one breakpoint", "times"))
+            raise _signal_problem("an input needs at least one breakpoint (got no times)")
+        if v.shape != (t.size, 2):
+            raise _signal_problem(
+                f"values must have one row (delta_a, delta_r) per time (expected shape "
+                f"({t.size}, 2), got {v.shape})"
+            )
         if not (np.all(np.isfinite(t)) and np.all(np.isfinite(v))):
-            raise InputError(Problem("times and values must be finite numbers", "times"))
-        if t[0] < 0 or np.any(np.diff(t) < 0):
-            raise InputError(
-                Problem("times must be >= 0 and non-decreasing (expected t0 <= t1 <= ...)", "times")
+            raise _signal_problem("times and values must be finite numbers")
+        if t[0] < 0:
+            raise _signal_problem(
+                f"times must be >= 0 (the aircraft is at trim before t = 0), got {t[0]:g} s"
+            )
+        if np.any(np.diff(t) < 0):
+            i = int(np.argmax(np.diff(t) < 0)) + 1
+            raise _signal_problem(
+                f"times must be non-decreasing (expected t0 <= t1 <= ...), got {t[i]:g} s after "
+                f"{t[i - 1]:g} s"
             )
         if t[0] > 0:  # the first value holds from t = 0
             t = np.concatenate([[0.0], t])
@@ -398,44 +464,109 @@ class InputSignal:
         _, _, slopes = self.events()
         return not np.any(slopes != 0)
 
-    def __call__(self, t) -> np.ndarray:
-        """U(t), right-continuous, shape (2, n) [rad]; 0 for t < 0."""
+    def levels(self, t, *, left: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """U and its slope at times t, each (n, 2) [rad, rad/s]; 0 before t = 0.
+
+        Right-continuous (the value just after a jump at t) by default; ``left=True`` gives the
+        left limits (the value and slope just before t).
+        """
         t = np.asarray(t, dtype=float)
         ut, jumps, slopes = self.events()
         level = np.cumsum(jumps, axis=0)  # value just after each event time, before ramps
         slope = np.cumsum(slopes, axis=0)  # slope after each event time
-        # value just after event k: sum of jumps + integral of the slopes up to ut[k]
         ramp = np.zeros_like(level)
         if len(ut) > 1:
             ramp[1:] = np.cumsum(slope[:-1] * np.diff(ut)[:, None], axis=0)
         after = level + ramp
-        k = np.searchsorted(ut, t, side="right") - 1
+        k = np.searchsorted(ut, t, side="left" if left else "right") - 1
         kk = np.maximum(k, 0)
-        out = after[kk] + slope[kk] * (t - ut[kk])[..., None]
-        out = np.where((k >= 0)[..., None], out, 0.0)
-        return np.moveaxis(out, -1, 0)
+        on = (k >= 0)[..., None]
+        value = np.where(on, after[kk] + slope[kk] * (t - ut[kk])[..., None], 0.0)
+        return value, np.where(on, slope[kk], 0.0)
 
-    @property
-    def final_slope(self) -> np.ndarray:
-        """Slope after the last breakpoint (always 0: the last value is held) [rad/s]."""
-        return np.zeros(2)
+    def __call__(self, t) -> np.ndarray:
+        """U(t), right-continuous, shape (2, n) [rad]; 0 for t < 0."""
+        return np.moveaxis(self.levels(t)[0], -1, 0)
 
     @property
     def final_value(self) -> np.ndarray:
         """U after the last breakpoint [rad]."""
         return self.values[-1].copy()
 
+    def merged(self, tol: float) -> InputSignal:
+        """The same input with breakpoints within ``tol`` of the first of a run made one jump.
 
-def _control_index(control: str) -> int:
+        A run of times t_i, ..., t_j with t_j - t_i <= tol becomes two breakpoints at t_i: the
+        value before the run (that of t_i) and the value after it (that of t_j). Returns
+        ``self`` when nothing merges.
+        """
+        t, v = self.times, self.values
+        if not (tol > 0) or t.size < 2 or not np.any(np.diff(t) <= tol):
+            return self
+        times, values, i = [], [], 0
+        while i < t.size:
+            j = int(np.searchsorted(t, t[i] + tol, side="right")) - 1
+            times.append(t[i])
+            values.append(v[i])
+            if j > i:
+                times.append(t[i])
+                values.append(v[j])
+            i = j + 1
+        return replace(self, times=np.array(times), values=np.array(values))
+
+    def only(self, control: str) -> InputSignal:
+        """The same input with every control but ``control`` held at zero."""
+        j = _control_index(control, "input")
+        values = np.zeros_like(self.values)
+        values[:, j] = self.values[:, j]
+        return replace(self, values=values)
+
+
+def _control_index(control: str, parameter: str = "input") -> int:
     name = _CONTROL_NAMES.get(str(control).strip().lower())
     if name is None:
         raise InputError(
             Problem(
                 f"unknown control (expected delta_a/aileron or delta_r/rudder, got {control!r})",
-                "input",
+                parameter,
+                kind="parameter",
             )
         )
     return INPUTS.index(name)
+
+
+def _parameter_problem(message: str, parameter: str) -> InputError:
+    return InputError(Problem(message, parameter, kind="parameter"))
+
+
+def _shape_breakpoints(shape: str, a: float, T: float, g: float) -> tuple[list, list]:
+    """Breakpoint times and levels of the note's shapes B-D (note 001 §7)."""
+    if shape == "pulse":
+        return [0.0, T, T], [a, a, 0.0]  # note 001 §7 B: step(t) - step(t - T)
+    if shape == "pulse-step":
+        return [0.0, T, T, T + g, T + g], [a, a, 0.0, 0.0, -a]  # note 001 §7 C
+    times = [0.0, T, T, T + g, T + g, 2 * T + g, 2 * T + g]  # note 001 §7 D
+    return times, [a, a, 0.0, 0.0, -a, -a, 0.0]
+
+
+def _check_shape_times(shape: str, width, gap) -> tuple[float | None, float | None]:
+    """The width and gap of a shape, checked (InputError naming the parameter)."""
+    if shape == "step":
+        if width is not None:
+            raise _parameter_problem("a step has no width (remove it)", "width")
+        if gap:
+            raise _parameter_problem("a step has no gap (remove it)", "gap")
+        return None, None
+    if width is None:
+        raise _parameter_problem(f"required for shape {shape} (a pulse width in s)", "width")
+    T, g = float(width), float(gap or 0.0)
+    if not (math.isfinite(T) and T > 0):
+        raise _parameter_problem(f"must be positive (expected > 0 s, got {width!r})", "width")
+    if not (math.isfinite(g) and g >= 0):
+        raise _parameter_problem(f"must be >= 0 (expected >= 0 s, got {gap!r})", "gap")
+    if shape == "pulse" and g:
+        raise _parameter_problem("a single pulse has no gap (remove it)", "gap")
+    return T, (g if shape != "pulse" else None)
 
 
 def shaped_input(
@@ -444,7 +575,7 @@ def shaped_input(
     amplitude: float,
     *,
     width: float | None = None,
-    gap: float = 0.0,
+    gap: float | None = None,
 ) -> InputSignal:
     """One of the note's input shapes on one control.
 
@@ -461,8 +592,8 @@ def shaped_input(
         [rad]; the note's Mirage plots use -0.1 deg.
     width : float, optional
         Pulse width [s], required for every shape but ``step``.
-    gap : float
-        Time at zero between the two parts of ``pulse-step`` and ``doublet`` [s].
+    gap : float, optional
+        Time at zero between the two parts of ``pulse-step`` and ``doublet`` [s] (default 0).
 
     Returns
     -------
@@ -472,59 +603,33 @@ def shaped_input(
     ------
     InputError
         Unknown shape or control, missing or non-positive width, negative gap, a width or gap
-        given to a shape that has none.
+        given to a shape that has none (each problem names its parameter).
 
     References
     ----------
     note 001 §7, inputs A-D of the Mirage; docs/reference-cases.md, case R6 (seed input shapes).
     """
-    shape = str(shape).strip().lower()
-    if shape not in SHAPES or shape == "custom":
-        raise InputError(
-            Problem(
-                "unknown shape (expected one of step, pulse, pulse-step, doublet; custom needs "
-                f"a time history), got {shape!r}",
-                "shape",
-            )
+    key = str(shape).strip().lower()
+    if key not in SHAPES or key == "custom":
+        raise _parameter_problem(
+            "unknown shape (expected one of step, pulse, pulse-step, doublet; custom needs "
+            f"a signal), got {shape!r}",
+            "shape",
         )
     j = _control_index(control)
     a = float(amplitude)
     if not math.isfinite(a):
-        raise InputError(Problem(f"amplitude must be finite (got {amplitude!r})", "amplitude"))
-    if shape == "step":
-        if width is not None:
-            raise InputError(Problem("a step has no width (remove it)", "width"))
-        if gap:
-            raise InputError(Problem("a step has no gap (remove it)", "gap"))
-        times, levels = [0.0], [a]
-        desc = f"step of {a:g} rad at t = 0"
-    else:
-        if width is None:
-            raise InputError(Problem(f"required for shape {shape} (a pulse width in s)", "width"))
-        T, g = float(width), float(gap)
-        if not (math.isfinite(T) and T > 0):
-            raise InputError(Problem(f"must be positive (expected > 0 s, got {width!r})", "width"))
-        if not (math.isfinite(g) and g >= 0):
-            raise InputError(Problem(f"must be >= 0 (got {gap!r})", "gap"))
-        if shape == "pulse":
-            if g:
-                raise InputError(Problem("a single pulse has no gap (remove it)", "gap"))
-            times, levels = [0.0, T, T], [a, a, 0.0]  # note 001 §7 B: step(t) - step(t - T)
-            desc = f"pulse of {a:g} rad for {T:g} s"
-        elif shape == "pulse-step":
-            times = [0.0, T, T, T + g, T + g]  # note 001 §7 C
-            levels = [a, a, 0.0, 0.0, -a]
-            desc = f"pulse of {a:g} rad for {T:g} s, 0 for {g:g} s, then a step to {-a:g} rad"
-        else:
-            times = [0.0, T, T, T + g, T + g, 2 * T + g, 2 * T + g]  # note 001 §7 D
-            levels = [a, a, 0.0, 0.0, -a, -a, 0.0]
-            desc = f"doublet: {a:g} rad for {T:g} s, 0 for {g:g} s, {-a:g} rad for {T:g} s, then 0"
+        raise _parameter_problem(f"must be finite (got {amplitude!r})", "amplitude")
+    T, g = _check_shape_times(key, width, gap)
+    times, levels = ([0.0], [a]) if key == "step" else _shape_breakpoints(key, a, T, g or 0.0)
     values = np.zeros((len(times), 2))
     values[:, j] = levels
-    return InputSignal(np.array(times), values, shape=shape, description=f"{INPUTS[j]}: {desc}")
+    return InputSignal(
+        np.array(times), values, shape=key, control=INPUTS[j], amplitude=a, width=T, gap=g
+    )
 
 
-def custom_input(times, values, *, description: str = "custom time history") -> InputSignal:
+def custom_input(times, values, *, source: str | None = None) -> InputSignal:
     """A custom control history, linearly interpolated (see :class:`InputSignal`).
 
     Parameters
@@ -533,9 +638,11 @@ def custom_input(times, values, *, description: str = "custom time history") -> 
         (m,) [s], non-decreasing, >= 0; a repeated time marks a jump.
     values : array_like
         (m, 2) (delta_a, delta_r) [rad].
+    source : str, optional
+        Where the history comes from (a file name), kept with the signal.
     """
     return InputSignal(
-        np.asarray(times, dtype=float), np.asarray(values, dtype=float), "custom", description
+        np.asarray(times, dtype=float), np.asarray(values, dtype=float), "custom", source=source
     )
 
 
@@ -552,6 +659,137 @@ def _header_unit(cell: str) -> tuple[str, str | None]:
         if low.startswith(name + "_"):
             return text[: len(name)], text[len(name) + 1 :]
     return text, None
+
+
+def _csv_rows(path: str | Path) -> list[tuple[int, list[str]]]:
+    """(line number, cells) of the rows that are not blank or comments."""
+    name = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8-sig")
+    except FileNotFoundError:
+        raise InputError(Problem("file not found", file=name)) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(
+            Problem(f"cannot read the file ({exc.__class__.__name__})", file=name)
+        ) from None
+    rows = [
+        (i + 1, r)
+        for i, r in enumerate(csv.reader(text.splitlines()))
+        if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")
+    ]
+    if not rows:
+        raise InputError(Problem("empty file (expected a header and data rows)", file=name))
+    return rows
+
+
+def _column(k: int, cell: str) -> tuple[int, object, str, str] | str:
+    """(input index or -1 for the time, expected dimension, kind, unit) of a header cell, or the
+    problem with it."""
+    from . import units as U
+
+    nm, unit = _header_unit(cell)
+    key = nm.strip().lower()
+    if k == 0:
+        if key not in _TIME_NAMES:
+            return f"the first column must be the time (expected t or time, got {cell!r})"
+        idx, want, kind = -1, U.TIME, "time"
+    elif key in _CONTROL_NAMES:
+        idx, want, kind = INPUTS.index(_CONTROL_NAMES[key]), U.ANGLE, "angle"
+    else:
+        return (
+            "unknown column (expected delta_a, aileron, delta_r or rudder with a unit, "
+            f"got {cell!r})"
+        )
+    if not unit:
+        example = "s" if kind == "time" else "deg"
+        return f"column {cell!r} has no unit (expected e.g. {nm}_{example} or {nm} [{example}])"
+    return idx, want, kind, unit
+
+
+def _header_columns(header: list[str], hline: int, name: str) -> list[tuple[int, float]]:
+    """(input index or -1 for the time, factor to SI) of each column of the header."""
+    from . import units as U
+
+    problems: list[Problem] = []
+    cols: list[tuple[int, float]] = []
+    for k, cell in enumerate(header):
+        col = _column(k, cell)
+        if isinstance(col, str):
+            problems.append(Problem(col, file=name, line=hline, column=k + 1))
+            continue
+        idx, want, kind, unit = col
+        try:
+            factor, dim = U.unit_factor(unit)
+        except InputError as exc:
+            msg = f"column {cell!r}: {exc.problems[0].message}"
+            problems.append(Problem(msg, file=name, line=hline, column=k + 1))
+            continue
+        if dim != want:
+            msg = f"column {cell!r}: wrong unit (expected {kind} [{want.si_unit}], got {unit!r})"
+            problems.append(Problem(msg, file=name, line=hline, column=k + 1))
+        elif idx >= 0 and any(c[0] == idx for c in cols):
+            msg = f"control {INPUTS[idx]} given twice"
+            problems.append(Problem(msg, file=name, line=hline, column=k + 1))
+        else:
+            cols.append((idx, factor))
+    if problems:
+        raise InputError(problems)
+    if not any(i >= 0 for i, _ in cols):
+        raise InputError(
+            Problem("no control column (expected delta_a and/or delta_r)", file=name, line=hline)
+        )
+    return cols
+
+
+def _row_values(cells, cols, sel) -> tuple[float, np.ndarray] | str:
+    """(time [s], (delta_a, delta_r) [rad]) of one data row, or the problem with it."""
+    row = np.zeros(2)
+    t = 0.0
+    for (idx, factor), cell in zip(cols, cells, strict=True):
+        try:
+            x = float(cell)
+        except ValueError:
+            return f"not a number (got {cell.strip()!r})"
+        if not math.isfinite(x):
+            return f"not a finite number (got {cell.strip()!r})"
+        if idx < 0:
+            t = x * factor
+        elif sel is None or idx == sel:
+            row[idx] = x * factor
+    return t, row
+
+
+def _check_times(tt: np.ndarray, lines: list[int], name: str) -> None:
+    """Times >= 0, non-decreasing, at most two rows per time (InputError at the row)."""
+    if tt[0] < 0:
+        raise InputError(
+            Problem(
+                "the first time must be >= 0 (the aircraft is at trim before t = 0; expected "
+                f"t >= 0 s, got {tt[0]:g} s)",
+                file=name,
+                line=lines[0],
+            )
+        )
+    back = np.diff(tt) < 0
+    if np.any(back):
+        i = int(np.argmax(back)) + 1
+        raise InputError(
+            Problem(
+                "times must be non-decreasing (a time listed twice is a jump), "
+                f"got {tt[i]:g} s after {tt[i - 1]:g} s",
+                file=name,
+                line=lines[i],
+            )
+        )
+    counts = np.unique(tt, return_counts=True)[1]
+    if np.any(counts > 2):
+        raise InputError(
+            Problem(
+                "a time appears more than twice (expected at most two rows "
+                "per time: before and after a jump)",
+                file=name,
+            )
+        )
 
 
 def read_input_csv(path: str | Path, *, only: str | None = None) -> InputSignal:
@@ -579,81 +817,12 @@ def read_input_csv(path: str | Path, *, only: str | None = None) -> InputSignal:
     ------
     InputError
         Missing file, bad header (unknown column, missing or wrong unit), non-numeric cells,
-        decreasing or negative times, too many rows; each problem names the file and line.
+        negative or decreasing times, too many rows; each problem names the file and line.
     """
-    from . import units as U
-
-    p = Path(path)
     name = str(path)
-    try:
-        text = p.read_text(encoding="utf-8-sig")
-    except FileNotFoundError:
-        raise InputError(Problem("file not found", file=name)) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(
-            Problem(f"cannot read the file ({exc.__class__.__name__})", file=name)
-        ) from None
-    rows = [
-        (i + 1, r)
-        for i, r in enumerate(csv.reader(text.splitlines()))
-        if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")
-    ]
-    if not rows:
-        raise InputError(Problem("empty file (expected a header and data rows)", file=name))
+    rows = _csv_rows(path)
     hline, header = rows[0]
-    problems: list[Problem] = []
-
-    def bad(msg, line=hline, col=0, path=""):
-        problems.append(Problem(msg, path, name, line, col))
-
-    cols: list[tuple[int, float]] = []  # (input index or -1 for time, factor)
-    for k, cell in enumerate(header):
-        nm, unit = _header_unit(cell)
-        key = nm.strip().lower()
-        if k == 0:
-            if key not in _TIME_NAMES:
-                bad(f"the first column must be the time (expected t or time, got {cell!r})", col=1)
-                continue
-            want, kind = U.TIME, "time"
-            idx = -1
-        elif key in _CONTROL_NAMES:
-            want, kind = U.ANGLE, "angle"
-            idx = INPUTS.index(_CONTROL_NAMES[key])
-        else:
-            bad(
-                "unknown column (expected delta_a, aileron, delta_r or rudder with a unit, "
-                f"got {cell!r})",
-                col=k + 1,
-            )
-            continue
-        if not unit:
-            bad(
-                f"column {cell!r} has no unit (expected e.g. {nm}_"
-                f"{'s' if kind == 'time' else 'deg'} or {nm} [{'s' if kind == 'time' else 'deg'}])",
-                col=k + 1,
-            )
-            continue
-        try:
-            factor, dim = U.unit_factor(unit)
-        except InputError as exc:
-            bad(f"column {cell!r}: {exc.problems[0].message}", col=k + 1)
-            continue
-        if dim != want:
-            bad(
-                f"column {cell!r}: wrong unit (expected {kind} [{want.si_unit}], got {unit!r})",
-                col=k + 1,
-            )
-            continue
-        if idx >= 0 and any(c[0] == idx for c in cols):
-            bad(f"control {INPUTS[idx]} given twice", col=k + 1)
-            continue
-        cols.append((idx, factor))
-    if problems:
-        raise InputError(problems)
-    if not any(i >= 0 for i, _ in cols):
-        raise InputError(
-            Problem("no control column (expected delta_a and/or delta_r)", file=name, line=hline)
-        )
+    cols = _header_columns(header, hline, name)
     if len(rows) - 1 > MAX_BREAKPOINTS:
         raise InputError(
             Problem(
@@ -661,68 +830,130 @@ def read_input_csv(path: str | Path, *, only: str | None = None) -> InputSignal:
                 file=name,
             )
         )
-    sel = None
-    if only is not None:
-        sel = _control_index(only)
-        if not any(i == sel for i, _ in cols):
-            raise InputError(
-                Problem(
-                    f"the file has no {INPUTS[sel]} column (asked for by --input)",
-                    file=name,
-                    line=hline,
-                )
-            )
-    times, values = [], []
+    sel = None if only is None else _control_index(only, "only")
+    if sel is not None and not any(i == sel for i, _ in cols):
+        msg = f"the file has no {INPUTS[sel]} column (expected one: {only!r} is asked for)"
+        raise InputError(Problem(msg, file=name, line=hline))
+    problems, times, values, lines = [], [], [], []
     for line, r in rows[1:]:
-        if len(r) != len(header):
-            bad(f"expected {len(header)} values, got {len(r)}", line=line)
-            continue
-        row = np.zeros(2)
-        t = None
-        ok = True
-        for (idx, factor), cell in zip(cols, r, strict=True):
-            try:
-                x = float(cell)
-            except ValueError:
-                bad(f"not a number (got {cell.strip()!r})", line=line)
-                ok = False
-                break
-            if not math.isfinite(x):
-                bad(f"not a finite number (got {cell.strip()!r})", line=line)
-                ok = False
-                break
-            if idx < 0:
-                t = x * factor
-            elif sel is None or idx == sel:
-                row[idx] = x * factor
-        if ok:
-            times.append(t)
-            values.append(row)
+        got = (
+            f"expected {len(header)} values, got {len(r)}"
+            if len(r) != len(header)
+            else _row_values(r, cols, sel)
+        )
+        if isinstance(got, str):
+            problems.append(Problem(got, file=name, line=line))
+        else:
+            times.append(got[0])
+            values.append(got[1])
+            lines.append(line)
     if problems:
         raise InputError(problems[:20])
     if not times:
         raise InputError(Problem("no data rows (expected at least one)", file=name))
     tt = np.array(times)
-    if tt[0] < 0 or np.any(np.diff(tt) < 0):
-        i = int(np.argmax(np.diff(tt) < 0)) + 1 if tt[0] >= 0 else 0
-        raise InputError(
-            Problem(
-                "times must be >= 0 and non-decreasing (a time listed twice is a jump), "
-                f"got {tt[i]:g} s after {tt[i - 1] if i else float('nan'):g} s",
-                file=name,
-                line=rows[1 + i][0],
-            )
-        )
-    counts = np.unique(tt, return_counts=True)[1]
-    if np.any(counts > 2):
-        raise InputError(
-            Problem(
-                "a time appears more than twice (expected at most two rows "
-                "per time: before and after a jump)",
-                file=name,
-            )
-        )
-    return custom_input(tt, np.array(values), description=f"custom input from {p.name}")
+    _check_times(tt, lines, name)
+    return custom_input(tt, np.array(values), source=name)
+
+
+# ------------------------------------------------------------------------------------------------
+# Closed-form route: the partial fractions summed mode by mode
+# ------------------------------------------------------------------------------------------------
+
+
+def _modal_sums(s: complex, ev_t: np.ndarray, w: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """F(t_n) = sum over events t_e < t_n of w_e e^{s (t_n - t_e)}, shape (n, 2).
+
+    ``t`` and ``ev_t`` are sorted; real arithmetic for a real ``s``. The time axis is cut into
+    blocks over which |Re s| times the block length is at most :data:`_BLOCK_EXPONENT`; inside a
+    block the sum is a cumulative sum of w_e e^{-s (t_e - t_ref)} scaled by e^{s (t_n - t_ref)}
+    (no overflow, and the largest term of each sum is the most recent one for a decaying mode,
+    so the rounding stays relative).
+    """
+    if s.imag == 0:
+        s, w = s.real, w.real
+    end = float(t[-1])
+    rate = abs(s.real)
+    blocks = max(1, math.ceil(end * rate / _BLOCK_EXPONENT)) if rate > 0 and end > 0 else 1
+    edges = np.linspace(0.0, end, blocks + 1)
+    out = np.zeros((t.size, w.shape[1]), dtype=w.dtype)
+    carry = np.zeros(w.shape[1], dtype=w.dtype)  # F at the start of the block
+    for b in range(blocks):
+        lo, last = float(edges[b]), b == blocks - 1
+        hi = math.inf if last else float(edges[b + 1])
+        ns = slice(int(np.searchsorted(t, lo, "left")), int(np.searchsorted(t, hi, "left")))
+        es = slice(int(np.searchsorted(ev_t, lo, "left")), int(np.searchsorted(ev_t, hi, "left")))
+        cum = np.zeros((es.stop - es.start + 1, w.shape[1]), dtype=w.dtype)
+        np.cumsum(w[es] * np.exp(-s * (ev_t[es] - lo))[:, None], axis=0, out=cum[1:])
+        j = np.searchsorted(ev_t[es], t[ns], "left")  # events strictly before each sample
+        out[ns] = np.exp(s * (t[ns] - lo))[:, None] * (carry + cum[j])
+        if not last:
+            carry = np.exp(s * (hi - lo)) * (carry + cum[-1])
+    return out
+
+
+def _modes_once(roots: np.ndarray) -> list[tuple[int, float]]:
+    """(index, weight) of the roots to sum: a complex pair once, with weight 2 (Re of the sum
+    of a pair is twice Re of one term, the residues being conjugate too)."""
+    out = []
+    for k, z in enumerate(roots):
+        if z.imag > 0 and np.any(np.abs(roots - z.conjugate()) <= 1e-12 * abs(z)):
+            out.append((k, 2.0))
+        elif z.imag == 0 or not np.any(np.abs(roots - z.conjugate()) <= 1e-12 * abs(z)):
+            out.append((k, 1.0))
+    return out
+
+
+def closed_form_response(
+    ts: TransferSet, signal: InputSignal, t, coefficients: StepCoefficients | None = None
+) -> np.ndarray:
+    """X(t) as the superposition of the shifted step and ramp responses, in closed form.
+
+    With the step response P + sum_k r_k e^{s_k t} and the ramp response (its integral)
+    P t + sum_k r_k (e^{s_k t} - 1) / s_k, the input's events (jumps J_e and slope changes S_e
+    at t_e) add up to::
+
+        x(t) = P u(t-) - Re sum_k (r_k / s_k) u'(t-) + Re sum_k r_k F_k(t)
+        F_k(t) = sum_(t_e < t) (J_e + S_e / s_k) e^{s_k (t - t_e)}
+
+    (u(t-), u'(t-): the input and its slope just before t), evaluated by :func:`_modal_sums`.
+
+    Parameters
+    ----------
+    ts : TransferSet
+    signal : InputSignal
+    t : array_like
+        (n,) non-decreasing times >= 0 [s].
+    coefficients : StepCoefficients, optional
+
+    Returns
+    -------
+    numpy.ndarray
+        (4, n) [rad, rad/s].
+
+    Raises
+    ------
+    AnalysisError
+        No closed form (a repeated root or a root at the origin).
+
+    References
+    ----------
+    note 001 §7 (pulse = step(t) - step(t - T); inputs C and D as sums of shifted steps);
+    docs/model.md §5.
+    """
+    c = coefficients if coefficients is not None else step_coefficients(ts)
+    if c is None:
+        raise AnalysisError("no closed form: a root of D(s) is repeated or at the origin")
+    t = np.asarray(t, dtype=float)
+    ev_t, jumps, slopes = signal.events()
+    u_left, slope_left = signal.levels(t, left=True)  # (n, 2)
+    x = u_left @ c.P.T  # P u(t-), (n, 4)
+    roots = np.asarray(c.roots, dtype=complex)
+    for k, weight in _modes_once(roots):
+        s = roots[k]
+        F = _modal_sums(s, ev_t, jumps + slopes / s, t)  # (n, 2)
+        x += weight * np.real((F - slope_left / s) @ c.residues[..., k].T)
+    return x.T
 
 
 # ------------------------------------------------------------------------------------------------
@@ -730,12 +961,94 @@ def read_input_csv(path: str | Path, *, only: str | None = None) -> InputSignal:
 # ------------------------------------------------------------------------------------------------
 
 
+def _transitions(A: np.ndarray, B: np.ndarray, lengths: np.ndarray):
+    """Phi(h) = e^{A h}, G0(h) = int_0^h e^{A r} dr B, G1(h) = int_0^h e^{A r} (h - r) dr B.
+
+    One augmented exponential expm([[A, B, 0], [0, 0, I], [0, 0, 0]] h) per length (Van Loan):
+    x(h) = Phi x(0) + G0 u(0) + G1 u' for an input linear over [0, h], exactly.
+    """
+    from scipy.linalg import expm
+
+    n_x, n_u = A.shape[0], B.shape[1]
+    size = n_x + 2 * n_u
+    hs = np.asarray(lengths, dtype=float)[:, None, None]
+    M = np.zeros((hs.shape[0], size, size))
+    M[:, :n_x, :n_x] = A * hs
+    M[:, :n_x, n_x : n_x + n_u] = B * hs
+    M[:, n_x : n_x + n_u, n_x + n_u :] = np.eye(n_u) * hs
+    E = np.empty_like(M)
+    small = np.max(np.sum(np.abs(M), axis=-2), axis=-1) <= _TAYLOR_NORM  # 1-norms
+    E[small] = expm_taylor(M[small])
+    if np.any(~small):
+        E[~small] = expm(M[~small])
+    return E[:, :n_x, :n_x], E[:, :n_x, n_x : n_x + n_u], E[:, :n_x, n_x + n_u :]
+
+
+_TAYLOR_NORM = 0.5
+"""Largest 1-norm of a matrix whose exponential :func:`expm_taylor` gives [-]."""
+_TAYLOR_TERMS = 18
+"""Terms of the Taylor series: 0.5^19 / 19! ~ 2e-23, below the rounding of the sum."""
+
+
+def expm_taylor(X: np.ndarray) -> np.ndarray:
+    """e^X of a stack of matrices of 1-norm at most :data:`_TAYLOR_NORM`, by its Taylor series.
+
+    scipy.linalg.expm takes about a millisecond per matrix of a stack (its Pade step runs matrix
+    by matrix); the breakpoints of a custom input that fall inside sampling intervals need one
+    exponential each, up to 10^4 (benchmarks/run.py, row 6). For ||X|| <= 0.5 the series
+    I + X (I + X/2 (I + X/3 (...))) of 18 terms is exact to rounding, and costs 18 batched
+    products; tests/test_response_speed.py pins it against scipy.linalg.expm.
+    """
+    eye = np.eye(X.shape[-1])
+    E = np.broadcast_to(eye, X.shape).copy()
+    for k in range(_TAYLOR_TERMS, 0, -1):
+        E = eye + (X @ E) / k
+    return E
+
+
+def _grouped(lengths: np.ndarray, scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """(distinct lengths, index of each), lengths equal to 1e-9 of ``scale`` taken as one (an
+    offset error below 1e-9 dt moves the response by less than 1e-9 dt |s| of its size)."""
+    key = np.round(lengths / max(scale, 1e-300), 9)
+    uniq, first, inv = np.unique(key, return_index=True, return_inverse=True)
+    return lengths[first], inv
+
+
+def _forcing(A, B, signal: InputSignal, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(Phi per distinct interval, interval -> Phi index, forcing f_n of each interval).
+
+    Over (t_(n-1), t_n] the input is its value and slope just after t_(n-1) plus the events
+    strictly inside the interval, each a step J and a ramp S from t_e: f_n = G0(h) u + G1(h) u' +
+    sum_e [G0(t_n - t_e) J_e + G1(t_n - t_e) S_e].
+    """
+    h = np.diff(t)
+    scale = float(h.max()) if h.size else 1.0
+    lengths, inv = _grouped(h, scale)
+    Phi, G0, G1 = _transitions(A, B, lengths)
+    u, du = signal.levels(t[:-1])  # right-continuous: the events at t_(n-1) are in
+    f = np.einsum("iab,ib->ia", G0[inv], u) + np.einsum("iab,ib->ia", G1[inv], du)
+    ev_t, jumps, slopes = signal.events()
+    nxt = np.searchsorted(t, ev_t, "right")  # first sample after each event
+    inside = (nxt > 0) & (nxt < t.size)
+    inside[inside] = t[nxt[inside] - 1] < ev_t[inside]
+    if np.any(inside):
+        k = nxt[inside]
+        offsets, dinv = _grouped(t[k] - ev_t[inside], scale)
+        _, D0, D1 = _transitions(A, B, offsets)
+        part = np.einsum("iab,ib->ia", D0[dinv], jumps[inside])
+        part += np.einsum("iab,ib->ia", D1[dinv], slopes[inside])
+        np.add.at(f, k - 1, part)
+    return Phi, inv, f
+
+
 def numerical_response(A: np.ndarray, B: np.ndarray, signal: InputSignal, t) -> np.ndarray:
     """X(t) of X' = A X + B U(t), X(0) = 0, by matrix-exponential propagation.
 
-    The time axis is refined with the input's breakpoints; on each interval the input is linear,
-    and the augmented exponential expm([[A, B, 0], [0, 0, I], [0, 0, 0]] h) gives the exact
-    transition (no discretisation error, only rounding). Independent of the transfer functions.
+    The exact discretisation of an input linear between samples (one augmented exponential per
+    distinct interval length: one or two on a uniform grid), with the input's breakpoints that
+    fall strictly inside an interval added exactly (one exponential per distinct offset from the
+    next sample), then x_n = Phi x_(n-1) + f_n: one 4x4 product per sample. No discretisation
+    error, only rounding. Independent of the transfer functions.
 
     Parameters
     ----------
@@ -752,50 +1065,31 @@ def numerical_response(A: np.ndarray, B: np.ndarray, signal: InputSignal, t) -> 
     numpy.ndarray
         (4, n) states (phi, beta, p, r) [rad, rad/s].
     """
-    from scipy.linalg import expm
-
     t = np.asarray(t, dtype=float)
-    ev_t, jumps, slopes = signal.events()
-    grid = np.union1d(t, ev_t[(ev_t >= 0) & (ev_t <= t[-1])])
-    grid = np.union1d(grid, [0.0])
-    n_x, n_u = A.shape[0], B.shape[1]
-    # input just after each grid point and its slope on the following interval
-    u_after = signal(grid).T  # (g, 2), right-continuous
-    seg_slope = np.zeros((len(grid), n_u))
-    cum = np.cumsum(slopes, axis=0)  # slope after each event time
-    k = np.searchsorted(ev_t, grid, side="right") - 1
-    seg_slope[k >= 0] = cum[k[k >= 0]]
-    h = np.diff(grid)
-    # group equal interval lengths (a uniform grid has one or two)
-    key = np.round(h / max(float(h.max()), 1e-300), 12)
-    uniq, inv = np.unique(key, return_inverse=True)
-    size = n_x + 2 * n_u
-    M = np.zeros((len(uniq), size, size))
-    hs = np.array([h[inv == i][0] for i in range(len(uniq))])
-    M[:, :n_x, :n_x] = A * hs[:, None, None]
-    M[:, :n_x, n_x : n_x + n_u] = B * hs[:, None, None]
-    M[:, n_x : n_x + n_u, n_x + n_u :] = np.eye(n_u) * hs[:, None, None]
-    E = expm(M)  # (k, size, size)
-    Phi = E[:, :n_x, :n_x]
-    G0 = E[:, :n_x, n_x : n_x + n_u]
-    G1 = E[:, :n_x, n_x + n_u :]
-    # forced part of each interval, then the recursion x_{i+1} = Phi x_i + f_i
-    f = np.einsum("iab,ib->ia", G0[inv], u_after[:-1]) + np.einsum(
-        "iab,ib->ia", G1[inv], seg_slope[:-1]
-    )
-    X = np.zeros((len(grid), n_x))
-    x = np.zeros(n_x)
-    Pt = Phi.transpose(0, 2, 1)
-    for i in range(len(h)):
-        x = x @ Pt[inv[i]] + f[i]
-        X[i + 1] = x
-    idx = np.searchsorted(grid, t)
-    return X[idx].T
+    lead = t.size == 0 or t[0] > 0
+    grid = np.concatenate([[0.0], t]) if lead else t
+    Phi, inv, f = _forcing(np.asarray(A, float), np.asarray(B, float), signal, grid)
+    X = np.zeros((grid.size, A.shape[0]))
+    x = np.zeros(A.shape[0])
+    Pt = np.ascontiguousarray(Phi.transpose(0, 2, 1))
+    if Pt.shape[0] == 1:
+        step = Pt[0]
+        for i in range(f.shape[0]):
+            x = x @ step + f[i]
+            X[i + 1] = x
+    else:
+        for i in range(f.shape[0]):
+            x = x @ Pt[inv[i]] + f[i]
+            X[i + 1] = x
+    return (X[1:] if lead else X).T
 
 
 # ------------------------------------------------------------------------------------------------
 # Response
 # ------------------------------------------------------------------------------------------------
+
+_OUTPUT_UNITS = {"phi": "rad", "beta": "rad", "p": "rad/s", "r": "rad/s"}
+"""SI unit of each output (the keys of the JSON records, facts.unit_key)."""
 
 
 @dataclass(frozen=True)
@@ -822,6 +1116,20 @@ class OutputSummary:
     final: float | None
     end: float
 
+    def to_dict(self) -> dict:
+        """JSON record, keys with the output's SI unit (``peak_rad``, ``peak_rad_s``)."""
+        from .facts import record, unit_key
+
+        unit = _OUTPUT_UNITS[self.output]
+        return record(
+            [
+                (unit_key("peak", unit), self.peak),
+                ("peak_time_s", self.peak_time),
+                (unit_key("final", unit), self.final),
+                (unit_key("end", unit), self.end),
+            ]
+        )
+
 
 @dataclass(frozen=True)
 class TimeResponse:
@@ -840,15 +1148,20 @@ class TimeResponse:
         (4, n) by matrix-exponential propagation (None when not asked for).
     method : str
         ``"note"``, ``"residues"`` or ``"numerical"`` (no closed form).
-    method_description : str
+    no_closed_form : NoClosedForm or None
+        Why there is no closed form (``method == "numerical"``).
     deviation : float or None
         max over outputs of max|x - x_numerical| / max|x_numerical| [-].
     agrees : bool or None
         deviation <= tolerance.
     tolerance : float
     signal : InputSignal
+        The input as used: breakpoints closer than :data:`STEP_FRACTION` of the time step
+        merged into jumps.
     coefficients : StepCoefficients or None
     summary : tuple of OutputSummary
+    transfer : TransferSet
+        The transfer functions the response was computed from.
     """
 
     t: np.ndarray
@@ -856,91 +1169,104 @@ class TimeResponse:
     u: np.ndarray
     x_numerical: np.ndarray | None
     method: str
-    method_description: str
+    no_closed_form: NoClosedForm | None
     deviation: float | None
     agrees: bool | None
     tolerance: float
     signal: InputSignal
     coefficients: StepCoefficients | None
+    transfer: TransferSet
     summary: tuple[OutputSummary, ...] = field(default_factory=tuple)
+
+    def input_dict(self) -> dict:
+        """JSON record of the input: shape, its parameters, the breakpoints (SI)."""
+        from .facts import record
+
+        sig = self.signal
+        return record(
+            [
+                ("shape", sig.shape),
+                ("control", sig.control),
+                ("amplitude_rad", sig.amplitude),
+                ("width_s", sig.width),
+                ("gap_s", sig.gap),
+                ("source", sig.source),
+                ("times_s", sig.times.tolist()),
+                ("values_rad", sig.values.tolist()),
+            ]
+        )
+
+    def to_dict(self) -> dict:
+        """JSON record (docs/api.md, "JSON"; docs/transfer.md, "JSON"): the input, the method,
+        the check, the step coefficients, a summary per output and the series (SI, columns named
+        as the CSV headers with ``--angles rad``)."""
+        from .facts import record
+
+        series = {"t_s": self.t.tolist()}
+        for i, o in enumerate(OUTPUTS):
+            series[f"{o}_{_OUTPUT_UNITS[o].replace('/', '_')}"] = self.x[i].tolist()
+        for j, u in enumerate(INPUTS):
+            series[f"{u}_rad"] = self.u[j].tolist()
+        check = record(
+            [("deviation", self.deviation), ("agrees", self.agrees), ("tolerance", self.tolerance)]
+        )
+        return record(
+            [
+                ("input", self.input_dict()),
+                ("method", self.method),
+                ("no_closed_form", self.no_closed_form),
+                ("root_pattern", self.transfer.pattern.kind),
+                ("check", check),
+                ("coefficients", self.coefficients),
+                ("summary", {s.output: s.to_dict() for s in self.summary}),
+                ("series", series),
+            ]
+        )
+
+
+def _decimals(dt: float) -> int | None:
+    """Decimal places of ``dt`` as written shortest (0.01 -> 2, 1e-05 -> 5), None beyond 12."""
+    from decimal import Decimal
+
+    exponent = Decimal(repr(float(dt))).normalize().as_tuple().exponent
+    places = max(0, -int(exponent))
+    return places if places <= 12 else None
 
 
 def time_grid(duration: float, dt: float) -> np.ndarray:
     """Sample times 0, dt, 2 dt, ... <= duration [s].
 
+    The times are the doubles nearest to the decimal multiples of ``dt`` when ``dt`` has at most
+    12 decimals (0.3, not 0.30000000000000004, for dt = 0.01), so that they print as written.
+
     Raises
     ------
     InputError
-        Non-positive or non-finite duration or dt, dt > duration, too many samples.
+        Non-positive or non-finite duration or dt, dt > duration, too many samples (each problem
+        names the parameter).
     """
     problems = []
     if not (math.isfinite(duration) and duration > 0):
-        problems.append(Problem(f"must be positive (expected > 0 s, got {duration!r})", "duration"))
+        msg = f"must be positive (expected > 0 s, got {duration!r})"
+        problems.append(Problem(msg, "duration", kind="parameter"))
     if not (math.isfinite(dt) and dt > 0):
-        problems.append(Problem(f"must be positive (expected > 0 s, got {dt!r})", "dt"))
+        problems.append(
+            Problem(f"must be positive (expected > 0 s, got {dt!r})", "dt", kind="parameter")
+        )
     if problems:
         raise InputError(problems)
     if dt > duration:
-        raise InputError(
-            Problem(f"time step larger than the duration ({dt:g} s > {duration:g} s)", "dt")
-        )
+        msg = f"time step larger than the duration ({dt:g} s > {duration:g} s)"
+        raise InputError(Problem(msg, "dt", kind="parameter"))
     n = int(math.floor(duration / dt * (1 + 1e-12)))
     if n + 1 > MAX_SAMPLES:
-        raise InputError(
-            Problem(
-                f"too many samples (duration/dt + 1 = {n + 1}, expected at most {MAX_SAMPLES})",
-                "dt",
-            )
-        )
-    return np.linspace(0.0, n * dt, n + 1)
-
-
-def closed_form_response(
-    ts: TransferSet, signal: InputSignal, t, coefficients: StepCoefficients | None = None
-) -> np.ndarray:
-    """X(t) as a superposition of shifted step (and ramp) responses, in closed form.
-
-    Parameters
-    ----------
-    ts : TransferSet
-    signal : InputSignal
-    t : array_like
-        (n,) [s].
-    coefficients : StepCoefficients, optional
-
-    Returns
-    -------
-    numpy.ndarray
-        (4, n) [rad, rad/s].
-
-    Raises
-    ------
-    AnalysisError
-        No closed form (a repeated root or a root at the origin).
-
-    References
-    ----------
-    note 001 §7 (pulse = step(t) - step(t - T); inputs C and D as sums of shifted steps);
-    docs/model.md §5.
-    """
-    c = coefficients if coefficients is not None else step_coefficients(ts)
-    if c is None:
-        from .errors import AnalysisError
-
-        raise AnalysisError("no closed form: a root of D(s) is repeated or at the origin")
-    t = np.asarray(t, dtype=float)
-    x = np.zeros((4, t.size))
-    ev_t, jumps, slopes = signal.events()
-    for ti, jmp, slp in zip(ev_t, jumps, slopes, strict=True):
-        if ti > t[-1]:
-            break
-        on = t >= ti
-        sub = t[on] - ti
-        if np.any(jmp != 0):
-            x[:, on] += np.einsum("oin,i->on", _step_eval(c, sub), jmp)  # shifted steps
-        if np.any(slp != 0):
-            x[:, on] += np.einsum("oin,i->on", _ramp_eval(c, sub), slp)  # shifted ramps
-    return x
+        msg = f"too many samples (duration/dt + 1 = {n + 1}, expected at most {MAX_SAMPLES})"
+        raise InputError(Problem(msg, "dt", kind="parameter"))
+    t = np.arange(n + 1) * dt
+    places = _decimals(dt)
+    if places is not None and t[-1] * 10.0**places < 2.0**52:
+        t = np.round(t, places)
+    return t
 
 
 def _summaries(ts: TransferSet, signal: InputSignal, t, x) -> tuple[OutputSummary, ...]:
@@ -950,21 +1276,54 @@ def _summaries(ts: TransferSet, signal: InputSignal, t, x) -> tuple[OutputSummar
     # a final value only when every root decays: a neutral root (|Re| within the rounding of
     # flightmech.modal) does not settle, whatever the sign rounding gave it
     stable = bool(np.all(roots.real < -NEUTRAL_TOL * float(np.max(np.abs(roots)))))
-    gains = ts.static_gains  # (4, 2)
-    fin = gains @ signal.final_value if stable else None
+    fin = ts.static_gains @ signal.final_value if stable else None
     out = []
     for i, o in enumerate(OUTPUTS):
         k = int(np.argmax(np.abs(x[i])))
-        out.append(
-            OutputSummary(
-                output=o,
-                peak=float(x[i, k]),
-                peak_time=float(t[k]),
-                final=None if fin is None else float(fin[i]),
-                end=float(x[i, -1]),
-            )
-        )
+        final = None if fin is None else float(fin[i])
+        out.append(OutputSummary(o, float(x[i, k]), float(t[k]), final, float(x[i, -1])))
     return tuple(out)
+
+
+def _check_range(t: np.ndarray, named: list[tuple[tuple[str, ...], np.ndarray | None]]) -> None:
+    """AnalysisError at the first sample where a value is not finite or beyond OVERFLOW_LIMIT."""
+    for names, arr in named:
+        if arr is None:
+            continue
+        with np.errstate(invalid="ignore"):
+            bad = ~(np.abs(arr) <= OVERFLOW_LIMIT)
+        if np.any(bad):
+            n = int(np.argmax(np.any(bad, axis=0)))
+            i = int(np.argmax(bad[:, n]))
+            raise AnalysisError(
+                f"the response overflows: {names[i]} reaches {arr[i, n]:.3g} (rad or rad/s) at "
+                f"t = {t[n]:.6g} s (expected magnitudes below {OVERFLOW_LIMIT:g}, the "
+                "floating-point range kept for unit conversions); reduce the amplitude or the "
+                "duration"
+            )
+
+
+def _deviation(x: np.ndarray, xn: np.ndarray) -> float:
+    """max over outputs of max|x - xn| / max|xn| (an all-zero channel: its absolute difference)."""
+    scale = np.max(np.abs(xn), axis=1)
+    diff = np.max(np.abs(x - xn), axis=1)
+    rel = np.where(scale > 0, diff / np.where(scale > 0, scale, 1.0), diff)
+    return float(np.max(rel)) if np.all(np.isfinite(rel)) else math.inf
+
+
+def _why_numerical(ts: TransferSet) -> NoClosedForm:
+    """The reason of a missing closed form (a pattern named "repeated" wider than the limit)."""
+    why = no_closed_form(ts.roots)
+    if why is not None:
+        return why
+    return no_closed_form(ts.roots, rel=1.0) or NoClosedForm("repeated_root", (), 0.0, 1.0)
+
+
+def _grid_spacing(t: np.ndarray) -> float:
+    """The smallest positive sample spacing [s] (1 s for a single sample)."""
+    h = np.diff(t)
+    h = h[h > 0]
+    return float(h.min()) if h.size else 1.0
 
 
 def simulate(
@@ -982,9 +1341,10 @@ def simulate(
     ts : TransferSet
         From :func:`flightmech.transfer.transfer_functions`.
     signal : InputSignal
-        From :func:`shaped_input`, :func:`custom_input` or :func:`read_input_csv`.
+        From :func:`shaped_input`, :func:`custom_input` or :func:`read_input_csv`. Breakpoints
+        closer than :data:`STEP_FRACTION` of the time step are merged into one jump.
     t : array_like
-        (n,) sample times [s], non-decreasing, starting at 0 (see :func:`time_grid`).
+        (n,) sample times [s], non-decreasing, >= 0 (see :func:`time_grid`).
     verify : bool
         Also compute the numerical solution and compare (always done when there is no closed
         form).
@@ -996,107 +1356,149 @@ def simulate(
     -------
     TimeResponse
 
+    Raises
+    ------
+    AnalysisError
+        The response overflows (beyond :data:`OVERFLOW_LIMIT`) within the duration.
+
     References
     ----------
     note 001 §7; docs/model.md §5.
     """
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size == 0 or t[0] < 0 or np.any(np.diff(t) < 0):
-        raise InputError(
-            Problem("sample times must be a non-empty, non-decreasing array >= 0", "t")
-        )
-    if tolerance is None:
-        tolerance = AGREEMENT_TOLERANCE
+        msg = "sample times must be a non-empty, non-decreasing array >= 0"
+        raise InputError(Problem(msg, "t", kind="parameter"))
+    tolerance = AGREEMENT_TOLERANCE if tolerance is None else tolerance
+    signal = signal.merged(STEP_FRACTION * _grid_spacing(t))
     c = step_coefficients(ts)
-    xn = None
-    if c is not None:
-        x = closed_form_response(ts, signal, t, c)
-        method, desc = c.form, c.description
-        if verify:
-            xn = numerical_response(ts.A, ts.B, signal, t)
-    else:
-        x = numerical_response(ts.A, ts.B, signal, t)
-        method = "numerical"
-        why = _why_no_closed_form(np.asarray(ts.roots)) or "a repeated root"
-        desc = (
-            f"matrix exponential only: D(s) has {why}, so no partial-fraction closed form "
-            "applies (roots: " + str(getattr(ts.pattern, "description", "")) + ")"
-        )
-    dev = agrees = None
-    if xn is not None:
-        scale = np.max(np.abs(xn), axis=1)
-        diff = np.max(np.abs(x - xn), axis=1)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            rel = np.where(scale > 0, diff / np.where(scale > 0, scale, 1.0), diff)
-        dev = float(np.max(rel)) if np.all(np.isfinite(rel)) else float("inf")
-        agrees = bool(dev <= tolerance)
+    xn = why = None
+    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+        if c is not None:
+            x = closed_form_response(ts, signal, t, c)
+            if verify:
+                xn = numerical_response(ts.A, ts.B, signal, t)
+        else:
+            x = numerical_response(ts.A, ts.B, signal, t)
+            why = _why_numerical(ts)
+        u = signal(t)
+        _check_range(t, [(INPUTS, u), (OUTPUTS, x), (OUTPUTS, xn)])
+    dev = None if xn is None else _deviation(x, xn)
     return TimeResponse(
         t=t,
         x=x,
-        u=signal(t),
+        u=u,
         x_numerical=xn,
-        method=method,
-        method_description=desc,
+        method=c.form if c is not None else "numerical",
+        no_closed_form=why,
         deviation=dev,
-        agrees=agrees,
+        agrees=None if dev is None else bool(dev <= tolerance),
         tolerance=tolerance,
         signal=signal,
         coefficients=c,
+        transfer=ts,
         summary=_summaries(ts, signal, t, x),
     )
 
 
-# ------------------------------------------------------------------------------------------------
-# Plot
-# ------------------------------------------------------------------------------------------------
+def _input_signal(shape, input, amplitude, width, gap, signal) -> InputSignal:
+    """The InputSignal of :func:`response`'s arguments (InputError naming the parameter)."""
+    from .units import ANGLE, TIME, value_of
+
+    key = str(shape).strip().lower()
+    if signal is not None:
+        if key not in ("step", "custom"):
+            raise _parameter_problem(
+                f"a signal is a custom input (expected custom, got {shape!r})", "shape"
+            )
+        for name, val in (("amplitude", amplitude), ("width", width), ("gap", gap)):
+            if val is not None:
+                raise _parameter_problem("has no meaning with a custom signal (remove it)", name)
+        if not isinstance(signal, InputSignal):
+            raise _signal_problem(f"expected an InputSignal, got {type(signal).__name__}")
+        return signal if input is None else signal.only(input)
+    if key == "custom":
+        raise _parameter_problem(
+            "needs a signal (an InputSignal, e.g. from read_input_csv)", "signal"
+        )
+    if input is None:
+        raise _parameter_problem("required (expected aileron/delta_a or rudder/delta_r)", "input")
+    amp = DEFAULT_AMPLITUDE if amplitude is None else value_of(amplitude, ANGLE, "amplitude")
+    return shaped_input(
+        key,
+        input,
+        amp,
+        width=value_of(width, TIME, "width"),
+        gap=value_of(gap, TIME, "gap"),
+    )
 
 
-def plot_response(
-    resp: TimeResponse, path: str | Path, *, angles: str = "deg", title: str = ""
-) -> None:
-    """Save a figure of the input(s) and the four outputs against time (PNG or SVG).
-
-    matplotlib is imported here only (through its object-oriented API, no pyplot state).
+def response(
+    aircraft: Aircraft,
+    condition: ConditionSpec | None = None,
+    *,
+    input: str | None = None,
+    shape: str = "step",
+    amplitude: float | str | None = None,
+    width: float | str | None = None,
+    gap: float | str | None = None,
+    duration: float | str | None = None,
+    dt: float | str | None = None,
+    signal: InputSignal | None = None,
+    check: bool = True,
+) -> TimeResponse:
+    """Time response of phi, beta, p, r to a control input (public API).
 
     Parameters
     ----------
-    resp : TimeResponse
-    path : str or Path
-        ``*.png`` or ``*.svg``.
-    angles : str
-        ``deg`` or ``rad``: unit of the angle axes (rates in deg/s or rad/s).
-    title : str
-    """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    aircraft : Aircraft
+        From :func:`flightmech.load`.
+    condition : ConditionSpec, optional
+        None means ``aircraft.condition``.
+    input : str
+        The control moved: ``"aileron"``/``"delta_a"`` or ``"rudder"``/``"delta_r"``; with a
+        ``signal``, use only this control of it.
+    shape : str
+        ``"step"`` (the note's input A), ``"pulse"`` (B), ``"pulse-step"`` (C), ``"doublet"``
+        (D) or ``"custom"`` (the ``signal``), see :func:`shaped_input`.
+    amplitude : float or str, optional
+        Control deflection, a number in rad or a string with a unit (``"-0.1 deg"``); default
+        1 deg. Not with a ``signal``.
+    width, gap : float or str, optional
+        Pulse width and gap [s, or ``"1.25 s"``] of the shapes that have them.
+    duration, dt : float or str, optional
+        Length and time step of the series [s, or ``"1 min"``]; default 20 s and 0.01 s.
+    signal : InputSignal, optional
+        A custom input (:func:`custom_input`, :func:`read_input_csv`).
+    check : bool
+        Also solve by the matrix exponential and compare with the closed form.
 
-    k = 180.0 / math.pi if angles == "deg" else 1.0
-    au, ru = ("deg", "deg/s") if angles == "deg" else ("rad", "rad/s")
-    fig = Figure(figsize=(8.0, 10.0), layout="constrained")
-    FigureCanvasAgg(fig)
-    axes = fig.subplots(5, 1, sharex=True)
-    sig = resp.signal
-    moving = [j for j in range(2) if np.any(sig.values[:, j] != 0)] or [0]
-    labels = {"delta_a": "δa", "delta_r": "δr"}
-    # the input from its breakpoints (exact corners and jumps), from trim at t = 0
-    t_end = float(resp.t[-1])
-    keep = sig.times <= t_end
-    tin = np.concatenate([[0.0], sig.times[keep], [t_end]])
-    for j in moving:
-        uin = np.concatenate([[0.0], sig.values[keep, j], [float(sig(t_end)[j])]])
-        axes[0].plot(tin, uin * k, label=labels[INPUTS[j]], color=f"C{j}")
-    axes[0].set_ylabel(f"control [{au}]")
-    axes[0].legend(loc="best", fontsize="small")
-    spec = [("φ", au), ("β", au), ("p", ru), ("r", ru)]
-    for i, (sym, unit) in enumerate(spec):
-        ax = axes[i + 1]
-        ax.plot(resp.t, resp.x[i] * k, color=f"C{i + 2}")
-        ax.set_ylabel(f"{sym} [{unit}]")
-    for ax in axes:
-        ax.grid(True, alpha=0.3)
-        ax.axhline(0.0, color="0.5", linewidth=0.6)
-    axes[-1].set_xlabel("t [s]")
-    axes[-1].set_xlim(resp.t[0], resp.t[-1])
-    if title:
-        fig.suptitle(title)
-    fig.savefig(str(path))
+    Returns
+    -------
+    TimeResponse
+        ``to_dict()`` for JSON.
+
+    Raises
+    ------
+    InputError
+        A bad argument (the problem names the parameter).
+    AnalysisError
+        No trim, the transfer-function check failed, or the response overflows.
+
+    Examples
+    --------
+    >>> import flightmech as fm
+    >>> r = fm.response(fm.load("mirage.yaml"), input="aileron", shape="pulse",
+    ...                 amplitude="-0.1 deg", width="1.25 s")
+    >>> round(math.degrees(r.summary[0].peak), 4)
+    6.4813
+    """
+    from .transfer import transfer_functions
+    from .units import TIME, value_of
+
+    T = value_of(duration, TIME, "duration")
+    h = value_of(dt, TIME, "dt")
+    t = time_grid(DEFAULT_DURATION if T is None else T, DEFAULT_DT if h is None else h)
+    sig = _input_signal(shape, input, amplitude, width, gap, signal)
+    ts = transfer_functions(aircraft, condition)
+    return simulate(ts, sig, t, verify=check)

@@ -34,11 +34,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import Enum
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import AnalysisError
+from .errors import AnalysisError, InputError, Problem
 from .lateral import LateralDerivatives
+
+if TYPE_CHECKING:
+    from .modal import RootPattern
+    from .model import Aircraft, ConditionSpec
 
 OUTPUTS = ("phi", "beta", "p", "r")
 """State variables, in the order of X = (phi, beta, p, r)."""
@@ -305,8 +311,9 @@ def characteristic_polynomial_cramer(A: np.ndarray, *, radius: float = 1.0) -> n
 # ------------------------------------------------------------------------------------------------
 
 
-def _trim_poly(c: np.ndarray, rel: float = 1e-12) -> np.ndarray:
-    """Drop leading coefficients that are zero to rounding (relative to the largest)."""
+def trim_polynomial(c, rel: float = 1e-12) -> np.ndarray:
+    """The coefficients without the leading ones that are zero to rounding (relative to the
+    largest); ``[0.0]`` for the zero polynomial."""
     c = np.asarray(c, dtype=float)
     scale = np.max(np.abs(c)) if c.size else 0.0
     if scale == 0.0:
@@ -317,51 +324,17 @@ def _trim_poly(c: np.ndarray, rel: float = 1e-12) -> np.ndarray:
     return c[i:]
 
 
-def polynomial_text(coefs, var: str = "s", digits: int = 5) -> str:
-    """Human-readable polynomial, e.g. ``-85.61 s^2 - 69.184 s - 554.47``."""
-    c = _trim_poly(coefs)
-    deg = c.size - 1
-    parts: list[str] = []
-    for i, a in enumerate(c):
-        if a == 0.0:
-            continue
-        p = deg - i
-        mag = f"{abs(a):.{digits}g}"
-        term = (
-            mag
-            if p == 0
-            else (("" if mag == "1" else mag + " ") + var + (f"^{p}" if p > 1 else ""))
-        )
-        sign = "-" if a < 0 else "+"
-        parts.append((sign if parts or a < 0 else "") + (" " if parts else "") + term)
-    text = " ".join(parts) if parts else "0"
-    return text.replace("- ", "-", 1) if text.startswith("- ") else text
+def _json_array(a) -> list:
+    """A nested list of an array, with facts.py's rules for each number."""
+    from .facts import json_value
+
+    return json_value(np.asarray(a).tolist())
 
 
-def factored_text(roots, digits: int = 5) -> str:
-    """Product of real factors (s - r) and quadratics (s^2 + 2 zeta w s + w^2) of a root set."""
-    out: list[str] = []
-    done = np.zeros(len(roots), dtype=bool)
-    roots = np.asarray(roots, dtype=complex)
-    order = np.argsort(-np.abs(roots.real))
-    for i in order:
-        if done[i]:
-            continue
-        z = roots[i]
-        done[i] = True
-        if abs(z.imag) <= 1e-12 * max(1.0, abs(z)):
-            out.append(f"(s {'-' if z.real > 0 else '+'} {abs(z.real):.{digits}g})")
-            continue
-        # pair with its conjugate
-        j = next(
-            (k for k in order if not done[k] and abs(roots[k] - z.conjugate()) < 1e-9 * abs(z)),
-            None,
-        )
-        if j is not None:
-            done[j] = True
-        b, c = -2 * z.real, abs(z) ** 2
-        out.append(f"(s^2 {'+' if b >= 0 else '-'} {abs(b):.{digits}g} s + {c:.{digits}g})")
-    return "".join(out) if out else "1"
+def _json_roots(roots) -> list:
+    from .facts import json_value
+
+    return [json_value(complex(z)) for z in roots]
 
 
 @dataclass(frozen=True)
@@ -414,6 +387,45 @@ class TransferFunction:
         """E.g. ``phi/delta_a``."""
         return f"{self.output}/{self.input}"
 
+    def to_dict(self) -> dict:
+        """JSON record (docs/api.md, "JSON"): coefficients SI per rad, zeros as {re, im} [1/s],
+        an infinite static gain as null."""
+        from .facts import record
+
+        return record(
+            [
+                ("output", self.output),
+                ("input", self.input),
+                ("numerator", _json_array(self.numerator)),
+                ("numerator_cramer", _json_array(self.numerator_cramer)),
+                ("zeros_1_s", _json_roots(self.zeros)),
+                ("static_gain", self.static_gain),
+                ("check_error", self.check_error),
+            ]
+        )
+
+
+class Cancellation(str, Enum):
+    """What the phi/delta_a zeros do to the dutch-roll poles (note 001 §7), see
+    :data:`CANCELLATION_BANDS`."""
+
+    NO_NUMERATOR = "no_numerator"
+    """phi/delta_a is identically zero (no aileron derivatives)."""
+    NO_QUADRATIC = "no_quadratic"
+    """K = 0: no s^2 term, the quadratic factor does not exist."""
+    REAL_ZEROS = "real_zeros"
+    """The zeros are real: they cannot cancel a complex pair."""
+    NO_DUTCH_ROLL = "no_dutch_roll"
+    """No dutch-roll pair among the roots: the ratios are undefined."""
+    UNDAMPED_DUTCH_ROLL = "undamped_dutch_roll"
+    """xi_D = 0 (a neutral pair): xi_rho/xi_D is undefined."""
+    NEARLY = "nearly_cancel"
+    """Both ratios within the first band: the ailerons hardly excite the dutch roll."""
+    PARTLY = "partly_cancel"
+    """Within the second band."""
+    NONE = "no_cancel"
+    """Beyond it: aileron inputs excite the dutch roll in bank."""
+
 
 @dataclass(frozen=True)
 class RollFactor:
@@ -431,10 +443,12 @@ class RollFactor:
         dutch-roll pair.
     omega_ratio, xi_ratio : float or None
         omega_rho / omega_D, xi_rho / xi_D [-].
+    deviation : float or None
+        max(|omega_ratio - 1|, |xi_ratio - 1|) [-], the figure the bands apply to.
     cancels : bool or None
         Both ratios within 1 +- ``CANCELLATION_BANDS[0]`` (see :data:`CANCELLATION_BANDS`).
-    reading : str
-        The note's reading of the ratios.
+    reading : Cancellation
+        The note's reading of the ratios, as a code.
     """
 
     K: float
@@ -444,8 +458,28 @@ class RollFactor:
     xi_D: float | None
     omega_ratio: float | None
     xi_ratio: float | None
+    deviation: float | None
     cancels: bool | None
-    reading: str
+    reading: Cancellation
+
+    def to_dict(self) -> dict:
+        """JSON record; figures that do not apply are left out."""
+        from .facts import record
+
+        return record(
+            [
+                ("K_1_s2", self.K),
+                ("omega_rho_rad_s", self.omega_rho),
+                ("xi_rho", self.xi_rho),
+                ("omega_D_rad_s", self.omega_D),
+                ("xi_D", self.xi_D),
+                ("omega_ratio", self.omega_ratio),
+                ("xi_ratio", self.xi_ratio),
+                ("deviation", self.deviation),
+                ("cancels", self.cancels),
+                ("reading", self.reading.value),
+            ]
+        )
 
 
 @dataclass(frozen=True)
@@ -461,6 +495,8 @@ class TransferSet:
         (1, A1, A2, A3, A4) = det(sI - A) (characteristic polynomial of A, from its eigenvalues).
     denominator_cramer : numpy.ndarray
         The same from det(sI - A) on a circle (independent check).
+    denominator_error : float
+        max |D - D_cramer| / max |D| [-].
     roots : numpy.ndarray
         Eigenvalues of A [1/s] (complex, 4).
     pattern : flightmech.modal.RootPattern
@@ -472,7 +508,7 @@ class TransferSet:
     functions : tuple of TransferFunction
         The eight, in the order phi/da, phi/dr, beta/da, ... r/dr (output-major).
     roll_factor : RollFactor
-    intermediates : dict
+    intermediates : dict of str to numpy.ndarray
         :func:`closed_form_intermediates` at this condition (floats; per input as (da, dr)).
     """
 
@@ -481,13 +517,14 @@ class TransferSet:
     B: np.ndarray
     denominator: np.ndarray
     denominator_cramer: np.ndarray
+    denominator_error: float
     roots: np.ndarray
-    pattern: object
+    pattern: RootPattern
     numerators: np.ndarray
     numerators_cramer: np.ndarray
     functions: tuple[TransferFunction, ...]
     roll_factor: RollFactor
-    intermediates: dict = field(default_factory=dict)
+    intermediates: dict[str, np.ndarray] = field(default_factory=dict)
 
     def tf(self, output: str, input: str) -> TransferFunction:
         """The transfer function ``output/input`` (e.g. ``tf("phi", "delta_a")``)."""
@@ -497,21 +534,18 @@ class TransferSet:
         raise KeyError(f"{output}/{input}")
 
     @property
-    def factored_denominator(self) -> str:
-        """D(s) as a product of its real and quadratic factors.
+    def factors(self) -> tuple[tuple[complex, ...], ...]:
+        """The roots of D(s) grouped into its real factors and complex pairs [1/s].
 
         In the standard pattern, in the note's order (s - a)(s - b)(s^2 + 2 xi_D omega_D s +
-        omega_D^2): spiral, roll, dutch roll.
+        omega_D^2): ((a,), (b,), (z, conj z)); otherwise the roots in one group, for the renderer
+        to pair.
         """
         pat = self.pattern
-        if getattr(pat, "kind", None) == "standard":
+        if pat.kind == "standard":
             z = complex(pat.dutch_roll)
-            return (
-                factored_text([complex(pat.spiral).real])
-                + factored_text([complex(pat.roll).real])
-                + factored_text([z, z.conjugate()])
-            )
-        return factored_text(self.roots)
+            return ((complex(pat.spiral),), (complex(pat.roll),), (z, z.conjugate()))
+        return (tuple(complex(z) for z in self.roots),)
 
     @property
     def inert_inputs(self) -> tuple[str, ...]:
@@ -523,85 +557,114 @@ class TransferSet:
         """(4, 2) static gains G(0) [rad/rad, (rad/s)/rad]."""
         return np.array([[self.tf(o, i).static_gain for i in INPUTS] for o in OUTPUTS])
 
+    @property
+    def check_error(self) -> float:
+        """The largest relative difference between the two routes, numerators and D(s) [-]."""
+        return max([f.check_error for f in self.functions] + [self.denominator_error])
 
-def _roll_factor(num_phi_da: np.ndarray, pattern) -> RollFactor:
-    """omega_rho, xi_rho of the phi/delta_a numerator and the note's reading (note 001 §7)."""
-    _, K, n2, n3 = (float(x) for x in num_phi_da)
-    omega_rho = xi_rho = None
-    if K != 0.0:
-        w2 = n3 / K  # note 001 §7, omega_rho^2 = (Yd T_b - Y T_d - Q_bd cos(th - al)) / Dth
-        two_xw = n2 / K  # 2 xi_rho omega_rho = (Yd B_th - Y Dth + T_d) / Dth
-        if w2 > 0:
-            w = float(np.sqrt(w2))
-            x = two_xw / (2 * w)
-            if abs(x) < 1.0:
-                omega_rho, xi_rho = w, float(x)
+    def to_dict(self) -> dict:
+        """JSON record (docs/api.md, "JSON"; docs/transfer.md, "JSON")."""
+        from .facts import record
+
+        d = self.derivatives
+        condition = record(
+            [
+                ("V_m_s", d.V),
+                ("alpha_e_rad", d.alpha),
+                ("theta_e_rad", d.theta),
+                ("q_e_rad_s", d.q_e),
+                ("load_factor", d.load_factor),
+            ]
+        )
+        pat = self.pattern
+        denominator = record(
+            [
+                ("coefficients", _json_array(self.denominator)),
+                ("coefficients_cramer", _json_array(self.denominator_cramer)),
+                ("check_error", self.denominator_error),
+                ("roots_1_s", _json_roots(self.roots)),
+                ("pattern", pat.kind),
+                ("spiral_1_s", pat.spiral),
+                ("roll_1_s", pat.roll),
+                ("dutch_roll_1_s", pat.dutch_roll),
+                ("roll_spiral_1_s", pat.roll_spiral),
+            ]
+        )
+        return {
+            "outputs": list(OUTPUTS),
+            "inputs": list(INPUTS),
+            "condition": condition,
+            "denominator": denominator,
+            "numerators": {
+                "closed_form": _json_array(self.numerators),
+                "cramer": _json_array(self.numerators_cramer),
+            },
+            "functions": [f.to_dict() for f in self.functions],
+            "static_gains": _json_array(self.static_gains),
+            "roll_factor": self.roll_factor.to_dict(),
+            "intermediates": {k: _json_array(v) for k, v in self.intermediates.items()},
+            "inert_inputs": list(self.inert_inputs),
+        }
+
+
+def _quadratic(K: float, n2: float, n3: float) -> tuple[float | None, float | None]:
+    """omega_rho, xi_rho of K (s^2 + 2 xi w s + w^2) = K s^2 + n2 s + n3; None for real zeros."""
+    if K == 0.0:
+        return None, None
+    w2 = n3 / K  # note 001 §7, omega_rho^2 = (Yd T_b - Y T_d - Q_bd cos(th - al)) / Dth
+    two_xw = n2 / K  # 2 xi_rho omega_rho = (Yd B_th - Y Dth + T_d) / Dth
+    if w2 <= 0:
+        return None, None
+    w = float(np.sqrt(w2))
+    x = two_xw / (2 * w)
+    return (w, float(x)) if abs(x) < 1.0 else (None, None)
+
+
+def _dutch_roll(pattern: RootPattern) -> tuple[float | None, float | None]:
+    """omega_D, xi_D of the pattern's dutch-roll pair (None when there is none)."""
     from .modal import NEUTRAL_TOL
 
-    dr = getattr(pattern, "dutch_roll", None)
-    omega_D = xi_D = None
-    if dr is not None and abs(complex(dr).imag) > 0:
-        z = complex(dr)
-        omega_D = abs(z)
-        scale = max((abs(complex(r)) for r in getattr(pattern, "roots", ())), default=omega_D)
-        # an undamped (neutral) dutch roll: xi_D is zero, not the -4e-17 of rounding
-        xi_D = 0.0 if abs(z.real) <= NEUTRAL_TOL * scale else -z.real / omega_D
-    w_ratio = x_ratio = cancels = None
+    dr = pattern.dutch_roll
+    if dr is None or abs(complex(dr).imag) == 0:
+        return None, None
+    z = complex(dr)
+    omega_D = abs(z)
+    scale = max((abs(complex(r)) for r in pattern.roots), default=omega_D)
+    # an undamped (neutral) dutch roll: xi_D is zero, not the -4e-17 of rounding
+    xi_D = 0.0 if abs(z.real) <= NEUTRAL_TOL * scale else -z.real / omega_D
+    return omega_D, xi_D
+
+
+def _reading(num: np.ndarray, K: float, omega_rho, omega_D, xi_D, dev) -> Cancellation:
+    if not np.any(num):
+        return Cancellation.NO_NUMERATOR
+    if K == 0.0:
+        return Cancellation.NO_QUADRATIC
+    if omega_rho is None:
+        return Cancellation.REAL_ZEROS
+    if omega_D is None:
+        return Cancellation.NO_DUTCH_ROLL
+    if xi_D == 0:
+        return Cancellation.UNDAMPED_DUTCH_ROLL
+    if dev <= CANCELLATION_BANDS[0]:
+        return Cancellation.NEARLY
+    return Cancellation.PARTLY if dev <= CANCELLATION_BANDS[1] else Cancellation.NONE
+
+
+def _roll_factor(num_phi_da: np.ndarray, pattern: RootPattern) -> RollFactor:
+    """omega_rho, xi_rho of the phi/delta_a numerator against the dutch roll (note 001 §7)."""
+    _, K, n2, n3 = (float(x) for x in num_phi_da)
+    omega_rho, xi_rho = _quadratic(K, n2, n3)
+    omega_D, xi_D = _dutch_roll(pattern)
+    w_ratio = x_ratio = dev = cancels = None
     if omega_rho is not None and omega_D is not None:
         w_ratio = omega_rho / omega_D
         x_ratio = xi_rho / xi_D if xi_D != 0 else None
-    if not np.any(num_phi_da):
-        reading = "phi/delta_a is identically zero (no aileron derivatives): nothing to factor"
-    elif K == 0.0:
-        reading = "the ailerons produce no s^2 term in phi: the quadratic factor does not exist"
-    elif omega_rho is None:
-        reading = (
-            "the zeros of phi/delta_a are real: they cannot cancel the dutch-roll pair, "
-            "so aileron inputs excite the dutch roll in bank"
-        )
-    elif omega_D is None:
-        reading = (
-            "no dutch-roll pair among the roots ("
-            + str(getattr(pattern, "description", ""))
-            + "): the ratios are undefined"
-        )
-    elif xi_D == 0:
-        reading = (
-            f"omega_rho/omega_D = {w_ratio:.4g}; the dutch roll is undamped (xi_D = 0, a neutral "
-            f"pair), so xi_rho/xi_D is undefined: the zeros cancel its poles only if xi_rho is "
-            f"0 as well (here {xi_rho:.4g})"
-        )
-    else:
-        dev = max(abs(w_ratio - 1), abs(x_ratio - 1) if x_ratio is not None else np.inf)
-        xr = "undefined" if x_ratio is None else f"{x_ratio:.4g}"
-        ratios = f"omega_rho/omega_D = {w_ratio:.4g}, xi_rho/xi_D = {xr}"
-        cancels = bool(dev <= CANCELLATION_BANDS[0])
-        if cancels:
-            reading = (
-                f"{ratios}: close to 1, the phi/delta_a zeros nearly cancel the dutch-roll "
-                "poles, so the ailerons hardly excite the dutch roll (desirable, note 001 §7)"
-            )
-        elif dev <= CANCELLATION_BANDS[1]:
-            reading = (
-                f"{ratios}: near 1, the phi/delta_a zeros partly cancel the dutch-roll poles; "
-                "aileron inputs excite the dutch roll only weakly in bank (note 001 §7)"
-            )
-        else:
-            reading = (
-                f"{ratios}: away from 1, the zeros do not cancel the dutch-roll poles and "
-                "aileron inputs excite the dutch roll in bank (note 001 §7)"
-            )
-    return RollFactor(
-        K=K,
-        omega_rho=omega_rho,
-        xi_rho=xi_rho,
-        omega_D=omega_D,
-        xi_D=xi_D,
-        omega_ratio=w_ratio,
-        xi_ratio=x_ratio,
-        cancels=cancels,
-        reading=reading,
-    )
+        if x_ratio is not None:
+            dev = max(abs(w_ratio - 1), abs(x_ratio - 1))
+            cancels = bool(dev <= CANCELLATION_BANDS[0])
+    reading = _reading(num_phi_da, K, omega_rho, omega_D, xi_D, dev)
+    return RollFactor(K, omega_rho, xi_rho, omega_D, xi_D, w_ratio, x_ratio, dev, cancels, reading)
 
 
 def origin_roots(roots) -> int:
@@ -663,8 +726,47 @@ def static_gain(numerator, denominator, roots) -> float:
     return float(n[3 - k] / den[4 - k])  # G(0) of N/s^k over D/s^k
 
 
-def transfer_functions(d: LateralDerivatives) -> TransferSet:
-    """The eight transfer functions at one flight condition, by two routes, checked.
+def _checked_denominator(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """(roots, D from the eigenvalues, D by Cramer's evaluation, relative difference)."""
+    roots = np.sort_complex(np.linalg.eigvals(A))
+    den = np.real(np.poly(roots))
+    den_c = characteristic_polynomial_cramer(A)
+    err = float(np.max(np.abs(den - den_c)) / np.max(np.abs(den)))
+    if err > CHECK_TOLERANCE:
+        raise AnalysisError(
+            "characteristic polynomial check failed: det(sI - A) from the eigenvalues "
+            f"{den.tolist()} and from Cramer's evaluation {den_c.tolist()} differ by "
+            f"{err:.2e} relative (expected <= {CHECK_TOLERANCE:g})"
+        )
+    return roots, den, den_c, err
+
+
+def _function(o: str, u: str, n, nc, den, roots) -> TransferFunction:
+    """One checked transfer function (AnalysisError when the two numerators disagree)."""
+    scale = float(np.max(np.abs(n)))
+    err = float(np.max(np.abs(n - nc)) / scale) if scale > 0 else float(np.max(np.abs(nc)))
+    if err > CHECK_TOLERANCE:
+        raise AnalysisError(
+            f"numerator check failed for {o}/{u}: closed form (note 001 §7) "
+            f"{n.tolist()} and Cramer's rule {nc.tolist()} differ by {err:.2e} "
+            f"relative (expected <= {CHECK_TOLERANCE:g})"
+        )
+    trimmed = trim_polynomial(n)
+    zeros = np.roots(trimmed) if trimmed.size > 1 else np.zeros(0, dtype=complex)
+    return TransferFunction(
+        output=o,
+        input=u,
+        numerator=n.copy(),
+        numerator_cramer=nc.copy(),
+        denominator=den.copy(),
+        zeros=np.asarray(zeros, dtype=complex),
+        static_gain=static_gain(n, den, roots),
+        check_error=err,
+    )
+
+
+def transfer_set(d: LateralDerivatives) -> TransferSet:
+    """The eight transfer functions of derivatives at one condition, by two routes, checked.
 
     Parameters
     ----------
@@ -690,49 +792,23 @@ def transfer_functions(d: LateralDerivatives) -> TransferSet:
     A = np.asarray(d.state_matrix(), dtype=float)
     B = np.asarray(d.input_matrix(), dtype=float)
     if A.shape != (4, 4):
-        raise ValueError("transfer_functions needs derivatives at one condition (scalars)")
-    roots = np.linalg.eigvals(A)
-    roots = np.sort_complex(roots)
-    den = np.real(np.poly(roots))
-    den_c = characteristic_polynomial_cramer(A)
-    den_err = float(np.max(np.abs(den - den_c)) / np.max(np.abs(den)))
-    if den_err > CHECK_TOLERANCE:
-        raise AnalysisError(
-            "characteristic polynomial check failed: det(sI - A) from the eigenvalues "
-            f"{den.tolist()} and from Cramer's evaluation {den_c.tolist()} differ by "
-            f"{den_err:.2e} relative (expected <= {CHECK_TOLERANCE:g})"
+        raise InputError(
+            Problem(
+                f"needs derivatives at one condition (expected scalars, got arrays of shape "
+                f"{A.shape[:-2]})",
+                "derivatives",
+                kind="parameter",
+            )
         )
+    roots, den, den_c, den_err = _checked_denominator(A)
     num = numerators_closed_form(d)
     num_c = numerators_cramer(A, B)
     pattern = name_roots(roots, state_matrix=A)
-    funcs = []
-    for i, o in enumerate(OUTPUTS):
-        for j, u in enumerate(INPUTS):
-            n = num[i, j]
-            nc = num_c[i, j]
-            scale = float(np.max(np.abs(n)))
-            err = float(np.max(np.abs(n - nc)) / scale) if scale > 0 else float(np.max(np.abs(nc)))
-            if err > CHECK_TOLERANCE:
-                raise AnalysisError(
-                    f"numerator check failed for {o}/{u}: closed form (note 001 §7) "
-                    f"{n.tolist()} and Cramer's rule {nc.tolist()} differ by {err:.2e} "
-                    f"relative (expected <= {CHECK_TOLERANCE:g})"
-                )
-            trimmed = _trim_poly(n)
-            zeros = np.roots(trimmed) if trimmed.size > 1 else np.zeros(0, dtype=complex)
-            gain = static_gain(n, den, roots)
-            funcs.append(
-                TransferFunction(
-                    output=o,
-                    input=u,
-                    numerator=n.copy(),
-                    numerator_cramer=nc.copy(),
-                    denominator=den.copy(),
-                    zeros=np.asarray(zeros, dtype=complex),
-                    static_gain=gain,
-                    check_error=err,
-                )
-            )
+    funcs = tuple(
+        _function(o, u, num[i, j], num_c[i, j], den, roots)
+        for i, o in enumerate(OUTPUTS)
+        for j, u in enumerate(INPUTS)
+    )
     inter = {k: np.asarray(v, dtype=float) for k, v in closed_form_intermediates(d).items()}
     return TransferSet(
         derivatives=d,
@@ -740,11 +816,48 @@ def transfer_functions(d: LateralDerivatives) -> TransferSet:
         B=B,
         denominator=den,
         denominator_cramer=den_c,
+        denominator_error=den_err,
         roots=roots,
         pattern=pattern,
         numerators=num,
         numerators_cramer=num_c,
-        functions=tuple(funcs),
+        functions=funcs,
         roll_factor=_roll_factor(num[0, 0], pattern),
         intermediates=inter,
     )
+
+
+def transfer_functions(aircraft: Aircraft, condition: ConditionSpec | None = None) -> TransferSet:
+    """The eight transfer functions of an aircraft at a flight condition (public API).
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+        From :func:`flightmech.load`.
+    condition : ConditionSpec, optional
+        The flight condition; None means ``aircraft.condition``.
+
+    Returns
+    -------
+    TransferSet
+        Numerators by the closed forms of note 001 §7 checked against Cramer's rule, D(s), its
+        named roots, zeros, static gains, the phi/delta_a factor; ``to_dict()`` for JSON.
+
+    Raises
+    ------
+    InputError
+        A condition that cannot be resolved (atmosphere range, ...).
+    AnalysisError
+        No trim, or the two routes disagree.
+
+    Examples
+    --------
+    >>> import flightmech as fm
+    >>> ts = fm.transfer_functions(fm.load("mirage.yaml"))
+    >>> round(ts.tf("phi", "delta_a").numerator[1], 3)
+    -85.61
+    """
+    from .lateral import lateral_derivatives
+
+    d, _cond = lateral_derivatives(aircraft, condition)
+    return transfer_set(d)

@@ -443,7 +443,7 @@ def test_tf_static_gains(name):
     d = listed(name)
     A, B = state_matrix(d), input_matrix(d)
     assert_same_roots(
-        [complex(z["re"], z["im"]) for z in data["denominator"]["roots"]],
+        [complex(z["re"], z["im"]) for z in data["denominator"]["roots_1_s"]],
         np.linalg.eigvals(A),
         _rel_for(name),
     )
@@ -454,7 +454,7 @@ def test_tf_static_gains(name):
         s = 1e-7
         G = np.linalg.solve(s * np.eye(4) - A, B)
         for o in ("phi", "beta", "r"):
-            assert gains[OUT[o]] == ["inf", "inf"]
+            assert gains[OUT[o]] == [None, None]  # infinite: null (docs/edge-cases.md)
             assert np.all(np.abs(G[OUT[o]]) > 1e4)
         np.testing.assert_allclose(gains[OUT["p"]], G[OUT["p"]], rtol=1e-5)
         assert gains[OUT["p"]][0] == pytest.approx(-53.269, rel=5e-5)  # steady roll rate
@@ -469,9 +469,10 @@ def test_tf_static_gains(name):
 def test_tf_undamped_dutch_roll():
     data, _rows, table = run_all_formats("tf", path("neutral_dutch_roll"))
     rf = data["roll_factor"]
-    assert rf["xi_D"] == 0.0 and rf["xi_ratio"] is None
-    assert rf["omega_D"] == pytest.approx(2.2381, rel=5e-5)
-    assert "the dutch roll is undamped (xi_D = 0" in rf["reading"]
+    assert rf["xi_D"] == 0.0 and "xi_ratio" not in rf  # undefined: left out
+    assert rf["omega_D_rad_s"] == pytest.approx(2.2381, rel=5e-5)
+    assert rf["reading"] == "undamped_dutch_roll"
+    assert "the dutch roll is undamped (xi_D = 0" in table
 
 
 # ------------------------------------------------------------------------------------------------
@@ -527,7 +528,10 @@ def test_response_final_value_only_when_every_root_decays(name):
     )
     assert r.code == 0, r.err
     data = json.loads(r.out)
-    finals = [row["final"] for row in data["tables"]["summary"]["rows"]]
+    finals = [
+        data["summary"][o].get("final_rad" if o in ("phi", "beta") else "final_rad_s")
+        for o in ("phi", "beta", "p", "r")
+    ]
     decays = all(
         stab == "stable" for stab, _ in (*EXPECTED[name][1].values(), *EXPECTED[name][2].values())
     )
@@ -536,8 +540,9 @@ def test_response_final_value_only_when_every_root_decays(name):
         # a doublet ends at zero: every output returns to 0
         assert finals == pytest.approx([0.0] * 4, abs=1e-9)
     else:
-        assert finals == [None] * 4
-        assert "a root does not decay" in " ".join(data["tables"]["summary"]["notes"])
+        assert finals == [None] * 4  # not applicable: left out of the records
+        table = fm("response", path(name), "-i", "rudder", "--shape", "doublet", "--width", "1").out
+        assert "a root does not decay" in table
 
 
 def test_response_spiral_between_the_thresholds_uses_the_matrix_exponential(tmp_path):
@@ -549,7 +554,7 @@ def test_response_spiral_between_the_thresholds_uses_the_matrix_exponential(tmp_
     data, _rows, table = run_all_formats("response", str(f), "-i", "aileron")
     assert data["method"] == "numerical"
     assert "DISAGREE" not in table
-    assert all(row["final"] is None for row in data["tables"]["summary"]["rows"])
+    assert all(not any(k.startswith("final") for k in data["summary"][o]) for o in OUT)
     modes = json.loads(fm("modes", str(f), "-f", "json").out)
     assert next(m for m in modes["modes"] if m["key"] == "spiral")["stability"] == "neutral"
 

@@ -20,11 +20,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from flightmech_cli.commands.response_render import method_text
 
 from flightmech.errors import AnalysisError, InputError
-from flightmech.lateral import lateral_derivatives, primed_derivatives
+from flightmech.lateral import primed_derivatives
 from flightmech.loader import load_aircraft
 from flightmech.timeresp import (
+    ORIGIN_TOL,
     InputSignal,
     custom_input,
     numerical_response,
@@ -35,7 +37,7 @@ from flightmech.timeresp import (
     step_response,
     time_grid,
 )
-from flightmech.transfer import INPUTS, OUTPUTS, transfer_functions
+from flightmech.transfer import INPUTS, OUTPUTS, transfer_functions, transfer_set
 
 from .conftest import AIRBUS, MIRAGE, run_fm
 
@@ -83,8 +85,7 @@ MARKED = {
 def _ts(path, **cond):
     ac = load_aircraft(path).aircraft
     spec = ac.condition.updated(**cond) if cond else None
-    d, _ = lateral_derivatives(ac, spec)
-    return transfer_functions(d)
+    return transfer_functions(ac, spec)
 
 
 @pytest.fixture(scope="module")
@@ -236,13 +237,16 @@ def test_no_closed_form_falls_back_to_the_matrix_exponential():
         V=100.0, alpha=0.05, g=0.0, Yv_beta=-0.1, l_beta=-5.0, l_p=-1.5, l_r=0.3, n_beta=3.0,
         n_p=0.0, n_r=-0.3, l_delta_a=-5.0, n_delta_a=-0.2,
     )  # fmt: skip
-    ts = transfer_functions(d)
+    ts = transfer_set(d)
     assert step_coefficients(ts) is None
     with pytest.raises(AnalysisError):
         step_response(ts, [0.0, 1.0])
     resp = simulate(ts, shaped_input("step", "aileron", 1 * DEG), time_grid(5, 0.01))
     assert resp.method == "numerical" and resp.agrees is None
-    assert "no partial-fraction closed form" in resp.method_description
+    why = resp.no_closed_form
+    assert why.reason == "root_at_origin" and why.limit == ORIGIN_TOL
+    assert abs(why.roots[0]) <= ORIGIN_TOL * np.max(np.abs(ts.roots)) and why.ratio <= ORIGIN_TOL
+    assert "no partial-fraction closed form" in method_text(resp)
     assert all(s.final is None for s in resp.summary)  # not every root is stable
 
 
@@ -266,7 +270,7 @@ def test_other_patterns_use_general_residues(kind, over):
         V=100.0, alpha=0.05, Yv_delta_r=0.02, l_delta_a=-5.0, l_delta_r=1.0, n_delta_a=-0.2,
         n_delta_r=-2.0, **over,
     )  # fmt: skip
-    ts = transfer_functions(d)
+    ts = transfer_set(d)
     assert ts.pattern.kind == kind
     c = step_coefficients(ts)
     assert c.form == "residues" and c.A is None
@@ -274,7 +278,8 @@ def test_other_patterns_use_general_residues(kind, over):
     for shape in ("step", "doublet"):
         kw = {} if shape == "step" else {"width": 1.0, "gap": 0.2}
         resp = simulate(ts, shaped_input(shape, "rudder", 1 * DEG, **kw), time_grid(20, 0.01))
-        assert resp.method == "residues" and "general residues" in resp.method_description
+        assert resp.method == "residues" and resp.no_closed_form is None
+        assert "general residues" in method_text(resp)
         assert resp.deviation < 1e-9
 
 
@@ -464,10 +469,22 @@ def test_cli_letters_and_json():
     data = json.loads(r.out)
     assert data["check"]["agrees"] is True and data["check"]["deviation"] < 1e-9
     assert data["coefficients"]["form"] == "note"
-    assert len(data["tables"]["series"]["rows"]) == 1001
-    steps = data["tables"]["steps"]["rows"]
-    assert [s["time"] for s in steps] == pytest.approx([0, 1.25, 1.35, 2.6])
+    assert data["coefficients"]["psi_rad"][0][0] == pytest.approx(1.9096, abs=1e-3)  # R6
+    series = data["series"]
+    assert list(series) == ["t_s", "phi_rad", "beta_rad", "p_rad_s", "r_rad_s"] + [
+        "delta_a_rad",
+        "delta_r_rad",
+    ]
+    assert len(series["t_s"]) == 1001 and series["t_s"][30] == 0.3  # not 0.30000000000000004
+    assert series["delta_a_rad"][0] == pytest.approx(-0.1 * DEG)
+    inp = data["input"]
+    assert inp["shape"] == "doublet" and inp["control"] == "delta_a"
+    assert inp["width_s"] == 1.25 and inp["gap_s"] == 0.1
+    assert inp["amplitude_rad"] == pytest.approx(-0.1 * DEG)
+    assert inp["times_s"] == pytest.approx([0, 1.25, 1.25, 1.35, 1.35, 2.6, 2.6])
     assert "input D" in data["header"]["input"]
+    assert set(data["summary"]) == set(OUTPUTS)
+    assert data["summary"]["p"]["peak_rad_s"] == pytest.approx(max(series["p_rad_s"], key=abs))
 
 
 def test_cli_custom_input_file():
@@ -508,7 +525,7 @@ def test_cli_plot_file_created(tmp_path, suffix, magic):
         (("--input", "aileron", "--dt", "30s"), "larger than the duration"),
         (("--input", "aileron", "--duration", "-5s"), "positive"),
         (("--input", "aileron", "--dt", "0s"), "positive"),
-        (("--input", "elevator",), "unknown input"),
+        (("--input", "elevator",), "--input: unknown control"),
         (("--shape", "step",), "--input"),
         (("--shape", "custom",), "--file"),
         (("--input", "aileron", "--file", "x.csv"), "only for --shape custom"),
@@ -548,7 +565,9 @@ def test_cli_load_factor_unstable_spiral_has_no_final_value():
     r = run_fm("response", "mirage.yaml", "--input", "aileron", "-n", "4", "-f", "json")
     assert r.code == 0, r.err
     data = json.loads(r.out)
-    assert all(row["final"] is None for row in data["tables"]["summary"]["rows"])
+    assert all("final_rad" not in data["summary"][o] for o in ("phi", "beta"))
+    assert all("final_rad_s" not in data["summary"][o] for o in ("p", "r"))
+    assert all("end_rad" in data["summary"][o] for o in ("phi", "beta"))
     assert data["check"]["agrees"] is True
 
 

@@ -18,19 +18,21 @@ import math
 
 import numpy as np
 import pytest
+from flightmech_cli.commands.tf_render import factored_denominator, polynomial_text, reading_text
 
 from flightmech.errors import AnalysisError
-from flightmech.lateral import lateral_derivatives, primed_derivatives
+from flightmech.lateral import primed_derivatives
 from flightmech.loader import load_aircraft
 from flightmech.transfer import (
     INPUTS,
     OUTPUTS,
+    Cancellation,
     characteristic_polynomial_cramer,
     closed_form_intermediates,
     numerators_closed_form,
     numerators_cramer,
-    polynomial_text,
     transfer_functions,
+    transfer_set,
 )
 
 from .conftest import AIRBUS, MIRAGE, run_fm
@@ -71,14 +73,12 @@ SEED_NUMERATORS = {
 
 @pytest.fixture(scope="module")
 def mirage():
-    d, _ = lateral_derivatives(load_aircraft(MIRAGE).aircraft)
-    return transfer_functions(d)
+    return transfer_functions(load_aircraft(MIRAGE).aircraft)
 
 
 @pytest.fixture(scope="module")
 def airbus():
-    d, _ = lateral_derivatives(load_aircraft(AIRBUS).aircraft)
-    return transfer_functions(d)
+    return transfer_functions(load_aircraft(AIRBUS).aircraft)
 
 
 def r6_printed_list(**over):
@@ -142,7 +142,7 @@ def test_r6_numerators_match_seed_table_within_1_percent(mirage, out, inp):
 
 def test_r6_numerators_from_printed_list_at_v_242_5():
     """With the printed list itself (V 242.5) the verified table is reproduced to its digits."""
-    ts = transfer_functions(r6_printed_list())
+    ts = transfer_set(r6_printed_list())
     for inp in INPUTS:
         for out in OUTPUTS:
             got = ts.tf(out, inp).numerator
@@ -172,7 +172,9 @@ def test_r6_roll_factor(mirage):
     assert rf.omega_D == pytest.approx(2.62064, rel=1e-4)
     assert rf.xi_D == pytest.approx(0.16198, rel=2e-4)
     assert rf.cancels is True
-    assert "hardly excite the dutch roll" in rf.reading
+    assert rf.reading is Cancellation.NEARLY
+    assert rf.deviation == pytest.approx(max(abs(rf.omega_ratio - 1), abs(rf.xi_ratio - 1)))
+    assert "hardly excite the dutch roll" in reading_text(rf, mirage)
     # the quadratic is the numerator: K (s^2 + 2 xi w s + w^2) = N1 s^2 + N2 s + N3
     n = mirage.tf("phi", "delta_a").numerator
     assert rf.K * 2 * rf.xi_rho * rf.omega_rho == pytest.approx(n[2], rel=1e-12)
@@ -188,7 +190,7 @@ def test_r6_denominator_roots_and_factored_form(mirage):
     assert complex(pat.roll).real == pytest.approx(-1.45538, rel=1e-3)
     assert complex(pat.dutch_roll).real == pytest.approx(-0.42448, rel=1e-3)
     assert complex(pat.dutch_roll).imag == pytest.approx(2.58604, rel=1e-3)
-    text = mirage.factored_denominator
+    text = factored_denominator(mirage)
     assert text.startswith("(s + 0.0250") and "(s + 1.455" in text and "(s^2 + 0.84" in text
     # the factors multiply back to D(s)
     a, b, z = complex(pat.spiral).real, complex(pat.roll).real, complex(pat.dutch_roll)
@@ -353,15 +355,16 @@ def test_airbus_transfer_functions_and_reading(airbus):
     assert max(f.check_error for f in airbus.functions) < 1e-12
     rf = airbus.roll_factor
     assert rf.omega_ratio is not None and rf.xi_ratio is not None
-    assert not rf.cancels and "near 1" in rf.reading
+    assert not rf.cancels and rf.reading is Cancellation.PARTLY
+    assert "near 1" in reading_text(rf, airbus)
 
 
 def test_load_factor_4_keeps_both_routes_equal():
     """R7 (q_e != 0): the q_e parts of the closed forms are exercised; D(s) is R7's
     s^4 + 2.2962 s^3 + 10.455 s^2 + 12.073 s - 0.2191 to 1 % (from R6 through the q_e terms)."""
     ac = load_aircraft(MIRAGE).aircraft
-    d, _ = lateral_derivatives(ac, ac.condition.updated(load_factor=4.0))
-    ts = transfer_functions(d)
+    ts = transfer_functions(ac, ac.condition.updated(load_factor=4.0))
+    d = ts.derivatives
     assert d.q_e == pytest.approx(0.1213, rel=1e-3)
     np.testing.assert_allclose(ts.denominator, [1, 2.2962, 10.455, 12.073, -0.2191], rtol=1e-2)
     assert complex(ts.pattern.spiral).real > 0  # unstable spiral, still the standard pattern
@@ -386,11 +389,12 @@ def test_non_standard_pattern_reading():
         n_delta_a=-0.2,
         n_delta_r=-2,
     )
-    ts = transfer_functions(d)
+    ts = transfer_set(d)
     assert ts.pattern.kind == "four_real"
     rf = ts.roll_factor
     assert rf.omega_D is None and rf.omega_ratio is None and rf.cancels is None
-    assert "no dutch-roll pair" in rf.reading or "real" in rf.reading
+    assert rf.reading in (Cancellation.NO_DUTCH_ROLL, Cancellation.REAL_ZEROS)
+    assert "no dutch-roll pair" in reading_text(rf, ts) or "real" in reading_text(rf, ts)
 
 
 def test_check_failure_is_an_analysis_error(monkeypatch):
@@ -400,7 +404,7 @@ def test_check_failure_is_an_analysis_error(monkeypatch):
     real = T.numerators_closed_form
     monkeypatch.setattr(T, "numerators_closed_form", lambda d: real(d) * (1 + 1e-6))
     with pytest.raises(AnalysisError, match="numerator check failed"):
-        T.transfer_functions(r6_printed_list())
+        T.transfer_set(r6_printed_list())
 
 
 def test_polynomial_text():
@@ -420,7 +424,14 @@ def test_cli_tf_table_prints_r6():
     assert r.code == 0, r.err
     for text in ("-85.61", "-554.47", "2.5449", "0.15877", "0.97111", "0.98021", "factored"):
         assert text in r.out
-    assert "Cramer" in r.out and "hardly excite the dutch roll" in r.out
+    assert "Cramer's rule agree to" in r.out and "hardly excite the dutch roll" in r.out
+    # the long parts only with --detail: the Cramer numerators and the intermediates
+    assert "independent check" not in r.out and "Q_betadelta_a" not in r.out
+    assert len(r.out.splitlines()) < 60
+    d = run_fm("tf", "mirage.yaml", "--detail")
+    assert d.code == 0, d.err
+    assert "independent check" in d.out and "Q_betadelta_a" in d.out and "544.27" in d.out
+    assert d.out.startswith(r.out.split("Numerators N0")[0])
 
 
 def test_cli_tf_csv_rows_and_columns():
@@ -445,9 +456,16 @@ def test_cli_tf_json_and_load_factor():
     data = json.loads(r.out)
     den = data["denominator"]["coefficients"]
     assert den[4] == pytest.approx(-0.2191, rel=1e-2)
-    assert data["denominator"]["pattern"]["kind"] == "standard"
+    assert data["denominator"]["pattern"] == "standard"
+    assert data["denominator"]["spiral_1_s"]["re"] > 0  # the unstable spiral of R7
     assert np.asarray(data["numerators"]["closed_form"]).shape == (4, 2, 4)
-    assert "omega_rho" in data["roll_factor"]
+    assert data["condition"]["load_factor"] == 4.0
+    rf = data["roll_factor"]
+    assert rf["omega_rho_rad_s"] > 0 and rf["reading"] in {c.value for c in Cancellation}
+    assert [(f["output"], f["input"]) for f in data["functions"]] == [
+        (o, i) for o in OUTPUTS for i in INPUTS
+    ]
+    assert "tables" not in data or not data["tables"]  # the JSON core is TransferSet.to_dict()
 
 
 def test_cli_tf_bad_option_is_usage_error():

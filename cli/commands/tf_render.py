@@ -1,0 +1,366 @@
+"""The words of ``fm tf``: the report of a :class:`~flightmech.transfer.TransferSet`.
+
+Everything a person reads (titles, symbols, the reading of the phi/delta_a factor, polynomials
+as text) is built here from the facts of the core; the JSON core is ``TransferSet.to_dict()``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from flightmech.transfer import (
+    INPUTS,
+    Cancellation,
+    RollFactor,
+    TransferSet,
+    origin_roots,
+    trim_polynomial,
+)
+
+from ..common import conventions_lines
+from ..output import Column, Report, Table
+
+SYMBOL = {"phi": "φ", "beta": "β", "p": "p", "r": "r", "delta_a": "δa", "delta_r": "δr"}
+GAIN_UNIT = {"phi": "rad/rad", "beta": "rad/rad", "p": "(rad/s)/rad", "r": "(rad/s)/rad"}
+INTERMEDIATES_SHARED = ("Q_pr", "Q_pbeta", "Q_rbeta", "B_theta", "T_beta")
+INTERMEDIATES_PER_INPUT = (
+    "Delta_theta",
+    "T_delta",
+    "Q_rdelta",
+    "Q_pdelta",
+    "Q_betadelta",
+    "A_delta",
+    "Delta_alpha",
+)
+
+
+def tf_name(output: str, input: str) -> str:
+    """Display name, e.g. ``φ/δa``."""
+    return f"{SYMBOL[output]}/{SYMBOL[input]}"
+
+
+def polynomial_text(coefs, var: str = "s", digits: int = 5) -> str:
+    """Human-readable polynomial, e.g. ``-85.61 s^2 - 69.184 s - 554.47``."""
+    c = trim_polynomial(coefs)
+    deg = c.size - 1
+    parts: list[str] = []
+    for i, a in enumerate(c):
+        if a == 0.0:
+            continue
+        p = deg - i
+        mag = f"{abs(a):.{digits}g}"
+        power = var + (f"^{p}" if p > 1 else "")
+        term = mag if p == 0 else (("" if mag == "1" else mag + " ") + power)
+        sign = "-" if a < 0 else "+"
+        parts.append((sign if parts or a < 0 else "") + (" " if parts else "") + term)
+    text = " ".join(parts) if parts else "0"
+    return text.replace("- ", "-", 1) if text.startswith("- ") else text
+
+
+def factored_text(roots, digits: int = 5) -> str:
+    """Product of real factors (s - r) and quadratics (s^2 + 2 zeta w s + w^2) of a root set."""
+    out: list[str] = []
+    roots = np.asarray(roots, dtype=complex)
+    done = np.zeros(len(roots), dtype=bool)
+    order = np.argsort(-np.abs(roots.real))
+    for i in order:
+        if done[i]:
+            continue
+        z = roots[i]
+        done[i] = True
+        if abs(z.imag) <= 1e-12 * max(1.0, abs(z)):
+            out.append(f"(s {'-' if z.real > 0 else '+'} {abs(z.real):.{digits}g})")
+            continue
+        j = next(
+            (k for k in order if not done[k] and abs(roots[k] - z.conjugate()) < 1e-9 * abs(z)),
+            None,
+        )
+        if j is not None:
+            done[j] = True
+        b, c = -2 * z.real, abs(z) ** 2
+        out.append(f"(s^2 {'+' if b >= 0 else '-'} {abs(b):.{digits}g} s + {c:.{digits}g})")
+    return "".join(out) if out else "1"
+
+
+def factored_denominator(ts: TransferSet) -> str:
+    """D(s) as a product of its factors, in the note's order for the standard pattern."""
+    return "".join(factored_text(group) for group in ts.factors)
+
+
+def condition_line(ts: TransferSet) -> str:
+    """One header line with the condition the transfer functions hold at."""
+    d = ts.derivatives
+    return (
+        f"V {d.V:.5g} m/s, alpha_e {math.degrees(d.alpha):.4g} deg, theta_e "
+        f"{math.degrees(d.theta):.4g} deg, q_e {d.q_e:.5g} rad/s, n {d.load_factor:.4g}"
+    )
+
+
+def pattern_text(ts: TransferSet) -> str:
+    """The root pattern: its kind and the classification's description."""
+    pat = ts.pattern
+    description = getattr(pat, "description", "")
+    return f"{pat.kind}: {description}" if description else pat.kind
+
+
+def mode_rows(ts: TransferSet) -> list[list]:
+    """Rows (mode, Re, Im, omega_n, zeta) of the named roots."""
+    pat = ts.pattern
+    named = []
+    if pat.spiral is not None:
+        named.append(("spiral (a)", complex(pat.spiral)))
+    if pat.roll is not None:
+        named.append(("roll (b)", complex(pat.roll)))
+    if pat.roll_spiral is not None:
+        z = complex(pat.roll_spiral)
+        named += [("roll-spiral pair", z), ("roll-spiral pair", z.conjugate())]
+    if pat.dutch_roll is not None:
+        z = complex(pat.dutch_roll)
+        named += [("dutch roll (u + iv)", z), ("dutch roll (u - iv)", z.conjugate())]
+    if len(named) != 4:  # unnamed roots: list the slots as they are
+        named = [(f"root {k + 1} (unnamed)", complex(z)) for k, z in enumerate(pat.roots)]
+    rows = []
+    for name, z in named:
+        wn = abs(z)
+        zeta = -z.real / wn if (wn > 0 and z.imag != 0) else None  # real root: no damping ratio
+        rows.append([name, z.real, z.imag, wn, zeta])
+    return rows
+
+
+def zeros_text(zeros) -> str:
+    """Zeros as ``-0.40 ± 2.51i, -1.2``."""
+    parts, seen = [], set()
+    for k, z in enumerate(zeros):
+        if k in seen:
+            continue
+        if abs(z.imag) > 1e-12 * max(1.0, abs(z)):
+            j = next(
+                (
+                    m
+                    for m in range(k + 1, len(zeros))
+                    if m not in seen and abs(zeros[m] - z.conjugate()) <= 1e-9 * abs(z)
+                ),
+                None,
+            )
+            if j is not None:
+                seen.add(j)
+            parts.append(f"{z.real:.5g} ± {abs(z.imag):.5g}i")
+        else:
+            parts.append(f"{z.real:.5g}")
+    return ", ".join(parts) if parts else "none"
+
+
+def reading_text(rf: RollFactor, ts: TransferSet) -> str:
+    """The note's reading of omega_rho/omega_D and xi_rho/xi_D, in words (note 001 §7)."""
+    code = rf.reading
+    if code is Cancellation.NO_NUMERATOR:
+        return "phi/delta_a is identically zero (no aileron derivatives): nothing to factor"
+    if code is Cancellation.NO_QUADRATIC:
+        return "the ailerons produce no s^2 term in phi: the quadratic factor does not exist"
+    if code is Cancellation.REAL_ZEROS:
+        return (
+            "the zeros of phi/delta_a are real: they cannot cancel the dutch-roll pair, "
+            "so aileron inputs excite the dutch roll in bank"
+        )
+    if code is Cancellation.NO_DUTCH_ROLL:
+        return f"no dutch-roll pair among the roots ({pattern_text(ts)}): the ratios are undefined"
+    if code is Cancellation.UNDAMPED_DUTCH_ROLL:
+        return (
+            f"omega_rho/omega_D = {rf.omega_ratio:.4g}; the dutch roll is undamped (xi_D = 0, a "
+            "neutral pair), so xi_rho/xi_D is undefined: the zeros cancel its poles only if "
+            f"xi_rho is 0 as well (here {rf.xi_rho:.4g})"
+        )
+    ratios = f"omega_rho/omega_D = {rf.omega_ratio:.4g}, xi_rho/xi_D = {rf.xi_ratio:.4g}"
+    if code is Cancellation.NEARLY:
+        return (
+            f"{ratios}: close to 1, the phi/delta_a zeros nearly cancel the dutch-roll "
+            "poles, so the ailerons hardly excite the dutch roll (desirable, note 001 §7)"
+        )
+    if code is Cancellation.PARTLY:
+        return (
+            f"{ratios}: near 1, the phi/delta_a zeros partly cancel the dutch-roll poles; "
+            "aileron inputs excite the dutch roll only weakly in bank (note 001 §7)"
+        )
+    return (
+        f"{ratios}: away from 1, the zeros do not cancel the dutch-roll poles and "
+        "aileron inputs excite the dutch roll in bank (note 001 §7)"
+    )
+
+
+def check_text(ts: TransferSet) -> str:
+    """The agreement of the two routes, in one line."""
+    num = max(f.check_error for f in ts.functions)
+    return (
+        f"closed forms and Cramer's rule agree to {num:.1e} (numerators) and "
+        f"{ts.denominator_error:.1e} (denominator), relative to the largest coefficient"
+    )
+
+
+NUMERATOR_COLUMNS = [Column("tf", "G"), *(Column(f"N{k}") for k in range(4))]
+
+
+def _roots_table(ts: TransferSet) -> Table:
+    cols = [
+        Column("mode"),
+        Column("re", "Re", "1/s"),
+        Column("im", "Im", "1/s"),
+        Column("omega_n", "ω_n", "rad/s"),
+        Column("zeta", "ζ"),
+    ]
+    return Table("roots", "Denominator D(s) = det(sI - A): roots", cols, mode_rows(ts))
+
+
+def _gain_notes(ts: TransferSet) -> list[str]:
+    notes = []
+    if any(math.isinf(f.static_gain) for f in ts.functions):
+        notes.append(
+            "G(0) = ∞ (infinite static gain): D(s) has a root at the origin to rounding (a neutral "
+            "spiral, |s| <= 1e-10 max|s|) that N(s) does not cancel; a step input then grows "
+            "without bound, as a ramp of slope N3/A3 per unit input"
+        )
+    if origin_roots(ts.roots) and not all(math.isinf(f.static_gain) for f in ts.functions):
+        notes.append(
+            "with a root of D(s) at the origin, a finite G(0) is the limit after cancelling the "
+            "factor s that N(s) shares (N3 = 0): N2/A3"
+        )
+    return notes
+
+
+def _numerators_table(ts: TransferSet) -> Table:
+    rows = [
+        [
+            tf_name(f.output, f.input),
+            *map(float, f.numerator),
+            zeros_text(f.zeros),
+            f.static_gain,
+            GAIN_UNIT[f.output],
+        ]
+        for f in ts.functions
+    ]
+    cols = [
+        *NUMERATOR_COLUMNS,
+        Column("zeros", "zeros", "1/s"),
+        Column("static_gain", "G(0)"),
+        Column("gain_unit", "unit"),
+    ]
+    title = (
+        "Numerators N0 s^3 + N1 s^2 + N2 s + N3 (closed forms of note 001 §7, "
+        "with docs/reference-cases.md, correction 10), zeros and static gains"
+    )
+    return Table("numerators", title, cols, rows, notes=_gain_notes(ts))
+
+
+def _cramer_table(ts: TransferSet) -> Table:
+    rows = [
+        [tf_name(f.output, f.input), *map(float, f.numerator_cramer), f.check_error]
+        for f in ts.functions
+    ]
+    cols = [*NUMERATOR_COLUMNS, Column("check_error", "max rel. diff")]
+    title = "Numerators by Cramer's rule on (sI - A) X = B U (independent check)"
+    return Table("cramer", title, cols, rows, notes=[check_text(ts)])
+
+
+SYMBOL_COLUMNS = [Column("symbol"), Column("value"), Column("unit"), Column("description")]
+
+
+def _roll_factor_table(ts: TransferSet) -> Table:
+    rf = ts.roll_factor
+    near = "near 1: the zeros cancel the dutch roll"
+    rows = [
+        ["K", rf.K, "1/s^2", "N1 of φ/δa (the note's k)"],
+        ["omega_rho", rf.omega_rho, "rad/s", "numerator natural frequency"],
+        ["xi_rho", rf.xi_rho, "", "numerator damping ratio"],
+        ["omega_D", rf.omega_D, "rad/s", "dutch-roll natural frequency"],
+        ["xi_D", rf.xi_D, "", "dutch-roll damping ratio"],
+        ["omega_rho/omega_D", rf.omega_ratio, "", near],
+        ["xi_rho/xi_D", rf.xi_ratio, "", near],
+    ]
+    title = "φ/δa = K (s^2 + 2 ξ_ρ ω_ρ s + ω_ρ^2) / D(s)"
+    notes = [f"reading: {reading_text(rf, ts)}"]
+    return Table("roll_factor", title, SYMBOL_COLUMNS, rows, notes=notes)
+
+
+def _intermediates_table(ts: TransferSet) -> Table:
+    inter = ts.intermediates
+    rows = [[name, float(inter[name]), "", "input-independent"] for name in INTERMEDIATES_SHARED]
+    for name in INTERMEDIATES_PER_INPUT:
+        for j, u in enumerate(INPUTS):
+            sym = name.replace("delta", u) if "delta" in name else f"{name}_{u[-1]}"
+            rows.append([sym, float(inter[name][j]), "", u])
+    title = "Closed-form intermediates (note 001 §7) [SI]"
+    return Table("intermediates", title, SYMBOL_COLUMNS, rows)
+
+
+def _wide_table(ts: TransferSet) -> Table:
+    """One row per transfer function: the CSV of ``fm tf``."""
+    rows = []
+    for f in ts.functions:
+        zs = list(f.zeros)[:3] + [None] * (3 - min(3, len(f.zeros)))
+        zcells = []
+        for z in zs:
+            zcells += [None, None] if z is None else [float(z.real), float(z.imag)]
+        rows.append(
+            [
+                f.output,
+                f.input,
+                *map(float, f.numerator),
+                *map(float, f.numerator_cramer),
+                f.check_error,
+                *map(float, ts.denominator[1:]),
+                f.static_gain,
+                GAIN_UNIT[f.output],
+                *zcells,
+            ]
+        )
+    cols = [
+        Column("output"),
+        Column("input"),
+        *(Column(f"N{k}") for k in range(4)),
+        *(Column(f"N{k}_cramer") for k in range(4)),
+        Column("check_error"),
+        *(Column(f"A{k}") for k in range(1, 5)),
+        Column("static_gain"),
+        Column("gain_unit"),
+        *(Column(f"zero{k}_{part}") for k in range(1, 4) for part in ("re", "im")),
+    ]
+    return Table("wide", "All transfer functions (one row each)", cols, rows)
+
+
+def build_report(ts: TransferSet, file: str, ac, fmt: str, *, detail: bool = False) -> Report:
+    """The report of ``fm tf``: roots, numerators with zeros and gains, the phi/delta_a factor;
+    with ``detail`` also the Cramer numerators and the closed-form intermediates. CSV: the wide
+    table; JSON: ``ts.to_dict()``."""
+    header = [
+        ("file", file),
+        *conventions_lines(ac),
+        ("condition", condition_line(ts)),
+        ("D(s)", polynomial_text(ts.denominator)),
+        ("factored", factored_denominator(ts)),
+        ("roots", pattern_text(ts)),
+        ("check", check_text(ts)),
+        ("units", "SI, angles in rad: N_k multiplies s^(3-k); gains rad/rad = deg/deg"),
+    ]
+    if fmt == "csv":
+        tables = [_wide_table(ts)]
+    elif fmt == "json":
+        tables = []
+    else:
+        tables = [_roots_table(ts), _numerators_table(ts)]
+        tables += [_cramer_table(ts)] if detail else []
+        tables += [_roll_factor_table(ts)]
+        tables += [_intermediates_table(ts)] if detail else []
+    warnings = [
+        f"warning: the aircraft has no {u} derivatives (Y, l, n all zero): its four "
+        "transfer functions are zero"
+        for u in ts.inert_inputs
+    ]
+    return Report(
+        f"fm tf: {ac.name}",
+        header=header,
+        tables=tables,
+        data=ts.to_dict(),
+        csv_table="wide" if fmt == "csv" else None,
+        warnings=warnings,
+    )
