@@ -23,6 +23,11 @@ Prints, measured side by side on this machine, the medians of several runs of:
    (with ``transfer_functions``) against ``control.step_response`` (target >= 20x faster).
 5. The peak memory (max RSS) and wall time of ``fm sweep mirage.yaml -n -1:6:1000000 --format
    csv`` writing to a temporary file (target < 1 GB).
+6. The response to a 10^4-row custom input (``flightmech.timeresp.simulate``, closed form and
+   matrix exponential): rows off the sample grid at dt = 1e-3 s over 20 s (target < 1 s) and
+   at dt = 1e-5 s over 19.99 s, 2*10^6 samples (target < 20 s; it did not finish in 600 s
+   before the closed form was summed mode by mode and the exponential made one per distinct
+   step length).
 """
 
 from __future__ import annotations
@@ -201,12 +206,12 @@ def bench_step(repeat: int, samples: int) -> dict:
     out: dict = {"samples": samples}
     try:
         from flightmech.timeresp import step_response
-        from flightmech.transfer import transfer_functions
+        from flightmech.transfer import transfer_set
     except ImportError:
         out["missing"] = "flightmech.timeresp.step_response not found"
         return out
-    y = step_response(transfer_functions(d), t)
-    out["ours"] = _timeit(lambda: step_response(transfer_functions(d), t), repeat * 5)
+    y = step_response(transfer_set(d), t)
+    out["ours"] = _timeit(lambda: step_response(transfer_set(d), t), repeat * 5)
     try:
         import control
     except ImportError:
@@ -215,6 +220,29 @@ def bench_step(repeat: int, samples: int) -> dict:
     resp = control.step_response(sys_, T=t)
     out["max_diff"] = float(np.max(np.abs(np.asarray(resp.outputs) - y)))
     out["theirs"] = _timeit(lambda: control.step_response(sys_, T=t), repeat * 5)
+    return out
+
+
+def bench_custom_input(rows: int = 10_000) -> list[tuple[str, float, float]]:
+    """6. the response to a custom input of ``rows`` rows: (case, wall time [s], target [s])."""
+    import numpy as np
+
+    from flightmech.loader import load_aircraft
+    from flightmech.timeresp import custom_input, simulate, time_grid
+    from flightmech.transfer import transfer_functions
+
+    ts = transfer_functions(load_aircraft("mirage.yaml").aircraft)
+    times = np.sort(np.random.default_rng(6).uniform(0.0, 19.99, rows))  # off the grid
+    signal = custom_input(times, np.c_[0.01 * np.sin(3 * times), 0.005 * np.cos(times)])
+    out = []
+    for label, duration, dt, target in (
+        ("dt 1e-3 s, 20 s", 20.0, 1e-3, 1.0),
+        ("dt 1e-5 s, 19.99 s", 19.99, 1e-5, 20.0),
+    ):
+        t0 = time.perf_counter()
+        resp = simulate(ts, signal, time_grid(duration, dt))
+        out.append((label, time.perf_counter() - t0, target))
+        assert resp.agrees, resp.deviation
     return out
 
 
@@ -363,6 +391,11 @@ def main(argv: list[str] | None = None) -> int:
             )
         else:
             print(f"  step_response: {st['ours'] * 1e3:.3f} ms (python-control not installed)")
+
+        print("\n6. response to a custom input of 10^4 rows (closed form and matrix exponential)")
+        for label, wall, target in bench_custom_input():
+            flag = "met" if wall < target else "MISSED"
+            print(f"  {label:<22} {wall:>8.3g} s (target < {target:g} s: {flag})")
 
         if not args.skip_memory:
             m = bench_memory(env, args.memory_points)

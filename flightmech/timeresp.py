@@ -947,13 +947,13 @@ def closed_form_response(
     t = np.asarray(t, dtype=float)
     ev_t, jumps, slopes = signal.events()
     u_left, slope_left = signal.levels(t, left=True)  # (n, 2)
-    x = u_left @ c.P.T  # P u(t-), (n, 4)
+    x = c.P @ u_left.T  # P u(t-), (4, n)
     roots = np.asarray(c.roots, dtype=complex)
     for k, weight in _modes_once(roots):
         s = roots[k]
         F = _modal_sums(s, ev_t, jumps + slopes / s, t)  # (n, 2)
-        x += weight * np.real((F - slope_left / s) @ c.residues[..., k].T)
-    return x.T
+        x += weight * np.real(c.residues[..., k] @ (F - slope_left / s).T)
+    return x
 
 
 # ------------------------------------------------------------------------------------------------
@@ -961,49 +961,59 @@ def closed_form_response(
 # ------------------------------------------------------------------------------------------------
 
 
-def _transitions(A: np.ndarray, B: np.ndarray, lengths: np.ndarray):
+def _transitions(A: np.ndarray, B: np.ndarray, lengths):
     """Phi(h) = e^{A h}, G0(h) = int_0^h e^{A r} dr B, G1(h) = int_0^h e^{A r} (h - r) dr B.
 
-    One augmented exponential expm([[A, B, 0], [0, 0, I], [0, 0, 0]] h) per length (Van Loan):
-    x(h) = Phi x(0) + G0 u(0) + G1 u' for an input linear over [0, h], exactly.
+    x(h) = Phi x(0) + G0 u(0) + G1 u' for an input linear over [0, h], exactly: the blocks of
+    the augmented exponential expm([[A, B, 0], [0, 0, I], [0, 0, 0]] h) (Van Loan), one per
+    length; by :func:`transitions_series` when every ||A h||_1 <= :data:`_SERIES_NORM`.
     """
+    hs = np.asarray(lengths, dtype=float)
+    if hs.size and np.max(hs) * np.max(np.sum(np.abs(A), axis=0)) <= _SERIES_NORM:
+        return transitions_series(A, B, hs)
     from scipy.linalg import expm
 
     n_x, n_u = A.shape[0], B.shape[1]
     size = n_x + 2 * n_u
-    hs = np.asarray(lengths, dtype=float)[:, None, None]
-    M = np.zeros((hs.shape[0], size, size))
-    M[:, :n_x, :n_x] = A * hs
-    M[:, :n_x, n_x : n_x + n_u] = B * hs
-    M[:, n_x : n_x + n_u, n_x + n_u :] = np.eye(n_u) * hs
-    E = np.empty_like(M)
-    small = np.max(np.sum(np.abs(M), axis=-2), axis=-1) <= _TAYLOR_NORM  # 1-norms
-    E[small] = expm_taylor(M[small])
-    if np.any(~small):
-        E[~small] = expm(M[~small])
+    h3 = hs[:, None, None]
+    M = np.zeros((hs.size, size, size))
+    M[:, :n_x, :n_x] = A * h3
+    M[:, :n_x, n_x : n_x + n_u] = B * h3
+    M[:, n_x : n_x + n_u, n_x + n_u :] = np.eye(n_u) * h3
+    E = expm(M) if hs.size else M
     return E[:, :n_x, :n_x], E[:, :n_x, n_x : n_x + n_u], E[:, :n_x, n_x + n_u :]
 
 
-_TAYLOR_NORM = 0.5
-"""Largest 1-norm of a matrix whose exponential :func:`expm_taylor` gives [-]."""
-_TAYLOR_TERMS = 18
-"""Terms of the Taylor series: 0.5^19 / 19! ~ 2e-23, below the rounding of the sum."""
+_SERIES_NORM = 0.5
+"""Largest ||A h||_1 for which :func:`transitions_series` is used [-]."""
+_SERIES_TERMS = 20
+"""Terms of the series: 0.5^21 / 21! ~ 1e-26, far below the rounding of the sum."""
 
 
-def expm_taylor(X: np.ndarray) -> np.ndarray:
-    """e^X of a stack of matrices of 1-norm at most :data:`_TAYLOR_NORM`, by its Taylor series.
+def transitions_series(A: np.ndarray, B: np.ndarray, lengths: np.ndarray):
+    """The blocks of :func:`_transitions` by their power series, for many short lengths at once.
 
-    scipy.linalg.expm takes about a millisecond per matrix of a stack (its Pade step runs matrix
-    by matrix); the breakpoints of a custom input that fall inside sampling intervals need one
-    exponential each, up to 10^4 (benchmarks/run.py, row 6). For ||X|| <= 0.5 the series
-    I + X (I + X/2 (I + X/3 (...))) of 18 terms is exact to rounding, and costs 18 batched
-    products; tests/test_response_speed.py pins it against scipy.linalg.expm.
+    Phi(h) = sum_k A^k h^k / k!, G0(h) = sum_k A^k B h^(k+1) / (k+1)!,
+    G1(h) = sum_k A^k B h^(k+2) / (k+2)!: with the powers A^k computed once, each length costs
+    three small weighted sums. scipy.linalg.expm takes about a millisecond per matrix of a stack
+    (its Pade step runs matrix by matrix), and the breakpoints of a custom input that fall inside
+    sampling intervals need one exponential each, up to 10^4 (benchmarks/run.py, row 6). Exact to
+    rounding for ||A h||_1 <= 0.5; tests/test_response_speed.py pins it against
+    scipy.linalg.expm.
     """
-    eye = np.eye(X.shape[-1])
-    E = np.broadcast_to(eye, X.shape).copy()
-    for k in range(_TAYLOR_TERMS, 0, -1):
-        E = eye + (X @ E) / k
-    return E
+    K = _SERIES_TERMS
+    powers = np.empty((K + 1, A.shape[0], A.shape[0]))
+    powers[0] = np.eye(A.shape[0])
+    for k in range(1, K + 1):
+        powers[k] = powers[k - 1] @ A
+    AkB = powers @ B
+    h = np.asarray(lengths, dtype=float)[:, None, None]
+    Phi, G0, G1 = (np.zeros((h.shape[0],) + m.shape[1:]) for m in (powers, AkB, AkB))
+    for k in range(K, -1, -1):  # the smallest terms first
+        Phi += h**k / math.factorial(k) * powers[k]
+        G0 += h ** (k + 1) / math.factorial(k + 1) * AkB[k]
+        G1 += h ** (k + 2) / math.factorial(k + 2) * AkB[k]
+    return Phi, G0, G1
 
 
 def _grouped(lengths: np.ndarray, scale: float) -> tuple[np.ndarray, np.ndarray]:
@@ -1041,14 +1051,49 @@ def _forcing(A, B, signal: InputSignal, t: np.ndarray) -> tuple[np.ndarray, np.n
     return Phi, inv, f
 
 
+def propagate(Phi: np.ndarray, inv: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """x_n = Phi[inv[n]] x_(n-1) + f_n from x_0 = 0, for n = 1..len(f): shape (len(f), 4).
+
+    The plain recursion, one 4x4 product per sample; with a single Phi (a uniform grid) the
+    same sums by :func:`scan`.
+    """
+    if Phi.shape[0] == 1:
+        return scan(Phi[0], f)
+    X = np.empty_like(f)
+    x = np.zeros(f.shape[1])
+    Pt = np.ascontiguousarray(Phi.transpose(0, 2, 1))
+    for i in range(f.shape[0]):
+        X[i] = x = x @ Pt[inv[i]] + f[i]
+    return X
+
+
+def scan(Phi: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """x_n = sum_(m <= n) Phi^(n-m) f_m for every n, by doubling: log2(n) array products.
+
+    After the pass with offset d, y_n holds the sum over m in (n - 2d, n]; y_n += Phi^d y_(n-d)
+    doubles it (Hillis-Steele). A Python loop over 2*10^6 samples takes several seconds
+    (benchmarks/run.py, row 6); tests/test_response_speed.py pins this against the plain
+    recursion of :func:`propagate`.
+    """
+    y = np.array(np.asarray(f, dtype=float).T, order="C")  # (4, n): products P @ y are BLAS
+    P = np.array(Phi, dtype=float)
+    d = 1
+    while d < y.shape[1]:
+        y[:, d:] += P @ y[:, :-d]
+        d *= 2
+        if d < y.shape[1]:
+            P = P @ P
+    return y.T
+
+
 def numerical_response(A: np.ndarray, B: np.ndarray, signal: InputSignal, t) -> np.ndarray:
     """X(t) of X' = A X + B U(t), X(0) = 0, by matrix-exponential propagation.
 
     The exact discretisation of an input linear between samples (one augmented exponential per
     distinct interval length: one or two on a uniform grid), with the input's breakpoints that
     fall strictly inside an interval added exactly (one exponential per distinct offset from the
-    next sample), then x_n = Phi x_(n-1) + f_n: one 4x4 product per sample. No discretisation
-    error, only rounding. Independent of the transfer functions.
+    next sample), then x_n = Phi x_(n-1) + f_n (:func:`propagate`). No discretisation error, only
+    rounding. Independent of the transfer functions.
 
     Parameters
     ----------
@@ -1070,17 +1115,7 @@ def numerical_response(A: np.ndarray, B: np.ndarray, signal: InputSignal, t) -> 
     grid = np.concatenate([[0.0], t]) if lead else t
     Phi, inv, f = _forcing(np.asarray(A, float), np.asarray(B, float), signal, grid)
     X = np.zeros((grid.size, A.shape[0]))
-    x = np.zeros(A.shape[0])
-    Pt = np.ascontiguousarray(Phi.transpose(0, 2, 1))
-    if Pt.shape[0] == 1:
-        step = Pt[0]
-        for i in range(f.shape[0]):
-            x = x @ step + f[i]
-            X[i + 1] = x
-    else:
-        for i in range(f.shape[0]):
-            x = x @ Pt[inv[i]] + f[i]
-            X[i + 1] = x
+    X[1:] = propagate(Phi, inv, f)
     return (X[1:] if lead else X).T
 
 
