@@ -2,16 +2,13 @@
 
 from __future__ import annotations
 
-import contextlib
-import os
-import tempfile
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from flightmech import units as U
-from flightmech.errors import InputError, Problem
+from flightmech.errors import InputError
 from flightmech.timeresp import read_input_csv
 from flightmech.timeresp import response as time_response
 
@@ -34,7 +31,8 @@ from ..common import (
     load,
     parse_option,
 )
-from ..output import emit
+from ..errors import option_name
+from ..output import check_outputs, emit, open_output
 from .response_render import build_report, describe
 
 SHAPE_ALIASES = {"a": "step", "b": "pulse", "c": "pulse-step", "d": "doublet"}
@@ -129,15 +127,16 @@ def _bad(msg: str, option: str):
 
 
 def _as_options(exc: InputError) -> InputError:
-    """The problems about parameters of the API shown as the options that set them."""
-    probs = [
-        Problem(p.message, OPTION_OF.get(p.path, "--" + p.path.replace("_", "-")), p.file, p.line,
-                p.column, p.severity)
-        if p.kind == "parameter" and p.path
-        else p
-        for p in exc.problems
-    ]  # fmt: skip
-    return InputError(probs)
+    """The problems about parameters of the API shown as the options that set them (``signal``
+    is ``--file``; the others as the error boundary names them)."""
+    return InputError(
+        [
+            dataclasses.replace(p, path=OPTION_OF.get(p.path) or option_name(p.path), kind="field")
+            if p.kind == "parameter" and p.path
+            else p
+            for p in exc.problems
+        ]
+    )
 
 
 def _custom_signal(shape: str, input_file, width, gap):
@@ -155,36 +154,22 @@ def _custom_signal(shape: str, input_file, width, gap):
 
 
 def _check_plot(plot: str | None) -> None:
+    """The figure's format from its name (the place is checked by check_outputs)."""
     if plot is None:
         return
     pp = Path(plot)
     if pp.suffix.lower() not in PLOT_SUFFIXES:
         raise _bad(f"expected a .png or .svg file name, got {plot!r}", "--plot")
-    if not (pp.parent if str(pp.parent) else Path(".")).is_dir():
-        raise _bad(f"folder does not exist: {str(pp.parent)!r}", "--plot")
 
 
-def _save_plot(resp, path: str, angles: str, title: str, inputs: tuple) -> None:
-    """Write the figure through a temporary file in the same folder, then rename."""
+def _save_plot(resp, path: str, angles: str, title: str) -> None:
+    """Write the figure through the one writer (a temporary file renamed; a special file in
+    place)."""
     from .response_plot import response_figure
 
-    p = Path(path)
-    for inp in inputs:
-        with contextlib.suppress(OSError):
-            if p.exists() and os.path.samefile(p, inp):
-                raise InputError(Problem("refusing to overwrite an input file", "--plot", path))
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.stem}.", suffix=p.suffix, dir=p.parent or ".")
-    os.close(fd)
-    try:
-        response_figure(resp, angles=angles, title=title).savefig(tmp)
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)  # mkstemp creates 0600; give the figure normal permissions
-        os.replace(tmp, p)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    fig = response_figure(resp, angles=angles, title=title)
+    with open_output(path, option="--plot", binary=True) as fh:
+        fig.savefig(fh, format=Path(path).suffix.lower()[1:])
 
 
 def response(
@@ -234,6 +219,8 @@ def response(
         ac,
         ConditionOptions(condition, altitude, mach, speed, density, alpha, theta, load_factor, g),
     )
+    inputs = (file,) + ((input_file,) if input_file else ())
+    check_outputs({"--output": output, "--plot": plot}, inputs)
     try:
         resp = time_response(
             ac, spec, input=input, shape=key, amplitude=None if amp is None else amp.value,
@@ -243,8 +230,8 @@ def response(
         raise _as_options(exc) from None
     report = build_report(resp, file, ac, angles, fmt)
     if plot is not None:
-        _save_plot(resp, plot, angles, f"{ac.name} — {describe(resp)}", (file,))
-    emit(report, fmt, output, inputs=(file,) + ((input_file,) if input_file else ()))
+        _save_plot(resp, plot, angles, f"{ac.name} — {describe(resp)}")
+    emit(report, fmt, output, inputs=inputs)
 
 
 def register(app: typer.Typer) -> None:

@@ -256,7 +256,7 @@ def build_report(resp: TimeResponse, file: str, ac, angles: str, fmt: str) -> Re
         f"fm response: {ac.name}",
         header=header,
         tables=tables,
-        data=resp.to_dict(),
+        data=resp,  # render_json writes resp.to_dict() (facts.json_value calls it) as it is
         csv_table="series" if fmt == "csv" else None,
         warnings=_warnings(resp),
     )

@@ -69,7 +69,7 @@ def tf(
         ConditionOptions(condition, altitude, mach, speed, density, alpha, theta, load_factor, g),
     )
     ts = transfer_functions(ac, spec)
-    emit(build_report(ts, file, ac, fmt, detail=detail), fmt, output, inputs=(file,))
+    emit(build_report(ts, file, ac, fmt), fmt, output, inputs=(file,), detail=detail)
 
 
 def register(app: typer.Typer) -> None:

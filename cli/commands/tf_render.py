@@ -328,10 +328,10 @@ def _wide_table(ts: TransferSet) -> Table:
     return Table("wide", "All transfer functions (one row each)", cols, rows)
 
 
-def build_report(ts: TransferSet, file: str, ac, fmt: str, *, detail: bool = False) -> Report:
+def build_report(ts: TransferSet, file: str, ac, fmt: str) -> Report:
     """The report of ``fm tf``: roots, numerators with zeros and gains, the phi/delta_a factor;
-    with ``detail`` also the Cramer numerators and the closed-form intermediates. CSV: the wide
-    table; JSON: ``ts.to_dict()``."""
+    the Cramer numerators and the closed-form intermediates are detail tables (``--detail``).
+    CSV: the wide table; JSON: ``ts.to_dict()``."""
     header = [
         ("file", file),
         *conventions_lines(ac),
@@ -347,10 +347,10 @@ def build_report(ts: TransferSet, file: str, ac, fmt: str, *, detail: bool = Fal
     elif fmt == "json":
         tables = []
     else:
-        tables = [_roots_table(ts), _numerators_table(ts)]
-        tables += [_cramer_table(ts)] if detail else []
-        tables += [_roll_factor_table(ts)]
-        tables += [_intermediates_table(ts)] if detail else []
+        cramer, intermediates = _cramer_table(ts), _intermediates_table(ts)
+        cramer.detail = intermediates.detail = True
+        tables = [_roots_table(ts), _numerators_table(ts), cramer]
+        tables += [_roll_factor_table(ts), intermediates]
     warnings = [
         f"warning: the aircraft has no {u} derivatives (Y, l, n all zero): its four "
         "transfer functions are zero"
@@ -360,7 +360,7 @@ def build_report(ts: TransferSet, file: str, ac, fmt: str, *, detail: bool = Fal
         f"fm tf: {ac.name}",
         header=header,
         tables=tables,
-        data=ts.to_dict(),
+        data=ts,  # render_json writes ts.to_dict() (facts.json_value calls it) as it is
         csv_table="wide" if fmt == "csv" else None,
         warnings=warnings,
     )
