@@ -904,19 +904,41 @@ def _modes_once(roots: np.ndarray) -> list[tuple[int, float]]:
     return out
 
 
+def _psi(x):
+    """(e^x - 1) / x, 1 at x = 0, without cancellation (expm1)."""
+    x = np.asarray(x)
+    small = x == 0
+    return np.where(small, 1.0, np.expm1(x) / np.where(small, 1.0, x))
+
+
+def _segments(signal: InputSignal) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The input as jumps and linear segments: (event times, jumps (k, 2), segment lengths
+    (k - 1,), value changes along the segments (k - 1, 2)) [s, rad]."""
+    t, v = signal.times, signal.values
+    ut, first = np.unique(t, return_index=True)
+    last = np.r_[first[1:] - 1, len(t) - 1]
+    before = np.vstack([np.zeros((1, 2)), v[first[1:]]])  # left limits (trim before t = 0)
+    jumps = v[last] - before
+    return ut, jumps, np.diff(ut), before[1:] - v[last][:-1]
+
+
 def closed_form_response(
     ts: TransferSet, signal: InputSignal, t, coefficients: StepCoefficients | None = None
 ) -> np.ndarray:
     """X(t) as the superposition of the shifted step and ramp responses, in closed form.
 
     With the step response P + sum_k r_k e^{s_k t} and the ramp response (its integral)
-    P t + sum_k r_k (e^{s_k t} - 1) / s_k, the input's events (jumps J_e and slope changes S_e
-    at t_e) add up to::
+    P t + sum_k r_k (e^{s_k t} - 1) / s_k, an input made of jumps J_j at t_j and linear segments
+    (a change dv_j over h_j = t_(j+1) - t_j) adds up to (summing the ramps by parts)::
 
-        x(t) = P u(t-) - Re sum_k (r_k / s_k) u'(t-) + Re sum_k r_k F_k(t)
-        F_k(t) = sum_(t_e < t) (J_e + S_e / s_k) e^{s_k (t - t_e)}
+        x(t) = P u(t-) + Re sum_k r_k [ sum_(t_j < t) J_j e^{s_k (t - t_j)}
+                                        + sum_(t_(j+1) < t) dv_j psi(s_k h_j) e^{s_k (t - t_(j+1))}
+                                        + (u(t-) - u(t_m+)) psi(s_k (t - t_m)) ]
 
-    (u(t-), u'(t-): the input and its slope just before t), evaluated by :func:`_modal_sums`.
+    with psi(x) = (e^x - 1)/x and t_m the last breakpoint before t. Every weight is a jump or a
+    change of value, never a slope, so a segment of any length is as well conditioned as a jump
+    (a slope dv/h over h = 1e-12 s would cancel to nothing). The sums are evaluated by
+    :func:`_modal_sums`.
 
     Parameters
     ----------
@@ -945,14 +967,23 @@ def closed_form_response(
     if c is None:
         raise AnalysisError("no closed form: a root of D(s) is repeated or at the origin")
     t = np.asarray(t, dtype=float)
-    ev_t, jumps, slopes = signal.events()
-    u_left, slope_left = signal.levels(t, left=True)  # (n, 2)
+    ut, jumps, h, dv = _segments(signal)
+    u_left, _ = signal.levels(t, left=True)  # (n, 2)
+    m = np.searchsorted(ut, t, "left") - 1  # the last breakpoint before each sample
+    on = (m >= 0) & (m < h.size)  # inside a segment
+    tau = np.where(m >= 0, t - ut[np.maximum(m, 0)], 0.0)
+    partial = np.zeros_like(u_left)
+    partial[on] = dv[m[on]] * (tau[on] / h[m[on]])[:, None]  # u(t-) - u(t_m+)
+    release = np.concatenate([ut, ut[1:]])  # jumps at t_j, segments at their ends t_(j+1)
+    order = np.argsort(release, kind="stable")
     x = c.P @ u_left.T  # P u(t-), (4, n)
     roots = np.asarray(c.roots, dtype=complex)
     for k, weight in _modes_once(roots):
         s = roots[k]
-        F = _modal_sums(s, ev_t, jumps + slopes / s, t)  # (n, 2)
-        x += weight * np.real(c.residues[..., k] @ (F - slope_left / s).T)
+        w = np.concatenate([jumps, dv * _psi(s * h)[:, None]])[order]
+        F = _modal_sums(s, release[order], w, t)  # (n, 2)
+        F = F + partial * _psi((s if s.imag else s.real) * tau)[:, None]
+        x += weight * np.real(c.residues[..., k] @ F.T)
     return x
 
 
@@ -1330,8 +1361,9 @@ def _check_range(t: np.ndarray, named: list[tuple[tuple[str, ...], np.ndarray | 
         if np.any(bad):
             n = int(np.argmax(np.any(bad, axis=0)))
             i = int(np.argmax(bad[:, n]))
+            unit = _OUTPUT_UNITS.get(names[i], "rad")
             raise AnalysisError(
-                f"the response overflows: {names[i]} reaches {arr[i, n]:.3g} (rad or rad/s) at "
+                f"the response overflows: {names[i]} reaches {arr[i, n]:.3g} {unit} at "
                 f"t = {t[n]:.6g} s (expected magnitudes below {OVERFLOW_LIMIT:g}, the "
                 "floating-point range kept for unit conversions); reduce the amplitude or the "
                 "duration"
