@@ -1,0 +1,181 @@
+"""The response's fast paths against their plain versions (property tests).
+
+Kept because benchmarks/run.py row 6 needs them (a 10^4-row custom input, 2*10^6 samples):
+
+* :func:`flightmech.timeresp.transitions_series` (many short exponentials at once) against
+  ``scipy.linalg.expm`` of the augmented matrix, one by one;
+* :func:`flightmech.timeresp.scan` (the doubling recursion) against the plain loop
+  x_n = Phi x_(n-1) + f_n;
+* :func:`flightmech.timeresp.closed_form_response` (mode by mode, in blocks) against the plain
+  superposition of one shifted step or ramp response per event (docs/model.md §5);
+* :func:`flightmech.timeresp.numerical_response` against a plain propagation over the union of
+  the samples and the breakpoints, one scipy exponential per interval.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.linalg import expm
+
+import flightmech.timeresp as R
+from flightmech.lateral import primed_derivatives
+from flightmech.loader import load_aircraft
+from flightmech.transfer import transfer_functions, transfer_set
+
+from .conftest import AIRBUS, MIRAGE
+
+DEG = math.pi / 180
+
+
+def _augmented(A, B, h):
+    M = np.zeros((8, 8))
+    M[:4, :4], M[:4, 4:6], M[4:6, 6:] = A * h, B * h, np.eye(2) * h
+    E = expm(M)
+    return E[:4, :4], E[:4, 4:6], E[:4, 6:]
+
+
+def _cases():
+    ac_m, ac_a = load_aircraft(MIRAGE).aircraft, load_aircraft(AIRBUS).aircraft
+    yield "mirage", transfer_functions(ac_m)
+    yield "airbus", transfer_functions(ac_a)
+    yield "mirage_n4", transfer_functions(ac_m, ac_m.condition.updated(load_factor=4.0))
+    yield (
+        "four_real",
+        transfer_set(
+            primed_derivatives(
+                V=100.0, alpha=0.05, Yv_beta=-0.37, l_beta=-5.482, l_p=-2.808, l_r=2.263,
+                n_beta=-0.984, n_p=0.357, n_r=-0.115, Yv_delta_r=0.02, l_delta_a=-5.0,
+                l_delta_r=1.0, n_delta_a=-0.2, n_delta_r=-2.0,
+            )
+        ),
+    )  # fmt: skip
+
+
+CASES = dict(_cases())
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_transitions_series_equals_scipy_expm(name):
+    ts = CASES[name]
+    rng = np.random.default_rng(1)
+    norm = np.max(np.sum(np.abs(ts.A), axis=0))
+    lengths = np.concatenate(
+        [[0.0, 1e-15, 1e-9], rng.uniform(0, R._SERIES_NORM / norm, 50), [R._SERIES_NORM / norm]]
+    )
+    Phi, G0, G1 = R.transitions_series(ts.A, ts.B, lengths)
+    for i, h in enumerate(lengths):
+        P, g0, g1 = _augmented(ts.A, ts.B, h)
+        np.testing.assert_allclose(Phi[i], P, rtol=0, atol=4e-16)
+        # scipy's blocks carry an absolute error of ~1e-16 of the whole exponential (1)
+        np.testing.assert_allclose(G0[i], g0, rtol=1e-12, atol=4e-16)
+        np.testing.assert_allclose(G1[i], g1, rtol=1e-12, atol=4e-16)
+    # the dispatcher: beyond the norm, scipy
+    big = np.array([2 * R._SERIES_NORM / norm])
+    np.testing.assert_allclose(R._transitions(ts.A, ts.B, big)[0][0], expm(ts.A * big[0]))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_scan_equals_the_plain_recursion(seed):
+    """Random stable, neutral and growing Phi, lengths 1 to 5000 (powers of two and not)."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.choice([1, 2, 3, 64, 1000, 4097]))
+    A = rng.normal(size=(4, 4)) * [0.1, 1.0, 3.0, 0.01, 0.5, 2.0][seed]
+    Phi = expm(A * 0.01)
+    if seed == 5:
+        Phi = np.eye(4)  # neutral: a pure running sum
+    f = rng.normal(size=(n, 4)) * 10.0 ** rng.uniform(-200, 200)
+    plain = np.zeros_like(f)
+    x = np.zeros(4)
+    for i in range(n):
+        plain[i] = x = Phi @ x + f[i]
+    got = R.scan(Phi, f)
+    scale = np.max(np.abs(plain), axis=0)
+    assert np.all(np.abs(got - plain) <= 1e-11 * scale)
+    # propagate with several Phi is the plain loop itself; with one, the scan
+    inv = np.zeros(n, dtype=int)
+    np.testing.assert_array_equal(R.propagate(Phi[None], inv, f), got)
+
+
+def _plain_closed_form(ts, signal, t):
+    """One shifted step (jumps) and ramp (slope changes) response per event (docs/model.md §5)."""
+    c = R.step_coefficients(ts)
+    ev_t, jumps, slopes = signal.events()
+    x = np.zeros((4, t.size))
+    for ti, jmp, slp in zip(ev_t, jumps, slopes, strict=True):
+        tau = np.maximum(t - ti, 0.0)
+        step = R._step_eval(c, t - ti)
+        E = np.expm1(np.multiply.outer(c.roots, tau)) / c.roots[:, None]
+        ramp = c.P[..., None] * tau + np.real(c.residues @ E)  # P tau + sum r (e^(s tau) - 1)/s
+        ramp = np.where(t >= ti, ramp, 0.0)
+        x += np.einsum("oin,i->on", step, jmp) + np.einsum("oin,i->on", ramp, slp)
+    return x
+
+
+def _random_signal(rng, kind):
+    if kind == "steps":
+        times = np.sort(np.repeat(rng.uniform(0, 12, 15), 2))
+        values = np.repeat(rng.normal(size=(15, 2)) * DEG, 2, axis=0)
+        values[1::2] = rng.normal(size=(15, 2)) * DEG
+        return R.custom_input(times, values)
+    if kind == "ramps":
+        times = np.sort(rng.uniform(0, 12, 40))
+        return R.custom_input(times, rng.normal(size=(40, 2)) * DEG)
+    return R.shaped_input("doublet", "rudder", 0.7 * DEG, width=1.2345, gap=0.0777)
+
+
+@pytest.mark.parametrize("kind", ["steps", "ramps", "doublet"])
+@pytest.mark.parametrize("name", list(CASES))
+def test_closed_form_equals_the_plain_superposition(name, kind):
+    ts = CASES[name]
+    rng = np.random.default_rng(sum(map(ord, name + kind)))  # deterministic, per case
+    sig = _random_signal(rng, kind)
+    t = R.time_grid(15.0, 0.01)
+    got = R.closed_form_response(ts, sig, t)
+    plain = _plain_closed_form(ts, sig, t)
+    scale = np.max(np.abs(plain), axis=1, keepdims=True)
+    assert np.all(np.abs(got - plain) <= 1e-9 * scale)
+
+
+def test_closed_form_blocks_over_a_long_duration():
+    """A fast root (|s| 60 1/s) over 200 s: 60 blocks of the modal sums, no overflow, and the
+    same as the plain superposition."""
+    d = primed_derivatives(
+        V=100.0, alpha=0.05, Yv_beta=-0.1, l_beta=-5.0, l_p=-60.0, l_r=0.3, n_beta=3.0,
+        n_p=0.0, n_r=-0.3, l_delta_a=-5.0, n_delta_a=-0.2,
+    )  # fmt: skip
+    ts = transfer_set(d)
+    sig = R.custom_input([0, 50, 50, 120, 150], [[0, 0], [DEG, 0], [-DEG, 0], [0, 0], [DEG, 0]])
+    t = R.time_grid(200.0, 0.05)
+    got = R.closed_form_response(ts, sig, t)
+    plain = _plain_closed_form(ts, sig, t)
+    assert np.all(np.isfinite(got))
+    scale = np.max(np.abs(plain), axis=1, keepdims=True)
+    assert np.all(np.abs(got - plain) <= 1e-9 * scale)
+
+
+def _plain_numerical(A, B, signal, t):
+    """Propagation over the union of samples and breakpoints, one expm per interval."""
+    ev_t, _, _ = signal.events()
+    grid = np.union1d(t, ev_t[ev_t <= t[-1]])
+    u, du = signal.levels(grid)
+    X = np.zeros((grid.size, 4))
+    for i in range(grid.size - 1):
+        P, g0, g1 = _augmented(A, B, grid[i + 1] - grid[i])
+        X[i + 1] = P @ X[i] + g0 @ u[i] + g1 @ du[i]
+    return X[np.searchsorted(grid, t)].T
+
+
+@pytest.mark.parametrize("kind", ["steps", "ramps", "doublet"])
+@pytest.mark.parametrize("name", ["mirage", "mirage_n4", "four_real"])
+def test_numerical_response_equals_the_plain_propagation(name, kind):
+    ts = CASES[name]
+    rng = np.random.default_rng(len(name) * 7 + len(kind))
+    sig = _random_signal(rng, kind)
+    t = R.time_grid(15.0, 0.05)
+    got = R.numerical_response(ts.A, ts.B, sig, t)
+    plain = _plain_numerical(ts.A, ts.B, sig, t)
+    scale = np.max(np.abs(plain), axis=1, keepdims=True)
+    assert np.all(np.abs(got - plain) <= 1e-11 * scale)
