@@ -18,15 +18,15 @@ e.g. a neutral spiral) there is no closed form and only the numerical solution i
 result says which root and why, :class:`NoClosedForm`). No final value is given unless every
 root decays (a neutral root, in the sense of :mod:`flightmech.modal`, does not).
 
-Every input is a sum of shifted steps and shifted ramps (the note's inputs B, C, D; a
-piecewise-linear custom input). On the closed-form route their responses are summed mode by
-mode: x(t) = P u(t) - Re sum_k (r_k / s_k) u'(t) + Re sum_k r_k F_k(t), with
-F_k(t) = sum_(t_e < t) (jump_e + slope_change_e / s_k) e^{s_k (t - t_e)} — the same partial
-fractions, at a cost of one exponential per sample and per event rather than one per pair.
-Independently, the same response is computed by exact matrix-exponential propagation of
-X' = A X + B U (the exact discretisation of an input linear between samples, with the
-breakpoints inside an interval added exactly), and the two are compared: they must agree to
-:data:`AGREEMENT_TOLERANCE` relative.
+Every input is a sum of jumps and linear segments (the note's inputs B, C, D; a piecewise-linear
+custom input). On the closed-form route their responses (shifted steps and ramps, the ramp
+response being the integral of the step response) are summed mode by mode, with weights that
+are jumps and changes of value, never slopes (:func:`closed_form_response`): one exponential per
+sample and per breakpoint. Breakpoints closer than :data:`STEP_FRACTION` of the time step are
+one jump. Independently, the same response is computed by exact matrix-exponential propagation
+of X' = A X + B U (the exact discretisation of an input linear between samples, with the
+breakpoints inside an interval added exactly, :func:`numerical_response`), and the two are
+compared: they must agree to :data:`AGREEMENT_TOLERANCE` relative.
 
 Everything is SI inside: time [s], angles [rad], rates [rad/s]; the step coefficients are
 dimensionless ratios (rad/rad, (rad/s)/rad), the same numbers per +1 deg in deg and deg/s.
@@ -52,6 +52,7 @@ from .transfer import INPUTS, OUTPUTS, TransferSet
 
 if TYPE_CHECKING:
     from .model import Aircraft, ConditionSpec
+    from .units import Dimension
 
 AGREEMENT_TOLERANCE = 1e-6
 """Largest admitted difference between the closed-form and the numerical time series, relative
@@ -682,7 +683,7 @@ def _csv_rows(path: str | Path) -> list[tuple[int, list[str]]]:
     return rows
 
 
-def _column(k: int, cell: str) -> tuple[int, object, str, str] | str:
+def _column(k: int, cell: str) -> tuple[int, Dimension, str, str] | str:
     """(input index or -1 for the time, expected dimension, kind, unit) of a header cell, or the
     problem with it."""
     from . import units as U
@@ -1265,7 +1266,7 @@ class TimeResponse:
     def to_dict(self) -> dict:
         """JSON record (docs/api.md, "JSON"; docs/transfer.md, "JSON"): the input, the method,
         the check, the step coefficients, a summary per output and the series (SI, columns named
-        as the CSV headers with ``--angles rad``)."""
+        as the CSV headers in radians)."""
         from .facts import record
 
         series = {"t_s": self.t.tolist()}
