@@ -262,3 +262,23 @@ def test_shaped_and_custom_inputs_agree_through_the_api(mirage, mirage_ts):
         "custom",
     )
     assert math.degrees(pulse.summary[0].peak) == pytest.approx(6.4813, abs=5e-5)
+
+
+def test_the_streamed_csv_is_the_report_models_csv(mirage, monkeypatch):
+    """The series is streamed in chunks (bounded memory at 2*10^6 rows); it is exactly what the
+    report model's CSV renderer writes for the same table."""
+    from flightmech_cli.commands import response_render as RR
+    from flightmech_cli.output import Report, render_csv
+
+    monkeypatch.setattr(RR, "SERIES_CHUNK", 7)  # many chunks
+    resp = response(mirage, input="rudder", shape="doublet", width=1.0, duration=3.0)
+    for angles in ("deg", "rad"):
+        buf = io.StringIO()
+        RR.write_series_csv(resp, angles, buf)
+        table = RR.series_table(resp, RR.Angles(angles))
+        assert buf.getvalue() == render_csv(Report("t", tables=[table]))
+    r = run_fm("response", "mirage.yaml", "-i", "rudder", "--shape", "doublet", "--width", "1",
+               "--duration", "3", "-f", "csv")  # fmt: skip
+    assert r.code == 0 and r.out == render_csv(
+        Report("t", tables=[RR.series_table(resp, RR.Angles("deg"))])
+    )

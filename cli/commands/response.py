@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -33,8 +34,8 @@ from ..common import (
     parse_option,
 )
 from ..errors import option_name
-from ..output import check_outputs, emit, open_output
-from .response_render import build_report, describe
+from ..output import check_outputs, emit, open_output, quiet_stdout
+from .response_render import build_report, describe, write_series_csv
 
 SHAPE_ALIASES = {"a": "step", "b": "pulse", "c": "pulse-step", "d": "doublet"}
 PLOT_SUFFIXES = (".png", ".svg")
@@ -173,6 +174,17 @@ def _save_plot(resp, path: str, angles: str, title: str) -> None:
         fig.savefig(fh, format=Path(path).suffix.lower()[1:])
 
 
+def _stream_csv(report, resp, angles: str, output: str | None, inputs: tuple) -> None:
+    """The series as CSV through the one writer, in chunks (warnings to stderr first)."""
+    for w in report.warnings:
+        print(w, file=sys.stderr)
+    try:
+        with open_output(output, inputs=inputs) as fh:
+            write_series_csv(resp, angles, fh)
+    except BrokenPipeError:
+        quiet_stdout()
+
+
 def response(
     file: FileArg,
     input: InputOpt = None,
@@ -232,7 +244,10 @@ def response(
     report = build_report(resp, file, ac, angles, fmt)
     if plot is not None:
         _save_plot(resp, plot, angles, f"{ac.name} — {describe(resp)}")
-    emit(report, fmt, output, inputs=inputs)
+    if fmt == "csv":
+        _stream_csv(report, resp, angles, output, inputs)
+    else:
+        emit(report, fmt, output, inputs=inputs)
 
 
 def register(app: typer.Typer) -> None:

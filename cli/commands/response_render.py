@@ -200,15 +200,25 @@ def _residues_table(resp: TimeResponse, moving: list[int]) -> Table:
     return Table("coefficients", title, cols, rows, notes=[roots + " [1/s]", method_text(resp)])
 
 
-def _series_table(resp: TimeResponse, ang: Angles) -> Table:
-    cols = [
+def series_columns(ang: Angles) -> list[Column]:
+    """The columns of the time series (the CSV of ``fm response``)."""
+    return [
         Column("t", "t", "s", digits=TIME_DIGITS),
         *(Column(o, SYMBOL[o], ang.units[o]) for o in OUTPUTS),
         Column("delta_a", "δa", ang.angle),
         Column("delta_r", "δr", ang.angle),
     ]
-    series = np.vstack([resp.t[None, :], resp.x * ang.factor, resp.u * ang.factor]).T
-    return Table("series", "Time series", cols, series.tolist())
+
+
+def series_rows(resp: TimeResponse, ang: Angles, start: int = 0, stop: int | None = None):
+    """Rows [t, phi, beta, p, r, delta_a, delta_r] of samples start..stop in display units."""
+    sl = slice(start, stop)
+    block = np.vstack([resp.t[None, sl], resp.x[:, sl] * ang.factor, resp.u[:, sl] * ang.factor])
+    return block.T.tolist()
+
+
+def series_table(resp: TimeResponse, ang: Angles) -> Table:
+    return Table("series", "Time series", series_columns(ang), series_rows(resp, ang))
 
 
 def _warnings(resp: TimeResponse) -> list[str]:
@@ -235,7 +245,8 @@ def _tables(resp: TimeResponse, ang: Angles) -> list[Table]:
 
 def build_report(resp: TimeResponse, file: str, ac, angles: str, fmt: str) -> Report:
     """The report of ``fm response``: table — summary, the input as steps (and ramps), the step
-    coefficients; CSV — the time series; JSON — ``resp.to_dict()``."""
+    coefficients; JSON — ``resp.to_dict()``; CSV — no table (the series, up to 2*10^6 rows, is
+    streamed by :func:`write_series_csv`)."""
     ang = Angles(angles)
     header = [
         ("file", file),
@@ -246,10 +257,10 @@ def build_report(resp: TimeResponse, file: str, ac, angles: str, fmt: str) -> Re
         ("method", method_text(resp)),
         ("check", check_text(resp)),
     ]
-    if fmt == "csv":
-        tables = [_series_table(resp, ang)]
-    elif fmt == "json":
+    if fmt == "json":
         tables = []
+    elif fmt == "csv":
+        tables = []  # the series is streamed: response.write_series_csv
     else:
         tables = _tables(resp, ang)
     return Report(
@@ -257,6 +268,21 @@ def build_report(resp: TimeResponse, file: str, ac, angles: str, fmt: str) -> Re
         header=header,
         tables=tables,
         data=resp,  # render_json writes resp.to_dict() (facts.json_value calls it) as it is
-        csv_table="series" if fmt == "csv" else None,
         warnings=_warnings(resp),
     )
+
+
+SERIES_CHUNK = 50_000
+"""Rows of the series formatted at a time (bounded memory for 2*10^6 samples)."""
+
+
+def write_series_csv(resp: TimeResponse, angles: str, fh) -> None:
+    """The time series as CSV into an open text file: unit-suffixed header (as the report's
+    columns), every number with full precision (``repr``), written chunk by chunk."""
+    import csv
+
+    ang = Angles(angles)
+    w = csv.writer(fh, lineterminator="\n")
+    w.writerow([c.csv_name for c in series_columns(ang)])
+    for start in range(0, resp.t.size, SERIES_CHUNK):
+        w.writerows(series_rows(resp, ang, start, start + SERIES_CHUNK))
