@@ -198,7 +198,7 @@ def check_text(ts: TransferSet) -> str:
     )
 
 
-NUMERATOR_COLUMNS = [Column("tf", "G"), *(Column(f"N{k}") for k in range(4))]
+NUMERATOR_COLUMNS = [Column("tf", "G", text=True), *(Column(f"N{k}") for k in range(4))]
 
 
 def _roots_table(ts: TransferSet) -> Table:
@@ -241,9 +241,9 @@ def _numerators_table(ts: TransferSet) -> Table:
     ]
     cols = [
         *NUMERATOR_COLUMNS,
-        Column("zeros", "zeros", "1/s"),
+        Column("zeros", "zeros", "1/s", text=True),
         Column("static_gain", "G(0)"),
-        Column("gain_unit", "unit"),
+        Column("gain_unit", "unit", text=True),
     ]
     title = (
         "Numerators N0 s^3 + N1 s^2 + N2 s + N3 (closed forms of note 001 §7, "
