@@ -481,3 +481,12 @@ def test_cli_tf_aircraft_without_control_derivatives_warns():
     assert "no delta_a derivatives" in r.err and "no delta_r derivatives" in r.err
     rows = list(csv.DictReader(io.StringIO(r.out)))
     assert all(float(row["N3"]) == 0.0 for row in rows)
+
+
+@pytest.mark.parametrize("args", [("tf",), ("tf", "--detail"), ("response", "-i", "aileron")])
+@pytest.mark.parametrize("name", ["mirage.yaml", "airbus.yaml", "mach2.yaml"])
+def test_cli_tf_and_response_fit_80_columns(name, args, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "80")
+    r = run_fm(args[0], name, *args[1:])
+    assert r.code == 0, r.err
+    assert max(len(line) for line in r.out.splitlines()) <= 80
