@@ -1469,7 +1469,14 @@ def simulate(
     )
 
 
-def _input_signal(shape, input, amplitude, width, gap, signal) -> InputSignal:
+def _input_signal(
+    shape: str,
+    input: str | None,
+    amplitude: float | str | None,
+    width: float | str | None,
+    gap: float | str | None,
+    signal: InputSignal | None,
+) -> InputSignal:
     """The InputSignal of :func:`response`'s arguments (InputError naming the parameter)."""
     from .units import ANGLE, TIME, value_of
 
@@ -1555,6 +1562,7 @@ def response(
 
     Examples
     --------
+    >>> import math
     >>> import flightmech as fm
     >>> r = fm.response(fm.load("mirage.yaml"), input="aileron", shape="pulse",
     ...                 amplitude="-0.1 deg", width="1.25 s")
