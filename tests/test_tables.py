@@ -139,9 +139,9 @@ def test_csv_from_the_same_model():
     assert lines[3].endswith(",")  # None: empty
 
 
-WIDE_TABLES = {"tf": "Numerators N0 s^3"}
+WIDE_TABLES: dict[str, str] = {}
 """Tables whose numbers alone are wider than 80 columns (printed wider, numbers whole): the
-title of each."""
+title of each. (None left: fm tf's numerators wrap their zeros, a text column.)"""
 
 
 @pytest.mark.parametrize("cmd", TABLE_COMMANDS)
