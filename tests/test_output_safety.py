@@ -656,7 +656,7 @@ def test_refused_before_computing(tmp_path, cmd, monkeypatch):
         raise AssertionError("computed before the outputs were checked")
 
     monkeypatch.setattr(flightmech.sweeps, "plan_sweep", computing)
-    monkeypatch.setattr(response, "lateral_derivatives", computing)
+    monkeypatch.setattr(response, "time_response", computing)
     src = tmp_path / "m.yaml"
     shutil.copy(MIRAGE, src)
     args = [str(src) if a == "mirage.yaml" else a for a in COMMANDS[cmd]]

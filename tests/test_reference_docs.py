@@ -52,7 +52,7 @@ def computed(aircraft: str, params: tuple[tuple[str, str], ...] = ()) -> dict[st
     from flightmech.lateral import primed_derivatives
     from flightmech.modal import analyse_modes
     from flightmech.timeresp import step_coefficients
-    from flightmech.transfer import INPUTS, OUTPUTS, transfer_functions
+    from flightmech.transfer import INPUTS, OUTPUTS, transfer_set
 
     p = dict(params)
     overrides = {k: v for k, v in p.items() if "." in k} or None
@@ -66,7 +66,7 @@ def computed(aircraft: str, params: tuple[tuple[str, str], ...] = ()) -> dict[st
             V=float(p["V"]), alpha=d.alpha, theta=d.theta, q_e=d.q_e, g=d.g, mass=ac.mass, **listed
         )
     m = analyse_modes(d)
-    ts = transfer_functions(d)
+    ts = transfer_set(d)
     steps = step_coefficients(ts)
     out = {"V": cond.speed, "rho": cond.density, "alpha_deg": math.degrees(cond.alpha)}
     out |= {"q_e": cond.pitch_rate, "qe_tan_theta": m.polynomial.qe_tan_theta}

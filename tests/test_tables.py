@@ -144,9 +144,9 @@ def test_csv_from_the_same_model():
     assert out.render_csv(out.Report("r", tables=[t])) == "x_m_s,y\n1.5,\n"
 
 
-WIDE_TABLES = {"tf": "Numerators N0 s^3"}
+WIDE_TABLES: dict[str, str] = {}
 """Tables whose numbers alone are wider than 80 columns (printed wider, numbers whole): the
-title of each."""
+title of each. (None left: fm tf's numerators wrap their zeros, a text column.)"""
 
 
 @pytest.mark.parametrize("cmd", TABLE_COMMANDS)
@@ -246,7 +246,7 @@ def test_rich_only_on_the_table_path(fmt, imported):
 
 def test_roots_and_polynomials_in_words():
     """The shared formatters match what fm modes and fm tf print today."""
-    from flightmech_cli.commands.tf import zeros_text
+    from flightmech_cli.commands.tf_render import zeros_text
 
     assert out.fmt_polynomial([1, 2.2962, 10.463, 12.082, -0.21866]) == (
         "s^4 + 2.2962 s^3 + 10.463 s^2 + 12.082 s - 0.21866"
