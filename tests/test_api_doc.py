@@ -67,7 +67,7 @@ def test_modes_figures_are_the_cli_s(session):
     for key in api:
         assert cli[key] == api[key], key
     assert cli["modes"]["spiral"]["root"]["re"] == pytest.approx(s["m"].spiral.root.real, rel=1e-12)
-    assert cli["handling"]["overall"] == s["m"].levels.overall
+    assert cli["handling"]["levels"]["overall"] == s["m"].levels.overall
 
 
 def test_derivatives_figures_are_the_cli_s(session):
@@ -87,13 +87,11 @@ def test_turn_figures_are_the_cli_s(session):
 def test_transfer_and_response_figures_are_the_cli_s(session):
     _, s = session
     tf = _json("tf", "mirage.yaml")
-    assert tf["transfer_functions"] == s["ts"].to_dict()["transfer_functions"]
+    assert tf["functions"] == s["ts"].to_dict()["functions"]
     args = ("response", "mirage.yaml", "--input", "aileron", "--shape", "pulse")
     resp = _json(*args, "--amplitude", "-0.1deg", "--width", "1.25s")
-    phi = np.degrees(s["r"].states[:, 0])
-    assert max(resp["summary"]["phi"]["peak_rad"], key=abs) == pytest.approx(
-        np.radians(phi.max()), rel=1e-12
-    )
+    assert resp["summary"]["phi"]["peak_rad"] == pytest.approx(s["r"].x[0].max(), rel=1e-12)
+    assert resp["summary"] == s["r"].to_dict()["summary"]
 
 
 def test_sweep_figures_are_the_cli_s(session):
@@ -111,3 +109,20 @@ def test_the_api_names_are_few_and_none_is_a_submodule():
     assert not public & modules
     for name in public:
         assert getattr(fm, name) is not None
+
+
+README_PYTHON = re.findall(
+    r"```python\n(.*?)```", (ROOT / "README.md").read_text(encoding="utf-8"), flags=re.S
+)
+
+
+@pytest.mark.parametrize(
+    "code", README_PYTHON, ids=[f"readme{i}" for i in range(len(README_PYTHON))]
+)
+def test_readme_python_runs_and_matches_the_cli(code, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    _, scope = _run(code)
+    m = scope["m"]
+    cli = _json("modes", "mirage.yaml", "--load-factor", "4")
+    assert cli["modes"]["spiral"]["t_double_s"] == pytest.approx(m.spiral.t_double, rel=1e-12)
+    assert cli["handling"]["levels"]["overall"] == m.levels.overall
