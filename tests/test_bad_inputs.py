@@ -1,16 +1,18 @@
-"""The bad-input corpus: every file gives its exact located messages, exit status 2, quickly.
+"""The bad-input corpus: every file gives its exact located messages and exit status 2.
 
 ``tests/bad_inputs/expected.yaml`` holds, for each file of ``tests/bad_inputs/``, the exact stderr
 of ``fm check FILE`` (run in that folder) and the exit status (issue 7 "Bad-input corpus", issue 2
 §3 "Validation"). Cases that cannot be committed as files (over the size limit, unreadable, a
 directory, a missing path, too many nodes) are generated here.
+
+The 1 s bound on each answer (issue 7) is a speed target: it is measured by
+``benchmarks/bad_inputs.py`` (a fresh process per run, the median of a few), not by timed tests.
 """
 
 from __future__ import annotations
 
 import os
 import re
-import time
 import tracemalloc
 from pathlib import Path
 
@@ -27,20 +29,11 @@ EXPECTED: dict = yaml.safe_load((BAD / "expected.yaml").read_text(encoding="utf-
 CORPUS = sorted(k for k in EXPECTED if not k.startswith("conditions/"))
 CONDITIONS = sorted(k for k in EXPECTED if k.startswith("conditions/"))
 
-TIME_LIMIT = 1.0
-"""Each bad input must be answered within 1 s (issue 7) [s]."""
-
 LINE_FORMAT = re.compile(
     r"^(?P<file>[^:]+):(?P<line>[1-9]\d*):(?P<col>[1-9]\d*): (?P<warning>warning: )?"
     r"(?:(?P<path>[A-Za-z_][\w.\[\]]*): )?(?P<message>.+ \(expected .+\))$"
 )
 """FILE:LINE:COL: [warning: ][field.path: ]what is wrong (expected ..., got ...)."""
-
-
-def _timed(*args: str):
-    start = time.perf_counter()
-    r = run_fm(*args)
-    return r, time.perf_counter() - start
 
 
 def _peak_memory(*args: str) -> int:
@@ -67,12 +60,11 @@ def test_corpus_is_complete():
 @pytest.mark.parametrize("name", CORPUS)
 def test_bad_input_exact_messages(name, monkeypatch):
     monkeypatch.chdir(BAD)
-    r, elapsed = _timed("check", name)
+    r = run_fm("check", name)
     want = EXPECTED[name]
     assert r.err.splitlines() == want["stderr"]
     assert r.code == want["exit"]
     assert "Traceback" not in r.err and "internal error" not in r.err
-    assert elapsed < TIME_LIMIT
     if want["exit"] == 2:
         assert r.out == ""  # nothing on stdout for an invalid file
     else:
@@ -96,10 +88,9 @@ def test_every_line_located_in_the_format_and_sorted(name):
 @pytest.mark.parametrize("name", CONDITIONS)
 def test_bad_condition_files(name, monkeypatch):
     monkeypatch.chdir(BAD)
-    r, elapsed = _timed("derivatives", "airbus.yaml", "--condition", name)
+    r = run_fm("derivatives", "airbus.yaml", "--condition", name)
     assert r.err.splitlines() == EXPECTED[name]["stderr"]
     assert r.code == EXPECTED[name]["exit"] == 2
-    assert elapsed < TIME_LIMIT
     for line in r.err.splitlines():
         assert LINE_FORMAT.match(line), line
 
@@ -162,11 +153,10 @@ def test_file_over_the_size_limit(tmp_path):
     text = AIRBUS.read_text()
     big.write_text(text + "#" * (MAX_BYTES + 1 - len(text.encode())) + "\n")
     assert big.stat().st_size > MAX_BYTES
-    r, elapsed = _timed("check", str(big))
+    r = run_fm("check", str(big))
     peak = _peak_memory("check", str(big))
     assert r.code == 2
     assert r.err == f"{big}: file too large (expected at most {MAX_BYTES} bytes, got more)\n"
-    assert elapsed < TIME_LIMIT
     assert peak < 10 * MAX_BYTES  # read at most MAX_BYTES + 1 bytes
 
 
@@ -175,62 +165,56 @@ def test_file_just_under_the_size_limit_is_read(tmp_path):
     text = AIRBUS.read_text()
     ok.write_text(text + "#" * (MAX_BYTES - 1 - len(text.encode())) + "\n")
     assert ok.stat().st_size == MAX_BYTES
-    r, elapsed = _timed("check", str(ok), "--format", "csv")
+    r = run_fm("check", str(ok), "--format", "csv")
     assert r.code == 0, r.err
-    assert elapsed < TIME_LIMIT
 
 
 def test_too_many_nodes(tmp_path):
     f = tmp_path / "nodes.yaml"
     f.write_text("name: x\nlist: [" + ", ".join(["1"] * (MAX_NODES + 10)) + "]\n")
-    r, elapsed = _timed("check", str(f))
+    r = run_fm("check", str(f))
     assert r.code == 2
     assert re.fullmatch(
         rf"{re.escape(str(f))}:2:\d+: too many YAML nodes \(expected at most {MAX_NODES}, "
         r"got more\)\n",
         r.err,
     )
-    assert elapsed < TIME_LIMIT
 
 
 @pytest.mark.parametrize("kind", ["flow", "block"])
-def test_deep_nesting_bounded_time_and_memory(tmp_path, kind):
+def test_deep_nesting_bounded_memory(tmp_path, kind):
     """Half a megabyte of brackets or of indented keys: refused at depth MAX_DEPTH."""
     f = tmp_path / "deep.yaml"
     if kind == "flow":
         f.write_text("a: " + "[" * 500_000 + "\n")
     else:
         f.write_text("".join(" " * i + "a:\n" for i in range(900)))
-    r, elapsed = _timed("check", str(f))
+    r = run_fm("check", str(f))
     peak = _peak_memory("check", str(f))
     assert r.code == 2
     assert f"nesting too deep (expected at most {MAX_DEPTH} levels, got more)" in r.err
-    assert elapsed < TIME_LIMIT
     assert peak < 50_000_000
 
 
-def test_alias_bomb_bounded_time_and_memory(monkeypatch):
+def test_alias_bomb_bounded_memory(monkeypatch):
     monkeypatch.chdir(BAD)
-    r, elapsed = _timed("check", "alias_bomb.yaml")
+    r = run_fm("check", "alias_bomb.yaml")
     peak = _peak_memory("check", "alias_bomb.yaml")
     assert r.code == 2 and "YAML alias refused" in r.err
-    assert elapsed < TIME_LIMIT
     assert peak < 20_000_000  # 9^9 strings expanded would need gigabytes
 
 
 def test_directory(tmp_path):
-    r, elapsed = _timed("check", str(tmp_path))
+    r = run_fm("check", str(tmp_path))
     assert r.code == 2
     assert r.err == f"{tmp_path}: is a directory (expected a YAML file, got a directory)\n"
-    assert elapsed < TIME_LIMIT
 
 
 def test_missing_path(tmp_path):
     missing = tmp_path / "nowhere" / "plane.yaml"
-    r, elapsed = _timed("check", str(missing))
+    r = run_fm("check", str(missing))
     assert r.code == 2
     assert r.err == f"{missing}: no such file (expected an existing YAML file)\n"
-    assert elapsed < TIME_LIMIT
 
 
 def test_missing_bare_name_not_bundled(tmp_path, monkeypatch):
@@ -247,10 +231,9 @@ def test_unreadable_path(tmp_path):
     try:
         if os.access(f, os.R_OK):
             pytest.skip("this user (root in CI) can read a chmod 000 file: no unreadable case")
-        r, elapsed = _timed("check", str(f))
+        r = run_fm("check", str(f))
         assert r.code == 2
         assert r.err == f"{f}: cannot read the file (permission denied)\n"
-        assert elapsed < TIME_LIMIT
     finally:
         f.chmod(0o644)
 
