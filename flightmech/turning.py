@@ -1588,7 +1588,3 @@ def _full_solution(
         iterations=raw.iterations,
         residual=raw.residual,
     )
-
-
-steady_turn = turn
-"""The former name of :func:`turn` (same arguments), for existing callers."""
