@@ -13,8 +13,8 @@ also at a speed near zero, and each run is checked for
   numpy, so that a division or an overflow inside the core fails the test);
 * the conventions of docs/edge-cases.md: no ``nan``, ``inf`` or ``n/a`` in a table; ``∞`` in a
   table only with a legend that explains it; in CSV no ``nan`` and ``inf`` only in the columns
-  documented for it (an infinite time, cycles or static gain); in JSON no NaN and ``"inf"`` only
-  under the documented keys;
+  documented for it (an infinite time, cycles or static gain); in JSON no NaN, and no ``"inf"``
+  outside the sweep's records;
 * the root pattern and mode names, and the numbers against an independent computation: the state
   matrix built here from the file's numbers (note 001 §7, docs/model.md §3) and its eigenvalues by
   ``numpy.linalg.eigvals``; static gains by ``-C A^-1 B`` (or ``(sI - A)^-1`` near s = 0); step
@@ -136,11 +136,10 @@ CSV_INF_COLUMNS = {
 }
 """CSV columns where docs/edge-cases.md allows ``inf`` (an infinite time, cycles or gain)."""
 JSON_INF_KEYS = {
-    "modes": set(),  # infinite is null in fm modes' JSON: never the string "inf"
     "sweep": {"tau_s", "t_half_s", "t_double_s", "cycles"},
-    "tf": {"static_gain", "static_gains"},
 }
-"""JSON keys where docs/edge-cases.md allows ``"inf"``."""
+"""JSON keys where ``"inf"`` is allowed: only in the sweep's records (docs/sweep.md); fm modes and
+fm tf write null for an infinite value (docs/edge-cases.md, "Markers")."""
 BAD_STDERR = ("Traceback", "internal error", "RuntimeWarning", "Warning:", "numerical failure")
 
 
