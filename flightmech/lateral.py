@@ -189,8 +189,8 @@ def derivatives_from_aero(
     rate = 0.5 * np.asarray(rho) * np.asarray(V) * S * l**2  # 1/2 rho V S l^2
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
         factors = {
-            "1/2 rho V^2 S l / I": qSl / min(mass.Ix, mass.Iz),
-            "1/2 rho V S l^2 / I": rate / min(mass.Ix, mass.Iz),
+            "1/2 rho V^2 S l / I": qSl / np.minimum(mass.Ix, mass.Iz),
+            "1/2 rho V S l^2 / I": rate / np.minimum(mass.Ix, mass.Iz),
             "1/2 rho V S / m": qS / (mass.m * np.asarray(V)),
             "g/V": condition.g / np.asarray(V),
         }

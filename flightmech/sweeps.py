@@ -1,76 +1,72 @@
 """Vectorised parameter sweeps of the lateral-directional modes.
 
-A sweep varies one or two parameters over ``START:STOP:COUNT`` ranges (two give a grid) and, at
-every point, finds the four roots of det(sI - A), names them, computes the figures of every mode
-and, when the aircraft has a MIL-F-8785C class and category, the Levels. The parameters are
+:func:`sweep` (all points in memory) and :func:`iter_sweep` (chunk by chunk, for streaming) vary
+one or two parameters (two make a grid, in C order: the last one varies fastest) and, at every
+point, find the four roots of det(sI - A), name them, compute the figures of every mode and, when
+the aircraft has a MIL-F-8785C class and category, the Levels. The parameters are
 
-* condition parameters: the load factor ``n`` (``q_e = g (n - 1)/V``, alpha_e trimmed at n,
-  theta_e = alpha_e; note 001 §7), the Mach number, the true airspeed, the geopotential altitude;
+* condition parameters (:data:`CONDITION_PARAMETERS`): the load factor n (q_e = g (n - 1)/V,
+  alpha_e trimmed at n, theta_e = alpha_e; docs/model.md §3), the Mach number, the true airspeed
+  and the geopotential altitude, as arrays in SI;
 * any numeric field of the aircraft file by its dotted path (``aerodynamics.Cn_beta``,
-  ``derivatives.l_p``, ``mass.Ix``), the file being rebuilt by the loader with the field replaced.
+  ``derivatives.l_p``, ``mass.Ix``), in the file's own units.
 
 How the points are computed (no Python loop per point)
 ------------------------------------------------------
-1. **Aircraft fields** (:class:`FieldTable`). For a field parameter the loader builds the
-   aircraft at the two end values and at two probe values in between. Every conversion the loader
-   applies to one value (units, per-deg to per-rad, b/2V to l/V, sign conventions, stability to
-   body axes, primed to unprimed derivatives) is linear in that value, so the numeric fields of
-   the model are an affine function of it: they are then interpolated exactly from the two ends
-   (the probes must match the interpolation to 1e-10 relative, which also bounds the error).
-   Where the map is not affine (``lift.alpha_1g``, the reference area of a derivative-level
-   file, ``geometry.l`` with b/2V rates, ``derivatives.reference.*``...), the probes show it and
-   the aircraft is rebuilt once per value of that parameter (a loop over the values of one
-   parameter, not over the points of the grid).
+1. **Aircraft fields** (:class:`FieldTable`). The loader builds the aircraft at a few values of
+   the field parameter: the two ends, then Chebyshev points of the range of degree 2, 4, ...
+   :data:`MAX_DEGREE`. Every numeric field of the model is interpolated by the polynomial through
+   those loads, and two probe loads inside the range must agree with it to :data:`FIELD_RTOL`.
+   Most conversions of the loader (units, per-deg to per-rad, b/2V to l/V, signs, axes, primed to
+   unprimed derivatives) are linear in the value, so degree 1 is exact; a field that is not
+   (``lift.alpha_1g`` enters the lift slope as 1/(alpha_1g - alpha_0)) takes a higher degree.
+   Where no degree agrees (a model that changes its structure inside the range), the file is
+   loaded once per value.
 2. **Condition and derivatives.** The fields of :class:`~flightmech.model.ConditionSpec` and of
-   the aircraft become arrays over the points of a chunk; :func:`~flightmech.lateral.
-   lateral_derivatives` (atmosphere, trim, q_e terms, primed derivatives) and
-   :meth:`~flightmech.lateral.LateralDerivatives.state_matrix` broadcast over them.
-3. **Roots and names.** The eigenvalues of the chunk's (N, 4, 4) matrices come from one
-   ``numpy.linalg.eigvals`` call. The eigenvectors are not needed in full: the naming of
-   :func:`flightmech.modal.classify_roots` uses the sideslip share ``|beta|/(|phi|+|beta|)`` and
-   the Levels use ``|phi/beta|``, and both follow from the structure of A (rows 2 and 3 give p and
-   r per unit beta, row 1 gives phi; :func:`_phi_beta_components`). Where that closed form is
-   degenerate (a mode without sideslip, e.g. a decoupled roll) the point falls back to
-   ``numpy.linalg.eig``. Naming (:func:`flightmech.modal.classify_roots`), figures
-   (:func:`flightmech.modal.mode_metrics`) and Levels (:func:`flightmech.modal.handling_batch`)
-   are the modes module's own batched functions: the sweep has no classifier of its own, so a
-   sweep point equals ``fm modes`` at that point.
-   The work arrays hold one row per root (shape (4, points), so that every operation runs over
-   long contiguous arrays); the eigenvector components and the matching of the tracker go block
-   by block (:data:`EIGEN_BLOCK`, :data:`MATCH_BLOCK` points) to stay in the cache. Layout and
-   blocks change the order in which the points are visited, not a result.
-4. **Tracking** (:func:`track_roots`). Names must not jump where two roots cross. The roots are
-   followed from point to point along the sweep by the assignment (of the 24 permutations of 4
-   roots) that is nearest to a linear extrapolation of the two previous points, a vectorised
-   fixed-point iteration over the whole chunk, and the permutations are composed by a prefix scan.
-   The names of the first point of the notes' pattern are carried along the tracks: where the
-   classifier puts the same roots in the same groups (roll/spiral, dutch roll) but orders them
-   differently (after a crossing of the roll and spiral roots, say), the tracked order is kept.
-   Where it regroups them, its names are taken and the point is marked ``renamed``.
-5. **Chunks.** Points are processed in chunks (:data:`CHUNK` points) and yielded one chunk at a
-   time, so a 10^6-point sweep streams with bounded memory; the tracker carries the last two
-   points from one chunk to the next.
+   the aircraft become arrays over the points of a chunk;
+   :func:`~flightmech.lateral.lateral_derivatives` (atmosphere, trim, q_e terms, primed
+   derivatives) and its ``state_matrix`` broadcast over them.
+3. **Roots.** One ``numpy.linalg.eigvals`` call per chunk. The naming uses the sideslip share
+   ``|beta|/(|phi|+|beta|)`` of each root's eigenvector and the Levels use ``|phi/beta|``; both
+   follow from the structure of A (:func:`eigen_components`: rows 2 and 3 give p and r per unit
+   beta, row 1 gives phi), with ``numpy.linalg.eig`` where that closed form is degenerate.
+4. **Names from the point.** The names, figures and Levels are those of
+   :func:`flightmech.modal.classify_roots`, :func:`~flightmech.modal.mode_metrics` and
+   :func:`~flightmech.modal.handling_batch` at that point, so a sweep point equals the
+   single-point analysis there. The point alone cannot decide the order inside a group where the
+   classifier orders two real roots by their magnitude (spiral before roll; the slow before the
+   fast root of an overdamped dutch roll) and the two magnitudes are within
+   :data:`AMBIGUOUS_RATIO` of each other (a crossing), or where roots coincide. There, and only
+   there, the order is carried along the tracks (:func:`track_roots`) from the last point the
+   classifier decided alone, and the point is flagged (:attr:`SweepChunk.tracked`).
+5. **Chunks.** Points are processed in chunks (:data:`CHUNK` points), so a 10^6-point sweep
+   streams in bounded memory; a line split across chunks carries its last two points over.
 
 References
 ----------
-note 001 §7 (the state equation, the roots and their naming, the effect of q_e = g (n - 1)/V);
-docs/model.md §3 (a robust tool must not assume the pattern of the roots); MIL-F-8785C 3.3.1 through
-:mod:`flightmech.modal` and :mod:`flightmech.handling`.
+docs/model.md §3 (the state equation, the roots and their naming, the effect of
+q_e = g (n - 1)/V; a robust tool must not assume the pattern of the roots); MIL-F-8785C 3.3.1
+through :mod:`flightmech.modal` and :mod:`flightmech.handling`.
 """
 
 from __future__ import annotations
 
 import itertools
 import math
+import os
 import re
-from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field, fields, replace
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from dataclasses import dataclass, fields, replace
+from typing import Any
 
 import numpy as np
 
 from . import units as U
 from .errors import InputError, Problem, TrimError
+from .facts import record, unit_key
+from .modal import HandlingBatch, ModeBatch, RootClasses
 from .model import Aircraft, ConditionSpec
+from .registry import Stability, mode_info, mode_keys
 
 CHUNK = 32768
 """Points per chunk [-]: bounds the memory of a sweep (about 60 MB of work arrays per chunk)."""
@@ -81,108 +77,142 @@ MAX_POINTS = 20_000_000
 MAX_SWEPT = 2
 """At most two swept parameters (a line or a grid)."""
 
-AFFINE_RTOL = 1e-10
-"""Relative tolerance of the affinity check of a field parameter (see the module docstring)."""
+AMBIGUOUS_RATIO = 0.5
+"""Two real roots of one group whose magnitudes are closer than this ratio (smaller over larger)
+are ordered by the tracks, not by the classifier's magnitude rule [-]."""
+
+FIELD_RTOL = 1e-10
+"""Relative tolerance of the interpolated model fields at the probe loads [-]."""
+
+MAX_DEGREE = 32
+"""Highest degree of the interpolation of a field parameter before loading once per value."""
 
 PROBES = (0.381966011250105, 0.7236067977499789)
-"""Fractions of the range where the affinity of a field parameter is probed."""
+"""Fractions of a field range where the interpolation is checked against a load."""
 
 VECTOR_RTOL = 1e-8
 """Largest relative residual of the closed-form eigenvector before falling back to eig [-]."""
 
-CONDITION_PARAMETERS = {
-    # name: (option, symbol, display unit, accepted dimensions, CSV/JSON name)
-    "load_factor": ("--load-factor", "n", "", (U.DIMENSIONLESS,), "n"),
-    "mach": ("--mach", "M", "", (U.DIMENSIONLESS, U.MACH), "mach"),
-    "speed": ("--speed", "V", "m/s", (U.SPEED, U.MACH), "V"),
-    "altitude": ("--altitude", "H", "m", (U.LENGTH,), "altitude"),
-}
-"""The condition parameters a sweep can vary."""
 
-MODE_KEYS = (
-    "spiral",
-    "roll",
-    "roll_spiral",
-    "dutch_roll",
-    "dutch_roll_slow",
-    "dutch_roll_fast",
-)
-"""Named modes, in the order of the rows of a point (as :func:`flightmech.modal.analyse_modes`)."""
+@dataclass(frozen=True)
+class ConditionParameter:
+    """A condition parameter a sweep can vary.
 
-MODE_LABELS = {
-    "spiral": "spiral",
-    "roll": "roll subsidence",
-    "roll_spiral": "coupled roll-spiral",
-    "dutch_roll": "dutch roll",
-    "dutch_roll_slow": "dutch roll, slow root (overdamped)",
-    "dutch_roll_fast": "dutch roll, fast root (overdamped)",
-    "root": "root (not named)",
-}
-"""Display names of the modes."""
+    Attributes
+    ----------
+    key : str
+        The parameter's name (a field of :class:`~flightmech.model.ConditionSpec`).
+    symbol : str
+        Short symbol (n, M, V, H).
+    unit : str
+        SI unit of the values ("" for none).
+    dimensions : tuple of Dimension
+        What a value with a unit may be.
+    column : str
+        Base of the CSV/JSON key (with the unit suffix: ``V_m_s``).
+    """
 
-LEVEL_OF = {
-    "spiral": "spiral",
-    "roll": "roll",
-    "roll_spiral": "roll_spiral",
-    "dutch_roll": "dutch_roll",
-    "dutch_roll_slow": "dutch_roll",
-    "dutch_roll_fast": "dutch_roll",
+    key: str
+    symbol: str
+    unit: str
+    dimensions: tuple[U.Dimension, ...]
+    column: str
+
+
+CONDITION_PARAMETERS: dict[str, ConditionParameter] = {
+    p.key: p
+    for p in (
+        ConditionParameter("load_factor", "n", "", (U.DIMENSIONLESS,), "n"),
+        ConditionParameter("mach", "M", "", (U.DIMENSIONLESS, U.MACH), "mach"),
+        ConditionParameter("speed", "V", "m/s", (U.SPEED, U.MACH), "V"),
+        ConditionParameter("altitude", "H", "m", (U.LENGTH,), "altitude"),
+    )
 }
-"""Which Level of :class:`flightmech.modal.HandlingBatch` grades each mode."""
+"""The condition parameters a sweep can vary, in the order of the grid axes."""
+
+
+def _problem(message: str, parameter: str) -> InputError:
+    return InputError(Problem(message, parameter, kind="parameter"))
 
 
 # ------------------------------------------------------------------------------------------------
 # Parameters and ranges
 # ------------------------------------------------------------------------------------------------
 
-_RANGE_RE = re.compile(r"^\s*(.*?)\s*:\s*(.*?)\s*:\s*([^:]*?)\s*$")
 _NUMBER_UNIT_RE = re.compile(r"^\s*([+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*$")
+_FL_RE = re.compile(r"^\s*FL\s*(\d+)\s*$")
 
 
-def parse_range(text: str, name: str) -> tuple[str, str, int] | None:
+def parse_range(text: str, parameter: str) -> tuple[str, str, int] | None:
     """Split ``START:STOP:COUNT``; None when ``text`` is a single value.
-
-    Parameters
-    ----------
-    text : str
-        The value as typed, e.g. ``"-1:6:71"`` or ``"0:40000ft:41"``.
-    name : str
-        Option or field named in messages.
-
-    Returns
-    -------
-    (start text, stop text, count) or None
 
     Raises
     ------
     InputError
-        Malformed range or a count that is not a whole number from 1 to :data:`MAX_POINTS`.
+        (``kind="parameter"``, naming ``parameter``) not three parts, or a count that is not a
+        whole number from 2 to :data:`MAX_POINTS`.
     """
     if ":" not in text:
         return None
-    m = _RANGE_RE.match(text)
-    if m is None or not m.group(1) or not m.group(2) or not m.group(3):
-        raise InputError(
-            Problem(
-                f'invalid range (expected START:STOP:COUNT such as -1:6:71, got "{text}")', name
-            )
+    parts = [p.strip() for p in text.split(":")]
+    if len(parts) != 3 or not all(parts):
+        raise _problem(
+            f'invalid range (expected START:STOP:COUNT such as -1:6:71, got "{text}")', parameter
         )
-    start, stop, count_text = m.groups()
+    start, stop, count_text = parts
     try:
         count = int(count_text)
     except ValueError:
-        raise InputError(
-            Problem(
-                f'invalid count (expected a whole number of points, got "{count_text}" in '
-                f'"{text}")',
-                name,
-            )
+        raise _problem(
+            f'invalid count (expected a whole number of points, got "{count_text}" in "{text}")',
+            parameter,
         ) from None
-    if not 1 <= count <= MAX_POINTS:
-        raise InputError(
-            Problem(f"invalid count (expected 1 to {MAX_POINTS} points, got {count})", name)
+    if not 2 <= count <= MAX_POINTS:
+        raise _problem(
+            f"invalid count (expected 2 to {MAX_POINTS} points in a range, got {count}; a single "
+            "value has no colons)",
+            parameter,
         )
     return start, stop, count
+
+
+def _number_unit(text: str, parameter: str) -> tuple[float, str]:
+    """A number and its unit as written; a flight level ``FL100`` is 10000 ft."""
+    fl = _FL_RE.match(text)
+    if fl is not None:
+        return float(int(fl.group(1)) * 100), "ft"
+    m = _NUMBER_UNIT_RE.match(text)
+    if m is None:
+        raise _problem(
+            f'not a number (expected "NUMBER", "NUMBER UNIT" or "FLnnn", got "{text}")', parameter
+        )
+    value = float(m.group(1))
+    if not math.isfinite(value):
+        raise _problem(f'not a finite number (got "{text}")', parameter)
+    return value, m.group(2)
+
+
+def range_ends(text: str, parameter: str) -> tuple[float, float, int, str]:
+    """``START:STOP:COUNT`` or one value -> (start, stop, count, unit), numbers as written.
+
+    The one parser of every sweep parameter: each end is a number with an optional unit or a
+    flight level; a bare start takes the unit of the stop (``0:40000ft:41``).
+
+    Raises
+    ------
+    InputError
+        A malformed range, an end that is not a number, different units at the two ends.
+    """
+    rng = parse_range(text, parameter)
+    start, stop, count = rng if rng is not None else (text.strip(), text.strip(), 1)
+    a, ua = _number_unit(start, parameter)
+    b, ub = _number_unit(stop, parameter)
+    if ua and ub and ua != ub:
+        raise _problem(
+            f'different units at the two ends (expected one unit, got "{ua}" and "{ub}")',
+            parameter,
+        )
+    return a, b, count, ua or ub
 
 
 @dataclass(frozen=True)
@@ -192,21 +222,16 @@ class SweepAxis:
     Attributes
     ----------
     name : str
-        A condition parameter of :data:`CONDITION_PARAMETERS` (``load_factor``, ``mach``,
-        ``speed``, ``altitude``) or the dotted path of a field of the aircraft file.
+        A key of :data:`CONDITION_PARAMETERS` or the dotted path of a field of the aircraft file.
     values : ndarray
-        Condition parameters: SI values [-, -, m/s, m]. Fields: the numbers as typed, in
-        :attr:`unit`.
+        Condition parameters: SI values. Fields: the numbers in :attr:`unit`.
     unit : str
-        Display unit of :attr:`values` ("" for none).
-    texts : tuple of str
-        Fields only: each value as given to the loader (number and unit).
+        Unit of :attr:`values` ("" for none, or a field's default unit).
     """
 
     name: str
     values: np.ndarray
     unit: str = ""
-    texts: tuple[str, ...] = ()
 
     @property
     def is_field(self) -> bool:
@@ -220,111 +245,92 @@ class SweepAxis:
 
     @property
     def symbol(self) -> str:
-        """Display symbol: n, M, V, H, or the last part of the field path (``Cn_beta``)."""
-        return CONDITION_PARAMETERS[self.name][1] if not self.is_field else self.name.split(".")[-1]
+        """Symbol: n, M, V, H, or the last part of the field path (``Cn_beta``)."""
+        if self.is_field:
+            return self.name.split(".")[-1]
+        return CONDITION_PARAMETERS[self.name].symbol
 
     @property
     def key(self) -> str:
-        """CSV/JSON column base name: n, mach, V, altitude or the field path."""
-        return CONDITION_PARAMETERS[self.name][4] if not self.is_field else self.name
+        """CSV/JSON key: ``n``, ``mach``, ``V_m_s``, ``altitude_m``, ``mass.Ix_kg_m2``."""
+        base = self.name if self.is_field else CONDITION_PARAMETERS[self.name].column
+        return unit_key(base, self.unit)
+
+    @property
+    def texts(self) -> tuple[str, ...]:
+        """Fields: each value as given to the loader (number and unit)."""
+        return tuple(f"{float(v)!r} {self.unit}".strip() for v in self.values)
 
 
-def condition_axis(name: str, text: str) -> SweepAxis:
-    """A condition parameter from ``START:STOP:COUNT`` or a single value.
+def _values(start: float, stop: float, count: int) -> np.ndarray:
+    return np.linspace(start, stop, count) if count > 1 else np.array([start])
 
-    Each end may carry a unit (``0:40000ft:41``, ``FL100:FL400:31``, ``200kt:300kt:11``); a bare
-    start takes the unit of the stop. ``--speed`` values in Mach make a Mach axis.
+
+def condition_axis(name: str, value: str | float | Sequence[float] | np.ndarray) -> SweepAxis:
+    """A condition parameter from an array (SI), a number or a ``START:STOP:COUNT`` string.
+
+    Each end of a string may carry a unit (``0:40000ft:41``, ``FL100:FL400:31``,
+    ``200kt:300kt:11``); a speed in Mach (``0.6Mach:0.9Mach:4``) makes a Mach axis.
 
     Raises
     ------
     InputError
-        Naming the option: bad range, bad unit, ends of different dimensions.
+        (``kind="parameter"``) a bad range, unit or array.
     """
     if name not in CONDITION_PARAMETERS:
         raise ValueError(f"not a condition parameter: {name!r}")
-    option, _sym, unit, dims, _key = CONDITION_PARAMETERS[name]
-    rng = parse_range(text, option)
-    start, stop, count = rng if rng is not None else (text, text, 1)
-    qstop = _parse(stop, option, dims)
-    if _NUMBER_UNIT_RE.match(start) and not _NUMBER_UNIT_RE.match(start).group(2) and qstop.unit:
-        start = f"{start} {qstop.unit}"
-    qstart = _parse(start, option, dims)
-    if qstart.dimension != qstop.dimension:
-        raise InputError(
-            Problem(
-                f"range ends of different kinds (expected both in {qstop.dimension}, got "
-                f'"{qstart.text}" and "{qstop.text}")',
-                option,
-            )
-        )
-    if qstart.dimension == U.MACH and name == "speed":
-        name, unit = "mach", ""
-    values = (
-        np.linspace(qstart.value, qstop.value, count) if count > 1 else np.array([qstart.value])
-    )
-    return SweepAxis(name, values, unit)
+    p = CONDITION_PARAMETERS[name]
+    if not isinstance(value, str):
+        arr = np.atleast_1d(np.asarray(value, dtype=float))
+        if arr.ndim != 1 or arr.size == 0 or not np.isfinite(arr).all():
+            raise _problem(f"expected a finite number or 1-D array, got shape {arr.shape}", name)
+        return SweepAxis(name, arr, p.unit)
+    a, b, count, unit = range_ends(value, name)
+    ends = []
+    for x in (a, b):
+        try:
+            ends.append(U.parse_quantity(f"{x!r} {unit}".strip(), p.dimensions))
+        except InputError as exc:
+            raise _problem(exc.problems[0].message, name) from None
+    if ends[0].dimension == U.MACH and name == "speed":
+        return SweepAxis("mach", _values(ends[0].value, ends[1].value, count), "")
+    return SweepAxis(name, _values(ends[0].value, ends[1].value, count), p.unit)
 
 
-def _parse(text: str, option: str, dims) -> U.Quantity:
-    try:
-        return U.parse_quantity(text, dims)
-    except InputError as exc:
-        raise InputError(Problem(exc.problems[0].message, option)) from None
+def field_axis(path: str, value: str | float | Sequence[float] | np.ndarray | tuple) -> SweepAxis:
+    """A field of the aircraft file from values in the file's units.
 
-
-def field_axis(path: str, text: str) -> SweepAxis:
-    """A field of the aircraft file from ``START:STOP:COUNT`` or a single value.
-
-    The numbers are spaced linearly as typed; a unit (``8000:10000kg*m^2:5``) is kept and the
-    loader converts each value as it would the file's own text.
+    ``value``: a ``START:STOP:COUNT`` string (``8000:10000kg*m^2:5``, ``FL100:FL200:3``), one
+    value as text or a number, an array of numbers (the field's default unit), or a tuple
+    ``(array, unit)``. The loader converts each value as it would the file's own text.
 
     Raises
     ------
     InputError
-        Naming ``--set PATH``: bad range, an end that is not a number, different units at the two
-        ends.
+        (``kind="parameter"``, naming the path) a bad range or array.
     """
-    where = f"--set {path}"
-    rng = parse_range(text, where)
-    if rng is None:
-        return SweepAxis(path, np.array([np.nan]), "", (text.strip(),))
-    start, stop, count = rng
-    ends = []
-    for t in (start, stop):
-        m = _NUMBER_UNIT_RE.match(t)
-        if m is None:
-            raise InputError(
-                Problem(f'not a number (expected "NUMBER" or "NUMBER UNIT", got "{t}")', where)
-            )
-        ends.append((float(m.group(1)), m.group(2)))
-    (a, ua), (b, ub) = ends
-    if not (math.isfinite(a) and math.isfinite(b)):
-        raise InputError(Problem(f'not a finite number (got "{text}")', where))
-    if ua and ub and ua != ub:
-        raise InputError(
-            Problem(
-                f'different units at the two ends (expected one unit, got "{ua}", "{ub}")', where
-            )
-        )
-    unit = ua or ub
-    values = np.linspace(a, b, count) if count > 1 else np.array([a])
-    return SweepAxis(path, values, unit, tuple(_value_text(v, unit) for v in values))
-
-
-def _value_text(v: float, unit: str) -> str:
-    return f"{float(v)!r} {unit}".strip()
+    if isinstance(value, str):
+        a, b, count, unit = range_ends(value, path)
+        return SweepAxis(path, _values(a, b, count), unit)
+    unit = ""
+    if isinstance(value, tuple) and len(value) == 2 and isinstance(value[1], str):
+        value, unit = value
+    arr = np.atleast_1d(np.asarray(value, dtype=float))
+    if arr.ndim != 1 or arr.size == 0 or not np.isfinite(arr).all():
+        raise _problem(f"expected a finite number or 1-D array, got shape {arr.shape}", path)
+    return SweepAxis(path, arr, unit)
 
 
 # ------------------------------------------------------------------------------------------------
 # Aircraft fields as arrays
 # ------------------------------------------------------------------------------------------------
 
-_SECTIONS = ("geometry", "mass", "aero", "lift", "condition")
+_SECTIONS = ("geometry", "mass", "aero", "lift", "condition", "limits")
 
 
-def _leaves(ac: Aircraft) -> dict[tuple[str, str], object]:
-    """The numeric (and flag) fields of the sections of a model that a field can change."""
-    out: dict[tuple[str, str], object] = {}
+def _leaves(ac: Aircraft) -> dict[tuple[str, str], Any]:
+    """The fields of the sections of a model that a file field can change."""
+    out: dict[tuple[str, str], Any] = {}
     for sec in _SECTIONS:
         obj = getattr(ac, sec)
         if obj is None:
@@ -335,13 +341,13 @@ def _leaves(ac: Aircraft) -> dict[tuple[str, str], object]:
     return out
 
 
-def _numeric(v) -> bool:
+def _numeric(v: Any) -> bool:
     return isinstance(v, float | int) and not isinstance(v, bool)
 
 
 @dataclass(frozen=True)
 class FieldTable:
-    """The aircraft at every combination of the values of the field parameters.
+    """The aircraft over the values of the field parameters.
 
     Attributes
     ----------
@@ -349,26 +355,24 @@ class FieldTable:
         The aircraft at the first value of every field parameter.
     varying : dict
         ``(section, field) -> ndarray`` of shape (K1[, K2]) over the values of the field
-        parameters, for the fields that change.
-    shape : tuple
-        (K1[, K2]).
+        parameters, for the model fields that change.
     methods : tuple of str
-        Per field parameter: "interpolated" (affine, from 2 loads) or "rebuilt" (one load per
-        value).
+        Per field parameter: ``"interpolated"`` (a polynomial through a few loads),
+        ``"rebuilt"`` (one load per value).
+    degrees : tuple of int
+        Per field parameter: the degree of the interpolation (0 when rebuilt).
     warnings : tuple of Problem
         Loader warnings met on the way (each once).
     """
 
     base: Aircraft
-    varying: dict
-    shape: tuple
+    varying: dict[tuple[str, str], np.ndarray]
     methods: tuple[str, ...]
+    degrees: tuple[int, ...] = ()
     warnings: tuple[Problem, ...] = ()
 
     def aircraft(self, index: tuple[np.ndarray, ...]) -> Aircraft:
         """The aircraft with array fields at the given indices (one index array per axis)."""
-        if not self.varying:
-            return self.base
         changes: dict[str, dict[str, np.ndarray]] = {}
         for (sec, name), arr in self.varying.items():
             changes.setdefault(sec, {})[name] = arr[index]
@@ -400,7 +404,8 @@ def check_field_paths(path: str, names: Sequence[str]) -> None:
     """Raise an InputError with a "did you mean" for every path that is not a field of the file.
 
     A path whose last part is the name of exactly one field elsewhere in the file is pointed to
-    it (``lateral.Cn_beta`` -> ``aerodynamics.Cn_beta``).
+    it (``lateral.Cn_beta`` -> ``aerodynamics.Cn_beta``). Problems have ``kind="parameter"`` and
+    the path.
     """
     from .loader import did_you_mean
 
@@ -417,143 +422,166 @@ def check_field_paths(path: str, names: Sequence[str]) -> None:
             hint = next((k for k in known if k.endswith("." + hint)), None) if hint else None
         extra = f', did you mean "{hint}"?' if hint else " (fm check FILE lists the fields)"
         problems.append(
-            Problem(f'no field "{name}" in the file (expected a field path{extra})', "--set", path)
+            Problem(
+                f'no field "{name}" in the file (expected a field path{extra})',
+                name,
+                kind="parameter",
+            )
         )
     if problems:
         raise InputError(problems)
 
 
-def _load(path: str, overrides: dict[str, str]) -> tuple[Aircraft, tuple[Problem, ...]]:
-    from .loader import load_aircraft
+class _Loads:
+    """Loads of one file with field overrides, warnings collected once each."""
 
-    loaded = load_aircraft(path, overrides=overrides or None)
-    return loaded.aircraft, loaded.warnings
+    def __init__(self, path: str, fixed: Mapping[str, str]):
+        self.path = path
+        self.fixed = dict(fixed)
+        self.warnings: dict[str, Problem] = {}
+
+    def leaves(self, overrides: Mapping[str, str]) -> dict[tuple[str, str], Any]:
+        from .loader import load_aircraft
+
+        loaded = load_aircraft(self.path, overrides={**self.fixed, **overrides} or None)
+        for w in loaded.warnings:
+            self.warnings.setdefault(str(w), w)
+        return _leaves(loaded.aircraft)
 
 
-def _affine(ends: tuple[dict, dict], probes: Sequence[tuple[float, dict]]) -> bool:
-    """True when every field of the probes is the interpolation of the ends (or unchanged)."""
-    e0, e1 = ends
-    if e0.keys() != e1.keys():
-        return False
-    for key, v0 in e0.items():
-        v1 = e1[key]
-        if _numeric(v0) and _numeric(v1):
-            for t, probe in probes:
-                vp = probe.get(key)
-                if not _numeric(vp):
-                    return False
-                interp = v0 + t * (v1 - v0)
-                scale = max(abs(v0), abs(v1), abs(vp), 1e-300)
-                if abs(interp - vp) > AFFINE_RTOL * scale:
-                    return False
-        elif v0 != v1 or any(probe.get(key) != v0 for _, probe in probes):
+def _text(v: float, unit: str) -> str:
+    return f"{float(v)!r} {unit}".strip()
+
+
+def _chebyshev_points(a: float, b: float, degree: int) -> np.ndarray:
+    """Chebyshev-Lobatto points of [a, b] (degree + 1 of them, the ends included, a first)."""
+    k = np.arange(degree + 1)
+    return 0.5 * (a + b) - 0.5 * (b - a) * np.cos(np.pi * k / degree)
+
+
+def _agree(fitted: dict, probe: dict) -> bool:
+    """The interpolated fields equal a load to :data:`FIELD_RTOL` (non-numeric ones equal)."""
+    for key, v in probe.items():
+        f = fitted.get(key)
+        if isinstance(f, float) and _numeric(v):
+            if not abs(f - v) <= FIELD_RTOL * max(abs(f), abs(v), 1e-300):
+                return False
+        elif f != v:
             return False
     return True
 
 
-def _line(
-    path: str, axis: SweepAxis, fixed: dict[str, str], warnings: dict[str, Problem]
-) -> tuple[list[dict], str]:
-    """Leaves of the aircraft at every value of one field axis (other fields fixed)."""
+def _interpolate_line(loads: _Loads, axis: SweepAxis, other: Mapping[str, str]):
+    """The model leaves along one field axis, interpolated; None when no degree agrees.
 
-    def leaves_at(text: str) -> dict:
-        ac, warns = _load(path, {**fixed, axis.name: text})
-        for w in warns:
-            warnings.setdefault(str(w), w)
-        return _leaves(ac)
+    Returns (leaves at the first value, {key: (K,) values of numeric leaves}, degree).
+    """
+    from numpy.polynomial import chebyshev as C
 
-    k = axis.size
-    first = leaves_at(axis.texts[0])
-    if k == 1:
-        return [first], "single value"
-    last = leaves_at(axis.texts[-1])
-    v0, v1 = float(axis.values[0]), float(axis.values[-1])
-    probes = [(t, leaves_at(_value_text(v0 + t * (v1 - v0), axis.unit))) for t in PROBES]
-    if _affine((first, last), probes):
-        out = []
-        for i, v in enumerate(axis.values):
-            t = (float(v) - v0) / (v1 - v0)
-            if i == 0:
-                out.append(first)
-            elif i == k - 1:
-                out.append(last)
-            else:
-                out.append(
-                    {
-                        key: (a + t * (last[key] - a) if _numeric(a) else a)
-                        for key, a in first.items()
-                    }
+    x = axis.values.astype(float)
+    a, b = float(x.min()), float(x.max())
+    cache: dict[float, dict] = {}
+
+    def at(v: float) -> dict:
+        if v not in cache:
+            cache[v] = loads.leaves({**other, axis.name: _text(v, axis.unit)})
+        return cache[v]
+
+    probes = [at(a + t * (b - a)) for t in PROBES]
+    degree = 1
+    while degree <= MAX_DEGREE:
+        nodes = _chebyshev_points(a, b, degree)
+        rows = [at(float(v)) for v in nodes]
+        if any(set(r) != set(rows[0]) for r in rows):
+            return None
+        keys = [k for k, v in rows[0].items() if _numeric(v) and any(r[k] != v for r in rows)]
+        if any(r[k] != rows[0][k] for r in rows for k in rows[0] if k not in keys):
+            return None  # a flag, a string or a section changes inside the range
+        if any(not _numeric(r[k]) for r in rows for k in keys):
+            return None
+        t = (nodes - a) / (b - a) * 2 - 1
+        coef = {k: C.chebfit(t, [float(r[k]) for r in rows], degree) for k in keys}
+
+        def fitted(v: float, coef=coef, base=rows[0]) -> dict:
+            tv = (v - a) / (b - a) * 2 - 1
+            return {**base, **{k: float(C.chebval(tv, c)) for k, c in coef.items()}}
+
+        if all(_agree(fitted(a + s * (b - a)), p) for s, p in zip(PROBES, probes, strict=True)):
+            tx = (x - a) / (b - a) * 2 - 1
+            return at(float(x[0])), {k: C.chebval(tx, c) for k, c in coef.items()}, degree
+        degree *= 2
+    return None
+
+
+def _line(loads: _Loads, axis: SweepAxis, other: Mapping[str, str]):
+    """(leaves at the first value, {key: (K,) values}, method, degree) along one field axis."""
+    first = loads.leaves({**other, axis.name: axis.texts[0]})
+    if axis.size == 1 or np.ptp(axis.values) == 0:
+        return first, {k: np.full(axis.size, v) for k, v in first.items() if _numeric(v)}, "", 0
+    # a short axis costs fewer loads rebuilt than interpolated (2 ends and 2 probes at least)
+    got = _interpolate_line(loads, axis, other) if axis.size > 2 + len(PROBES) else None
+    if got is not None:
+        _, arrays, degree = got
+        return first, arrays, "interpolated", degree
+    rows = [first] + [loads.leaves({**other, axis.name: t}) for t in axis.texts[1:]]
+    keys = [k for k, v in first.items() if _numeric(v)]
+    for r in rows:
+        for k, v in r.items():
+            if k not in keys and v != first[k]:
+                raise InputError(
+                    Problem(
+                        "this field changes the structure of the model inside the range "
+                        f"({k[0]}.{k[1]} changes); sweep a smaller range",
+                        axis.name,
+                        kind="parameter",
+                    )
                 )
-        return out, "interpolated"
-    return [first] + [leaves_at(t) for t in axis.texts[1:-1]] + [last], "rebuilt"
+    return first, {k: np.array([float(r[k]) for r in rows]) for k in keys}, "rebuilt", 0
 
 
 def field_table(
-    path: str, axes: Sequence[SweepAxis], fixed: dict[str, str] | None = None
+    path: str, axes: Sequence[SweepAxis], fixed: Mapping[str, str] | None = None
 ) -> FieldTable:
     """Build the aircraft over the values of up to two field parameters.
 
-    Parameters
-    ----------
-    path : str
-        Aircraft file (bare names resolve to the bundled files).
-    axes : sequence of SweepAxis
-        Field parameters (0, 1 or 2).
-    fixed : dict, optional
-        Single-value field overrides (path -> text) applied to every load.
-
-    Returns
-    -------
-    FieldTable
+    Two field parameters: the longer axis by interpolation, once per value of the shorter one.
 
     Raises
     ------
     InputError
-        Unknown paths (with "did you mean"), or a value the loader rejects.
+        A value the loader rejects, or a field that changes the structure of the model.
     """
-    fixed = dict(fixed or {})
-    warnings: dict[str, Problem] = {}
+    from .loader import load_aircraft
+
+    loads = _Loads(path, fixed or {})
     if not axes:
-        ac, warns = _load(path, fixed)
-        return FieldTable(ac, {}, (), (), tuple(warns))
+        loaded = load_aircraft(path, overrides=dict(fixed or {}) or None)
+        return FieldTable(loaded.aircraft, {}, (), (), tuple(loaded.warnings))
     if len(axes) > 2:
         raise InputError(f"at most two field parameters can be swept (got {len(axes)})")
-    if len(axes) == 1:
-        rows, method = _line(path, axes[0], fixed, warnings)
-        grid = [rows]  # grid[j][i]: j over the (absent) second axis
-        methods = (method,)
-        shape = (axes[0].size,)
-    else:
-        # the longer axis by interpolation, one line per value of the shorter one
-        long_i = 0 if axes[0].size >= axes[1].size else 1
-        short = axes[1 - long_i]
-        grid, methods_seen = [], set()
-        for text in short.texts:
-            rows, method = _line(path, axes[long_i], {**fixed, short.name: text}, warnings)
-            grid.append(rows)
-            methods_seen.add(method)
-        method_long = "rebuilt" if "rebuilt" in methods_seen else "interpolated"
-        method_short = "rebuilt" if short.size > 1 else "single value"
-        methods = (method_long, method_short) if long_i == 0 else (method_short, method_long)
-        shape = (axes[0].size, axes[1].size)
-    base_leaves = grid[0][0]
-    varying: dict = {}
-    for key, v in base_leaves.items():
-        if not _numeric(v):
-            continue
-        if len(axes) == 1:
-            arr = np.array([row[key] for row in grid[0]], dtype=float)
-        else:
-            arr = np.array([[row[key] for row in line] for line in grid], dtype=float)
-            if long_i == 0:
-                arr = arr.T  # grid[j][i] -> [i, j]
+    long_i = 0 if len(axes) == 1 or axes[0].size >= axes[1].size else 1
+    long = axes[long_i]
+    shorts = [a for i, a in enumerate(axes) if i != long_i]
+    others = [{}] if not shorts else [{shorts[0].name: t} for t in shorts[0].texts]
+    lines = [_line(loads, long, o) for o in others]
+    keys = list(dict.fromkeys(k for ln in lines for k in ln[1]))
+    varying: dict[tuple[str, str], np.ndarray] = {}
+    for k in keys:
+        per_line = [ln[1][k] if k in ln[1] else np.full(long.size, ln[0][k]) for ln in lines]
+        arr = np.stack(per_line, axis=0)  # (K_short, K_long)
+        arr = arr[0] if not shorts else (arr.T if long_i == 0 else arr)
         if np.any(arr != arr.flat[0]):
-            varying[key] = arr
-    base, _ = _load(path, {**fixed, **{a.name: a.texts[0] for a in axes}})
-    for key in varying:
-        if key[1] == "":
-            raise InputError("a field parameter removes a whole section of the model")
-    return FieldTable(base, varying, shape, tuple(methods), tuple(warnings.values()))
+            varying[k] = np.ascontiguousarray(arr, dtype=float)
+    base = load_aircraft(path, overrides={**(fixed or {}), **{a.name: a.texts[0] for a in axes}})
+    method_long = "rebuilt" if any(ln[2] == "rebuilt" for ln in lines) else "interpolated"
+    degree_long = max(ln[3] for ln in lines)
+    methods = [method_long] + (["rebuilt"] if shorts else [])
+    degrees = [degree_long] + ([0] if shorts else [])
+    if long_i == 1:
+        methods.reverse()
+        degrees.reverse()
+    warnings = tuple({**{str(w): w for w in base.warnings}, **loads.warnings}.values())
+    return FieldTable(base.aircraft, varying, tuple(methods), tuple(degrees), warnings)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -562,348 +590,283 @@ def field_table(
 
 _PERMS = np.array(list(itertools.permutations(range(4))), dtype=np.intp)
 """The 24 permutations of 4 roots."""
-SPARSE_EVENTS = 64
-"""Up to this many reordering steps per chunk, the permutations are composed step by step."""
-_PERM_FLAT = np.arange(4) * 4 + _PERMS
-"""Flat indices into a (4, 4) distance matrix of each permutation's entries."""
-MATCH_BLOCK = 4096
-"""Point pairs per block of :func:`_best_match` (its (4, 4, block) work arrays fit the cache)."""
-_ROOT = np.arange(4)[:, None]
-"""Root indices as a column, to compare with rows of indices."""
-
-# Tracking works on "rows": arrays (4, ...) with one row per root (or per track) and the points
-# along the last axis, so that every operation runs over long contiguous arrays. A permutation
-# of each point is then a (4, ...) int array: row s holds the image of s.
 
 
-def _squared_distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """|a - b|^2 of complex arrays, as (Re a - Re b)^2 + (Im a - Im b)^2."""
-    d = np.subtract(a.real, b.real)
-    np.square(d, out=d)
-    di = np.subtract(a.imag, b.imag)
-    np.square(di, out=di)
-    d += di
-    return d
+def best_match(reference: np.ndarray, roots: np.ndarray) -> np.ndarray:
+    """The assignment of roots to references with the least sum of squared distances.
 
+    Parameters
+    ----------
+    reference, roots : ndarray, complex, (M, 4)
 
-def _separation(roots: np.ndarray) -> np.ndarray:
-    """Squared distance from each root to the nearest other root of its point: rows (4, ...)."""
-    q = {}
-    for i, j in itertools.combinations(range(4), 2):
-        q[i, j] = q[j, i] = _squared_distance(roots[i], roots[j])
-    sep = np.empty(roots.shape)
-    for s in range(4):
-        a, b, c = (q[s, j] for j in range(4) if j != s)
-        np.minimum(np.minimum(a, b), c, out=sep[s])
-    return sep
-
-
-CLEAR_MATCH = 0.05
-"""A point whose every root lies within sqrt(CLEAR_MATCH) ~ 0.22 of its gap to the other roots
-from its reference is matched by the identity without searching (see :func:`_best_match`)."""
-
-
-def _best_match(
-    reference: np.ndarray, roots: np.ndarray, separation: np.ndarray | None = None
-) -> np.ndarray:
-    """Permutation p minimising sum_s |roots[p[s]] - reference[s]|^2, for every point.
-
-    ``reference`` and ``roots`` are rows (4, M) (root s of point m at [s, m]); returns (4, M)
-    int. Where the nearest root of every reference is a different one, that is the optimum (the
-    nearest root is the first of the nearest in index order); only the other points (near
-    collisions) search the 24 permutations.
-
-    A point where every reference s is within ``CLEAR_MATCH`` (squared) of the gap between root
-    s and the other roots (``separation``, :func:`_separation` of ``roots``) is the identity: root
-    s is then nearer to reference s than any other root by a factor above 3, far beyond
-    rounding, so the search would give the same. Only the other points are searched.
+    Returns
+    -------
+    ndarray, int, (M, 4)
+        ``p[m, s]``: the index in ``roots[m]`` of the root matched to ``reference[m, s]``. Where
+        the nearest roots of the four references are four different ones, that is the answer
+        (the first of equally near roots); elsewhere the best of the 24 permutations. The
+        distances are scaled by the largest modulus of each point (no overflow at 1e200).
     """
-    m = reference.shape[1]
-    best = np.empty((4, m), dtype=np.intp)
-    best[...] = _ROOT
-    if separation is None:
-        separation = _separation(roots)
-    clear = (_squared_distance(reference, roots) < CLEAR_MATCH * separation) & (separation > 1e-290)
-    clear &= separation < 1e290  # no overflow or underflow in the distances
-    search = ~np.logical_and.reduce(clear, axis=0)
-    if search.all():
-        _search(reference, roots, best)
-    elif search.any():
-        k = np.flatnonzero(search)
-        out = np.empty((4, k.size), dtype=np.intp)
-        _search(reference[:, k], roots[:, k], out)
-        best[:, k] = out
-    return best
+    scale = np.max(np.abs(np.concatenate([reference, roots], axis=1)), axis=1, keepdims=True)
+    scale = np.where((scale > 0) & np.isfinite(scale), scale, 1.0)
+    d = np.abs((roots[:, None, :] - reference[:, :, None]) / scale[:, :, None]) ** 2
+    p = np.argmin(d, axis=2)
+    clash = np.any(np.sort(p, axis=1) != np.arange(4), axis=1)
+    if clash.any():
+        cost = d[clash][:, np.arange(4), _PERMS].sum(axis=2)  # (K, 24)
+        p[clash] = _PERMS[np.argmin(cost, axis=1)]
+    return p
 
 
-def _search(reference: np.ndarray, roots: np.ndarray, best: np.ndarray) -> None:
-    """:func:`_best_match` by distances, into ``best`` (4, M), block by block."""
-    m = reference.shape[1]
-    for k in range(0, m, MATCH_BLOCK):
-        blk = slice(k, k + MATCH_BLOCK)
-        # squared distances (4 references, 4 roots, b), real and imaginary parts apart
-        dist = _squared_distance(reference[:, None, blk], roots[None, :, blk])
-        b = best[:, blk]
-        if np.isnan(dist).any():  # argmin's rule for NaN (the first NaN wins), on the block
-            b[...] = np.argmin(dist, axis=1)
-        else:
-            b[...] = 0
-            low = dist[:, 0].copy()
-            for j in (1, 2, 3):  # argmin over the roots, the first one on a tie
-                np.copyto(b, j, where=dist[:, j] < low)
-                np.minimum(low, dist[:, j], out=low)
-        seen = np.bitwise_or.reduce(np.left_shift(1, b), axis=0)
-        clash = seen != 0b1111
-        if clash.any():
-            d = dist[:, :, clash].reshape(16, -1).T
-            cost = d[:, _PERM_FLAT].sum(axis=-1)  # (K, 24)
-            b[:, clash] = _PERMS[np.argmin(cost, axis=-1)].T
+def _compose(steps: np.ndarray) -> np.ndarray:
+    """Prefix composition along a line: ``steps`` (lines, L - 1, 4) -> (lines, L, 4).
 
-
-def _inverse(perm: np.ndarray) -> np.ndarray:
-    """Inverse of permutations given as rows (4, ...)."""
-    inv = np.full(perm.shape, 3, dtype=np.intp)
-    for s in (2, 1, 0):
-        np.copyto(inv, s, where=perm[s] == _ROOT.reshape((4,) + (1,) * (perm.ndim - 1)))
-    return inv
-
-
-def _take_rows(rows: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    """``out[s, ..., m] = rows[idx[s, ..., m], ..., m]``: pick along the root axis."""
-    flat = np.ascontiguousarray(rows).reshape(4, -1)
-    i = idx.reshape(4, -1)
-    n = flat.shape[1]
-    return np.take(flat.reshape(-1), i * n + np.arange(n)).reshape(idx.shape)
-
-
-def _compose_scan(steps: np.ndarray) -> np.ndarray:
-    """Prefix composition of permutations along the last axis.
-
-    ``steps[:, ..., k]`` (rows) maps the raw index of each root at point k to its raw index at
-    point k + 1. Returns ``idx`` (4, ..., L), L = K + 1, with ``idx[:, ..., 0]`` the identity and
-    ``idx[s, ..., k]`` the raw index at point k of the root that is raw index s at point 0
-    (Hillis-Steele doubling, log2(L) vectorised rounds).
+    ``steps[:, k, s]`` is the index at point k + 1 of the root with index s at point k; the
+    result ``idx[:, k, t]`` is the index at point k of the root with index t at point 0
+    (Hillis-Steele doubling: log2(L) vectorised rounds).
     """
-    shape = steps.shape[1:-1]
-    moves = np.any(steps != _ROOT.reshape((4,) + (1,) * (steps.ndim - 1)), axis=0)
-    lines = steps.reshape(4, -1, steps.shape[-1])
-    n, length = lines.shape[1], lines.shape[2] + 1
-    idx = np.empty((4, n, length), dtype=np.intp)
-    idx[...] = _ROOT[:, :, None]
-    if moves.sum() <= SPARSE_EVENTS:
-        # Usually the eigenvalue order barely changes along a sweep: apply the few steps that
-        # reorder the roots to the runs of points after them (a loop over those steps only).
-        for line, k in zip(*np.nonzero(moves.reshape(n, -1)), strict=True):
-            idx[:, line, k + 1 :] = lines[:, line, k][idx[:, line, k]][:, None]
-        return idx.reshape((4,) + shape + (length,))
-    idx[:, :, 1:] = lines
+    lines, length = steps.shape[0], steps.shape[1] + 1
+    idx = np.empty((lines, length, 4), dtype=np.intp)
+    idx[:, 0] = np.arange(4)
+    idx[:, 1:] = steps
     d = 1
     while d < length:
-        idx[:, :, d:] = np.take_along_axis(idx[:, :, d:], idx[:, :, :-d], axis=0)
+        idx[:, d:] = np.take_along_axis(idx[:, d:], idx[:, :-d], axis=2)
         d *= 2
-    return idx.reshape((4,) + shape + (length,))
-
-
-def _track(R: np.ndarray, passes: int = 8) -> np.ndarray:
-    """:func:`track_roots` on rows: ``R`` (4, ..., L) complex -> ``idx`` (4, ..., L) int."""
-    length = R.shape[-1]
-    if length == 1:
-        return np.broadcast_to(_ROOT.reshape((4,) + (1,) * (R.ndim - 1)), R.shape).copy()
-
-    gap = _separation(R)  # of each root to the others of its point
-
-    def match(ref: np.ndarray, first: int) -> np.ndarray:  # ref against the points first..L-1
-        shape = ref.shape
-        raw, sep = (x[..., first:].reshape(4, -1) for x in (R, gap))
-        return _best_match(ref.reshape(4, -1), raw, sep).reshape(shape)
-
-    steps = match(R[..., :-1], 1)  # raw at k -> raw at k + 1
-    for _ in range(passes):
-        if length < 3:
-            break
-        prev = steps[..., :-1]  # raw index at k-1 -> raw index at k (k = 1 .. L-2)
-        here = R[..., 1:-1]
-        predicted = 2 * here - R[..., :-2]  # right where prev is the identity
-        moved = np.any(prev != _ROOT.reshape((4,) + (1,) * (prev.ndim - 1)), axis=0)
-        if moved.any():  # elsewhere the root at k-1 of each raw index at k
-            inv = _inverse(prev[:, moved])  # raw index at k -> raw index at k-1
-            before = _take_rows(R[..., :-2][:, moved], inv)
-            predicted[:, moved] = 2 * here[:, moved] - before
-        new = steps.copy()
-        new[..., 1:] = match(predicted, 2)
-        if np.array_equal(new, steps):
-            break
-        steps = new
-    return _compose_scan(steps)
+    return idx
 
 
 def track_roots(roots: np.ndarray, *, passes: int = 8) -> np.ndarray:
-    """Follow the roots along a sweep so that each track is continuous.
+    """Follow the roots along one or more lines so that each track is continuous.
 
     Parameters
     ----------
     roots : ndarray, complex, (..., L, 4)
-        Roots at L consecutive points of one or more lines (leading axes), in any order [1/s].
+        Roots at L consecutive points of each line (leading axes), in any order [1/s].
     passes : int
         Most refinement passes of the extrapolated matching.
 
     Returns
     -------
     ndarray, int, (..., L, 4)
-        ``idx[..., k, s]``: the index in ``roots[..., k, :]`` of the root on track s, where track s
-        starts at ``roots[..., 0, s]``.
+        ``idx[..., k, t]``: the index in ``roots[..., k, :]`` of the root on track t, where track t
+        starts at ``roots[..., 0, t]``.
 
     Notes
     -----
-    Step 1 matches each point to the previous one by nearest distance. Step 2 predicts each root
-    at point k by linear extrapolation of its positions at k - 2 and k - 1 (through the step-1
-    match of k - 2 to k - 1) and matches the roots at k to the predictions; it is repeated with
-    the new matches until nothing changes (each pass only uses the local match of the step
-    before, so an error does not propagate). Extrapolation is what keeps two roots that cross
-    within one step on their own tracks: by distance alone they would swap.
+    Each point is first matched to the previous one by :func:`best_match`. Then each root at
+    point k is predicted by linear extrapolation of its positions at k - 2 and k - 1 (through the
+    match of k - 2 to k - 1) and the roots at k are matched to the predictions; repeated with the
+    new matches until nothing changes. Extrapolation keeps two roots that cross within one step
+    on their own tracks (by distance alone they would swap).
     """
     R = np.asarray(roots, dtype=complex)
-    idx = _track(np.ascontiguousarray(np.moveaxis(R, -1, 0)), passes)
-    return np.ascontiguousarray(np.moveaxis(idx, 0, -1))
+    shape = R.shape
+    R = R.reshape(-1, shape[-2], 4)
+    lines, length = R.shape[:2]
+    if length == 1:
+        return np.broadcast_to(np.arange(4), shape).copy()
+
+    def match(ref: np.ndarray, at: np.ndarray) -> np.ndarray:
+        return best_match(ref.reshape(-1, 4), at.reshape(-1, 4)).reshape(ref.shape)
+
+    steps = match(R[:, :-1], R[:, 1:])
+    for _ in range(passes if length > 2 else 0):
+        back = np.argsort(steps[:, :-1], axis=2)  # index at k -> index at k - 1, same root
+        predicted = 2 * R[:, 1:-1] - np.take_along_axis(R[:, :-2], back, axis=2)
+        new = steps.copy()
+        new[:, 1:] = match(predicted, R[:, 2:])
+        if np.array_equal(new, steps):
+            break
+        steps = new
+    return _compose(steps).reshape(shape)
 
 
 # ------------------------------------------------------------------------------------------------
-# Modes of a chunk
+# Roots and eigenvector components
 # ------------------------------------------------------------------------------------------------
 
 
-ENTRY_BLOCK = 2048
-"""Matrices per block when the state matrices are transposed to rows of entries (fits the cache)."""
-
-EIGEN_BLOCK = 4096
-"""Matrices per block of the eigenvector components in :func:`_eigen` (work arrays in the cache)."""
-
-
-def _entries(A: np.ndarray) -> np.ndarray:
-    """The entries of (N, 4, 4) matrices as 16 contiguous rows: ``E[4 i + j] = A[:, i, j]``."""
-    n = A.shape[0]
-    flat = A.reshape(n, 16)
-    E = np.empty((16, n))
-    for k in range(0, n, ENTRY_BLOCK):  # block by block: a plain transposed copy misses the cache
-        E[:, k : k + ENTRY_BLOCK] = flat[k : k + ENTRY_BLOCK].T
-    return E
-
-
-def _phi_beta_components(E: np.ndarray, S: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def eigen_components(A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """|phi| and |beta| of the eigenvector of each root, from the structure of A.
 
-    With X = (phi, beta, p, r) rows 2 and 3 of (A - s I) v = 0 do not contain phi: with
-    beta = det2 = (l_p - s)(n_r - s) - l_r n_p they give p = -((n_r - s) l_beta - l_r n_beta),
-    r = -((l_p - s) n_beta - n_p l_beta), and row 1 gives phi (its coefficient g cos(theta)/V is
-    never zero). Row 0 is then satisfied for an eigenvalue; its residual flags the degenerate
-    points (returned mask) where the eigenvector has to come from numpy.linalg.eig.
+    With X = (phi, beta, p, r), rows 2 and 3 of (A - s I) v = 0 do not contain phi: with
+    beta = (l_p - s)(n_r - s) - l_r n_p they give p = l_r n_beta - (n_r - s) l_beta and
+    r = n_p l_beta - (l_p - s) n_beta; row 1 gives phi (its coefficient g cos(theta)/V is not
+    zero). Row 0 is then satisfied for an eigenvalue: its residual flags the points where the
+    closed form is degenerate (a mode without sideslip) and the eigenvector has to come from
+    ``numpy.linalg.eig``.
 
     Parameters
     ----------
-    E : ndarray, (16, N)
-        Entries of the state matrices (:func:`_entries`).
-    S : ndarray, complex, (K, N)
-        The roots of each point, one row per root [1/s] (K = 4, or fewer: the rows wanted).
+    A : ndarray, (N, 4, 4)
+    lam : ndarray, complex, (N, 4)
+        The eigenvalues of each matrix [1/s].
 
     Returns
     -------
-    (|phi| (K, N), |beta| (K, N), bad (N,) bool)
+    (|phi| (N, 4), |beta| (N, 4), bad (N,) bool)
     """
-
-    def e(i, j):
-        return E[4 * i + j]
-
-    k, m = S.shape
-    Q = np.empty((5, k, m), dtype=complex)
-    phi, beta, p, r, res = Q  # res: the residual of row 0
-    u = np.subtract(e(2, 2), S)  # l_p - s
-    w = np.subtract(e(3, 3), S)  # n_r - s
-    np.multiply(u, w, out=beta)
-    beta -= e(2, 3) * e(3, 2)  # beta = det2
-    # p = -(w l_beta - l_r n_beta) as l_r n_beta - w l_beta: the same value (rounding is
-    # symmetric; only the sign of a zero could differ, and only magnitudes are used), r alike
-    np.multiply(w, e(2, 1), out=p)
-    np.subtract(e(2, 3) * e(3, 1), p, out=p)
-    np.multiply(u, e(3, 1), out=r)
-    np.subtract(e(3, 2) * e(2, 1), r, out=r)
-    np.subtract(e(1, 1), S, out=u)
-    np.multiply(u, beta, out=phi)
-    phi += np.multiply(e(1, 2), p, out=w)
-    phi += np.multiply(e(1, 3), r, out=w)
-    phi *= -1.0 / e(1, 0)  # what complex division by a real does: times its reciprocal
-    np.subtract(e(0, 0), S, out=u)
-    np.multiply(u, phi, out=res)
-    res += np.multiply(e(0, 1), beta, out=w)
-    res += np.multiply(e(0, 2), p, out=w)
-    res += np.multiply(e(0, 3), r, out=w)
-
-    phi_abs, beta_abs = np.abs(Q[:2])
-    parts = Q.view(float).reshape(5, k, m, 2)
-    np.multiply(parts, parts, out=parts)  # (Q is not needed any more)
-    sq = np.add(parts[..., 0], parts[..., 1])  # |z|^2 of phi, beta, p, r, res
-    size2 = sq[0] + sq[1]  # |v|^2
-    size2 += sq[2]
-    size2 += sq[3]
-    norm_a = np.maximum.reduce(np.abs(E), axis=0)
-    structure = (e(2, 0) == 0) & (e(3, 0) == 0) & (e(1, 0) != 0)
-    ok = (size2 > 0) & (sq[4] <= (VECTOR_RTOL * norm_a) ** 2 * size2)
-    bad = ~structure | ~np.all(ok, axis=0)
-    return phi_abs, beta_abs, bad
+    a = A[:, :, :, None]  # a[:, i, j] broadcasts against the (N, 4) roots
+    beta = (a[:, 2, 2] - lam) * (a[:, 3, 3] - lam) - a[:, 2, 3] * a[:, 3, 2]
+    p = a[:, 2, 3] * a[:, 3, 1] - (a[:, 3, 3] - lam) * a[:, 2, 1]
+    r = a[:, 3, 2] * a[:, 2, 1] - (a[:, 2, 2] - lam) * a[:, 3, 1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        phi = -((a[:, 1, 1] - lam) * beta + a[:, 1, 2] * p + a[:, 1, 3] * r) / a[:, 1, 0]
+    res = (a[:, 0, 0] - lam) * phi + a[:, 0, 1] * beta + a[:, 0, 2] * p + a[:, 0, 3] * r
+    size = np.sqrt(np.abs(phi) ** 2 + np.abs(beta) ** 2 + np.abs(p) ** 2 + np.abs(r) ** 2)
+    norm_a = np.max(np.abs(A), axis=(1, 2))[:, None]
+    structure = (A[:, 2, 0] == 0) & (A[:, 3, 0] == 0) & (A[:, 1, 0] != 0)
+    ok = (size > 0) & (np.abs(res) <= VECTOR_RTOL * norm_a * size)
+    return np.abs(phi), np.abs(beta), ~structure | ~np.all(ok, axis=1)
 
 
-def _distinct_rows(S: np.ndarray) -> tuple[list[int], list[int]]:
-    """Rows of roots (4, M) to compute, and for each root the computed row that gives it.
+def eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eigenvalues (N, 4), sideslip shares and |phi/beta| of (N, 4, 4) state matrices.
 
-    Where row j is the conjugate of row j - 1 at every point (numpy.linalg.eigvals returns a
-    complex pair as neighbours, in a fixed place along a smooth sweep), its components are
-    those of row j - 1: every operation of :func:`_phi_beta_components` commutes with
-    conjugation (rounding is symmetric), and only magnitudes are kept.
-    """
-    for j in (1, 2, 3):
-        if np.array_equal(S[j], np.conj(S[j - 1])):
-            rows = [i for i in range(4) if i != j]
-            return rows, [rows.index(i if i != j else j - 1) for i in range(4)]
-    return [0, 1, 2, 3], [0, 1, 2, 3]
-
-
-def _eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Eigenvalues, sideslip shares and |phi/beta| of (N, 4, 4) matrices (batched).
-
-    One ``numpy.linalg.eigvals`` call; the eigenvector components go block by block
-    (:data:`EIGEN_BLOCK` matrices, so that their work arrays stay in the cache). The results are
-    column-major (N, 4) arrays (transposes of one row per root).
+    Raises
+    ------
+    AnalysisError
+        A matrix with a non-finite entry (:func:`flightmech.modal.eigen_batch`'s message).
     """
     from .modal import eigen_batch, phi_beta_ratio, sideslip_share
 
-    try:
-        lam = np.linalg.eigvals(A)
-    except np.linalg.LinAlgError:  # eigvals refuses non-finite matrices
-        if not np.isfinite(A).all():
-            eigen_batch(A)  # raises the modes module's AnalysisError
-        raise
-    n = A.shape[0]
-    S = np.ascontiguousarray(np.asarray(lam, dtype=complex).T)  # (4, N)
-    share = np.zeros((4, n))
-    pb = np.full((4, n), np.inf)
-    bad = np.empty(n, dtype=bool)
-    for k in range(0, n, EIGEN_BLOCK):
-        blk = slice(k, k + EIGEN_BLOCK)
-        rows = _distinct_rows(S[:, blk])
-        phi, beta, bad[blk] = _phi_beta_components(_entries(A[blk]), S[rows[0], blk])
-        phi, beta = phi[rows[1]], beta[rows[1]]
-        total = phi + beta
-        np.divide(beta, total, out=share[:, blk], where=total > 0)
-        np.divide(phi, beta, out=pb[:, blk], where=beta > 0)
-    lam, share, pb = S.T, share.T, pb.T
+    if not np.isfinite(A).all():
+        eigen_batch(A)  # raises the modes module's AnalysisError
+    lam = np.linalg.eigvals(A).astype(complex)
+    phi, beta, bad = eigen_components(A, lam)
+    total = phi + beta
+    share = np.divide(beta, total, out=np.zeros_like(total), where=total > 0)
+    pb = np.divide(phi, beta, out=np.full_like(phi, np.inf), where=beta > 0)
     if bad.any():
         lam_b, vec_b = eigen_batch(A[bad])
-        lam[bad] = lam_b
-        share[bad] = sideslip_share(vec_b)
-        pb[bad] = phi_beta_ratio(vec_b)
+        lam[bad], share[bad], pb[bad] = lam_b, sideslip_share(vec_b), phi_beta_ratio(vec_b)
     return lam, share, pb
 
 
-@dataclass(frozen=True)
+# ------------------------------------------------------------------------------------------------
+# Names: the point's own, the tracks' where the point is ambiguous
+# ------------------------------------------------------------------------------------------------
+
+
+def ambiguous(classes: RootClasses) -> np.ndarray:
+    """Points whose names the classifier decides by a thin margin (M,) bool.
+
+    Two real roots of one group ordered by magnitude (spiral and roll; the slow and fast roots
+    of an overdamped dutch roll) whose magnitudes are within :data:`AMBIGUOUS_RATIO`, and points
+    with coincident roots.
+    """
+    from .modal import REPEATED
+
+    mag = np.abs(classes.roots)
+
+    def close(i: int, j: int) -> np.ndarray:
+        lo, hi = np.minimum(mag[:, i], mag[:, j]), np.maximum(mag[:, i], mag[:, j])
+        return lo >= AMBIGUOUS_RATIO * hi
+
+    real_dr = classes.dutch_roll_real & ~classes.critical_dutch_roll
+    return (
+        (classes.has_spiral_roll & close(0, 1))
+        | (real_dr & close(2, 3))
+        | (classes.kind == REPEATED)
+    )
+
+
+def carried_order(
+    idx: np.ndarray, slots: np.ndarray, decided: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The slots carried along the tracks from the last decided point of each line.
+
+    Parameters
+    ----------
+    idx : ndarray, int, (lines, L, 4)
+        Tracks (:func:`track_roots`).
+    slots : ndarray, int, (lines, L, 4)
+        The classifier's slots (raw index of each slot's root).
+    decided : ndarray, bool, (lines, L)
+        Points whose names are decided by the point itself.
+
+    Returns
+    -------
+    (carried (lines, L, 4) int, has_reference (lines, L) bool)
+        ``carried[l, k, s]``: the raw index at point k of the root on the track of slot s at the
+        last decided point at or before k.
+    """
+    length = idx.shape[1]
+    ref = np.where(decided, np.arange(length), -1)
+    ref = np.maximum.accumulate(ref, axis=1)
+    has = ref >= 0
+    r = np.where(has, ref, 0)[:, :, None]
+    idx_r = np.take_along_axis(idx, r, axis=1)  # tracks at the reference point
+    slots_r = np.take_along_axis(slots, r, axis=1)
+    track_of = np.take_along_axis(np.argsort(idx_r, axis=2), slots_r, axis=2)  # slot -> track
+    return np.take_along_axis(idx, track_of, axis=2), has
+
+
+def tracked_slots(
+    slots: np.ndarray, carried: np.ndarray, use: np.ndarray, classes: RootClasses
+) -> tuple[np.ndarray, np.ndarray]:
+    """The final slots (M, 4) and where the tracks decided them (M,) bool.
+
+    At the points ``use`` (ambiguous, with a reference), a group of two slots (0-1, 2-3) takes
+    the carried order when the carried roots are the classifier's two roots of that group.
+    """
+    final = slots.copy()
+    flag = np.zeros(slots.shape[0], dtype=bool)
+    groups = (
+        ((0, 1), classes.has_spiral_roll),
+        ((2, 3), classes.dutch_roll_real & ~classes.critical_dutch_roll),
+    )
+    for (i, j), named in groups:
+        pair = np.sort(slots[:, [i, j]], axis=1)
+        same = np.all(np.sort(carried[:, [i, j]], axis=1) == pair, axis=1)
+        take = use & named & same
+        swap = take & (carried[:, i] != slots[:, i])
+        final[swap, i], final[swap, j] = slots[swap, j], slots[swap, i]
+        flag |= take
+    return final, flag
+
+
+# ------------------------------------------------------------------------------------------------
+# Chunks and the result
+# ------------------------------------------------------------------------------------------------
+
+MODE_KEYS_LATERAL = mode_keys("lateral")
+"""The named modes of a sweep point, in registry order (the rows of a point)."""
+
+FIGURE_KEYS = {
+    # registry figure key -> field of flightmech.modal.ModeMetrics (the batch's names)
+    "sigma": "sigma",
+    "omega_d": "omega_d",
+    "omega_n": "omega_n",
+    "zeta": "zeta",
+    "time_constant": "time_constant",
+    "t_half": "time_to_half",
+    "t_double": "time_to_double",
+    "period": "period",
+    "cycles": "cycles",
+    "phi_beta": "phi_beta",
+}
+"""Where each figure of :data:`flightmech.registry.FIGURES` is in a mode's arrays."""
+
+
+COLUMN_NAMES = {"time_constant": "tau"}
+"""Figures whose CSV/JSON key differs from the registry key (``tau_s``, as ``fm modes``)."""
+
+
+def figure(fig: Mapping[str, np.ndarray], key: str) -> np.ndarray:
+    """The array of a registry figure (``t_half``) in the arrays of one mode."""
+    return fig[key] if key in fig else fig[FIGURE_KEYS[key]]
+
+
+def figure_columns() -> tuple[tuple[str, str, str], ...]:
+    """(registry key, CSV/JSON key with its unit suffix, unit) of every mode figure."""
+    from .registry import FIGURES
+
+    return tuple((f.key, unit_key(COLUMN_NAMES.get(f.key, f.key), f.unit), f.unit) for f in FIGURES)
+
+
+@dataclass(frozen=True, eq=False)
 class SweepChunk:
     """The results at a run of consecutive points of a sweep (arrays over its M points).
 
@@ -914,58 +877,142 @@ class SweepChunk:
     index : tuple of ndarray
         Grid index of each point along each swept axis, (M,) each.
     parameters : dict
-        Axis key -> (M,) values (SI for condition parameters, as typed for fields).
+        Axis name -> (M,) values (SI for condition parameters, the file's units for fields).
     batch : flightmech.modal.ModeBatch
-        The modes of the points, with the slots in the tracked order: ``batch.mode(key)`` gives
-        the figures of one mode as (M,) arrays (NaN where absent), ``batch.kind`` the pattern.
-        Its ``polynomial``, ``numeric_coefficients``, ``polynomial_error``, ``eigenvectors`` and
-        approximations are not computed (None): they are ``fm modes``' business.
+        The modes of the points in the final slot order: ``batch.mode(key)`` gives the figures
+        of one mode as (M,) arrays (NaN where absent), ``batch.classes.kind`` the pattern codes.
+        Only ``state_matrix``, ``eigenvalues``, ``classes`` and ``metrics`` are computed.
     handling : flightmech.modal.HandlingBatch or None
-        MIL-F-8785C Levels when the aircraft has a class and a category.
-    renamed : ndarray, bool, (M,)
-        Points where the classifier regrouped the roots, so its names were taken instead of the
-        tracked ones.
+        MIL-F-8785C Levels when the sweep has a class and a category.
+    tracked : ndarray, bool, (M,)
+        Points where the order of two roots of a group was decided by the tracks (the point
+        alone was ambiguous: a crossing, coincident roots); elsewhere the names are the point's.
     alpha, q_e : ndarray (M,)
         Trimmed angle of attack [rad] and pitch rate [rad/s].
+    plan : SweepPlan
+        The sweep this chunk belongs to.
     """
 
     start: int
     index: tuple[np.ndarray, ...]
-    parameters: dict
-    batch: object
-    handling: object
-    renamed: np.ndarray
+    parameters: dict[str, np.ndarray]
+    batch: ModeBatch
+    handling: HandlingBatch | None
+    tracked: np.ndarray
     alpha: np.ndarray
     q_e: np.ndarray
+    plan: SweepPlan
 
     @property
     def size(self) -> int:
         """Number of points."""
-        return int(self.renamed.size)
+        return int(self.tracked.size)
+
+    @property
+    def kind(self) -> np.ndarray:
+        """Pattern code of each point (index into :data:`flightmech.modal.KINDS`)."""
+        return self.batch.classes.kind
+
+    def mode(self, key: str) -> dict[str, np.ndarray]:
+        """Figures of one mode (M,) arrays, NaN where absent, ``present`` the mask."""
+        return self.batch.mode(key)
+
+    def levels(self) -> dict[str, np.ndarray] | None:
+        """Level codes (M,) by requirement key and ``overall`` (:data:`LEVEL_KEYS`), or None."""
+        if self.handling is None:
+            return None
+        return {k: np.asarray(getattr(self.handling, k)) for k in LEVEL_KEYS}
+
+    def records(self) -> list[dict[str, Any]]:
+        """One JSON-ready record per point (facts.py scheme, :func:`point_records`)."""
+        modes = {k: self.mode(k) for k in MODE_KEYS_LATERAL}
+        return point_records(
+            self.plan,
+            self.start,
+            self.parameters,
+            self.alpha,
+            self.kind,
+            self.tracked,
+            modes,
+            self.levels(),
+        )
+
+
+def mode_level_key(key: str) -> str | None:
+    """The requirement key that grades a mode (registry), None for an unnamed root."""
+    info = mode_info(key)
+    return None if info is None else info.requirement
+
+
+LEVEL_KEYS = ("dutch_roll", "roll", "spiral", "roll_spiral", "overall")
+"""The Level arrays of :class:`flightmech.modal.HandlingBatch` a sweep reports."""
+
+
+def point_records(
+    plan: SweepPlan,
+    start: int,
+    parameters: Mapping[str, np.ndarray],
+    alpha: np.ndarray,
+    kind: np.ndarray,
+    tracked: np.ndarray,
+    modes: Mapping[str, Mapping[str, np.ndarray]],
+    levels: Mapping[str, np.ndarray] | None,
+) -> list[dict[str, Any]]:
+    """Points as JSON-ready records (facts.py scheme): parameters, alpha_e, pattern, tracked,
+    the overall Level and the modes present (figures with unit-suffixed keys, stability, Level)."""
+    from .modal import KINDS
+
+    cols: dict[str, list] = {a.key: parameters[a.name].tolist() for a in plan.axes}
+    cols["alpha_e_deg"] = np.degrees(alpha).tolist()
+    cols["pattern"] = [KINDS[k] for k in kind.tolist()]
+    cols["tracked"] = tracked.tolist()
+    if levels is not None:
+        cols["level_overall"] = levels["overall"].tolist()
+    per_mode = {}
+    for key in MODE_KEYS_LATERAL:
+        m = modes[key]
+        if not m["present"].any():
+            continue
+        ev = m["eigenvalue"]
+        mc = {"eigenvalue_re_1_s": ev.real.tolist(), "eigenvalue_im_1_s": ev.imag.tolist()}
+        mc.update({col: figure(m, k).tolist() for k, col, _unit in figure_columns()})
+        mc["stability"] = [Stability(int(s)).name.lower() for s in m["stability"].tolist()]
+        lk = mode_level_key(key)
+        if lk is not None and levels is not None:
+            mc["level"] = levels[lk].tolist()
+        per_mode[key] = (m["present"].tolist(), mc)
+    out = []
+    for i in range(kind.size):
+        rec = record([("point", start + i + 1), *((k, v[i]) for k, v in cols.items())])
+        rec["modes"] = {
+            key: record((k, v[i]) for k, v in mc.items())
+            for key, (present, mc) in per_mode.items()
+            if present[i]
+        }
+        out.append(rec)
+    return out
 
 
 # ------------------------------------------------------------------------------------------------
-# The sweep
+# The plan and the run
 # ------------------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class Sweep:
+@dataclass(frozen=True, eq=False)
+class SweepPlan:
     """A planned sweep: the aircraft (per field value), the base condition and the axes.
-
-    Build with :func:`plan_sweep`; run with :meth:`run` (chunks) or :func:`sweep` (all at once).
 
     Attributes
     ----------
     fields : FieldTable
     condition : ConditionSpec
-        The condition with the fixed options applied.
+        The condition with the fixed parameters applied.
     axes : tuple of SweepAxis
-        The swept parameters (count > 1), one or two; the grid is in C order over them.
+        The swept parameters (more than one value), at most two; the grid is in C order.
     fixed : tuple of SweepAxis
-        Parameters given a single value (already applied).
+        Parameters given one value (already applied).
     aircraft_class, category : str or None
-        MIL-F-8785C class and category for the Levels (both or neither).
+        MIL-F-8785C class and category of the Levels (both or neither).
     chunk : int
         Points per chunk.
     """
@@ -977,7 +1024,6 @@ class Sweep:
     aircraft_class: str | None = None
     category: str | None = None
     chunk: int = CHUNK
-    notes: tuple[str, ...] = field(default=())
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -994,537 +1040,451 @@ class Sweep:
         """The aircraft at the first value of every field parameter."""
         return self.fields.base
 
-    # -- evaluation ------------------------------------------------------------------------------
-    def _field_axes(self) -> list[int]:
-        return [i for i, a in enumerate(self.axes) if a.is_field]
+    def method(self, axis: SweepAxis) -> str:
+        """How an axis is evaluated: ``condition``, ``interpolated`` or ``rebuilt``."""
+        if not axis.is_field:
+            return "condition"
+        return self.fields.methods[[a for a in self.axes if a.is_field].index(axis)]
 
-    def derivatives(self, index: tuple[np.ndarray, ...]):
-        """Derivatives (arrays over the points) at grid indices, one (M,) array per axis."""
-        from .condition import trim
+    def point(self, flat: int) -> dict[str, float]:
+        """The parameter values (axis name -> value) of a point."""
+        if not self.axes:
+            return {}
+        idx = np.unravel_index(flat, self.shape)
+        return {a.name: float(a.values[i]) for a, i in zip(self.axes, idx, strict=True)}
+
+    def describe_point(self, flat: int) -> str:
+        """The parameter values of a point for messages: ``n = 2.5, M = 0.6``."""
+        by_name = {a.name: a for a in self.axes}
+        parts = [
+            f"{by_name[k].symbol} = {v:.6g}{(' ' + by_name[k].unit) if by_name[k].unit else ''}"
+            for k, v in self.point(flat).items()
+        ]
+        return ", ".join(parts) or "the single point"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The sweep's parameters as a JSON-ready record (facts.py scheme)."""
+        params = [
+            record(
+                [
+                    ("name", a.name),
+                    ("key", a.key),
+                    ("unit", a.unit),
+                    ("start", float(a.values[0])),
+                    ("stop", float(a.values[-1])),
+                    ("count", a.size),
+                    ("method", self.method(a)),
+                ]
+            )
+            for a in self.axes
+        ]
+        out: dict[str, Any] = {"aircraft": self.aircraft.name, "parameters": params}
+        out["fixed"] = [
+            record([("name", a.name), ("value", float(a.values[0])), ("unit", a.unit)])
+            for a in self.fixed
+        ]
+        out["points_total"] = self.size
+        if self.aircraft_class:
+            out["handling"] = {"class": self.aircraft_class, "category": self.category}
+        return out
+
+    # -- evaluation ------------------------------------------------------------------------------
+    def matrices(self, index: tuple[np.ndarray, ...], m: int):
+        """(state matrices (m, 4, 4), the resolved condition) at grid indices."""
         from .lateral import lateral_derivatives
 
-        field_idx = tuple(index[i] for i in self._field_axes())
+        field_idx = tuple(index[i] for i, a in enumerate(self.axes) if a.is_field)
         ac = self.fields.aircraft(field_idx) if field_idx else self.fields.base
         spec = self.condition
-        m = int(np.size(index[0])) if index else 1
-        varying_condition = {
+        changes = {
             name: arr[field_idx]
             for (sec, name), arr in self.fields.varying.items()
             if sec == "condition"
         }
-        if varying_condition:
-            spec = replace(spec, **varying_condition)
-        changes = {}
-        for i, axis in enumerate(self.axes):
-            if not axis.is_field:
-                changes[axis.name] = axis.values[index[i]]
-        if changes:
-            spec = replace(spec, **changes)
-        if any(sec == "lift" for sec, _ in self.fields.varying) and spec.alpha is None:
-            # flightmech.condition.trim takes a scalar lift model: trim once per distinct lift
-            # model (values of the field parameters), vectorised over the other points.
-            spec = replace(spec, alpha=self._trim_by_group(ac, spec, m, trim))
-        d, cond = lateral_derivatives(ac, spec)
-        return d, cond
-
-    def _trim_by_group(self, ac: Aircraft, spec: ConditionSpec, m: int, trim) -> np.ndarray:
-        """Trimmed alpha [rad] when the lift model varies over the points."""
-        from .condition import air_data
-
-        def full(x) -> np.ndarray:
-            return np.broadcast_to(np.asarray(x, dtype=float), (m,))
-
-        density, speed, _a, _mach = air_data(spec)
-        qbar = full(0.5 * np.asarray(density) * np.asarray(speed) ** 2)
-        n = full(spec.load_factor)
-        names = [f.name for f in fields(ac.lift) if _numeric_like(getattr(ac.lift, f.name))]
-        cols = {k: full(getattr(ac.lift, k)) for k in names}
-        cols.update(_m=full(ac.mass.m), _S=full(ac.geometry.S), _g=full(spec.g))
-        keys = list(cols)
-        _, first, inverse = np.unique(
-            np.stack([cols[k] for k in keys], axis=1),
-            axis=0,
-            return_index=True,
-            return_inverse=True,
+        changes.update(
+            {a.name: a.values[index[i]] for i, a in enumerate(self.axes) if not a.is_field}
         )
-        inverse = inverse.ravel()
-        alpha = np.empty(m)
-        for group, j in enumerate(first):  # one trim per distinct lift model
-            sel = inverse == group
-            lift = replace(ac.lift, **{k: float(cols[k][j]) for k in names})
-            tr = trim(
-                lift,
-                mass=float(cols["_m"][j]),
-                area=float(cols["_S"][j]),
-                dynamic_pressure=qbar[sel],
-                load_factor=n[sel],
-                g=float(cols["_g"][j]),
-            )
-            alpha[sel] = tr.alpha
-        return alpha
+        spec = replace(spec, **changes) if changes else spec
+        d, cond = lateral_derivatives(ac, spec)
+        A = np.broadcast_to(np.asarray(d.state_matrix(), dtype=float), (m, 4, 4))
+        return np.ascontiguousarray(A), cond
 
-    def describe_point(self, flat: int) -> str:
-        """The parameter values of a point, for messages: ``n = 2.5, M = 0.6``."""
-        if not self.axes:
-            return "the single point"
-        idx = np.unravel_index(flat, self.shape)
-        parts = []
-        for a, i in zip(self.axes, idx, strict=True):
-            v = float(a.values[i])
-            parts.append(f"{a.symbol} = {v:.6g}{(' ' + a.unit) if a.unit else ''}")
-        return ", ".join(parts)
-
-    def _derivatives_checked(self, index: tuple[np.ndarray, ...], flat: np.ndarray):
-        """:meth:`derivatives`, with a TrimError that names the first point without trim."""
+    def _matrices_checked(self, index: tuple[np.ndarray, ...], flat: np.ndarray):
+        """:meth:`matrices`, with a TrimError that names the first point without trim."""
         try:
-            return self.derivatives(index)
+            return self.matrices(index, flat.size)
         except TrimError as exc:
-            lo, hi = 0, int(np.size(flat))
+            lo, hi = 0, int(flat.size)
             while hi - lo > 1:  # bisect the first failing point (log2(M) vectorised calls)
                 mid = (lo + hi) // 2
                 try:
-                    self.derivatives(tuple(i[lo:mid] for i in index))
+                    self.matrices(tuple(i[lo:mid] for i in index), mid - lo)
                     lo = mid
                 except TrimError:
                     hi = mid
             point = self.describe_point(int(flat[lo]))
             raise TrimError(f"{exc} (sweep point {int(flat[lo]) + 1}: {point})") from None
 
-    def modes(self, index: tuple[np.ndarray, ...], flat: np.ndarray | None = None):
-        """Raw modes at grid indices: (derivatives, eigenvalues, shares, |phi/beta|)."""
-        if flat is None:
-            flat = np.ravel_multi_index(index, self.shape) if self.axes else np.zeros(1, int)
-        d, cond = self._derivatives_checked(index, flat)
-        A = np.asarray(d.state_matrix(), dtype=float).reshape(-1, 4, 4)
-        lam, share, pb = _eigen(A)
-        return d, cond, A, lam, share, pb
-
-    # -- run ---------------------------------------------------------------------------------------
     def run(self, progress: Callable[[int, int], None] | None = None) -> Iterator[SweepChunk]:
         """Yield the results chunk by chunk, in C order over the grid.
 
-        Parameters
-        ----------
-        progress : callable, optional
-            Called as ``progress(done, total)`` after each chunk.
+        ``progress(done, total)`` is called after each chunk.
         """
-        from .modal import STANDARD, classify_roots
-
-        shape = self.shape if self.axes else (1,)
+        shape = self.shape or (1,)
         rows, cols = (1, shape[0]) if len(shape) == 1 else shape
-        total = rows * cols
-
-        def grid_index(i: np.ndarray, j: np.ndarray) -> tuple[np.ndarray, ...]:
-            if not self.axes:
-                return (np.zeros(i.size, dtype=np.intp),)
-            return (j,) if len(shape) == 1 else (i, j)
-
-        def anchored(idx: np.ndarray, classes, points: np.ndarray) -> np.ndarray:
-            """Relabel tracks (rows (4, L)) so that at the anchor (first point of the notes'
-            pattern among ``points``, else the first) track s is the classifier's slot s."""
-            standard = points[classes.kind[points] == STANDARD]
-            a = int(standard[0]) if standard.size else int(points[0])
-            perm = np.argsort(idx[:, a])[classes.slots[a]]
-            return idx[perm]
-
-        # Tracks are rows (4, lines, points): tracked[s, line, k] is the raw index at point k of
-        # the root on track s (see _track).
-        start_order = None
-        if rows > 1:  # the first column, tracked along axis 0, gives each row its start
-            i0 = np.arange(rows)
-            j0 = np.zeros(rows, dtype=np.intp)
-            *_, lam0, share0, _pb0 = self.modes(grid_index(i0, j0), i0 * cols)
-            idx0 = _track(np.ascontiguousarray(lam0.T))
-            start_order = anchored(idx0, classify_roots(lam0, share0), np.arange(rows))
-
-        seg = cols if cols <= self.chunk else self.chunk
+        seg = min(cols, self.chunk)
         rows_per = max(1, self.chunk // cols) if seg == cols else 1
+        carry: dict[int, np.ndarray] = {}  # row -> its last points' roots in the final order
         done = 0
-        prefix: dict[int, np.ndarray] = {}  # row -> its last (<= 2) points in track order (4, p)
         for r0 in range(0, rows, rows_per):
             r1 = min(rows, r0 + rows_per)
             for c0 in range(0, cols, seg):
-                c1 = min(cols, c0 + seg)
-                ii, jj = np.meshgrid(np.arange(r0, r1), np.arange(c0, c1), indexing="ij")
-                nr, nc = ii.shape
-                flat = (ii * cols + jj).ravel()
-                index = grid_index(ii.ravel(), jj.ravel())
-                d, cond, A, lam, share, pb = self.modes(index, flat)
-                classes = classify_roots(lam, share)
-                X = np.ascontiguousarray(lam.T).reshape(4, nr, nc)  # the roots as rows
-                if c0 == 0:
-                    rel = _track(X)  # relative to the raw order at column 0 of each row
-                    if start_order is None:  # a line: anchor in this first chunk
-                        tracked = anchored(rel[:, 0], classes, np.arange(nc))[:, None]
-                    else:
-                        order = start_order[:, r0:r1, None]
-                        tracked = np.take_along_axis(rel, np.broadcast_to(order, rel.shape), 0)
-                else:  # continue each row from its last two points
-                    pre = np.stack([prefix[r] for r in range(r0, r1)], axis=1)
-                    tracked = _track(np.concatenate([pre, X], axis=2))[:, :, pre.shape[2] :]
-                last = _take_rows(X[:, :, -2:], tracked[:, :, -2:])
-                for k, r in enumerate(range(r0, r1)):
-                    prefix[r] = last[:, k]
-                yield self._assemble(
-                    flat, index, cond, A, lam, share, pb, classes, tracked.reshape(4, -1)
-                )
-                done += flat.size
+                chunk = self._chunk(r0, r1, c0, min(cols, c0 + seg), carry)
+                done += chunk.size
                 if progress is not None:
-                    progress(done, total)
+                    progress(done, self.size)
+                yield chunk
             for r in range(r0, r1):
-                prefix.pop(r, None)
+                carry.pop(r, None)
 
-    def _assemble(self, flat, index, cond, A, lam, share, pb, c, tracked) -> SweepChunk:
-        """Reorder by the tracks, compute the figures and the Levels of a chunk.
+    def _chunk(self, r0: int, r1: int, c0: int, c1: int, carry: dict) -> SweepChunk:
+        from .modal import classify_roots, handling_batch, mode_metrics
 
-        ``tracked`` (4, M): the raw index of each track's root at every point.
-        """
-        from .modal import (
-            ModeBatch,
-            RootClasses,
-            handling_batch,
-            mode_metrics,
-        )
-
-        slots = c.slots
-        col = [np.ascontiguousarray(slots[:, s]) for s in range(4)]
-        # Tracked order inside each group of the classifier, where the groups agree.
-        agree = (np.minimum(tracked[0], tracked[1]) == np.minimum(col[0], col[1])) & (
-            np.maximum(tracked[0], tracked[1]) == np.maximum(col[0], col[1])
-        )
-        named = c.has_spiral_roll | c.has_roll_spiral | c.dutch_roll_oscillatory | c.dutch_roll_real
-        real01 = agree & c.has_spiral_roll
-        real23 = agree & c.dutch_roll_real & ~c.critical_dutch_roll
-        rows = np.empty((4, flat.size), dtype=slots.dtype)
-        for s, use in ((0, real01), (1, real01), (2, real23), (3, real23)):
-            rows[s] = np.where(use, tracked[s], col[s])
-        final = rows.T
-        renamed = named & ~agree
-        # Where the tracks keep the classifier's order and its slots are a permutation, the
-        # roots and shares are the classifier's; elsewhere they are reordered.
-        seen = np.bitwise_or.reduce(np.left_shift(1, slots.T), axis=0)
-        moved = (rows != slots.T).any(axis=0) | (seen != 0b1111)
-        roots, share_f = c.roots, c.share
-        if moved.any():
-            k = np.flatnonzero(moved)
-            perm = np.argsort(slots[k], axis=1)  # raw index -> classifier slot
-            pos = np.take_along_axis(perm, final[k], axis=1)  # final slot -> classifier slot
-            roots, share_f = roots.copy(), share_f.copy()
-            roots[k] = np.take_along_axis(c.roots[k], pos, axis=1)
-            share_f[k] = np.take_along_axis(share[k], final[k], axis=1)
-        classes = RootClasses(
-            roots=roots,
+        cols = self.shape[-1] if self.axes else 1
+        ii, jj = np.meshgrid(np.arange(r0, r1), np.arange(c0, c1), indexing="ij")
+        flat = (ii * cols + jj).ravel()
+        if not self.axes:
+            index: tuple[np.ndarray, ...] = ()
+        else:
+            index = (jj.ravel(),) if len(self.axes) == 1 else (ii.ravel(), jj.ravel())
+        A, cond = self._matrices_checked(index, flat)
+        lam, share, pb = eigen(A)
+        classes = classify_roots(lam, share)
+        final, tracked = self._names(lam, classes, ii.shape, r0, c0, carry)
+        pos = np.take_along_axis(np.argsort(classes.slots, axis=1), final, axis=1)
+        classes = replace(
+            classes,
+            roots=np.take_along_axis(classes.roots, pos, axis=1),
             slots=final,
-            kind=c.kind,
-            base_kind=c.base_kind,
-            shapes_used=c.shapes_used,
-            has_spiral_roll=c.has_spiral_roll,
-            has_roll_spiral=c.has_roll_spiral,
-            dutch_roll_oscillatory=c.dutch_roll_oscillatory,
-            dutch_roll_real=c.dutch_roll_real,
-            merged_roll_spiral=c.merged_roll_spiral,
-            critical_dutch_roll=c.critical_dutch_roll,
-            other_repeat=c.other_repeat,
-            share=share_f,
-            by_frequency=c.by_frequency,
+            share=np.take_along_axis(share, final, axis=1),
         )
-        metrics = mode_metrics(roots, _take_rows(pb.T, rows).T)
+        metrics = mode_metrics(classes.roots, np.take_along_axis(pb, final, axis=1))
         batch = ModeBatch(
-            shape=(flat.size,),
-            state_matrix=A,
-            polynomial=None,
-            numeric_coefficients=None,
-            polynomial_error=None,
-            eigenvalues=lam,
-            eigenvectors=None,
-            classes=classes,
-            metrics=metrics,
-            uncoupled=None,
-            primed=None,
+            (flat.size,), A, None, None, None, lam, None, classes, metrics, None, None
         )
         handling = None
         if self.aircraft_class and self.category:
             handling = handling_batch(batch, self.aircraft_class, self.category)
-        params = {}
-        for k, axis in enumerate(self.axes):
-            params[axis.key] = axis.values[index[k]]
         m = flat.size
         return SweepChunk(
             start=int(flat[0]),
-            index=tuple(index) if self.axes else (),
-            parameters=params,
+            index=index,
+            parameters={a.name: a.values[index[k]] for k, a in enumerate(self.axes)},
             batch=batch,
             handling=handling,
-            renamed=renamed,
+            tracked=tracked,
             alpha=np.broadcast_to(np.asarray(cond.alpha, dtype=float), (m,)).copy(),
             q_e=np.broadcast_to(np.asarray(cond.pitch_rate, dtype=float), (m,)).copy(),
+            plan=self,
         )
 
+    def _names(self, lam, classes, grid, r0: int, c0: int, carry: dict):
+        """Final slots (M, 4) and the tracked flag (M,) of a chunk of ``grid`` = (rows, cols)."""
+        nr, nc = grid
+        X = lam.reshape(nr, nc, 4)
+        slots = np.asarray(classes.slots).reshape(nr, nc, 4)
+        decided = ~ambiguous(classes).reshape(nr, nc)
+        p = 0
+        if c0 > 0:  # the line goes on from the previous chunk: its last points lead
+            pre = np.stack([carry[r] for r in range(r0, r0 + nr)])  # (nr, p, 4), final order
+            p = pre.shape[1]
+            X = np.concatenate([pre, X], axis=1)
+            slots = np.concatenate([np.broadcast_to(np.arange(4), pre.shape), slots], axis=1)
+            decided = np.concatenate([np.ones((nr, p), dtype=bool), decided], axis=1)
+        if decided.all():
+            carried, use = slots, np.zeros(decided.shape, dtype=bool)
+        else:
+            carried, has = carried_order(track_roots(X), slots, decided)
+            use = has & ~decided
+        final, tracked = tracked_slots(
+            slots[:, p:].reshape(-1, 4), carried[:, p:].reshape(-1, 4), use[:, p:].ravel(), classes
+        )
+        ordered = np.take_along_axis(lam, final, axis=1).reshape(nr, nc, 4)
+        for k, r in enumerate(range(r0, r0 + nr)):
+            carry[r] = np.concatenate([carry.get(r, ordered[k, :0]), ordered[k]])[-2:]
+        return final, tracked
 
-def _numeric_like(v) -> bool:
-    return v is not None and not isinstance(v, bool | str)
+
+def _source(aircraft: Aircraft | str | os.PathLike) -> tuple[Aircraft | None, str]:
+    """(the aircraft if given as one, the file it was read from)."""
+    if isinstance(aircraft, str | os.PathLike):
+        return None, os.fspath(aircraft)
+    files = getattr(aircraft, "files", ())
+    return aircraft, os.fspath(files[0]) if files else aircraft.origin
 
 
-def plan_sweep(
-    path: str,
-    axes: Sequence[SweepAxis],
-    condition: ConditionSpec | None = None,
-    *,
-    fixed_fields: dict[str, str] | None = None,
-    aircraft_class: str | None = None,
-    category: str | None = None,
-    chunk: int = CHUNK,
-) -> Sweep:
-    """Plan a sweep of an aircraft file.
+def _condition_changes(spec: ConditionSpec, axis: SweepAxis, own: bool) -> dict[str, Any]:
+    """The fields of the condition a fixed or swept condition parameter replaces.
 
-    Parameters
-    ----------
-    path : str
-        Aircraft file (bare names resolve to the bundled files).
-    axes : sequence of SweepAxis
-        Every parameter given; those with one value are fixed, the others (at most two) swept.
-    condition : ConditionSpec, optional
-        The base condition (the file's own by default) with the single-value options applied.
-    fixed_fields : dict, optional
-        Single-value field overrides (path -> text), besides the single-value field axes.
-    aircraft_class, category : str, optional
-        MIL-F-8785C class and category; the file's handling section by default.
-    chunk : int
-        Points per chunk.
-
-    Returns
-    -------
-    Sweep
-
-    Raises
-    ------
-    InputError
-        More than two swept parameters, a parameter given twice, unknown field paths, too many
-        points, or any problem of the file at a swept value.
+    A speed drops a stated Mach number and a Mach number a stated speed. On the aircraft's own
+    condition (``own``) an altitude also drops a stated density and speed of sound, and a load
+    factor a stated alpha and theta (alpha is then trimmed at each n); a condition given by the
+    caller keeps what it states.
     """
+    changes: dict[str, Any] = {}
+    if axis.name == "altitude" and own:
+        changes.update(density=None, speed_of_sound=None)
+    elif axis.name == "speed":
+        changes.update(mach=None)
+    elif axis.name == "mach":
+        changes.update(speed=None)
+    elif axis.name == "load_factor" and own:
+        changes.update(alpha=None, theta=None)
+    return changes
+
+
+def _axes(load_factor, mach, speed, altitude, fields) -> list[SweepAxis]:
+    """The sweep axes of the API's arguments, in the order of the grid."""
+    problems: list[Problem] = []
+    axes: list[SweepAxis] = []
+    given = {"load_factor": load_factor, "mach": mach, "speed": speed, "altitude": altitude}
+    items = [(k, v, condition_axis) for k, v in given.items() if v is not None]
+    items += [(k, v, field_axis) for k, v in (fields or {}).items()]
+    for name, value, make in items:
+        try:
+            axes.append(make(name, value))
+        except InputError as exc:
+            problems.extend(exc.problems)
+    if problems:
+        raise InputError(problems)
     names = [a.name for a in axes]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
-        raise InputError(f"parameter given twice: {', '.join(dup)}")
+        raise InputError([Problem("parameter given twice", n, kind="parameter") for n in dup])
     if {"mach", "speed"} <= set(names):
-        raise InputError(
-            Problem("give Mach or speed, not both (expected one of --mach, --speed)", "--speed")
-        )
-    swept = tuple(a for a in axes if a.size > 1)
-    single = tuple(a for a in axes if a.size == 1)
-    if len(swept) > MAX_SWEPT:
-        raise InputError(
-            f"at most {MAX_SWEPT} parameters can be swept (a line or a grid), got {len(swept)}: "
-            + ", ".join(a.symbol for a in swept)
-        )
-    size = int(np.prod([a.size for a in swept])) if swept else 1
-    if size > MAX_POINTS:
-        raise InputError(f"too many points (expected at most {MAX_POINTS}, got {size})")
-    fixed = dict(fixed_fields or {})
-    field_single = {a.name: a.texts[0] for a in single if a.is_field}
-    all_field_names = [a.name for a in axes if a.is_field] + list(fixed)
-    if all_field_names:
-        check_field_paths(path, all_field_names)
-    table = field_table(path, [a for a in swept if a.is_field], {**fixed, **field_single})
-    ac = table.base
-    spec = condition if condition is not None else ac.condition
-    for a in single:
-        if not a.is_field:
-            spec = replace(spec, **{a.name: float(a.values[0])})
-    cls = aircraft_class or ac.handling.aircraft_class
-    cat = category or ac.handling.category
-    if (cls is None) != (cat is None):
-        cls = cat = None
-    return Sweep(table, spec, swept, single, cls, cat, chunk)
+        raise _problem("give Mach or speed, not both (expected one of mach, speed)", "speed")
+    return axes
 
 
-@dataclass(frozen=True)
-class SweepResult:
-    """All chunks of a sweep joined (for sweeps that fit in memory)."""
-
-    sweep: Sweep
-    chunks: tuple[SweepChunk, ...]
-
-    def mode(self, key: str) -> dict[str, np.ndarray]:
-        """Figures of one mode over all points, (N,) arrays (NaN where absent)."""
-        parts = [c.batch.mode(key) for c in self.chunks]
-        return {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
-
-    def parameter(self, key: str) -> np.ndarray:
-        """Values of one parameter over all points."""
-        return np.concatenate([c.parameters[key] for c in self.chunks])
-
-    def concat(self, attr: str) -> np.ndarray:
-        """A per-point array attribute of the chunks joined (``renamed``, ``alpha``, ``q_e``)."""
-        return np.concatenate([getattr(c, attr) for c in self.chunks])
-
-    @property
-    def kind(self) -> np.ndarray:
-        """Pattern name of each point."""
-        return np.concatenate([c.batch.kind for c in self.chunks])
-
-    def levels(self, key: str) -> np.ndarray | None:
-        """A Level array of :class:`flightmech.modal.HandlingBatch` over all points, or None."""
-        if self.chunks[0].handling is None:
-            return None
-        return np.concatenate([getattr(c.handling, key) for c in self.chunks])
-
-
-def sweep(plan: Sweep, progress: Callable[[int, int], None] | None = None) -> SweepResult:
-    """Run a planned sweep and keep every chunk."""
-    return SweepResult(plan, tuple(plan.run(progress)))
-
-
-# ------------------------------------------------------------------------------------------------
-# Figure
-# ------------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class SweepPlotData:
-    """What :func:`plot_sweep` draws (arrays over the points kept).
-
-    Attributes
-    ----------
-    axes : tuple of SweepAxis
-    parameters : dict
-        Axis key -> (P,) values.
-    roots : ndarray, complex, (P, 4)
-        All roots [1/s].
-    modes : dict
-        Mode key -> {"eigenvalue", "zeta", "omega_n", "period", "time_to_half",
-        "time_to_double", "present"} (P,) arrays.
-    """
-
-    axes: tuple
-    parameters: dict
-    roots: np.ndarray
-    modes: dict
-
-
-PLOT_LINES = 6
-"""Most values of the second parameter of a grid drawn as lines in the panels."""
-
-
-def plot_sweep(data: SweepPlotData, path: str, *, title: str = "") -> None:
-    """Root locus coloured by the parameter and figures-versus-parameter panels.
-
-    Left: every root in the complex plane [1/s], coloured by the first swept parameter. Right:
-    the damping ratio, the time to half amplitude, the time to double amplitude and the period of
-    each mode against that parameter (one line per mode; for a grid, one line per value of the
-    second parameter, at most :data:`PLOT_LINES`). matplotlib is imported here only.
+def plan_sweep(
+    aircraft: Aircraft | str | os.PathLike,
+    condition: ConditionSpec | None = None,
+    *,
+    load_factor=None,
+    mach=None,
+    speed=None,
+    altitude=None,
+    fields: Mapping[str, Any] | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+    chunk: int = CHUNK,
+) -> SweepPlan:
+    """Plan a sweep (the arguments of :func:`sweep`); nothing is computed per point yet.
 
     Raises
     ------
     InputError
-        matplotlib missing, or the file cannot be written.
+        More than two swept parameters, a parameter given twice, Mach and speed both, unknown
+        field paths, too many points, nothing swept, a value the loader rejects.
     """
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    ac, path = _source(aircraft)
+    axes = _axes(load_factor, mach, speed, altitude, fields)
+    swept = tuple(a for a in axes if a.size > 1)
+    single = tuple(a for a in axes if a.size == 1)
+    if not swept:
+        raise InputError(Problem("nothing to sweep (expected an array of two or more values)"))
+    if len(swept) > MAX_SWEPT:
         raise InputError(
-            Problem("matplotlib is needed for --plot (pip install 'flightmech[plot]')", "--plot")
-        ) from None
-    ax0 = data.axes[0]
-    x = np.asarray(data.parameters[ax0.key], dtype=float)
-    xlabel = f"{ax0.symbol} [{ax0.unit}]" if ax0.unit else ax0.symbol
-    fig = plt.figure(figsize=(13, 7.5), layout="constrained")
-    grid = fig.add_gridspec(2, 3, width_ratios=(1.35, 1, 1))
-    locus = fig.add_subplot(grid[:, 0])
-    panels = [fig.add_subplot(grid[i, j]) for i in range(2) for j in (1, 2)]
-    roots = data.roots
-    xs = np.repeat(x, roots.shape[1])
-    sc = locus.scatter(roots.real.ravel(), roots.imag.ravel(), c=xs, s=6, cmap="viridis")
-    locus.axhline(0, color="0.6", lw=0.6)
-    locus.axvline(0, color="0.6", lw=0.6)
-    locus.set_xlabel("real part σ [1/s]")
-    locus.set_ylabel("imaginary part ω [rad/s]")
-    locus.set_title("root locus")
-    locus.grid(True, alpha=0.3)
-    fig.colorbar(sc, ax=locus, label=xlabel)
-    for key, m in data.modes.items():  # mark the first point of each named mode
-        ev = m["eigenvalue"][m["present"]]
-        if ev.size:
-            locus.annotate(
-                MODE_LABELS.get(key, key),
-                (ev[0].real, abs(ev[0].imag)),
-                textcoords="offset points",
-                xytext=(4, 6),
-                fontsize=8,
-            )
-    if len(data.axes) > 1:
-        ax1 = data.axes[1]
-        y = np.asarray(data.parameters[ax1.key], dtype=float)
-        levels = np.unique(y)
-        pick = levels[np.unique(np.linspace(0, levels.size - 1, PLOT_LINES).round().astype(int))]
-        groups = [
-            (y == v, f"{ax1.symbol} = {v:.4g}{(' ' + ax1.unit) if ax1.unit else ''}") for v in pick
-        ]
+            f"at most {MAX_SWEPT} parameters can be swept (a line or a grid), got {len(swept)}: "
+            + ", ".join(a.name for a in swept)
+        )
+    size = int(np.prod([a.size for a in swept]))
+    if size > MAX_POINTS:
+        raise InputError(f"too many points (expected at most {MAX_POINTS}, got {size})")
+    field_names = [a.name for a in axes if a.is_field]
+    if field_names:
+        check_field_paths(path, field_names)
+        fixed = {a.name: a.texts[0] for a in single if a.is_field}
+        table = field_table(path, [a for a in swept if a.is_field], fixed)
     else:
-        groups = [(np.ones(x.size, dtype=bool), "")]
-    spec = (
-        ("zeta", "damping ratio ζ of the pairs [-]", False),
-        ("time_to_half", "time to half amplitude [s]", True),
-        ("time_to_double", "time to double amplitude [s]", True),
-        ("period", "period [s]", False),
+        table = FieldTable(ac if ac is not None else _load(path), {}, ())
+    base = table.base
+    own = condition is None
+    spec = base.condition if own else condition
+    for a in axes:
+        if not a.is_field:
+            changes = _condition_changes(spec, a, own)
+            if a.size == 1:
+                changes[a.name] = float(a.values[0])
+            spec = replace(spec, **changes)
+    cls = aircraft_class or base.handling.aircraft_class
+    cat = category or base.handling.category
+    if (cls is None) != (cat is None):
+        cls = cat = None
+    return SweepPlan(table, spec, swept, single, cls, cat, chunk)
+
+
+def _load(path: str) -> Aircraft:
+    from .loader import load_aircraft
+
+    return load_aircraft(path).aircraft
+
+
+def iter_sweep(aircraft, condition=None, **kwargs) -> Iterator[SweepChunk]:
+    """The chunks of a sweep, one at a time (bounded memory); arguments as :func:`sweep`.
+
+    Planning errors are raised at the call; errors of the points (no trim) as the chunks come.
+    Each chunk's ``plan`` describes the sweep. A ``progress(done, total)`` callable may be given.
+    """
+    progress = kwargs.pop("progress", None)
+    return plan_sweep(aircraft, condition, **kwargs).run(progress)
+
+
+@dataclass(frozen=True, eq=False)
+class SweepResult:
+    """A whole sweep in memory: arrays over its N points (C order over the grid).
+
+    Attributes
+    ----------
+    plan : SweepPlan
+    parameters : dict
+        Axis name -> (N,) values (SI for condition parameters, the file's units for fields).
+    kind : ndarray, int, (N,)
+        Pattern codes (index into :data:`flightmech.modal.KINDS`).
+    roots : ndarray, complex, (N, 4)
+        The roots in the final slot order [1/s].
+    modes : dict
+        Mode key -> figures of that mode, (N,) arrays (NaN where absent; ``present`` the mask,
+        ``stability`` -1/0/+1, ``eigenvalue`` the upper root of a pair).
+    levels : dict or None
+        Requirement key (``dutch_roll``, ``roll``, ``spiral``, ``roll_spiral``) and ``overall``
+        -> (N,) Level codes (0 not graded, 4 worse than Level 3); None without a class.
+    tracked : ndarray, bool, (N,)
+        Points whose order inside a group was decided by the tracks (:class:`SweepChunk`).
+    alpha, q_e : ndarray (N,)
+        Trimmed angle of attack [rad] and pitch rate [rad/s].
+    """
+
+    plan: SweepPlan
+    parameters: dict[str, np.ndarray]
+    kind: np.ndarray
+    roots: np.ndarray
+    modes: dict[str, dict[str, np.ndarray]]
+    levels: dict[str, np.ndarray] | None
+    tracked: np.ndarray
+    alpha: np.ndarray
+    q_e: np.ndarray
+
+    @property
+    def size(self) -> int:
+        """Number of points."""
+        return int(self.kind.size)
+
+    def mode(self, key: str) -> dict[str, np.ndarray]:
+        """Figures of one mode over all points (NaN where absent)."""
+        return self.modes[key]
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: the plan's record and one record per point (facts.py scheme)."""
+        out = self.plan.to_dict()
+        out["points"] = point_records(
+            self.plan,
+            0,
+            self.parameters,
+            self.alpha,
+            self.kind,
+            self.tracked,
+            self.modes,
+            self.levels,
+        )
+        return out
+
+
+def collect(chunks: Sequence[SweepChunk]) -> SweepResult:
+    """Join the chunks of one sweep into a :class:`SweepResult`."""
+    plan = chunks[0].plan
+
+    def cat(get) -> np.ndarray:
+        return np.concatenate([get(c) for c in chunks])
+
+    modes = {}
+    for key in MODE_KEYS_LATERAL:
+        parts = [c.mode(key) for c in chunks]
+        modes[key] = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    levels = None
+    if chunks[0].handling is not None:
+        levels = {k: cat(lambda c, k=k: c.levels()[k]) for k in LEVEL_KEYS}
+    return SweepResult(
+        plan=plan,
+        parameters={a.name: cat(lambda c, n=a.name: c.parameters[n]) for a in plan.axes},
+        kind=cat(lambda c: c.kind),
+        roots=cat(lambda c: c.batch.classes.roots),
+        modes=modes,
+        levels=levels,
+        tracked=cat(lambda c: c.tracked),
+        alpha=cat(lambda c: c.alpha),
+        q_e=cat(lambda c: c.q_e),
     )
-    styles = ("-", "--", ":", "-.", (0, (5, 1)), (0, (1, 1)))
-    colours = {
-        "spiral": "tab:blue",
-        "roll": "tab:orange",
-        "roll_spiral": "tab:purple",
-        "dutch_roll": "tab:green",
-        "dutch_roll_slow": "tab:olive",
-        "dutch_roll_fast": "tab:red",
-    }
-    for panel, (fig_key, label, log) in zip(panels, spec, strict=True):
-        drawn = False
-        for key, m in data.modes.items():
-            vals = np.asarray(m[fig_key], dtype=float)
-            if fig_key == "zeta":  # a real root's zeta (+-1) says nothing: pairs only
-                vals = np.where(np.isfinite(np.asarray(m["period"], dtype=float)), vals, np.nan)
-            for g, (sel, glabel) in enumerate(groups):
-                ok = sel & m["present"] & np.isfinite(vals)
-                if not ok.any():
-                    continue
-                order = np.argsort(x[ok], kind="stable")
-                name = MODE_LABELS.get(key, key) + (f", {glabel}" if glabel else "")
-                panel.plot(
-                    x[ok][order],
-                    vals[ok][order],
-                    linestyle=styles[g % len(styles)],
-                    color=colours.get(key, "0.3"),
-                    label=name,
-                    lw=1.4,
-                )
-                drawn = True
-        panel.set_xlabel(xlabel)
-        panel.set_ylabel(label)
-        panel.grid(True, alpha=0.3)
-        if log and drawn:
-            panel.set_yscale("log")
-        if drawn:
-            panel.legend(fontsize=7)
-        else:
-            panel.text(
-                0.5,
-                0.5,
-                "none in this sweep",
-                ha="center",
-                va="center",
-                transform=panel.transAxes,
-                color="0.4",
-            )
-    if title:
-        fig.suptitle(title)
-    try:
-        fig.savefig(path, dpi=110)
-    except OSError as exc:
-        raise InputError(
-            Problem(f"cannot write the figure ({exc.strerror})", "--plot", path)
-        ) from None
-    finally:
-        plt.close(fig)
+
+
+def sweep(
+    aircraft: Aircraft | str | os.PathLike,
+    condition: ConditionSpec | None = None,
+    *,
+    load_factor=None,
+    mach=None,
+    speed=None,
+    altitude=None,
+    fields: Mapping[str, Any] | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+) -> SweepResult:
+    """The modes over a range of one parameter or a grid of two, as arrays.
+
+    Parameters
+    ----------
+    aircraft : Aircraft, or the path of an aircraft file
+        A field sweep reloads the aircraft's file with the field set to each value.
+    condition : ConditionSpec, optional
+        The base condition (``aircraft.condition`` when None).
+    load_factor, mach, speed, altitude : array_like or float or str, optional
+        Values in SI [-, -, m/s, m]; a number (or one value) fixes the parameter; a string is a
+        value with a unit or ``START:STOP:COUNT`` (``"0:40000ft:41"``).
+    fields : mapping, optional
+        Dotted path of a field of the file -> its values: an array in the field's default unit,
+        ``(array, unit)``, or a ``START:STOP:COUNT`` string in any unit of that field.
+    aircraft_class, category : str, optional
+        MIL-F-8785C class and category of the Levels (the file's by default).
+
+    Returns
+    -------
+    SweepResult
+
+    Raises
+    ------
+    InputError
+        Bad parameters (problems with ``kind="parameter"`` naming the parameter or the field
+        path), see :func:`plan_sweep`.
+    TrimError
+        No trim at a point (the first such point is named).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from flightmech.sweeps import sweep
+    >>> r = sweep("mirage.yaml", load_factor=np.linspace(1, 4, 7))
+    >>> round(float(r.mode("spiral")["sigma"][-1]), 5)      # docs/reference-cases.md, case R7
+    0.01782
+    """
+    plan = plan_sweep(
+        aircraft,
+        condition,
+        load_factor=load_factor,
+        mach=mach,
+        speed=speed,
+        altitude=altitude,
+        fields=fields,
+        aircraft_class=aircraft_class,
+        category=category,
+    )
+    return collect(list(plan.run()))

@@ -26,8 +26,8 @@ from flightmech.modal import analyse_modes, analyse_modes_batch
 
 from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
 
-FIGURES = ("sigma", "omega_d", "omega_n", "zeta", "time_constant", "time_to_half")
-FIGURES += ("time_to_double", "period", "cycles", "phi_beta")
+FIGURES = ("sigma", "omega_d", "omega_n", "zeta", "time_constant", "t_half")
+FIGURES += ("t_double", "period", "cycles", "phi_beta")
 
 # Condition ranges where every bundled aircraft trims (mach2: 65 000 ft needs Mach >~ 1.3).
 RANGES = {
@@ -51,12 +51,15 @@ def _close(a, b, rel=1e-9, abs_=1e-12) -> bool:
 
 def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
     """Point ``flat`` of a sweep equals analyse_modes at the same condition."""
+    from flightmech.modal import KINDS
+
     d, _ = lateral_derivatives(aircraft, spec)
-    plan = result.sweep
+    plan = result.plan
     single = analyse_modes(d, aircraft_class=plan.aircraft_class, category=plan.category)
-    assert result.kind[flat] == single.pattern.kind
+    assert KINDS[result.kind[flat]] == single.pattern.kind
+    assert not result.tracked[flat]
     keys = {m.key for m in single.modes}
-    for key in S.MODE_KEYS:
+    for key in S.MODE_KEYS_LATERAL:
         fig = result.mode(key)
         assert bool(fig["present"][flat]) == (key in keys), key
         if key not in keys:
@@ -64,7 +67,8 @@ def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
         mode = single.mode(key)
         assert _close(fig["eigenvalue"][flat], mode.eigenvalue), (key, flat)
         for f in FIGURES:
-            assert _close(fig[f][flat], getattr(mode, f), rel=1e-8), (key, f, flat)
+            expected = getattr(mode, S.FIGURE_KEYS[f])
+            assert _close(S.figure(fig, f)[flat], expected, rel=1e-8), (key, f, flat)
         assert (
             int(fig["stability"][flat])
             == {"stable": -1, "neutral": 0, "UNSTABLE": 1}[mode.stability]
@@ -72,7 +76,7 @@ def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
     if single.handling is not None:
         worse = 4
         overall = single.handling.level if single.handling.level is not None else worse
-        assert int(result.levels("overall")[flat]) == overall
+        assert int(result.levels["overall"][flat]) == overall
 
 
 @pytest.mark.parametrize("path", [AIRBUS, MIRAGE, MACH2], ids=lambda p: p.name)
@@ -82,19 +86,16 @@ def test_grid_sweep_equals_single_point_at_random_points(path):
     (n0, n1), (m0, m1) = RANGES[path]["load_factor"], RANGES[path]["mach"]
     a, b = np.sort(rng.uniform(n0, n1, 2)).tolist()
     c, d = np.sort(rng.uniform(m0, m1, 2)).tolist()
-    axes = [
-        S.condition_axis("load_factor", f"{a!r}:{b!r}:37"),
-        S.condition_axis("mach", f"{c!r}:{d!r}:11"),
-    ]
-    plan = S.plan_sweep(str(path), axes, chunk=100)  # several chunks, rows split across them
-    result = S.sweep(plan)
-    assert result.kind.size == 37 * 11 and len(result.chunks) > 1
+    n, mach = np.linspace(a, b, 37), np.linspace(c, d, 11)
+    # several chunks, rows split across them
+    chunks = list(S.iter_sweep(str(path), load_factor=n, mach=mach, chunk=100))
+    assert len(chunks) > 1
+    result = S.collect(chunks)
+    assert result.size == 37 * 11
     ac = load_aircraft(path).aircraft
-    for flat in rng.choice(plan.size, 12, replace=False):
-        i, j = np.unravel_index(flat, plan.shape)
-        spec = ac.condition.updated(
-            load_factor=float(axes[0].values[i]), mach=float(axes[1].values[j])
-        )
+    for flat in rng.choice(result.size, 12, replace=False):
+        i, j = np.unravel_index(flat, result.plan.shape)
+        spec = ac.condition.updated(load_factor=float(n[i]), mach=float(mach[j]))
         _same_as_single(result, int(flat), ac, spec)
 
 
@@ -103,32 +104,37 @@ def test_field_sweep_equals_the_file_rebuilt_at_each_value(path):
     """--set PATH=a:b:k equals loading the file with the field replaced, at random values."""
     rng = np.random.default_rng(7)
     name, lo, hi = FIELDS[path]
-    axes = [S.field_axis(name, f"{lo}:{hi}:23"), S.condition_axis("load_factor", "-0.5:2.5:5")]
-    plan = S.plan_sweep(str(path), axes)
-    assert plan.fields.methods == ("interpolated",)
-    result = S.sweep(plan)
+    result = S.sweep(str(path), load_factor="-0.5:2.5:5", fields={name: f"{lo}:{hi}:23"})
+    plan = result.plan
+    assert plan.fields.methods == ("interpolated",) and plan.fields.degrees == (1,)
+    assert [a.name for a in plan.axes] == ["load_factor", name]
+    texts = plan.axes[1].texts
     for flat in rng.choice(plan.size, 8, replace=False):
         i, j = np.unravel_index(flat, plan.shape)
-        ac = load_aircraft(path, overrides={name: axes[0].texts[i]}).aircraft
-        spec = ac.condition.updated(load_factor=float(axes[1].values[j]))
+        ac = load_aircraft(path, overrides={name: texts[j]}).aircraft
+        spec = ac.condition.updated(load_factor=float(plan.axes[0].values[i]))
         _same_as_single(result, int(flat), ac, spec)
 
 
-def test_non_affine_field_is_rebuilt_per_value():
-    """lift.alpha_1g enters the fitted lift slope as 1/(alpha_1g - alpha_0): not affine."""
-    axis = S.field_axis("lift.alpha_1g", "3:5:5")
+def test_non_affine_field_is_interpolated_to_a_higher_degree():
+    """lift.alpha_1g enters the fitted lift slope as 1/(alpha_1g - alpha_0): not affine, so the
+    polynomial through the loads has a higher degree; it equals the loader at every value."""
+    axis = S.field_axis("lift.alpha_1g", "3:5:41")
     table = S.field_table(str(MIRAGE), [axis])
-    assert table.methods == ("rebuilt",)
-    for k, text in enumerate(axis.texts):
-        ac = load_aircraft(MIRAGE, overrides={"lift.alpha_1g": text}).aircraft
-        assert table.varying[("lift", "CL_alpha")][k] == ac.lift.CL_alpha
+    assert table.methods == ("interpolated",) and table.degrees[0] > 1
+    for k in (0, 7, 20, 33, 40):
+        ac = load_aircraft(MIRAGE, overrides={"lift.alpha_1g": axis.texts[k]}).aircraft
+        got = table.varying[("lift", "CL_alpha")][k]
+        assert got == pytest.approx(ac.lift.CL_alpha, rel=1e-10)
+    short = S.field_table(str(MIRAGE), [S.field_axis("lift.alpha_1g", "3:5:3")])
+    assert short.methods == ("rebuilt",)  # 3 values: 3 loads are fewer than any interpolation
 
 
 def test_interpolated_fields_are_exact():
     """Affine fields interpolated from two loads equal the loader's own model to rounding."""
     axis = S.field_axis("derivatives.l_beta", "-15:-10:11")
     table = S.field_table(str(MIRAGE), [axis])
-    assert table.methods == ("interpolated",)
+    assert table.methods == ("interpolated",) and table.degrees == (1,)
     assert set(table.varying) == {("aero", "Cl_beta"), ("aero", "Cn_beta")}
     for k in (3, 7):
         ac = load_aircraft(MIRAGE, overrides={"derivatives.l_beta": axis.texts[k]}).aircraft
@@ -141,14 +147,14 @@ def test_interpolated_fields_are_exact():
 def test_r7_and_r8_through_a_load_factor_sweep():
     """docs/reference-cases.md, case R7 (Mirage n = 4 from R6) and R8 (n = 1 and n = -1) from
     sweeps."""
-    r = S.sweep(S.plan_sweep(str(MIRAGE), [S.condition_axis("load_factor", "1:4:7")]))
+    r = S.sweep(str(MIRAGE), load_factor=np.linspace(1, 4, 7))
     k = 6  # n = 4
     assert r.mode("spiral")["eigenvalue"][k].real == pytest.approx(0.01782, abs=5e-6)
     assert r.mode("roll")["eigenvalue"][k].real == pytest.approx(-1.3340, abs=5e-5)
     dr = r.mode("dutch_roll")["eigenvalue"][k]
     assert dr.real == pytest.approx(-0.4900, abs=5e-5)
     assert dr.imag == pytest.approx(2.9928, abs=5e-5)
-    r = S.sweep(S.plan_sweep(str(MACH2), [S.condition_axis("load_factor", "-1:1:3")]))
+    r = S.sweep(str(MACH2), load_factor="-1:1:3")
     expect = {
         2: (-0.02388, -0.5045, complex(-0.08465, 1.5765)),  # n = 1
         0: (-0.047050, -1.02477, complex(0.18879, 0.75354)),  # n = -1, correction 8
@@ -185,39 +191,46 @@ def test_track_roots_follows_two_real_roots_through_a_crossing():
         assert np.allclose(tracked[:, k], truth[:, j], rtol=0, atol=1e-15), k
 
 
-def test_mode_names_do_not_jump_where_the_roll_root_crosses_the_spiral(tmp_path):
+def test_names_at_a_crossing_are_the_points_own_and_the_tracks_only_where_ambiguous(tmp_path):
     """With l_beta = l_r = 0 the roll root is exactly l_p (p is decoupled); sweeping l_p through
-    the spiral root, the classifier alone (nearest zero = spiral) swaps the names there; the
-    tracked sweep keeps "roll" on s = l_p at every point."""
+    the spiral root (+0.00267), the classifier (nearest zero = spiral) names l_p the spiral near
+    zero. Where the two magnitudes are within AMBIGUOUS_RATIO the point alone is ambiguous and the
+    names go on along the tracks (flagged); everywhere else they are the point's own."""
     text = MIRAGE.read_text()
     text = text.replace("l_beta: -12.988 1/s^2", "l_beta: 0 1/s^2")
     text = text.replace("l_r: 0.24042 1/s", "l_r: 0 1/s")
     path = tmp_path / "decoupled.yaml"
     path.write_text(text)
-    axis = S.field_axis("derivatives.l_p", "-0.05:0.05:101")
-    plan = S.plan_sweep(str(path), [axis], chunk=16)  # the crossing spans chunk boundaries
-    r = S.sweep(plan)
-    roll = r.mode("roll")["eigenvalue"]
-    spiral = r.mode("spiral")["eigenvalue"]
-    assert np.allclose(roll.real, axis.values, rtol=0, atol=1e-12)
-    assert np.ptp(spiral.real) < 1e-12  # the spiral root does not depend on l_p
-    assert not r.concat("renamed").any()
-    # the untracked classifier does swap them around the crossing
+    lp = np.linspace(-0.05, 0.05, 101)
+    # chunks of 16 points: the crossing spans chunk boundaries
+    r = S.collect(list(S.iter_sweep(str(path), fields={"derivatives.l_p": lp}, chunk=16)))
+    roll = r.mode("roll")["eigenvalue"].real
+    spiral = r.mode("spiral")["eigenvalue"].real
+    s0 = spiral[0]
+    for k in range(lp.size):  # the two real roots are l_p and the spiral root s0 everywhere
+        assert sorted([roll[k], spiral[k]]) == pytest.approx(sorted([lp[k], s0]), abs=1e-12)
+    ratio = np.minimum(np.abs(lp), abs(s0)) / np.maximum(np.abs(lp), abs(s0))
+    assert np.array_equal(r.tracked, ratio >= S.AMBIGUOUS_RATIO)
+    for k in np.flatnonzero(r.tracked):  # the roll stays on its track from the point before
+        on_lp = abs(roll[k - 1] - lp[k - 1]) < 1e-12
+        assert abs(roll[k] - (lp[k] if on_lp else s0)) < 1e-12, k
     swapped = 0
-    for k, text_k in enumerate(axis.texts):
-        ac = load_aircraft(path, overrides={"derivatives.l_p": text_k}).aircraft
+    for k, value in enumerate(lp):  # the point's own names elsewhere; they do swap
+        ac = load_aircraft(path, overrides={"derivatives.l_p": repr(float(value))}).aircraft
         d, _ = lateral_derivatives(ac)
-        b = analyse_modes_batch(d)
-        if abs(b.mode("roll")["eigenvalue"][0].real - axis.values[k]) > 1e-9:
-            swapped += 1
+        own = analyse_modes_batch(d).mode("roll")["eigenvalue"][0].real
+        swapped += abs(own - value) > 1e-9
+        if not r.tracked[k]:
+            assert roll[k] == pytest.approx(own, abs=1e-12), k
     assert swapped >= 2
 
 
 def test_chunking_does_not_change_the_result():
-    axes = [S.condition_axis("load_factor", "-1:6:300")]
-    a = S.sweep(S.plan_sweep(str(MIRAGE), axes))
-    b = S.sweep(S.plan_sweep(str(MIRAGE), axes, chunk=7))
-    assert len(b.chunks) == math.ceil(300 / 7)
+    n = np.linspace(-1, 6, 300)
+    a = S.sweep(str(MIRAGE), load_factor=n)
+    chunks = list(S.iter_sweep(str(MIRAGE), load_factor=n, chunk=7))
+    assert len(chunks) == math.ceil(300 / 7)
+    b = S.collect(chunks)
     for key in ("spiral", "roll", "dutch_roll"):
         assert np.allclose(a.mode(key)["eigenvalue"], b.mode(key)["eigenvalue"], rtol=1e-13)
 
@@ -265,8 +278,10 @@ def test_set_unknown_path_gives_did_you_mean():
     r = run_fm("sweep", "airbus.yaml", "--set", "lateral.Cn_beta=0.05:0.2:31")
     assert r.code == 2
     assert 'did you mean "aerodynamics.Cn_beta"?' in r.err
-    with pytest.raises(InputError, match="did you mean"):
-        S.plan_sweep(str(AIRBUS), [S.field_axis("aerodynamics.Cnbeta", "1:2:3")])
+    with pytest.raises(InputError, match="did you mean") as exc:
+        S.sweep(str(AIRBUS), fields={"aerodynamics.Cnbeta": "1:2:3"})
+    assert exc.value.problems[0].kind == "parameter"
+    assert exc.value.problems[0].path == "aerodynamics.Cnbeta"
 
 
 # ------------------------------------------------------------------------------------------------
@@ -353,7 +368,7 @@ def test_json_one_record_per_point():
     assert data["parameters"][0]["name"] == "load_factor"
     p0 = data["points"][0]
     assert set(p0["modes"]) == {"spiral", "roll", "dutch_roll"}
-    assert p0["modes"]["dutch_roll"]["stability"] == "UNSTABLE"
+    assert p0["modes"]["dutch_roll"]["stability"] == "unstable"  # Stability.UNSTABLE
     assert data["units"]["sigma_1_s"] == "1/s"
     assert data["summary"]["modes"]["dutch_roll"]["stability_changes"]
 

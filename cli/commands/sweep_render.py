@@ -1,0 +1,479 @@
+"""The words of ``fm sweep``: CSV columns, the JSON head, the summary and the tables.
+
+Everything here is built from the facts of :class:`flightmech.sweeps.SweepChunk` (arrays) and the
+mode registry; nothing is computed that the core does not give.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from flightmech.errors import InputError, Problem
+from flightmech.registry import Stability, mode_info, unnamed_key
+
+TABLE_ROWS = 41
+"""Most points shown in the table of points (the CSV has all)."""
+PLOT_POINTS = 200_000
+"""Most points kept for the figure (a larger sweep is drawn from every k-th point)."""
+
+LEVEL_TEXT = {0: "", 1: "1", 2: "2", 3: "3", 4: ">3"}
+STABILITY_TEXT = {Stability.STABLE: "stable", Stability.NEUTRAL: "neutral"}
+STABILITY_TEXT[Stability.UNSTABLE] = "UNSTABLE"
+
+
+def label(key: str) -> str:
+    """Display name of a mode key: the registry's name, ``root 2 (not named)`` otherwise."""
+    info = mode_info(key)
+    return info.name if info is not None else key.replace("_", " ") + " (not named)"
+
+
+def mode_rows(chunk) -> list[tuple[str, np.ndarray, dict]]:
+    """(key, per-point mask, figures) of each mode present in a chunk, in row order: the named
+    modes in registry order, then at points where nothing is named each real root and the upper
+    root of each pair (``root_k``, k the slot)."""
+    from flightmech.modal import mode_metrics
+    from flightmech.sweeps import MODE_KEYS_LATERAL
+
+    out = []
+    for key in MODE_KEYS_LATERAL:
+        m = chunk.mode(key)
+        if m["present"].any():
+            out.append((key, m["present"], m))
+    c = chunk.batch.classes
+    unnamed = ~(
+        c.has_spiral_roll | c.has_roll_spiral | c.dutch_roll_oscillatory | c.dutch_roll_real
+    )
+    if unnamed.any():
+        mm = mode_metrics(c.roots, chunk.batch.metrics.phi_beta)
+        for slot in range(4):
+            mask = unnamed & (c.roots[:, slot].imag >= 0)
+            if mask.any():
+                fig = {k: getattr(mm, k)[:, slot] for k in mm.__dataclass_fields__}
+                fig["present"] = mask
+                out.append((unnamed_key(slot + 1), mask, fig))
+    return out
+
+
+def axes_text(plan) -> str:
+    """``n -1 to 6 (71 points) × M 0.5 to 0.9 (5 points)``."""
+    parts = []
+    for a in plan.axes:
+        lo, hi = float(a.values[0]), float(a.values[-1])
+        unit = f" {a.unit}" if a.unit else ""
+        parts.append(f"{a.symbol} {lo:.6g} to {hi:.6g}{unit} ({a.size} points)")
+    return " × ".join(parts)
+
+
+# ------------------------------------------------------------------------------------------------
+# CSV and JSON
+# ------------------------------------------------------------------------------------------------
+
+
+class CsvColumns:
+    """The per-point, per-mode columns of a sweep (CSV names = JSON keys, with units)."""
+
+    def __init__(self, plan):
+        from flightmech.sweeps import figure_columns
+
+        self.plan = plan
+        self.graded = plan.aircraft_class is not None
+        self.figures = figure_columns()
+
+    def header(self) -> list[str]:
+        h = ["point", *(a.key for a in self.plan.axes), "alpha_e_deg", "mode", "name"]
+        h += ["pattern", "tracked", "eigenvalue_re_1_s", "eigenvalue_im_1_s"]
+        h += [col for _k, col, _u in self.figures] + ["stability"]
+        return h + (["level", "level_overall"] if self.graded else [])
+
+    def units(self) -> dict[str, str]:
+        """The unit of every column ("" for none)."""
+        out = {h: "" for h in self.header()}
+        out.update({a.key: a.unit for a in self.plan.axes})
+        out.update(alpha_e_deg="deg", eigenvalue_re_1_s="1/s", eigenvalue_im_1_s="1/s")
+        out.update({col: unit for _k, col, unit in self.figures})
+        return out
+
+    def values(self, chunk) -> list[np.ndarray]:
+        """The (point, mode) rows of a chunk as columns, sorted by point then mode."""
+        from flightmech.modal import KINDS
+        from flightmech.sweeps import figure, mode_level_key
+
+        levels = chunk.levels()
+        groups = mode_rows(chunk)
+        idx = [np.flatnonzero(mask) for _k, mask, _f in groups]
+        point = np.concatenate(idx) if idx else np.zeros(0, dtype=int)
+        rank = np.concatenate([np.full(i.size, r) for r, i in enumerate(idx)]) if idx else point
+        order = np.lexsort((rank, point))
+        point = point[order]
+
+        def per(fn) -> np.ndarray:  # one value array per mode, picked and put in row order
+            parts = [np.asarray(fn(k, f))[i] for (k, _m, f), i in zip(groups, idx, strict=True)]
+            return np.concatenate(parts)[order] if parts else np.zeros(0)
+
+        out = [chunk.start + point + 1]
+        out += [np.asarray(chunk.parameters[a.name], dtype=float)[point] for a in self.plan.axes]
+        out.append(np.degrees(chunk.alpha)[point])
+        out.append(per(lambda k, f: np.full(chunk.size, k, dtype=object)))
+        out.append(per(lambda k, f: np.full(chunk.size, label(k), dtype=object)))
+        out.append(np.asarray(KINDS, dtype=object)[chunk.kind][point])
+        out.append(chunk.tracked[point])
+        ev = per(lambda k, f: f["eigenvalue"])
+        out += [ev.real, ev.imag]
+        for key, _col, _unit in self.figures:
+            out.append(per(lambda k, f, key=key: np.asarray(figure(f, key), dtype=float)))
+        stab = per(lambda k, f: f["stability"]).astype(int)
+        out.append(np.asarray(["stable", "neutral", "UNSTABLE"], dtype=object)[stab + 1])
+        if levels is not None:
+            none = np.zeros(chunk.size, dtype=int)
+            out.append(per(lambda k, f: levels.get(mode_level_key(k) or "", none)).astype(int))
+            out.append(levels["overall"][point])
+        return out
+
+
+def _csv_field(text: str) -> str:
+    """A CSV field, quoted as the csv module would (RFC 4180) when it holds , " or a newline."""
+    if any(ch in text for ch in ',"\n\r'):
+        return '"' + text.replace('"', '""') + '"'
+    return text
+
+
+def csv_text(columns: list[np.ndarray]) -> str:
+    """CSV lines of the columns: floats in full precision (repr), '' for NaN, yes/no for flags."""
+    texts = []
+    for c in columns:
+        if c.dtype == bool:
+            texts.append(np.where(c, "yes", "no").tolist())
+        elif c.dtype.kind == "f":
+            texts.append(["" if v != v else repr(v) for v in c.tolist()])
+        else:
+            texts.append([_csv_field(str(v)) for v in c.tolist()])
+    if not texts or not texts[0]:
+        return ""
+    return "\n".join(map(",".join, zip(*texts, strict=True))) + "\n"
+
+
+def json_head(plan, file: str, columns: CsvColumns) -> str:
+    """The JSON document up to its list of points (the plan's record, the file, the units)."""
+    head = {"file": file, **plan.to_dict(), "units": columns.units()}
+    text = json.dumps(head, indent=2, ensure_ascii=False, allow_nan=False)
+    return text[: text.rfind("}")].rstrip() + ',\n  "points": [\n'
+
+
+@contextlib.contextmanager
+def interim_open_output(path, *, inputs=(), option="--output", binary=False):
+    """Stand-in for ``cli/output.py``'s ``open_output`` (branch wp-output) until it lands:
+    stdout, or a temporary file in the target's folder renamed when complete (umask's mode)."""
+    if not path:
+        yield sys.stdout
+        sys.stdout.flush()
+        return
+    p = Path(path)
+    for inp in inputs:
+        with contextlib.suppress(OSError):
+            if p.exists() and os.path.samefile(p, inp):
+                raise InputError(Problem("refusing to overwrite an input file", option, path))
+    folder = p.parent if str(p.parent) else Path(".")
+    if str(path).endswith("/") or p.is_dir() or not folder.is_dir():
+        raise InputError(Problem("not a file in an existing folder", option, str(path)))
+    mask = os.umask(0)
+    os.umask(mask)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            yield fh
+        os.chmod(tmp, 0o666 & ~mask)
+        os.replace(tmp, p)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+
+
+# ------------------------------------------------------------------------------------------------
+# Summary (accumulated chunk by chunk)
+# ------------------------------------------------------------------------------------------------
+
+SUMMARY_FIGURES = ("sigma", "omega_n", "zeta", "period", "t_half", "t_double")
+OSCILLATORY = ("omega_n", "zeta", "period")
+
+
+class Summary:
+    """Ranges of the figures of each mode (with where they occur), where the stability of a
+    mode changes along a line, the patterns, the tracked points and the Levels met."""
+
+    def __init__(self, plan):
+        self.plan = plan
+        self.modes: dict[str, dict] = {}
+        self.kinds: dict[str, int] = {}
+        self.tracked = 0
+        self.levels: dict[str, set] = {}
+        self.last: dict[str, tuple] = {}  # mode -> (stability, flat index) at the last point
+
+    def add(self, chunk) -> None:
+        from flightmech.modal import KINDS
+
+        for k, n in zip(*np.unique(chunk.kind, return_counts=True), strict=True):
+            self.kinds[KINDS[k]] = self.kinds.get(KINDS[k], 0) + int(n)
+        self.tracked += int(chunk.tracked.sum())
+        for key, mask, fig in mode_rows(chunk):
+            self._add_mode(chunk, key, mask, fig)
+        levels = chunk.levels()
+        for lk, v in (levels or {}).items():
+            self.levels.setdefault(lk, set()).update(int(x) for x in np.unique(v[v > 0]))
+
+    def _add_mode(self, chunk, key: str, mask: np.ndarray, fig: dict) -> None:
+        from flightmech.sweeps import figure
+
+        s = self.modes.setdefault(key, {"points": 0, "unstable": 0, "changes": [], "figs": {}})
+        s["points"] += int(mask.sum())
+        stab = np.where(mask, fig["stability"], -2)
+        s["unstable"] += int((stab == 1).sum())
+        for f in SUMMARY_FIGURES:
+            v = np.where(mask, np.asarray(figure(fig, f), dtype=float), np.nan)
+            ok = np.isfinite(v)
+            if not ok.any():
+                continue
+            i_lo = int(np.argmin(np.where(ok, v, np.inf)))
+            i_hi = int(np.argmax(np.where(ok, v, -np.inf)))
+            lo, hi = (float(v[i_lo]), chunk.start + i_lo), (float(v[i_hi]), chunk.start + i_hi)
+            cur = s["figs"].setdefault(f, [lo, hi])
+            cur[0] = lo if lo[0] < cur[0][0] else cur[0]
+            cur[1] = hi if hi[0] > cur[1][0] else cur[1]
+        if len(self.plan.axes) == 1 and stab.size:  # where the stability changes along the line
+            prev = self.last.get(key)
+            if prev is not None and stab[0] != prev[0]:
+                s["changes"].append((prev[1], chunk.start, prev[0], int(stab[0])))
+            for i in np.flatnonzero(stab[1:] != stab[:-1]):
+                a = chunk.start + int(i)
+                s["changes"].append((a, a + 1, int(stab[i]), int(stab[i + 1])))
+            self.last[key] = (int(stab[-1]), chunk.start + stab.size - 1)
+
+    def as_dict(self) -> dict:
+        """The summary as plain data (for JSON): numbers in SI, points by their parameters."""
+        from flightmech.facts import json_value
+
+        out: dict = {"patterns": self.kinds, "tracked_points": self.tracked, "modes": {}}
+        where = self.plan.point
+        for key, s in self.modes.items():
+            d: dict = {"points": s["points"], "unstable_points": s["unstable"]}
+            for f, ((lo, ilo), (hi, ihi)) in s["figs"].items():
+                d[f] = {"min": json_value(lo), "min_at": where(ilo)}
+                d[f].update(max=json_value(hi), max_at=where(ihi))
+            d["stability_changes"] = [
+                {"between": where(a), "and": where(b), "from": _stab(x), "to": _stab(y)}
+                for a, b, x, y in s["changes"]
+            ]
+            out["modes"][key] = d
+        if self.levels:
+            out["levels"] = {k: sorted(v) for k, v in self.levels.items()}
+        return out
+
+
+def _stab(x: int) -> str:
+    return Stability(x).name.lower() if x in (-1, 0, 1) else "absent"
+
+
+# ------------------------------------------------------------------------------------------------
+# The table
+# ------------------------------------------------------------------------------------------------
+
+
+class Shown:
+    """The rows of the table of points: every k-th point and the last."""
+
+    def __init__(self, plan):
+        self.plan = plan
+        self.stride = max(1, math.ceil(plan.size / TABLE_ROWS))
+        self.rows: list[dict] = []
+
+    def add(self, chunk) -> None:
+        from flightmech.modal import KINDS
+
+        flat = chunk.start + np.arange(chunk.size)
+        pick = np.flatnonzero((flat % self.stride == 0) | (flat == self.plan.size - 1))
+        modes = {key: fig for key, _mask, fig in mode_rows(chunk)}
+        levels = chunk.levels()
+        for i in pick:
+            row: dict = {"point": int(flat[i]) + 1}
+            row.update({a.key: float(chunk.parameters[a.name][i]) for a in self.plan.axes})
+            row["alpha_e"] = math.degrees(float(chunk.alpha[i]))
+            row["pattern"] = KINDS[int(chunk.kind[i])]
+            for key, fig in modes.items():
+                if fig["present"][i]:
+                    row[key] = _root_text(complex(fig["eigenvalue"][i]))
+                    if key == "dutch_roll":
+                        row["zeta_dr"] = float(fig["zeta"][i])
+                        row["omega_n_dr"] = float(fig["omega_n"][i])
+            if levels is not None:
+                row["level"] = LEVEL_TEXT[int(levels["overall"][i])] or "—"
+            row["tracked"] = "tracked" if chunk.tracked[i] else ""
+            self.rows.append(row)
+
+
+def _root_text(z: complex) -> str | float:
+    """A real root as a number, a pair as ``u±vi`` (4 significant digits)."""
+    if z.imag == 0:
+        return z.real
+    return f"{z.real:.4g}±{abs(z.imag):.4g}i"
+
+
+def _header(plan, file: str, base, summary: Summary) -> list[tuple[str, str]]:
+    from ..common import conventions_lines
+
+    header = [("file", file), *conventions_lines(base)]
+    grid = f": {plan.size} points" if len(plan.axes) > 1 else ""
+    header.append(("sweep", axes_text(plan) + grid))
+    for a in plan.axes:
+        if a.is_field:
+            how = {
+                "interpolated": "model fields interpolated through a few loads of the file "
+                "(checked against loads inside the range)",
+                "rebuilt": "file rebuilt at each value",
+            }[plan.method(a)]
+            header.append((a.name, how))
+    for a in plan.fixed:
+        v = a.texts[0] if a.is_field else f"{float(a.values[0]):.6g} {a.unit}".strip()
+        header.append(("fixed", f"{a.symbol} = {v}"))
+    header.append(("patterns", ", ".join(f"{k} {v}" for k, v in sorted(summary.kinds.items()))))
+    if plan.aircraft_class:
+        header.append(("MIL-F-8785C", f"class {plan.aircraft_class}, category {plan.category}"))
+    return header
+
+
+def _summary_table(plan, summary: Summary):
+    from flightmech.sweeps import mode_level_key
+
+    from ..output import Column, Table
+
+    rows, notes = [], []
+    symbols = {"sigma": ("σ", "1/s"), "omega_n": ("ω_n", "rad/s"), "zeta": ("ζ", "")}
+    symbols.update(period=("period", "s"), t_half=("T½", "s"), t_double=("T2", "s"))
+    for key, src in summary.modes.items():
+        name = label(key)
+        oscillates = "period" in src["figs"]
+        for f in SUMMARY_FIGURES:
+            if f not in src["figs"] or (f in OSCILLATORY and not oscillates):
+                continue
+            (lo, ilo), (hi, ihi) = src["figs"][f]
+            at = plan.describe_point
+            rows.append([name, *symbols[f], lo, at(ilo), hi, at(ihi)])
+            name = ""
+        extra = f"{src['unstable']} of {src['points']} points unstable"
+        met = summary.levels.get(mode_level_key(key) or "")
+        if met:
+            extra += "; Level " + ", ".join(LEVEL_TEXT[x] for x in sorted(met))
+        notes.append(f"{label(key)}: {extra}")
+    if plan.aircraft_class and "overall" in summary.levels:
+        met = ", ".join(LEVEL_TEXT[x] for x in sorted(summary.levels["overall"]))
+        notes.append(f"overall Level over the sweep: {met} (>3: worse than Level 3)")
+    for key, src in summary.modes.items():
+        for a, b, x, y in src["changes"]:
+            notes.append(
+                f"{label(key)}: {STABILITY_TEXT.get(x, 'absent')} -> "
+                f"{STABILITY_TEXT.get(y, 'absent')} between {plan.describe_point(a)} and "
+                f"{plan.describe_point(b)}"
+            )
+    if summary.tracked:
+        notes.append(
+            f"{summary.tracked} point(s) where the point alone could not order two roots "
+            "(a crossing or coincident roots): their names were carried along the tracks "
+            "(tracked in the CSV and JSON)"
+        )
+    names = ("mode", "quantity", "unit", "min", "min_at", "max", "max_at")
+    cols = [Column(n, "at" if n.endswith("_at") else "") for n in names]
+    return Table("summary", "Modes over the sweep", cols, rows, notes)
+
+
+def table_report(plan, file: str, base, summary: Summary, shown: Shown):
+    """The report of the table format: the summary and the table of points."""
+    from flightmech.sweeps import MODE_KEYS_LATERAL
+
+    from ..output import Column, Report, Table
+
+    present = [k for k in MODE_KEYS_LATERAL if k in summary.modes]
+    cols = [Column("point")]
+    cols += [Column(a.key, a.symbol, a.unit) for a in plan.axes]
+    cols += [Column("alpha_e", "α_e", "deg", 4)]
+    if len(summary.kinds) > 1:
+        cols.append(Column("pattern"))
+    cols += [Column(k, label(k), "1/s", 4) for k in present]
+    if "dutch_roll" in present:
+        cols += [Column("zeta_dr", "ζ_DR", "", 4), Column("omega_n_dr", "ω_n DR", "rad/s", 4)]
+    if plan.aircraft_class:
+        cols.append(Column("level", "Level"))
+    if summary.tracked:
+        cols.append(Column("tracked", "names"))
+    rows = [[r.get(c.name) for c in cols] for r in shown.rows]
+    notes = []
+    if shown.stride > 1:
+        notes.append(
+            f"every {shown.stride}-th point shown (of {plan.size}); --format csv gives them all"
+        )
+    tables = [_summary_table(plan, summary), Table("points", "Points", cols, rows, notes)]
+    header = _header(plan, file, base, summary)
+    return Report(f"fm sweep: {plan.aircraft.name}", header=header, tables=tables)
+
+
+# ------------------------------------------------------------------------------------------------
+# The figure's data
+# ------------------------------------------------------------------------------------------------
+
+
+class Sampler:
+    """What the figure needs, from every k-th point: parameters, roots, per-mode figures."""
+
+    FIGURES = ("eigenvalue", "zeta", "period", "t_half", "t_double", "present")
+
+    def __init__(self, plan):
+        self.plan = plan
+        self.stride = max(1, math.ceil(plan.size / PLOT_POINTS))
+        self.parts: list[dict] = []
+
+    def add(self, chunk) -> None:
+        from flightmech.sweeps import figure
+
+        pick = (chunk.start + np.arange(chunk.size)) % self.stride == 0
+        part = {
+            "params": {a.name: chunk.parameters[a.name][pick] for a in self.plan.axes},
+            "roots": chunk.batch.classes.roots[pick],
+            "modes": {
+                key: {f: np.asarray(figure(fig, f))[pick] for f in self.FIGURES}
+                for key, _mask, fig in mode_rows(chunk)
+            },
+        }
+        self.parts.append(part)
+
+    def data(self):
+        """The sampled points as :class:`flightmech_cli.plots.SweepPlotData`."""
+        from ..plots import SweepPlotData
+
+        params = {
+            a.name: np.concatenate([p["params"][a.name] for p in self.parts])
+            for a in self.plan.axes
+        }
+        keys = list(dict.fromkeys(k for p in self.parts for k in p["modes"]))
+        modes = {}
+        for key in keys:
+            modes[key] = {
+                f: np.concatenate([self._part(p, key, f) for p in self.parts]) for f in self.FIGURES
+            }
+        roots = np.concatenate([p["roots"] for p in self.parts])
+        labels = {k: label(k) for k in keys}
+        return SweepPlotData(self.plan.axes, params, roots, modes, labels)
+
+    @staticmethod
+    def _part(p: dict, key: str, f: str) -> np.ndarray:
+        if key in p["modes"]:
+            return p["modes"][key][f]
+        m = p["roots"].shape[0]
+        if f == "present":
+            return np.zeros(m, dtype=bool)
+        return np.full(m, np.nan, dtype=complex if f == "eigenvalue" else float)
