@@ -440,13 +440,30 @@ class _Loads:
         self.fixed = dict(fixed)
         self.warnings: dict[str, Problem] = {}
 
-    def leaves(self, overrides: Mapping[str, str]) -> dict[tuple[str, str], Any]:
+    def load(self, overrides: Mapping[str, str]):
+        """The loader's result with the overrides; problems of a set field name the field as a
+        parameter (``kind="parameter"``)."""
         from .loader import load_aircraft
 
-        loaded = load_aircraft(self.path, overrides={**self.fixed, **overrides} or None)
+        every = {**self.fixed, **overrides}
+        try:
+            loaded = load_aircraft(self.path, overrides=every or None)
+        except InputError as exc:
+            raise InputError([_as_parameter(p, every) for p in exc.problems]) from None
         for w in loaded.warnings:
             self.warnings.setdefault(str(w), w)
-        return _leaves(loaded.aircraft)
+        return loaded
+
+    def leaves(self, overrides: Mapping[str, str]) -> dict[tuple[str, str], Any]:
+        return _leaves(self.load(overrides).aircraft)
+
+
+def _as_parameter(p: Problem, fields: Mapping[str, str]) -> Problem:
+    """A loader problem about a field the sweep sets, as a problem of that parameter."""
+    path = p.path.removeprefix("--set ")
+    if path in fields:
+        return Problem(p.message, path, severity=p.severity, kind="parameter")
+    return p
 
 
 def _text(v: float, unit: str) -> str:
@@ -551,11 +568,9 @@ def field_table(
     InputError
         A value the loader rejects, or a field that changes the structure of the model.
     """
-    from .loader import load_aircraft
-
     loads = _Loads(path, fixed or {})
     if not axes:
-        loaded = load_aircraft(path, overrides=dict(fixed or {}) or None)
+        loaded = loads.load({})
         return FieldTable(loaded.aircraft, {}, (), (), tuple(loaded.warnings))
     if len(axes) > 2:
         raise InputError(f"at most two field parameters can be swept (got {len(axes)})")
@@ -572,7 +587,7 @@ def field_table(
         arr = arr[0] if not shorts else (arr.T if long_i == 0 else arr)
         if np.any(arr != arr.flat[0]):
             varying[k] = np.ascontiguousarray(arr, dtype=float)
-    base = load_aircraft(path, overrides={**(fixed or {}), **{a.name: a.texts[0] for a in axes}})
+    base = loads.load({a.name: a.texts[0] for a in axes})
     method_long = "rebuilt" if any(ln[2] == "rebuilt" for ln in lines) else "interpolated"
     degree_long = max(ln[3] for ln in lines)
     methods = [method_long] + (["rebuilt"] if shorts else [])
