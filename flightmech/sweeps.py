@@ -135,6 +135,11 @@ def _problem(message: str, parameter: str) -> InputError:
     return InputError(Problem(message, parameter, kind="parameter"))
 
 
+def field_parameter(path: str) -> str:
+    """The parameter name of a field of the file in problems: ``fields.mass.Ix``."""
+    return f"fields.{path}"
+
+
 # ------------------------------------------------------------------------------------------------
 # Parameters and ranges
 # ------------------------------------------------------------------------------------------------
@@ -309,15 +314,16 @@ def field_axis(path: str, value: str | float | Sequence[float] | np.ndarray | tu
     InputError
         (``kind="parameter"``, naming the path) a bad range or array.
     """
+    where = field_parameter(path)
     if isinstance(value, str):
-        a, b, count, unit = range_ends(value, path)
+        a, b, count, unit = range_ends(value, where)
         return SweepAxis(path, _values(a, b, count), unit)
     unit = ""
     if isinstance(value, tuple) and len(value) == 2 and isinstance(value[1], str):
         value, unit = value
     arr = np.atleast_1d(np.asarray(value, dtype=float))
     if arr.ndim != 1 or arr.size == 0 or not np.isfinite(arr).all():
-        raise _problem(f"expected a finite number or 1-D array, got shape {arr.shape}", path)
+        raise _problem(f"expected a finite number or 1-D array, got shape {arr.shape}", where)
     return SweepAxis(path, arr, unit)
 
 
@@ -424,7 +430,7 @@ def check_field_paths(path: str, names: Sequence[str]) -> None:
         problems.append(
             Problem(
                 f'no field "{name}" in the file (expected a field path{extra})',
-                name,
+                field_parameter(name),
                 kind="parameter",
             )
         )
@@ -462,7 +468,7 @@ def _as_parameter(p: Problem, fields: Mapping[str, str]) -> Problem:
     """A loader problem about a field the sweep sets, as a problem of that parameter."""
     path = p.path.removeprefix("--set ")
     if path in fields:
-        return Problem(p.message, path, severity=p.severity, kind="parameter")
+        return Problem(p.message, field_parameter(path), severity=p.severity, kind="parameter")
     return p
 
 
@@ -549,7 +555,7 @@ def _line(loads: _Loads, axis: SweepAxis, other: Mapping[str, str]):
                     Problem(
                         "this field changes the structure of the model inside the range "
                         f"({k[0]}.{k[1]} changes); sweep a smaller range",
-                        axis.name,
+                        field_parameter(axis.name),
                         kind="parameter",
                     )
                 )
@@ -1275,7 +1281,16 @@ def _axes(load_factor, mach, speed, altitude, fields) -> list[SweepAxis]:
     names = [a.name for a in axes]
     dup = sorted({n for n in names if names.count(n) > 1})
     if dup:
-        raise InputError([Problem("parameter given twice", n, kind="parameter") for n in dup])
+        raise InputError(
+            [
+                Problem(
+                    "parameter given twice",
+                    n if n in given else field_parameter(n),
+                    kind="parameter",
+                )
+                for n in dup
+            ]
+        )
     if {"mach", "speed"} <= set(names):
         raise _problem("give Mach or speed, not both (expected one of mach, speed)", "speed")
     return axes

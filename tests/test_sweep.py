@@ -281,7 +281,7 @@ def test_set_unknown_path_gives_did_you_mean():
     with pytest.raises(InputError, match="did you mean") as exc:
         S.sweep(str(AIRBUS), fields={"aerodynamics.Cnbeta": "1:2:3"})
     assert exc.value.problems[0].kind == "parameter"
-    assert exc.value.problems[0].path == "aerodynamics.Cnbeta"
+    assert exc.value.problems[0].path == "fields.aerodynamics.Cnbeta"
 
 
 # ------------------------------------------------------------------------------------------------

@@ -86,8 +86,8 @@ def test_one_parser_for_condition_and_field_ranges():
         ({"mach": "0.5:0.9:3:4"}, "mach", "invalid range"),
         ({"altitude": "0:40000fet:3"}, "altitude", 'unknown unit "fet"'),
         ({"speed": np.array([[1.0, 2.0]])}, "speed", "1-D array"),
-        ({"fields": {"mass.Ix": "1:2kg:3"}}, "mass.Ix", "wrong dimension"),
-        ({"fields": {"mass.Ixx": "1:2:3"}}, "mass.Ixx", "did you mean"),
+        ({"fields": {"mass.Ix": "1:2kg:3"}}, "fields.mass.Ix", "wrong dimension"),
+        ({"fields": {"mass.Ixx": "1:2:3"}}, "fields.mass.Ixx", "did you mean"),
         ({"mach": [0.5, 0.6], "speed": [200.0, 250.0]}, "speed", "not both"),
     ],
 )

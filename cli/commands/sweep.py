@@ -36,6 +36,7 @@ from ..common import (
     condition_spec,
     load,
 )
+from ..output import check_outputs, open_output
 from . import sweep_render as render
 
 RANGE = "a value or START:STOP:COUNT"
@@ -108,31 +109,10 @@ PLOT_SUFFIXES = (".png", ".svg")
 PROGRESS_AFTER = 1.0
 """A progress bar is shown when the sweep is expected to take longer than this [s]."""
 
-OPTIONS = {
-    "load_factor": "--load-factor",
-    "mach": "--mach",
-    "speed": "--speed",
-    "altitude": "--altitude",
-}
-"""The option of each condition parameter of :data:`flightmech.sweeps.CONDITION_PARAMETERS`."""
-
 
 # ------------------------------------------------------------------------------------------------
 # Parsing the options
 # ------------------------------------------------------------------------------------------------
-
-
-def _option_of(p: Problem) -> Problem:
-    """A problem about a sweep parameter, named by its option (``--load-factor``, ``--set P``)."""
-    if p.kind != "parameter":
-        return p
-    option = OPTIONS.get(p.path, f"--set {p.path}" if p.path else "")
-    return Problem(p.message, option, p.file, p.line, p.column, p.severity)
-
-
-def options_named(exc: InputError) -> InputError:
-    """The same error with its parameter problems named by their options."""
-    return InputError([_option_of(p) for p in exc.problems])
 
 
 def _axes(load_factor, mach, speed, altitude, sets) -> list:
@@ -159,7 +139,7 @@ def _axes(load_factor, mach, speed, altitude, sets) -> list:
         try:
             axes.append(make(name, text))
         except InputError as exc:
-            problems.extend(_option_of(p) for p in exc.problems)
+            problems.extend(exc.problems)  # parameters: the error boundary names the option
     if problems:
         raise InputError(problems)
     if not any(a.size > 1 for a in axes):
@@ -316,6 +296,7 @@ def sweep(
         g,
     )
     spec = condition_spec(base, opts)
+    check_outputs({"--output": output, "--plot": plot}, (file,))  # before computing
     _run(file, base, spec, axes, cls, cat, fmt, output, plot)
 
 
@@ -324,13 +305,8 @@ def _chunks(file, base, spec, axes, cls, cat, progress):
     from flightmech.sweeps import iter_sweep
 
     kwargs = _arguments(axes)
-    try:
-        chunks = iter_sweep(
-            base, spec, aircraft_class=cls, category=cat, progress=progress, **kwargs
-        )
-        head = next(chunks)
-    except InputError as exc:
-        raise options_named(exc) from None
+    chunks = iter_sweep(base, spec, aircraft_class=cls, category=cat, progress=progress, **kwargs)
+    head = next(chunks)
     seen = {str(w) for w in _file_warnings(file)}
     for w in head.plan.fields.warnings:
         if str(w) not in seen:
@@ -366,14 +342,14 @@ def _run(file, base, spec, axes, cls, cat, fmt, output, plot) -> None:
         from ..plots import sweep_figure
 
         title = f"{base.name}: sweep of {render.axes_text(plan)}"
-        _save_figure(sweep_figure(sampler.data(), title=title), plot)
+        _save_figure(sweep_figure(sampler.data(), title=title), plot, (file,))
         print(f"figure written to {plot}", file=sys.stderr)
 
 
 def _stream(plan, file, chunks, summary, sampler, fmt, output) -> None:
     """CSV or JSON, chunk by chunk, through the one streaming writer."""
     columns = render.CsvColumns(plan)
-    with _open_output()(output, inputs=(file,), option="--output") as fh:
+    with open_output(output, inputs=(file,)) as fh:
         if fmt == "csv":
             fh.write(",".join(columns.header()) + "\n")
         else:
@@ -397,20 +373,10 @@ def _stream(plan, file, chunks, summary, sampler, fmt, output) -> None:
             )
 
 
-def _open_output():
-    """The one streaming writer of ``cli/output.py`` (its interim stand-in until it lands)."""
-    from .. import output
-
-    return getattr(output, "open_output", None) or render.interim_open_output
-
-
-def _save_figure(fig, path: str) -> None:
-    try:
-        fig.savefig(path, dpi=110)
-    except OSError as exc:
-        raise InputError(
-            Problem(f"cannot write the figure ({exc.strerror})", "--plot", path)
-        ) from None
+def _save_figure(fig, path: str, inputs: tuple) -> None:
+    """The figure through the one writer (its format from the suffix)."""
+    with open_output(path, inputs=inputs, option="--plot", binary=True) as fh:
+        fig.savefig(fh, dpi=110, format=Path(path).suffix.lower().lstrip("."))
 
 
 def _file_warnings(file: str):

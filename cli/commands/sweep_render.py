@@ -6,17 +6,11 @@ mode registry; nothing is computed that the core does not give.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import math
-import os
-import sys
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
-from flightmech.errors import InputError, Problem
 from flightmech.registry import Stability, mode_info, unnamed_key
 
 TABLE_ROWS = 41
@@ -165,36 +159,6 @@ def json_head(plan, file: str, columns: CsvColumns) -> str:
     head = {"file": file, **plan.to_dict(), "units": columns.units()}
     text = json.dumps(head, indent=2, ensure_ascii=False, allow_nan=False)
     return text[: text.rfind("}")].rstrip() + ',\n  "points": [\n'
-
-
-@contextlib.contextmanager
-def interim_open_output(path, *, inputs=(), option="--output", binary=False):
-    """Stand-in for ``cli/output.py``'s ``open_output`` (branch wp-output) until it lands:
-    stdout, or a temporary file in the target's folder renamed when complete (umask's mode)."""
-    if not path:
-        yield sys.stdout
-        sys.stdout.flush()
-        return
-    p = Path(path)
-    for inp in inputs:
-        with contextlib.suppress(OSError):
-            if p.exists() and os.path.samefile(p, inp):
-                raise InputError(Problem("refusing to overwrite an input file", option, path))
-    folder = p.parent if str(p.parent) else Path(".")
-    if str(path).endswith("/") or p.is_dir() or not folder.is_dir():
-        raise InputError(Problem("not a file in an existing folder", option, str(path)))
-    mask = os.umask(0)
-    os.umask(mask)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            yield fh
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, p)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
 
 
 # ------------------------------------------------------------------------------------------------
