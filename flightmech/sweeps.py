@@ -738,7 +738,9 @@ def eigen_components(A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.nda
     size = np.sqrt(np.abs(phi) ** 2 + np.abs(beta) ** 2 + np.abs(p) ** 2 + np.abs(r) ** 2)
     norm_a = np.max(np.abs(A), axis=(1, 2))[:, None]
     structure = (A[:, 2, 0] == 0) & (A[:, 3, 0] == 0) & (A[:, 1, 0] != 0)
-    ok = (size > 0) & (np.abs(res) <= VECTOR_RTOL * norm_a * size)
+    # phi and beta both at rounding level (a mode of p and r alone): their ratio is rounding
+    solid = np.abs(phi) + np.abs(beta) > VECTOR_RTOL * size
+    ok = solid & (size > 0) & (np.abs(res) <= VECTOR_RTOL * norm_a * size)
     return np.abs(phi), np.abs(beta), ~structure | ~np.all(ok, axis=1)
 
 

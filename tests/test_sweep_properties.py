@@ -1,0 +1,195 @@
+"""Property tests of the sweep's kept fast path and its plain building blocks.
+
+* :func:`flightmech.sweeps.eigen` takes the eigenvector components |phi|, |beta| from the
+  structure of A (a closed form, :func:`~flightmech.sweeps.eigen_components`) instead of
+  ``numpy.linalg.eig`` (benchmarks/run.py: it keeps the 10^5-point sweep under 1 s); pinned
+  against the plain eig on random, degenerate and badly scaled matrices.
+* :func:`~flightmech.sweeps.best_match` against a brute-force search of the 24 permutations, and
+  :func:`~flightmech.sweeps.track_roots` on shuffled tracks with crossings, coincident roots,
+  NaN and 1e-200..1e200 scales.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from flightmech import sweeps as S
+from flightmech.modal import eigen_batch, phi_beta_ratio, sideslip_share
+
+PERMS = list(itertools.permutations(range(4)))
+SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+def _lateral_matrix(rng, n: int, scale: float = 1.0, sparse: bool = False) -> np.ndarray:
+    """State matrices with the structure of X = (phi, beta, p, r): rows 2-3 without phi,
+    row 1 with g cos(theta)/V != 0 in its phi column."""
+    A = rng.normal(size=(n, 4, 4)) * scale
+    A[:, 2, 0] = A[:, 3, 0] = 0.0
+    A[:, 1, 0] = np.where(np.abs(A[:, 1, 0]) < 1e-3 * scale, scale, A[:, 1, 0])
+    if sparse:  # decoupled entries (a roll without sideslip, zero side force, ...)
+        A[rng.random((n, 4, 4)) < 0.3] = 0.0
+        A[:, 1, 0] = scale
+    return A
+
+
+def _plain(A: np.ndarray):
+    lam, vec = eigen_batch(A)
+    return lam, sideslip_share(vec), phi_beta_ratio(vec)
+
+
+def _match_by_root(lam_a, lam_b, *cols):
+    """Reorder the columns of the plain result to the fast path's root order (same roots)."""
+    order = np.array(
+        [[int(np.argmin(np.abs(b - z))) for z in a] for a, b in zip(lam_a, lam_b, strict=False)]
+    )
+    return [np.take_along_axis(c, order, axis=1) for c in cols]
+
+
+@SETTINGS
+@given(seed=st.integers(0, 2**32 - 1), exp=st.integers(-3, 3), sparse=st.booleans())
+def test_closed_form_components_equal_eig(seed, exp, sparse):
+    rng = np.random.default_rng(seed)
+    A = _lateral_matrix(rng, 16, 10.0**exp, sparse)
+    lam, share, pb = S.eigen(A)
+    lam_p, share_p, pb_p = _plain(A)
+    np.testing.assert_allclose(np.sort_complex(lam), np.sort_complex(lam_p), rtol=1e-8, atol=1e-12)
+    share_p, pb_p = _match_by_root(lam, lam_p, share_p, pb_p)
+    distinct = np.min(
+        [np.abs(lam[:, i] - lam[:, j]) for i, j in itertools.combinations(range(4), 2)], axis=0
+    ) > 1e-6 * np.max(np.abs(lam), axis=1)
+    # eigenvectors are defined only for distinct roots
+    np.testing.assert_allclose(share[distinct], share_p[distinct], rtol=1e-6, atol=1e-9)
+    finite = distinct[:, None] & np.isfinite(pb_p) & (pb_p < 1e12)
+    tiny = pb_p[finite] < 1e-9  # zero to rounding in eig: zero to rounding here too
+    assert np.all(pb[finite][tiny] < 1e-9)
+    np.testing.assert_allclose(pb[finite][~tiny], pb_p[finite][~tiny], rtol=1e-6)
+
+
+def test_closed_form_falls_back_where_it_is_degenerate():
+    """A roll decoupled from sideslip (beta = 0 in its eigenvector) and a matrix without the
+    phi structure take numpy.linalg.eig."""
+    A = np.zeros((2, 4, 4))
+    A[:, 0, 2] = 1.0  # phi' = p
+    A[:, 1, 0] = 0.04  # beta' = (g/V) phi + ...
+    A[:, 1, 3] = -1.0
+    A[:, 2, 2] = -1.5  # p' = l_p p (no beta, no r: a decoupled roll)
+    A[:, 3, 1], A[:, 3, 3] = 6.0, -0.6
+    A[1, 2, 0] = 0.3  # not the structure
+    _phi, _beta, bad = S.eigen_components(A, np.linalg.eigvals(A))
+    assert bad.all()
+    lam, share, pb = S.eigen(A)
+    lam_p, share_p, pb_p = _plain(A)
+    np.testing.assert_array_equal(lam, lam_p)
+    np.testing.assert_array_equal(share, share_p)
+    np.testing.assert_array_equal(pb, pb_p)
+
+
+@SETTINGS
+@given(seed=st.integers(0, 2**32 - 1), exp=st.sampled_from([-200, -100, 0, 100, 200]))
+def test_closed_form_at_extreme_scales(seed, exp):
+    """Matrices scaled by 1e-200..1e200 (eigvals scales; the closed form must not overflow to
+    a wrong share: it either agrees or falls back)."""
+    rng = np.random.default_rng(seed)
+    A = _lateral_matrix(rng, 8) * 10.0**exp
+    lam, share, _pb = S.eigen(A)
+    lam_p, share_p, _ = _plain(A)
+    np.testing.assert_allclose(np.sort_complex(lam), np.sort_complex(lam_p), rtol=1e-7)
+    (share_p,) = _match_by_root(lam, lam_p, share_p)
+    assert np.all((share >= 0) & (share <= 1))
+    distinct = np.min(
+        [np.abs(lam[:, i] - lam[:, j]) for i, j in itertools.combinations(range(4), 2)], axis=0
+    ) > 1e-6 * np.max(np.abs(lam), axis=1)
+    np.testing.assert_allclose(share[distinct], share_p[distinct], rtol=1e-5, atol=1e-9)
+
+
+def _brute(reference: np.ndarray, roots: np.ndarray) -> np.ndarray:
+    """The permutation of least sum of squared (scaled) distances, first in itertools order."""
+    out = []
+    for ref, r in zip(reference, roots, strict=True):
+        scale = np.max(np.abs(np.concatenate([ref, r])))
+        scale = scale if scale > 0 and np.isfinite(scale) else 1.0
+        costs = [np.sum(np.abs((r[list(p)] - ref) / scale) ** 2) for p in PERMS]
+        out.append(PERMS[int(np.nanargmin(costs)) if not np.all(np.isnan(costs)) else 0])
+    return np.array(out)
+
+
+roots4 = st.lists(
+    st.complex_numbers(max_magnitude=10.0, allow_nan=False, allow_infinity=False),
+    min_size=4,
+    max_size=4,
+)
+
+
+@SETTINGS
+@given(ref=st.lists(roots4, min_size=1, max_size=8), seed=st.integers(0, 2**32 - 1))
+def test_best_match_is_the_least_squares_assignment(ref, seed):
+    rng = np.random.default_rng(seed)
+    reference = np.array(ref, dtype=complex)
+    noise = rng.normal(size=reference.shape) + 1j * rng.normal(size=reference.shape)
+    roots = reference + 0.3 * noise * rng.random()
+    roots = np.take_along_axis(roots, np.argsort(rng.random(roots.shape), axis=1), axis=1)
+    p = S.best_match(reference, roots)
+    assert np.all(np.sort(p, axis=1) == np.arange(4))  # always a permutation
+    cost = np.sum(np.abs(np.take_along_axis(roots, p, axis=1) - reference) ** 2, axis=1)
+    best = _brute(reference, roots)
+    cost_b = np.sum(np.abs(np.take_along_axis(roots, best, axis=1) - reference) ** 2, axis=1)
+    np.testing.assert_allclose(cost, cost_b, rtol=1e-9, atol=1e-300)
+
+
+def test_best_match_with_coincident_roots_nan_and_extreme_scales():
+    same = np.full((1, 4), 1.0 + 0j)
+    assert np.array_equal(S.best_match(same, same), [[0, 1, 2, 3]])  # ties: the first
+    nan = np.array([[np.nan, 1.0, 2.0, 3.0]], dtype=complex)
+    p = S.best_match(nan, nan[:, ::-1])
+    assert np.all(np.sort(p, axis=1) == np.arange(4))
+    for scale in (1e-200, 1e200):
+        ref = np.array([[1.0, -1.0, 2j, -2j]]) * scale
+        roots = ref[:, [2, 0, 3, 1]]
+        assert np.array_equal(S.best_match(ref, roots), [[1, 3, 0, 2]])
+
+
+@SETTINGS
+@given(seed=st.integers(0, 2**32 - 1), exp=st.sampled_from([-200, 0, 200]))
+def test_tracks_follow_smooth_roots_through_crossings_and_shuffles(seed, exp):
+    """Two real roots crossing, a pair, shuffled at every point: every track is one true root."""
+    rng = np.random.default_rng(seed)
+    t = np.linspace(-1.0, 1.0, 31)
+    c = rng.uniform(-0.4, 0.4)  # not in the first two steps: extrapolation needs two points
+    step = 0.5 * (t[1] - t[0])
+    c = (np.round(c / step) + rng.uniform(0.2, 0.8)) * step  # crossing between two samples
+    truth = np.stack([t * 0.5, np.full_like(t, c), -0.4 + 2j + 0 * t, -0.4 - 2j + 0 * t], axis=1)
+    truth = truth.astype(complex) * 10.0**exp
+    raw = np.take_along_axis(truth, np.argsort(rng.random(truth.shape), axis=1), axis=1)
+    idx = S.track_roots(raw)
+    assert np.all(np.sort(idx, axis=-1) == np.arange(4))
+    tracked = np.take_along_axis(raw, idx, axis=1)
+    for k in range(4):
+        j = int(np.argmin(np.abs(truth[0] - tracked[0, k])))
+        assert np.array_equal(tracked[:, k], truth[:, j]), k
+
+
+def test_a_crossing_exactly_on_a_sample_is_flagged_ambiguous_and_tracks_stay_permutations():
+    """Two real roots equal at a sample: the point is 'repeated' (ambiguous, names by the
+    tracks); the tracks remain permutations (which root continues where is a tie there)."""
+    from flightmech.modal import REPEATED, classify_roots
+
+    t = np.linspace(-1.0, 1.0, 21)
+    truth = np.stack([-1.5 + t, np.full_like(t, -1.5), -0.4 + 2j + 0 * t, -0.4 - 2j + 0 * t], 1)
+    idx = S.track_roots(truth.astype(complex))
+    assert np.all(np.sort(idx, axis=-1) == np.arange(4))
+    classes = classify_roots(truth.astype(complex))
+    assert classes.kind[10] == REPEATED and S.ambiguous(classes)[10]
+
+
+def test_tracks_of_coincident_roots_and_nan_are_permutations():
+    z = np.zeros((5, 4), dtype=complex)
+    idx = S.track_roots(z)
+    assert np.array_equal(idx, np.broadcast_to(np.arange(4), (5, 4)))
+    nan = np.full((6, 4), np.nan, dtype=complex)
+    nan[::2, 1] = 1.0
+    idx = S.track_roots(nan)
+    assert np.all(np.sort(idx, axis=-1) == np.arange(4))
