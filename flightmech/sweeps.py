@@ -729,18 +729,18 @@ def eigen_components(A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.nda
     (|phi| (N, 4), |beta| (N, 4), bad (N,) bool)
     """
     a = A[:, :, :, None]  # a[:, i, j] broadcasts against the (N, 4) roots
-    beta = (a[:, 2, 2] - lam) * (a[:, 3, 3] - lam) - a[:, 2, 3] * a[:, 3, 2]
-    p = a[:, 2, 3] * a[:, 3, 1] - (a[:, 3, 3] - lam) * a[:, 2, 1]
-    r = a[:, 3, 2] * a[:, 2, 1] - (a[:, 2, 2] - lam) * a[:, 3, 1]
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(all="ignore"):  # an overflow fails the checks below: eig takes the point
+        beta = (a[:, 2, 2] - lam) * (a[:, 3, 3] - lam) - a[:, 2, 3] * a[:, 3, 2]
+        p = a[:, 2, 3] * a[:, 3, 1] - (a[:, 3, 3] - lam) * a[:, 2, 1]
+        r = a[:, 3, 2] * a[:, 2, 1] - (a[:, 2, 2] - lam) * a[:, 3, 1]
         phi = -((a[:, 1, 1] - lam) * beta + a[:, 1, 2] * p + a[:, 1, 3] * r) / a[:, 1, 0]
-    res = (a[:, 0, 0] - lam) * phi + a[:, 0, 1] * beta + a[:, 0, 2] * p + a[:, 0, 3] * r
-    size = np.sqrt(np.abs(phi) ** 2 + np.abs(beta) ** 2 + np.abs(p) ** 2 + np.abs(r) ** 2)
-    norm_a = np.max(np.abs(A), axis=(1, 2))[:, None]
+        res = (a[:, 0, 0] - lam) * phi + a[:, 0, 1] * beta + a[:, 0, 2] * p + a[:, 0, 3] * r
+        size = np.sqrt(np.abs(phi) ** 2 + np.abs(beta) ** 2 + np.abs(p) ** 2 + np.abs(r) ** 2)
+        norm_a = np.max(np.abs(A), axis=(1, 2))[:, None]
+        # phi and beta both at rounding level (a mode of p and r alone): their ratio is rounding
+        solid = np.abs(phi) + np.abs(beta) > VECTOR_RTOL * size
+        ok = solid & np.isfinite(size) & (size > 0) & (np.abs(res) <= VECTOR_RTOL * norm_a * size)
     structure = (A[:, 2, 0] == 0) & (A[:, 3, 0] == 0) & (A[:, 1, 0] != 0)
-    # phi and beta both at rounding level (a mode of p and r alone): their ratio is rounding
-    solid = np.abs(phi) + np.abs(beta) > VECTOR_RTOL * size
-    ok = solid & (size > 0) & (np.abs(res) <= VECTOR_RTOL * norm_a * size)
     return np.abs(phi), np.abs(beta), ~structure | ~np.all(ok, axis=1)
 
 
