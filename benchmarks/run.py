@@ -14,15 +14,18 @@ Prints, measured side by side on this machine, the medians of several runs of:
 2. The same analysis of the Mirage with python-control (``ss`` + ``damp``): a fresh process that
    loads the file, builds the state space and prints ``damp``, against ``fm modes`` (target
    >= 5x faster); and in-process, one ``analyse_modes`` against one ``ss`` + ``damp``.
-3. A 10^5-point load-factor sweep (``plan_sweep`` + ``sweep``: trim, derivatives, matrices,
-   eigenvalues, names, figures, Levels, tracking) per point against a python-control loop
-   (``ss`` + ``damp`` per point, timed on a subset and scaled) (target >= 10x faster and < 1 s
-   in all) and against a bare batched ``numpy.linalg.eigvals`` of the same matrices (target
-   within 3x).
+3. A 10^5-point load-factor sweep (``flightmech.sweeps.sweep``: trim, derivatives, matrices,
+   eigenvalues, names, figures, Levels, tracking where a point is ambiguous) per point against a
+   python-control loop (``ss`` + ``damp`` per point, timed on a subset and scaled) (target >= 10x
+   faster and < 1 s in all) and against a bare batched ``numpy.linalg.eigvals`` of the same
+   matrices (target within 3x); and 10^5-point sweeps of fields of the file (``--set``: a
+   non-affine one, a derivative, an inertia, the condition's altitude) against the load-factor
+   sweep (target within 3x). Each kind is timed in a fresh process, side by side in one run.
 4. A step response of all eight channels on 10^4 samples: ``flightmech.timeresp.step_response``
    (with ``transfer_functions``) against ``control.step_response`` (target >= 20x faster).
-5. The peak memory (max RSS) and wall time of ``fm sweep mirage.yaml -n -1:6:1000000 --format
-   csv`` writing to a temporary file (target < 1 GB).
+5. The peak memory (max RSS) and wall time of ``fm sweep airbus.yaml -n -1:6:1000000`` and of
+   ``--set aerodynamics.Cn_beta=0.05:1.75:1000000``, ``--format csv`` to a temporary file
+   (target < 1 GB each).
 """
 
 from __future__ import annotations
@@ -151,29 +154,75 @@ def bench_single(repeat: int) -> tuple[float, float | None]:
     return ours, _timeit(theirs, repeat * 20)
 
 
-def bench_sweep(repeat: int, n: int, control_points: int) -> dict:
-    """3. the 10^5-point load-factor sweep, per point, against python-control and eigvals."""
+SWEEP_SCRIPT = """
+import json, statistics, sys, time
+import numpy as np
+from flightmech.loader import load_aircraft
+from flightmech.lateral import lateral_derivatives
+from flightmech.sweeps import sweep
+kind, n, repeat = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+ac = load_aircraft("mirage.yaml").aircraft
+if kind == "eigvals":
+    d, _ = lateral_derivatives(ac, ac.condition.updated(load_factor=np.linspace(-1, 6, n)))
+    A = np.ascontiguousarray(d.state_matrix())
+    run = lambda: np.linalg.eigvals(A)
+elif kind == "load_factor":
+    run = lambda: sweep(ac, load_factor=np.linspace(-1, 6, n))
+else:
+    path, lo, hi = kind.split("=")[0], *kind.split("=")[1].split(":")
+    run = lambda: sweep(ac, fields={path: f"{lo}:{hi}:{n}"})
+run()
+times = []
+for _ in range(repeat):
+    t = time.perf_counter(); run(); times.append(time.perf_counter() - t)
+print(json.dumps(statistics.median(times)))
+"""
+
+SWEEP_FIELDS = (
+    "lift.alpha_1g=2:5",  # not affine: a polynomial of higher degree through the loads
+    "derivatives.n_beta=2:9",
+    "mass.Ix=8000:10000",
+    "condition.altitude=5000:12000",
+)
+"""Field sweeps timed against the load-factor sweep (target: within 3x)."""
+
+
+def _fresh(kind: str, n: int, repeat: int, env: dict) -> float:
+    """Median time of one sweep kind in a fresh process (imports and loading not timed)."""
+    out = subprocess.run(
+        [PY, "-c", SWEEP_SCRIPT, kind, str(n), str(repeat)],
+        env=env,
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
+    )
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def bench_sweep(repeat: int, n: int, control_points: int, env: dict) -> dict:
+    """3. the 10^5-point sweeps (load factor, fields), bare eigvals, a python-control loop.
+
+    Each sweep kind runs in a fresh process (one warm-up, then the median of ``repeat`` runs);
+    the kinds are measured side by side in this one run of the benchmarks.
+    """
     import numpy as np
 
     from flightmech.lateral import lateral_derivatives
     from flightmech.loader import load_aircraft
-    from flightmech.sweeps import condition_axis, plan_sweep, sweep
 
-    def ours():
-        plan = plan_sweep("mirage.yaml", [condition_axis("load_factor", f"-1:6:{n}")])
-        return sweep(plan)
-
-    t_ours = _timeit(ours, repeat)
-    ac = load_aircraft("mirage.yaml").aircraft
-    loads = np.linspace(-1, 6, n)
-    d, _ = lateral_derivatives(ac, ac.condition.updated(load_factor=loads))
-    A = np.ascontiguousarray(d.state_matrix())
-    t_eig = _timeit(lambda: np.linalg.eigvals(A), repeat)
-    out = {"n": n, "ours": t_ours, "eigvals": t_eig}
+    out: dict = {"n": n, "fields": {}}
+    out["ours"] = _fresh("load_factor", n, repeat, env)
+    out["eigvals"] = _fresh("eigvals", n, repeat, env)
+    for kind in SWEEP_FIELDS:
+        out["fields"][kind] = _fresh(kind, n, max(1, repeat // 2), env)
     try:
         import control
     except ImportError:
         return out
+    ac = load_aircraft("mirage.yaml").aircraft
+    d, _ = lateral_derivatives(ac, ac.condition.updated(load_factor=np.linspace(-1, 6, n)))
+    A = np.ascontiguousarray(d.state_matrix())
     B = np.broadcast_to(d.input_matrix(), (n, 4, 2))
     C, D = np.eye(4), np.zeros((4, 2))
     pick = np.linspace(0, n - 1, control_points).astype(int)
@@ -186,6 +235,41 @@ def bench_sweep(repeat: int, n: int, control_points: int) -> dict:
     out["control_per_point"] = t / control_points
     out["control_points"] = control_points
     return out
+
+
+def report_sweep(s: dict) -> None:
+    """Print the rows of 3. with their targets."""
+    n = s["n"]
+    _head(f"3. {n}-point sweeps (fresh processes)", "flightmech", "other")
+    print(
+        _row("load factor: total [s]", s["ours"], s["ours"], "s", "< 1 s total", s["ours"] < 1.0)
+        .replace("    1.00x", "         ")
+    )  # fmt: skip
+    if "control_per_point" in s:
+        per = s["ours"] / n
+        print(
+            _row(
+                f"per point vs control loop [s] ({s['control_points']} pts)",
+                per,
+                s["control_per_point"],
+                "s",
+                ">= 10x faster",
+                s["control_per_point"] / per >= 10,
+            )
+        )
+    ratio = s["ours"] / s["eigvals"]
+    print(
+        f"  {'vs bare batched numpy eigvals [s]':<44} {s['ours']:>12.4g} {s['eigvals']:>12.4g}"
+        f" {'s':<5} {ratio:>8.2f}x  {'within 3x of eigvals':<22} "
+        f"{'met' if ratio <= 3 else 'MISSED'}  (ratio = ours / eigvals)"
+    )
+    for kind, t in s["fields"].items():
+        ratio = t / s["ours"]
+        label = f"--set {kind.split('=')[0]} vs load factor [s]"
+        print(
+            f"  {label:<44} {t:>12.4g} {s['ours']:>12.4g} {'s':<5} {ratio:>8.2f}x  "
+            f"{'within 3x of -n':<22} {'met' if ratio <= 3 else 'MISSED'}  (ratio = field / n)"
+        )
 
 
 def bench_step(repeat: int, samples: int) -> dict:
@@ -218,29 +302,53 @@ def bench_step(repeat: int, samples: int) -> dict:
     return out
 
 
-def bench_memory(env: dict, points: int) -> dict:
-    """5. peak RSS of a streamed sweep written as CSV."""
-    with tempfile.TemporaryDirectory() as tmp:
-        target = Path(tmp) / "sweep.csv"
-        cmd = [PY, "-m", "flightmech_cli", "sweep", "mirage.yaml", "-n", f"-1:6:{points}"]
-        cmd += ["--format", "csv", "--output", str(target)]
-        t = time.perf_counter()
-        proc = subprocess.Popen(cmd, env=env, cwd=ROOT, stdout=subprocess.DEVNULL)
-        _, status, usage = os.wait4(proc.pid, 0)
-        wall = time.perf_counter() - t
-        proc.returncode = os.waitstatus_to_exitcode(status)
-        if proc.returncode != 0:
-            raise SystemExit(f"fm sweep failed with status {proc.returncode}")
-        with open(target, "rb") as fh:
-            rows = sum(1 for _ in fh) - 1
-        size = target.stat().st_size
-    return {
-        "points": points,
-        "rss_mb": usage.ru_maxrss / 1024,
-        "wall": wall,
-        "rows": rows,
-        "bytes": size,
-    }
+MEMORY_SWEEPS = (
+    ("-n", "-1:6:{n}"),
+    ("--set", "aerodynamics.Cn_beta=0.05:1.75:{n}"),
+)
+"""The streamed sweeps of 5.: a condition parameter and a field of the file (airbus.yaml)."""
+
+
+def bench_memory(env: dict, points: int) -> list[dict]:
+    """5. peak RSS of streamed sweeps written as CSV to a file, each in a fresh process."""
+    out = []
+    for option, value in MEMORY_SWEEPS:
+        with tempfile.TemporaryDirectory() as tmp:
+            target = Path(tmp) / "sweep.csv"
+            args = [option, value.format(n=points)]
+            cmd = [PY, "-m", "flightmech_cli", "sweep", "airbus.yaml", *args]
+            cmd += ["--format", "csv", "--output", str(target)]
+            t = time.perf_counter()
+            proc = subprocess.Popen(cmd, env=env, cwd=ROOT, stdout=subprocess.DEVNULL)
+            _, status, usage = os.wait4(proc.pid, 0)
+            wall = time.perf_counter() - t
+            if os.waitstatus_to_exitcode(status) != 0:
+                raise SystemExit(f"fm sweep {' '.join(args)} failed")
+            with open(target, "rb") as fh:
+                rows = sum(1 for _ in fh) - 1
+            size = target.stat().st_size
+        out.append(
+            {
+                "args": " ".join(args),
+                "points": points,
+                "rss_mb": usage.ru_maxrss / 1024,
+                "wall": wall,
+                "rows": rows,
+                "bytes": size,
+            }
+        )
+    return out
+
+
+def report_memory(runs: list[dict]) -> None:
+    """Print the rows of 5. with their target."""
+    for m in runs:
+        print(f"\n5. fm sweep airbus.yaml {m['args']} --format csv --output FILE")
+        flag = "met" if m["rss_mb"] < 1024 else "MISSED"
+        print(
+            f"  peak RSS {m['rss_mb']:.0f} MB (target < 1024 MB: {flag}); "
+            f"wall {m['wall']:.1f} s; {m['rows']} rows, {m['bytes'] / 1e6:.0f} MB of CSV"
+        )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -250,6 +358,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sweep-points", type=int, default=100_000)
     ap.add_argument("--memory-points", type=int, default=1_000_000)
     ap.add_argument("--skip-memory", action="store_true")
+    ap.add_argument("--only", choices=("sweep", "memory"), help="run only 3. or only 5.")
     args = ap.parse_args(argv)
     repeat = 3 if args.quick else args.repeat
     control_points = 300 if args.quick else 2000
@@ -270,6 +379,12 @@ def main(argv: list[str] | None = None) -> int:
     )
     with tempfile.TemporaryDirectory() as cache:
         env = _env(cache)
+        if args.only == "sweep":
+            report_sweep(bench_sweep(repeat, args.sweep_points, control_points, env))
+            return 0
+        if args.only == "memory":
+            report_memory(bench_memory(env, args.memory_points))
+            return 0
         w = bench_startup(env, repeat * 2)
         _head("1. start-up (fresh process, wall time)", "fm", "floor")
         r = w["fm"] / w["floor"]
@@ -311,37 +426,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             print(f"  analyse_modes: {ours1 * 1e3:.3f} ms (python-control not installed)")
 
-        s = bench_sweep(repeat, args.sweep_points, control_points)
-        n = s["n"]
-        _head(f"3. {n}-point load-factor sweep", "flightmech", "other")
-        print(
-            _row(
-                "total [s] (target < 1 s)",
-                s["ours"],
-                s["ours"],
-                "s",
-                "< 1 s total",
-                s["ours"] < 1.0,
-            ).replace("    1.00x", "         ")
-        )
-        if "control_per_point" in s:
-            per = s["ours"] / n
-            print(
-                _row(
-                    f"per point vs control loop [s] ({s['control_points']} pts)",
-                    per,
-                    s["control_per_point"],
-                    "s",
-                    ">= 10x faster",
-                    s["control_per_point"] / per >= 10,
-                )
-            )
-        ratio = s["ours"] / s["eigvals"]
-        print(
-            f"  {'vs bare batched numpy eigvals [s]':<44} {s['ours']:>12.4g} {s['eigvals']:>12.4g}"
-            f" {'s':<5} {ratio:>8.2f}x  {'within 3x of eigvals':<22} "
-            f"{'met' if ratio <= 3 else 'MISSED'}  (ratio = ours / eigvals)"
-        )
+        report_sweep(bench_sweep(repeat, args.sweep_points, control_points, env))
 
         st = bench_step(repeat, 10_000)
         _head("4. step response, 8 channels, 10^4 samples", "flightmech", "control")
@@ -365,13 +450,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  step_response: {st['ours'] * 1e3:.3f} ms (python-control not installed)")
 
         if not args.skip_memory:
-            m = bench_memory(env, args.memory_points)
-            print(f"\n5. fm sweep mirage.yaml -n -1:6:{m['points']} --format csv --output FILE")
-            flag = "met" if m["rss_mb"] < 1024 else "MISSED"
-            print(
-                f"  peak RSS {m['rss_mb']:.0f} MB (target < 1024 MB: {flag}); "
-                f"wall {m['wall']:.1f} s; {m['rows']} rows, {m['bytes'] / 1e6:.0f} MB of CSV"
-            )
+            report_memory(bench_memory(env, args.memory_points))
     return 0
 
 
