@@ -124,7 +124,8 @@ class CsvColumns:
         for key, _col, _unit in self.figures:
             out.append(per(lambda k, f, key=key: np.asarray(figure(f, key), dtype=float)))
         stab = per(lambda k, f: f["stability"]).astype(int)
-        out.append(np.asarray(["stable", "neutral", "UNSTABLE"], dtype=object)[stab + 1])
+        words = [STABILITY_TEXT[Stability(x)] for x in (-1, 0, 1)]
+        out.append(np.asarray(words, dtype=object)[stab + 1])
         if levels is not None:
             none = np.zeros(chunk.size, dtype=int)
             out.append(per(lambda k, f: levels.get(mode_level_key(k) or "", none)).astype(int))
@@ -313,13 +314,13 @@ def _header(plan, file: str, base, summary: Summary) -> list[tuple[str, str]]:
 
 
 def _summary_table(plan, summary: Summary):
+    from flightmech.registry import figure_info
     from flightmech.sweeps import mode_level_key
 
     from ..output import Column, Table
 
     rows, notes = [], []
-    symbols = {"sigma": ("σ", "1/s"), "omega_n": ("ω_n", "rad/s"), "zeta": ("ζ", "")}
-    symbols.update(period=("period", "s"), t_half=("T½", "s"), t_double=("T2", "s"))
+    symbols = {f: (figure_info(f).symbol, figure_info(f).unit) for f in SUMMARY_FIGURES}
     for key, src in summary.modes.items():
         name = label(key)
         oscillates = "period" in src["figs"]
