@@ -84,8 +84,11 @@ are ordered by the tracks, not by the classifier's magnitude rule [-]."""
 FIELD_RTOL = 1e-10
 """Relative tolerance of the interpolated model fields at the probe loads [-]."""
 
-MAX_DEGREE = 32
-"""Highest degree of the interpolation of a field parameter before loading once per value."""
+MAX_DEGREE = 16
+"""Highest degree of the interpolation of a piece of a field range before halving it."""
+
+SMALL_PIECE = 8
+"""A piece of a field range with at most this many values is loaded once per value."""
 
 PROBES = (0.381966011250105, 0.7236067977499789)
 """Fractions of a field range where the interpolation is checked against a load."""
@@ -494,72 +497,114 @@ def _agree(fitted: dict, probe: dict) -> bool:
     return True
 
 
-def _interpolate_line(loads: _Loads, axis: SweepAxis, other: Mapping[str, str]):
-    """The model leaves along one field axis, interpolated; None when no degree agrees.
+class _Line:
+    """The model leaves along one field axis (the other field parameters fixed)."""
 
-    Returns (leaves at the first value, {key: (K,) values of numeric leaves}, degree).
-    """
-    from numpy.polynomial import chebyshev as C
+    def __init__(self, loads: _Loads, axis: SweepAxis, other: Mapping[str, str]):
+        self.loads, self.axis, self.other = loads, axis, dict(other)
+        self.cache: dict[float, dict] = {}
+        self.first = self.at(float(axis.values[0]))
+        self.keys = [k for k, v in self.first.items() if _numeric(v)]
+        self.degree = 0
+        self.pieces = 0
+        self.rebuilt = 0
 
-    x = axis.values.astype(float)
-    a, b = float(x.min()), float(x.max())
-    cache: dict[float, dict] = {}
+    def at(self, v: float) -> dict:
+        """The leaves of one load at value v (each value loaded once)."""
+        if v not in self.cache:
+            self.cache[v] = self.loads.leaves(
+                {**self.other, self.axis.name: _text(v, self.axis.unit)}
+            )
+        return self.cache[v]
 
-    def at(v: float) -> dict:
-        if v not in cache:
-            cache[v] = loads.leaves({**other, axis.name: _text(v, axis.unit)})
-        return cache[v]
+    def _same_structure(self, rows: Sequence[dict]) -> bool:
+        f = self.first
+        return all(
+            set(r) == set(f) and all(_numeric(r[k]) for k in self.keys)
+            and all(r[k] == f[k] for k in f if k not in self.keys)
+            for r in rows
+        )  # fmt: skip
 
-    probes = [at(a + t * (b - a)) for t in PROBES]
-    degree = 1
-    while degree <= MAX_DEGREE:
-        nodes = _chebyshev_points(a, b, degree)
-        rows = [at(float(v)) for v in nodes]
-        if any(set(r) != set(rows[0]) for r in rows):
-            return None
-        keys = [k for k, v in rows[0].items() if _numeric(v) and any(r[k] != v for r in rows)]
-        if any(r[k] != rows[0][k] for r in rows for k in rows[0] if k not in keys):
-            return None  # a flag, a string or a section changes inside the range
-        if any(not _numeric(r[k]) for r in rows for k in keys):
-            return None
-        t = (nodes - a) / (b - a) * 2 - 1
-        coef = {k: C.chebfit(t, [float(r[k]) for r in rows], degree) for k in keys}
+    def fit(self, a: float, b: float):
+        """Chebyshev coefficients {key: c} of [a, b] that agree with the probes, else None."""
+        from numpy.polynomial import chebyshev as C
 
-        def fitted(v: float, coef=coef, base=rows[0]) -> dict:
-            tv = (v - a) / (b - a) * 2 - 1
-            return {**base, **{k: float(C.chebval(tv, c)) for k, c in coef.items()}}
+        probes = [(t, self.at(a + t * (b - a))) for t in PROBES]
+        degree = 1
+        while degree <= MAX_DEGREE:
+            nodes = _chebyshev_points(a, b, degree)
+            rows = [self.at(float(v)) for v in nodes]
+            if not self._same_structure(rows + [p for _, p in probes]):
+                return None
+            t = (nodes - a) / (b - a) * 2 - 1
+            coef = {}
+            for k in self.keys:
+                y = np.array([float(r[k]) for r in rows])
+                # a leaf the same at every load stays exactly that value (no rounding of a fit)
+                coef[k] = y[:1] if np.all(y == y[0]) else C.chebfit(t, y, degree)
+            if all(self._agrees(coef, tp, p) for tp, p in probes):
+                self.degree = max(self.degree, degree)
+                return coef
+            degree *= 2
+        return None
 
-        if all(_agree(fitted(a + s * (b - a)), p) for s, p in zip(PROBES, probes, strict=True)):
-            tx = (x - a) / (b - a) * 2 - 1
-            return at(float(x[0])), {k: C.chebval(tx, c) for k, c in coef.items()}, degree
-        degree *= 2
-    return None
+    @staticmethod
+    def _agrees(coef: dict, t: float, probe: dict) -> bool:
+        from numpy.polynomial import chebyshev as C
 
+        fitted = {k: float(C.chebval(2 * t - 1, c)) for k, c in coef.items()}
+        return _agree(fitted, {k: probe[k] for k in fitted})
 
-def _line(loads: _Loads, axis: SweepAxis, other: Mapping[str, str]):
-    """(leaves at the first value, {key: (K,) values}, method, degree) along one field axis."""
-    first = loads.leaves({**other, axis.name: axis.texts[0]})
-    if axis.size == 1 or np.ptp(axis.values) == 0:
-        return first, {k: np.full(axis.size, v) for k, v in first.items() if _numeric(v)}, "", 0
-    # a short axis costs fewer loads rebuilt than interpolated (2 ends and 2 probes at least)
-    got = _interpolate_line(loads, axis, other) if axis.size > 2 + len(PROBES) else None
-    if got is not None:
-        _, arrays, degree = got
-        return first, arrays, "interpolated", degree
-    rows = [first] + [loads.leaves({**other, axis.name: t}) for t in axis.texts[1:]]
-    keys = [k for k, v in first.items() if _numeric(v)]
-    for r in rows:
-        for k, v in r.items():
-            if k not in keys and v != first[k]:
+    def values(self, xs: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
+        """Every numeric leaf at the sorted values ``xs``: a polynomial per piece of the range,
+        the range halved where no degree agrees, loads for pieces of a few values."""
+        from numpy.polynomial import chebyshev as C
+
+        if xs.size <= SMALL_PIECE or xs[0] == xs[-1]:
+            rows = [self.at(float(v)) for v in xs]
+            if not self._same_structure(rows):
                 raise InputError(
                     Problem(
-                        "this field changes the structure of the model inside the range "
-                        f"({k[0]}.{k[1]} changes); sweep a smaller range",
-                        field_parameter(axis.name),
+                        "this field changes the structure of the model inside the range; sweep a "
+                        "smaller range",
+                        field_parameter(self.axis.name),
                         kind="parameter",
                     )
                 )
-    return first, {k: np.array([float(r[k]) for r in rows]) for k in keys}, "rebuilt", 0
+            self.rebuilt += xs.size
+            return {k: np.array([float(r[k]) for r in rows]) for k in self.keys}
+        a, b = float(xs[0]), float(xs[-1])
+        coef = self.fit(a, b)
+        if coef is not None:
+            self.pieces += 1
+            t = (xs - a) / (b - a) * 2 - 1
+            return {k: C.chebval(t, c) for k, c in coef.items()}
+        mid = xs.size // 2
+        lo, hi = self.values(xs[:mid]), self.values(xs[mid:])
+        return {k: np.concatenate([lo[k], hi[k]]) for k in self.keys}
+
+
+def _line(loads: _Loads, axis: SweepAxis, other: Mapping[str, str]):
+    """(leaves at the first value, {key: (K,) values}, method, degree) along one field axis.
+
+    ``method``: ``interpolated`` (one polynomial), ``piecewise`` (the range in pieces, a few of
+    them loaded per value), ``rebuilt`` (a load per value: a short axis).
+    """
+    line = _Line(loads, axis, other)
+    x = axis.values.astype(float)
+    order = np.argsort(x, kind="stable")
+    sorted_values = line.values(x[order])
+    arrays = {}
+    for k, v in sorted_values.items():
+        out = np.empty_like(v)
+        out[order] = v
+        if np.any(out != line.first[k]):
+            arrays[k] = out
+    if line.pieces == 0:
+        method = "rebuilt"
+    else:
+        method = "interpolated" if line.pieces == 1 and not line.rebuilt else "piecewise"
+    return line.first, arrays, method, line.degree
 
 
 def field_table(
@@ -594,7 +639,8 @@ def field_table(
         if np.any(arr != arr.flat[0]):
             varying[k] = np.ascontiguousarray(arr, dtype=float)
     base = loads.load({a.name: a.texts[0] for a in axes})
-    method_long = "rebuilt" if any(ln[2] == "rebuilt" for ln in lines) else "interpolated"
+    kinds = {ln[2] for ln in lines}
+    method_long = next(m for m in ("rebuilt", "piecewise", "interpolated") if m in kinds)
     degree_long = max(ln[3] for ln in lines)
     methods = [method_long] + (["rebuilt"] if shorts else [])
     degrees = [degree_long] + ([0] if shorts else [])

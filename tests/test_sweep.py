@@ -24,6 +24,7 @@ from flightmech.lateral import lateral_derivatives
 from flightmech.loader import load_aircraft
 from flightmech.modal import analyse_modes, analyse_modes_batch
 
+from . import single_point as P
 from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
 
 FIGURES = ("sigma", "omega_d", "omega_n", "zeta", "time_constant", "t_half")
@@ -65,18 +66,18 @@ def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
         if key not in keys:
             continue
         mode = single.mode(key)
-        assert _close(fig["eigenvalue"][flat], mode.eigenvalue), (key, flat)
+        assert _close(fig["eigenvalue"][flat], P.root(mode)), (key, flat)
         for f in FIGURES:
-            expected = getattr(mode, S.FIGURE_KEYS[f])
-            assert _close(S.figure(fig, f)[flat], expected, rel=1e-8), (key, f, flat)
-        assert (
-            int(fig["stability"][flat])
-            == {"stable": -1, "neutral": 0, "UNSTABLE": 1}[mode.stability]
-        )
+            got = S.figure(fig, f)[flat]
+            if f in ("t_half", "t_double") and got == math.inf:
+                continue  # not applicable (None) in one form, inf in the other
+            expected = P.figure(mode, f)
+            if np.isnan(expected):  # does not apply at the single point: NaN or inf here
+                continue
+            assert _close(got, expected, rel=1e-8), (key, f, flat)
+        assert int(fig["stability"][flat]) == int(P.stability(mode))
     if single.handling is not None:
-        worse = 4
-        overall = single.handling.level if single.handling.level is not None else worse
-        assert int(result.levels["overall"][flat]) == overall
+        assert int(result.levels["overall"][flat]) == P.level(single, "overall")
 
 
 @pytest.mark.parametrize("path", [AIRBUS, MIRAGE, MACH2], ids=lambda p: p.name)
@@ -409,3 +410,17 @@ def test_trim_failure_names_the_sweep_point():
     r = run_fm("sweep", "mach2.yaml", "--mach", "0.5:2:4")
     assert r.code == 1
     assert "no longitudinal trim" in r.err and "M = 0.5" in r.err
+
+
+def test_a_field_with_a_kink_is_interpolated_piecewise():
+    """The derivative-level Mirage's condition.altitude across the tropopause (11 km: the ISA
+    density has a kink there): the range is halved where no polynomial agrees, a few values next
+    to the kink are loaded; every value equals the loader."""
+    axis = S.field_axis("condition.altitude", "5000:12000:2001")
+    table = S.field_table(str(MIRAGE), [axis])
+    assert table.methods == ("piecewise",)
+    for k in (0, 857, 1714, 1715, 1716, 2000):  # 11 000 m is value 1714.28...
+        ac = load_aircraft(MIRAGE, overrides={"condition.altitude": axis.texts[k]}).aircraft
+        for (sec, name), arr in table.varying.items():
+            expected = getattr(getattr(ac, sec), name)
+            assert arr[k] == pytest.approx(expected, rel=1e-9), (sec, name, k)

@@ -19,6 +19,7 @@ from flightmech.lateral import lateral_derivatives
 from flightmech.loader import load_aircraft
 from flightmech.modal import analyse_modes
 
+from . import single_point as P
 from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
 
 CLEAR = 0.25
@@ -60,20 +61,10 @@ def _clear(single) -> bool:
         return False
     for a, b in (("spiral", "roll"), ("dutch_roll_slow", "dutch_roll_fast")):
         if a in keys and b in keys:
-            x, y = abs(single.mode(a).eigenvalue), abs(single.mode(b).eigenvalue)
+            x, y = abs(P.root(single.mode(a))), abs(P.root(single.mode(b)))
             if min(x, y) >= CLEAR * max(x, y):
                 return False
     return True
-
-
-def _level_of(single, key: str) -> int:
-    """The Level of the requirement family that grades a mode at the single point."""
-    from flightmech.modal import handling_batch
-
-    h = single.handling
-    family = {"dutch_roll_slow": "dutch_roll", "dutch_roll_fast": "dutch_roll"}.get(key, key)
-    levels = handling_batch(single.batch, h.aircraft_class, h.category)
-    return int(getattr(levels, family)[0])
 
 
 def _compare(point: dict[str, dict], single) -> None:
@@ -82,12 +73,13 @@ def _compare(point: dict[str, dict], single) -> None:
     for m in single.modes:
         row = point[m.key]
         z = complex(float(row["eigenvalue_re_1_s"]), float(row["eigenvalue_im_1_s"]))
-        assert abs(z - m.eigenvalue) <= 1e-8 * max(1.0, abs(m.eigenvalue)), (m.key, z, m)
-        assert row["stability"] == m.stability
+        expected = P.root(m)
+        assert abs(z - expected) <= 1e-8 * max(1.0, abs(expected)), (m.key, z, m)
+        assert row["stability"] == P.stability_word(m)
         if single.handling is not None and "level" in row:
-            overall = single.handling.level if single.handling.level is not None else 4
-            assert int(row["level_overall"]) == overall
-            assert int(row["level"]) == _level_of(single, m.key), m.key
+            family = {"dutch_roll_slow": "dutch_roll", "dutch_roll_fast": "dutch_roll"}
+            assert int(row["level_overall"]) == P.level(single, "overall")
+            assert int(row["level"]) == P.level(single, family.get(m.key, m.key)), m.key
 
 
 def _check(path, args: tuple[str, ...], values, make) -> None:
