@@ -182,7 +182,7 @@ SWEEP_FIELDS = (
     "lift.alpha_1g=2:5",  # not affine: a polynomial of higher degree through the loads
     "derivatives.n_beta=2:9",
     "mass.Ix=8000:10000",
-    "condition.altitude=5000:12000",
+    "condition.altitude=5000:12000",  # across the tropopause: piecewise
 )
 """Field sweeps timed against the load-factor sweep (target: within 3x)."""
 

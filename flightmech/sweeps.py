@@ -485,18 +485,6 @@ def _chebyshev_points(a: float, b: float, degree: int) -> np.ndarray:
     return 0.5 * (a + b) - 0.5 * (b - a) * np.cos(np.pi * k / degree)
 
 
-def _agree(fitted: dict, probe: dict) -> bool:
-    """The interpolated fields equal a load to :data:`FIELD_RTOL` (non-numeric ones equal)."""
-    for key, v in probe.items():
-        f = fitted.get(key)
-        if isinstance(f, float) and _numeric(v):
-            if not abs(f - v) <= FIELD_RTOL * max(abs(f), abs(v), 1e-300):
-                return False
-        elif f != v:
-            return False
-    return True
-
-
 class _Line:
     """The model leaves along one field axis (the other field parameters fixed)."""
 
@@ -530,7 +518,7 @@ class _Line:
         from numpy.polynomial import chebyshev as C
 
         probes = [(t, self.at(a + t * (b - a))) for t in PROBES]
-        degree = 1
+        degree, last = 1, math.inf
         while degree <= MAX_DEGREE:
             nodes = _chebyshev_points(a, b, degree)
             rows = [self.at(float(v)) for v in nodes]
@@ -542,18 +530,25 @@ class _Line:
                 y = np.array([float(r[k]) for r in rows])
                 # a leaf the same at every load stays exactly that value (no rounding of a fit)
                 coef[k] = y[:1] if np.all(y == y[0]) else C.chebfit(t, y, degree)
-            if all(self._agrees(coef, tp, p) for tp, p in probes):
+            error = max(self._error(coef, tp, p) for tp, p in probes)
+            if error <= FIELD_RTOL:
                 self.degree = max(self.degree, degree)
                 return coef
-            degree *= 2
+            if degree >= 4 and error > 0.25 * last:
+                return None  # not converging (a kink inside): halve the range instead
+            degree, last = degree * 2, error
         return None
 
     @staticmethod
-    def _agrees(coef: dict, t: float, probe: dict) -> bool:
+    def _error(coef: dict, t: float, probe: dict) -> float:
+        """Largest relative difference of the interpolated leaves from a load."""
         from numpy.polynomial import chebyshev as C
 
-        fitted = {k: float(C.chebval(2 * t - 1, c)) for k, c in coef.items()}
-        return _agree(fitted, {k: probe[k] for k in fitted})
+        worst = 0.0
+        for k, c in coef.items():
+            f, v = float(C.chebval(2 * t - 1, c)), float(probe[k])
+            worst = max(worst, abs(f - v) / max(abs(f), abs(v), 1e-300))
+        return worst if math.isfinite(worst) else math.inf
 
     def values(self, xs: np.ndarray) -> dict[tuple[str, str], np.ndarray]:
         """Every numeric leaf at the sorted values ``xs``: a polynomial per piece of the range,
