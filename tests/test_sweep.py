@@ -424,3 +424,6 @@ def test_a_field_with_a_kink_is_interpolated_piecewise():
         for (sec, name), arr in table.varying.items():
             expected = getattr(getattr(ac, sec), name)
             assert arr[k] == pytest.approx(expected, rel=1e-9), (sec, name, k)
+    r = run_fm("sweep", "mirage.yaml", "--set", "condition.altitude=5000:12000:50")
+    assert r.code == 0, r.err
+    assert "condition.altitude: model fields interpolated piecewise" in r.out

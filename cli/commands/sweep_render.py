@@ -301,6 +301,8 @@ def _header(plan, file: str, base, summary: Summary) -> list[tuple[str, str]]:
             how = {
                 "interpolated": "model fields interpolated through a few loads of the file "
                 "(checked against loads inside the range)",
+                "piecewise": "model fields interpolated piecewise through loads of the file "
+                "(the range halved where one polynomial does not fit)",
                 "rebuilt": "file rebuilt at each value",
             }[plan.method(a)]
             header.append((a.name, how))
