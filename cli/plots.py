@@ -7,10 +7,14 @@ built without pyplot (no backend is chosen or switched); the command saves it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from flightmech.errors import InputError, Problem
+
+if TYPE_CHECKING:
+    from flightmech.sweeps import SweepAxis
 
 PLOT_LINES = 6
 """Most values of the second parameter of a grid drawn as lines in the panels."""
@@ -45,7 +49,7 @@ class SweepPlotData:
         Mode key -> display name.
     """
 
-    axes: tuple
+    axes: tuple[SweepAxis, ...]
     parameters: dict[str, np.ndarray]
     roots: np.ndarray
     modes: dict[str, dict[str, np.ndarray]]

@@ -1375,6 +1375,11 @@ def plan_sweep(
     if size > MAX_POINTS:
         raise InputError(f"too many points (expected at most {MAX_POINTS}, got {size})")
     field_names = [a.name for a in axes if a.is_field]
+    if field_names and not path:
+        raise _problem(
+            "a field sweep reloads the aircraft's file (expected an aircraft read from a file)",
+            "fields",
+        )
     if field_names:
         check_field_paths(path, field_names)
         fixed = {a.name: a.texts[0] for a in single if a.is_field}
@@ -1403,14 +1408,39 @@ def _load(path: str) -> Aircraft:
     return load_aircraft(path).aircraft
 
 
-def iter_sweep(aircraft, condition=None, **kwargs) -> Iterator[SweepChunk]:
-    """The chunks of a sweep, one at a time (bounded memory); arguments as :func:`sweep`.
+def iter_sweep(
+    aircraft: Aircraft | str | os.PathLike,
+    condition: ConditionSpec | None = None,
+    *,
+    load_factor=None,
+    mach=None,
+    speed=None,
+    altitude=None,
+    fields: Mapping[str, Any] | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+    chunk: int = CHUNK,
+    progress: Callable[[int, int], None] | None = None,
+) -> Iterator[SweepChunk]:
+    """The chunks of a sweep, one at a time (bounded memory); arguments as :func:`sweep`, with
+    the points per ``chunk`` and a ``progress(done, total)`` callable.
 
     Planning errors are raised at the call; errors of the points (no trim) as the chunks come.
-    Each chunk's ``plan`` describes the sweep. A ``progress(done, total)`` callable may be given.
+    Each chunk's ``plan`` describes the sweep.
     """
-    progress = kwargs.pop("progress", None)
-    return plan_sweep(aircraft, condition, **kwargs).run(progress)
+    plan = plan_sweep(
+        aircraft,
+        condition,
+        load_factor=load_factor,
+        mach=mach,
+        speed=speed,
+        altitude=altitude,
+        fields=fields,
+        aircraft_class=aircraft_class,
+        category=category,
+        chunk=chunk,
+    )
+    return plan.run(progress)
 
 
 @dataclass(frozen=True, eq=False)
