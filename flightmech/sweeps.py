@@ -574,9 +574,25 @@ class _Line:
             self.pieces += 1
             t = (xs - a) / (b - a) * 2 - 1
             return {k: C.chebval(t, c) for k, c in coef.items()}
-        mid = xs.size // 2
-        lo, hi = self.values(xs[:mid]), self.values(xs[mid:])
-        return {k: np.concatenate([lo[k], hi[k]]) for k in self.keys}
+        parts = np.split(xs, self._cuts(xs))
+        got = [self.values(part) for part in parts if part.size]
+        return {k: np.concatenate([g[k] for g in got]) for k in self.keys}
+
+    def _cuts(self, xs: np.ndarray) -> list[int]:
+        """Where to cut a range no polynomial fits: around the loaded value where the leaves bend
+        most (the largest second divided difference: a kink lies there), else in the middle."""
+        v = np.array(sorted(x for x in self.cache if xs[0] <= x <= xs[-1]))
+        if v.size < 3:
+            return [xs.size // 2]
+        y = np.array([[float(self.cache[x][k]) for k in self.keys] for x in v])
+        scale = np.ptp(y, axis=0)
+        y = y[:, scale > 0] / scale[scale > 0]
+        slope = np.diff(y, axis=0) / np.diff(v)[:, None]
+        bend = np.abs(np.diff(slope, axis=0)).sum(axis=1)  # at v[1:-1]
+        j = int(np.argmax(bend)) + 1
+        cuts = np.searchsorted(xs, [v[j - 1], v[j + 1]], side="right")
+        cuts = sorted({int(c) for c in cuts if 0 < c < xs.size})
+        return cuts or [xs.size // 2]
 
 
 def _line(loads: _Loads, axis: SweepAxis, other: Mapping[str, str]):
