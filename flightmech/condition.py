@@ -12,7 +12,7 @@ L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D (docs/reference-c
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -313,12 +313,12 @@ def trim(
         alpha = np.array(np.broadcast_to(alpha, np.shape(bad)), dtype=float)
         need = np.broadcast_to(cl_needed, np.shape(bad))[bad]
         first = np.broadcast_to(start, np.shape(bad))[bad]
-        alpha[bad] = _bracketed_roots(lift, need, first)
+        alpha[bad] = _bracketed_points(lift, need, first, np.shape(bad), bad)
         bad = ~_physical(lift, alpha, cl_needed)
     if np.any(bad):
         i = int(np.argmax(np.ravel(bad)))
         nb = float(np.ravel(n * np.ones(np.shape(alpha)))[i])
-        lo, hi = _physical_range(lift.thrust_angle)
+        lo, hi = _physical_range(_lift_at(lift, np.shape(alpha), i).thrust_angle)
         raise TrimError(
             f"no longitudinal trim at n = {nb:g}{_lift_context(q, np.shape(alpha), i)}: "
             "L + F sin(alpha + alpha_F) = n m g, F cos(alpha + alpha_F) = D has no root with "
@@ -385,9 +385,39 @@ def _lift_drag_thrust(lift: LiftModel, alpha, q_area):
         return cl, cd, q_area * cd / np.cos(alpha + lift.thrust_angle)
 
 
-def _physical_range(af: float) -> tuple[float, float]:
-    """The open interval of alpha with |alpha + alpha_F| < 90 deg and |alpha| < 90 deg [rad]."""
-    return max(-np.pi / 2, -np.pi / 2 - af), min(np.pi / 2, np.pi / 2 - af)
+def _physical_range(af):
+    """The open interval of alpha with |alpha + alpha_F| < 90 deg and |alpha| < 90 deg [rad]
+    (arrays where alpha_F varies from point to point)."""
+    return np.maximum(-np.pi / 2, -np.pi / 2 - af), np.minimum(np.pi / 2, np.pi / 2 - af)
+
+
+_LIFT_VALUES = ("CL0", "CL_alpha", "CD0", "k", "thrust_angle")
+"""The numeric parameters of a lift model, which a field sweep may vary from point to point."""
+
+
+def _lift_at(lift: LiftModel, shape: tuple, i: int) -> LiftModel:
+    """The lift model of point ``i`` (of ``shape``), with scalar parameters."""
+    values = {}
+    for name in _LIFT_VALUES:
+        v = getattr(lift, name)
+        if v is not None:
+            values[name] = float(np.ravel(np.broadcast_to(np.asarray(v, dtype=float), shape))[i])
+    return replace(lift, **values)
+
+
+def _bracketed_points(lift: LiftModel, need, first, shape: tuple, bad) -> np.ndarray:
+    """:func:`_bracketed_roots` of the ``bad`` points: at once when the lift model is the same
+    at every point, else point by point with each point's own lift model (the bracketing grid
+    is built from one alpha_F)."""
+    if all(np.ndim(getattr(lift, n)) == 0 for n in _LIFT_VALUES):
+        return _bracketed_roots(lift, need, first)
+    points = np.flatnonzero(np.ravel(bad))
+    return np.array(
+        [
+            _bracketed_roots(_lift_at(lift, shape, i), need[k : k + 1], first[k : k + 1])[0]
+            for k, i in enumerate(points)
+        ]
+    )
 
 
 def _physical(lift: LiftModel, alpha, cl_needed):

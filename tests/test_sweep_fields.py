@@ -157,3 +157,23 @@ def test_fields_outside_the_state_matrix_sweep_without_error(path, field):
     expected = np.linalg.eigvals(d.state_matrix())
     for point in json.loads(r.out)["points"]:
         assert _same_roots(_roots_of(point["modes"]), expected)
+
+
+def test_thrust_angle_sweep_through_the_bracketed_trim():
+    """A sweep of lift fields where the trim needs the bracketing search (n = 15 and 16 on the
+    fictitious aircraft, alpha near 50 deg): each point's lift model is its own, and every point
+    gives the roots of the single-point analysis with that value in the file (rel 1e-9: both
+    routes bisect the same equation to the last double)."""
+    import flightmech as fm
+
+    result = fm.sweep(
+        fm.load(MACH2), load_factor=np.array([15.0, 16.0]), fields={"thrust.angle": "0:2deg:3"}
+    )
+    values = result.parameters["thrust.angle"]
+    n = result.parameters["load_factor"]
+    for k in range(n.size):
+        ac = fm.load(MACH2, overrides={"thrust.angle": f"{float(values[k])!r} deg"})
+        m = fm.modes(ac, ac.condition.replace(load_factor=float(n[k])))
+        want = np.sort_complex(np.array([complex(z) for z in m.pattern.roots]))
+        got = np.sort_complex(result.roots[k])
+        np.testing.assert_allclose(got, want, rtol=1e-9)
