@@ -105,11 +105,6 @@ def run(app, argv: list[str] | None = None) -> int:
     """Run a typer app; map errors to exit statuses; never show a traceback."""
     import numpy as np
 
-    from flightmech import loader
-
-    forget = getattr(loader, "forget_files_read", None)  # transitional (see output._loader_record)
-    if forget:
-        forget()
     old = np.seterr(all="ignore")  # numerical edge cases are reported explicitly, not as warnings
     try:
         with _signals_raise(), warnings.catch_warnings():

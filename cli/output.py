@@ -712,7 +712,7 @@ def check_outputs(outputs: dict[str, str | os.PathLike | None], inputs: tuple = 
         if path is None:
             continue
         t = resolve_output(path, option)
-        _refuse_inputs(t, tuple(inputs) + _loader_record())
+        _refuse_inputs(t, tuple(inputs))
         if t.kind == "file" and t.identity in seen:
             raise _problem(
                 option,
@@ -720,17 +720,6 @@ def check_outputs(outputs: dict[str, str | os.PathLike | None], inputs: tuple = 
                 f"{_quoted(t.shown)} for both)",
             )
         seen[t.identity] = option
-
-
-def _loader_record() -> tuple:
-    """Transitional: the files flightmech.loader recorded as read, while it still keeps that
-    record (the loader is to hand the files to the commands instead; then this returns ())."""
-    try:
-        from flightmech import loader
-    except ImportError:  # pragma: no cover
-        return ()
-    record = getattr(loader, "files_read", None)
-    return tuple(record()) if record else ()
 
 
 def _new_file_mode(existing: Path) -> int:
@@ -839,7 +828,7 @@ def open_output(
 
 def atomic_write(path: str | os.PathLike, text: str, *, inputs: tuple = ()) -> None:
     """Write ``text`` to ``path`` with :func:`open_output` (``inputs`` are refused)."""
-    with open_output(path, inputs=tuple(inputs) + _loader_record()) as fh:
+    with open_output(path, inputs=tuple(inputs)) as fh:
         fh.write(text)
 
 

@@ -226,11 +226,6 @@ def _mark(mark) -> tuple[int, int]:
     return (mark.line + 1, mark.column + 1) if mark is not None else (0, 0)
 
 
-def forget_files_read() -> None:
-    """Deprecated no-op, kept until the callers switch: the loader keeps no record of the files
-    it read (an :class:`~flightmech.model.Aircraft` carries its own, ``Aircraft.files``)."""
-
-
 def _location(data: bytes, pos: int) -> tuple[int, int]:
     line = data.count(b"\n", 0, pos) + 1
     return line, pos - (data.rfind(b"\n", 0, pos) + 1) + 1

@@ -157,10 +157,7 @@ def fm_unsilenced(*args: str):
     from flightmech_cli import app as cli_app
     from flightmech_cli import errors as cli_errors
 
-    from flightmech.loader import forget_files_read
-
     cli_app._register(cli_app.COMMANDS)
-    forget_files_read()
     out, err = io.StringIO(), io.StringIO()
     with (
         contextlib.redirect_stdout(out),

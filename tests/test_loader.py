@@ -600,7 +600,7 @@ def test_load_records_its_file_and_warnings_no_module_state(tmp_path, monkeypatc
     assert p.severity == "warning" and p.path == "aerodynamics.Cn_r" and p.line == 45
     assert "implausible sign: yaw damping not negative" in p.message
     assert flightmech.load("airbus.yaml").warnings == ()  # nothing carried from call to call
-    loader.forget_files_read()  # deprecated no-op, kept for its callers
+    assert not hasattr(loader, "forget_files_read")
 
 
 def test_bundled_aircraft_names_load():

@@ -32,8 +32,8 @@ from ..common import (
     GravityOpt,
     OutputOpt,
     ThetaOpt,
+    apply_condition,
     check_format,
-    condition_spec,
     load,
 )
 from ..output import check_outputs, open_output
@@ -295,8 +295,9 @@ def sweep(
         _first_text(by_name.get("load_factor")),
         g,
     )
-    spec = condition_spec(base, opts)
-    check_outputs({"--output": output, "--plot": plot}, (file,))  # before computing
+    base = apply_condition(base, opts)
+    spec = base.condition
+    check_outputs({"--output": output, "--plot": plot}, base.files)  # before computing
     _run(file, base, spec, axes, cls, cat, fmt, output, plot)
 
 
@@ -333,23 +334,23 @@ def _run(file, base, spec, axes, cls, cat, fmt, output, plot) -> None:
             report = render.table_report(plan, file, base, summary, shown)
             from ..output import emit
 
-            emit(report, "table", output, inputs=(file,))
+            emit(report, "table", output, inputs=base.files)
         else:
-            _stream(plan, file, chunks, summary, sampler, fmt, output)
+            _stream(plan, file, chunks, summary, sampler, fmt, output, base.files)
     finally:
         progress.close()
     if sampler is not None:
         from ..plots import sweep_figure
 
         title = f"{base.name}: sweep of {render.axes_text(plan)}"
-        _save_figure(sweep_figure(sampler.data(), title=title), plot, (file,))
+        _save_figure(sweep_figure(sampler.data(), title=title), plot, base.files)
         print(f"figure written to {plot}", file=sys.stderr)
 
 
-def _stream(plan, file, chunks, summary, sampler, fmt, output) -> None:
+def _stream(plan, file, chunks, summary, sampler, fmt, output, inputs: tuple) -> None:
     """CSV or JSON, chunk by chunk, through the one streaming writer."""
     columns = render.CsvColumns(plan)
-    with open_output(output, inputs=(file,)) as fh:
+    with open_output(output, inputs=inputs) as fh:
         if fmt == "csv":
             fh.write(",".join(columns.header()) + "\n")
         else:
