@@ -40,6 +40,7 @@ PARAMETER_OPTIONS = {
     "input": "--input",
     "input_file": "--input-file",
     "fields": "--set",
+    "overrides": "--set",
     "g": "--g",
 }
 """Parameters of the public API whose command-line option is not ``--`` + the name with ``-``."""

@@ -1545,11 +1545,14 @@ def load_text(
 
 
 def _relabel(problems: list[Problem], overrides: dict | None) -> list[Problem]:
-    """A problem of an overridden value is the option's (``--set PATH``), not the file's line."""
+    """A problem of an overridden value is a problem of the ``overrides`` parameter
+    (``overrides.PATH``, ``kind="parameter"``), not of the file's line."""
     if not overrides:
         return problems
     return [
-        Problem(p.message, f"--set {p.path}", "", 0, 0, p.severity) if p.path in overrides else p
+        Problem(p.message, f"overrides.{p.path}", severity=p.severity, kind="parameter")
+        if p.path in overrides
+        else p
         for p in problems
     ]
 
@@ -1607,7 +1610,7 @@ def load(path: str | os.PathLike, *, overrides: dict[str, str | float] | None = 
         aircraft (:func:`bundled_aircraft`), as on the command line (``"mirage.yaml"``).
     overrides : dict, optional
         Field values by dotted path, applied before validation (``{"mass.Ix": "9000 kg*m^2"}``);
-        a problem of an overridden value names ``--set PATH``.
+        a problem of an overridden value names the parameter ``overrides.PATH``.
 
     Returns
     -------

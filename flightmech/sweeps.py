@@ -469,7 +469,7 @@ class _Loads:
 
 def _as_parameter(p: Problem, fields: Mapping[str, str]) -> Problem:
     """A loader problem about a field the sweep sets, as a problem of that parameter."""
-    path = p.path.removeprefix("--set ")
+    path = p.path.removeprefix("overrides.")
     if path in fields:
         return Problem(p.message, field_parameter(path), severity=p.severity, kind="parameter")
     return p
