@@ -374,20 +374,29 @@ def _slots_general(lam, sh, shapes_used, isreal, snapped, upper, lower, absl, nr
     All arguments are (N, 4) (``nreal`` (N,)); returns (slots (N, 4), base_kind (N,)). The
     points are grouped by their count of real roots and each group goes through its branch.
     """
-    slots = np.argsort(lam.real, axis=1, kind="stable")  # odd count: not closed, not named
-    base_kind = np.full(lam.shape[0], UNCLASSIFIED)
+    n = lam.shape[0]
+    slots = np.empty((n, 4), dtype=np.intp)
+    base_kind = np.full(n, UNCLASSIFIED)
     finite = np.isfinite(lam).all(axis=1)  # a NaN root: nothing is named
+    todo = np.ones(n, dtype=bool)
     for count in (2, 0, 4):
         k = np.flatnonzero((nreal == count) & finite)
         if k.size == 0:
             continue
+        pick = slice(None) if k.size == n else k  # the whole chunk in one group: no copies
         if count == 2:
-            got = _two_real(lam[k], sh[k], shapes_used, isreal[k], upper[k], lower[k], absl[k])
+            got = _two_real(
+                lam[pick], sh[pick], shapes_used, isreal[pick], upper[pick], lower[pick],
+                absl[pick],
+            )  # fmt: skip
         elif count == 0:
-            got = _two_pairs(lam[k], sh[k], shapes_used, upper[k], lower[k], absl[k])
+            got = _two_pairs(lam[pick], sh[pick], shapes_used, upper[pick], lower[pick], absl[pick])
         else:
-            got = _four_real(sh[k], shapes_used, snapped[k], absl[k])
-        slots[k], base_kind[k] = got
+            got = _four_real(sh[pick], shapes_used, snapped[pick], absl[pick])
+        slots[pick], base_kind[pick] = got
+        todo[pick] = False
+    rest = np.flatnonzero(todo)  # an odd count or a NaN root: sorted, not closed, not named
+    slots[rest] = np.argsort(lam.real[rest], axis=1, kind="stable")
     return slots, base_kind
 
 
