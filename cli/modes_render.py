@@ -21,14 +21,7 @@ from flightmech.modal import (
 )
 from flightmech.registry import Stability
 
-from .output import Column, Table, format_root, mode_label
-
-STABILITY_WORDS = {
-    Stability.STABLE: "stable",
-    Stability.NEUTRAL: "neutral",
-    Stability.UNSTABLE: "UNSTABLE",
-}
-"""How a stability reads in the tables and sentences."""
+from .output import STABILITY_WORDS, Column, Table, format_root, mode_label
 
 _FORM_SUFFIX = {
     ModeForm.OVERDAMPED: " (overdamped)",

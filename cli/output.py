@@ -60,6 +60,7 @@ from typing import Any
 
 from flightmech.errors import InputError, Problem
 from flightmech.facts import OMIT, Record, json_value, unit_key
+from flightmech.registry import Stability
 
 FORMATS = ("table", "csv", "json")
 DEFAULT_WIDTH = 100
@@ -941,6 +942,14 @@ def format_root(z: complex, digits: int = 5) -> str:
     z = complex(z)
     real = f"{z.real + 0.0:.{digits}g}"  # + 0.0: no "-0"
     return real if z.imag == 0 else f"{real} ± {abs(z.imag):.{digits}g}i"
+
+
+STABILITY_WORDS = {
+    Stability.STABLE: "stable",
+    Stability.NEUTRAL: "neutral",
+    Stability.UNSTABLE: "UNSTABLE",
+}
+"""How a stability reads in every table and sentence (fm modes, fm sweep)."""
 
 
 def mode_label(key: str) -> str:

@@ -931,6 +931,10 @@ def test_cli_unnamed_roots_are_root_k(tmp_path):
     assert data["modes"]["root_3"]["form"] == "pair"
     csv_rows = list(csv.DictReader(io.StringIO(run_fm("modes", f, "-f", "csv").out)))
     assert [row["mode"] for row in csv_rows] == ["root_1", "root_2", "root_3"]
+    # fm sweep names them alike (it said "root 1 (not named)")
+    sweep = run_fm("sweep", f, "--set", "derivatives.n_beta=0.5:0.501:2")
+    assert sweep.code == 0, sweep.err
+    assert "root 1" in sweep.out and "not named" not in sweep.out
 
 
 def test_cli_is_one_api_call_then_render(monkeypatch):

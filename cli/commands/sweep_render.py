@@ -11,7 +11,9 @@ import math
 
 import numpy as np
 
-from flightmech.registry import Stability, mode_info, unnamed_key
+from flightmech.registry import Stability, unnamed_key
+
+from ..output import STABILITY_WORDS, mode_label
 
 TABLE_ROWS = 41
 """Most points shown in the table of points (the CSV has all)."""
@@ -19,14 +21,12 @@ PLOT_POINTS = 200_000
 """Most points kept for the figure (a larger sweep is drawn from every k-th point)."""
 
 LEVEL_TEXT = {0: "", 1: "1", 2: "2", 3: "3", 4: ">3"}
-STABILITY_TEXT = {Stability.STABLE: "stable", Stability.NEUTRAL: "neutral"}
-STABILITY_TEXT[Stability.UNSTABLE] = "UNSTABLE"
+STABILITY_TEXT = STABILITY_WORDS
 
 
-def label(key: str) -> str:
-    """Display name of a mode key: the registry's name, ``root 2 (not named)`` otherwise."""
-    info = mode_info(key)
-    return info.name if info is not None else key.replace("_", " ") + " (not named)"
+label = mode_label
+"""Display name of a mode key: the registry's name, ``root 2`` for an unnamed root (the same
+label as ``fm modes``)."""
 
 
 def mode_rows(chunk) -> list[tuple[str, np.ndarray, dict]]:
