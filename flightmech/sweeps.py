@@ -930,10 +930,6 @@ FIGURE_KEYS = {
 """Where each figure of :data:`flightmech.registry.FIGURES` is in a mode's arrays."""
 
 
-COLUMN_NAMES = {"time_constant": "tau"}
-"""Figures whose CSV/JSON key differs from the registry key (``tau_s``, as ``fm modes``)."""
-
-
 def figure(fig: Mapping[str, np.ndarray], key: str) -> np.ndarray:
     """The array of a registry figure (``t_half``) in the arrays of one mode."""
     return fig[key] if key in fig else fig[FIGURE_KEYS[key]]
@@ -943,7 +939,7 @@ def figure_columns() -> tuple[tuple[str, str, str], ...]:
     """(registry key, CSV/JSON key with its unit suffix, unit) of every mode figure."""
     from .registry import FIGURES
 
-    return tuple((f.key, unit_key(COLUMN_NAMES.get(f.key, f.key), f.unit), f.unit) for f in FIGURES)
+    return tuple((f.key, unit_key(f.key, f.unit), f.unit) for f in FIGURES)
 
 
 @dataclass(frozen=True, eq=False)
@@ -1054,7 +1050,7 @@ def point_records(
         if not m["present"].any():
             continue
         ev = m["eigenvalue"]
-        mc = {"eigenvalue_re_1_s": ev.real.tolist(), "eigenvalue_im_1_s": ev.imag.tolist()}
+        mc = {"root_re_1_s": ev.real.tolist(), "root_im_1_s": ev.imag.tolist()}
         mc.update({col: figure(m, k).tolist() for k, col, _unit in figure_columns()})
         mc["stability"] = [Stability(int(s)).name.lower() for s in m["stability"].tolist()]
         lk = mode_level_key(key)

@@ -131,12 +131,12 @@ def path(name: str) -> str:
 TOKENS = re.compile(r"(?<![\w.])(nan|NaN|-?inf|Infinity|n/a)(?![\w])")
 CSV_INF_COLUMNS = {
     "modes": {"time_constant_s", "t_half_s", "t_double_s", "cycles", "phi_beta"},
-    "sweep": {"tau_s", "t_half_s", "t_double_s", "cycles"},
+    "sweep": {"time_constant_s", "t_half_s", "t_double_s", "cycles"},
     "tf": {"static_gain"},
 }
 """CSV columns where docs/edge-cases.md allows ``inf`` (an infinite time, cycles or gain)."""
 JSON_INF_KEYS = {
-    "sweep": {"tau_s", "t_half_s", "t_double_s", "cycles"},
+    "sweep": {"time_constant_s", "t_half_s", "t_double_s", "cycles"},
 }
 """JSON keys where ``"inf"`` is allowed: only in the sweep's records (docs/sweep.md); fm modes and
 fm tf write null for an infinite value (docs/edge-cases.md, "Markers")."""
@@ -639,7 +639,7 @@ def test_sweep_over_speed(name):
         expected = np.linalg.eigvals(state_matrix(d, V))
         got = []
         for m in point["modes"].values():
-            z = complex(m["eigenvalue_re_1_s"], m["eigenvalue_im_1_s"])
+            z = complex(m["root_re_1_s"], m["root_im_1_s"])
             got += [z, z.conjugate()] if z.imag > 0 else [z]
         if len(got) == 3:  # a repeated real root is listed once
             got.append(got[[abs(z.imag) for z in got].index(0.0)])

@@ -297,13 +297,13 @@ CSV_COLUMNS = [
     "name",
     "pattern",
     "tracked",
-    "eigenvalue_re_1_s",
-    "eigenvalue_im_1_s",
+    "root_re_1_s",
+    "root_im_1_s",
     "sigma_1_s",
     "omega_d_rad_s",
     "omega_n_rad_s",
     "zeta",
-    "tau_s",
+    "time_constant_s",
     "t_half_s",
     "t_double_s",
     "period_s",
@@ -336,7 +336,7 @@ def test_csv_equals_fm_modes_at_a_point():
     single = list(csv.DictReader(io.StringIO(md.out)))
     assert [row["mode"] for row in rows] == [row["mode"] for row in single]
     # fm modes column -> fm sweep column (the sweep keeps its own names for now)
-    same = {"root_re_1_s": "eigenvalue_re_1_s", "root_im_1_s": "eigenvalue_im_1_s"}
+    same = {"root_re_1_s": "root_re_1_s", "root_im_1_s": "root_im_1_s"}
     same |= {"zeta": "zeta", "t_half_s": "t_half_s", "phi_beta": "phi_beta"}
     for a, b in zip(rows, single, strict=True):
         for col, sweep_col in same.items():

@@ -65,7 +65,7 @@ def test_flight_levels_in_a_field_range_as_in_the_altitude_option():
     assert [float(r["altitude_m"]) for r in by_option[::3]] == pytest.approx([15240.0, 18288.0])
     for a, b in zip(by_field, by_option, strict=True):
         assert a["mode"] == b["mode"]
-        for col in ("eigenvalue_re_1_s", "eigenvalue_im_1_s"):
+        for col in ("root_re_1_s", "root_im_1_s"):
             assert float(a[col]) == pytest.approx(float(b[col]), rel=1e-9, abs=1e-12)
 
 

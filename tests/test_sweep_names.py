@@ -72,7 +72,7 @@ def _compare(point: dict[str, dict], single) -> None:
     assert set(point) == {m.key for m in single.modes}
     for m in single.modes:
         row = point[m.key]
-        z = complex(float(row["eigenvalue_re_1_s"]), float(row["eigenvalue_im_1_s"]))
+        z = complex(float(row["root_re_1_s"]), float(row["root_im_1_s"]))
         expected = P.root(m)
         assert abs(z - expected) <= 1e-8 * max(1.0, abs(expected)), (m.key, z, m)
         assert row["stability"] == P.stability_word(m)
@@ -102,9 +102,9 @@ def _check(path, args: tuple[str, ...], values, make) -> None:
 def test_coarse_load_factor_sweep_of_mach2_names_as_fm_modes():
     """`-n -1:6:4`: at n = 6 the spiral is +0.0372 (unstable) and the roll -0.403."""
     points = _csv("mach2.yaml", "-n", "-1:6:4")
-    assert float(points[4]["spiral"]["eigenvalue_re_1_s"]) == pytest.approx(0.0372, abs=5e-5)
+    assert float(points[4]["spiral"]["root_re_1_s"]) == pytest.approx(0.0372, abs=5e-5)
     assert points[4]["spiral"]["stability"] == "UNSTABLE"
-    assert float(points[4]["roll"]["eigenvalue_re_1_s"]) == pytest.approx(-0.403, abs=5e-4)
+    assert float(points[4]["roll"]["root_re_1_s"]) == pytest.approx(-0.403, abs=5e-4)
     assert points[4]["roll"]["stability"] == "stable"
     assert all(row["tracked"] == "no" for p in points.values() for row in p.values())
 
@@ -113,7 +113,7 @@ def test_coarse_three_point_sweep_gives_the_roll_time_constant_of_fm_modes():
     """`-n -1:3:3`: at n = 3 tau_R = 2.38 s, Level 2 (as `fm modes mach2.yaml -n 3`)."""
     points = _csv("mach2.yaml", "-n", "-1:3:3")
     roll = points[3]["roll"]
-    assert float(roll["tau_s"]) == pytest.approx(2.38, abs=5e-3)
+    assert float(roll["time_constant_s"]) == pytest.approx(2.38, abs=5e-3)
     assert roll["level"] == "2"
     single = _single(MACH2, {}, {"load_factor": 3.0})
     _compare(points[3], single)

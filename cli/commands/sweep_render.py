@@ -83,7 +83,7 @@ class CsvColumns:
 
     def header(self) -> list[str]:
         h = ["point", *(a.key for a in self.plan.axes), "alpha_e_deg", "mode", "name"]
-        h += ["pattern", "tracked", "eigenvalue_re_1_s", "eigenvalue_im_1_s"]
+        h += ["pattern", "tracked", "root_re_1_s", "root_im_1_s"]
         h += [col for _k, col, _u in self.figures] + ["stability"]
         return h + (["level", "level_overall"] if self.graded else [])
 
@@ -91,7 +91,7 @@ class CsvColumns:
         """The unit of every column ("" for none)."""
         out = {h: "" for h in self.header()}
         out.update({a.key: a.unit for a in self.plan.axes})
-        out.update(alpha_e_deg="deg", eigenvalue_re_1_s="1/s", eigenvalue_im_1_s="1/s")
+        out.update(alpha_e_deg="deg", root_re_1_s="1/s", root_im_1_s="1/s")
         out.update({col: unit for _k, col, unit in self.figures})
         return out
 
