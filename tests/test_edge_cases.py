@@ -135,11 +135,9 @@ CSV_INF_COLUMNS = {
     "tf": {"static_gain"},
 }
 """CSV columns where docs/edge-cases.md allows ``inf`` (an infinite time, cycles or gain)."""
-JSON_INF_KEYS = {
-    "sweep": {"time_constant_s", "t_half_s", "t_double_s", "cycles"},
-}
-"""JSON keys where ``"inf"`` is allowed: only in the sweep's records (docs/sweep.md); fm modes and
-fm tf write null for an infinite value (docs/edge-cases.md, "Markers")."""
+JSON_INF_KEYS: dict[str, set[str]] = {}
+"""JSON keys where ``"inf"`` is allowed: none; every command writes null for an infinite value
+(docs/edge-cases.md, "Markers")."""
 BAD_STDERR = ("Traceback", "internal error", "RuntimeWarning", "Warning:", "numerical failure")
 
 
