@@ -1637,16 +1637,17 @@ class ModeAnalysis:
 def _mode_at(batch: ModeBatch, slot: int, key: str, form: ModeForm) -> Mode:
     """The :class:`Mode` in one slot of point 0 of a batch."""
     m = batch.metrics
-
-    def fig(a: np.ndarray) -> float | None:
-        x = float(a[0, slot])
-        return None if math.isnan(x) else x
-
     z = complex(m.eigenvalue[0, slot])
     pair = form is ModeForm.PAIR
     if pair:
         z = complex(z.real, abs(z.imag))
     stability = Stability(int(m.stability[0, slot]))
+
+    def fig(key: str, a: np.ndarray) -> float | None:
+        """The figure, None where it does not apply (registry.figure_applies) or is NaN."""
+        x = float(a[0, slot])
+        return None if math.isnan(x) or not registry.figure_applies(key, pair, stability) else x
+
     return Mode(
         key=key,
         form=form,
@@ -1654,15 +1655,15 @@ def _mode_at(batch: ModeBatch, slot: int, key: str, form: ModeForm) -> Mode:
         root=z,
         stability=stability,
         sigma=float(m.sigma[0, slot]),
-        omega_d=fig(m.omega_d) if pair else None,
+        omega_d=fig("omega_d", m.omega_d),
         omega_n=float(m.omega_n[0, slot]),
-        zeta=fig(m.zeta),
-        time_constant=None if pair else fig(m.time_constant),
-        t_half=None if stability is Stability.UNSTABLE else fig(m.time_to_half),
-        t_double=None if stability is Stability.STABLE else fig(m.time_to_double),
-        period=fig(m.period) if pair else None,
-        cycles=fig(m.cycles) if pair else None,
-        phi_beta=fig(m.phi_beta),
+        zeta=fig("zeta", m.zeta),
+        time_constant=fig("time_constant", m.time_constant),
+        t_half=fig("t_half", m.time_to_half),
+        t_double=fig("t_double", m.time_to_double),
+        period=fig("period", m.period),
+        cycles=fig("cycles", m.cycles),
+        phi_beta=fig("phi_beta", m.phi_beta),
     )
 
 

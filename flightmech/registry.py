@@ -84,12 +84,18 @@ class ModeInfo:
 
 @dataclass(frozen=True)
 class FigureInfo:
-    """A figure of a mode: its key, symbol and SI unit ("" for dimensionless)."""
+    """A figure of a mode: its key, symbol and SI unit ("" for dimensionless).
+
+    ``applies_to`` says for which roots the figure applies (a real root has no period, a pair
+    no time constant) and ``not_when`` the stability for which it does not (a decaying mode has
+    no time to double, a diverging one no half-time).
+    """
 
     key: str
     symbol: str
     unit: str
     applies_to: Literal["all", "real", "oscillatory"] = "all"
+    not_when: Stability | None = None
 
 
 REQUIREMENTS: tuple[RequirementInfo, ...] = (
@@ -131,8 +137,8 @@ FIGURES: tuple[FigureInfo, ...] = (
     FigureInfo("omega_n", "ω_n", "rad/s"),
     FigureInfo("zeta", "ζ", ""),
     FigureInfo("time_constant", "τ", "s", "real"),
-    FigureInfo("t_half", "T½", "s"),
-    FigureInfo("t_double", "T2", "s"),
+    FigureInfo("t_half", "T½", "s", not_when=Stability.UNSTABLE),
+    FigureInfo("t_double", "T2", "s", not_when=Stability.STABLE),
     FigureInfo("period", "T", "s", "oscillatory"),
     FigureInfo("cycles", "N½", "", "oscillatory"),
     FigureInfo("phi_beta", "|φ/β|", ""),
@@ -160,6 +166,24 @@ def requirement_info(key: str) -> RequirementInfo:
 def figure_info(key: str) -> FigureInfo:
     """The registry entry of a mode figure (KeyError for an unknown key)."""
     return _FIGURE[key]
+
+
+def figure_applies(key: str, oscillatory, stability):
+    """Where a figure applies (bool, broadcast over arrays of ``oscillatory`` flags and
+    ``stability`` codes): the one rule behind the None of a :class:`flightmech.modal.Mode` and
+    the records left out of a sweep's JSON."""
+    import numpy as np
+
+    info = _FIGURE[key]
+    osc = np.asarray(oscillatory, dtype=bool)
+    ok = np.ones(np.broadcast(osc, np.asarray(stability)).shape, dtype=bool)
+    if info.applies_to == "real":
+        ok &= ~osc
+    elif info.applies_to == "oscillatory":
+        ok &= osc
+    if info.not_when is not None:
+        ok &= np.asarray(stability) != int(info.not_when)
+    return ok
 
 
 def mode_keys(axis: Axis | None = None) -> tuple[str, ...]:

@@ -66,7 +66,7 @@ from .errors import InputError, Problem, TrimError
 from .facts import record, unit_key
 from .modal import HandlingBatch, ModeBatch, RootClasses
 from .model import Aircraft, ConditionSpec
-from .registry import Stability, mode_info, mode_keys
+from .registry import Stability, figure_applies, mode_info, mode_keys
 
 CHUNK = 32768
 """Points per chunk [-]: bounds the memory of a sweep (about 60 MB of work arrays per chunk)."""
@@ -1050,8 +1050,11 @@ def point_records(
         if not m["present"].any():
             continue
         ev = m["eigenvalue"]
-        mc = {"root_re_1_s": ev.real.tolist(), "root_im_1_s": ev.imag.tolist()}
-        mc.update({col: figure(m, k).tolist() for k, col, _unit in figure_columns()})
+        pair, stability = ev.imag != 0, m["stability"]
+        mc: dict[str, list] = {"root": ev.tolist()}
+        for k, col, _unit in figure_columns():  # left out where it does not apply, as fm modes
+            applies = figure_applies(k, pair, stability)
+            mc[col] = np.where(applies, figure(m, k), np.nan).tolist()
         mc["stability"] = [Stability(int(s)).name.lower() for s in m["stability"].tolist()]
         lk = mode_level_key(key)
         if lk is not None and levels is not None:

@@ -125,3 +125,20 @@ def test_readme_python_runs_and_matches_the_cli(code, monkeypatch):
     cli = _json("modes", "mirage.yaml", "--load-factor", "4")
     assert cli["modes"]["spiral"]["t_double_s"] == pytest.approx(m.spiral.t_double, rel=1e-12)
     assert cli["handling"]["levels"]["overall"] == m.levels.overall
+
+
+def test_a_mode_reads_the_same_in_fm_modes_and_fm_sweep():
+    """One JSON scheme across commands: at the same point a mode's record in fm sweep has the
+    keys and values of fm modes' record (what does not apply left out in both, the root as
+    {re, im}); only fm modes' form and the sweep's per-mode Level are their own. Values to
+    rounding (rel 1e-9: the sweep trims the batch, fm modes one point)."""
+    modes = _json("modes", "mirage.yaml", "--load-factor", "4")["modes"]
+    swept = _json("sweep", "mirage.yaml", "--load-factor", "4:5:2")["points"][0]["modes"]
+    assert set(swept) == set(modes)
+    for key, rec in modes.items():
+        other = swept[key]
+        assert set(rec) - {"form"} == set(other) - {"level"}, key
+        for k in set(rec) - {"form", "stability", "root"}:
+            assert other[k] == pytest.approx(rec[k], rel=1e-9), (key, k)
+        assert other["stability"] == rec["stability"]
+        assert other["root"]["re"] == pytest.approx(rec["root"]["re"], rel=1e-9)

@@ -637,7 +637,7 @@ def test_sweep_over_speed(name):
         expected = np.linalg.eigvals(state_matrix(d, V))
         got = []
         for m in point["modes"].values():
-            z = complex(m["root_re_1_s"], m["root_im_1_s"])
+            z = complex(m["root"]["re"], m["root"]["im"])
             got += [z, z.conjugate()] if z.imag > 0 else [z]
         if len(got) == 3:  # a repeated real root is listed once
             got.append(got[[abs(z.imag) for z in got].index(0.0)])

@@ -73,7 +73,7 @@ def _single_roots(path, field: str, text: str) -> np.ndarray | None:
 def _roots_of(modes: dict) -> list[complex]:
     out = []
     for m in modes.values():
-        z = complex(m["root_re_1_s"], m["root_im_1_s"])
+        z = complex(m["root"]["re"], m["root"]["im"])
         out += [z, z.conjugate()] if z.imag > 0 else [z]
     return out
 
