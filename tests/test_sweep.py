@@ -326,26 +326,32 @@ def test_csv_one_row_per_point_and_mode():
     assert float(rows[-1]["n"]) == 6.0
     n4 = [row for row in rows if float(row["n"]) == pytest.approx(4.0)]
     assert float(n4[0]["sigma_1_s"]) == pytest.approx(0.01782, abs=5e-6)  # R7 spiral
-    assert n4[0]["stability"] == "UNSTABLE" and n4[0]["t_half_s"] == "inf"
+    # a diverging spiral has no half-time: an empty cell, as in fm modes (registry.figure_applies)
+    assert n4[0]["stability"] == "UNSTABLE" and n4[0]["t_half_s"] == ""
+    assert float(n4[0]["t_double_s"]) == pytest.approx(38.89, abs=5e-3)
 
 
 def test_csv_equals_fm_modes_at_a_point():
+    """A mode's cells in fm sweep's CSV are fm modes' cells at that point: the same columns of
+    figures, empty where a figure does not apply (n = 4: the diverging spiral has no T½), the
+    numbers to rounding (rel 1e-9: batch and single-point trims)."""
     sw = run_fm("sweep", "mirage.yaml", "-n", "1:4:4", "--format", "csv")
-    rows = [row for row in csv.DictReader(io.StringIO(sw.out)) if row["n"] == "2.0"]
-    md = run_fm("modes", "mirage.yaml", "-n", "2", "--format", "csv")
-    single = list(csv.DictReader(io.StringIO(md.out)))
-    assert [row["mode"] for row in rows] == [row["mode"] for row in single]
-    # fm modes column -> fm sweep column (the sweep keeps its own names for now)
-    same = {"root_re_1_s": "root_re_1_s", "root_im_1_s": "root_im_1_s"}
-    same |= {"zeta": "zeta", "t_half_s": "t_half_s", "phi_beta": "phi_beta"}
-    for a, b in zip(rows, single, strict=True):
-        for col, sweep_col in same.items():
-            if b[col] == "" and col == "t_half_s":  # not applicable: a growing mode
-                assert b["stability"] == "unstable" and a[sweep_col] == "inf"
-            elif b[col] in ("", "inf"):
-                assert a[sweep_col] == b[col]
-            else:
-                assert float(a[sweep_col]) == pytest.approx(float(b[col]), rel=1e-9), col
+    figures = ["root_re_1_s", "root_im_1_s", "sigma_1_s", "omega_d_rad_s", "omega_n_rad_s"]
+    figures += ["zeta", "time_constant_s", "t_half_s", "t_double_s", "period_s", "cycles"]
+    figures += ["phi_beta"]
+    for n in ("2", "4"):
+        rows = [row for row in csv.DictReader(io.StringIO(sw.out)) if row["n"] == f"{n}.0"]
+        md = run_fm("modes", "mirage.yaml", "-n", n, "--format", "csv")
+        single = list(csv.DictReader(io.StringIO(md.out)))
+        assert [row["mode"] for row in rows] == [row["mode"] for row in single]
+        for a, b in zip(rows, single, strict=True):
+            assert a["stability"].lower() == b["stability"]
+            for col in figures:
+                if b[col] in ("", "inf"):
+                    assert a[col] == b[col], (n, b["mode"], col)
+                else:
+                    assert float(a[col]) == pytest.approx(float(b[col]), rel=1e-9), col
+    assert any(row["t_half_s"] == "" for row in csv.DictReader(io.StringIO(sw.out)))
 
 
 def test_grid_csv_with_set_and_units():

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from flightmech.registry import Stability, unnamed_key
+from flightmech.registry import Stability, figure_applies, unnamed_key
 
 from ..output import STABILITY_WORDS, mode_label
 
@@ -121,9 +121,10 @@ class CsvColumns:
         out.append(chunk.tracked[point])
         ev = per(lambda k, f: f["eigenvalue"])
         out += [ev.real, ev.imag]
-        for key, _col, _unit in self.figures:
-            out.append(per(lambda k, f, key=key: np.asarray(figure(f, key), dtype=float)))
         stab = per(lambda k, f: f["stability"]).astype(int)
+        for key, _col, _unit in self.figures:  # an empty cell where it does not apply, as fm modes
+            values = per(lambda k, f, key=key: np.asarray(figure(f, key), dtype=float))
+            out.append(np.where(figure_applies(key, ev.imag != 0, stab), values, np.nan))
         words = [STABILITY_TEXT[Stability(x)] for x in (-1, 0, 1)]
         out.append(np.asarray(words, dtype=object)[stab + 1])
         if levels is not None:
