@@ -447,9 +447,8 @@ def state_matrix(d: LateralDerivatives) -> np.ndarray:
     th = np.asarray(d.theta, dtype=float)
     al = np.asarray(d.alpha, dtype=float)
     V = np.asarray(d.V, dtype=float)
-    parts = [
-        np.asarray(x, dtype=float)
-        for x in (
+    return _matrix(
+        (
             d.q_e * np.tan(th),  # note 001 §7, A[0,0] = q_e tan(theta_e)
             0.0,
             1.0,
@@ -466,19 +465,16 @@ def state_matrix(d: LateralDerivatives) -> np.ndarray:
             d.n_beta,
             d.n_p,
             d.n_r,
-        )
-    ]
-    shape = np.broadcast_shapes(*(p.shape for p in parts))
-    A = np.stack([np.broadcast_to(p, shape) for p in parts], axis=-1)
-    return A.reshape(shape + (4, 4))
+        ),
+        4,
+    )
 
 
 def input_matrix(d: LateralDerivatives) -> np.ndarray:
     """Input matrix B for U = (delta_a, delta_r) (note 001 §7); shape (..., 4, 2)."""
     V = np.asarray(d.V, dtype=float)
-    parts = [
-        np.asarray(x, dtype=float)
-        for x in (
+    return _matrix(
+        (
             0.0,
             0.0,
             d.Y_delta_a / V,
@@ -487,11 +483,18 @@ def input_matrix(d: LateralDerivatives) -> np.ndarray:
             d.l_delta_r,
             d.n_delta_a,
             d.n_delta_r,
-        )
-    ]
+        ),
+        2,
+    )
+
+
+def _matrix(entries, columns: int) -> np.ndarray:
+    """A (..., 4, columns) matrix from its entries row by row, each a number or an array; the
+    arrays broadcast against each other."""
+    parts = [np.asarray(x, dtype=float) for x in entries]
     shape = np.broadcast_shapes(*(p.shape for p in parts))
-    B = np.stack([np.broadcast_to(p, shape) for p in parts], axis=-1)
-    return B.reshape(shape + (4, 2))
+    M = np.stack([np.broadcast_to(p, shape) for p in parts], axis=-1)
+    return M.reshape(shape + (4, columns))
 
 
 @dataclass(frozen=True)
