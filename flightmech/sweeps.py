@@ -1418,9 +1418,9 @@ def plan_sweep(
 
 
 def _load(path: str) -> Aircraft:
-    from .loader import load_aircraft
+    from .loader import load
 
-    return load_aircraft(path).aircraft
+    return load(path)
 
 
 def iter_sweep(

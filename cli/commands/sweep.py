@@ -301,14 +301,14 @@ def sweep(
     _run(file, base, spec, axes, cls, cat, fmt, output, plot)
 
 
-def _chunks(file, base, spec, axes, cls, cat, progress):
+def _chunks(base, spec, axes, cls, cat, progress):
     """The API call: the sweep's chunks, with the file's own warnings not repeated."""
     from flightmech.sweeps import iter_sweep
 
     kwargs = _arguments(axes)
     chunks = iter_sweep(base, spec, aircraft_class=cls, category=cat, progress=progress, **kwargs)
     head = next(chunks)
-    seen = {str(w) for w in _file_warnings(file)}
+    seen = {str(w) for w in base.warnings}  # the file's own, already printed by load()
     for w in head.plan.fields.warnings:
         if str(w) not in seen:
             print(str(w), file=sys.stderr)
@@ -320,7 +320,7 @@ def _run(file, base, spec, axes, cls, cat, fmt, output, plot) -> None:
     try:
         # the first chunk is computed before anything is written: a sweep that fails at once
         # (no trim, a condition out of range) leaves stdout empty, not a lone header
-        head, chunks = _chunks(file, base, spec, axes, cls, cat, progress)
+        head, chunks = _chunks(base, spec, axes, cls, cat, progress)
         plan = head.plan
         summary = render.Summary(plan)
         sampler = render.Sampler(plan) if plot else None
@@ -378,16 +378,6 @@ def _save_figure(fig, path: str, inputs: tuple) -> None:
     """The figure through the one writer (its format from the suffix)."""
     with open_output(path, inputs=inputs, option="--plot", binary=True) as fh:
         fig.savefig(fh, dpi=110, format=Path(path).suffix.lower().lstrip("."))
-
-
-def _file_warnings(file: str):
-    """Warnings of the file itself (already printed by :func:`load`)."""
-    from flightmech.loader import load_aircraft
-
-    try:
-        return load_aircraft(file).warnings
-    except InputError:
-        return ()
 
 
 def register(app: typer.Typer) -> None:
