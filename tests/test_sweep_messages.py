@@ -97,3 +97,17 @@ def test_library_problems_name_the_parameter(kwargs, path, message):
     p = exc.value.problems[0]
     assert p.kind == "parameter" and p.path == path and message in p.message
     assert "--" not in p.message
+
+
+def test_a_file_warning_is_printed_once_by_a_field_sweep(tmp_path, monkeypatch):
+    """The sweep's own loads of the file (by its absolute path) do not repeat the warning that
+    loading the file printed (it was printed twice, once under each name of the file)."""
+    from .conftest import AIRBUS
+
+    text = AIRBUS.read_text(encoding="utf-8")
+    assert "Cn_r: -7.5" in text
+    (tmp_path / "warn.yaml").write_text(text.replace("Cn_r: -7.5", "Cn_r: 7.5"), "utf-8")
+    monkeypatch.chdir(tmp_path)
+    r = run_fm("sweep", "warn.yaml", "--set", "aerodynamics.Cn_beta=1:2:3")
+    assert r.code == 0, r.err
+    assert r.err.count("implausible sign: yaw damping not negative") == 1, r.err

@@ -301,6 +301,11 @@ def sweep(
     _run(file, base, spec, axes, cls, cat, fmt, output, plot)
 
 
+def _where(p) -> tuple:
+    """A problem's place and message, whatever name its file was given by."""
+    return (p.line, p.column, p.path, p.message)
+
+
 def _chunks(base, spec, axes, cls, cat, progress):
     """The API call: the sweep's chunks, with the file's own warnings not repeated."""
     from flightmech.sweeps import iter_sweep
@@ -308,9 +313,11 @@ def _chunks(base, spec, axes, cls, cat, progress):
     kwargs = _arguments(axes)
     chunks = iter_sweep(base, spec, aircraft_class=cls, category=cat, progress=progress, **kwargs)
     head = next(chunks)
-    seen = {str(w) for w in base.warnings}  # the file's own, already printed by load()
+    # the file's own warnings were printed by load(); the sweep's loads name the file by its
+    # absolute path, so a warning is the same one when its place and message are
+    seen = {_where(w) for w in base.warnings}
     for w in head.plan.fields.warnings:
-        if str(w) not in seen:
+        if _where(w) not in seen:
             print(str(w), file=sys.stderr)
     return head, itertools.chain([head], chunks)
 
