@@ -14,7 +14,7 @@ from flightmech import units as U
 from flightmech.errors import InputError, Problem
 from flightmech.loader import load as load_aircraft
 from flightmech.loader import load_condition
-from flightmech.model import Aircraft, ConditionSpec
+from flightmech.model import Aircraft
 
 from .output import FORMATS
 
@@ -192,12 +192,6 @@ def apply_condition(aircraft: Aircraft, opts: ConditionOptions) -> Aircraft:
         return ac.with_condition(ac.condition.replace(**changes))
     except InputError as exc:
         raise as_options(exc) from None
-
-
-def condition_spec(aircraft: Aircraft, opts: ConditionOptions) -> ConditionSpec:
-    """The condition of :func:`apply_condition` (the commands that pass ``inputs=aircraft.files``
-    to the writer use :func:`apply_condition`, which also records the condition file)."""
-    return apply_condition(aircraft, opts).condition
 
 
 @dataclass(frozen=True)

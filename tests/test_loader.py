@@ -17,7 +17,7 @@ import math
 import numpy as np
 import pytest
 import yaml
-from flightmech_cli.common import ConditionOptions, condition_spec
+from flightmech_cli.common import ConditionOptions, apply_condition
 
 from flightmech.axes import aero_to_body, aero_to_stability, inertia_to_body, inertia_to_stability
 from flightmech.errors import InputError
@@ -516,11 +516,11 @@ def test_condition_option_on_the_command_line(tmp_path):
 
 
 def _spec(aircraft, **opts):
-    return condition_spec(aircraft, ConditionOptions(**opts))
+    return apply_condition(aircraft, ConditionOptions(**opts)).condition
 
 
 def test_override_rules(airbus):
-    """cli/common.py condition_spec: --altitude drops density and speed of sound, --speed drops
+    """cli/common.py apply_condition: --altitude drops density and speed of sound, --speed drops
     Mach, --mach drops speed, --load-factor without --alpha drops a stated alpha."""
     ac = airbus.with_condition(
         ConditionSpec(

@@ -153,7 +153,7 @@ def _axes(load_factor, mach, speed, altitude, sets) -> list:
 
 
 def _first_text(axis) -> str | None:
-    """The first value of a condition axis as an option text in SI (for condition_spec)."""
+    """The first value of a condition axis as an option text in SI (for apply_condition)."""
     if axis is None:
         return None
     unit = {"speed": " m/s", "altitude": " m"}.get(axis.name, "")
