@@ -7,17 +7,19 @@ cost is the number formatting, not the analysis. This module formats whole colum
   (Python's ``repr``: at most 17 significant digits, ``0.35`` and not ``0.35000000000000003``,
   ``1e-05``, ``1e+16``); NaN (a figure that does not apply) an empty cell, ``inf``/``-inf`` for
   an infinite one. With the optional extra ``pip install 'flightmech[fast]'`` (orjson, a C-level
-  JSON writer with a shortest round-trip float formatter) a column's values in
-  ``1e-4 <= |x| < 1e16`` and zeros are formatted by ``orjson.dumps`` of the whole array, whose
-  text is ``repr``'s there; every other value (NaN, infinite, very small or large) and every
-  value without the extra goes through ``repr``, once per distinct value of the column. A column
-  whose values equal those of an earlier float column of the block (``sigma`` is the real part
-  of the root) reuses its texts. With the extra, consecutive float columns are written as one
-  2-D block (a row's cells in one text, :func:`float_run_cells`), and JSON members through one
-  template per group of alike rows (:func:`formatted_rows`).
+  JSON writer with a shortest round-trip float formatter) a column is formatted by one
+  ``orjson.dumps`` of the whole array, whose text is ``repr``'s for ``1e-4 <= |x| < 1e16`` and
+  zeros; every other value (NaN, infinite, very small or large) is then replaced by its
+  ``repr``, once per distinct value, and without the extra every value goes through ``repr``,
+  once per distinct value of the column. A column whose values equal those of an earlier float
+  column of the block (``sigma`` is the real part of the root) reuses its texts. With the
+  extra, consecutive float columns are written as one 2-D block (a row's cells in one text,
+  :func:`float_run_cells`), and JSON members through one template per group of alike rows
+  (:func:`formatted_rows`).
 * **Integers, flags, text.** Each distinct value once (levels, modes, patterns, stabilities take
   a handful of values); flags ``yes``/``no``; text quoted as RFC 4180 when it holds a comma, a
-  quote or a line break.
+  quote or a line break. Consecutive columns of these are written as one text per row, each
+  distinct combination of their values once (:func:`coded_run_cells`).
 
 The texts are exactly those of the plain, one-cell-at-a-time definition (:func:`cell_text`,
 :func:`csv_lines_plain`) for every value, with or without the extra:
@@ -41,6 +43,7 @@ from __future__ import annotations
 
 import codecs
 import functools
+import math
 import os
 from collections.abc import Callable, Sequence
 from typing import TextIO
@@ -203,17 +206,15 @@ def _float_cells(v: np.ndarray, prefix: bytes, special: Callable) -> list[bytes]
     fast = ((a >= FAST_RANGE[0]) & (a < FAST_RANGE[1])) | (a == 0)
     if _orjson() is None or not fast.any():
         return distinct_texts(v, special).tolist()
-    text = _dumps(v[fast] if not fast.all() else v)
+    text = _dumps(v)  # every value (NaN and infinite as null): the others are replaced below
     if prefix:  # the prefix before each value (it may hold commas: cut at a NUL instead)
         cells = (prefix + text.replace(b",", b"\0" + prefix)).split(b"\0")
     else:
         cells = text.split(b",")
-    if fast.all():
-        return cells
-    out = np.empty(v.size, dtype=object)
-    out[fast] = objects(cells)
-    out[~fast] = distinct_texts(v[~fast], special)
-    return out.tolist()
+    slow = np.flatnonzero(~fast)
+    for i, cell in zip(slow.tolist(), distinct_texts(v[slow], special).tolist(), strict=True):
+        cells[i] = cell
+    return cells
 
 
 def int_cells(values: np.ndarray, *, prefix: bytes = b"") -> list[bytes]:
@@ -293,8 +294,8 @@ def float_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes]:
     if fast.any():  # [[1.5,null,0.35],[...]]: the rows between "],["
         text = _dumps(block if fast.all() else block[fast])
     text = text[1:-1]
-    if (a != a).any():
-        text = text.replace(b"null", b"")  # NaN: an empty cell (no infinity is in these rows)
+    if (a != a).any():  # NaN: an empty cell. orjson's numbers hold no n, u or l: deleting those
+        text = text.translate(None, b"nul")  # bytes deletes exactly the nulls (faster than replace)
     rows = text.split(b"],[")
     if fast.all():
         return rows
@@ -306,21 +307,64 @@ def float_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes]:
     return out.tolist()
 
 
+def _codes(a: np.ndarray) -> tuple[np.ndarray, list[bytes]]:
+    """(codes, texts) of a column that is not float: its cells are ``texts[codes]`` (the texts of
+    :func:`column_cells`, each distinct value once)."""
+    if a.dtype == bool:
+        return a.astype(np.int64), [b"no", b"yes"]
+    if a.dtype.kind in "iu":
+        uniq, inverse = np.unique(a, return_inverse=True)
+        return inverse.reshape(-1), [str(v).encode() for v in uniq.tolist()]
+    items = np.asarray(a, dtype=object).tolist()
+    index = {v: k for k, v in enumerate(dict.fromkeys(items))}  # as object_cells: by value
+    codes = np.fromiter(map(index.__getitem__, items), dtype=np.int64, count=len(items))
+    return codes, [text_cell(str(v)).encode() for v in index]
+
+
+def coded_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes] | None:
+    """The cells of consecutive columns that are not float (words, flags, levels), a row's cells
+    joined by commas (``roll,roll subsidence,standard,no``): each distinct combination of values
+    once. None when the combinations are too many to number in an int64 (the caller writes the
+    columns one by one)."""
+    coded = [_codes(np.asarray(a)) for a in arrays]
+    if math.prod(max(1, len(texts)) for _c, texts in coded) >= 2**62:
+        return None
+    key = np.zeros(len(coded[0][0]), dtype=np.int64)
+    for codes, texts in coded:  # mixed radix: one number per combination
+        key = key * len(texts) + codes
+    _uniq, first, inverse = np.unique(key, return_index=True, return_inverse=True)
+    combos = [b",".join(texts[codes[i]] for codes, texts in coded) for i in first.tolist()]
+    return objects(combos)[inverse.reshape(-1)].tolist()
+
+
+def _run_end(arrays: Sequence[np.ndarray], i: int) -> int:
+    """The end of the run of columns from ``i`` that are all float or all not float."""
+    floats = np.asarray(arrays[i]).dtype.kind == "f"
+    j = i + 1
+    while j < len(arrays) and (np.asarray(arrays[j]).dtype.kind == "f") == floats:
+        j += 1
+    return j
+
+
 def _parts(arrays: Sequence[np.ndarray]) -> list[list[bytes]]:
-    """The cells of a block, a run of two or more float columns as one part (with the extra)."""
+    """The cells of a block: a run of two or more float columns as one part (with the extra), a
+    run of two or more other columns as one part, the other columns one by one."""
     like: list = []
     parts = []
     i = 0
     while i < len(arrays):
-        j = i
-        while j < len(arrays) and np.asarray(arrays[j]).dtype.kind == "f":
-            j += 1
-        if j - i >= 2 and _orjson() is not None:
-            parts.append(float_run_cells(arrays[i:j]))
-            i = j
+        j = _run_end(arrays, i)
+        floats = np.asarray(arrays[i]).dtype.kind == "f"
+        run = None
+        if j - i >= 2 and floats and _orjson() is not None:
+            run = float_run_cells(arrays[i:j])
+        elif j - i >= 2 and not floats:
+            run = coded_run_cells(arrays[i:j])
+        if run is not None:
+            parts.append(run)
         else:
-            parts.append(column_cells(arrays[i], like))
-            i += 1
+            parts += [column_cells(a, like) for a in arrays[i:j]]
+        i = j
     return parts
 
 

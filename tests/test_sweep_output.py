@@ -175,6 +175,18 @@ def test_csv_lines_read_back(cols):
             assert got == [str(v) for v in c]
 
 
+def test_columns_whose_combinations_are_too_many_are_written_one_by_one():
+    """13 integer columns of 40 distinct values: 40^13 combinations do not number in an int64,
+    so the run is not written as one text per row; the lines are the plain ones all the same."""
+    rng = np.random.default_rng(1)
+    cols = [rng.permutation(40) for _ in range(13)]
+    assert F.coded_run_cells(cols) is None
+    assert F.coded_run_cells(cols[:11]) is not None  # 40^11 < 2^62
+    words = np.array(["a", "b,c"] * 20, dtype=object)
+    for block in (cols, [*cols[:11], words, np.arange(40) % 2 == 0]):
+        assert _both(lambda b=block: F.csv_lines(b)) == F.csv_lines_plain(block)
+
+
 def test_write_csv_block_interface():
     """The interface a streamed command uses: a header once, then blocks of numpy columns."""
     buf = io.StringIO()

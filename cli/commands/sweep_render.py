@@ -126,8 +126,10 @@ class CsvColumns:
             for a in self.plan.axes
         ]
         out.append(np.degrees(chunk.alpha)[point])
-        out.append(per(lambda k, f: np.full(chunk.size, k, dtype=object)))
-        out.append(per(lambda k, f: np.full(chunk.size, label(k), dtype=object)))
+        keys = [k for k, _m, _f in groups]
+        rank = rank[order]
+        out.append(np.asarray(keys, dtype=object)[rank])
+        out.append(np.asarray([label(k) for k in keys], dtype=object)[rank])
         out.append(np.asarray(KINDS, dtype=object)[chunk.kind][point])
         out.append(chunk.tracked[point])
         ev = per(lambda k, f: f["eigenvalue"])
