@@ -14,8 +14,7 @@ cost is the number formatting, not the analysis. This module formats whole colum
   once per distinct value of the column. A column whose values equal those of an earlier float
   column of the block (``sigma`` is the real part of the root) reuses its texts. With the
   extra, consecutive float columns are written as one 2-D block (a row's cells in one text,
-  :func:`float_run_cells`), and JSON members through one template per group of alike rows
-  (:func:`formatted_rows`).
+  :func:`float_run_cells`).
 * **Integers, flags, text.** Each distinct value once (levels, modes, patterns, stabilities take
   a handful of values); flags ``yes``/``no``; text quoted as RFC 4180 when it holds a comma, a
   quote or a line break. Consecutive columns of these are written as one text per row, each
@@ -35,8 +34,10 @@ of a Monte Carlo run)::
 numpy arrays of one block in the same order, all of one length: float (full precision, NaN ->
 empty, inf -> ``inf``), integer, bool (``yes``/``no``) or object/str (text). The memory is the
 block's text (about 250 bytes a row for a sweep): the caller bounds it by its block size.
-:func:`float_cells` with a ``prefix`` and its own ``special`` texts gives JSON members
-(``, "zeta": 0.0894``), as ``fm sweep --format json`` uses it.
+:func:`float_cells` with its own ``special`` texts gives JSON numbers (``null`` for an infinite
+value), as ``fm sweep --format json`` uses it to fill one template per group of alike points
+(:mod:`flightmech_cli.commands.sweep_render`), and with a ``prefix`` JSON members
+(``, "zeta": 0.0894``).
 """
 
 from __future__ import annotations
@@ -252,30 +253,6 @@ def column_cells(a: np.ndarray, like: list | None = None) -> list[bytes]:
 def join_rows(columns: Sequence[list[bytes]], end: bytes = b"\n") -> bytes:
     """Cells (one list per column) as lines: the cells of a row joined by commas."""
     return b"\n".join(map(b",".join, zip(*columns, strict=True))) + end
-
-
-def fast_rows(block: np.ndarray, *, nan: bool = True) -> np.ndarray:
-    """The rows of a 2-D float block whose values orjson writes as ``repr`` (all in
-    :data:`FAST_RANGE` or zero, or NaN when ``nan``); none without the ``fast`` extra."""
-    if _orjson() is None:
-        return np.zeros(block.shape[0], dtype=bool)
-    a = np.abs(block)
-    ok = ((a >= FAST_RANGE[0]) & (a < FAST_RANGE[1])) | (a == 0)
-    if nan:
-        ok |= a != a
-    return ok.all(axis=1)
-
-
-def formatted_rows(template: bytes, block: np.ndarray) -> list[bytes]:
-    """``template % (texts of the row's values)`` for each row of a 2-D float block of
-    :func:`fast_rows` without NaN, in one C-level format for the block (needs the extra)."""
-    n, k = block.shape
-    if n == 0:
-        return []
-    if k == 0:
-        return [template] * n
-    cells = _dumps(np.ascontiguousarray(block).ravel()).split(b",")  # row after row
-    return ((template + b"\0") * n % tuple(cells)).split(b"\0")[:-1]
 
 
 def float_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes]:

@@ -286,6 +286,43 @@ def test_sweep_json_is_json_dumps_of_the_records(file, kwargs):
     assert _both(text) == expected
 
 
+def test_sweep_json_of_points_alike_in_runs_and_alone():
+    """The JSON writer's groups of alike points (one template each, a number the same at all of
+    them written into it) and its runs (consecutive points of one group, one format each): a grid
+    whose spiral is stable at Cl_r = 1 and unstable at Cl_r = 6 (the faster axis) for the lower
+    load factors, so groups alternate in runs; chunks of 7 points, so some groups have one point
+    (every number written into its template)."""
+    from flightmech.loader import load_aircraft
+
+    ac = load_aircraft(AIRBUS).aircraft
+    chunks = list(
+        S.iter_sweep(
+            ac,
+            fields={"aerodynamics.Cl_r": "1.0:6.0:2"},
+            load_factor=np.linspace(-1, 6, 8),
+            aircraft_class="II-L",
+            category="B",
+            chunk=7,
+        )
+    )
+    layouts = [R._PointLayout(c, c.levels()) for c in chunks]
+    sizes = []
+    for lay in layouts:
+        present = lay.values == lay.values
+        group, first, runs = R._groups(np.column_stack([lay.codes, np.packbits(present, axis=1)]))
+        sizes.append((first.size, runs.size, np.bincount(group).min()))
+    assert any(runs > groups for groups, runs, _m in sizes)  # a group in two runs
+    assert any(smallest == 1 for _g, _r, smallest in sizes)  # a group of one point
+    expected = ",\n".join(
+        json.dumps(rec, ensure_ascii=False) for c in chunks for rec in c.records()
+    )
+
+    def text():
+        return "".join(R.json_points(c, k == 0) for k, c in enumerate(chunks))
+
+    assert _both(text) == expected
+
+
 @pytest.mark.parametrize("name", PATHS)
 def test_sweep_json_parses_to_the_api_result(name):
     """fm sweep --format json: the points are the API's to_dict() content."""

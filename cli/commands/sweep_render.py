@@ -6,7 +6,6 @@ mode registry; nothing is computed that the core does not give.
 
 from __future__ import annotations
 
-import itertools
 import json
 import math
 
@@ -194,159 +193,169 @@ def _member(key: str, first: bool = False) -> bytes:
     return (text if first else ", " + text).encode()
 
 
-def _json_floats(values, key: str, first: bool = False) -> list[bytes]:
-    prefix = _member(key, first)
-    return fastcsv.float_cells(values, prefix=prefix, special=_json_special(prefix))
+def _literal(text: bytes) -> bytes:
+    """Template text as it is (``%`` doubled)."""
+    return text.replace(b"%", b"%%")
 
 
-def _json_words(values, key: str) -> list[bytes]:
-    prefix = _member(key)
-    return fastcsv.object_cells(
-        values, lambda v: prefix + json.dumps(v, ensure_ascii=False).encode()
-    )
+def _json_number(x: float) -> bytes:
+    """A finite or infinite number as JSON: ``repr`` (as json.dumps), ``null`` for infinite."""
+    return b"null" if math.isinf(x) else repr(x).encode()
 
 
-def _json_mode(chunk, key: str, levels) -> tuple[np.ndarray, list[bytes]] | None:
-    """(points, members ``"key": {...}``) of one named mode of a chunk, None where it is at no
-    point; the record of :func:`flightmech.sweeps.point_records`."""
-    from flightmech.sweeps import figure, figure_columns, mode_level_key
+class _PointLayout:
+    """A chunk's point records as columns: ``values`` (points × members: the point number, the
+    parameters, alpha_e and each mode's root and figures; NaN where a member is left out, a
+    figure that does not apply or a mode that is absent), the members' names, and the words of
+    each point (``codes``: pattern, tracked, the overall Level, and per mode its presence,
+    stability and Level) from which each point's template is made."""
 
-    m = chunk.mode(key)
-    idx = np.flatnonzero(m["present"])
-    if not idx.size:
-        return None
-    ev = np.asarray(m["eigenvalue"])[idx]
-    if np.isnan(ev.real).any() or np.isnan(ev.imag).any():
-        raise ValueError("a present mode without its root")  # not reached: see json_points
-    stab = np.asarray(m["stability"])[idx].astype(int)
-    values = [ev.real, ev.imag]
-    for k, _col, _unit in figure_columns():  # NaN (left out) where it does not apply
-        v = np.asarray(figure(m, k), dtype=float)[idx]
-        values.append(np.where(figure_applies(k, ev.imag != 0, stab), v, np.nan))
-    block = np.column_stack(values)
-    lk = mode_level_key(key)
-    level = levels[lk][idx].astype(int) if lk is not None and levels is not None else None
-    names = ["re", "im", *(col for _k, col, _u in figure_columns())]
-    out = np.empty(idx.size, dtype=object)
-    fast = fastcsv.fast_rows(block, nan=True)
-    if fast.any():
-        _members_by_template(key, names, block, stab, level, np.flatnonzero(fast), out)
-    if not fast.all():
-        slow = ~fast
-        lev = None if level is None else level[slow]
-        out[slow] = fastcsv.objects(_members(key, names, block[slow], stab[slow], lev))
-    return idx, out.tolist()
+    def __init__(self, chunk, levels):
+        from flightmech.modal import KINDS
+        from flightmech.sweeps import MODE_KEYS_LATERAL, figure, figure_columns, mode_level_key
 
+        n = chunk.size
+        names = ["point", *(a.key for a in chunk.plan.axes), "alpha_e_deg"]
+        values = [chunk.start + np.arange(n) + 1.0]
+        values += [np.asarray(chunk.parameters[a.name], dtype=float) for a in chunk.plan.axes]
+        values.append(np.degrees(chunk.alpha))
+        codes = [chunk.kind, chunk.tracked]
+        if levels is not None:
+            codes.append(levels["overall"])
+        self.head = len(names)
+        self.modes = []  # (key, first column, columns, graded)
+        for key in MODE_KEYS_LATERAL:
+            m = chunk.mode(key)
+            present = np.asarray(m["present"], dtype=bool)
+            if not present.any():
+                continue
+            ev = np.where(present, np.asarray(m["eigenvalue"]), np.nan)
+            if np.isnan(ev[present].real).any() or np.isnan(ev[present].imag).any():
+                raise ValueError("a present mode without its root")  # see json_points
+            stab = np.asarray(m["stability"])
+            block = [ev.real, ev.imag]
+            for k, _col, _unit in figure_columns():  # NaN (left out) where it does not apply
+                v = np.asarray(figure(m, k), dtype=float)
+                block.append(np.where(figure_applies(k, ev.imag != 0, stab), v, np.nan))
+            lk = mode_level_key(key)
+            graded = lk is not None and levels is not None
+            codes += [present, np.where(present, stab + 1, 0)]
+            codes.append(np.where(present, levels[lk], 0) if graded else np.zeros(n, dtype=int))
+            self.modes.append((key, len(names), len(block), graded))
+            names += ["re", "im", *(col for _k, col, _u in figure_columns())]
+            values += block
+        self.names = names
+        self.values = np.stack(values, axis=1)
+        self.codes = np.stack([np.asarray(c, dtype=np.int64) for c in codes], axis=1)
+        self.kinds = KINDS
+        self.graded = levels is not None
 
-def _member_template(key: str, names: list[str], present, stab: int, level) -> bytes:
-    """``"key": {"root": {"re": %s, "im": %s}, "sigma_1_s": %s, ..., "stability": ...}`` for
-    the members present (``%`` of the names doubled)."""
-    text = _member(key, True).replace(b"%", b"%%") + b'{"root": {"re": %s, "im": %s}'
-    for name, here in zip(names[2:], present[2:], strict=True):
-        if here:
-            text += _member(name).replace(b"%", b"%%") + b"%s"
-    word = Stability(stab).name.lower()
-    text += _member("stability") + json.dumps(word).encode().replace(b"%", b"%%")
-    if level is not None:
-        text += _member("level") + str(level).encode()
-    return text + b"}"
+    def template(self, codes: np.ndarray, present: np.ndarray, fixed: dict[int, bytes]) -> bytes:
+        """The text of a point record: its words from ``codes``, the members ``present`` has,
+        each with ``%s`` for its number or, for the columns in ``fixed``, the number's text."""
 
+        def number(j: int) -> bytes:
+            return _literal(fixed[j]) if j in fixed else b"%s"
 
-def _members_by_template(key, names, block, stab, level, rows, out) -> None:
-    """The members of the rows whose numbers orjson writes (fastcsv.fast_rows), grouped by which
-    figures apply, the stability and the level: one template and one format per group."""
-    sub = block[rows]
-    present = sub == sub
-    code = present @ (1 << np.arange(block.shape[1], dtype=np.int64))
-    code = (code * 3 + stab[rows] + 1) * 8 + (0 if level is None else level[rows])
-    groups, inverse = np.unique(code, return_inverse=True)
-    for g in range(groups.size):
-        sel = np.flatnonzero(inverse == g)
-        first = rows[sel[0]]
-        cols = present[sel[0]]
-        lev = None if level is None else int(level[first])
-        template = _member_template(key, names, cols, int(stab[first]), lev)
-        out[rows[sel]] = fastcsv.objects(fastcsv.formatted_rows(template, sub[sel][:, cols]))
-
-
-def _members(key, names, block, stab, level) -> list[bytes]:
-    """The members of the rows of a mode, member by member (every value, any magnitude)."""
-    parts = [
-        _json_floats(block[:, 0], "re", True),
-        _json_floats(block[:, 1], "im"),
-        [b"}"] * block.shape[0],
-    ]
-    parts += [_json_floats(block[:, j], name) for j, name in enumerate(names) if j >= 2]
-    words = np.asarray([Stability(x).name.lower() for x in (-1, 0, 1)], dtype=object)
-    parts.append(_json_words(words[stab + 1], "stability"))
-    if level is not None:
-        parts.append(fastcsv.int_cells(level, prefix=_member("level")))
-    head = _member(key, True) + b'{"root": {'
-    return [head + b"".join(row) + b"}" for row in zip(*parts, strict=True)]
+        text = b'{"point": ' + number(0)
+        for j in range(1, self.head):
+            if present[j]:
+                text += _literal(_member(self.names[j])) + number(j)
+        words = [("pattern", self.kinds[codes[0]]), ("tracked", bool(codes[1]))]
+        if self.graded:
+            words.append(("level_overall", int(codes[2])))
+        for name, word in words:
+            text += _literal(_member(name) + json.dumps(word).encode())
+        modes = []
+        c = 3 if self.graded else 2
+        for key, start, size, graded in self.modes:
+            here, stab, level = codes[c : c + 3]
+            c += 3
+            if not here:
+                continue
+            mode = _literal(_member(key, True)) + b'{"root": {"re": ' + number(start)
+            mode += b', "im": ' + number(start + 1) + b"}"
+            for j in range(start + 2, start + size):
+                if present[j]:
+                    mode += _literal(_member(self.names[j])) + number(j)
+            mode += _literal(
+                _member("stability") + json.dumps(Stability(stab - 1).name.lower()).encode()
+            )
+            if graded:
+                mode += _literal(_member("level") + str(int(level)).encode())
+            modes.append(mode + b"}")
+        return text + _literal(_member("modes")) + b"{" + b", ".join(modes) + b"}}"
 
 
 def json_points(chunk, first: bool, *, encoded: bool = False) -> str | bytes:
     """The point records of a chunk for the JSON document, ``,\n`` between them (and before the
     first unless ``first``): the text of ``json.dumps(record, ensure_ascii=False)`` of each of
-    :meth:`flightmech.sweeps.SweepChunk.records`, built column by column (fastcsv); UTF-8 bytes
-    when ``encoded``."""
-    from flightmech.modal import KINDS
-    from flightmech.sweeps import MODE_KEYS_LATERAL
-
+    :meth:`flightmech.sweeps.SweepChunk.records`, built from columns: the points alike in their
+    words and in which members they have share one template, filled in one format with the
+    numbers' texts (:func:`flightmech_cli.fastcsv.float_cells`); UTF-8 bytes when ``encoded``."""
     if chunk.size == 0:
         return b"" if encoded else ""
-    levels = chunk.levels()
     try:
-        modes = [_json_mode(chunk, key, levels) for key in MODE_KEYS_LATERAL]
+        layout = _PointLayout(chunk, chunk.levels())
     except ValueError:  # a record the column writer does not make: the records, one by one
         text = ("" if first else ",\n") + ",\n".join(
             json.dumps(rec, ensure_ascii=False) for rec in chunk.records()
         )
         return text.encode() if encoded else text
-    parts = [fastcsv.int_cells(chunk.start + np.arange(chunk.size) + 1, prefix=b'{"point": ')]
-    for a in chunk.plan.axes:
-        parts.append(_json_floats(np.asarray(chunk.parameters[a.name], dtype=float), a.key))
-    parts.append(_json_floats(np.degrees(chunk.alpha), "alpha_e_deg"))
-    parts.append(_json_words(np.asarray(KINDS, dtype=object)[chunk.kind], "pattern"))
-    tracked = _member("tracked")
-    parts.append(np.where(chunk.tracked, tracked + b"true", tracked + b"false").tolist())
-    if levels is not None:
-        parts.append(fastcsv.int_cells(levels["overall"], prefix=_member("level_overall")))
-    data = _point_lines(parts, [found for found in modes if found is not None], chunk.size)
-    data = (b"" if first else b",\n") + data
+    data = b",\n".join(([] if first else [b""]) + _point_lines(layout, chunk.start))
     return data if encoded else data.decode()
 
 
-def _point_lines(heads: list[list[bytes]], modes: list, n: int) -> bytes:
-    """The point records, ``,\n`` between them: the members of the head (``{"point": 1``,
-    ``, "n": -1.0``, ...) and the modes present at each point (``"spiral": {...}``), through one
-    template per set of modes present."""
-    if all(idx.size == n for idx, _texts in modes):  # every mode at every point: one template
-        template = b"%s" * len(heads) + _member("modes") + b"{" + b", ".join([b"%s"] * len(modes))
-        columns = [*heads, *(texts for _idx, texts in modes)]
-        args = tuple(itertools.chain.from_iterable(zip(*columns, strict=True)))
-        return (((template + b"}},\n") * n) % args)[:-2]
-    cells = np.empty((n, len(heads) + len(modes)), dtype=object)
-    for j, column in enumerate(heads):
-        cells[:, j] = fastcsv.objects(column)
-    have = np.zeros((n, len(modes)), dtype=bool)
-    for j, (idx, texts) in enumerate(modes):
-        cells[idx, len(heads) + j] = fastcsv.objects(texts)
-        have[idx, j] = True
-    code = have @ (1 << np.arange(len(modes), dtype=np.int64))
-    groups, inverse = np.unique(code, return_inverse=True)
-    lines = np.empty(n, dtype=object)
-    for g in range(groups.size):
-        sel = np.flatnonzero(inverse == g)
-        cols = list(range(len(heads))) + [len(heads) + j for j in np.flatnonzero(have[sel[0]])]
-        count = len(cols) - len(heads)
-        template = b"%s" * len(heads) + _member("modes") + b"{" + b", ".join([b"%s"] * count)
-        args = tuple(cells[sel][:, cols].ravel().tolist())
-        text = ((template + b"}}\0") * sel.size) % args
-        if groups.size == 1:
-            return text[:-1].replace(b"\0", b",\n")
-        lines[sel] = fastcsv.objects(text.split(b"\0")[:-1])
-    return b",\n".join(lines.tolist())
+def _point_lines(layout: _PointLayout, start: int) -> list[bytes]:
+    """The point records of a layout, ``,\n`` between them, in pieces to be joined: one template
+    per group of points alike (their words and the members they have; a number the same at all
+    of them is written into it), each group's numbers formatted at once, each run of consecutive
+    points of one group written by one format."""
+    values = layout.values
+    n = values.shape[0]
+    present = values == values
+    group, first, runs = _groups(np.column_stack([layout.codes, np.packbits(present, axis=1)]))
+    texts = fastcsv.int_cells(start + np.arange(n) + 1)  # the point numbers as integers
+    order = np.argsort(group, kind="stable")  # the points of each group, in order
+    bounds = np.searchsorted(group[order], np.arange(first.size + 1))
+    templates, cells, width = [], [], []
+    for g, row in enumerate(first.tolist()):  # per group: its template, its numbers' texts
+        sel = order[bounds[g] : bounds[g + 1]]
+        cols = np.flatnonzero(present[row])
+        block = values[np.ix_(sel, cols)]
+        bits = block.view(np.int64)
+        same = (bits == bits[0]).all(axis=0)  # bit for bit: -0.0 is not 0.0
+        same[0] = False  # the point number
+        fixed = fastcsv.float_cells(block[0, same], special=_json_number)
+        templates.append(
+            layout.template(
+                layout.codes[row], present[row], dict(zip(cols[same].tolist(), fixed, strict=True))
+            )
+        )
+        numbers = fastcsv.float_cells(block[:, ~same].ravel(), special=_json_number)
+        k = int((~same).sum())
+        numbers[::k] = [texts[i] for i in sel.tolist()]
+        cells.append(numbers)
+        width.append(k)
+    done = [0] * first.size  # the points of each group written so far
+    out = []
+    for a, b in zip(runs.tolist(), [*runs[1:].tolist(), n], strict=True):
+        g = int(group[a])
+        k, d = width[g], done[g]
+        out.append(b",\n".join([templates[g]] * (b - a)) % tuple(cells[g][d * k : (d + b - a) * k]))
+        done[g] += b - a
+    return out
+
+
+def _groups(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(group of each row, first row of each group, first row of each run of consecutive rows of
+    one group) of the distinct rows of a 2-D array; a row equal to the one before it (the usual
+    case along a sweep) is not compared again."""
+    change = np.ones(keys.shape[0], dtype=bool)
+    change[1:] = (keys[1:] != keys[:-1]).any(axis=1)
+    runs = np.flatnonzero(change)
+    _u, first, inverse = np.unique(keys[runs], axis=0, return_index=True, return_inverse=True)
+    return inverse.reshape(-1)[np.cumsum(change) - 1], runs[first], runs
 
 
 # ------------------------------------------------------------------------------------------------
