@@ -57,8 +57,9 @@ def stream_csv(plan, chunks, output, inputs: tuple, plot, summary: str):
     for the figure)."""
     from flightmech.montecarlo import Accumulator
 
+    from .. import fastcsv
     from ..output import open_output
-    from .sweep_render import CsvColumns, csv_text
+    from .sweep_render import CsvColumns
 
     acc = Accumulator(plan, summary) if plot is not None else None
     cloud = Cloud(plan) if plot is not None else None
@@ -72,7 +73,7 @@ def stream_csv(plan, chunks, output, inputs: tuple, plot, summary: str):
                 cloud.add(r)
             values = columns.values(_csv_chunk(plan, r))
             values[sample] = values[sample].astype(np.int64)  # exact: below 2**53
-            fh.write(csv_text(values))
+            fastcsv.write_text(fh, fastcsv.csv_bytes(values))
     return (acc.result() if acc is not None else None), cloud
 
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import itertools
 import os
 import sys
 from datetime import datetime, timezone
@@ -443,13 +444,16 @@ def sweep_section(ctx: Context, axes: list) -> Section:
     first = {n: _first_text(by_name.get(n)) for n in SWEPT}
     opts = dataclasses.replace(o, **{n: first[n] or getattr(o, n) for n in SWEPT})
     base = apply_condition(ctx.base, opts)
-    head, chunks = _chunks(base, base.condition, axes, ctx.aircraft_class, ctx.category, None)
+    head, rest = _chunks(base, base.condition, axes, ctx.aircraft_class, ctx.category, None)
     plan = head.plan
     summary, shown = render.Summary(plan), render.Shown(plan)
     sampler = TrackSampler(render.Sampler(plan))
-    for chunk in chunks:
-        for part in (summary, sampler, shown):
-            part.add(chunk)
+    try:
+        for chunk in itertools.chain([head], rest):
+            for part in (summary, sampler, shown):
+                part.add(chunk)
+    finally:
+        rest.close()  # the chunk being computed ahead is waited for
     rep = render.table_report(plan, ctx.file, base, summary, shown, ctx.conventions, ctx.units)
     title = f"{base.name}: sweep of {render.axes_text(plan)}"
     figures = [

@@ -347,11 +347,14 @@ def _where(p) -> tuple:
 
 
 def _chunks(base, spec, axes, cls, cat, progress):
-    """The API call: the sweep's chunks, with the file's own warnings not repeated."""
+    """The API call: the sweep's first chunk and the rest (each next chunk computed while the
+    one before is written), with the file's own warnings not repeated."""
     from flightmech.sweeps import iter_sweep
 
     kwargs = _arguments(axes)
-    chunks = iter_sweep(base, spec, aircraft_class=cls, category=cat, progress=progress, **kwargs)
+    chunks = iter_sweep(
+        base, spec, aircraft_class=cls, category=cat, progress=progress, ahead=True, **kwargs
+    )
     head = next(chunks)
     # the file's own warnings were printed by load(); the sweep's loads name the file by its
     # absolute path, so a warning is the same one when its place and message are
@@ -361,15 +364,17 @@ def _chunks(base, spec, axes, cls, cat, progress):
             print(str(w), file=sys.stderr)
     for w in head.plan.warnings:  # the sweep's own (a stated alpha held over a speed sweep)
         print(problem_text(w), file=sys.stderr)
-    return head, itertools.chain([head], chunks)
+    return head, chunks
 
 
 def _run(file, base, spec, axes, cls, cat, fmt, output, plot, system=None, conventions="notes"):
     progress = _Progress()
+    rest = None
     try:
         # the first chunk is computed before anything is written: a sweep that fails at once
         # (no trim, a condition out of range) leaves stdout empty, not a lone header
-        head, chunks = _chunks(base, spec, axes, cls, cat, progress)
+        head, rest = _chunks(base, spec, axes, cls, cat, progress)
+        chunks = itertools.chain([head], rest)
         plan = head.plan
         summary = render.summary_for(plan)
         from ..charts import TrackSampler  # the level chart's points beside the root locus's
@@ -389,6 +394,8 @@ def _run(file, base, spec, axes, cls, cat, fmt, output, plot, system=None, conve
         else:
             _stream(plan, file, chunks, summary, sampler, fmt, output, base.files, system)
     finally:
+        if rest is not None:  # the chunk being computed ahead is waited for: nothing runs on
+            rest.close()
         progress.close()
     if sampler is not None:
         from ..plots import sweep_figure
