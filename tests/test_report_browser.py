@@ -101,16 +101,33 @@ def test_a_blank_region_is_blank():
     )
 
 
+def _load(browser, page) -> None:
+    """Open the page and wait until the browser has parsed all of it (``readyState`` complete,
+    and the last element of the document, the footer, in the DOM): under load (the whole suite
+    on two cores) the driver has been seen to return with the document parsed part way."""
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    browser.get(page.as_uri())
+    WebDriverWait(browser, 60, poll_frequency=0.2).until(
+        lambda d: d.execute_script(
+            "return document.readyState === 'complete' && !!document.querySelector('footer')"
+        )
+    )
+
+
 @pytest.fixture(scope="module")
 def mirage_page():
     return page_of("mirage.yaml", "-n", "4", "--sweep-load-factor", "-1:6:29")
 
 
 def test_every_figure_is_drawn_on_the_screenshot(browser, mirage_page):
-    browser.get(mirage_page.as_uri())
+    _load(browser, mirage_page)
     figures = browser.find_elements("css selector", "figure")
     keys = [f.get_attribute("id") for f in figures]
-    assert len(figures) == 8 and "figure-sweep-levels" in keys, keys
+    state = browser.execute_script(
+        "return [document.readyState, document.documentElement.outerHTML.length]"
+    )
+    assert len(figures) == 8 and "figure-sweep-levels" in keys, (keys, state, mirage_page.stat())
     scale = browser.execute_script("return window.devicePixelRatio") or 1.0
     for fig in figures:
         browser.execute_script("arguments[0].scrollIntoView({block: 'start'})", fig)
@@ -126,7 +143,7 @@ def test_every_figure_is_drawn_on_the_screenshot(browser, mirage_page):
 
 
 def test_the_page_says_the_overall_level(browser, mirage_page):
-    browser.get(mirage_page.as_uri())
+    _load(browser, mirage_page)
     text = browser.find_element("tag name", "body").text
     r = run_fm("modes", "mirage.yaml", "-n", "4", "-f", "json")
     overall = json.loads(r.out)["handling"]["levels"]["overall"]
@@ -140,7 +157,7 @@ def test_the_page_says_the_overall_level(browser, mirage_page):
 def test_the_page_prints_to_pdf(browser, mirage_page, paper):
     from selenium.webdriver.common.print_page_options import PrintOptions
 
-    browser.get(mirage_page.as_uri())
+    _load(browser, mirage_page)
     opts = PrintOptions()
     opts.page_width, opts.page_height = paper
     pdf = base64.b64decode(browser.print_page(opts))
