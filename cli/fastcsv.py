@@ -43,10 +43,11 @@ value), as ``fm sweep --format json`` uses it to fill one template per group of 
 from __future__ import annotations
 
 import codecs
+import contextlib
 import functools
 import math
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import TextIO
 
 import numpy as np
@@ -135,9 +136,19 @@ def _orjson():
 
 
 def _dumps(values: np.ndarray) -> bytes:
-    """orjson's text of a 1-D array without its brackets: ``1.5,0.35,-2.0``."""
+    """orjson's text of an array: ``[1.5,0.35,-2.0]``, ``[[1.5,0.35],[-2.0,null]]``."""
     oj = _orjson()
-    return oj.dumps(np.ascontiguousarray(values), option=oj.OPT_SERIALIZE_NUMPY)[1:-1]
+    return oj.dumps(np.ascontiguousarray(values), option=oj.OPT_SERIALIZE_NUMPY)
+
+
+def _split(text: bytes, sep: bytes, edge: int) -> list[bytes]:
+    """The pieces of orjson's text of a non-empty array between ``sep`` (``,`` for the values
+    of a 1-D array, ``],[`` for the rows of a 2-D one), without its ``edge`` brackets at each end
+    (cut from the end pieces, not from the whole text: one copy less)."""
+    parts = text.split(sep)
+    parts[0] = parts[0][edge:]
+    parts[-1] = parts[-1][:-edge]
+    return parts
 
 
 def objects(items: Sequence) -> np.ndarray:
@@ -209,9 +220,9 @@ def _float_cells(v: np.ndarray, prefix: bytes, special: Callable) -> list[bytes]
         return distinct_texts(v, special).tolist()
     text = _dumps(v)  # every value (NaN and infinite as null): the others are replaced below
     if prefix:  # the prefix before each value (it may hold commas: cut at a NUL instead)
-        cells = (prefix + text.replace(b",", b"\0" + prefix)).split(b"\0")
+        cells = (prefix + text[1:-1].replace(b",", b"\0" + prefix)).split(b"\0")
     else:
-        cells = text.split(b",")
+        cells = _split(text, b",", 1)
     slow = np.flatnonzero(~fast)
     for i, cell in zip(slow.tolist(), distinct_texts(v[slow], special).tolist(), strict=True):
         cells[i] = cell
@@ -226,8 +237,8 @@ def int_cells(values: np.ndarray, *, prefix: bytes = b"") -> list[bytes]:
     if _orjson() is not None:
         text = _dumps(a)
         if prefix:
-            return (prefix + text.replace(b",", b"\0" + prefix)).split(b"\0")
-        return text.split(b",")
+            return (prefix + text[1:-1].replace(b",", b"\0" + prefix)).split(b"\0")
+        return _split(text, b",", 1)
     return distinct_texts(a, lambda x: prefix + str(x).encode()).tolist()
 
 
@@ -257,31 +268,25 @@ def join_rows(columns: Sequence[list[bytes]], end: bytes = b"\n") -> bytes:
 
 def float_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes]:
     """The cells of consecutive float columns, a row's cells joined by commas (``1.5,,0.35``):
-    orjson's text of the 2-D block for the rows whose values are all in :data:`FAST_RANGE`, zero
-    or NaN (``null`` in orjson's text, an empty cell here), the cells one by one for the others.
-    Needs the ``fast`` extra."""
+    the rows of orjson's text of the 2-D block (NaN is ``null`` there, an empty cell here), and
+    the rows that hold a value outside :data:`FAST_RANGE` (not zero, not NaN) replaced by their
+    cells one by one. Needs the ``fast`` extra."""
     block = np.ascontiguousarray(np.column_stack(arrays), dtype=np.float64)
-    a = np.abs(block)
-    ok = ((a >= FAST_RANGE[0]) & (a < FAST_RANGE[1])) | (a == 0) | (a != a)
-    fast = ok.all(axis=1)
-    n = block.shape[0]
-    if n == 0:
+    if block.shape[0] == 0:
         return []
-    text = b""
-    if fast.any():  # [[1.5,null,0.35],[...]]: the rows between "],["
-        text = _dumps(block if fast.all() else block[fast])
-    text = text[1:-1]
-    if (a != a).any():  # NaN: an empty cell. orjson's numbers hold no n, u or l: deleting those
+    a = np.abs(block)
+    nan = a != a
+    fast = ((a >= FAST_RANGE[0]) & (a < FAST_RANGE[1])) | (a == 0) | nan
+    slow = np.flatnonzero(~fast.all(axis=1))
+    text = _dumps(block)  # [[1.5,null,0.35],[...]]: the rows between "],["
+    if nan.any():  # NaN: an empty cell. orjson's numbers hold no n, u or l: deleting those
         text = text.translate(None, b"nul")  # bytes deletes exactly the nulls (faster than replace)
-    rows = text.split(b"],[")
-    if fast.all():
-        return rows
-    out = np.empty(n, dtype=object)
-    if fast.any():
-        out[fast] = objects(rows)
-    slow = ~fast
-    out[slow] = objects(join_rows([float_cells(c[slow]) for c in arrays], end=b"").split(b"\n"))
-    return out.tolist()
+    rows = _split(text, b"],[", 2)
+    if slow.size:
+        texts = join_rows([float_cells(c[slow]) for c in arrays], end=b"").split(b"\n")
+        for i, row in zip(slow.tolist(), texts, strict=True):
+            rows[i] = row
+    return rows
 
 
 def _codes(a: np.ndarray) -> tuple[np.ndarray, list[bytes]]:
@@ -290,8 +295,10 @@ def _codes(a: np.ndarray) -> tuple[np.ndarray, list[bytes]]:
     if a.dtype == bool:
         return a.astype(np.int64), [b"no", b"yes"]
     if a.dtype.kind in "iu":
-        uniq, inverse = np.unique(a, return_inverse=True)
-        return inverse.reshape(-1), [str(v).encode() for v in uniq.tolist()]
+        a = a.astype(np.int64)
+        low = int(a.min()) if a.size else 0
+        rows, inverse = _distinct(a - low, int(a.max()) - low + 1 if a.size else 0)
+        return inverse, [str(v).encode() for v in a[rows].tolist()]
     items = np.asarray(a, dtype=object).tolist()
     index = {v: k for k, v in enumerate(dict.fromkeys(items))}  # as object_cells: by value
     codes = np.fromiter(map(index.__getitem__, items), dtype=np.int64, count=len(items))
@@ -309,9 +316,28 @@ def coded_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes] | None:
     key = np.zeros(len(coded[0][0]), dtype=np.int64)
     for codes, texts in coded:  # mixed radix: one number per combination
         key = key * len(texts) + codes
-    _uniq, first, inverse = np.unique(key, return_index=True, return_inverse=True)
-    combos = [b",".join(texts[codes[i]] for codes, texts in coded) for i in first.tolist()]
-    return objects(combos)[inverse.reshape(-1)].tolist()
+    rows, inverse = _distinct(key, math.prod(len(texts) for _c, texts in coded))
+    combos = [b",".join(texts[codes[i]] for codes, texts in coded) for i in rows.tolist()]
+    return objects(combos)[inverse].tolist()
+
+
+TABLE = 1 << 16
+"""Below this many possible values, :func:`_distinct` counts through a table instead of sorting."""
+
+
+def _distinct(key: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
+    """(a row of each distinct value in increasing order, the index of each row's value among
+    them) of integers ``0 <= key < size``: ``np.unique(key, return_index=True,
+    return_inverse=True)`` but for the row picked, through a table of ``size`` entries when it
+    is small (no sort: a block's levels and word combinations take a few values)."""
+    if size > TABLE:
+        _u, rows, inverse = np.unique(key, return_index=True, return_inverse=True)
+        return rows, inverse.reshape(-1)
+    seen = np.zeros(size, dtype=bool)
+    seen[key] = True
+    row = np.zeros(size, dtype=np.int64)
+    row[key] = np.arange(key.size)  # some row holding each value
+    return row[seen], (np.cumsum(seen) - 1)[key]
 
 
 def _run_end(arrays: Sequence[np.ndarray], i: int) -> int:
@@ -373,6 +399,36 @@ def write_text(stream: TextIO, data: bytes) -> None:
         buffer.write(data)
     else:
         stream.write(data.decode())
+
+
+@contextlib.contextmanager
+def written_behind(stream: TextIO) -> Iterator[Callable[[bytes], None]]:
+    """A ``write(data)`` of UTF-8 blocks to ``stream`` (:func:`write_text`) done on a background
+    thread, one block behind: the caller formats the next block while the operating system takes
+    this one (a write releases the interpreter lock). At most two blocks are held (the one being
+    written and the caller's). Nothing else may write to ``stream`` inside the ``with``; at its
+    end the last block is written. An error of a write (a full disk, a closed pipe) is raised at
+    the next ``write`` or at the end; when the body raises, the block in flight is waited for and
+    the body's error is the one raised."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    pending = None
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="flightmech-write") as pool:
+
+        def write(data: bytes) -> None:
+            nonlocal pending
+            if pending is not None:
+                pending.result()
+            pending = pool.submit(write_text, stream, data)
+
+        try:
+            yield write
+        except BaseException:
+            if pending is not None:
+                pending.exception()  # waited for; the body's error is the one that counts
+            raise
+        if pending is not None:
+            pending.result()
 
 
 def write_csv_header(stream: TextIO, columns: Sequence[str]) -> None:

@@ -133,7 +133,7 @@ TEXTS = st.text(alphabet=st.sampled_from(list('ab ,"\n\rxé')), max_size=6)
 @st.composite
 def blocks(draw):
     n = draw(st.integers(min_value=0, max_value=30))
-    kinds = draw(st.lists(st.sampled_from(["f", "i", "b", "o"]), min_size=1, max_size=6))
+    kinds = draw(st.lists(st.sampled_from(["f", "i", "l", "b", "o"]), min_size=1, max_size=6))
     cols = []
     for k in kinds:
         if k == "f":
@@ -141,6 +141,9 @@ def blocks(draw):
         elif k == "i":
             ints = st.integers(min_value=-(2**62), max_value=2**62)
             cols.append(np.array(draw(st.lists(ints, min_size=n, max_size=n)), dtype=np.int64))
+        elif k == "l":  # a few small values, as Levels (fastcsv counts them through a table)
+            lev = st.integers(min_value=-1, max_value=4)
+            cols.append(np.array(draw(st.lists(lev, min_size=n, max_size=n)), dtype=np.int64))
         elif k == "b":
             cols.append(np.array(draw(st.lists(st.booleans(), min_size=n, max_size=n)), bool))
         else:
@@ -173,6 +176,19 @@ def test_csv_lines_read_back(cols):
             assert np.array_equal(np.signbit(back[real]), np.signbit(c[real]))
         elif c.dtype == object:
             assert got == [str(v) for v in c]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(1, 70_000), st.lists(st.integers(0, 69_999), max_size=50))
+def test_distinct_values_counted_through_a_table_are_those_of_unique(size, picks):
+    """fastcsv._distinct: below TABLE possible values a table, not a sort; either way the
+    distinct values in increasing order, a row of each, and each row's index among them, as
+    np.unique."""
+    key = np.array([p % size for p in picks], dtype=np.int64)
+    rows, inverse = F._distinct(key, size)
+    values, expected = np.unique(key, return_inverse=True)
+    assert np.array_equal(key[rows], values)
+    assert np.array_equal(inverse, expected.reshape(-1))
 
 
 def test_columns_whose_combinations_are_too_many_are_written_one_by_one():
