@@ -67,13 +67,14 @@ def stream_csv(plan, chunks, output, inputs: tuple, plot, summary: str):
     sample = columns.header().index("sample")
     with open_output(output, inputs=inputs) as fh:
         fh.write(",".join(columns.header()) + "\n")
-        for r in chunks:
-            if acc is not None:
-                acc.add(r)
-                cloud.add(r)
-            values = columns.values(_csv_chunk(plan, r))
-            values[sample] = values[sample].astype(np.int64)  # exact: below 2**53
-            fastcsv.write_text(fh, fastcsv.csv_bytes(values))
+        with fastcsv.written_behind(fh) as write:  # each block written while the next is made
+            for r in chunks:
+                if acc is not None:
+                    acc.add(r)
+                    cloud.add(r)
+                values = columns.values(_csv_chunk(plan, r))
+                values[sample] = values[sample].astype(np.int64)  # exact: below 2**53
+                write(fastcsv.csv_bytes(values))
     return (acc.result() if acc is not None else None), cloud
 
 

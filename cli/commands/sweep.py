@@ -22,6 +22,7 @@ import typer
 
 from flightmech.errors import InputError, Problem
 
+from .. import fastcsv
 from ..common import (
     AlphaOpt,
     ConditionFileOpt,
@@ -409,7 +410,8 @@ def _run(file, base, spec, axes, cls, cat, fmt, output, plot, system=None, conve
 
 
 def _stream(plan, file, chunks, summary, sampler, fmt, output, inputs: tuple, system=None) -> None:
-    """CSV or JSON, chunk by chunk, through the one streaming writer (parameters in ``system``)."""
+    """CSV or JSON, chunk by chunk, through the one streaming writer (parameters in ``system``);
+    each chunk's text is written while the next is formatted (fastcsv.written_behind)."""
     columns = render.columns_for(plan, system)
     system = columns.system
     with open_output(output, inputs=inputs) as fh:
@@ -418,27 +420,30 @@ def _stream(plan, file, chunks, summary, sampler, fmt, output, inputs: tuple, sy
         else:
             fh.write(render.json_head(plan, file, columns))
         first = True
-        for chunk in chunks:
-            summary.add(chunk)
-            if sampler is not None:
-                sampler.add(chunk)
-            if fmt == "csv":
-                render.write_csv_chunk(fh, columns, chunk)
-                continue
-            if system.is_si and chunk.longitudinal is None:  # the column writer (lateral records)
-                render.write_json_chunk(fh, chunk, first)
+        with fastcsv.written_behind(fh) as write:
+            for chunk in chunks:
+                summary.add(chunk)
+                if sampler is not None:
+                    sampler.add(chunk)
+                write(_chunk_text(chunk, fmt, columns, first))
                 first = first and chunk.size == 0
-                continue
-            for rec in chunk.records():
-                rec = system.convert_record(rec)
-                fh.write(("" if first else ",\n") + json.dumps(rec, ensure_ascii=False))
-                first = False
         if fmt == "json":
             fh.write(
                 '\n  ],\n  "summary": '
                 + json.dumps(summary.as_dict(), ensure_ascii=False, allow_nan=False)
                 + "\n}\n"
             )
+
+
+def _chunk_text(chunk, fmt: str, columns, first: bool) -> bytes:
+    """A chunk's CSV rows or JSON point records (``,\n`` before them unless ``first``), UTF-8."""
+    if fmt == "csv":
+        return render.csv_chunk(columns, chunk)
+    system = columns.system
+    if system.is_si and chunk.longitudinal is None:  # the column writer (lateral records)
+        return render.json_points(chunk, first, encoded=True)
+    texts = [json.dumps(system.convert_record(rec), ensure_ascii=False) for rec in chunk.records()]
+    return (("" if first or not texts else ",\n") + ",\n".join(texts)).encode()
 
 
 def _save_figure(fig, path: str, inputs: tuple) -> None:

@@ -146,14 +146,9 @@ class CsvColumns:
         return out
 
 
-def write_csv_chunk(stream, columns: CsvColumns, chunk) -> None:
-    """The CSV rows of a chunk (:meth:`CsvColumns.values`) to a text stream."""
-    fastcsv.write_text(stream, fastcsv.csv_bytes(columns.values(chunk)))
-
-
-def write_json_chunk(stream, chunk, first: bool) -> None:
-    """The JSON point records of a chunk (:func:`json_points`) to a text stream."""
-    fastcsv.write_text(stream, json_points(chunk, first, encoded=True))
+def csv_chunk(columns: CsvColumns, chunk) -> bytes:
+    """The CSV rows of a chunk (:meth:`CsvColumns.values`), UTF-8."""
+    return fastcsv.csv_bytes(columns.values(chunk))
 
 
 def csv_text(columns: list[np.ndarray]) -> str:
