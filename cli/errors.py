@@ -156,6 +156,10 @@ def _run(app, argv: list[str] | None) -> int:
             file=sys.stderr,
         )
         return EXIT_ANALYSIS
+    except OSError as exc:  # the system refused (a full disk, a device error): not a bug in fm
+        where = f" ({exc.filename})" if exc.filename else ""
+        print(f"error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return EXIT_ANALYSIS
     except Exception as exc:
         # click/typer usage errors (typer vendors click in recent releases): they know how to
         # show themselves and carry their exit code (2 for usage errors).

@@ -855,14 +855,13 @@ def _in_place(t: _Target, binary: bool):
         fh = os.fdopen(fd, mode, **text)
     except OSError as exc:
         raise _os_problem(t.option, t.shown, exc) from None
-    with fh:
-        try:
+    try:
+        with fh:  # its close flushes: a device that refuses the last bytes is reported too
             yield fh
-            fh.flush()
-        except BrokenPipeError:
-            raise
-        except OSError as exc:
-            raise _os_problem(t.option, t.shown, exc) from None
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        raise _os_problem(t.option, t.shown, exc) from None
 
 
 @contextlib.contextmanager

@@ -1,4 +1,5 @@
-"""The next chunk computed while this one is written (flightmech.parallel.ahead).
+"""The next chunk computed while this one is written (flightmech.parallel.ahead), and each
+chunk's text written while the next is made (flightmech_cli.fastcsv.written_behind).
 
 ``fm sweep`` computes each next chunk on a background thread while it writes the current one
 (benchmarks/run.py, row 9: the writers within 2x the table). The plain form is a loop over the
@@ -9,10 +10,15 @@ consumer stops, and a sweep's chunks bit for bit the same.
 
 from __future__ import annotations
 
+import errno
+import io
+import os
 import threading
+import time
 
 import numpy as np
 import pytest
+from flightmech_cli import fastcsv as F
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -140,3 +146,89 @@ def test_monte_carlo_chunks_computed_ahead_are_the_same():
                 assert np.array_equal(values, b.modes[key][name], equal_nan=True), (key, name)
         roots = a.sweep_chunk.batch.classes.roots, b.sweep_chunk.batch.classes.roots
         assert np.array_equal(*roots, equal_nan=True)
+
+
+# ------------------------------------------------------------------------------------------------
+# Each block written while the next is made (flightmech_cli.fastcsv.written_behind)
+# ------------------------------------------------------------------------------------------------
+
+
+class Stream(io.TextIOBase):
+    """A text stream that records its writes (by the thread that made them) and can fail."""
+
+    def __init__(self, fail_at: int | None = None, delay: float = 0.0):
+        self.parts: list[str] = []
+        self.threads: set[str] = set()
+        self.fail_at, self.delay = fail_at, delay
+
+    def write(self, text: str) -> int:
+        time.sleep(self.delay)
+        self.threads.add(threading.current_thread().name)
+        if len(self.parts) == self.fail_at:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        self.parts.append(text)
+        return len(text)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.text(max_size=20), max_size=12))
+def test_blocks_are_written_in_order_by_the_writing_thread(blocks):
+    stream = Stream()
+    with F.written_behind(stream) as write:
+        for b in blocks:
+            write(b.encode())
+    assert "".join(stream.parts) == "".join(blocks)
+    assert all(name.startswith("flightmech-write") for name in stream.threads)
+
+
+@pytest.mark.parametrize("fail_at", [0, 1, 3])
+def test_a_failed_write_is_raised_at_the_next_write_or_at_the_end(fail_at):
+    stream = Stream(fail_at=fail_at)
+    written = 0
+    with pytest.raises(OSError, match="No space left"), F.written_behind(stream) as write:
+        for k in range(4):
+            write(f"block {k}\n".encode())
+            written += 1
+    assert written >= fail_at + 1  # the error came at a later write or at the end
+    assert len(stream.parts) == fail_at
+
+
+def test_the_bodys_error_wins_and_the_write_in_flight_is_waited_for():
+    stream = Stream(fail_at=1, delay=0.05)
+    with pytest.raises(ZeroDivisionError), F.written_behind(stream) as write:
+        write(b"first\n")
+        write(b"second\n")  # fails on the thread, after the delay
+        raise ZeroDivisionError
+    assert stream.parts == ["first\n"] and len(stream.threads) == 1
+
+
+def test_a_full_device_is_a_problem_of_the_output_whatever_the_writer():
+    """/dev/full refuses every write: streamed (CSV, JSON, the Monte Carlo CSV, written on the
+    writing thread) or not, the same located message and exit 2, never an internal error."""
+    if not os.path.exists("/dev/full"):
+        pytest.skip("no /dev/full here")
+    sweep = ("sweep", "airbus.yaml", "-n", "-1:6:50000")
+    mc = ("sweep", "mirage.yaml", "-n", "4", "--sample", "derivatives.n_r=normal(-0.6, 20%)")
+    for args in (
+        (*sweep, "-f", "csv"),
+        (*sweep, "-f", "json"),
+        sweep,
+        (*mc, "--samples", "20000", "-f", "csv"),
+        ("modes", "airbus.yaml"),
+    ):
+        r = run_fm(*args, "-o", "/dev/full")
+        assert r.code == 2, (args, r.err)
+        assert r.err == '--output: cannot write "/dev/full" (No space left on device)\n', args
+
+
+def test_the_system_refusing_is_not_called_a_bug_in_fm(monkeypatch):
+    """An OSError that reaches the error boundary (here: the analysis's own, raised on purpose)
+    is the system's: exit 1 with its words, not "internal error"."""
+    from flightmech_cli.commands import modes
+
+    def refuse(*a, **k):
+        raise OSError(errno.EIO, "Input/output error", "some.file")
+
+    monkeypatch.setattr(modes, "analyse", refuse)
+    r = run_fm("modes", "airbus.yaml")
+    assert r.code == 1 and r.err == "error: Input/output error (some.file)\n", r.err
