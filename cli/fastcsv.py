@@ -384,10 +384,11 @@ def csv_lines(arrays: Sequence[np.ndarray]) -> str:
     return csv_bytes(arrays).decode()
 
 
-def write_text(stream: TextIO, data: bytes) -> None:
-    """Write UTF-8 text to a text stream: straight to its byte buffer when it is a UTF-8 file
-    that does not translate newlines (a file of :func:`flightmech_cli.output.open_output`,
-    stdout), decoded otherwise."""
+def write_text(stream: TextIO, data: bytes | Sequence[bytes]) -> None:
+    """Write UTF-8 text (one bytes, or pieces written one after the other) to a text stream:
+    straight to its byte buffer when it is a UTF-8 file that does not translate newlines (a file
+    of :func:`flightmech_cli.output.open_output`, stdout), decoded otherwise."""
+    pieces = [data] if isinstance(data, bytes) else data
     buffer = getattr(stream, "buffer", None)
     encoding = getattr(stream, "encoding", None) or ""
     try:
@@ -396,13 +397,13 @@ def write_text(stream: TextIO, data: bytes) -> None:
         utf8 = False
     if buffer is not None and utf8 and os.linesep == "\n":
         stream.flush()
-        buffer.write(data)
+        buffer.writelines(pieces)
     else:
-        stream.write(data.decode())
+        stream.write(b"".join(pieces).decode())
 
 
 @contextlib.contextmanager
-def written_behind(stream: TextIO) -> Iterator[Callable[[bytes], None]]:
+def written_behind(stream: TextIO) -> Iterator[Callable[[bytes | Sequence[bytes]], None]]:
     """A ``write(data)`` of UTF-8 blocks to ``stream`` (:func:`write_text`) done on a background
     thread, one block behind: the caller formats the next block while the operating system takes
     this one (a write releases the interpreter lock). At most two blocks are held (the one being
@@ -415,7 +416,7 @@ def written_behind(stream: TextIO) -> Iterator[Callable[[bytes], None]]:
     pending = None
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="flightmech-write") as pool:
 
-        def write(data: bytes) -> None:
+        def write(data: bytes | Sequence[bytes]) -> None:
             nonlocal pending
             if pending is not None:
                 pending.result()

@@ -435,13 +435,14 @@ def _stream(plan, file, chunks, summary, sampler, fmt, output, inputs: tuple, sy
             )
 
 
-def _chunk_text(chunk, fmt: str, columns, first: bool) -> bytes:
-    """A chunk's CSV rows or JSON point records (``,\n`` before them unless ``first``), UTF-8."""
+def _chunk_text(chunk, fmt: str, columns, first: bool) -> bytes | list[bytes]:
+    """A chunk's CSV rows or JSON point records (``,\n`` before them unless ``first``), UTF-8,
+    in one text or in pieces."""
     if fmt == "csv":
         return render.csv_chunk(columns, chunk)
     system = columns.system
     if system.is_si and chunk.longitudinal is None:  # the column writer (lateral records)
-        return render.json_points(chunk, first, encoded=True)
+        return render.json_pieces(chunk, first)
     texts = [json.dumps(system.convert_record(rec), ensure_ascii=False) for rec in chunk.records()]
     return (("" if first or not texts else ",\n") + ",\n".join(texts)).encode()
 

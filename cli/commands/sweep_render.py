@@ -285,20 +285,30 @@ class _PointLayout:
 def json_points(chunk, first: bool, *, encoded: bool = False) -> str | bytes:
     """The point records of a chunk for the JSON document, ``,\n`` between them (and before the
     first unless ``first``): the text of ``json.dumps(record, ensure_ascii=False)`` of each of
-    :meth:`flightmech.sweeps.SweepChunk.records`, built from columns: the points alike in their
-    words and in which members they have share one template, filled in one format with the
-    numbers' texts (:func:`flightmech_cli.fastcsv.float_cells`); UTF-8 bytes when ``encoded``."""
+    :meth:`flightmech.sweeps.SweepChunk.records` (:func:`json_pieces` joined); UTF-8 bytes when
+    ``encoded``."""
+    data = b"".join(json_pieces(chunk, first))
+    return data if encoded else data.decode()
+
+
+def json_pieces(chunk, first: bool) -> list[bytes]:
+    """:func:`json_points` in UTF-8 pieces (to be written one after the other, not joined):
+    built from columns, the points alike in their words and in which members they have sharing
+    one template, filled in one format with the numbers' texts
+    (:func:`flightmech_cli.fastcsv.float_cells`)."""
     if chunk.size == 0:
-        return b"" if encoded else ""
+        return []
     try:
         layout = _PointLayout(chunk, chunk.levels())
     except ValueError:  # a record the column writer does not make: the records, one by one
         text = ("" if first else ",\n") + ",\n".join(
             json.dumps(rec, ensure_ascii=False) for rec in chunk.records()
         )
-        return text.encode() if encoded else text
-    data = b",\n".join(([] if first else [b""]) + _point_lines(layout, chunk.start))
-    return data if encoded else data.decode()
+        return [text.encode()]
+    pieces = [] if first else [b",\n"]
+    for k, lines in enumerate(_point_lines(layout, chunk.start)):
+        pieces += [b",\n", lines] if k else [lines]
+    return pieces
 
 
 def _point_lines(layout: _PointLayout, start: int) -> list[bytes]:
