@@ -45,6 +45,7 @@ from __future__ import annotations
 import codecs
 import contextlib
 import functools
+import itertools
 import math
 import os
 from collections.abc import Callable, Iterator, Sequence
@@ -262,18 +263,36 @@ def column_cells(a: np.ndarray, like: list | None = None) -> list[bytes]:
 
 
 def join_rows(columns: Sequence[list[bytes]], end: bytes = b"\n") -> bytes:
-    """Cells (one list per column) as lines: the cells of a row joined by commas."""
-    return b"\n".join(map(b",".join, zip(*columns, strict=True))) + end
+    """Cells (one list per column) as lines: the cells of a row joined by commas, ``\n``
+    between the rows and ``end`` after the last. One format of all the rows at once (no text
+    per row is made: a third faster than joining each row, then the rows)."""
+    if not columns or not len(columns[0]):
+        return end
+    row = b",".join([b"%s"] * len(columns)) + b"\n"
+    text = row * len(columns[0]) % tuple(itertools.chain.from_iterable(zip(*columns, strict=True)))
+    return text if end == b"\n" else text[:-1] + end
 
 
 def float_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes]:
     """The cells of consecutive float columns, a row's cells joined by commas (``1.5,,0.35``):
     the rows of orjson's text of the 2-D block (NaN is ``null`` there, an empty cell here), and
     the rows that hold a value outside :data:`FAST_RANGE` (not zero, not NaN) replaced by their
-    cells one by one. Needs the ``fast`` extra."""
+    cells one by one. A row equal to the one before it, bit for bit (a point's parameters on
+    each of its mode rows), is formatted once. Needs the ``fast`` extra."""
     block = np.ascontiguousarray(np.column_stack(arrays), dtype=np.float64)
     if block.shape[0] == 0:
         return []
+    bits = block.view(np.int64)
+    new = np.ones(block.shape[0], dtype=bool)
+    new[1:] = (bits[1:] != bits[:-1]).any(axis=1)
+    if new.all():
+        return _block_rows(block)
+    rows = objects(_block_rows(block[new]))
+    return rows[np.cumsum(new) - 1].tolist()
+
+
+def _block_rows(block: np.ndarray) -> list[bytes]:
+    """The rows of a 2-D float block as texts (:func:`float_run_cells`)."""
     a = np.abs(block)
     nan = a != a
     fast = ((a >= FAST_RANGE[0]) & (a < FAST_RANGE[1])) | (a == 0) | nan
@@ -283,8 +302,8 @@ def float_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes]:
         text = text.translate(None, b"nul")  # bytes deletes exactly the nulls (faster than replace)
     rows = _split(text, b"],[", 2)
     if slow.size:
-        texts = join_rows([float_cells(c[slow]) for c in arrays], end=b"").split(b"\n")
-        for i, row in zip(slow.tolist(), texts, strict=True):
+        columns = [float_cells(block[slow, j]) for j in range(block.shape[1])]
+        for i, row in zip(slow.tolist(), join_rows(columns, end=b"").split(b"\n"), strict=True):
             rows[i] = row
     return rows
 

@@ -191,6 +191,18 @@ def test_distinct_values_counted_through_a_table_are_those_of_unique(size, picks
     assert np.array_equal(inverse, expected.reshape(-1))
 
 
+@settings(max_examples=100, deadline=None)
+@given(st.lists(st.tuples(FLOATS, FLOATS), min_size=1, max_size=12), st.data())
+def test_a_row_repeated_is_formatted_once_and_written_each_time(pairs, data):
+    """Consecutive equal rows of a float run (a point's parameters on each mode row) are
+    formatted once; equal means bit for bit: -0.0 after 0.0 is a new row, NaN rows repeat."""
+    counts = data.draw(st.lists(st.integers(1, 4), min_size=len(pairs), max_size=len(pairs)))
+    rows = [p for p, c in zip(pairs, counts, strict=True) for _ in range(c)]
+    rows += [(0.0, 1.0), (-0.0, 1.0), (math.nan, math.nan), (math.nan, math.nan)]
+    cols = [np.array([r[0] for r in rows]), np.array([r[1] for r in rows]), np.arange(len(rows))]
+    assert _both(lambda: F.csv_lines(cols)) == F.csv_lines_plain(cols)
+
+
 def test_columns_whose_combinations_are_too_many_are_written_one_by_one():
     """13 integer columns of 40 distinct values: 40^13 combinations do not number in an int64,
     so the run is not written as one text per row; the lines are the plain ones all the same."""
