@@ -282,13 +282,18 @@ def float_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes]:
     block = np.ascontiguousarray(np.column_stack(arrays), dtype=np.float64)
     if block.shape[0] == 0:
         return []
-    bits = block.view(np.int64)
-    new = np.ones(block.shape[0], dtype=bool)
-    new[1:] = (bits[1:] != bits[:-1]).any(axis=1)
+    new = changed_rows(block.view(np.int64))  # bit for bit: -0.0 after 0.0 is a new row
     if new.all():
         return _block_rows(block)
     rows = objects(_block_rows(block[new]))
     return rows[np.cumsum(new) - 1].tolist()
+
+
+def changed_rows(rows: np.ndarray) -> np.ndarray:
+    """Which rows of a 2-D array differ from the row before them (the first row does)."""
+    new = np.ones(rows.shape[0], dtype=bool)
+    new[1:] = (rows[1:] != rows[:-1]).any(axis=1)
+    return new
 
 
 def _block_rows(block: np.ndarray) -> list[bytes]:
@@ -330,12 +335,13 @@ def coded_run_cells(arrays: Sequence[np.ndarray]) -> list[bytes] | None:
     once. None when the combinations are too many to number in an int64 (the caller writes the
     columns one by one)."""
     coded = [_codes(np.asarray(a)) for a in arrays]
-    if math.prod(max(1, len(texts)) for _c, texts in coded) >= 2**62:
+    size = math.prod(len(texts) for _c, texts in coded)  # the combinations there can be
+    if size >= 2**62:
         return None
     key = np.zeros(len(coded[0][0]), dtype=np.int64)
     for codes, texts in coded:  # mixed radix: one number per combination
         key = key * len(texts) + codes
-    rows, inverse = _distinct(key, math.prod(len(texts) for _c, texts in coded))
+    rows, inverse = _distinct(key, size)
     combos = [b",".join(texts[codes[i]] for codes, texts in coded) for i in rows.tolist()]
     return objects(combos)[inverse].tolist()
 
@@ -359,34 +365,22 @@ def _distinct(key: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarray]:
     return row[seen], (np.cumsum(seen) - 1)[key]
 
 
-def _run_end(arrays: Sequence[np.ndarray], i: int) -> int:
-    """The end of the run of columns from ``i`` that are all float or all not float."""
-    floats = np.asarray(arrays[i]).dtype.kind == "f"
-    j = i + 1
-    while j < len(arrays) and (np.asarray(arrays[j]).dtype.kind == "f") == floats:
-        j += 1
-    return j
-
-
 def _parts(arrays: Sequence[np.ndarray]) -> list[list[bytes]]:
     """The cells of a block: a run of two or more float columns as one part (with the extra), a
     run of two or more other columns as one part, the other columns one by one."""
     like: list = []
     parts = []
-    i = 0
-    while i < len(arrays):
-        j = _run_end(arrays, i)
-        floats = np.asarray(arrays[i]).dtype.kind == "f"
-        run = None
-        if j - i >= 2 and floats and _orjson() is not None:
-            run = float_run_cells(arrays[i:j])
-        elif j - i >= 2 and not floats:
-            run = coded_run_cells(arrays[i:j])
-        if run is not None:
-            parts.append(run)
+    for floats, group in itertools.groupby(arrays, key=lambda a: np.asarray(a).dtype.kind == "f"):
+        run = list(group)
+        cells = None
+        if len(run) >= 2 and floats and _orjson() is not None:
+            cells = float_run_cells(run)
+        elif len(run) >= 2 and not floats:
+            cells = coded_run_cells(run)
+        if cells is not None:
+            parts.append(cells)
         else:
-            parts += [column_cells(a, like) for a in arrays[i:j]]
-        i = j
+            parts += [column_cells(a, like) for a in run]
     return parts
 
 

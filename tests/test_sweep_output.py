@@ -284,7 +284,7 @@ def test_sweep_csv_is_the_plain_rows(file, kwargs):
     columns = R.CsvColumns(chunks[0].plan)
     for chunk in chunks:
         values = columns.values(chunk)
-        assert _both(lambda v=values: R.csv_text(v)) == F.csv_lines_plain(values)
+        assert _both(lambda v=values: F.csv_lines(v)) == F.csv_lines_plain(values)
 
 
 def test_sweep_csv_numbers_are_the_shortest_round_trip_text():

@@ -151,13 +151,6 @@ def csv_chunk(columns: CsvColumns, chunk) -> bytes:
     return fastcsv.csv_bytes(columns.values(chunk))
 
 
-def csv_text(columns: list[np.ndarray]) -> str:
-    """CSV lines of the columns: floats in full precision (the shortest text that reads back as
-    the same float, as ``repr``), '' for NaN, ``inf`` for infinite, yes/no for flags
-    (:mod:`flightmech_cli.fastcsv`)."""
-    return fastcsv.csv_lines(columns)
-
-
 def json_head(plan, file: str, columns: CsvColumns) -> str:
     """The JSON document up to its list of points (the plan's record, the file, the units)."""
     head = {"file": file, **plan.to_dict(), "units": columns.units()}
@@ -356,8 +349,7 @@ def _groups(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(group of each row, first row of each group, first row of each run of consecutive rows of
     one group) of the distinct rows of a 2-D array; a row equal to the one before it (the usual
     case along a sweep) is not compared again."""
-    change = np.ones(keys.shape[0], dtype=bool)
-    change[1:] = (keys[1:] != keys[:-1]).any(axis=1)
+    change = fastcsv.changed_rows(keys)
     runs = np.flatnonzero(change)
     _u, first, inverse = np.unique(keys[runs], axis=0, return_index=True, return_inverse=True)
     return inverse.reshape(-1)[np.cumsum(change) - 1], runs[first], runs
