@@ -528,12 +528,9 @@ def _level_text(level: int | None) -> str:
     return "worse than Level 3" if level in (None, 4) else f"Level {level}"
 
 
-def handling_table(res: ModeAnalysis) -> Table | None:
-    """The graded MIL-F-8785C requirements, None when nothing was graded."""
-    h = res.handling
-    if h is None:
-        return None
-    cols = [
+def _requirement_columns() -> list[Column]:
+    """The columns of a table of graded requirements (both axes)."""
+    return [
         Column("requirement"),
         Column("value"),
         Column("unit"),
@@ -541,13 +538,25 @@ def handling_table(res: ModeAnalysis) -> Table | None:
         Column("level", "Level"),
         Column("reference", "§"),
     ]
-    rows = []
-    for r in h.requirements:
-        value = None if math.isnan(r.value) else r.value
-        level = ">3" if r.level is None else r.level
-        paragraph = r.reference.replace("MIL-F-8785C ", "").split(",")[0]
-        label = _REQUIREMENT_LABELS[r.key]
-        rows.append([label, value, r.unit, _bounds_text(r), level, paragraph])
+
+
+def _requirement_row(r, label: str, bounds: str, reference: str) -> list:
+    """A graded requirement's row: no value where it is NaN, ``>3`` for worse than Level 3,
+    the paragraph without the specification's name."""
+    value = None if math.isnan(r.value) else r.value
+    level = ">3" if r.level is None else r.level
+    return [label, value, r.unit, bounds, level, reference.replace("MIL-F-8785C ", "")]
+
+
+def handling_table(res: ModeAnalysis) -> Table | None:
+    """The graded MIL-F-8785C requirements, None when nothing was graded."""
+    h = res.handling
+    if h is None:
+        return None
+    rows = [
+        _requirement_row(r, _REQUIREMENT_LABELS[r.key], _bounds_text(r), r.reference.split(",")[0])
+        for r in h.requirements
+    ]
     notes = ["MIL-F-8785C 3.3.1.1 Table VI, 3.3.1.2 Table VII, 3.3.1.3 Table VIII, 3.3.1.4"]
     infinite = any(r.value is not None and math.isinf(r.value) for r in h.requirements)
     notes += [
@@ -565,7 +574,7 @@ def handling_table(res: ModeAnalysis) -> Table | None:
         "handling",
         f"MIL-F-8785C Levels, Class {h.aircraft_class}, Category {h.category}: "
         f"{_level_text(res.levels.overall)}",
-        cols,
+        _requirement_columns(),
         rows,
         notes=notes + [grading_note(code) for code in h.notes],
     )
@@ -804,22 +813,11 @@ def long_handling_table(res) -> Table | None:
     h = res.handling
     if h is None:
         return None
-    cols = [
-        Column("requirement"),
-        Column("value"),
-        Column("unit"),
-        Column("bounds", "Level 1 / 2 / 3"),
-        Column("level", "Level"),
-        Column("reference", "§"),
-    ]
     rows = []
     for r in h.requirements:
-        value = None if math.isnan(r.value) else r.value
         sign = "≤" if r.kind == "max" else "≥"
         bounds = f"{sign} " + " / ".join("—" if b is None else f"{b:.3g}" for b in r.bounds)
-        paragraph = r.reference.replace("MIL-F-8785C ", "")
-        level = ">3" if r.level is None else r.level
-        rows.append([_LONG_REQUIREMENTS[r.key], value, r.unit, bounds, level, paragraph])
+        rows.append(_requirement_row(r, _LONG_REQUIREMENTS[r.key], bounds, r.reference))
     notes = [
         f"{_LONG_REQUIREMENTS[r.key]}: {_LONG_NOTES[code]}"
         for r in h.requirements
@@ -831,7 +829,7 @@ def long_handling_table(res) -> Table | None:
         "longitudinal_handling",
         f"MIL-F-8785C longitudinal Levels, Class {h.aircraft_class}, Category {h.category}: "
         f"{_level_text(res.levels.overall)}",
-        cols,
+        _requirement_columns(),
         rows,
         notes=notes,
     )
