@@ -108,8 +108,8 @@ def _plan(file, sweep_args, condition_args, mc_args, cls, cat):
     """Options -> the base aircraft and the API's plan (one call)."""
     from flightmech.montecarlo import plan_monte_carlo
 
-    from ..common import ConditionOptions, apply_condition, load
-    from .sweep import _arguments, _axes, _first_text
+    from ..common import load
+    from .sweep import _arguments, _at_first_values, _axes
 
     sample, samples, seed, correlation = mc_args[:4]
     if not sample:
@@ -119,20 +119,7 @@ def _plan(file, sweep_args, condition_args, mc_args, cls, cat):
     dists = _distributions(sample)
     axes = _axes(*sweep_args, need_swept=False)
     base = load(file).aircraft
-    by_name = {a.name: a for a in axes if not a.is_field}
-    condition, density, alpha, theta, g = condition_args
-    opts = ConditionOptions(
-        condition,
-        _first_text(by_name.get("altitude")),
-        _first_text(by_name.get("mach")),
-        _first_text(by_name.get("speed")),
-        density,
-        alpha,
-        theta,
-        _first_text(by_name.get("load_factor")),
-        g,
-    )
-    base = apply_condition(base, opts)
+    base = _at_first_values(base, axes, *condition_args)
     plan = plan_monte_carlo(
         base,
         base.condition,

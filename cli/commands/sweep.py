@@ -171,6 +171,25 @@ def _first_text(axis) -> str | None:
     return f"{float(axis.values[0])!r}{unit}"
 
 
+def _at_first_values(base, axes, condition, density, alpha, theta, g):
+    """The aircraft at the condition options, a swept condition parameter at its first value
+    (the sweep then varies it from there)."""
+    by_name = {a.name: a for a in axes if not a.is_field}
+    first = {n: _first_text(by_name.get(n)) for n in ("altitude", "mach", "speed", "load_factor")}
+    opts = ConditionOptions(
+        condition,
+        first["altitude"],
+        first["mach"],
+        first["speed"],
+        density,
+        alpha,
+        theta,
+        first["load_factor"],
+        g,
+    )
+    return apply_condition(base, opts)
+
+
 def _option_checked(text, name, fn):
     if text is None:
         return None
@@ -324,19 +343,7 @@ def sweep(
     cat = _option_checked(category, "--category", hq.normalise_category)
     axes = _axes(load_factor, mach, speed, altitude, set_)
     base = load(file).aircraft
-    by_name = {a.name: a for a in axes if not a.is_field}
-    opts = ConditionOptions(
-        condition,
-        _first_text(by_name.get("altitude")),
-        _first_text(by_name.get("mach")),
-        _first_text(by_name.get("speed")),
-        density,
-        alpha,
-        theta,
-        _first_text(by_name.get("load_factor")),
-        g,
-    )
-    base = apply_condition(base, opts)
+    base = _at_first_values(base, axes, condition, density, alpha, theta, g)
     spec = base.condition
     check_outputs({"--output": output, "--plot": plot}, base.files)  # before computing
     _run(file, base, spec, axes, cls, cat, fmt, output, plot, system, conventions)
