@@ -129,41 +129,44 @@ def _distinct(roots, rel: float = 1e-6) -> bool:
     return bool(np.all(d > rel * scale))
 
 
-def step_responses(ts: ElevatorTransferSet, t) -> dict[str, np.ndarray] | None:
-    """Unit step responses of every output by partial fractions; None without distinct,
-    non-zero roots."""
+def _partial_fractions(ts: ElevatorTransferSet):
+    """(the roots s_k, output -> (G0, r_k)) of the step responses y(t) = G0 + sum_k r_k e^(s_k t),
+    r_k = N(s_k)/(s_k D'(s_k)); None without distinct, non-zero roots."""
     den = np.array(ts.denominator)
     roots = np.roots(den)
     if not _distinct(roots):
         return None
     dder = np.polyder(den)
-    t = np.asarray(t, dtype=float)
-    out = {}
+    terms = {}
     for f in ts.functions:
         num = np.array(f.numerator)
         res = np.polyval(num, roots) / (roots * np.polyval(dder, roots))
-        y = num[-1] / den[-1] + np.real(np.exp(np.outer(t, roots)) @ res)
-        out[f.output] = y
-    return out
+        terms[f.output] = (num[-1] / den[-1], res)
+    return roots, terms
+
+
+def step_responses(ts: ElevatorTransferSet, t) -> dict[str, np.ndarray] | None:
+    """Unit step responses of every output by partial fractions; None without distinct,
+    non-zero roots."""
+    found = _partial_fractions(ts)
+    if found is None:
+        return None
+    roots, terms = found
+    e = np.exp(np.outer(np.asarray(t, dtype=float), roots))
+    return {out: g0 + np.real(e @ res) for out, (g0, res) in terms.items()}
 
 
 def ramp_responses(ts: ElevatorTransferSet, t) -> dict[str, np.ndarray] | None:
     """Unit ramp responses (the integral of the step response): with the step response
-    y(t) = G0 + sum_k r_k e^(s_k t), r_k = N(s_k)/(s_k D'(s_k)), the ramp response is
-    G0 t + sum_k r_k (e^(s_k t) - 1)/s_k; None without distinct, non-zero roots."""
-    den = np.array(ts.denominator)
-    roots = np.roots(den)
-    if not _distinct(roots):
+    y(t) = G0 + sum_k r_k e^(s_k t), the ramp response is G0 t + sum_k r_k (e^(s_k t) - 1)/s_k;
+    None without distinct, non-zero roots."""
+    found = _partial_fractions(ts)
+    if found is None:
         return None
-    dder = np.polyder(den)
+    roots, terms = found
     t = np.asarray(t, dtype=float)
-    out = {}
-    for f in ts.functions:
-        num = np.array(f.numerator)
-        res = np.polyval(num, roots) / (roots * np.polyval(dder, roots))
-        y = num[-1] / den[-1] * t + np.real((np.exp(np.outer(t, roots)) - 1.0) @ (res / roots))
-        out[f.output] = y
-    return out
+    e = np.exp(np.outer(t, roots)) - 1.0
+    return {out: g0 * t + np.real(e @ (res / roots)) for out, (g0, res) in terms.items()}
 
 
 def _closed(ts, steps, t, ramps=()) -> dict[str, np.ndarray] | None:
