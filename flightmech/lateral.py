@@ -601,8 +601,3 @@ DIMENSIONAL = (
     Quantity("N_r", "N_r", "N*m*s", "N'_r - Ixz q_e"),
 )
 """Metadata of the derivative fields (angles per rad)."""
-
-
-def quantity_value(d: LateralDerivatives, name: str):
-    """Value of a :data:`PRIMED`, :data:`SIDE_FORCE` or :data:`DIMENSIONAL` quantity [SI]."""
-    return getattr(d, name)

@@ -484,11 +484,6 @@ class Aircraft:
         return replace(self, condition=condition, files=files)
 
 
-def aero_from_mapping(values: dict[str, float]) -> LateralAero:
-    """Build :class:`LateralAero` from a mapping with all :data:`AERO_KEYS`."""
-    return LateralAero(**{k: float(values[k]) for k in AERO_KEYS})
-
-
 def field_names(cls: type) -> tuple[str, ...]:
     """Names of the fields of a dataclass, in order."""
     return tuple(f.name for f in fields(cls))

@@ -670,15 +670,6 @@ def _no_solution(beta: float, banked: bool, delta_a: float) -> NoSolution:
     )
 
 
-def simplified_residuals(c: TurnCoefficients, omega, beta, phi, delta_a, delta_r) -> tuple:
-    """Residuals of note 000 eqs (11), (12), (13) [m/s^2, 1/s^2, 1/s^2] (zero at a solution)."""
-    return (
-        omega * c.V * np.cos(phi) - c.Y_beta * beta - c.g * np.sin(phi),  # eq (11)
-        c.l_beta * beta + c.l_r * omega + c.l_delta_a * delta_a,  # eq (12)
-        c.n_beta * beta + c.n_r * omega + c.n_delta_r * delta_r,  # eq (13)
-    )
-
-
 def simplified_load_factors(omega, speed, g, phi, *, Y_beta=None, beta=None) -> tuple:
     """Load factors of the simplified model (theta = alpha = 0): ``(n, n_y)`` [-].
 

@@ -14,6 +14,7 @@ AIRCRAFT = ROOT / "aircraft"
 AIRBUS = AIRCRAFT / "airbus.yaml"
 MIRAGE = AIRCRAFT / "mirage.yaml"
 MACH2 = AIRCRAFT / "mach2.yaml"
+NT33A = AIRCRAFT / "nt33a.yaml"
 
 
 @dataclass
@@ -63,3 +64,11 @@ def mach2():
     from flightmech.loader import load_aircraft
 
     return load_aircraft(MACH2).aircraft
+
+
+@pytest.fixture(scope="session")
+def nt33a():
+    """The bundled NT-33A (NASA CR-2144 flight condition 1, both axes)."""
+    from flightmech.loader import load_aircraft
+
+    return load_aircraft(NT33A).aircraft

@@ -24,11 +24,6 @@ control = pytest.importorskip("control")
 W = log_frequencies(0.01, 100.0, 400)
 
 
-@pytest.fixture(scope="module")
-def nt33a():
-    return fm.load("nt33a.yaml")
-
-
 def test_closed_form_against_state_space_and_python_control(nt33a):
     fr = elevator_response(nt33a, omega=W)
     assert fr.inputs == ("delta_e",) and fr.outputs[:4] == ("u", "alpha", "theta", "q")

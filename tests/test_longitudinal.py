@@ -31,11 +31,6 @@ NT33A = AIRCRAFT / "nt33a.yaml"
 DERIV = ROOT / "tests" / "data" / "nt33a_derivatives.yaml"
 
 
-@pytest.fixture(scope="module")
-def nt33a():
-    return fm.load(NT33A)
-
-
 def variant(ac, **changes):
     """The NT-33A with some longitudinal coefficients changed (constructed cases)."""
     return dc.replace(ac, longitudinal=dc.replace(ac.longitudinal, **changes))

@@ -81,11 +81,6 @@ def _assert_point(result, i: int, single) -> None:
             assert int(lon.levels[k][i]) == _level_code(single.levels, k), (k, i)
 
 
-@pytest.fixture(scope="module")
-def nt33a():
-    return fm.load(NT33A)
-
-
 def test_speed_sweep_equals_the_single_points(nt33a):
     """fm sweep nt33a.yaml --speed 200:300ft/s:21: each point is fm.longitudinal_modes at that
     speed (the file's condition with the speed replaced, as fm modes --speed does)."""

@@ -89,12 +89,12 @@ def _ts(path, **cond):
 
 
 @pytest.fixture(scope="module")
-def mirage():
+def mirage_tf():
     return _ts(MIRAGE)
 
 
 @pytest.fixture(scope="module")
-def airbus():
+def airbus_tf():
     return _ts(AIRBUS)
 
 
@@ -105,8 +105,8 @@ def airbus():
 
 @pytest.mark.parametrize("inp", INPUTS)
 @pytest.mark.parametrize("out", OUTPUTS)
-def test_r6_step_coefficients_match_model(mirage, out, inp):
-    c = step_coefficients(mirage)
+def test_r6_step_coefficients_match_model(mirage_tf, out, inp):
+    c = step_coefficients(mirage_tf)
     assert c.form == "note"
     i, j = OUTPUTS.index(out), INPUTS.index(inp)
     A, B, K, psi = R6_STEP[inp][out]
@@ -118,8 +118,8 @@ def test_r6_step_coefficients_match_model(mirage, out, inp):
 
 @pytest.mark.parametrize("inp", INPUTS)
 @pytest.mark.parametrize("out", OUTPUTS)
-def test_r6_step_coefficients_match_seed_tables(mirage, out, inp):
-    c = step_coefficients(mirage)
+def test_r6_step_coefficients_match_seed_tables(mirage_tf, out, inp):
+    c = step_coefficients(mirage_tf)
     i, j = OUTPUTS.index(out), INPUTS.index(inp)
     got = (c.A[i, j], c.B[i, j], c.K[i, j], c.psi[i, j])
     for k, printed in enumerate(SEED_STEP[inp][out]):
@@ -132,40 +132,40 @@ def test_r6_step_coefficients_match_seed_tables(mirage, out, inp):
             assert got[k] == pytest.approx(printed, rel=1e-2), f"{out}/{inp} coefficient {k}"
 
 
-def test_step_coefficients_sum_to_zero_and_p_is_the_static_gain(mirage, airbus):
+def test_step_coefficients_sum_to_zero_and_p_is_the_static_gain(mirage_tf, airbus_tf):
     """docs/model.md §5: P + A + B + K sin(psi) = 0 (x(0) = 0); P = N3 / (a b (u^2 + v^2)) =
     G(0)."""
-    for ts in (mirage, airbus):
+    for ts in (mirage_tf, airbus_tf):
         c = step_coefficients(ts)
         total = c.P + c.A + c.B + c.K * np.sin(c.psi)
         assert np.all(np.abs(total) <= 1e-12 * np.abs(c.P).max())
         np.testing.assert_allclose(c.P, ts.static_gains, rtol=1e-12)
     # docs/reference-cases.md, case R6: phi settles at -2211 deg per +1 deg of delta_a
-    assert step_coefficients(mirage).P[0, 0] == pytest.approx(-2211, rel=5e-4)
+    assert step_coefficients(mirage_tf).P[0, 0] == pytest.approx(-2211, rel=5e-4)
 
 
-def test_final_value_is_static_gain_times_amplitude(mirage):
+def test_final_value_is_static_gain_times_amplitude(mirage_tf):
     """Final value of a step = static gain x amplitude = P x amplitude (long run; spiral
     e^(-0.025 t) has decayed by e^-50 at 2000 s)."""
     amp = -0.1 * DEG
     for inp in ("aileron", "rudder"):
         j = 0 if inp == "aileron" else 1
-        resp = simulate(mirage, shaped_input("step", inp, amp), time_grid(2000.0, 0.5))
+        resp = simulate(mirage_tf, shaped_input("step", inp, amp), time_grid(2000.0, 0.5))
         c = resp.coefficients
         for i, s in enumerate(resp.summary):
-            assert s.final == pytest.approx(mirage.static_gains[i, j] * amp, rel=1e-12)
+            assert s.final == pytest.approx(mirage_tf.static_gains[i, j] * amp, rel=1e-12)
             assert s.final == pytest.approx(c.P[i, j] * amp, rel=1e-12)
             assert s.end == pytest.approx(s.final, rel=1e-9)
         assert resp.agrees
 
 
-def test_step_response_is_all_eight_channels(mirage):
+def test_step_response_is_all_eight_channels(mirage_tf):
     t = np.linspace(0, 20, 10_001)
-    y = step_response(mirage, t)
+    y = step_response(mirage_tf, t)
     assert y.shape == (4, 2, t.size)
     assert np.all(y[..., 0] == 0.0)
     for j, inp in enumerate(("aileron", "rudder")):
-        resp = simulate(mirage, shaped_input("step", inp, 1.0), t)
+        resp = simulate(mirage_tf, shaped_input("step", inp, 1.0), t)
         np.testing.assert_allclose(y[:, j], resp.x, rtol=0, atol=1e-12 * np.abs(resp.x).max())
 
 
@@ -174,27 +174,27 @@ def test_step_response_is_all_eight_channels(mirage):
 # ---------------------------------------------------------------------------------------------
 
 
-def test_pulse_is_step_minus_shifted_step(mirage):
+def test_pulse_is_step_minus_shifted_step(mirage_tf):
     """note 001 §7 B: pulse(t) = step(t) - step(t - T), on both routes."""
     t = time_grid(20, 0.01)
     amp, T = -0.1 * DEG, 1.25
-    pulse = simulate(mirage, shaped_input("pulse", "aileron", amp, width=T), t)
-    S = step_response(mirage, t)[:, 0]
-    S_shift = step_response(mirage, t - T)[:, 0]  # 0 for t < T
+    pulse = simulate(mirage_tf, shaped_input("pulse", "aileron", amp, width=T), t)
+    S = step_response(mirage_tf, t)[:, 0]
+    S_shift = step_response(mirage_tf, t - T)[:, 0]  # 0 for t < T
     expected = amp * (S - S_shift)
     scale = np.abs(expected).max(axis=1, keepdims=True)
     assert np.all(np.abs(pulse.x - expected) <= 1e-12 * scale)
     assert np.all(np.abs(pulse.x_numerical - expected) <= 1e-9 * scale)
 
 
-def test_note_inputs_c_and_d_are_sums_of_shifted_steps(mirage):
+def test_note_inputs_c_and_d_are_sums_of_shifted_steps(mirage_tf):
     """note 001 §7 C: -0.1 deg for 1.25 s, 0 for 0.1 s, then +0.1 deg; D: the last part a
     pulse of 1.25 s (docs/reference-cases.md, case R6 input shapes)."""
     t = time_grid(20, 0.01)
     amp, T, g = -0.1 * DEG, 1.25, 0.1
-    S = lambda tau: step_response(mirage, tau)[:, 0]  # noqa: E731
-    c = simulate(mirage, shaped_input("pulse-step", "aileron", amp, width=T, gap=g), t)
-    d = simulate(mirage, shaped_input("doublet", "aileron", amp, width=T, gap=g), t)
+    S = lambda tau: step_response(mirage_tf, tau)[:, 0]  # noqa: E731
+    c = simulate(mirage_tf, shaped_input("pulse-step", "aileron", amp, width=T, gap=g), t)
+    d = simulate(mirage_tf, shaped_input("doublet", "aileron", amp, width=T, gap=g), t)
     exp_c = amp * (S(t) - S(t - T) - S(t - T - g))
     exp_d = exp_c + amp * S(t - 2 * T - g)
     for resp, exp in ((c, exp_c), (d, exp_d)):
@@ -211,8 +211,8 @@ def test_note_inputs_c_and_d_are_sums_of_shifted_steps(mirage):
 @pytest.mark.parametrize("shape", ["step", "pulse", "pulse-step", "doublet"])
 @pytest.mark.parametrize("inp", ["aileron", "rudder"])
 @pytest.mark.parametrize("case", ["mirage", "airbus", "mirage_n4"])
-def test_closed_form_equals_numerical(shape, inp, case, mirage, airbus):
-    ts = {"mirage": mirage, "airbus": airbus}.get(case) or _ts(MIRAGE, load_factor=4.0)
+def test_closed_form_equals_numerical(shape, inp, case, mirage_tf, airbus_tf):
+    ts = {"mirage": mirage_tf, "airbus": airbus_tf}.get(case) or _ts(MIRAGE, load_factor=4.0)
     kw = (
         {}
         if shape == "step"
@@ -223,11 +223,11 @@ def test_closed_form_equals_numerical(shape, inp, case, mirage, airbus):
     assert resp.agrees and resp.deviation < 1e-9
 
 
-def test_breakpoints_off_the_sample_grid_are_exact(mirage):
+def test_breakpoints_off_the_sample_grid_are_exact(mirage_tf):
     """A width that is not a multiple of dt: the numerical route refines its grid with the
     breakpoints, so both routes still agree to rounding."""
     sig = shaped_input("doublet", "rudder", 1 * DEG, width=1.2345, gap=0.0777)
-    resp = simulate(mirage, sig, time_grid(15, 0.1))
+    resp = simulate(mirage_tf, sig, time_grid(15, 0.1))
     assert resp.deviation < 1e-9
 
 
@@ -284,9 +284,9 @@ def test_other_patterns_use_general_residues(kind, over):
 
 
 @pytest.mark.parametrize("name", ["mirage", "airbus"])
-def test_step_response_agrees_with_python_control(name, mirage, airbus):
+def test_step_response_agrees_with_python_control(name, mirage_tf, airbus_tf):
     control = pytest.importorskip("control")
-    ts = {"mirage": mirage, "airbus": airbus}[name]
+    ts = {"mirage": mirage_tf, "airbus": airbus_tf}[name]
     t = np.linspace(0, 30, 3001)
     sys = control.ss(ts.A, ts.B, np.eye(4), np.zeros((4, 2)))
     ref = control.step_response(sys, t).outputs  # (4 outputs, 2 inputs, n)
@@ -325,7 +325,7 @@ def test_input_signal_events_and_values():
     assert np.all(jumps == 0)
 
 
-def test_read_input_csv_forms(mirage):
+def test_read_input_csv_forms(mirage_tf):
     trap = read_input_csv(DATA / "response_trapezoid_aileron.csv")
     np.testing.assert_allclose(trap.times, [0, 0.5, 1.5, 2.0])
     np.testing.assert_allclose(trap.values[:, 0] / DEG, [0, -0.1, -0.1, 0])
@@ -335,31 +335,31 @@ def test_read_input_csv_forms(mirage):
     assert only.controls == ("delta_r",)
     # the file's aileron part is exactly the shaped pulse
     t = time_grid(10, 0.01)
-    a = simulate(mirage, read_input_csv(DATA / "response_pulse_and_step.csv", only="aileron"), t)
-    b = simulate(mirage, shaped_input("pulse", "aileron", -0.1 * DEG, width=1.25), t)
+    a = simulate(mirage_tf, read_input_csv(DATA / "response_pulse_and_step.csv", only="aileron"), t)
+    b = simulate(mirage_tf, shaped_input("pulse", "aileron", -0.1 * DEG, width=1.25), t)
     np.testing.assert_allclose(a.x, b.x, rtol=0, atol=1e-13)
 
 
-def test_custom_ramps_closed_form_equals_numerical(mirage, airbus):
+def test_custom_ramps_closed_form_equals_numerical(mirage_tf, airbus_tf):
     """Piecewise-linear inputs: shifted ramps (the integral of the step response) in closed
     form, exact first-order-hold exponentials numerically."""
-    for ts in (mirage, airbus):
+    for ts in (mirage_tf, airbus_tf):
         for f in ("response_trapezoid_aileron.csv", "response_pulse_and_step.csv"):
             resp = simulate(ts, read_input_csv(DATA / f), time_grid(20, 0.01))
             assert resp.deviation < 1e-9, f
     # a slow sine sampled every 0.37 s, off the 0.05 s grid
     tt = np.arange(0, 10, 0.37)
     sig = custom_input(tt, np.c_[0.01 * np.sin(tt), 0.02 * np.cos(tt)])
-    resp = simulate(mirage, sig, time_grid(12, 0.05))
+    resp = simulate(mirage_tf, sig, time_grid(12, 0.05))
     assert resp.deviation < 1e-9
 
 
-def test_numerical_response_matches_scipy_lsim_on_a_ramp(mirage):
+def test_numerical_response_matches_scipy_lsim_on_a_ramp(mirage_tf):
     sig_mod = pytest.importorskip("scipy.signal")
     t = np.linspace(0, 10, 1001)
     sig = custom_input([0, 10], [[0, 0], [0.01, -0.02]])
-    x = numerical_response(mirage.A, mirage.B, sig, t)
-    _, _, xs = sig_mod.lsim((mirage.A, mirage.B, np.eye(4), np.zeros((4, 2))), sig(t).T, t)
+    x = numerical_response(mirage_tf.A, mirage_tf.B, sig, t)
+    _, _, xs = sig_mod.lsim((mirage_tf.A, mirage_tf.B, np.eye(4), np.zeros((4, 2))), sig(t).T, t)
     np.testing.assert_allclose(x.T, xs, atol=1e-9 * np.abs(xs).max())
 
 
@@ -432,7 +432,7 @@ def test_read_input_csv_units(tmp_path):
 PULSE = ("--input", "aileron", "--shape", "pulse", "--amplitude", "-0.1deg", "--width", "1.25s")
 
 
-def test_cli_csv_columns_and_units(mirage):
+def test_cli_csv_columns_and_units(mirage_tf):
     r = run_fm("response", "mirage.yaml", *PULSE, "--format", "csv")
     assert r.code == 0, r.err
     rows = list(csv.reader(io.StringIO(r.out)))
@@ -440,7 +440,7 @@ def test_cli_csv_columns_and_units(mirage):
     assert rows[0][5:] == ["delta_a_deg", "delta_r_deg"]
     data = np.array(rows[1:], dtype=float)
     assert data.shape == (2001, 7)
-    ref = simulate(mirage, shaped_input("pulse", "aileron", -0.1 * DEG, width=1.25), data[:, 0])
+    ref = simulate(mirage_tf, shaped_input("pulse", "aileron", -0.1 * DEG, width=1.25), data[:, 0])
     np.testing.assert_allclose(data[:, 1:5], ref.x.T / DEG, rtol=1e-12, atol=1e-15)
     assert data[0, 5] == pytest.approx(-0.1) and data[-1, 5] == 0.0
     rad = run_fm("response", "mirage.yaml", *PULSE, "--format", "csv", "--angles", "rad")

@@ -29,7 +29,7 @@ DEG = math.pi / 180
 
 
 @pytest.fixture(scope="module")
-def mirage_ts():
+def mirage_tf():
     return transfer_functions(load_aircraft(MIRAGE).aircraft)
 
 
@@ -70,15 +70,15 @@ def test_near_duplicate_times_are_an_exact_jump(tmp_path, gap):
     assert data["check"]["deviation"] < 1e-9
 
 
-def test_near_duplicate_times_in_the_api_and_without_the_check(mirage_ts):
+def test_near_duplicate_times_in_the_api_and_without_the_check(mirage_tf):
     """The same through the library, with and without the numerical check: the merged signal is
     the one reported, and the closed form is exact (no ill-conditioned segment)."""
     t = time_grid(20.0, 0.01)
-    exact = simulate(mirage_ts, custom_input([0, 0.3, 0.3], [[0, 0], [0, 0], [DEG, 0]]), t)
+    exact = simulate(mirage_tf, custom_input([0, 0.3, 0.3], [[0, 0], [0, 0], [DEG, 0]]), t)
     for t2 in (0.30000000000000004, 0.3 + 1e-12):
         sig = custom_input([0, 0.3, t2], [[0, 0], [0, 0], [DEG, 0]])
         for verify in (True, False):
-            r = simulate(mirage_ts, sig, t, verify=verify)
+            r = simulate(mirage_tf, sig, t, verify=verify)
             np.testing.assert_allclose(r.x, exact.x, rtol=0, atol=1e-9 * np.abs(exact.x).max())
             np.testing.assert_array_equal(r.signal.times, [0.0, 0.3, 0.3])
     assert math.degrees(exact.x[0, -1]) == pytest.approx(-838.67, abs=0.005)
@@ -94,11 +94,11 @@ def test_a_run_of_close_times_becomes_one_jump_from_its_first_to_its_last_value(
     assert sig.merged(1e-16) is sig  # nothing closer than that: the same signal
 
 
-def test_a_fast_ramp_longer_than_the_merge_tolerance_stays_a_ramp(mirage_ts):
+def test_a_fast_ramp_longer_than_the_merge_tolerance_stays_a_ramp(mirage_tf):
     """A ramp over 1e-4 dt is a ramp, computed exactly by both routes."""
     t = time_grid(10.0, 0.01)
     sig = custom_input([0, 0.3, 0.3 + 1e-6], [[0, 0], [0, 0], [DEG, 0]])
-    r = simulate(mirage_ts, sig, t)
+    r = simulate(mirage_tf, sig, t)
     assert r.signal.times.tolist() == [0.0, 0.3, 0.3 + 1e-6]
     assert r.deviation < 1e-8
 
@@ -140,7 +140,7 @@ def test_overflow_in_the_api_is_an_analysis_error(mirage):
 # ------------------------------------------------------------------------------------------------
 
 
-def test_a_long_custom_input_costs_about_one_exponential_per_step_length(mirage_ts, monkeypatch):
+def test_a_long_custom_input_costs_about_one_exponential_per_step_length(mirage_tf, monkeypatch):
     """10^4 rows on the sample grid at dt = 1e-3 s (32 s before): one set of exponentials for
     the grid (rows on samples need none of their own), and a fraction of a second."""
     calls = []
@@ -152,14 +152,14 @@ def test_a_long_custom_input_costs_about_one_exponential_per_step_length(mirage_
     sig = custom_input(times, np.c_[0.01 * np.sin(3 * times), 0.005 * np.cos(times)])
     t = time_grid(20.0, 1e-3)
     start = time.process_time()
-    r = simulate(mirage_ts, sig, t)
+    r = simulate(mirage_tf, sig, t)
     took = time.process_time() - start
     assert r.agrees and r.deviation < 1e-9
     assert calls == [1]  # the grid's one step length; every row sits on a sample
     assert took < 10.0  # measured 0.1 s (benchmarks/run.py, row 6); 32 s before
 
 
-def test_rows_off_the_grid_cost_one_exponential_per_distinct_offset(mirage_ts, monkeypatch):
+def test_rows_off_the_grid_cost_one_exponential_per_distinct_offset(mirage_tf, monkeypatch):
     calls = []
     real = R._transitions
     monkeypatch.setattr(
@@ -167,7 +167,7 @@ def test_rows_off_the_grid_cost_one_exponential_per_distinct_offset(mirage_ts, m
     )
     times = 0.0015 + np.arange(2000) * 0.003  # every row between two samples of 1e-3 s
     sig = custom_input(times, np.c_[0.01 * np.sin(times), np.zeros_like(times)])
-    r = simulate(mirage_ts, sig, time_grid(10.0, 1e-3))
+    r = simulate(mirage_tf, sig, time_grid(10.0, 1e-3))
     assert r.deviation < 1e-9
     assert calls[0] == 1 and calls[1] <= 4  # the offsets 0.5 ms (to rounding): a handful
 
@@ -247,7 +247,7 @@ def test_tables_round_times_while_the_csv_keeps_full_precision(tmp_path):
     assert data["input"]["times_s"][1] == 1 / 3
 
 
-def test_shaped_and_custom_inputs_agree_through_the_api(mirage, mirage_ts):
+def test_shaped_and_custom_inputs_agree_through_the_api(mirage, mirage_tf):
     """response(..., signal=...) and the shaped pulse are the same series."""
     pulse = response(mirage, input="aileron", shape="pulse", amplitude="-0.1 deg", width="1.25 s")
     sig = custom_input([0, 1.25, 1.25], [[-0.1 * DEG, 0], [-0.1 * DEG, 0], [0, 0]])
@@ -264,6 +264,13 @@ def test_shaped_and_custom_inputs_agree_through_the_api(mirage, mirage_ts):
     assert math.degrees(pulse.summary[0].peak) == pytest.approx(6.4813, abs=5e-5)
 
 
+def _series_table(RR, resp, ang):
+    """The whole series as one table of the report model: the reference of the streamed CSV."""
+    from flightmech_cli.output import Table
+
+    return Table("series", "Time series", RR.series_columns(ang), RR.series_rows(resp, ang))
+
+
 def test_the_streamed_csv_is_the_report_models_csv(mirage, monkeypatch):
     """The series is streamed in chunks (bounded memory at 2*10^6 rows); it is exactly what the
     report model's CSV renderer writes for the same table."""
@@ -275,10 +282,10 @@ def test_the_streamed_csv_is_the_report_models_csv(mirage, monkeypatch):
     for angles in ("deg", "rad"):
         buf = io.StringIO()
         RR.write_series_csv(resp, angles, buf)
-        table = RR.series_table(resp, RR.Angles(angles))
+        table = _series_table(RR, resp, RR.Angles(angles))
         assert buf.getvalue() == render_csv(Report("t", tables=[table]))
     r = run_fm("response", "mirage.yaml", "-i", "rudder", "--shape", "doublet", "--width", "1",
                "--duration", "3", "-f", "csv")  # fmt: skip
     assert r.code == 0 and r.out == render_csv(
-        Report("t", tables=[RR.series_table(resp, RR.Angles("deg"))])
+        Report("t", tables=[_series_table(RR, resp, RR.Angles("deg"))])
     )

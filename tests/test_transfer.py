@@ -72,12 +72,12 @@ SEED_NUMERATORS = {
 
 
 @pytest.fixture(scope="module")
-def mirage():
+def mirage_tf():
     return transfer_functions(load_aircraft(MIRAGE).aircraft)
 
 
 @pytest.fixture(scope="module")
-def airbus():
+def airbus_tf():
     return transfer_functions(load_aircraft(AIRBUS).aircraft)
 
 
@@ -111,10 +111,10 @@ def r6_printed_list(**over):
 
 @pytest.mark.parametrize("inp", INPUTS)
 @pytest.mark.parametrize("out", OUTPUTS)
-def test_r6_numerators_match_model(mirage, out, inp):
+def test_r6_numerators_match_model(mirage_tf, out, inp):
     """docs/reference-cases.md, case R6 numerator table (verified values), rel 1e-3 (V 242.54 vs
     242.5)."""
-    got = mirage.tf(out, inp).numerator
+    got = mirage_tf.tf(out, inp).numerator
     want = R6_NUMERATORS[inp][out]
     for k in range(4):
         if want[k] == 0.0:
@@ -125,10 +125,10 @@ def test_r6_numerators_match_model(mirage, out, inp):
 
 @pytest.mark.parametrize("inp", INPUTS)
 @pytest.mark.parametrize("out", OUTPUTS)
-def test_r6_numerators_match_seed_table_within_1_percent(mirage, out, inp):
+def test_r6_numerators_match_seed_table_within_1_percent(mirage_tf, out, inp):
     """note 001 §7 printed table within 1 %, except r/delta_r N3 (correction 6: -7.5621e-2 is
     -0.756, a digit lost)."""
-    got = mirage.tf(out, inp).numerator
+    got = mirage_tf.tf(out, inp).numerator
     printed = SEED_NUMERATORS[inp][out]
     for k in range(4):
         if (out, inp, k) == ("r", "delta_r", 3):
@@ -150,12 +150,12 @@ def test_r6_numerators_from_printed_list_at_v_242_5():
                 assert got[k] == pytest.approx(want, rel=2e-4, abs=1e-12), f"{out}/{inp} N{k}"
 
 
-def test_r6_roll_factor(mirage):
+def test_r6_roll_factor(mirage_tf):
     """docs/reference-cases.md, case R6: omega_rho 2.5449, xi_rho 0.15877, omega_rho/omega_D 0.9711,
     xi_rho/xi_D
     0.9802 (5 and 4 printed digits: rel 2e-4 and 5e-4); printed seed 2.5448, 0.15878, 0.97136,
     0.98047 within 1 %."""
-    rf = mirage.roll_factor
+    rf = mirage_tf.roll_factor
     assert rf.omega_rho == pytest.approx(2.5449, rel=2e-4)
     assert rf.xi_rho == pytest.approx(0.15877, rel=2e-4)
     assert rf.omega_ratio == pytest.approx(0.9711, rel=5e-4)
@@ -174,48 +174,48 @@ def test_r6_roll_factor(mirage):
     assert rf.cancels is True
     assert rf.reading is Cancellation.NEARLY
     assert rf.deviation == pytest.approx(max(abs(rf.omega_ratio - 1), abs(rf.xi_ratio - 1)))
-    assert "hardly excite the dutch roll" in reading_text(rf, mirage)
+    assert "hardly excite the dutch roll" in reading_text(rf, mirage_tf)
     # the quadratic is the numerator: K (s^2 + 2 xi w s + w^2) = N1 s^2 + N2 s + N3
-    n = mirage.tf("phi", "delta_a").numerator
+    n = mirage_tf.tf("phi", "delta_a").numerator
     assert rf.K * 2 * rf.xi_rho * rf.omega_rho == pytest.approx(n[2], rel=1e-12)
     assert rf.K * rf.omega_rho**2 == pytest.approx(n[3], rel=1e-12)
 
 
-def test_r6_denominator_roots_and_factored_form(mirage):
+def test_r6_denominator_roots_and_factored_form(mirage_tf):
     """docs/reference-cases.md, case R6 roots (computed): -0.025088, -1.45538, -0.42448 +- 2.58604i
     (rel 1e-3)."""
-    pat = mirage.pattern
+    pat = mirage_tf.pattern
     assert pat.kind == "standard"
     assert complex(pat.spiral).real == pytest.approx(-0.025088, rel=1e-3)
     assert complex(pat.roll).real == pytest.approx(-1.45538, rel=1e-3)
     assert complex(pat.dutch_roll).real == pytest.approx(-0.42448, rel=1e-3)
     assert complex(pat.dutch_roll).imag == pytest.approx(2.58604, rel=1e-3)
-    text = factored_denominator(mirage)
+    text = factored_denominator(mirage_tf)
     assert text.startswith("(s + 0.0250") and "(s + 1.455" in text and "(s^2 + 0.84" in text
     # the factors multiply back to D(s)
     a, b, z = complex(pat.spiral).real, complex(pat.roll).real, complex(pat.dutch_roll)
     prod = np.polymul(np.polymul([1, -a], [1, -b]), [1, -2 * z.real, abs(z) ** 2])
-    np.testing.assert_allclose(prod, mirage.denominator, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(prod, mirage_tf.denominator, rtol=1e-12, atol=1e-14)
 
 
-def test_static_gains_are_n3_over_a4(mirage):
-    den = mirage.denominator
-    for f in mirage.functions:
+def test_static_gains_are_n3_over_a4(mirage_tf):
+    den = mirage_tf.denominator
+    for f in mirage_tf.functions:
         assert f.static_gain == pytest.approx(f.numerator[3] / den[4], rel=1e-14)
         assert f.static_gain == pytest.approx(float(f(0.0).real), rel=1e-12)
     # docs/reference-cases.md, case R6: phi settles at -2211 deg per +1 deg of delta_a
-    assert mirage.tf("phi", "delta_a").static_gain == pytest.approx(-2211, rel=5e-4)
+    assert mirage_tf.tf("phi", "delta_a").static_gain == pytest.approx(-2211, rel=5e-4)
 
 
-def test_zeros_are_roots_of_the_numerator(mirage):
-    for f in mirage.functions:
+def test_zeros_are_roots_of_the_numerator(mirage_tf):
+    for f in mirage_tf.functions:
         for z in f.zeros:
             assert (
                 abs(np.polyval(f.numerator, z))
                 <= 1e-9 * np.max(np.abs(f.numerator)) * max(1.0, abs(z)) ** 3
             )
-    assert len(mirage.tf("phi", "delta_a").zeros) == 2  # N0 = 0: a quadratic
-    assert len(mirage.tf("beta", "delta_a").zeros) == 3
+    assert len(mirage_tf.tf("phi", "delta_a").zeros) == 2  # N0 = 0: a quadratic
+    assert len(mirage_tf.tf("beta", "delta_a").zeros) == 3
 
 
 # ---------------------------------------------------------------------------------------------
@@ -310,9 +310,9 @@ def test_closed_forms_broadcast_over_a_sweep():
         np.testing.assert_allclose(den[i], np.poly(d.state_matrix()), rtol=1e-10, atol=1e-12)
 
 
-def test_cramer_equals_scipy_ss2tf(mirage, airbus):
+def test_cramer_equals_scipy_ss2tf(mirage_tf, airbus_tf):
     sig = pytest.importorskip("scipy.signal")
-    for ts in (mirage, airbus):
+    for ts in (mirage_tf, airbus_tf):
         for j in range(2):
             num, den = sig.ss2tf(ts.A, ts.B, np.eye(4), np.zeros((4, 2)), input=j)
             np.testing.assert_allclose(den, ts.denominator, rtol=1e-10, atol=1e-13)
@@ -321,10 +321,10 @@ def test_cramer_equals_scipy_ss2tf(mirage, airbus):
 
 
 @pytest.mark.parametrize("name", ["mirage", "airbus"])
-def test_transfer_functions_agree_with_python_control(name, mirage, airbus):
+def test_transfer_functions_agree_with_python_control(name, mirage_tf, airbus_tf):
     """python-control (test extra): ss -> tf gives the same eight numerators and D(s)."""
     control = pytest.importorskip("control")
-    ts = {"mirage": mirage, "airbus": airbus}[name]
+    ts = {"mirage": mirage_tf, "airbus": airbus_tf}[name]
     sys = control.ss(ts.A, ts.B, np.eye(4), np.zeros((4, 2)))
     G = control.ss2tf(sys)
     for i, out in enumerate(OUTPUTS):
@@ -343,20 +343,20 @@ def test_transfer_functions_agree_with_python_control(name, mirage, airbus):
                 assert complex(G[i, j](s)) == pytest.approx(complex(f(s)), rel=1e-8)
 
 
-def test_airbus_transfer_functions_and_reading(airbus):
+def test_airbus_transfer_functions_and_reading(airbus_tf):
     """Airbus from the raw table (I_xz = 0): both routes agree; roots as docs/reference-cases.md,
     case R5's raw-table
     variant (-0.00459, -1.5002, -0.2474 +- 1.7836i, rel 1e-3)."""
-    pat = airbus.pattern
+    pat = airbus_tf.pattern
     assert pat.kind == "standard"
     assert complex(pat.spiral).real == pytest.approx(-0.00459, rel=2e-3)
     assert complex(pat.roll).real == pytest.approx(-1.5002, rel=1e-3)
     assert complex(pat.dutch_roll) == pytest.approx(complex(-0.2474, 1.7836), rel=1e-3)
-    assert max(f.check_error for f in airbus.functions) < 1e-12
-    rf = airbus.roll_factor
+    assert max(f.check_error for f in airbus_tf.functions) < 1e-12
+    rf = airbus_tf.roll_factor
     assert rf.omega_ratio is not None and rf.xi_ratio is not None
     assert not rf.cancels and rf.reading is Cancellation.PARTLY
-    assert "near 1" in reading_text(rf, airbus)
+    assert "near 1" in reading_text(rf, airbus_tf)
 
 
 def test_load_factor_4_keeps_both_routes_equal():

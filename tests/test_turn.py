@@ -37,7 +37,6 @@ from flightmech.turning import (
     coordinated_bank,
     full_residuals,
     simplified_load_factors,
-    simplified_residuals,
     simplified_turn,
     turn,
     turn_case,
@@ -193,6 +192,15 @@ def test_spiral_sign_does_not_depend_on_ixz(mirage):
 def coeffs(airbus):
     d, _ = lateral_derivatives(airbus)
     return turn_coefficients(d)
+
+
+def simplified_residuals(c, omega, beta, phi, delta_a, delta_r) -> tuple:
+    """Residuals of note 000 eqs (11), (12), (13) [m/s^2, 1/s^2, 1/s^2] (zero at a solution)."""
+    return (
+        omega * c.V * np.cos(phi) - c.Y_beta * beta - c.g * np.sin(phi),  # eq (11)
+        c.l_beta * beta + c.l_r * omega + c.l_delta_a * delta_a,  # eq (12)
+        c.n_beta * beta + c.n_r * omega + c.n_delta_r * delta_r,  # eq (13)
+    )
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.key)

@@ -219,10 +219,6 @@ def series_rows(resp: TimeResponse, ang: Angles, start: int = 0, stop: int | Non
     return block.T.tolist()
 
 
-def series_table(resp: TimeResponse, ang: Angles) -> Table:
-    return Table("series", "Time series", series_columns(ang), series_rows(resp, ang))
-
-
 def _warnings(resp: TimeResponse) -> list[str]:
     out = [] if resp.agrees in (None, True) else [f"warning: {check_text(resp)}"]
     inert = resp.transfer.inert_inputs
