@@ -64,7 +64,7 @@ from pathlib import Path
 from typing import Any
 
 from flightmech.errors import InputError, Problem
-from flightmech.facts import OMIT, Record, json_value, unit_key
+from flightmech.facts import Record, json_value, unit_key
 from flightmech.registry import Stability
 from flightmech.unitsystem import SI, UnitSystem
 
@@ -364,8 +364,7 @@ def _lists(v: Any) -> Any:
 
 def _json_value(v: Any) -> Any:
     """:func:`flightmech.facts.json_value` (arrays included); None for a top-level omission."""
-    j = json_value(_lists(v))
-    return None if j is OMIT else j
+    return json_value(_lists(v))
 
 
 def _csv_cell(v: Any) -> Any:

@@ -8,6 +8,10 @@ The scheme (docs/api.md, "JSON"):
   of a decaying mode) is NaN or None in the dataclass and is left out of its record; a value that
   is infinite (the times of a neutral root) is ``null``;
 * complex numbers are ``{"re": ..., "im": ...}``.
+
+Leaving a value out is the job of :func:`record` (and of :func:`json_value` for the entries of a
+list): the marker that says "leave this out" is private to this module and never reaches a
+caller, so that every ``to_dict()`` is plain JSON data (``json.dumps`` takes it as it is).
 """
 
 from __future__ import annotations
@@ -18,8 +22,9 @@ from typing import Any
 
 from .units import format_unit_suffix
 
-OMIT = object()
-"""Marker returned by :func:`json_value` for a value to leave out of its record."""
+_OMIT = object()
+"""Marker of :func:`_convert` for a value to leave out of its record or list (private: it never
+leaves this module)."""
 
 
 def unit_key(name: str, unit: str) -> str:
@@ -29,28 +34,40 @@ def unit_key(name: str, unit: str) -> str:
 
 
 def json_value(v: Any) -> Any:
-    """A JSON-ready value: NaN/None -> :data:`OMIT`, +-inf -> None, complex -> {re, im}."""
+    """A JSON-ready value: +-inf -> None (null), complex -> {re, im}, a record's or a list's
+    values that do not apply (NaN, None) left out.
+
+    A value that does not apply given alone has no record to be left out of: it is None. A
+    record that must leave such a value out is built with :func:`record`, not by putting
+    ``json_value(x)`` in a dict.
+    """
+    j = _convert(v)
+    return None if j is _OMIT else j
+
+
+def _convert(v: Any) -> Any:
+    """:func:`json_value`, with :data:`_OMIT` for a value that does not apply."""
     if v is None:
-        return OMIT
+        return _OMIT
     if isinstance(v, bool):
         return v
     if isinstance(v, complex):
         if math.isnan(v.real) or math.isnan(v.imag):
-            return OMIT
+            return _OMIT
         return {"re": json_value(v.real), "im": json_value(v.imag)}
     if isinstance(v, float) or type(v).__name__.startswith("float"):
         x = float(v)
         if math.isnan(x):
-            return OMIT
+            return _OMIT
         return None if math.isinf(x) else x
     if hasattr(v, "to_dict"):
         return v.to_dict()
     if isinstance(v, dict):
         return record(v.items())
     if isinstance(v, (list, tuple)):
-        return [x for x in (json_value(e) for e in v) if x is not OMIT]
+        return [x for x in (_convert(e) for e in v) if x is not _OMIT]
     if hasattr(v, "item"):  # numpy scalar
-        return json_value(v.item())
+        return _convert(v.item())
     return v
 
 
@@ -62,8 +79,8 @@ def record(items: Iterable[tuple[str, Any]]) -> Record:
     """
     out = Record()
     for k, v in items:
-        j = json_value(v)
-        if j is not OMIT:
+        j = _convert(v)
+        if j is not _OMIT:
             out[k] = j
     return out
 
