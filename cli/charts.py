@@ -29,14 +29,14 @@ from flightmech import handling as hq
 WORSE = hq.WORSE_THAN_LEVEL_3
 LEVELS = (1, 2, 3)
 
-CLASS_III_ZETA_CAP = hq._CLASS_III_ZETA_CAP
+CLASS_III_ZETA_CAP = hq.CLASS_III_ZETA_CAP
 """zeta_d that meets the zeta_d*omega_nd floor for Class III (Table VI, footnote *): the one
-number of the tables that :func:`flightmech.handling.lateral_levels` does not return as a bound
-(an accessor of this module: handling.py keeps it private)."""
+number of the tables that :func:`flightmech.handling.lateral_levels` does not return as a
+bound."""
 
-PHI_BETA_THRESHOLD = hq._PHI_BETA_THRESHOLD
-"""omega_nd^2 |phi/beta|_d above which the zeta_d*omega_nd floor is raised [(rad/s)^2] (3.3.1.1);
-an accessor of this module (handling.py keeps it private)."""
+PHI_BETA_THRESHOLD = hq.PHI_BETA_THRESHOLD
+"""omega_nd^2 |phi/beta|_d above which the zeta_d*omega_nd floor is raised [(rad/s)^2]
+(3.3.1.1)."""
 
 
 @dataclass(frozen=True)
@@ -77,14 +77,17 @@ class DutchRollChart:
     """The dutch-roll chart's boundaries for a Class and Category.
 
     ``phi_beta`` is the |phi/beta|_d the floors were raised for (None: drawn without the raise);
-    ``raised`` tells whether the raise moves any floor inside the chart; ``notes`` are codes:
-    ``phi_beta_raise`` (floors raised), ``phi_beta_raise_not_drawn`` (a sweep whose points have
-    their own raise), ``class_iii_zeta_cap``, ``class_iii_omega_exception``,
-    ``class_iv_co_ga_row`` (the Table VI row for Flight Phases CO and GA not applied).
+    ``raised`` tells whether the raise moves any floor inside the chart; ``flight_phase`` is the
+    Flight Phase of the grading (None: none given); ``notes`` are codes: ``phi_beta_raise``
+    (floors raised), ``phi_beta_raise_not_drawn`` (a sweep whose points have their own raise),
+    ``class_iii_zeta_cap``, ``class_iii_omega_exception``, and the codes of the grading's notes
+    on Table VI's row for Flight Phases CO and GA (``co_ga_row`` applied,
+    ``co_ga_row_needs_flight_phase``, ``flight_phase_not_in_category``).
     """
 
     aircraft_class: str
     category: str
+    flight_phase: str | None
     phi_beta: float | None
     raised: bool
     omega_range: tuple[float, float]
@@ -120,26 +123,31 @@ class NumberLine:
     reference: str
 
 
-def _requirements(cls: str, cat: str, omega: float = 1.0, phi_beta: float = 0.0) -> dict:
-    """The graded requirements by key, at one (omega, |phi/beta|) and benign roll and spiral."""
-    hqr = hq.lateral_levels(
+def _grading(cls: str, cat: str, omega=1.0, phi_beta=0.0, flight_phase=None):
+    """The grading at one (omega, |phi/beta|), benign dutch roll damping, roll and spiral."""
+    return hq.lateral_levels(
         cls,
         cat,
         dutch_roll=(0.5, omega, phi_beta),
         roll_time_constant=1.0,
         spiral_time_to_double=math.inf,
+        flight_phase=flight_phase,
     )
-    out = {r.key: r for r in hqr.requirements}
+
+
+def _requirements(cls: str, cat: str, omega=1.0, phi_beta=0.0, flight_phase=None) -> dict:
+    """The graded requirements by key (:func:`_grading`, and a benign roll-spiral pair)."""
+    out = {r.key: r for r in _grading(cls, cat, omega, phi_beta, flight_phase).requirements}
     rs = hq.lateral_levels(cls, cat, roll_spiral=(0.5, 1.0))
     out.update({r.key: r for r in rs.requirements})
     return out
 
 
-def _zeta_omega_floors(cls: str, cat: str, omega: np.ndarray, phi_beta: float) -> np.ndarray:
+def _zeta_omega_floors(cls, cat, omega: np.ndarray, phi_beta: float, phase=None) -> np.ndarray:
     """(3, K): the zeta_d*omega_nd minima as the grading applies them at each omega [rad/s]."""
     out = np.zeros((3, omega.size))
     for k, w in enumerate(omega):
-        b = _requirements(cls, cat, float(w), phi_beta)["dutch_roll_zeta_omega_n"].bounds
+        b = _requirements(cls, cat, float(w), phi_beta, phase)["dutch_roll_zeta_omega_n"].bounds
         out[:, k] = [0.0 if x is None else x for x in b]
     return out
 
@@ -149,6 +157,7 @@ def dutch_roll_regions(
     category: str,
     *,
     phi_beta: float | None = None,
+    flight_phase: str | None = None,
     omega_range: tuple[float, float] = (0.0, 4.0),
     zeta_range: tuple[float, float] = (-0.1, 1.0),
     points: int = 241,
@@ -160,13 +169,16 @@ def dutch_roll_regions(
     aircraft_class, category : str
     phi_beta : float, optional
         |phi/beta|_d to raise the zeta_d*omega_nd floor for (3.3.1.1); None: no raise.
+    flight_phase : str, optional
+        The Flight Phase of the grading (Table VI's row of Flight Phases CO and GA).
     omega_range, zeta_range : (float, float)
         The chart's extent [rad/s], [-].
     points : int
         Points of each boundary curve.
     """
     cls, cat = hq.normalise_class(aircraft_class), hq.normalise_category(category)
-    base = _requirements(cls, cat)
+    grading = _grading(cls, cat, flight_phase=flight_phase)
+    base = _requirements(cls, cat, flight_phase=flight_phase)
     z_min = base["dutch_roll_zeta"].bounds
     zw_min = base["dutch_roll_zeta_omega_n"].bounds
     w_min = base["dutch_roll_omega_n"].bounds
@@ -175,7 +187,7 @@ def dutch_roll_regions(
     raised = False
     for i, level in enumerate(LEVELS):
         w = np.linspace(max(w_min[i], omega_range[0]), omega_range[1], points)
-        zw = _zeta_omega_floors(cls, cat, w, phi_beta or 0.0)[i]
+        zw = _zeta_omega_floors(cls, cat, w, phi_beta or 0.0, flight_phase)[i]
         base_zw = zw_min[i] or 0.0
         raised = raised or bool(np.any(zw > base_zw))
         need = zw / w
@@ -187,10 +199,11 @@ def dutch_roll_regions(
     notes = ["phi_beta_raise"] if raised else []
     if cls == "III":
         notes += ["class_iii_zeta_cap", "class_iii_omega_exception"]
-    if cls == "IV" and cat == "A":
-        notes.append("class_iv_co_ga_row")
-    return DutchRollChart(cls, cat, phi_beta, raised, omega_range, zeta_range, tuple(regions),
-                          tuple(notes))  # fmt: skip
+    notes += [c for c in base["dutch_roll_zeta"].notes if c == "co_ga_row"]
+    notes += [c for c in grading.notes if c in ("co_ga_row_needs_flight_phase",
+                                                "flight_phase_not_in_category")]  # fmt: skip
+    return DutchRollChart(cls, cat, grading.flight_phase, phi_beta, raised, omega_range,
+                          zeta_range, tuple(regions), tuple(notes))  # fmt: skip
 
 
 def _bands(kind: str, bounds) -> tuple[Band, ...]:
@@ -273,8 +286,8 @@ class TrackSampler:
     def __init__(self, sampler):
         self.sampler = sampler
         self.parts: list[dict] = []
-        self.long_parts: list[list] = []  # (n/alpha, omega_sp, zeta_sp, Level), phugoid rows
-        self.aircraft_class = self.category = None
+        self.long_parts: list[list] = []  # (n/alpha, omega_sp, zeta_sp, Level), phugoid, divergent
+        self.aircraft_class = self.category = self.flight_phase = None
 
     def add(self, chunk) -> None:
         self.sampler.add(chunk)
@@ -282,6 +295,7 @@ class TrackSampler:
         if h is None:
             return
         self.aircraft_class, self.category = h.aircraft_class, h.category
+        self.flight_phase = h.flight_phase
         pick = (chunk.start + np.arange(chunk.size)) % self.sampler.stride == 0
         rs_zw = h.roll_spiral_zeta * h.roll_spiral_omega_n
         fields = (h.dutch_roll_zeta, h.dutch_roll_omega_n, h.dutch_roll_phi_beta, h.dutch_roll,
@@ -290,11 +304,13 @@ class TrackSampler:
         self.parts.append([np.asarray(f)[pick] for f in fields])
         lon = chunk.longitudinal
         if lon is not None and lon.levels is not None:
-            sp, ph = lon.modes["short_period"], lon.modes["phugoid"]
-            rows = (lon.n_alpha, sp["omega_n"], sp["zeta"], lon.levels["short_period"])
-            phugoid = (ph["zeta"], ph["t_double"], lon.levels["phugoid"])
+            g = lon.graded
+            rows = (lon.n_alpha, g["short_period_omega_n"], g["short_period_zeta"],
+                    lon.levels["short_period"])  # fmt: skip
+            phugoid = (g["phugoid_zeta"], g["phugoid_t_double"], lon.levels["phugoid"])
             self.long_parts.append(
-                [np.column_stack([np.asarray(f)[pick] for f in g]) for g in (rows, phugoid)]
+                [np.column_stack([np.asarray(f)[pick] for f in fs]) for fs in (rows, phugoid)]
+                + [np.asarray(g["divergent"])[pick]]
             )
 
     def longitudinal_points(self, track: bool) -> LongitudinalPoints | None:
@@ -304,7 +320,9 @@ class TrackSampler:
             return None
         rows = np.concatenate([p[0] for p in self.long_parts])
         phugoid = np.concatenate([p[1] for p in self.long_parts])
-        return track_points(rows, self.aircraft_class, self.category, phugoid=phugoid, track=track)
+        divergent = np.concatenate([p[2] for p in self.long_parts])
+        return track_points(rows, self.aircraft_class, self.category, phugoid=phugoid,
+                            divergent=divergent, track=track)  # fmt: skip
 
     def data(self):
         return self.sampler.data()
@@ -360,12 +378,18 @@ def chart_range(points: ChartPoints, chart_omega: float = 4.0) -> tuple[tuple, t
 # short-period damping (3.2.2.1.2, Table IV) and the phugoid damping (3.2.1.2)
 # ------------------------------------------------------------------------------------------------
 
-UNCERTAIN_CELLS = hq._UNCERTAIN
-"""The cells of the longitudinal tables the public transcriptions disagree on (an accessor of
-this module: handling.py keeps it private); ``short_period_frequency_level_3`` applies to every
-Category, the others are flagged by the graded requirements' ``uncertain_bound`` note."""
+UNCERTAIN_CELLS = hq.UNCERTAIN_CELLS
+"""The cells of the longitudinal tables the public transcriptions disagree on;
+``short_period_frequency_level_3`` applies to every Category, the others are flagged by the
+graded requirements' ``uncertain_bound`` note (as the graph-read n/alpha floors by their
+``graph_read_bound`` note)."""
 
-SHORT_PERIOD_KEYS = ("short_period_cap_min", "short_period_cap_max", "short_period_omega_n")
+SHORT_PERIOD_KEYS = (
+    "short_period_cap_min",
+    "short_period_cap_max",
+    "short_period_omega_n",
+    "short_period_n_alpha",
+)
 """The requirements of the omega_sp - n/alpha chart (keys of :class:`~flightmech.handling.
 Requirement`)."""
 DAMPING_KEYS = ("short_period_zeta_min", "short_period_zeta_max")
@@ -390,19 +414,23 @@ class ShortPeriodRegion:
         Maximum CAP (None: no maximum, the region runs to the top of the chart).
     omega_min : float or None
         The omega_sp floor [rad/s] (None: none).
+    n_alpha_min : float or None
+        The n/alpha floor [g/rad], the region's left edge (None: none; Figure 3).
     n_alpha : ndarray (K,)
         Abscissae of the region's boundary, log-spaced with the corners [g/rad].
     omega_lower, omega_upper : ndarray (K,)
         Its lower boundary max(sqrt(cap_min n/alpha), omega_min) and upper sqrt(cap_max n/alpha)
         (the chart's top without a maximum) [rad/s].
     polygon : ndarray (2K, 2)
-        (n/alpha, omega_sp) vertices: the lower boundary left to right, the upper back.
+        (n/alpha, omega_sp) vertices: the lower boundary left to right, the upper back (empty
+        when the region lies outside the chart).
     """
 
     level: int
     cap_min: float
     cap_max: float | None
     omega_min: float | None
+    n_alpha_min: float | None
     n_alpha: np.ndarray
     omega_lower: np.ndarray
     omega_upper: np.ndarray
@@ -414,9 +442,11 @@ class ShortPeriodChart:
     """The omega_sp - n/alpha chart's boundaries for a Class and Category.
 
     ``cap_lines`` are the distinct CAP bounds, low to high; ``floors`` the (Level, omega_sp)
-    floors; ``notes`` are codes: ``uncertain_cap_min`` (the Category C Level 2 (and so Level 3)
-    minimum CAP), ``uncertain_omega_floor`` (the Category C floors), ``uncertain_level_3`` (the
-    Level 3 frequency bound) (:data:`UNCERTAIN_CELLS`).
+    floors; ``n_alpha_floors`` the (Level, n/alpha) floors (Figure 3); ``notes`` are codes:
+    ``uncertain_cap_min`` (the Category C Level 2 (and so Level 3) minimum CAP),
+    ``uncertain_omega_floor`` (the Category C floors), ``uncertain_level_3`` (the Level 3
+    frequency bound) (:data:`UNCERTAIN_CELLS`), ``graph_read_n_alpha`` (the n/alpha floors, read
+    from the figure's graph: :data:`GRAPH_READ_CELLS`).
     """
 
     aircraft_class: str
@@ -426,20 +456,22 @@ class ShortPeriodChart:
     regions: tuple[ShortPeriodRegion, ...]
     cap_lines: tuple[float, ...]
     floors: tuple[tuple[int, float], ...]
+    n_alpha_floors: tuple[tuple[int, float], ...]
     reference: str
     notes: tuple[str, ...]
 
 
-def _region(level, lo, hi, wmin, n_range, w_top, points) -> ShortPeriodRegion:
+def _region(level, lo, hi, wmin, namin, n_range, w_top, points) -> ShortPeriodRegion:
+    left = max(n_range[0], namin or 0.0)
     corners = [(wmin or 0.0) ** 2 / c for c in (lo, hi) if c]
-    x = np.geomspace(n_range[0], n_range[1], points)
-    x = np.unique(np.concatenate([x, [c for c in corners if n_range[0] < c < n_range[1]]]))
+    x = np.geomspace(left, n_range[1], points) if left < n_range[1] else np.zeros(0)
+    x = np.unique(np.concatenate([x, [c for c in corners if left < c < n_range[1]]]))
     lower = np.maximum(np.sqrt(lo * x), wmin or 0.0)
     upper = np.full(x.shape, float(w_top)) if hi is None else np.sqrt(hi * x)
     keep = upper >= lower * (1 - 1e-12)  # from the corner where the floor meets the CAP maximum
     x, lower, upper = x[keep], lower[keep], np.maximum(upper[keep], lower[keep])
     polygon = np.vstack([np.column_stack([x, lower]), np.column_stack([x, upper])[::-1]])
-    return ShortPeriodRegion(level, lo, hi, wmin, x, lower, upper, polygon)
+    return ShortPeriodRegion(level, lo, hi, wmin, namin, x, lower, upper, polygon)
 
 
 def short_period_regions(
@@ -452,8 +484,9 @@ def short_period_regions(
 ) -> ShortPeriodChart:
     """The Level 1/2/3 regions of the short-period omega_sp - n/alpha plane (Figures 1-3).
 
-    Level L is CAP_min(L) <= omega_sp^2/(n/alpha) <= CAP_max(L) and omega_sp >= omega_min(L), the
-    bounds as :func:`flightmech.handling.longitudinal_levels` applies them.
+    Level L is CAP_min(L) <= omega_sp^2/(n/alpha) <= CAP_max(L), omega_sp >= omega_min(L) and
+    n/alpha >= n_alpha_min(L), the bounds as :func:`flightmech.handling.longitudinal_levels`
+    applies them.
 
     Parameters
     ----------
@@ -466,12 +499,14 @@ def short_period_regions(
     cls, cat = hq.normalise_class(aircraft_class), hq.normalise_category(category)
     req = _long_requirements(cls, cat)
     lo, hi = req["short_period_cap_min"], req["short_period_cap_max"]
-    floor = req.get("short_period_omega_n")
+    floor, n_floor = req.get("short_period_omega_n"), req.get("short_period_n_alpha")
     floors = floor.bounds if floor else (None, None, None)
+    n_floors = n_floor.bounds if n_floor else (None, None, None)
     regions = tuple(
-        _region(lev, lo.bounds[i], hi.bounds[i], floors[i], n_alpha_range, omega_range[1], points)
+        _region(lev, lo.bounds[i], hi.bounds[i], floors[i], n_floors[i], n_alpha_range,
+                omega_range[1], points)
         for i, lev in enumerate(LEVELS)
-    )
+    )  # fmt: skip
     caps = sorted({c for c in (*lo.bounds, *hi.bounds) if c is not None})
     notes = []
     if "uncertain_bound" in lo.notes:
@@ -480,11 +515,15 @@ def short_period_regions(
         notes.append("uncertain_omega_floor")
     if "short_period_frequency_level_3" in UNCERTAIN_CELLS:
         notes.append("uncertain_level_3")
-    return ShortPeriodChart(
-        cls, cat, n_alpha_range, omega_range, regions, tuple(caps),
-        tuple((lev, w) for lev, w in zip(LEVELS, floors, strict=True) if w is not None),
-        lo.reference, tuple(notes),
-    )  # fmt: skip
+    if n_floor and "graph_read_bound" in n_floor.notes:
+        notes.append("graph_read_n_alpha")
+
+    def by_level(bounds):
+        return tuple((lev, b) for lev, b in zip(LEVELS, bounds, strict=True) if b is not None)
+
+    return ShortPeriodChart(cls, cat, n_alpha_range, omega_range, regions, tuple(caps),
+                            by_level(floors), by_level(n_floors), lo.reference,
+                            tuple(notes))  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -556,7 +595,10 @@ class LongitudinalPoints:
 
     NaN where absent (a divergent short period has no omega_sp and zeta_sp). ``*_level`` are Level
     codes (1-3, :data:`WORSE`, 0 not graded): ``frequency_level`` is the omega_sp - n/alpha chart's
-    (CAP and floor), ``damping_level`` Table IV's, ``short_period_level`` the worse of the two.
+    (CAP and floors), ``damping_level`` Table IV's, ``short_period_level`` the worse of the two.
+    ``divergent`` (bool) flags the points where a root other than the phugoid's diverges (the
+    core's fact: :attr:`flightmech.longmodal.GradingInputs.divergence`,
+    :attr:`flightmech.longsweep.LongitudinalBatch.graded`): worse than Level 3, not drawn.
     """
 
     n_alpha: np.ndarray
@@ -568,6 +610,7 @@ class LongitudinalPoints:
     phugoid_zeta: np.ndarray
     phugoid_t_double: np.ndarray
     phugoid_level: np.ndarray
+    divergent: np.ndarray
     track: bool = False
 
 
@@ -582,43 +625,44 @@ def points_of_longitudinal(lon) -> LongitudinalPoints:
     from flightmech.longmodal import grading_inputs
 
     req = {r.key: r for r in (lon.handling.requirements if lon.handling else ())}
-    ph, sp, _notes = grading_inputs(lon.modes)
+    graded = grading_inputs(lon.modes)
+    ph, sp = graded.phugoid, graded.short_period
     nan = float("nan")
     z, w = (nan, nan) if sp is None else (nan if x is None else float(x) for x in sp)
     pz, pt = (nan, nan) if ph is None else (nan if x is None else float(x) for x in ph)
-    divergent = "short_period" in req  # the requirement of a divergent short period
-    freq = WORSE if divergent else _worst(req, SHORT_PERIOD_KEYS)
-    damp = WORSE if divergent else _worst(req, DAMPING_KEYS)
+    drawn = sp is not None and sp[1] is not None  # a short period with an omega_sp
+    freq = _worst(req, SHORT_PERIOD_KEYS) if drawn else _code(lon.levels.short_period)
+    damp = _worst(req, DAMPING_KEYS) if drawn else _code(lon.levels.short_period)
     lv = lon.levels
-    sp_level = _code(lv.short_period) or (WORSE if "short_period" in lv.worse_than_3 else 0)
-    ph_level = _code(lv.phugoid) or (WORSE if "phugoid" in lv.worse_than_3 else 0)
-    values = (lon.trim.n_alpha, w, z, freq, damp, sp_level, pz, pt, ph_level)
+    values = (lon.trim.n_alpha, w, z, freq, damp, _code(lv.short_period), pz, pt,
+              _code(lv.phugoid), graded.divergence is not None)  # fmt: skip
     return LongitudinalPoints(*(np.array([x]) for x in values))
 
 
 def track_points(
-    rows, aircraft_class: str, category: str, *, phugoid=None, track: bool = True
+    rows, aircraft_class: str, category: str, *, phugoid=None, divergent=None, track: bool = True
 ) -> LongitudinalPoints:
     """The points of a sweep from rows (n/alpha [g/rad], omega_sp [rad/s], zeta_sp, Level).
 
-    The chart's own Levels (CAP and floor; Table IV) are graded here by
+    The chart's own Levels (CAP and floors; Table IV) are graded here by
     :func:`flightmech.handling.short_period_frequency_levels` and
     :func:`~flightmech.handling.short_period_damping_levels`; ``Level`` (the short period's, as
-    the sweep graded it) is kept. Rows without omega_sp (NaN: a divergent short period) are worse
-    than Level 3. ``phugoid``: optional rows (zeta_p or NaN, T2 [s], Level).
+    the sweep graded it) is kept. Rows without omega_sp (NaN: no short period to grade) take the
+    short period's Level. ``phugoid``: optional rows (zeta_p or NaN, T2 [s], Level);
+    ``divergent``: optional flags (``LongitudinalBatch.graded["divergent"]``).
     """
     a = np.asarray(rows, dtype=float).reshape(-1, 4)
-    na, w, z = a[:, 0], a[:, 1], a[:, 2]
+    na, w, z, level = a[:, 0], a[:, 1], a[:, 2], a[:, 3].astype(int)
     ok = np.isfinite(na) & np.isfinite(w) & np.isfinite(z) & (na > 0) & (w > 0)
-    freq = np.full(na.shape, WORSE)
-    damp = np.full(na.shape, WORSE)
+    freq, damp = level.copy(), level.copy()
     if ok.any():
         freq[ok] = hq.short_period_frequency_levels(w[ok], na[ok], aircraft_class, category)
         damp[ok] = hq.short_period_damping_levels(z[ok], category)
     p = np.full((na.size, 3), np.nan) if phugoid is None else np.asarray(phugoid, float)
     p_level = np.zeros(na.size, int) if phugoid is None else p[:, 2].astype(int)
-    return LongitudinalPoints(na, w, z, freq, damp, a[:, 3].astype(int), p[:, 0], p[:, 1],
-                              p_level, track=track)  # fmt: skip
+    div = np.zeros(na.size, bool) if divergent is None else np.asarray(divergent, bool)
+    return LongitudinalPoints(na, w, z, freq, damp, level, p[:, 0], p[:, 1], p_level, div,
+                              track=track)  # fmt: skip
 
 
 def short_period_range(points: LongitudinalPoints) -> tuple[tuple, tuple]:

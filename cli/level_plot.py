@@ -32,7 +32,12 @@ NOTE_TEXT = {
     "approval (Table VI, footnote **): not applied",
     "overdamped_pair": "overdamped dutch roll (two real roots s1, s2): ω_nd = √(s1 s2), "
     "ζ_d = -(s1 + s2) / (2 ω_nd), as graded",
-    "class_iv_co_ga_row": "the Level 1 row of Flight Phases CO and GA (ζ_d > 0.4) is not applied",
+    "co_ga_row": "Flight Phase {phase}: Table VI's Level 1 row of Flight Phases CO and GA "
+    "(ζ_d > 0.4) applies",
+    "co_ga_row_needs_flight_phase": "the Level 1 row of Flight Phases CO and GA (ζ_d > 0.4) is not "
+    "applied: the file names no Flight Phase (handling.flight_phase)",
+    "flight_phase_not_in_category": "the file's Flight Phase {phase} is not a Category "
+    "{category} Flight Phase (MIL-F-8785C 1.4): not applied",
     "roll_spiral_category_a": "a coupled roll-spiral oscillation is not permitted in Category A "
     "(3.3.1.4): worse than Level 3 at any ζ_RS ω_RS",
 }
@@ -143,7 +148,8 @@ def _lateral_section(fig, chart: charts.DutchRollChart, pts: charts.ChartPoints)
     codes = [*chart.notes, *(["roll_spiral_category_a"] if coupled and cat == "A" else [])]
     if np.any(pts.zeta >= 1):
         codes.append("overdamped_pair")
-    notes = [NOTE_TEXT[n].format(pb=chart.phi_beta or 0.0, x=x, applies=applies)
+    notes = [NOTE_TEXT[n].format(pb=chart.phi_beta or 0.0, x=x, applies=applies,
+                                 phase=chart.flight_phase, category=cat)
              for n in codes]  # fmt: skip
     _notes_panel(fig.add_subplot(grid[len(keys) :, 1]), "MIL-F-8785C, 3.3.1.1-3.3.1.4", notes)
 
@@ -205,6 +211,7 @@ def modes_chart(res, *, title: str = ""):
     omega_range, zeta_range = charts.chart_range(pts)
     pb = float(pts.phi_beta[0]) if np.isfinite(pts.phi_beta[0]) else None
     chart = charts.dutch_roll_regions(res.aircraft_class, res.category, phi_beta=pb,
+                                      flight_phase=res.handling.flight_phase,
                                       omega_range=omega_range, zeta_range=zeta_range)  # fmt: skip
     return level_figure(chart, pts, title=title, longitudinal=_longitudinal_points(res))
 
@@ -216,24 +223,29 @@ def sweep_chart(
     *,
     title: str = "",
     longitudinal: charts.LongitudinalPoints | None = None,
+    flight_phase: str | None = None,
 ):
     """The level chart of a sweep's points: the regions without the |phi/beta| raise; with
     ``longitudinal`` points (:func:`flightmech_cli.charts.track_points`) the longitudinal panels
-    below."""
+    below; ``flight_phase`` that of the grading."""
     omega_range, zeta_range = charts.chart_range(pts)
     chart = charts.dutch_roll_regions(aircraft_class, category, omega_range=omega_range,
-                                      zeta_range=zeta_range)  # fmt: skip
+                                      zeta_range=zeta_range,
+                                      flight_phase=flight_phase)  # fmt: skip
     if pts.raised():
         chart = _with_note(chart, "phi_beta_raise_not_drawn")
     return level_figure(chart, pts, title=title, longitudinal=longitudinal)
 
 
-def cloud_chart(pts: charts.ChartPoints, aircraft_class: str, category: str, *, title: str = ""):
+def cloud_chart(pts: charts.ChartPoints, aircraft_class: str, category: str, *, title: str = "",
+                flight_phase: str | None = None):  # fmt: skip
     """The level chart of a Monte Carlo cloud (:func:`flightmech_cli.charts.cloud_points`): the
-    samples coloured by their own Levels, the regions drawn without the |phi/beta| raise."""
+    samples coloured by their own Levels, the regions drawn without the |phi/beta| raise;
+    ``flight_phase`` that of the grading."""
     omega_range, zeta_range = charts.chart_range(pts)
     chart = charts.dutch_roll_regions(aircraft_class, category, omega_range=omega_range,
-                                      zeta_range=zeta_range)  # fmt: skip
+                                      zeta_range=zeta_range,
+                                      flight_phase=flight_phase)  # fmt: skip
     return level_figure(_with_note(chart, "phi_beta_raise_not_drawn"), pts, title=title)
 
 
@@ -284,7 +296,7 @@ def save_sweep_chart(
     if longitudinal is None:
         longitudinal = track.longitudinal_points(track=len(plan_axes) == 1)
     fig = sweep_chart(pts, track.aircraft_class, track.category, title=title,
-                      longitudinal=longitudinal)  # fmt: skip
+                      longitudinal=longitudinal, flight_phase=track.flight_phase)  # fmt: skip
     save_figure(fig, target, inputs, "--plot")
     return target
 
@@ -297,15 +309,20 @@ LONG_NOTE_TEXT = {
     "uncertain_cap_min": "* the Category C minimum CAP of Levels 2 and 3 ({cap:g}): the public "
     "transcriptions of MIL-F-8785C disagree on it (flightmech/handling.py)",
     "uncertain_omega_floor": "* the Category C ω_sp floors ({floors}): transcriptions disagree",
-    "uncertain_level_3": "† the Level 3 frequency bound (CAP ≥ {cap:g}, no maximum, no ω_sp floor) "
-    "is one transcription's reading; another has none",
+    "uncertain_level_3": "† the Level 3 frequency bound (CAP ≥ {cap:g}, no maximum{floor}) is "
+    "one transcription's reading; another has none",
     "uncertain_zeta_min": "* the Category B Level 3 minimum ζ_sp ({zeta:g}): transcriptions "
     "disagree",
     "phugoid_level_3_by_t_double": "phugoid ζ_p < 0: Level 3 when the time to double T₂ ≥ "
     "{t2:g} s, worse than Level 3 otherwise (3.2.1.2)",
-    "divergent_short_period": "a divergent short period (two real roots of opposite signs) has "
-    "no ω_sp or ζ_sp: worse than Level 3 (3.2.2.1), not drawn{where}",
-    "colours": "each point's colour is its Level on that panel: CAP and ω_sp floor on the "
+    "graph_read_n_alpha": "‡ the n/α floors ({n_floors} g/rad) are read from the graph of "
+    "Figure 3 (its box edges carry no number; ±0.05, flightmech/handling.py)",
+    "divergent_short_period": "a root other than the phugoid's diverges (a real root of the short "
+    "period, or one of a third-oscillation pattern): no ω_sp or ζ_sp, worse than Level 3 "
+    "(3.2.2.1), not drawn{where}",
+    "short_period_not_drawn": "no ω_sp (no short period named, or two real roots with "
+    "s1 s2 ≤ 0): not drawn{where_other}",
+    "colours": "each point's colour is its Level on that panel: CAP and floors on the "
     "ω_sp–n/α chart, Table IV on ζ_sp; n/α from the trim, CL_α q S/(m g)",
 }
 LONG_TITLES = {
@@ -355,9 +372,15 @@ def _short_period_panel(ax, chart: charts.ShortPeriodChart, pts: charts.Longitud
         )
         _cap_label(ax, cap, mark, (n0, n1), (w0, w1))
     floor_mark = "*" if "uncertain_omega_floor" in chart.notes else ""
-    for level, w in chart.floors:
-        ax.annotate(f"L{level}: ω_sp ≥ {w:g} rad/s{floor_mark}", (n0, w), xytext=(4, 2),
+    for w, levels in _by_value(chart.floors):
+        ax.annotate(f"{levels}: ω_sp ≥ {w:g} rad/s{floor_mark}", (n0, w), xytext=(4, 2),
                     textcoords="offset points", fontsize=7, color="0.25", zorder=3)  # fmt: skip
+    n_mark = "‡" if "graph_read_n_alpha" in chart.notes else ""
+    for na, levels in _by_value(chart.n_alpha_floors):
+        ax.axvline(na, color="0.35", lw=0.8, ls="--", zorder=2)
+        ax.annotate(f"{levels}: n/α ≥ {na:g} g/rad{n_mark}", (na, w1), xytext=(3, -4),
+                    textcoords="offset points", rotation=90, ha="left", va="top", fontsize=7,
+                    color="0.25", zorder=3)  # fmt: skip
     what = "sweep points" if pts.n_alpha.size > 1 else "aircraft"
     _points(ax, pts.n_alpha, pts.omega_sp, pts.frequency_level, pts.track, what)
     if pts.n_alpha.size == 1 and np.isfinite(pts.omega_sp[0]):
@@ -375,6 +398,14 @@ def _short_period_panel(ax, chart: charts.ShortPeriodChart, pts: charts.Longitud
     ax.set_title(f"short period, 3.2.2.1.1 {figure} (Class {chart.aircraft_class}, "
                  f"Category {chart.category})")  # fmt: skip
     ax.grid(True, which="both", alpha=0.25, zorder=0)
+
+
+def _by_value(floors) -> list[tuple[float, str]]:
+    """(value, "L2, L3") of (Level, value) floors, the Levels of equal floors together."""
+    out: dict[float, list[str]] = {}
+    for level, value in floors:
+        out.setdefault(value, []).append(f"L{level}")
+    return [(v, ", ".join(names)) for v, names in out.items()]
 
 
 def _damping_panel(ax, line: charts.DampingLine, values, levels, track: bool) -> None:
@@ -435,17 +466,23 @@ def longitudinal_section(fig, pts: charts.LongitudinalPoints, aircraft_class: st
         _damping_panel(fig.add_subplot(grid[1, 1]), phugoid, pts.phugoid_zeta,
                        pts.phugoid_level, pts.track)  # fmt: skip
     floors = ", ".join(f"{w:g}" for _lev, w in chart.floors) + " rad/s"
+    n_floors = ", ".join(f"{na:g}" for _lev, na in chart.n_alpha_floors)
     fill = {"cap": chart.regions[1].cap_min, "floors": floors, "zeta": damping.minima[2],
-            "t2": phugoid.t_double_min}  # fmt: skip
-    divergent = ~np.isfinite(pts.omega_sp) & (pts.frequency_level == charts.WORSE)
-    fill["where"] = f" ({int(divergent.sum())} of {divergent.size} points)" if pts.track or (
-        divergent.size > 1) else ""  # fmt: skip
+            "t2": phugoid.t_double_min, "n_floors": n_floors, "floor": ""}  # fmt: skip
+    divergent = np.asarray(pts.divergent, bool)
+    other = ~np.isfinite(pts.omega_sp) & (pts.short_period_level > 0) & ~divergent
+    many = pts.track or divergent.size > 1
+    fill["where"] = f" ({int(divergent.sum())} of {divergent.size} points)" if many else ""
+    fill["where_other"] = f" ({int(other.sum())} of {other.size} points)" if many else ""
     codes = [*chart.notes, *damping.notes, *(phugoid.notes if has_phugoid else ()),
-             *(["divergent_short_period"] if divergent.any() else []), "colours"]  # fmt: skip
+             *(["divergent_short_period"] if divergent.any() else []),
+             *(["short_period_not_drawn"] if other.any() else []), "colours"]  # fmt: skip
     notes = [LONG_NOTE_TEXT[c].format(**fill) for c in codes]
     if "uncertain_level_3" in chart.notes:  # its CAP is regions[2].cap_min
+        w3 = chart.regions[2].omega_min
         notes[codes.index("uncertain_level_3")] = LONG_NOTE_TEXT["uncertain_level_3"].format(
-            cap=chart.regions[2].cap_min
+            cap=chart.regions[2].cap_min,
+            floor=", no ω_sp floor" if w3 is None else f", ω_sp ≥ {w3:g} rad/s by Figure 3's note",
         )
     head = f"MIL-F-8785C 3.2.1.2, 3.2.2.1.1 ({chart.reference.rsplit(', ', 1)[-1]}), 3.2.2.1.2"
     _notes_panel(fig.add_subplot(grid[2 if has_phugoid else 1 :, 1]), head, notes)

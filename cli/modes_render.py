@@ -486,21 +486,26 @@ _REQUIREMENT_NOTES = {
     "(s1 s2 <= 0): no natural frequency, divergent in yaw; worse than Level 3",
     "roll_spiral_double_root_at_zero": "roll-spiral double root at zero: not gradable, taken as "
     "worse than Level 3",
+    "co_ga_row": "Flight Phase {phase}: Table VI's row of Flight Phases CO and GA applies to Class "
+    "IV (Level 1 zeta_d > 0.4)",
 }
 """The words of each note code of flightmech.handling.REQUIREMENT_NOTES (phi_beta_increase is
 built from the requirement's numbers)."""
 
 _GRADING_NOTES = {
-    "class_iv_co_ga_row": "Table VI also requires zeta_d > 0.4 at Level 1 for Class IV in Flight "
-    "Phases CO and GA; not applied: the Flight Phase is not an input",
+    "co_ga_row_needs_flight_phase": "Table VI also requires zeta_d > 0.4 at Level 1 for Class IV "
+    "in Flight Phases CO and GA; not applied: the file names no Flight Phase "
+    "(handling.flight_phase)",
+    "flight_phase_not_in_category": "the file's Flight Phase {phase} is not a Category {category} "
+    "Flight Phase (MIL-F-8785C 1.4): not applied",
     "roll_spiral_replaces_roll_and_spiral": "coupled roll-spiral oscillation found: roll and "
     "spiral requirements replaced by 3.3.1.4",
 }
 """The words of each code of flightmech.handling.GRADING_NOTES."""
 
 
-def requirement_note(r, code: str) -> str:
-    """One note of a requirement in words."""
+def requirement_note(r, code: str, phase: str | None = None) -> str:
+    """One note of a requirement in words (``phase``: the Flight Phase of the grading)."""
     if code == "phi_beta_increase":
         x = r.phi_beta_product
         deltas = "/".join(f"{k * (x - 20.0):.3g}" for k in (0.014, 0.009, 0.005))
@@ -508,12 +513,15 @@ def requirement_note(r, code: str) -> str:
             f"omega_nd^2*|phi/beta|_d = {x:.4g} (rad/s)^2 > 20: zeta_d*omega_nd minima raised by "
             f"0.014/0.009/0.005*({x:.4g}-20) = {deltas} rad/s (Level 1/2/3)"
         )
-    return _REQUIREMENT_NOTES[code]
+    return _REQUIREMENT_NOTES[code].format(phase=phase)
 
 
-def grading_note(code: str) -> str:
-    """A note of the whole grading in words."""
-    return _GRADING_NOTES[code]
+def grading_note(code: str, h=None) -> str:
+    """A note of the whole grading (``h``: its :class:`flightmech.handling.HandlingQualities`) in
+    words."""
+    return _GRADING_NOTES[code].format(
+        phase=getattr(h, "flight_phase", None), category=getattr(h, "category", None)
+    )
 
 
 def _bounds_text(r) -> str:
@@ -524,7 +532,7 @@ def _bounds_text(r) -> str:
     return f"{sign} " + " / ".join(parts)
 
 
-def _level_text(level: int | None) -> str:
+def level_text(level: int | None) -> str:
     return "worse than Level 3" if level in (None, 4) else f"Level {level}"
 
 
@@ -545,7 +553,8 @@ def _requirement_row(r, label: str, bounds: str, reference: str) -> list:
     the paragraph without the specification's name."""
     value = None if math.isnan(r.value) else r.value
     level = ">3" if r.level is None else r.level
-    return [label, value, r.unit, bounds, level, reference.replace("MIL-F-8785C ", "")]
+    unit = "g/rad" if r.key == "short_period_n_alpha" else r.unit  # n/α as the trim table shows it
+    return [label, value, unit, bounds, level, reference.replace("MIL-F-8785C ", "")]
 
 
 def handling_table(res: ModeAnalysis) -> Table | None:
@@ -560,7 +569,7 @@ def handling_table(res: ModeAnalysis) -> Table | None:
     notes = ["MIL-F-8785C 3.3.1.1 Table VI, 3.3.1.2 Table VII, 3.3.1.3 Table VIII, 3.3.1.4"]
     infinite = any(r.value is not None and math.isinf(r.value) for r in h.requirements)
     notes += [
-        f"{_REQUIREMENT_LABELS[r.key]}: {requirement_note(r, code)}"
+        f"{_REQUIREMENT_LABELS[r.key]}: {requirement_note(r, code, h.flight_phase)}"
         for r in h.requirements
         for code in r.notes
         if not (infinite and code == "spiral_never_doubles")  # the ∞ note says it
@@ -570,13 +579,14 @@ def handling_table(res: ModeAnalysis) -> Table | None:
             "∞: an infinite time (the mode never doubles: it decays or is neutral), which meets "
             "every Level's minimum"
         )
+    phase = f", Flight Phase {h.flight_phase}" if h.flight_phase else ""
     return Table(
         "handling",
-        f"MIL-F-8785C Levels, Class {h.aircraft_class}, Category {h.category}: "
-        f"{_level_text(res.levels.overall)}",
+        f"MIL-F-8785C Levels, Class {h.aircraft_class}, Category {h.category}{phase}: "
+        f"{level_text(res.levels.overall)}",
         _requirement_columns(),
         rows,
-        notes=notes + [grading_note(code) for code in h.notes],
+        notes=notes + [grading_note(code, h) for code in h.notes],
     )
 
 
@@ -660,24 +670,31 @@ _LONG_REQUIREMENTS = {
     "short_period_cap_min": "CAP ω_sp²/(n/α) (min)",
     "short_period_cap_max": "CAP ω_sp²/(n/α) (max)",
     "short_period_omega_n": "short period ω_n (min)",
+    "short_period_n_alpha": "n/α (min)",
+    "short_period_divergence": "divergence T2",
 }
 """Short labels of the longitudinal requirements (flightmech.handling.longitudinal_levels)."""
 
 _LONG_NOTES = {
     "unstable_phugoid": "unstable phugoid (ζ_p < 0): Level 3 needs T2 >= 55 s",
     "phugoid_by_t_double": "graded by the time to double (Level 3, 3.2.1.2)",
-    "divergent_short_period": "short period split into two real roots of opposite signs: no "
-    "ω_sp, a pitch divergence; worse than Level 3",
+    "divergent_short_period": "a real root of the short period diverges (a pitch divergence, e.g. "
+    "with the c.g. aft of the neutral point): no ω_sp to grade; not permitted at any Level "
+    "(3.2.2.1), worse than Level 3",
+    "divergent_root": "a root of the third-oscillation pattern diverges (neither the phugoid's "
+    "nor a named mode's): not permitted at any Level (3.2.2.1), worse than Level 3",
+    "no_short_period_frequency": "short period split into two real roots with s1 s2 ≤ 0, none "
+    "divergent (a root at zero): no ω_sp; worse than Level 3",
     "uncertain_bound": "a bound the public transcriptions of MIL-F-8785C disagree on "
     "(flightmech/handling.py)",
+    "graph_read_bound": "read from the graph of Figure 3 (its box edges carry no number; ±0.05, "
+    "flightmech/handling.py)",
     "phugoid_real_roots": "phugoid split into two real roots: graded with ζ = -(s1+s2)/(2√(s1 s2)) "
     "and the time to double of the faster-growing root",
     "short_period_real_roots": "short period split into two real roots: graded with ω_sp = "
     "√(s1 s2), ζ = -(s1+s2)/(2 ω_sp)",
     "no_phugoid": "no phugoid named: not graded (3.2.1.2)",
     "no_short_period": "no short period named: not graded (3.2.2.1)",
-    "unnamed_unstable_root": "an unnamed root diverges (e.g. a pitch divergence with the c.g. aft "
-    "of the neutral point): no requirement above grades it",
 }
 """The words of each longitudinal note code."""
 
@@ -817,18 +834,20 @@ def long_handling_table(res) -> Table | None:
     for r in h.requirements:
         sign = "≤" if r.kind == "max" else "≥"
         bounds = f"{sign} " + " / ".join("—" if b is None else f"{b:.3g}" for b in r.bounds)
+        if r.bounds and all(b is not None and math.isinf(b) for b in r.bounds):
+            bounds = "not permitted"  # a divergence other than the phugoid's (3.2.2.1)
         rows.append(_requirement_row(r, _LONG_REQUIREMENTS[r.key], bounds, r.reference))
     notes = [
         f"{_LONG_REQUIREMENTS[r.key]}: {_LONG_NOTES[code]}"
         for r in h.requirements
         for code in r.notes
     ]
-    notes += [_LONG_NOTES[code] for code in res.notes]
+    notes += [_LONG_NOTES[code] for code in res.notes if code != "divergent_root"]
     notes.append("n/α from the trim: CL_α q S/(m g); —: no requirement at that Level")
     return Table(
         "longitudinal_handling",
         f"MIL-F-8785C longitudinal Levels, Class {h.aircraft_class}, Category {h.category}: "
-        f"{_level_text(res.levels.overall)}",
+        f"{level_text(res.levels.overall)}",
         _requirement_columns(),
         rows,
         notes=notes,

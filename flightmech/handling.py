@@ -4,7 +4,8 @@ Grades the dutch roll, the roll mode, the spiral and a coupled roll-spiral oscil
 MIL-F-8785C, *Military Specification: Flying Qualities of Piloted Airplanes*, 5 November 1980:
 
 * 3.3.1.1 and Table VI (p. 22): minimum dutch roll frequency and damping, with the increase of the
-  minimum zeta_d*omega_nd when omega_nd^2 |phi/beta|_d exceeds 20 (rad/s)^2;
+  minimum zeta_d*omega_nd when omega_nd^2 |phi/beta|_d exceeds 20 (rad/s)^2, and the row of Class
+  IV in Flight Phases CO and GA when the Flight Phase (1.4) is given;
 * 3.3.1.2 and Table VII (p. 23): maximum roll-mode time constant;
 * 3.3.1.3 and Table VIII (p. 23): spiral stability, minimum time to double amplitude;
 * 3.3.1.4 (p. 23): coupled roll-spiral oscillation.
@@ -78,6 +79,9 @@ __all__ = [
     "HandlingQualities",
     "normalise_class",
     "normalise_category",
+    "normalise_flight_phase",
+    "flight_phase_category",
+    "FLIGHT_PHASES",
     "dutch_roll_levels",
     "roll_levels",
     "spiral_levels",
@@ -107,12 +111,12 @@ _LEVELS = (1, 2, 3)
 # MIL-F-8785C 3.3.1.1, Table VI "Minimum Dutch roll frequency and damping" (p. 22).
 # Rows as printed: (Level, Categories, Classes, min zeta_d, min zeta_d*omega_nd [rad/s],
 # min omega_nd [rad/s]); None is the table's "-" (no requirement).
-# Not encoded: the Level 1 row "A (CO and GA), Class IV: 0.4, -, 1.0", which needs the Flight Phase
-# (lateral_levels says so in its notes).
+# The Level 1 row "A (CO and GA), Class IV: 0.4, -, 1.0" needs the Flight Phase: it is
+# _TABLE_VI_CO_GA, applied when the Flight Phase is given (flight_phase=).
 # Footnote *: "The governing damping requirement is that yielding the larger value of zeta_d,
 # except that a zeta_d of 0.7 is the maximum required for Class III." Since zeta_d*omega_nd >= m is
 # zeta_d >= m/omega_nd, checking zeta_d and zeta_d*omega_nd both is exactly the larger-zeta_d rule;
-# the Class III cap is _CLASS_III_ZETA_CAP.
+# the Class III cap is CLASS_III_ZETA_CAP.
 # Footnote **: Class III may be excepted from the minimum omega_nd, subject to approval, if 3.3.2
 # through 3.3.2.4.1, 3.3.5 and 3.3.9.4 are met (reported as a note, not applied).
 _TABLE_VI = (
@@ -129,9 +133,19 @@ _TABLE_VI = (
 #   Level 1: 0.014 (omega_nd^2 |phi/beta|_d - 20), Level 2: 0.009 (...), Level 3: 0.005 (...),
 # with omega_nd in rad/s. The Level 3 cell is "-": its base is taken as 0 (zeta_d > 0 already makes
 # zeta_d*omega_nd > 0), which is the only reading that gives the Level 3 increment an effect.
-_PHI_BETA_THRESHOLD = 20.0
+PHI_BETA_THRESHOLD = 20.0
+"""omega_nd^2 |phi/beta|_d [(rad/s)^2] above which the zeta_d*omega_nd minima are raised."""
 _PHI_BETA_SLOPE = (0.014, 0.009, 0.005)
-_CLASS_III_ZETA_CAP = 0.7
+# Table VI, Level 1, "A (CO and GA)", Class IV: min zeta_d 0.4, min zeta_d*omega_nd "-", min
+# omega_nd 1.0. (Flight Phases, Classes, min zeta_d, min zeta_d*omega_nd, min omega_nd.) CO and
+# GA are Category A Flight Phases (1.4), so the row tightens the Category A row of Class IV: the
+# Level 1 minimum zeta_d becomes 0.4; its "-" sets no zeta_d*omega_nd minimum of its own, so the
+# Category A minimum (0.35 rad/s, raised by |phi/beta| as 3.3.1.1 says) still holds. Without the
+# raise it never governs (0.35/omega_nd < 0.4 for omega_nd >= 1.0, footnote *: the larger zeta_d
+# governs).
+_TABLE_VI_CO_GA = (("CO", "GA"), ("IV",), 0.4, None, 1.0)
+CLASS_III_ZETA_CAP = 0.7
+"""The zeta_d that is the most Table VI requires of Class III (footnote *)."""
 
 # MIL-F-8785C 3.3.1.2, Table VII "Maximum roll-mode time constant, seconds" (p. 23): tau_R "shall
 # be no greater than" (inclusive). (Categories, Classes, Level 1, Level 2, Level 3); the Level 3
@@ -163,7 +177,7 @@ _ROLL_SPIRAL = {
     "C": (0.5, 0.3, 0.15),
 }
 
-# MIL-F-8785C 1.4: Flight Phases and their Categories (used for did-you-mean only).
+# MIL-F-8785C 1.4: Flight Phases and their Categories.
 _FLIGHT_PHASES = {
     "CO": ("air-to-air combat", "A"),
     "GA": ("ground attack", "A"),
@@ -230,6 +244,7 @@ REQUIREMENT_NOTES = (
     "not_permitted_category_a",
     "divergent_overdamped_dutch_roll",
     "roll_spiral_double_root_at_zero",
+    "co_ga_row",
 )
 """Codes of :attr:`Requirement.notes`, the adjustments and caveats of one requirement:
 
@@ -247,13 +262,24 @@ REQUIREMENT_NOTES = (
   Categories B and C only);
 * ``divergent_overdamped_dutch_roll``: an overdamped dutch roll with a non-negative real root
   (s1 s2 <= 0): no natural frequency, divergent in yaw, worse than Level 3;
-* ``roll_spiral_double_root_at_zero``: not gradable, taken as worse than Level 3.
+* ``roll_spiral_double_root_at_zero``: not gradable, taken as worse than Level 3;
+* ``co_ga_row``: the Table VI row of Class IV in Flight Phases CO and GA applied (the Level 1
+  minimum zeta_d 0.4).
 """
 
-GRADING_NOTES = ("class_iv_co_ga_row", "roll_spiral_replaces_roll_and_spiral")
-"""Codes of :attr:`HandlingQualities.notes`: the Table VI row for Class IV in Flight Phases CO and
-GA (zeta_d > 0.4 at Level 1) is not applied, the Flight Phase not being an input; a coupled
-roll-spiral oscillation replaces the roll and spiral requirements by 3.3.1.4."""
+GRADING_NOTES = (
+    "co_ga_row_needs_flight_phase",
+    "flight_phase_not_in_category",
+    "roll_spiral_replaces_roll_and_spiral",
+)
+"""Codes of :attr:`HandlingQualities.notes`:
+
+* ``co_ga_row_needs_flight_phase``: Class IV, Category A, no Flight Phase given: the Table VI row
+  of Flight Phases CO and GA (zeta_d > 0.4 at Level 1) could not be applied;
+* ``flight_phase_not_in_category``: the Flight Phase given is not one of the graded Category's
+  (1.4), so it does not apply;
+* ``roll_spiral_replaces_roll_and_spiral``: a coupled roll-spiral oscillation replaces the roll
+  and spiral requirements by 3.3.1.4."""
 
 
 @dataclass(frozen=True)
@@ -370,10 +396,11 @@ def roll_spiral_double_root_at_zero() -> Requirement:
 
 @dataclass(frozen=True)
 class HandlingQualities:
-    """Lateral-directional Levels of one flight condition.
+    """Levels of one flight condition (one axis).
 
     ``level`` is the worst Level over ``requirements``, ``None`` if any requirement is worse than
-    Level 3.
+    Level 3. ``flight_phase`` is the Flight Phase given (1.4), None when none was; ``notes`` say
+    whether it applied.
     """
 
     aircraft_class: str
@@ -382,6 +409,7 @@ class HandlingQualities:
     level: int | None
     notes: tuple[str, ...]
     """Codes of :data:`GRADING_NOTES`."""
+    flight_phase: str | None = None
 
 
 # --------------------------------------------------------------------------------------------
@@ -480,6 +508,69 @@ def normalise_category(text: str) -> str:
     raise InputError(f"flight phase category {shown!r} not recognised {expected}")
 
 
+FLIGHT_PHASES = tuple(_FLIGHT_PHASES)
+"""MIL-F-8785C 1.4 Flight Phase codes (CO, GA, ..., L)."""
+
+
+def normalise_flight_phase(text: str) -> str:
+    """Return the canonical MIL-F-8785C 1.4 Flight Phase code (one of :data:`FLIGHT_PHASES`).
+
+    Case and surrounding blanks are ignored.
+
+    Raises
+    ------
+    InputError
+        For anything else, with a did-you-mean where one can be guessed (a Category letter gets
+        the Flight Phases of that Category).
+    """
+    expected = f"(expected one of {', '.join(FLIGHT_PHASES)})"
+    if not isinstance(text, str):
+        raise InputError(f"flight phase must be a string such as 'CO' (got {text!r})")
+    shown = text.strip()
+    key = shown.upper()
+    if key in _FLIGHT_PHASES:
+        return key
+    if key in CATEGORIES:
+        phases = [p for p, (_, c) in _FLIGHT_PHASES.items() if c == key]
+        raise InputError(
+            f"flight phase {shown!r} not recognised: {key} is a Flight Phase Category, whose "
+            f"Flight Phases are {', '.join(phases)} (MIL-F-8785C 1.4) {expected}"
+        )
+    names = {name.upper(): code for code, (name, _) in _FLIGHT_PHASES.items()}
+    guesses = [code for name, code in names.items() if key and key in name.split()]
+    guesses += difflib.get_close_matches(key, [*FLIGHT_PHASES, *names], n=2, cutoff=0.6)
+    guesses = list(dict.fromkeys(names.get(g, g) for g in guesses))
+    if guesses:
+        raise InputError(
+            f"flight phase {shown!r} not recognised; did you mean {_quote_alternatives(guesses)}? "
+            f"{expected}"
+        )
+    raise InputError(f"flight phase {shown!r} not recognised {expected}")
+
+
+def flight_phase_category(flight_phase: str) -> str:
+    """The Category of a Flight Phase (MIL-F-8785C 1.4): ``"CO"`` -> ``"A"``."""
+    return _FLIGHT_PHASES[normalise_flight_phase(flight_phase)][1]
+
+
+def _applied_phase(cls: str, cat: str, flight_phase: str | None) -> bool:
+    """Whether the Table VI row of Flight Phases CO and GA applies."""
+    if flight_phase is None:
+        return False
+    phase = normalise_flight_phase(flight_phase)
+    return cls in _TABLE_VI_CO_GA[1] and phase in _TABLE_VI_CO_GA[0] and cat == "A"
+
+
+def _table_vi_rows(cls: str, cat: str, flight_phase: str | None) -> list:
+    """The (min zeta_d, min zeta_d*omega_nd, min omega_nd) of Levels 1-3 as applied."""
+    rows = list(_DUTCH_ROLL_BOUNDS[(cls, cat)])
+    if _applied_phase(cls, cat, flight_phase):
+        z, zw, w = rows[0]
+        _, _, z_co, _, w_co = _TABLE_VI_CO_GA
+        rows[0] = (max(z, z_co), zw, max(w, w_co))
+    return rows
+
+
 # --------------------------------------------------------------------------------------------
 # Vectorised grading (the single source of truth for the tables)
 # --------------------------------------------------------------------------------------------
@@ -511,7 +602,7 @@ def _best_level(passes: Sequence) -> np.ndarray:
     return level
 
 
-def _dutch_roll_parts(zeta, omega_n, phi_beta, cls: str, cat: str):
+def _dutch_roll_parts(zeta, omega_n, phi_beta, cls: str, cat: str, flight_phase=None):
     """Levels of the three Table VI requirements, and the zeta*omega_n bounds as applied.
 
     Returns (zeta level, zeta*omega_n level, omega_n level, [three zeta*omega_n bound arrays,
@@ -523,28 +614,32 @@ def _dutch_roll_parts(zeta, omega_n, phi_beta, cls: str, cat: str):
         "dutch roll |phi/beta|", phi_beta, lambda a: np.isfinite(a) & (a >= 0), "non-negative"
     )
     z, w, pb = np.broadcast_arrays(z, w, pb)
-    rows = _DUTCH_ROLL_BOUNDS[(cls, cat)]
+    rows = _table_vi_rows(cls, cat, flight_phase)
     x = w * w * pb
-    excess = np.maximum(x - _PHI_BETA_THRESHOLD, 0.0)
+    excess = np.maximum(x - PHI_BETA_THRESHOLD, 0.0)
     zw = z * w
     zw_bounds = []
     for (_, zw_min, _), slope in zip(rows, _PHI_BETA_SLOPE, strict=True):
         if zw_min is None:
-            zw_bounds.append(np.where(x > _PHI_BETA_THRESHOLD, slope * excess, -np.inf))
+            zw_bounds.append(np.where(x > PHI_BETA_THRESHOLD, slope * excess, -np.inf))
         else:
             zw_bounds.append(zw_min + slope * excess)
-    capped = (z >= _CLASS_III_ZETA_CAP) if cls == "III" else np.zeros(z.shape, dtype=bool)
+    capped = (z >= CLASS_III_ZETA_CAP) if cls == "III" else np.zeros(z.shape, dtype=bool)
     level_z = _best_level([z > r[0] for r in rows])
     level_zw = _best_level([(zw > b) | capped for b in zw_bounds])
     level_w = _best_level([w > r[2] for r in rows])
     return level_z, level_zw, level_w, zw_bounds, x
 
 
-def dutch_roll_levels(zeta, omega_n, phi_beta, aircraft_class: str, category: str) -> np.ndarray:
+def dutch_roll_levels(
+    zeta, omega_n, phi_beta, aircraft_class: str, category: str, flight_phase: str | None = None
+) -> np.ndarray:
     """Dutch roll Level, MIL-F-8785C 3.3.1.1 and Table VI, element-wise over broadcast arrays.
 
     The Level is the worst of the three Table VI requirements on zeta_d, zeta_d*omega_nd and
     omega_nd. The minimum zeta_d*omega_nd is raised where omega_n^2 |phi/beta| > 20 (rad/s)^2.
+    With ``flight_phase`` CO or GA (Class IV, Category A) the Level 1 minimum zeta_d is 0.4
+    (Table VI's row of those Flight Phases); a Flight Phase of another Category does not apply.
 
     Parameters
     ----------
@@ -556,6 +651,8 @@ def dutch_roll_levels(zeta, omega_n, phi_beta, aircraft_class: str, category: st
         |phi/beta|_d, the bank-to-sideslip amplitude ratio in the dutch roll, >= 0.
     aircraft_class, category : str
         As accepted by :func:`normalise_class` and :func:`normalise_category`.
+    flight_phase : str, optional
+        As accepted by :func:`normalise_flight_phase`.
 
     Returns
     -------
@@ -563,7 +660,9 @@ def dutch_roll_levels(zeta, omega_n, phi_beta, aircraft_class: str, category: st
         1, 2, 3, or :data:`WORSE_THAN_LEVEL_3` (4), shaped like the broadcast inputs.
     """
     cls, cat = normalise_class(aircraft_class), normalise_category(category)
-    level_z, level_zw, level_w, _, _ = _dutch_roll_parts(zeta, omega_n, phi_beta, cls, cat)
+    level_z, level_zw, level_w, _, _ = _dutch_roll_parts(
+        zeta, omega_n, phi_beta, cls, cat, flight_phase
+    )
     return np.maximum(np.maximum(level_z, level_zw), level_w)
 
 
@@ -643,10 +742,12 @@ def _scalar(value, name: str) -> float:
         raise InputError(f"{name} must be a number (got {value!r})") from None
 
 
-def _dutch_roll_requirements(cls: str, cat: str, dutch_roll) -> list[Requirement]:
+def _dutch_roll_requirements(cls: str, cat: str, dutch_roll, phase=None) -> list[Requirement]:
     zeta, omega_n, phi_beta = _floats(dutch_roll, 3, "dutch_roll", "(zeta, omega_n, |phi/beta|)")
-    level_z, level_zw, level_w, zw_bounds, x = _dutch_roll_parts(zeta, omega_n, phi_beta, cls, cat)
-    rows = _DUTCH_ROLL_BOUNDS[(cls, cat)]
+    level_z, level_zw, level_w, zw_bounds, x = _dutch_roll_parts(
+        zeta, omega_n, phi_beta, cls, cat, phase
+    )
+    rows = _table_vi_rows(cls, cat, phase)
     ref = "MIL-F-8785C 3.3.1.1, Table VI"
     x = float(x)
 
@@ -655,12 +756,14 @@ def _dutch_roll_requirements(cls: str, cat: str, dutch_roll) -> list[Requirement
         zeta_notes = ("unstable_dutch_roll",)
     elif zeta >= 1:
         zeta_notes = ("overdamped_pair",)
-    zw_notes = ["phi_beta_increase"] if x > _PHI_BETA_THRESHOLD else []
+    if _applied_phase(cls, cat, phase):
+        zeta_notes += ("co_ga_row",)
+    zw_notes = ["phi_beta_increase"] if x > PHI_BETA_THRESHOLD else []
     zw = zeta * omega_n
     bounds_zw = tuple(None if float(b) == -math.inf else float(b) for b in zw_bounds)
     if (
         cls == "III"
-        and zeta >= _CLASS_III_ZETA_CAP
+        and zeta >= CLASS_III_ZETA_CAP
         and any(b is not None and not zw > b for b in bounds_zw)
     ):
         zw_notes.append("class_iii_zeta_cap")
@@ -760,6 +863,7 @@ def lateral_levels(
     roll_time_constant: float | None = None,
     spiral_time_to_double: float | None = None,
     roll_spiral: tuple[float, float] | None = None,
+    flight_phase: str | None = None,
 ) -> HandlingQualities:
     """Grade the lateral-directional modes of one flight condition against MIL-F-8785C.
 
@@ -779,6 +883,10 @@ def lateral_levels(
         A coupled roll-spiral pair, when the roll and spiral roots came as a complex pair. Graded by
         3.3.1.4. It replaces the roll and spiral requirements, so it cannot be given together with
         them.
+    flight_phase : str, optional
+        The Flight Phase (1.4, :func:`normalise_flight_phase`): CO or GA applies Table VI's row
+        of those Flight Phases to Class IV (Level 1 zeta_d > 0.4). A Flight Phase of another
+        Category than ``category`` does not apply (note ``flight_phase_not_in_category``).
 
     Returns
     -------
@@ -788,10 +896,11 @@ def lateral_levels(
     Raises
     ------
     InputError
-        For a bad Class or Category, a malformed or out-of-domain value, nothing to grade, or
-        ``roll_spiral`` given together with the roll or spiral mode.
+        For a bad Class, Category or Flight Phase, a malformed or out-of-domain value, nothing to
+        grade, or ``roll_spiral`` given together with the roll or spiral mode.
     """
     cls, cat = normalise_class(aircraft_class), normalise_category(category)
+    phase = None if flight_phase is None else normalise_flight_phase(flight_phase)
     if roll_spiral is not None and (
         roll_time_constant is not None or spiral_time_to_double is not None
     ):
@@ -807,11 +916,13 @@ def lateral_levels(
 
     requirements: list[Requirement] = []
     notes: list[str] = []
+    if phase is not None and flight_phase_category(phase) != cat:
+        notes.append("flight_phase_not_in_category")
 
     if dutch_roll is not None:
-        requirements.extend(_dutch_roll_requirements(cls, cat, dutch_roll))
-        if cls == "IV" and cat == "A":
-            notes.append("class_iv_co_ga_row")
+        requirements.extend(_dutch_roll_requirements(cls, cat, dutch_roll, phase))
+        if cls in _TABLE_VI_CO_GA[1] and cat == "A" and phase is None:
+            notes.append("co_ga_row_needs_flight_phase")
 
     if roll_time_constant is not None:
         requirements.append(_roll_requirement(cls, cat, roll_time_constant))
@@ -829,6 +940,7 @@ def lateral_levels(
         requirements=tuple(requirements),
         level=overall,
         notes=tuple(notes),
+        flight_phase=phase,
     )
 
 
@@ -848,20 +960,47 @@ def lateral_levels(
 #     (Table IV), ``cap_rating``, ``short_period_frequency_rating`` (the figures, with the
 #     Category C floors by Class) and ``phugoid_rating`` (3.2.1.2).
 #
-# Where they disagree (the uncertain cells, see _UNCERTAIN):
-# * Category C, Level 2, minimum CAP: 0.096 in (d)'s frequency code (the Figure 3 line, the value
-#   taken here), 0.05 in (c) and in (d)'s own CAP rating;
+# (e) ``Krishbhatt01/VITAL``, ``docs/MIL8785C_EXTRACT.md``, read from the page images of the scan
+#     (pp. 12-16): Table IV, the CAP lines of Figures 1-3, the Category C omega_sp and n/alpha
+#     floors of Figure 3 (for Classes I, II-C and IV; those of Classes II-L and III in passing)
+#     and the Figure 3 note "omega_nsp shall always be greater than 0.6 radians per second for
+#     Level 3".
+#
+# Where they disagree (the uncertain cells, see UNCERTAIN_CELLS):
+# * Category C, Level 2, minimum CAP: 0.096 in (d)'s frequency code and in (e) (the Figure 3
+#   line, the value taken here), 0.05 in (c) and in (d)'s own CAP rating;
 # * Level 3 short-period frequency: (d) gives no bound (anything outside Level 2 is Level 3), (c)
-#   draws the Level 3 boundary of Figure 1 as the Level 2 CAP floor extended below the omega_sp
-#   floor. Taken here: (c), Level 3 = the Level 2 minimum CAP, no maximum, no omega_sp floor;
-# * Category B, Level 3, minimum zeta_sp: 0.15 in (d) (taken), 0.10 in (c);
+#   and (e) draw the Level 3 boundary as the Level 2 CAP floor ("LEVELS 2 & 3") extended below
+#   the omega_sp floor. Taken here: Level 3 = the Level 2 minimum CAP, no maximum, and an omega_sp
+#   floor only where Figure 3's note sets one (below);
+# * Category B, Level 3, minimum zeta_sp: 0.15 in (d) and (e) (taken), 0.10 in (c);
 # * Category C omega_sp floors: 0.87 / 0.7 rad/s (Level 1, Classes I, II-C, IV / II-L, III) and
 #   0.6 / 0.4 rad/s (Level 2) as omega_sp; (d) compares omega_sp^2 with 0.86, 0.6, 0.7, 0.4, mixing
-#   the square and the value, and prints 0.86 for 0.87;
-# * Category A, Level 1, maximum CAP: 3.6 in (c) and (d)'s CAP rating, 3.5 in (d)'s frequency
-#   code (taken: 3.6; the "310" for 10 of another transcription is read as 10).
+#   the square and the value, and prints 0.86 for 0.87; (e) reads the Level 1 line between the
+#   0.8 and 0.9 grid lines (about 0.855-0.87, no number printed);
+# * Category A, Level 1, maximum CAP: 3.6 in (c), (e) and (d)'s CAP rating, 3.5 in (d)'s
+#   frequency code (taken: 3.6; the "310" for 10 of another transcription is read as 10).
+#
+# Read from the graph (GRAPH_READ_CELLS): Figure 3 bounds n/alpha from below with vertical box
+# edges that carry no printed number: Level 1 n/alpha >= 2.7 and Level 2 >= 1.7 g/rad for Classes
+# I, II-C and IV, 2.0 and 1.0 for Classes II-L and III ((e), read to +-0.05; (d)'s frequency code
+# has the same edges: its Level 1 starts at n/alpha 2.7 and 2, its Level 2 at 1.7 and 1.0). Level
+# 3 has no n/alpha floor (the CAP line is extended below n/alpha = 1).
+#
+# Figure 3's note (printed, not read from the graph): omega_sp > 0.6 rad/s for Level 3, for
+# Classes I, II-C and IV (those whose Level 2 floor is 0.6; for II-L and III, whose Level 2 floor
+# is 0.4, it cannot apply). It is taken inclusive like the Level 2 floor on the same line, so that
+# the Level 2 region lies inside the Level 3 one.
+#
 # The phugoid values (3.2.1.2: Level 1 zeta_p >= 0.04, Level 2 zeta_p >= 0, Level 3 T2 >= 55 s)
-# agree in every source. Comparisons are inclusive ("at least", "within the limits").
+# agree in every source. Comparisons are inclusive ("at least", "within the limits"; 6.7.1: a
+# value on a boundary meets it).
+#
+# Divergences (3.2.2.1). A real root that diverges and is not the phugoid's (one of an
+# overdamped short period's two real roots, the real roots of a third-oscillation pattern) or a
+# divergent third oscillation is worse than Level 3: the short-period requirements need a
+# short-period oscillation, and Table IV's Level 3 minimum zeta_sp of 0.15 excludes any divergent
+# one. A real divergence of the phugoid is graded by 3.2.1.2 (its time to double).
 
 # 3.2.1.2 phugoid stability: (Level 1 min zeta, Level 2 min zeta, Level 3 min T2 [s])
 _PHUGOID = (0.04, 0.0, 55.0)
@@ -882,26 +1021,54 @@ _CAP = {
 }
 
 # 3.2.2.1.1, Figures 1 and 3: minimum omega_sp [rad/s] (Levels 1, 2, 3); Category B has none.
+# Category C, Level 3: the figure's note.
 _OMEGA_SP_FLOOR = {
     ("A", "all"): (1.0, 0.6, None),
     ("B", "all"): (None, None, None),
-    ("C", "I, II-C, IV"): (0.87, 0.6, None),
+    ("C", "I, II-C, IV"): (0.87, 0.6, 0.6),
     ("C", "II-L, III"): (0.7, 0.4, None),
 }
 
-_UNCERTAIN = ("cap_c_level_2", "short_period_frequency_level_3", "zeta_sp_b_level_3")
+# 3.2.2.1.1, Figure 3: minimum n/alpha [g/rad] (Levels 1, 2, 3), read from the graph.
+_N_ALPHA_FLOOR = {
+    ("A", "all"): (None, None, None),
+    ("B", "all"): (None, None, None),
+    ("C", "I, II-C, IV"): (2.7, 1.7, None),
+    ("C", "II-L, III"): (2.0, 1.0, None),
+}
+
+UNCERTAIN_CELLS = ("cap_c_level_2", "short_period_frequency_level_3", "zeta_sp_b_level_3")
 """The cells the transcriptions disagree on (see the comment above the tables)."""
+
+GRAPH_READ_CELLS = ("n_alpha_c_floors",)
+"""The cells read from a figure's graph, no number being printed (Figure 3's n/alpha floors)."""
 
 LONGITUDINAL_NOTES = (
     "unstable_phugoid",
     "phugoid_by_t_double",
     "divergent_short_period",
+    "divergent_root",
+    "no_short_period_frequency",
     "uncertain_bound",
+    "graph_read_bound",
 )
-"""Codes of :attr:`Requirement.notes` of the longitudinal requirements: ``unstable_phugoid``
-(zeta_p < 0), ``phugoid_by_t_double`` (Level 3 by its time to double), ``divergent_short_period``
-(two real roots of opposite signs: no omega_sp, worse than Level 3), ``uncertain_bound`` (a bound
-the transcriptions disagree on, :data:`_UNCERTAIN`)."""
+"""Codes of :attr:`Requirement.notes` of the longitudinal requirements:
+
+* ``unstable_phugoid``: zeta_p < 0;
+* ``phugoid_by_t_double``: Level 3 by its time to double;
+* ``divergent_short_period``: a real root of the short period diverges (3.2.2.1): worse than
+  Level 3;
+* ``divergent_root``: a root that is neither the phugoid's nor the short period's diverges (the
+  real roots or the pair of a third-oscillation pattern, 3.2.2.1): worse than Level 3;
+* ``no_short_period_frequency``: two real short-period roots with s1 s2 <= 0 and none divergent
+  (a root at zero): no omega_sp, worse than Level 3;
+* ``uncertain_bound``: a bound the transcriptions disagree on (:data:`UNCERTAIN_CELLS`);
+* ``graph_read_bound``: a bound read from the graph of a figure (:data:`GRAPH_READ_CELLS`).
+"""
+
+DIVERGENCES = ("short_period", "other")
+"""What diverges in a ``divergence`` of :func:`longitudinal_levels`: a real root of the short
+period, or another root that is not the phugoid's (of a third-oscillation pattern)."""
 
 
 def _floor_key(cls: str, cat: str) -> tuple[str, str]:
@@ -930,19 +1097,23 @@ def short_period_damping_levels(zeta, category: str) -> np.ndarray:
 
 def short_period_frequency_levels(omega_n, n_alpha, aircraft_class: str, category: str):
     """Short-period frequency Level, 3.2.2.1.1 (Figures 1-3), element-wise: the CAP
-    omega_sp^2/(n/alpha) within the Level's limits and omega_sp above its floor."""
+    omega_sp^2/(n/alpha) within the Level's limits, omega_sp above its floor and n/alpha above
+    its floor (Figure 3)."""
     cls, cat = normalise_class(aircraft_class), normalise_category(category)
     w = _checked("short-period omega_n", omega_n, lambda a: np.isfinite(a) & (a > 0), "positive")
     na = _checked("n/alpha", n_alpha, lambda a: np.isfinite(a) & (a > 0), "positive")
     cap = w * w / na
-    floors = _OMEGA_SP_FLOOR[_floor_key(cls, cat)]
+    key = _floor_key(cls, cat)
     passes = []
-    for (lo, hi), wmin in zip(_CAP[cat], floors, strict=True):
+    for (lo, hi), wmin, namin in zip(_CAP[cat], _OMEGA_SP_FLOOR[key], _N_ALPHA_FLOOR[key],
+                                     strict=True):  # fmt: skip
         ok = cap >= lo
         if hi is not None:
             ok = ok & (cap <= hi)
         if wmin is not None:
             ok = ok & (w >= wmin)
+        if namin is not None:
+            ok = ok & (na >= namin)
         passes.append(ok)
     return _best_level(passes)
 
@@ -984,79 +1155,94 @@ def _phugoid_requirements(phugoid) -> list[Requirement]:
     ]
 
 
+def _divergence_requirement(t_double: float, what: str) -> Requirement:
+    """3.2.2.1: a divergent root other than the phugoid's; no time to double meets it (the bound
+    inf at every Level, "not permitted")."""
+    if what not in DIVERGENCES:
+        raise InputError(
+            f"divergence must name what diverges (expected one of {', '.join(DIVERGENCES)}, "
+            f"got {what!r})"
+        )
+    t2 = _scalar(t_double, "divergence time to double")
+    if not (t2 > 0 and math.isfinite(t2)):
+        raise InputError(f"divergence time to double must be positive and finite (got {t2!r})")
+    bounds = (math.inf, math.inf, math.inf)
+    return Requirement(
+        key="short_period_divergence",
+        family="short_period",
+        symbol="T2",
+        unit="s",
+        value=t2,
+        kind="min",
+        bounds=bounds,
+        level=_level_or_none(_best_level([t2 >= b for b in bounds])),
+        reference="MIL-F-8785C 3.2.2.1",
+        notes=("divergent_short_period" if what == "short_period" else "divergent_root",),
+    )
+
+
+def _no_frequency_requirement() -> Requirement:
+    """Two real short-period roots with s1 s2 <= 0 and neither divergent: no omega_sp."""
+    return Requirement(
+        key="short_period",
+        family="short_period",
+        symbol="zeta_sp, omega_sp",
+        unit="",
+        value=float("nan"),
+        kind="min",
+        bounds=(None, None, None),
+        level=None,
+        reference="MIL-F-8785C 3.2.2.1",
+        notes=("no_short_period_frequency",),
+    )
+
+
+def _bound_requirement(key, symbol, unit, value, kind, bounds, ref, notes=()) -> Requirement:
+    """A short-period requirement with inclusive bounds by Level (None: none at that Level)."""
+    ok = [True if b is None else (value >= b if kind == "min" else value <= b) for b in bounds]
+    return Requirement(
+        key=key,
+        family="short_period",
+        symbol=symbol,
+        unit=unit,
+        value=value,
+        kind=kind,
+        bounds=bounds,
+        level=_level_or_none(_best_level(ok)),
+        reference=ref,
+        notes=notes,
+    )
+
+
 def _short_period_requirements(cls: str, cat: str, short_period) -> list[Requirement]:
     zeta, omega_n, n_alpha = short_period
     if zeta is None or omega_n is None:
-        return [
-            Requirement(
-                key="short_period",
-                family="short_period",
-                symbol="zeta_sp, omega_sp",
-                unit="",
-                value=float("nan"),
-                kind="min",
-                bounds=(None, None, None),
-                level=None,
-                reference="MIL-F-8785C 3.2.2.1",
-                notes=("divergent_short_period",),
-            )
-        ]
+        return [_no_frequency_requirement()]
     z, w, na = float(zeta), float(omega_n), _scalar(n_alpha, "n_alpha")
     cap = w * w / na
     t4, caps = _TABLE_IV[cat], _CAP[cat]
-    floors = _OMEGA_SP_FLOOR[_floor_key(cls, cat)]
-    ref_d, ref_f = (
-        "MIL-F-8785C 3.2.2.1.2, Table IV",
-        "MIL-F-8785C 3.2.2.1.1, Figure "
-        + {
-            "A": "1",
-            "B": "2",
-            "C": "3",
-        }[cat],
-    )
-
-    def req(key, symbol, unit, value, kind, bounds, uncertain=False, ref=ref_f):
-        ok = [True if b is None else (value >= b if kind == "min" else value <= b) for b in bounds]
-        return Requirement(
-            key=key,
-            family="short_period",
-            symbol=symbol,
-            unit=unit,
-            value=value,
-            kind=kind,
-            bounds=bounds,
-            level=_level_or_none(_best_level(ok)),
-            reference=ref,
-            notes=("uncertain_bound",) if uncertain else (),
-        )
-
+    key = _floor_key(cls, cat)
+    ref_d = "MIL-F-8785C 3.2.2.1.2, Table IV"
+    ref_f = "MIL-F-8785C 3.2.2.1.1, Figure " + {"A": "1", "B": "2", "C": "3"}[cat]
+    uncertain = ("uncertain_bound",)
     out = [
-        req(
-            "short_period_zeta_min",
-            "zeta_sp",
-            "",
-            z,
-            "min",
-            tuple(r[0] for r in t4),
-            cat == "B",
-            ref_d,
-        ),
-        req(
-            "short_period_zeta_max", "zeta_sp", "", z, "max", tuple(r[1] for r in t4), False, ref_d
-        ),
-        req(
-            "short_period_cap_min",
-            "CAP",
-            "1/s^2",
-            cap,
-            "min",
-            tuple(r[0] for r in caps),
-            cat == "C",
-        ),
-        req("short_period_cap_max", "CAP", "1/s^2", cap, "max", tuple(r[1] for r in caps)),
-    ]
+        _bound_requirement("short_period_zeta_min", "zeta_sp", "", z, "min",
+                           tuple(r[0] for r in t4), ref_d, uncertain if cat == "B" else ()),
+        _bound_requirement("short_period_zeta_max", "zeta_sp", "", z, "max",
+                           tuple(r[1] for r in t4), ref_d),
+        _bound_requirement("short_period_cap_min", "CAP", "1/s^2", cap, "min",
+                           tuple(r[0] for r in caps), ref_f, uncertain if cat == "C" else ()),
+        _bound_requirement("short_period_cap_max", "CAP", "1/s^2", cap, "max",
+                           tuple(r[1] for r in caps), ref_f),
+    ]  # fmt: skip
+    floors = _OMEGA_SP_FLOOR[key]
     if any(f is not None for f in floors):
-        out.append(req("short_period_omega_n", "omega_sp", "rad/s", w, "min", floors, cat == "C"))
+        out.append(_bound_requirement("short_period_omega_n", "omega_sp", "rad/s", w, "min",
+                                      floors, ref_f, uncertain if cat == "C" else ()))  # fmt: skip
+    n_floors = _N_ALPHA_FLOOR[key]
+    if any(f is not None for f in n_floors):
+        out.append(_bound_requirement("short_period_n_alpha", "n/alpha", "1/rad", na, "min",
+                                      n_floors, ref_f, ("graph_read_bound",)))  # fmt: skip
     return out
 
 
@@ -1066,6 +1252,7 @@ def longitudinal_levels(
     *,
     phugoid: tuple | None = None,
     short_period: tuple | None = None,
+    divergence: tuple | None = None,
 ) -> HandlingQualities:
     """Grade the longitudinal modes of one condition against MIL-F-8785C.
 
@@ -1076,16 +1263,28 @@ def longitudinal_levels(
         3.2.1.2; zeta None when it has none (a split phugoid with a divergent root), T2 inf when
         stable.
     short_period : (zeta or None, omega_n [rad/s] or None, n/alpha [g/rad]), optional
-        3.2.2.1.1 and 3.2.2.1.2; zeta and omega_n None for two real roots of opposite signs.
+        3.2.2.1.1 and 3.2.2.1.2; zeta and omega_n None for two real roots with s1 s2 <= 0.
+    divergence : (T2 [s], what), optional
+        A divergent root other than the phugoid's (3.2.2.1): its time to double and what it is
+        (:data:`DIVERGENCES`); worse than Level 3. It replaces ``short_period`` (a divergent
+        short period has no omega_sp to grade), so the two cannot be given together.
     """
     cls, cat = normalise_class(aircraft_class), normalise_category(category)
-    if phugoid is None and short_period is None:
-        raise InputError("nothing to grade: give at least one of phugoid, short_period")
+    if phugoid is None and short_period is None and divergence is None:
+        raise InputError("nothing to grade: give at least one of phugoid, short_period, divergence")
+    if short_period is not None and divergence is not None:
+        raise InputError(
+            "divergence cannot be given with short_period: a divergent root other than the "
+            "phugoid's replaces the short-period requirements (MIL-F-8785C 3.2.2.1)"
+        )
     reqs: list[Requirement] = []
     if phugoid is not None:
         reqs += _phugoid_requirements(phugoid)
     if short_period is not None:
         reqs += _short_period_requirements(cls, cat, short_period)
+    if divergence is not None:
+        t2, what = divergence
+        reqs.append(_divergence_requirement(t2, what))
     levels = [r.level for r in reqs]
     overall = None if any(lev is None for lev in levels) else max(levels)
     return HandlingQualities(

@@ -131,7 +131,7 @@ LIFT_KEYS = ("CL0", "CL_alpha", "alpha_1g", "alpha_zero_lift", "CL_max", "alpha_
 DRAG_KEYS = ("CD0", "k")
 THRUST_KEYS = ("angle",)
 LIMIT_KEYS = ("delta_a", "delta_r")
-HANDLING_KEYS = ("class", "category")
+HANDLING_KEYS = ("class", "category", "flight_phase")
 CONDITION_KEYS = (
     "altitude",
     "mach",
@@ -1678,17 +1678,20 @@ def _limits(top: _Section) -> ControlLimits:
 
 
 def _handling(top: _Section) -> HandlingSpec:
-    """The ``handling`` section: MIL-F-8785C class and flight-phase category."""
+    """The ``handling`` section: MIL-F-8785C class, flight-phase category and Flight Phase (the
+    Flight Phase gives the Category when none is stated, and must be one of its own)."""
     sec = top.section("handling", HANDLING_KEYS)
     if sec.node is None:
         return HandlingSpec()
     from . import handling as hq
 
     out = {}
-    for key, fn, name in (
-        ("class", hq.normalise_class, "aircraft_class"),
-        ("category", hq.normalise_category, "category"),
-    ):
+    for key, fn, name, choices, what in (
+        ("class", hq.normalise_class, "aircraft_class", hq.AIRCRAFT_CLASSES, "class"),
+        ("category", hq.normalise_category, "category", hq.CATEGORIES, "flight phase category"),
+        ("flight_phase", hq.normalise_flight_phase, "flight_phase", hq.FLIGHT_PHASES,
+         "Flight Phase"),
+    ):  # fmt: skip
         t = sec.text(key)
         if t is None:
             continue
@@ -1699,12 +1702,19 @@ def _handling(top: _Section) -> HandlingSpec:
             # a Flight Phase code): keep the hint, in the loader's format
             hint = re.search(r"did you mean (.+?)\?", exc.problems[0].message)
             extra = f", did you mean {hint.group(1).replace(chr(39), chr(34))}?" if hint else ""
-            choices = hq.AIRCRAFT_CLASSES if key == "class" else hq.CATEGORIES
-            what = "MIL-F-8785C class" if key == "class" else "MIL-F-8785C flight phase category"
             sec.error(
-                f"not a valid {what} (expected one of {', '.join(choices)}, "
+                f"not a valid MIL-F-8785C {what} (expected one of {', '.join(choices)}, "
                 f'got "{U.display_text(t)}"{extra})',
                 key,
+            )
+    phase = out.get("flight_phase")
+    if phase is not None:
+        own = hq.flight_phase_category(phase)
+        if out.setdefault("category", own) != own:
+            sec.error(
+                f"the Flight Phase {phase} is in Category {own} (MIL-F-8785C 1.4; expected "
+                f'category {own}, or no category, got "{out["category"]}")',
+                "category",
             )
     return HandlingSpec(**out)
 

@@ -29,7 +29,7 @@ from . import registry
 from .condition import FlightCondition
 from .errors import AnalysisError
 from .facts import Record, json_value, record, unit_key
-from .handling import HandlingQualities
+from .handling import WORSE_THAN_LEVEL_3, HandlingQualities
 from .liftrange import LiftRange, lift_range
 from .longitudinal import (
     INPUTS,
@@ -353,30 +353,72 @@ def _comparisons(approx, modes) -> tuple[Comparison, ...]:
 
 @dataclass(frozen=True)
 class LongitudinalLevels:
-    """The Level of each longitudinal requirement family and the worst (None: not graded;
-    4 in JSON: worse than Level 3)."""
+    """The Level of each longitudinal requirement family and the worst of them, as the lateral
+    :class:`flightmech.modal.Levels`: 1, 2, 3 the Levels, 4
+    (:data:`flightmech.handling.WORSE_THAN_LEVEL_3`) worse than Level 3, None not graded (no
+    class and category, or no such mode at the condition)."""
 
     phugoid: int | None = None
     short_period: int | None = None
     overall: int | None = None
-    worse_than_3: tuple[str, ...] = ()
+
+    @property
+    def worse_than_3(self) -> tuple[str, ...]:
+        """The families (and ``overall``) worse than Level 3, sorted."""
+        keys = ("overall", "phugoid", "short_period")
+        return tuple(k for k in keys if getattr(self, k) == WORSE_THAN_LEVEL_3)
 
     def to_dict(self) -> dict:
-        out = {}
-        for k in ("phugoid", "short_period", "overall"):
-            v = getattr(self, k)
-            if v is not None:
-                out[k] = v
-            elif k in self.worse_than_3:
-                out[k] = 4
-        return Record(out)
+        """JSON-ready record: family -> Level code, not graded left out."""
+        keys = (*registry.requirement_keys("longitudinal"), "overall")
+        return Record(record((k, getattr(self, k)) for k in keys))
 
 
-def grading_inputs(modes: tuple[Mode, ...]) -> tuple[tuple | None, tuple | None, tuple[str, ...]]:
-    """(phugoid (zeta or None, T2), short period (zeta or None, omega_n or None), notes)."""
+@dataclass(frozen=True)
+class GradingInputs:
+    """What MIL-F-8785C grades of the longitudinal modes of one condition.
+
+    Attributes
+    ----------
+    phugoid : (zeta or None, T2 [s]) or None
+        The phugoid pair, or its two real roots as a pair (zeta None when s1 s2 <= 0, T2 of the
+        faster-growing root, inf when it decays); None without a phugoid.
+    short_period : (zeta or None, omega_n or None) or None
+        The short period (its two real roots as a pair: omega_n = sqrt(s1 s2), both None when
+        s1 s2 <= 0); None without one, or when it diverges (``divergence``).
+    divergence : (T2 [s], what) or None
+        The fastest-growing root other than the phugoid's that diverges, and what it is
+        (:data:`flightmech.handling.DIVERGENCES`: ``short_period``, a real root of the short
+        period; ``other``, a root of a third-oscillation pattern); None when none diverges.
+    notes : tuple of str
+        ``phugoid_real_roots``, ``short_period_real_roots``, ``no_phugoid``, ``no_short_period``,
+        ``divergent_root`` (a root no mode is named for diverges: graded by 3.2.2.1).
+    """
+
+    phugoid: tuple | None
+    short_period: tuple | None
+    divergence: tuple | None
+    notes: tuple[str, ...]
+
+    @property
+    def gradable(self) -> bool:
+        """Whether there is anything to grade."""
+        return any(x is not None for x in (self.phugoid, self.short_period, self.divergence))
+
+
+def _divergence(modes, keys) -> float | None:
+    """The shortest time to double of the unstable modes among ``keys`` (None: none diverges)."""
+    t2 = [m.t_double for m in modes if m.key in keys and m.stability is Stability.UNSTABLE]
+    return min(t2) if t2 else None
+
+
+def grading_inputs(modes: tuple[Mode, ...]) -> GradingInputs:
+    """What is graded of the named longitudinal modes (:class:`GradingInputs`): the rules of
+    :mod:`flightmech.handling` (3.2.1.2 for the phugoid, its real roots included; 3.2.2.1 for
+    a divergent root other than the phugoid's)."""
     by = {m.key: m for m in modes}
     notes: list[str] = []
-    ph = sp = None
+    ph = sp = div = None
     if "phugoid" in by:
         m = by["phugoid"]
         ph = (m.zeta, m.t_double if m.t_double is not None else math.inf)
@@ -386,23 +428,30 @@ def grading_inputs(modes: tuple[Mode, ...]) -> tuple[tuple | None, tuple | None,
         notes.append("phugoid_real_roots")
     else:
         notes.append("no_phugoid")
+    sp_real = ("short_period_slow", "short_period_fast")
+    unnamed = tuple(m.key for m in modes if m.key.startswith(registry.UNNAMED))
+    if (t2 := _divergence(modes, sp_real)) is not None:
+        div = (t2, "short_period")
+    elif (t2 := _divergence(modes, ("third_oscillation", *unnamed))) is not None:
+        div = (t2, "other")
+        notes.append("divergent_root")
     if "short_period" in by:
         m = by["short_period"]
         sp = (m.zeta, m.omega_n)
     elif "short_period_slow" in by:
-        z, w, _t2 = _real_pair(by["short_period_slow"], by["short_period_fast"])
-        sp = (z, w)
-        notes.append("short_period_real_roots")
-    else:
+        if div is None:
+            z, w, _t2 = _real_pair(by["short_period_slow"], by["short_period_fast"])
+            sp = (z, w)
+            if w is not None:
+                notes.append("short_period_real_roots")
+    elif div is None:
         notes.append("no_short_period")
-    if any(m.stability is Stability.UNSTABLE and m.key.startswith(registry.UNNAMED) for m in modes):
-        notes.append("unnamed_unstable_root")
-    return ph, sp, tuple(notes)
+    return GradingInputs(ph, sp, div, tuple(notes))
 
 
 def _real_pair(a: Mode, b: Mode) -> tuple[float | None, float | None, float]:
     """zeta = -(s1 + s2)/(2 sqrt(s1 s2)) and omega_n = sqrt(s1 s2) of two real roots (None when
-    s1 s2 <= 0: a divergent root), and the time to double of the faster-growing one."""
+    s1 s2 <= 0: a root at or beyond zero), and the time to double of the faster-growing one."""
     s1, s2 = a.root.real, b.root.real
     t2 = min(x for x in (a.t_double, b.t_double, math.inf) if x is not None)
     if s1 * s2 <= 0:
@@ -441,9 +490,9 @@ class LongitudinalModes:
     handling : HandlingQualities or None
     levels : LongitudinalLevels
     notes : tuple of str
-        Grading notes: ``phugoid_real_roots``, ``short_period_real_roots``, ``no_phugoid``,
-        ``no_short_period``, ``unnamed_unstable_root`` (a divergent root no requirement grades:
-        the Levels say nothing about it).
+        Grading notes (:attr:`GradingInputs.notes`): ``phugoid_real_roots``,
+        ``short_period_real_roots``, ``no_phugoid``, ``no_short_period``, ``divergent_root`` (a
+        root of a third-oscillation pattern diverges: worse than Level 3 by 3.2.2.1).
     lift_range : LiftRange or None
         Whether the condition's CL_e lies inside the lift model's range
         (:func:`flightmech.liftrange.lift_range`), set by :func:`longitudinal_modes`.
@@ -514,15 +563,17 @@ def analyse(
     modes = _modes(pattern, named)
     approx = approximations(d)
     trim = elevator_trim(model, d)
-    ph, sp, notes = grading_inputs(modes)
+    graded = grading_inputs(modes)
+    sp = graded.short_period
     cap = None if sp is None or sp[1] is None else sp[1] ** 2 / trim.n_alpha
     hq, levels = None, LongitudinalLevels()
-    if aircraft_class is not None and category is not None and (ph or sp) is not None:
+    if aircraft_class is not None and category is not None and graded.gradable:
         hq = longitudinal_levels(
             aircraft_class,
             category,
-            phugoid=ph,
+            phugoid=graded.phugoid,
             short_period=None if sp is None else (sp[0], sp[1], trim.n_alpha),
+            divergence=graded.divergence,
         )
         levels = _levels(hq)
     return LongitudinalModes(
@@ -543,7 +594,7 @@ def analyse(
         category=None if hq is None else hq.category,
         handling=hq,
         levels=levels,
-        notes=notes,
+        notes=graded.notes,
     )
 
 
@@ -555,22 +606,15 @@ def _relative(closed, numeric, lam) -> np.ndarray:
 
 
 def _levels(hq: HandlingQualities) -> LongitudinalLevels:
-    worst: dict[str, int | None] = {}
-    bad: set[str] = set()
+    """The worst Level of each family's requirements (4 for one worse than Level 3)."""
+    worst: dict[str, int] = {}
     for r in hq.requirements:
-        if r.level is None:
-            bad.add(r.family)
-            worst[r.family] = None
-        elif r.family not in bad:
-            worst[r.family] = max(worst.get(r.family) or 0, r.level)
-    overall = None if bad else (max(worst.values()) if worst else None)
-    if bad:
-        bad.add("overall")
+        level = WORSE_THAN_LEVEL_3 if r.level is None else r.level
+        worst[r.family] = max(worst.get(r.family, 0), level)
     return LongitudinalLevels(
         phugoid=worst.get("phugoid"),
         short_period=worst.get("short_period"),
-        overall=overall,
-        worse_than_3=tuple(sorted(bad)),
+        overall=max(worst.values()) if worst else None,
     )
 
 
@@ -686,7 +730,7 @@ def _analysis_dict(res: LongitudinalModes) -> dict:
         "modes": {m.key: m.to_dict() for m in res.modes},
         "approximations": [c.to_dict() for c in res.comparisons],
         "trim": res.trim.to_dict(),
-        unit_key("cap", "1/s^2"): json_value(res.cap),
+        **record([(unit_key("cap", "1/s^2"), res.cap)]),  # left out without a short period
         "lift_range": None if res.lift_range is None else res.lift_range.to_dict(),
     }
     if res.aircraft_class is not None:

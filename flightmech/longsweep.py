@@ -13,8 +13,9 @@ chunk, with the condition the lateral analysis resolved (the same trim):
    own (no tracking: the longitudinal rules do not order two real roots of one group by anything
    the point cannot decide);
 4. the figures of :func:`flightmech.modal.mode_metrics` (the one formula of every figure), the
-   grading inputs of :func:`flightmech.longmodal.grading_inputs` in batch form and the
-   element-wise MIL-F-8785C functions of :mod:`flightmech.handling` (the one set of bounds);
+   grading inputs of :func:`flightmech.longmodal.grading_inputs` in batch form
+   (:func:`graded_values`: a divergent root other than the phugoid's is worse than Level 3) and
+   the element-wise MIL-F-8785C functions of :mod:`flightmech.handling` (the one set of bounds);
 5. the lift model's range (:func:`flightmech.liftrange.lift_range`) at each point.
 
 Level codes as the lateral batch's: 0 not graded, 1-3 the Level, 4 worse than Level 3.
@@ -76,6 +77,9 @@ class LongitudinalBatch:
         CAP = omega_sp^2/(n/alpha) [1/s^2], NaN without a gradable short period.
     lift : LiftRange
         The lift model's range at each point (``lift.beyond`` the flag).
+    graded : dict
+        The graded values (:func:`graded_values`: ``phugoid_zeta``, ``phugoid_t_double``,
+        ``short_period_zeta``, ``short_period_omega_n``, ``divergent``), (M,) arrays.
     """
 
     roots: np.ndarray
@@ -87,6 +91,7 @@ class LongitudinalBatch:
     n_alpha: np.ndarray
     cap: np.ndarray
     lift: LiftRange
+    graded: dict[str, np.ndarray]
 
     @property
     def size(self) -> int:
@@ -181,6 +186,11 @@ def _figures(z: np.ndarray, present: np.ndarray, pair: bool, scale: np.ndarray) 
 # ------------------------------------------------------------------------------------------------
 
 
+def _inf_where_nan(t2: np.ndarray) -> np.ndarray:
+    """A time to double with inf where there is none (a decaying mode); inf stays inf."""
+    return np.where(np.isnan(t2), np.inf, t2)
+
+
 def _real_pair(a: dict, b: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """zeta, omega_n (NaN where s1 s2 <= 0) and the shorter time to double of two real roots."""
     s1, s2 = a["eigenvalue"].real, b["eigenvalue"].real
@@ -188,14 +198,54 @@ def _real_pair(a: dict, b: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     with np.errstate(invalid="ignore", divide="ignore"):
         w = np.where(prod > 0, np.sqrt(np.abs(prod)), np.nan)
         z = np.where(prod > 0, -(s1 + s2) / (2 * w), np.nan)
-    t2 = np.fmin(
-        np.nan_to_num(a["_t_double"], nan=np.inf), np.nan_to_num(b["_t_double"], nan=np.inf)
-    )
+    t2 = np.fmin(_inf_where_nan(a["_t_double"]), _inf_where_nan(b["_t_double"]))
     return z, w, t2
 
 
-def grade(modes: dict, n_alpha: np.ndarray, cls: str, cat: str) -> dict[str, np.ndarray]:
-    """Level codes of :data:`LEVEL_KEYS` at each point (0 not graded, 4 worse than Level 3)."""
+def divergent(modes: dict) -> np.ndarray:
+    """(M,) bool: a root other than the phugoid's diverges at the point (3.2.2.1): a real root of
+    the short period, or a root of a third-oscillation pattern (:func:`flightmech.longmodal.
+    grading_inputs`, batch form)."""
+    keys = ("short_period_slow", "short_period_fast", "third_oscillation", *UNNAMED_KEYS)
+    out = np.zeros(modes["phugoid"]["present"].shape, dtype=bool)
+    for key in keys:
+        m = modes[key]
+        out |= m["present"] & (m["stability"] == int(Stability.UNSTABLE))
+    return out
+
+
+def graded_values(modes: dict) -> dict[str, np.ndarray]:
+    """The values MIL-F-8785C grades at each point, :func:`flightmech.longmodal.grading_inputs`
+    in batch form, (M,) arrays:
+
+    * ``phugoid_zeta`` (NaN: none, or a split phugoid with s1 s2 <= 0), ``phugoid_t_double`` (inf
+      when it decays, NaN without a phugoid), ``has_phugoid``;
+    * ``short_period_zeta``, ``short_period_omega_n`` (an overdamped short period as a pair:
+      omega_n = sqrt(s1 s2); NaN where there is none, s1 s2 <= 0 or a divergence),
+      ``has_short_period`` (a short period, or a divergence, to grade);
+    * ``divergent`` (:func:`divergent`).
+    """
+    ph, sp = modes["phugoid"], modes["short_period"]
+    zs, _ws, t2s = _real_pair(modes["phugoid_slow"], modes["phugoid_fast"])
+    zr, wr, _t2 = _real_pair(modes["short_period_slow"], modes["short_period_fast"])
+    div = divergent(modes)
+    nan = np.full(div.shape, np.nan)
+    has_ph = ph["present"] | modes["phugoid_slow"]["present"]
+    t2_ph = np.where(ph["present"], _inf_where_nan(ph["_t_double"]), t2s)
+    return {
+        "phugoid_zeta": np.where(ph["present"], ph["zeta"], zs),
+        "phugoid_t_double": np.where(has_ph, t2_ph, nan),
+        "has_phugoid": has_ph,
+        "short_period_zeta": np.where(sp["present"], sp["zeta"], np.where(div, nan, zr)),
+        "short_period_omega_n": np.where(sp["present"], sp["omega_n"], np.where(div, nan, wr)),
+        "has_short_period": sp["present"] | modes["short_period_slow"]["present"] | div,
+        "divergent": div,
+    }
+
+
+def grade(values: dict, n_alpha: np.ndarray, cls: str, cat: str) -> dict[str, np.ndarray]:
+    """Level codes of :data:`LEVEL_KEYS` at each point (0 not graded, 4 worse than Level 3) of
+    the :func:`graded_values`."""
     from .handling import (
         WORSE_THAN_LEVEL_3,
         phugoid_levels,
@@ -203,19 +253,14 @@ def grade(modes: dict, n_alpha: np.ndarray, cls: str, cat: str) -> dict[str, np.
         short_period_frequency_levels,
     )
 
-    ph, sp = modes["phugoid"], modes["short_period"]
-    zs, ws, t2s = _real_pair(modes["phugoid_slow"], modes["phugoid_fast"])
-    split = modes["phugoid_slow"]["present"]
-    z_ph = np.where(ph["present"], ph["zeta"], zs)
-    t2_ph = np.where(ph["present"], np.nan_to_num(ph["_t_double"], nan=np.inf), t2s)
-    has_ph = ph["present"] | split
+    has_ph = values["has_phugoid"]
     lev_ph = np.zeros(n_alpha.shape, dtype=int)
     if has_ph.any():
-        lev_ph[has_ph] = phugoid_levels(z_ph[has_ph], t2_ph[has_ph])
-    zr, wr, _t2 = _real_pair(modes["short_period_slow"], modes["short_period_fast"])
-    z_sp = np.where(sp["present"], sp["zeta"], zr)
-    w_sp = np.where(sp["present"], sp["omega_n"], wr)
-    has_sp = sp["present"] | modes["short_period_slow"]["present"]
+        lev_ph[has_ph] = phugoid_levels(
+            values["phugoid_zeta"][has_ph], values["phugoid_t_double"][has_ph]
+        )
+    z_sp, w_sp = values["short_period_zeta"], values["short_period_omega_n"]
+    has_sp = values["has_short_period"]
     ok = has_sp & np.isfinite(z_sp) & np.isfinite(w_sp) & (w_sp > 0) & (n_alpha > 0)
     lev_sp = np.where(has_sp, WORSE_THAN_LEVEL_3, 0)
     if ok.any():
@@ -254,12 +299,10 @@ def evaluate(aircraft, cond, m: int, aircraft_class=None, category=None) -> Long
 
     CL_e = arr(d.CL_e)
     n_alpha = arr(np.asarray(d.CL_alpha) * np.asarray(d.qbar) * d.S / (np.asarray(d.m) * d.g))
-    sp = modes["short_period"]
-    zr, wr, _t2 = _real_pair(modes["short_period_slow"], modes["short_period_fast"])
-    w_sp = np.where(sp["present"], sp["omega_n"], wr)
+    values = graded_values(modes)
     levels = None
     if aircraft_class and category and aircraft.longitudinal is not None:
-        levels = grade(modes, n_alpha, aircraft_class, category)
+        levels = grade(values, n_alpha, aircraft_class, category)
     for fig in modes.values():
         del fig["_t_double"]
     return LongitudinalBatch(
@@ -270,8 +313,9 @@ def evaluate(aircraft, cond, m: int, aircraft_class=None, category=None) -> Long
         CL_e=CL_e,
         CD_e=arr(d.CD_e),
         n_alpha=n_alpha,
-        cap=w_sp**2 / n_alpha,
+        cap=values["short_period_omega_n"] ** 2 / n_alpha,
         lift=lift_range(aircraft.lift, CL_e),
+        graded={k: v for k, v in values.items() if not k.startswith("has_")},
     )
 
 
@@ -316,6 +360,7 @@ def join(batches) -> LongitudinalBatch:
         n_alpha=cat(lambda b: b.n_alpha),
         cap=cat(lambda b: b.cap),
         lift=lift,
+        graded={k: cat(lambda b, k=k: b.graded[k]) for k in first.graded},
     )
 
 

@@ -1221,6 +1221,8 @@ class HandlingBatch:
     roll_spiral_zeta, roll_spiral_omega_n : coupled roll-spiral pair [-, rad/s]
     dutch_roll, roll, spiral, roll_spiral : Level of each mode (worst of its requirements)
     overall : worst graded Level; 0 where nothing could be graded
+    flight_phase : the Flight Phase given (MIL-F-8785C 1.4), None when none was; it applies as
+        :func:`flightmech.handling.dutch_roll_levels` says
     """
 
     aircraft_class: str
@@ -1237,6 +1239,7 @@ class HandlingBatch:
     spiral: np.ndarray
     roll_spiral: np.ndarray
     overall: np.ndarray
+    flight_phase: str | None = None
 
 
 def _graded_values(batch: ModeBatch) -> dict[str, np.ndarray]:
@@ -1275,7 +1278,9 @@ def _graded_values(batch: ModeBatch) -> dict[str, np.ndarray]:
     }
 
 
-def handling_batch(batch: ModeBatch, aircraft_class: str, category: str) -> HandlingBatch:
+def handling_batch(
+    batch: ModeBatch, aircraft_class: str, category: str, flight_phase: str | None = None
+) -> HandlingBatch:
     """MIL-F-8785C lateral-directional Levels of every point of a batch (vectorised).
 
     Parameters
@@ -1283,6 +1288,9 @@ def handling_batch(batch: ModeBatch, aircraft_class: str, category: str) -> Hand
     batch : ModeBatch
     aircraft_class, category : str
         As accepted by :func:`flightmech.handling.normalise_class` / ``normalise_category``.
+    flight_phase : str, optional
+        The Flight Phase (:func:`flightmech.handling.normalise_flight_phase`), for Table VI's row
+        of Flight Phases CO and GA.
 
     Returns
     -------
@@ -1296,6 +1304,7 @@ def handling_batch(batch: ModeBatch, aircraft_class: str, category: str) -> Hand
     from . import handling as hq
 
     cls, cat = hq.normalise_class(aircraft_class), hq.normalise_category(category)
+    phase = None if flight_phase is None else hq.normalise_flight_phase(flight_phase)
     v = _graded_values(batch)
     worse = hq.WORSE_THAN_LEVEL_3
     ok = v["dr_ok"]
@@ -1306,7 +1315,7 @@ def handling_batch(batch: ModeBatch, aircraft_class: str, category: str) -> Hand
     def mask(level, ok_mask, present):
         return np.where(ok_mask, level, np.where(present, worse, NOT_GRADED)).astype(int)
 
-    dr = mask(hq.dutch_roll_levels(z, w, pb, cls, cat), ok, v["dr_present"])
+    dr = mask(hq.dutch_roll_levels(z, w, pb, cls, cat, phase), ok, v["dr_present"])
     sr = v["sr"]
     roll = mask(hq.roll_levels(np.where(sr, v["tau"], 1.0), cls, cat), sr, sr)
     spiral = mask(hq.spiral_levels(np.where(sr, v["t2"], np.inf), cls, cat), sr, sr)
@@ -1334,6 +1343,7 @@ def handling_batch(batch: ModeBatch, aircraft_class: str, category: str) -> Hand
         spiral=spiral,
         roll_spiral=rs,
         overall=overall,
+        flight_phase=phase,
     )
 
 
@@ -1897,9 +1907,9 @@ def _grading(aircraft_class: str | None, category: str | None) -> tuple[str, str
     return checked[0], checked[1]
 
 
-def _levels(batch: ModeBatch, cls: str, cat: str) -> Levels:
+def _levels(batch: ModeBatch, cls: str, cat: str, phase: str | None) -> Levels:
     """The Levels of point 0 from :func:`handling_batch` (the sweep's grading, by construction)."""
-    hb = handling_batch(batch, cls, cat)
+    hb = handling_batch(batch, cls, cat, phase)
 
     def code(a: np.ndarray) -> int | None:
         lv = int(a[0])
@@ -1910,7 +1920,7 @@ def _levels(batch: ModeBatch, cls: str, cat: str) -> Levels:
     )
 
 
-def _handling(batch: ModeBatch, cls: str, cat: str):
+def _handling(batch: ModeBatch, cls: str, cat: str, phase: str | None):
     """HandlingQualities of point 0 (through handling.lateral_levels), None if nothing named."""
     from . import handling as hq
 
@@ -1931,14 +1941,14 @@ def _handling(batch: ModeBatch, cls: str, cat: str):
     if not kwargs and not extra:
         return None
     hqr = (
-        hq.lateral_levels(cls, cat, **kwargs)
+        hq.lateral_levels(cls, cat, flight_phase=phase, **kwargs)
         if kwargs
-        else hq.HandlingQualities(cls, cat, (), 1, ())
+        else hq.HandlingQualities(cls, cat, (), 1, (), phase)
     )
     reqs = hqr.requirements + tuple(extra)
     levels = [r.level for r in reqs]
     overall = None if any(lv is None for lv in levels) else max(levels)
-    return hq.HandlingQualities(cls, cat, reqs, overall, hqr.notes)
+    return replace(hqr, requirements=reqs, level=overall)
 
 
 def analyse_modes(
@@ -1947,6 +1957,7 @@ def analyse_modes(
     aircraft_class: str | None = None,
     category: str | None = None,
     condition: FlightCondition | None = None,
+    flight_phase: str | None = None,
 ) -> ModeAnalysis:
     """Lateral-directional modes of one flight condition, from its derivatives.
 
@@ -1962,6 +1973,9 @@ def analyse_modes(
         to grade the handling qualities, or neither.
     condition : FlightCondition, optional
         The resolved condition of ``d``, kept in the result.
+    flight_phase : str, optional
+        MIL-F-8785C Flight Phase (1.4, e.g. ``"CO"``), for Table VI's row of Flight Phases CO
+        and GA; graded only with a class and category.
 
     Returns
     -------
@@ -2006,8 +2020,8 @@ def analyse_modes(
         spiral_criterion=_spiral_criterion(terms, modes),
         aircraft_class=None if grading is None else grading[0],
         category=None if grading is None else grading[1],
-        handling=None if grading is None else _handling(batch, *grading),
-        levels=Levels() if grading is None else _levels(batch, *grading),
+        handling=None if grading is None else _handling(batch, *grading, flight_phase),
+        levels=Levels() if grading is None else _levels(batch, *grading, flight_phase),
         batch=batch,
     )
 
@@ -2042,7 +2056,8 @@ def modes(
         :func:`flightmech.lateral.lateral_derivatives`.
     aircraft_class, category : str, optional
         MIL-F-8785C Class and Flight Phase Category; each defaults to the aircraft file's
-        ``handling`` section. Neither (anywhere): no grading.
+        ``handling`` section. Neither (anywhere): no grading. The file's ``flight_phase`` applies
+        when it belongs to the graded Category (:func:`flightmech.handling.lateral_levels`).
     axis : str, optional
         ``"lateral"`` (no longitudinal analysis) or ``"both"`` (the file must have a
         longitudinal section); None: both when the file has one. For the longitudinal axis
@@ -2080,7 +2095,13 @@ def modes(
 
         both = axis_wanted(aircraft, axis)
     d, cond = lateral_derivatives(aircraft, condition)
-    res = analyse_modes(d, aircraft_class=cls, category=cat, condition=cond)
+    res = analyse_modes(
+        d,
+        aircraft_class=cls,
+        category=cat,
+        condition=cond,
+        flight_phase=aircraft.handling.flight_phase,
+    )
     if not both:
         return res
     from .longmodal import longitudinal_modes
@@ -2176,12 +2197,18 @@ def _pattern_dict(p: RootPattern) -> dict:
 
 
 def _handling_dict(res: ModeAnalysis) -> dict:
-    reqs = () if res.handling is None else res.handling.requirements
+    h = res.handling
     return Record(
-        aircraft_class=res.aircraft_class,
-        category=res.category,
-        levels=res.levels.to_dict(),
-        requirements=[r.to_dict() for r in reqs],
+        record(
+            [
+                ("aircraft_class", res.aircraft_class),
+                ("category", res.category),
+                ("flight_phase", None if h is None else h.flight_phase),
+                ("levels", res.levels.to_dict()),
+                ("requirements", [r.to_dict() for r in (() if h is None else h.requirements)]),
+                ("notes", list(h.notes) if h is not None and h.notes else None),
+            ]
+        )
     )
 
 

@@ -172,10 +172,12 @@ class ControlLimits:
 
 @dataclass(frozen=True)
 class HandlingSpec:
-    """MIL-F-8785C aircraft class (I, II-C, II-L, III, IV) and flight-phase category (A, B, C)."""
+    """MIL-F-8785C aircraft class (I, II-C, II-L, III, IV), flight-phase category (A, B, C) and
+    Flight Phase (1.4: CO, GA, ..., L), each None when not given."""
 
     aircraft_class: str | None = None
     category: str | None = None
+    flight_phase: str | None = None
 
 
 @dataclass(frozen=True)

@@ -764,7 +764,7 @@ def evaluate_model(
     classes = replace(classes, share=np.take_along_axis(share, classes.slots, axis=1))
     metrics = mode_metrics(classes.roots, np.take_along_axis(pb, classes.slots, axis=1))
     batch = ModeBatch((m,), A, None, None, None, lam, None, classes, metrics, None, None)
-    handling = handling_batch(batch, cls, cat) if cls and cat else None
+    handling = handling_batch(batch, cls, cat, ac.handling.flight_phase) if cls and cat else None
     levels = None
     if handling is not None:
         levels = {k: getattr(handling, k).astype(np.int8) for k in LEVEL_KEYS}

@@ -1194,7 +1194,13 @@ class SweepPlan:
         ]
         out["points_total"] = self.size
         if self.aircraft_class:
-            out["handling"] = {"class": self.aircraft_class, "category": self.category}
+            out["handling"] = record(
+                [
+                    ("class", self.aircraft_class),
+                    ("category", self.category),
+                    ("flight_phase", self.aircraft.handling.flight_phase),
+                ]
+            )
         return out
 
     # -- evaluation ------------------------------------------------------------------------------
@@ -1280,7 +1286,9 @@ class SweepPlan:
         )
         handling = None
         if self.aircraft_class and self.category:
-            handling = handling_batch(batch, self.aircraft_class, self.category)
+            handling = handling_batch(
+                batch, self.aircraft_class, self.category, self.aircraft.handling.flight_phase
+            )
         m = flat.size
         return SweepChunk(
             start=int(flat[0]),

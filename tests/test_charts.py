@@ -32,7 +32,7 @@ def test_dutch_roll_boundaries_are_table_vi(cls, cat):
         assert region.omega[0] == w_min
         need = (zw_min or 0.0) / region.omega
         if cls == "III":
-            need = np.minimum(need, hq._CLASS_III_ZETA_CAP)
+            need = np.minimum(need, hq.CLASS_III_ZETA_CAP)
         np.testing.assert_array_equal(region.zeta_floor, np.maximum(z_min, need))
         np.testing.assert_array_equal(region.zeta_omega_floor, zw_min or 0.0)
     assert not chart.raised
@@ -82,7 +82,7 @@ def test_phi_beta_raise_drawn_as_the_grading_applies_it(cls, cat):
     assert chart.raised and "phi_beta_raise" in chart.notes
     for region, slope in zip(chart.regions, hq._PHI_BETA_SLOPE, strict=True):
         w = region.omega
-        excess = np.maximum(w * w * pb - hq._PHI_BETA_THRESHOLD, 0.0)
+        excess = np.maximum(w * w * pb - hq.PHI_BETA_THRESHOLD, 0.0)
         base = region.zeta_omega_min or 0.0
         np.testing.assert_allclose(region.zeta_omega_floor, base + slope * excess, rtol=1e-12)
     _check_sides(chart, pb)

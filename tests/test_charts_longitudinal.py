@@ -33,10 +33,13 @@ def test_short_period_boundaries_are_the_gradings_tables(cls, cat):
     chart = charts.short_period_regions(cls, cat)
     caps = hq._CAP[cat]  # the grading's (min, max) CAP of Levels 1-3 (Figures 1-3)
     floors = hq._OMEGA_SP_FLOOR[hq._floor_key(cls, cat)]
+    n_floors = hq._N_ALPHA_FLOOR[hq._floor_key(cls, cat)]  # Figure 3's n/alpha floors
     assert [r.level for r in chart.regions] == [1, 2, 3]
-    for region, (lo, hi), wmin in zip(chart.regions, caps, floors, strict=True):
+    for region, (lo, hi), wmin, namin in zip(chart.regions, caps, floors, n_floors, strict=True):
         assert (region.cap_min, region.cap_max, region.omega_min) == (lo, hi, wmin)
+        assert region.n_alpha_min == namin
         x = region.n_alpha
+        assert x[0] == max(chart.n_alpha_range[0], namin or 0)  # the left edge is the floor
         np.testing.assert_array_equal(region.omega_lower, np.maximum(np.sqrt(lo * x), wmin or 0))
         if hi is not None:
             np.testing.assert_allclose(region.omega_upper, np.sqrt(hi * x), rtol=1e-12)
@@ -45,6 +48,8 @@ def test_short_period_boundaries_are_the_gradings_tables(cls, cat):
     expected = sorted({c for pair in caps for c in pair if c is not None})
     assert list(chart.cap_lines) == expected
     assert chart.floors == tuple((k + 1, w) for k, w in enumerate(floors) if w is not None)
+    assert chart.n_alpha_floors == tuple((k + 1, n) for k, n in enumerate(n_floors) if n)
+    assert ("graph_read_n_alpha" in chart.notes) == any(n_floors)
     assert chart.reference.endswith("Figure " + {"A": "1", "B": "2", "C": "3"}[cat])
 
 
@@ -62,6 +67,11 @@ def test_grading_agrees_on_both_sides_of_each_short_period_boundary(cls, cat):
             if region.cap_max is not None:
                 assert _freq(up * (1 - EPS), na, cls, cat) <= L, (L, na, up)
                 assert _freq(up * (1 + EPS), na, cls, cat) > L, (L, na, up)
+        if region.n_alpha_min is not None:  # the left edge (Figure 3): inside it, and left of it
+            na = region.n_alpha_min
+            w = math.sqrt(region.omega_lower[0] * region.omega_upper[0])
+            assert _freq(w, na * (1 + EPS), cls, cat) <= L, (L, na, w)
+            assert _freq(w, na * (1 - EPS), cls, cat) > L, (L, na, w)
 
 
 @pytest.mark.parametrize("cat", hq.CATEGORIES)
@@ -284,9 +294,11 @@ def test_divergent_short_period_is_said_not_drawn():
     lon = fm.modes(ac).longitudinal
     pts = charts.points_of_longitudinal(lon)
     assert np.isnan(pts.omega_sp[0]) and pts.frequency_level[0] == charts.WORSE
-    assert lon.levels.short_period is None and "short_period" in lon.levels.worse_than_3
+    assert lon.levels.short_period == charts.WORSE and "short_period" in lon.levels.worse_than_3
+    assert pts.divergent[0]
     text = _texts(longitudinal_modes_figure(lon, ac))
-    assert "divergent short period" in text and "worse than Level 3" in text
+    assert "a root other than the phugoid's diverges" in text and "worse than Level 3" in text
+    assert "not drawn" in text
 
 
 def test_sweep_track_sampler_keeps_the_longitudinal_points_of_the_sweep():

@@ -198,10 +198,11 @@ def test_unstable_dutch_roll_fails_level_3():
 
 
 def test_class_iv_category_a_co_ga_row_is_noted():
-    """MIL-F-8785C Table VI: the Class IV CO/GA row (zeta_d 0.4) needs the Flight Phase."""
+    """MIL-F-8785C Table VI: the Class IV CO/GA row (zeta_d 0.4) needs the Flight Phase; without
+    one it is not applied, and the grading says so."""
     hq = lateral_levels("IV", "A", dutch_roll=(0.3, 2.0, 1.0))
-    assert hq.notes == ("class_iv_co_ga_row",)
-    assert "CO" in grading_note(hq.notes[0]) and "0.4" in grading_note(hq.notes[0])
+    assert hq.notes == ("co_ga_row_needs_flight_phase",) and hq.flight_phase is None
+    assert "CO" in grading_note(hq.notes[0], hq) and "0.4" in grading_note(hq.notes[0], hq)
     assert hq.level == 1
 
 

@@ -119,15 +119,20 @@ def test_patterns_named_honestly(nt33a, case):
         assert registry.mode_info("short_period_fast").part_of == "short_period"
     else:
         assert keys == ["third_oscillation", "root_1", "root_2"]
-        assert "unnamed_unstable_root" in res.notes  # both cases have a pitch divergence
-        assert res.levels.overall is None
+        # both cases have a pitch divergence: a root other than the phugoid's diverges, worse
+        # than Level 3 (3.2.2.1), graded by its time to double
+        assert "divergent_root" in res.notes
+        assert res.levels.overall == res.levels.short_period == hq.WORSE_THAN_LEVEL_3
+        (r,) = res.handling.requirements
+        t2 = min(m.t_double for m in res.modes if m.stability is registry.Stability.UNSTABLE)
+        assert r.key == "short_period_divergence" and r.value == t2 and r.level is None
 
 
 def test_unstable_phugoid_keeps_its_name_and_level(nt33a):
     res = longitudinal_modes(variant(nt33a, CD_u=-0.5))
     ph = res.phugoid
     assert ph.stability is registry.Stability.UNSTABLE and ph.t_double < 55
-    assert res.levels.phugoid is None and "phugoid" in res.levels.worse_than_3
+    assert res.levels.phugoid == hq.WORSE_THAN_LEVEL_3 and "phugoid" in res.levels.worse_than_3
     assert res.levels.to_dict()["phugoid"] == 4
     mild = longitudinal_modes(variant(nt33a, CD_u=-0.3))
     if mild.phugoid.stability is registry.Stability.UNSTABLE and mild.phugoid.t_double >= 55:
@@ -279,17 +284,28 @@ def test_short_period_frequency_levels():
     na = 6.4
     w = np.sqrt(np.array([0.2, 0.1, 3.7, 12.0, 0.05]) * na)
     assert hq.short_period_frequency_levels(w, na, "IV", "C").tolist() == [1, 2, 2, 3, 4]
-    # the omega_sp floor: CAP fine but omega_sp 0.8 < 0.87 (Level 1) -> Level 2
-    assert hq.short_period_frequency_levels(0.8, 0.8**2 / 0.5, "IV", "C").tolist() == 2
+    # the omega_sp floor: CAP fine (0.2), n/alpha 3.2 above Figure 3's floors, but omega_sp 0.8 <
+    # 0.87 (Level 1) -> Level 2
+    assert hq.short_period_frequency_levels(0.8, 0.8**2 / 0.2, "IV", "C").tolist() == 2
     # Class III: the Level 1 floor is 0.7
-    assert hq.short_period_frequency_levels(0.8, 0.8**2 / 0.5, "III", "C").tolist() == 1
+    assert hq.short_period_frequency_levels(0.8, 0.8**2 / 0.2, "III", "C").tolist() == 1
     # Category B has no floors
     assert hq.short_period_frequency_levels(0.2, 0.2**2 / 0.5, "IV", "B").tolist() == 1
 
 
 def test_divergent_short_period_is_worse_than_level_3():
+    h = hq.longitudinal_levels("IV", "A", divergence=(2.5, "short_period"))
+    (r,) = h.requirements
+    assert h.level is None and r.notes == ("divergent_short_period",) and r.level is None
+    assert r.value == 2.5 and r.bounds == (math.inf,) * 3 and r.reference.endswith("3.2.2.1")
+    # two real roots with s1 s2 <= 0 and none divergent (a root at zero): no omega_sp
     h = hq.longitudinal_levels("IV", "A", short_period=(None, None, 5.0))
-    assert h.level is None and h.requirements[0].notes == ("divergent_short_period",)
+    assert h.level is None and h.requirements[0].notes == ("no_short_period_frequency",)
+    with pytest.raises(InputError, match="replaces the short-period"):
+        hq.longitudinal_levels("IV", "A", short_period=(0.5, 2.0, 5.0), divergence=(1.0, "other"))
+    for bad in ((math.inf, "other"), (-1.0, "other"), (1.0, "phugoid")):
+        with pytest.raises(InputError, match="divergence"):
+            hq.longitudinal_levels("IV", "A", divergence=bad)
 
 
 def test_longitudinal_requirements_in_registry():

@@ -203,7 +203,8 @@ def test_lateral_roots(path):
 
 def test_levels_class_iv_category_c(lon_c):
     """Class IV, Category C (the file says why): phugoid Level 1 (zeta 0.095 >= 0.04), short
-    period Level 1 (zeta 0.62 in 0.35-1.30, CAP 0.40 in 0.16-3.6, omega_sp 1.60 >= 0.87)."""
+    period Level 1 (zeta 0.62 in 0.35-1.30, CAP 0.40 in 0.16-3.6, omega_sp 1.60 >= 0.87,
+    n/alpha 6.42 >= 2.7)."""
     assert lon_c.aircraft_class == "IV" and lon_c.category == "C"
     assert (lon_c.levels.phugoid, lon_c.levels.short_period, lon_c.levels.overall) == (1, 1, 1)
     keys = [r.key for r in lon_c.handling.requirements]
@@ -215,6 +216,7 @@ def test_levels_class_iv_category_c(lon_c):
         "short_period_cap_min",
         "short_period_cap_max",
         "short_period_omega_n",
+        "short_period_n_alpha",
     ]
 
 

@@ -67,7 +67,10 @@ def _summary(ac: Aircraft, cond: FlightCondition | None, problem: str) -> Table:
             rows.append(["drag.CD0", ac.lift.CD0, "", written.get("drag.CD0"), ""])
     h = ac.handling
     if h.aircraft_class or h.category:
-        rows.append(["handling", f"class {h.aircraft_class or '—'}, category {h.category or '—'}"])
+        phase = f", Flight Phase {h.flight_phase}" if h.flight_phase else ""
+        rows.append(
+            ["handling", f"class {h.aircraft_class or '—'}, category {h.category or '—'}{phase}"]
+        )
         rows[-1] += ["", "", "MIL-F-8785C"]
     rows += _condition_summary(ac, cond, written, problem)
     return Table("summary", "Summary (--detail: every value and the resolved model)", COLUMNS, rows)
@@ -155,6 +158,7 @@ def _model_rows(ac: Aircraft, conventions: str = "notes") -> list[list]:
         ["limits.delta_r", ac.limits.delta_r, "rad", ""],
         ["handling.class", ac.handling.aircraft_class, "", ""],
         ["handling.category", ac.handling.category, "", ""],
+        ["handling.flight_phase", ac.handling.flight_phase, "", ""],
     ]
 
 

@@ -290,8 +290,8 @@ def longitudinal_tables(lon, *, detail: bool) -> list[Table]:
 def _long_verdict(lon) -> str:
     unstable = [words.mode_name(m) for m in lon.modes if m.stability.name == "UNSTABLE"]
     text = "unstable: " + ", ".join(unstable) if unstable else "every longitudinal mode decays"
-    if lon.handling is not None:
-        text += f"; MIL-F-8785C {words._level_text(lon.levels.overall)}"
+    if lon.handling is not None and lon.levels.overall is not None:
+        text += f"; MIL-F-8785C {words.level_text(lon.levels.overall)}"
     return text
 
 

@@ -209,6 +209,12 @@ def _save_cloud_chart(cloud, plan, plot: str, base) -> str | None:
     target = str(p.with_name(f"{p.stem}-levels{p.suffix}"))
     check_figure(target, base.files, "--plot")
     title = f"{base.name}: {pts.zeta.size} samples, MIL-F-8785C Levels"
-    _save_figure(cloud_chart(pts, plan.aircraft_class, plan.category, title=title), target,
-                 base.files)  # fmt: skip
+    chart = cloud_chart(
+        pts,
+        plan.aircraft_class,
+        plan.category,
+        title=title,
+        flight_phase=plan.models[0].base.handling.flight_phase,
+    )
+    _save_figure(chart, target, base.files)
     return target

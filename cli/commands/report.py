@@ -463,7 +463,8 @@ def sweep_section(ctx: Context, axes: list) -> Section:
     section = Section("sweep", f"Sweep of {render.axes_text(plan, ctx.units)}", [rep, *figures])
     if pts is not None:
         chart = sweep_chart(pts, sampler.aircraft_class, sampler.category,
-                            title=f"{title}: MIL-F-8785C Levels")  # fmt: skip
+                            title=f"{title}: MIL-F-8785C Levels",
+                            flight_phase=sampler.flight_phase)  # fmt: skip
         section.items.append(Figure("sweep-levels", _svg(chart, "sweep-levels")))
     return section
 

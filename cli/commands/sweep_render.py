@@ -519,7 +519,9 @@ def _header(
         header.append(("fixed", f"{a.symbol} = {v}"))
     header.append(("patterns", ", ".join(f"{k} {v}" for k, v in sorted(summary.kinds.items()))))
     if plan.aircraft_class:
-        header.append(("MIL-F-8785C", f"class {plan.aircraft_class}, category {plan.category}"))
+        phase = plan.aircraft.handling.flight_phase
+        text = f"class {plan.aircraft_class}, category {plan.category}"
+        header.append(("MIL-F-8785C", text + (f", Flight Phase {phase}" if phase else "")))
     return header
 
 
