@@ -33,7 +33,7 @@ SPEED_RAD = U.Dimension(length=1, time=-1, angle=-1)
 
 ANGLE_KEYS = ("CL_delta_e", "CD_alpha", "CD_delta_e", "Cm_alpha", "Cm_delta_e")
 """Coefficients per angle (a bare number in the file's angle basis)."""
-RATE_KEYS = ("CL_alpha_dot", "CL_q", "Cm_alpha_dot", "Cm_q")
+RATE_KEYS = ("CL_alpha_dot", "CL_q", "CD_q", "Cm_alpha_dot", "Cm_q")
 """Coefficients per unit of a non-dimensional rate (q c/2V or alpha_dot c/2V)."""
 SPEED_KEYS = ("CL_u", "CD_u", "Cm_u")
 MACH_KEYS = ("CL_M", "CD_M", "Cm_M")
@@ -137,6 +137,7 @@ def _from_coefficients(sec, parts, lift, opts, c) -> LongitudinalModel | None:
         CD_e=None,
         CL_alpha_dot=_or0(vals["CL_alpha_dot"]) * rate,
         CL_q=_or0(vals["CL_q"]) * rate,
+        CD_q=_or0(vals["CD_q"]) * rate,
         CL_delta_e=sign * _or0(vals["CL_delta_e"]),
         CD_delta_e=sign * _or0(vals["CD_delta_e"]),
         Cm0=vals["Cm0"],

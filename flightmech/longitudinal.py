@@ -44,6 +44,7 @@ THRUST_VARIATIONS = ("constant_thrust", "constant_power", "T_u")
 COEFFICIENT_KEYS = (
     "CL_alpha_dot",
     "CL_q",
+    "CD_q",
     "CL_delta_e",
     "CD_alpha",
     "CD_delta_e",
@@ -79,6 +80,8 @@ class LongitudinalModel:
         when unknown: X_u* is then all in CD_u); None: the polar's ``CD0 + k CL^2``.
     CL_alpha_dot, CL_q, Cm_alpha_dot, Cm_q : float
         Per unit of ``alpha_dot c / 2V`` and ``q c / 2V`` [-].
+    CD_q : float
+        dCD/d(q c/2V) [-], the drag with pitch rate (AVL prints it; X_q = -q S c CD_q/(2 m V)).
     CL_delta_e, CD_delta_e, Cm_delta_e : float
         Per rad of elevator, trailing edge down positive [1/rad].
     Cm0 : float or None
@@ -111,6 +114,7 @@ class LongitudinalModel:
     CL_u: float = 0.0
     CD_u: float = 0.0
     Cm_u: float = 0.0
+    CD_q: float = 0.0
     thrust_variation: str = "constant_thrust"
     T_u: float = 0.0
     speed_basis: str = "u"
@@ -261,7 +265,8 @@ def derivatives_from_model(
     power: T V constant, T = D), or as stated; Z_u = -qS (2 CL_e + CL_u) / (m V);
     M_u = qS c Cm_u / (Iy V); X_w = qS (CL_e - CD_alpha) / (m V); Z_w = -qS (CL_alpha + CD_e) /
     (m V); M_w = qS c Cm_alpha / (Iy V); Z_wdot = -qS c CL_alpha_dot / (2 m V^2);
-    M_wdot = qS c^2 Cm_alpha_dot / (2 Iy V^2); Z_q = -qS c CL_q / (2 m V); X_q = 0;
+    M_wdot = qS c^2 Cm_alpha_dot / (2 Iy V^2); Z_q = -qS c CL_q / (2 m V);
+    X_q = -qS c CD_q / (2 m V);
     M_q = qS c^2 Cm_q / (2 Iy V); X_de = -qS CD_de / m; Z_de = -qS CL_de / m;
     M_de = qS c Cm_de / Iy.
     """
@@ -278,7 +283,7 @@ def derivatives_from_model(
     out = dict(
         X_u=(T_u - qS * (2 * cd + CD_u) / V) / m,
         X_w=qS * (CL_e - cda) / (m * V),
-        X_q=np.zeros_like(V),
+        X_q=-qS * c * model.CD_q / (2 * m * V),
         Z_u=-qS * (2 * CL_e + CL_u) / (m * V),
         Z_w=-qS * (cla + cd) / (m * V),
         Z_wdot=-qS * c * model.CL_alpha_dot / (2 * m * V**2),

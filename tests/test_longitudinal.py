@@ -602,3 +602,84 @@ def test_thrust_variation(tmp_path, nt33a):
     assert L.derivatives(stated).X_u - base.X_u == pytest.approx(-50 / base.m)
     msgs = problems(tmp_path, BASE.replace("  CD_alpha: 0.54", "  CD_alpha: 0.54\n  T_u: -50 kg/s"))
     assert any(m.startswith("longitudinal.T_u:") for m in msgs), msgs
+
+
+# -- the drag with pitch rate, CD_q ---------------------------------------------------------------
+
+
+def _body_axis_matrix(ac) -> np.ndarray:
+    """A of x = (u_b, w_b, q, theta) built independently of flightmech.longitudinal: the force
+    coefficients' Jacobian in stability axes (drag and lift normal and parallel to the velocity,
+    the 2 CD, 2 CL terms of the speed, CD_q and CL_q per q c/2V) rotated to body axes at alpha_e,
+    the body-axis equations m (u' + q w0 + g sin theta) = X, m (w' - q u0 - g cos theta) = Z,
+    Iy q' = M linearised about u0 = V cos alpha_e, w0 = V sin alpha_e, theta_e. No alpha_dot
+    and no speed derivatives (the coefficients of this file)."""
+    from flightmech.condition import resolve_condition
+
+    c = resolve_condition(ac)
+    lm, lift = ac.longitudinal, ac.lift
+    m, Iy, S, cbar = ac.mass.m, ac.mass.Iy, ac.geometry.S, lm.c
+    V, a, th = float(c.speed), float(c.alpha), float(c.theta)
+    qS = 0.5 * float(c.density) * V**2 * S
+    CL = m * c.g / qS
+    CD = lift.CD0 + lift.k * CL**2
+    cda = lm.CD_alpha if lm.CD_alpha is not None else 2 * lift.k * CL * lift.CL_alpha
+    # stability axes, CX = -CD, CZ = -CL, per (u/V, alpha) and per (q c/2V)
+    Js = np.array([[-2 * CD, CL - cda], [-2 * CL, -lift.CL_alpha - CD]])
+    Jq = np.array([-lm.CD_q, -lm.CL_q])
+    R = np.array([[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]])
+    Jb, Jqb = R @ Js @ R.T, R @ Jq
+    # pitching moment: per (u/V, alpha) in stability axes -> body; trimmed (Cm_e = 0)
+    Jm = np.array([0.0, lm.Cm_alpha]) @ R.T
+    u0, w0 = V * math.cos(a), V * math.sin(a)
+    k = qS / (m * V)
+    A = np.zeros((4, 4))
+    A[0, :2], A[1, :2] = k * Jb[0], k * Jb[1]
+    A[0, 2] = qS * cbar * Jqb[0] / (2 * m * V) - w0
+    A[1, 2] = qS * cbar * Jqb[1] / (2 * m * V) + u0
+    A[0, 3], A[1, 3] = -c.g * math.cos(th), -c.g * math.sin(th)
+    A[2, :2] = qS * cbar * Jm / (Iy * V)
+    A[2, 2] = qS * cbar**2 * lm.Cm_q / (2 * Iy * V)
+    A[3, 2] = 1.0
+    return A
+
+
+@pytest.mark.parametrize("theta", [None, "0 deg", "3 deg"])
+def test_cd_q_enters_the_x_row_through_q(tmp_path, theta):
+    """CD_q [per q c/2V] gives X_q = -q S c CD_q/(2 m V), the u row's q entry of A; A and its
+    roots equal those of the body-axis state matrix built independently from the coefficients
+    (level flight, AVL's theta = 0, a climb), rotated to fm's (u, alpha, q, theta)."""
+    text = BASE.replace("  Cm_alpha_dot: -5.0\n", "").replace(
+        "  Cm_q: -10.0", "  Cm_q: -10.0\n  CD_q: 0.8"
+    )
+    if theta:
+        text += f"  theta: {theta}\n"
+    ac = load_text(tmp_path, text)
+    d = L.derivatives(ac)
+    assert ac.longitudinal.CD_q == 0.8
+    assert d.X_q == pytest.approx(-d.qbar * d.S * d.c * 0.8 / (2 * d.m * d.V), rel=1e-15)
+    A = d.state_matrix()
+    assert A[0, 2] == d.X_q
+    Ab = _body_axis_matrix(ac)
+    a, V = float(d.alpha_e), float(d.V)
+    T = np.array([[math.cos(a), -math.sin(a) * V, 0, 0], [math.sin(a), math.cos(a) * V, 0, 0]])
+    T = np.vstack([T, [[0, 0, 1, 0], [0, 0, 0, 1]]])  # (u_b, w_b) from (u, alpha): w = V alpha
+    fm_in_body = T @ A @ np.linalg.inv(T)
+    scale = np.abs(Ab).max()
+    assert np.abs(fm_in_body - Ab).max() <= 1e-12 * scale
+    roots = np.sort_complex(np.linalg.eigvals(A))
+    assert np.allclose(roots, np.sort_complex(np.linalg.eigvals(Ab)), rtol=1e-10, atol=0)
+    upper = np.sort_complex([r for r in roots if r.imag >= 0])
+    named = np.sort_complex(fm.longitudinal_modes(ac).pattern.roots)
+    assert np.allclose(named, upper, rtol=1e-10, atol=0)
+    without = L.derivatives(load_text(tmp_path, text.replace("  CD_q: 0.8\n", "")))
+    assert without.X_q == 0.0 and without.X_u == d.X_u  # only the q entry changes
+
+
+def test_cd_q_rate_normalisation_and_sweep(tmp_path):
+    """CD_q per q c/V is doubled to per q c/2V like CL_q, Cm_q; a field of the coefficient form,
+    it is sweepable like the others."""
+    half = load_text(tmp_path, BASE.replace("  Cm_q: -10.0", "  Cm_q: -10.0\n  CD_q: 0.4"))
+    full = BASE.replace("  Cm_q: -10.0", "  Cm_q: -5.0\n  CD_q: 0.2\n  rate_normalisation: c/V")
+    assert load_text(tmp_path, full).longitudinal.CD_q == half.longitudinal.CD_q == 0.4
+    assert "CD_q" in L.COEFFICIENT_KEYS
