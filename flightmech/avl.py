@@ -3,13 +3,16 @@
 AVL (Athena Vortex Lattice, M. Drela and H. Youngren, MIT) writes the derivatives of its run case
 in one of two formats, both read here into one frozen :class:`AvlStability`:
 
-* the readable format of AVL 3.40 and earlier: a header of ``NAME = value`` pairs (``Sref``,
-  ``Alpha``, ``CLtot``, ...), then a ``Stability-axis derivatives...`` block of ``NAME = value``
-  pairs (``CYb``, ``Clb``, ``Clp``, ...) with the control derivatives ``CYd1``, ``Cld1``,
-  ``Cnd1``, ... under a line naming the controls (``aileron      d3``);
+* the readable format: a header of ``NAME = value`` pairs (``Sref``, ``Alpha``, ``CLtot``, ...),
+  then a ``Stability-axis derivatives...`` block of ``NAME = value`` pairs (``CYb``, ``Clb``,
+  ``Clp``, ...) with the control derivatives ``CYd1``, ``Cld1``, ``Cnd1``, ... under a line naming
+  the controls (``aileron      d3``). AVL 3.52 prints the control indices zero-padded
+  (``aileron      d02``, ``Cld02``), adds the drag rows (``CDa``, ``CDq``, ``CDd02``) and, for a
+  geometry with ``DESIGN`` variables, their columns (``twist        g01``, ``CLg01``);
 * the machine-readable format of AVL 3.52 (:data:`DERMATS_VERSIONS`): ``DERMATS`` and
   ``VERSION 1.0`` on its first two lines, then values first and labels after ``|``
-  (``1.26E+03 1.1E+01 1.13E+02 | Sref, Cref, Bref``; ``CYd*`` for one value per control).
+  (``1.26E+03 1.1E+01 1.13E+02 | Sref, Cref, Bref``; ``CYd*`` for one value per control, ``CLg*``
+  for one value per design variable).
 
 What the numbers mean (AVL's documentation, avl_doc.txt, and the header the files print,
 ``Standard axis orientation, X fwd, Z down``): moments and forces in X forward, Y right, Z down
@@ -22,15 +25,20 @@ degrees for a ``CONTROL`` gain of 1: they are read **per degree** (:data:`CONTRO
 AVL 3.40 and earlier print, under the stability-axis labels, the *body-axis* control moment
 derivatives (they are not rotated): the 3.40 ``b737.st`` and its body-axis twin ``b737.sb`` of
 the same run (AVLWrapper's test resources) have identical ``Cld3`` and ``Cnd3``, while their beta
-and rate derivatives differ by the rotation through Alpha. AVL 3.52 rotates them. The files do
-not state AVL's version: a readable file is taken as AVL <= 3.40's
-(:attr:`AvlStability.control_moment_axes` ``BODY``) unless the version is stated
-(``avl_version``), a ``DERMATS`` file as 3.52's (``STABILITY``).
+and rate derivatives differ by the rotation through Alpha. AVL 3.52 rotates them. A readable file
+with zero-padded control indices is AVL 3.52's layout (:attr:`AvlStability.padded_indices`); any
+other readable file is taken as AVL <= 3.40's (:attr:`AvlStability.control_moment_axes` ``BODY``)
+unless the version is stated (``avl_version``); a ``DERMATS`` file is 3.52's (``STABILITY``).
 
-:func:`read_st` parses a file; :func:`stability_coefficients` gives the model's coefficient keys
-in AVL's conventions (stability axes at Alpha, b/2V, per rad, AVL's control signs);
+AVL's eigenmode analysis (its ``MODE`` menu) adds the run case's profile drag ``CDo`` along the
+velocity, whose side component with sideslip (``-CDo beta``) the printed ``CYb`` leaves out:
+:func:`stability_coefficients` puts it back (``CY_beta = CYb - CDo``, :func:`profile_drag`).
+
+:func:`read_st` parses a file; :func:`stability_coefficients` gives the model's lateral keys in
+AVL's conventions (stability axes at Alpha, b/2V, per rad, AVL's control signs);
 :func:`model_aero` converts them once to the model (body axes, l/V, the notes' signs);
-:func:`aero_section` is the loader's hook for ``aerodynamics: {avl: FILE, ...}``.
+:func:`longitudinal_coefficients` gives the longitudinal section's coefficients of an elevator;
+:mod:`flightmech.loader_avl` is the loader's form ``aerodynamics: {avl: FILE, ...}``.
 """
 
 from __future__ import annotations
@@ -44,7 +52,7 @@ from pathlib import Path
 from . import units as U
 from .axes import aero_to_body, aero_to_stability
 from .errors import InputError, Problem
-from .model import AERO_KEYS, ConditionSpec, Geometry, LateralAero, LiftModel, Provenance
+from .model import AERO_KEYS, Geometry, LateralAero
 
 MAX_BYTES = 1_000_000
 """Largest accepted AVL file [bytes] (an ST file of 20 controls is about 10 kB)."""
@@ -54,13 +62,15 @@ ROTATED_FROM = (3, 52)
 """First AVL version known to print control moment derivatives in stability axes."""
 CONTROL_PER = "deg"
 """The unit of AVL's control variable the control derivatives are read per."""
-ALPHA_TOLERANCE = math.radians(0.1)
-"""Largest difference between AVL's Alpha and the analysed alpha_e without a warning [rad]."""
 
 HEADER = ("Sref", "Cref", "Bref", "Alpha", "Beta", "Mach", "CLtot", "CDtot")
 """Header values every ST file has."""
+POSITIVE = ("Sref", "Cref", "Bref")
+"""Header values that must be positive (the reference geometry, as ``geometry`` in YAML)."""
 LATERAL = ("CLa", "CYb", "Clb", "Cnb", "CYp", "Clp", "Cnp", "CYr", "Clr", "Cnr")
 """Stability-axis derivatives the lateral model (and the lift slope) take."""
+LONGITUDINAL = ("Cma", "CLq", "Cmq")
+"""Stability-axis derivatives the longitudinal section takes (with CLa; AVL 3.52 adds CDa, CDq)."""
 MODEL_KEY = {
     "CYb": "CY_beta",
     "Clb": "Cl_beta",
@@ -73,11 +83,22 @@ MODEL_KEY = {
     "Cnr": "Cn_r",
 }
 """The model's coefficient of each AVL label (the control ones: ``CYdN`` -> ``CY_delta_a``)."""
+LONGITUDINAL_KEY = {
+    "CDa": "CD_alpha",
+    "CLq": "CL_q",
+    "CDq": "CD_q",
+    "Cma": "Cm_alpha",
+    "Cmq": "Cm_q",
+}
+"""The longitudinal section's coefficient of each AVL label (the elevator's: ``CLdN`` ->
+``CL_delta_e``); the drag labels are printed by AVL 3.52 only."""
 CONTROL_ROLES = ("aileron", "rudder")
 """The controls of the lateral model, by the key of ``aerodynamics.controls``."""
-SECTION_KEYS = ("avl", "length_unit", "controls", "avl_version")
-"""Keys of ``aerodynamics`` when it takes its data from an AVL file."""
-DERIVATIVE = {"aileron": "delta_a", "rudder": "delta_r"}
+ROLES = (*CONTROL_ROLES, "elevator")
+"""Every control an AVL control can be mapped to (each AVL control to one of them at most)."""
+DERIVATIVE = {"aileron": "delta_a", "rudder": "delta_r", "elevator": "delta_e"}
+NO_CONTROL = "none"
+"""The control reference that maps no AVL control (zero derivatives)."""
 
 
 class StFormat(str, Enum):
@@ -94,6 +115,14 @@ class ControlAxes(str, Enum):
     STABILITY = "stability"
 
 
+class CDoSource(str, Enum):
+    """Where the profile drag CDo put back into CY_beta came from."""
+
+    STATED = "stated"  # the aircraft file's aerodynamics.CDo or fm import avl --cdo
+    CDVIS = "CDvis"  # the run case's CDvis (AVL's CDo when no section has a CDCL polar)
+    NONE = "none"  # the file prints no CDvis and none was stated: 0
+
+
 @dataclass(frozen=True)
 class Entry:
     """One value of the file: its label as printed, the number, its text, line and column."""
@@ -107,26 +136,44 @@ class Entry:
 
 @dataclass(frozen=True)
 class AvlControl:
-    """One control of the file: name, index N (``dN``), deflection of the run case, and the
-    derivatives ``CYdN``, ``CldN``, ``CndN`` as printed (per unit of AVL's control variable)."""
+    """One control of the file: name, index N and its digits as printed (``d3``, ``d03``), the
+    deflection of the run case, and its derivatives as printed (per unit of AVL's control
+    variable); ``CL``, ``CD``, ``Cm`` are None when the file does not print them."""
 
     name: str
     index: int
+    digits: str
     deflection: float
     CY: float
     Cl: float
     Cn: float
+    CL: float | None = None
+    CD: float | None = None
+    Cm: float | None = None
 
     @property
     def key(self) -> str:
-        """``dN``."""
-        return f"d{self.index}"
+        """``dN`` as printed (``d03`` in AVL 3.52's readable format)."""
+        return f"d{self.digits}"
+
+    def label(self, coefficient: str) -> str:
+        """The file's label of one of its derivatives (``"Cl"`` -> ``Cld03``)."""
+        return f"{coefficient}d{self.digits}"
+
+
+@dataclass(frozen=True)
+class ProfileDrag:
+    """The profile drag CDo of AVL's eigenmode analysis: value, source and, for CDvis, where."""
+
+    value: float
+    source: CDoSource
+    entry: Entry | None = None
 
 
 @dataclass(frozen=True)
 class AvlStability:
     """An ST file as read: header values (lengths in AVL's unit, angles in rad), stability-axis
-    derivatives (per rad, rates per b/2V), controls, format and version facts."""
+    derivatives (per rad, rates per b/2V), controls, design variables, format and version facts."""
 
     file: str
     format: StFormat
@@ -143,13 +190,18 @@ class AvlStability:
     entries: tuple[Entry, ...]
     controls: tuple[AvlControl, ...]
     control_moment_axes: ControlAxes
+    designs: tuple[str, ...] = ()
+    padded_indices: bool = False  # control indices printed d01: AVL 3.52's readable layout
 
     def entry(self, label: str) -> Entry:
-        """The first entry of that label (KeyError if the file has none)."""
+        """The entry of that label (KeyError if the file has none)."""
         for e in self.entries:
             if e.label == label:
                 return e
         raise KeyError(label)
+
+    def has(self, label: str) -> bool:
+        return any(e.label == label for e in self.entries)
 
     def value(self, label: str) -> float:
         return self.entry(label).value
@@ -164,10 +216,17 @@ class AvlStability:
         """The lift at zero alpha of the linear lift curve through (Alpha, CLtot)."""
         return self.CLtot - self.CL_alpha * self.alpha
 
+    @property
+    def CDvis(self) -> float | None:
+        """The run case's profile drag as printed (None when the file has no CDvis)."""
+        return self.value("CDvis") if self.has("CDvis") else None
+
     def control(self, ref: str) -> AvlControl | None:
-        """A control by its AVL name (case-insensitive) or ``dN``; None if there is none."""
+        """A control by its AVL name (case-insensitive) or ``dN`` (``d3`` and ``d03`` alike);
+        None if there is none."""
+        m = re.fullmatch(r"[dD](\d+)", ref.strip())
         for c in self.controls:
-            if ref.lower() in (c.name.lower(), c.key):
+            if ref.lower() == c.name.lower() or (m is not None and int(m.group(1)) == c.index):
                 return c
         return None
 
@@ -179,8 +238,11 @@ class AvlStability:
 _LABEL = r"[A-Za-z][\w']*(?:/\w+)?"
 _PAIR_RE = re.compile(rf"(?P<label>{_LABEL})\s*=|(?P<tok>\S+)")
 _CONTROL_HEAD_RE = re.compile(r"^\s*(?:\S+\s+d\d+\s*)+$")
+_DESIGN_HEAD_RE = re.compile(r"^\s*(?:\S+\s+g\d+\s*)+$")
 _NUMBER_RE = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[EeDd][+-]?\d+)?")
 _FLAG_TEXT = re.compile(r"^[+-]?(nan|inf|infinity)$", re.IGNORECASE)
+_RUN_MARKERS = ("Vortex Lattice Output", "Stability-axis derivatives")
+"""Lines printed once per run case: a second one is a second run case in the file."""
 
 
 class _Collector:
@@ -193,13 +255,16 @@ class _Collector:
     def add(self, message: str, label: str = "", line: int = 0, column: int = 0) -> None:
         self.problems.append(Problem(message, label, self.file, line, column))
 
+    def reported(self, labels) -> bool:
+        return any(p.path in labels for p in self.problems)
+
 
 def _number(text: str, label: str, line: int, col: int, out: _Collector) -> float | None:
-    """A Fortran-printed number (``1.2E+03``, ``-0.000000``, ``1.0D+00``); NaN, infinities and
-    overflow stars are problems."""
+    """A Fortran-printed number (``1.2E+03``, ``-0.000000``, ``1.0D+00``); NaN, infinities, a
+    number too large for a float (``1e400``) and overflow stars are problems."""
     if _FLAG_TEXT.match(text):
         out.add(
-            f'not a finite number (expected a number, got "{U.display_text(text)}")',
+            f'not a finite number (expected a finite number, got "{U.display_text(text)}")',
             label,
             line,
             col,
@@ -208,7 +273,17 @@ def _number(text: str, label: str, line: int, col: int, out: _Collector) -> floa
     if not _NUMBER_RE.fullmatch(text):
         out.add(f'not a number (expected a number, got "{U.display_text(text)}")', label, line, col)
         return None
-    return float(text.replace("D", "E").replace("d", "e"))
+    value = float(text.replace("D", "E").replace("d", "e"))
+    if not math.isfinite(value):
+        out.add(
+            f'not a finite number (expected a finite number, got "{U.display_text(text)}", '
+            "beyond the range of a float)",
+            label,
+            line,
+            col,
+        )
+        return None
+    return value
 
 
 def read_text(path: str | Path, display: str) -> str:
@@ -250,7 +325,8 @@ def read_st(
         The file's name in messages (default: ``path``).
     avl_version : (major, minor), optional
         The AVL version that wrote the file; decides the axes of the control moment derivatives
-        of a readable file (before :data:`ROTATED_FROM`: body axes).
+        of a readable file whose indices are not zero-padded (before :data:`ROTATED_FROM`: body
+        axes).
 
     Raises
     ------
@@ -264,30 +340,29 @@ def read_st(
 def parse_st(
     text: str, display: str = "<string>", *, avl_version: tuple[int, int] | None = None
 ) -> AvlStability:
-    """Parse the text of an ST file: see :func:`read_st`."""
+    """Parse the text of an ST file: see :func:`read_st`. A UTF-8 byte-order mark and blank
+    lines before the first line are skipped."""
     out = _Collector(display)
-    lines = text.splitlines()
-    first = next((ln.strip() for ln in lines if ln.strip()), "")
-    if first == "DERMATS":
-        fmt, parsed = StFormat.DERMATS, _parse_dermats(lines, out)
-    else:
-        fmt, parsed = StFormat.READABLE, _parse_readable(lines, out)
-    if parsed is None:
+    lines = text.removeprefix("\ufeff").splitlines()
+    start = next((i for i, ln in enumerate(lines) if ln.strip()), len(lines))
+    fmt, parsed = StFormat.READABLE, None
+    if _one_run_case(lines, out):
+        if start < len(lines) and lines[start].strip() == "DERMATS":
+            fmt, parsed = StFormat.DERMATS, _parse_dermats(lines, start, out)
+        else:
+            fmt, parsed = StFormat.READABLE, _parse_readable(lines, out)
+    if out.problems or parsed is None:
         raise InputError(out.problems)
-    version, config, header, block, controls = parsed
+    version, config, header, block, heads, designs = parsed
     block = [replace(e, label=e.label.replace("'", "")) for e in block]  # Cl'b: Clb
-    entries = {**{e.label: e for e in reversed(header)}}
-    derivs = {e.label: e for e in reversed(block)}
+    entries, derivs = _unique(out, header), _unique(out, block)
     _require(out, entries, HEADER, "header", len(lines))
     _require(out, derivs, LATERAL, "Stability-axis derivatives block", len(lines))
-    ctrls = _controls(out, controls, derivs, entries, len(lines))
+    _check_reference(out, entries)
+    ctrls = _controls(out, heads, derivs, entries)
+    axes, padded = _control_axes(out, fmt, heads, avl_version)
     if out.problems:
         raise InputError(sorted(out.problems, key=lambda p: (p.line, p.column)))
-    if fmt is StFormat.DERMATS:
-        axes = ControlAxes.STABILITY
-    else:
-        rotated = avl_version is not None and avl_version >= ROTATED_FROM
-        axes = ControlAxes.STABILITY if rotated else ControlAxes.BODY
     deg = math.pi / 180
     h = {k: entries[k].value for k in HEADER}
     return AvlStability(
@@ -306,13 +381,50 @@ def parse_st(
         entries=tuple(header) + tuple(block),
         controls=ctrls,
         control_moment_axes=axes,
+        designs=tuple(designs),
+        padded_indices=padded,
     )
+
+
+def _one_run_case(lines: list[str], out: _Collector) -> bool:
+    """False (and the problem) when a line printed once per run case comes twice: two run cases
+    in one file (two ST outputs concatenated)."""
+    for marker in _RUN_MARKERS:
+        at = [i + 1 for i, ln in enumerate(lines) if marker in ln]
+        if len(at) > 1:
+            out.add(
+                f"a second run case (expected one run case per ST file, as AVL's ST command "
+                f'writes it, got "{marker}" at line {at[0]} and again at line {at[1]}: split the '
+                "file)",
+                line=at[1],
+                column=lines[at[1] - 1].find(marker) + 1,
+            )
+            return False
+    return True
+
+
+def _unique(out: _Collector, entries: list[Entry]) -> dict[str, Entry]:
+    """The entries by label; a label given twice is a problem at its second place."""
+    found: dict[str, Entry] = {}
+    for e in entries:
+        first = found.get(e.label)
+        if first is None:
+            found[e.label] = e
+            continue
+        out.add(
+            f"given twice (expected one value of {e.label}, got one at line {first.line}:"
+            f"{first.column} and another at line {e.line}:{e.column})",
+            e.label,
+            e.line,
+            e.column,
+        )
+    return found
 
 
 def _require(out: _Collector, found: dict, labels, where: str, nlines: int) -> None:
     """Labels the file must have: one problem for all that are missing."""
     absent = [k for k in labels if k not in found]
-    if absent and not any(p.path in absent for p in out.problems):
+    if absent and not out.reported(absent):
         out.add(
             f"missing values in the {where} (expected {', '.join(absent)}, got nothing by the "
             f"end of the file at line {nlines}: a truncated or edited file?)",
@@ -321,27 +433,91 @@ def _require(out: _Collector, found: dict, labels, where: str, nlines: int) -> N
         )
 
 
-def _controls(out, heads, derivs, header, nlines) -> tuple[AvlControl, ...]:
-    """The controls named by the file with their derivatives and run-case deflections."""
-    result = []
-    for name, index, line, col in heads:
-        labels = [f"{c}d{index}" for c in ("CY", "Cl", "Cn")]
-        absent = [k for k in labels if k not in derivs]
-        if any(p.path in absent for p in out.problems):
-            continue  # reported at the value
-        if absent:
+def _check_reference(out: _Collector, header: dict[str, Entry]) -> None:
+    """Sref, Cref, Bref > 0, the checks of their YAML twins geometry.S, c, b."""
+    for label in POSITIVE:
+        e = header.get(label)
+        if e is not None and not e.value > 0:
             out.add(
-                f"missing control derivatives of {name} (d{index}) (expected "
-                f"{', '.join(labels)}, got no {', '.join(absent)})",
+                f"must be positive (expected a value > 0, got {e.text})", label, e.line, e.column
+            )
+
+
+def _controls(out, heads, derivs, header) -> tuple[AvlControl, ...]:
+    """The controls named by the file with their derivatives and run-case deflections; a name
+    or an index given twice is a problem at its second place."""
+    result: list[AvlControl] = []
+    names: dict[str, tuple] = {}
+    indices: dict[int, tuple] = {}
+    for name, digits, line, col in heads:
+        index = int(digits)
+        twin = names.get(name.lower()) or indices.get(index)
+        if twin is not None:
+            what = f"named {name}" if name.lower() in names else f"d{index}"
+            out.add(
+                f"a second control {what} (expected one control of each name and index, as AVL "
+                f"merges the controls of one name into one variable, got d{twin[1]} at line "
+                f"{twin[2]}:{twin[3]} and d{digits} at line {line}:{col})",
                 name,
                 line,
                 col,
             )
             continue
-        setting = header.get(name)
-        cy, cl, cn = (derivs[k].value for k in labels)
-        result.append(AvlControl(name, index, setting.value if setting else 0.0, cy, cl, cn))
+        names[name.lower()] = indices[index] = (name, digits, line, col)
+        control = _control(out, name, index, digits, (line, col), derivs, header)
+        if control is not None:
+            result.append(control)
     return tuple(result)
+
+
+def _control(out, name, index, digits, at, derivs, header) -> AvlControl | None:
+    labels = [f"{c}d{digits}" for c in ("CY", "Cl", "Cn")]
+    absent = [k for k in labels if k not in derivs]
+    if out.reported(absent):
+        return None  # reported at the value
+    if absent:
+        out.add(
+            f"missing control derivatives of {name} (d{digits}) (expected "
+            f"{', '.join(labels)}, got no {', '.join(absent)})",
+            name,
+            *at,
+        )
+        return None
+    setting = header.get(name)
+    cy, cl, cn = (derivs[k].value for k in labels)
+    more = {c: _value_or_none(derivs, f"{c}d{digits}") for c in ("CL", "CD", "Cm")}
+    deflection = setting.value if setting else 0.0
+    return AvlControl(name, index, digits, deflection, cy, cl, cn, **more)
+
+
+def _value_or_none(entries: dict[str, Entry], label: str) -> float | None:
+    return entries[label].value if label in entries else None
+
+
+def _control_axes(out, fmt, heads, avl_version) -> tuple[ControlAxes, bool]:
+    """The axes of the control moment derivatives, and whether the indices are zero-padded."""
+    if fmt is StFormat.DERMATS:
+        return ControlAxes.STABILITY, False
+    padded = [h for h in heads if len(h[1]) > 1 and h[1].startswith("0")]
+    if padded:
+        if avl_version is not None and avl_version < ROTATED_FROM:
+            name, digits, line, col = padded[0]
+            out.add(
+                f"AVL 3.52's layout, zero-padded control indices (d{digits}) (expected "
+                "avl_version 3.52 or later, or none, for this file, got "
+                f"{format_version(avl_version)})",
+                name,
+                line,
+                col,
+            )
+        return ControlAxes.STABILITY, True
+    rotated = avl_version is not None and avl_version >= ROTATED_FROM
+    return (ControlAxes.STABILITY if rotated else ControlAxes.BODY), False
+
+
+def format_version(version: tuple[int, int]) -> str:
+    """``(3, 40)`` -> ``"3.40"``."""
+    return f"{version[0]}.{version[1]:02d}"
 
 
 def _pairs(line: str, lineno: int, out: _Collector) -> list[Entry]:
@@ -384,7 +560,8 @@ def _pairs(line: str, lineno: int, out: _Collector) -> list[Entry]:
 
 
 def _parse_readable(lines: list[str], out: _Collector):
-    """The readable format: (version, configuration, header, block, control heads) or None."""
+    """The readable format: (version, configuration, header, block, control heads, design
+    variables) or None; a control head is (name, index digits, line, column)."""
     starts = [i for i, ln in enumerate(lines) if "Stability-axis derivatives" in ln]
     if not starts:
         body = next((ln.strip() for ln in lines if "axis derivatives" in ln), None)
@@ -405,14 +582,17 @@ def _parse_readable(lines: list[str], out: _Collector):
         _orientation(ln, i + 1, out)
         header += _pairs(ln, i + 1, out)
     block: list[Entry] = []
-    heads = []
+    heads, designs = [], []
     for i, ln in enumerate(lines[k + 1 :], start=k + 2):
         if _CONTROL_HEAD_RE.match(ln):
             for m in re.finditer(r"(\S+)\s+d(\d+)", ln):
-                heads.append((m.group(1), int(m.group(2)), i, m.start() + 1))
+                heads.append((m.group(1), m.group(2), i, m.start() + 1))
+            continue
+        if _DESIGN_HEAD_RE.match(ln):
+            designs += [m.group(1) for m in re.finditer(r"(\S+)\s+g\d+", ln)]
             continue
         block += _pairs(ln, i, out)
-    return "", config, header, block, heads
+    return "", config, header, block, heads, designs
 
 
 def _orientation(line: str, lineno: int, out: _Collector) -> None:
@@ -427,16 +607,19 @@ def _orientation(line: str, lineno: int, out: _Collector) -> None:
         )
 
 
-def _parse_dermats(lines: list[str], out: _Collector):
-    """The 3.52 machine-readable format: as :func:`_parse_readable`, or None."""
-    version_line = lines[1] if len(lines) > 1 else ""
+def _parse_dermats(lines: list[str], start: int, out: _Collector):
+    """The 3.52 machine-readable format (``DERMATS`` on line ``start + 1``, its ``VERSION`` on
+    the next line that is not blank): as :func:`_parse_readable`, or None."""
+    k = next((i for i in range(start + 1, len(lines)) if lines[i].strip()), len(lines))
+    version_line = lines[k] if k < len(lines) else ""
+    lineno = min(k, len(lines) - 1) + 1 if k < len(lines) else start + 2
     m = re.match(r"\s*VERSION\s+(\S+)", version_line)
     if not m:
         out.add(
-            f'no format version (expected "VERSION 1.0" on line 2, got '
+            f'no format version (expected "VERSION 1.0" on the line after DERMATS, got '
             f'"{U.display_text(version_line.strip())}")',
             "VERSION",
-            2,
+            lineno,
             1,
         )
         return None
@@ -445,7 +628,7 @@ def _parse_dermats(lines: list[str], out: _Collector):
             "unsupported DERMATS format version (expected "
             f"{', '.join(DERMATS_VERSIONS)}, got {U.display_text(m.group(1))})",
             "VERSION",
-            2,
+            lineno,
             m.start(1) + 1,
         )
         return None
@@ -453,84 +636,122 @@ def _parse_dermats(lines: list[str], out: _Collector):
         out.add(
             "no Stability-axis derivatives block (expected the ST output of AVL 3.52, with a line "
             '"Stability-axis derivatives...", got none: a body-axis SB file?)',
-            line=1,
+            line=start + 1,
             column=1,
         )
         return None
-    return _dermats_body(lines, m.group(1), out)
+    return _dermats_body(lines, k + 1, m.group(1), out)
 
 
-def _dermats_body(lines: list[str], version: str, out: _Collector):
-    header: list[Entry] = []
-    block: list[Entry] = []
-    heads = []
-    settings: dict[str, Entry] = {}
-    config = lines[3].strip() if len(lines) > 3 else ""
-    in_block, n_controls, i = False, 0, 2
+@dataclass
+class _Dermats:
+    """What the DERMATS body gives, as it is read."""
+
+    header: list
+    block: list
+    heads: list
+    designs: list
+    config: str = ""
+    in_block: bool = False
+    counts: dict | None = None
+
+
+def _dermats_body(lines: list[str], first: int, version: str, out: _Collector):
+    d = _Dermats([], [], [], [], counts={"d": 0, "g": 0})
+    settings: list[Entry] = []
+    i = first
     while i < len(lines):
         ln, lineno = lines[i], i + 1
         s = ln.strip()
         _orientation(ln, lineno, out)
+        if s.startswith("Vortex Lattice Output") and i + 1 < len(lines):
+            d.config = lines[i + 1].strip()
+            i += 2
+            continue
         if s.startswith("Stability-axis derivatives"):
-            in_block = True
-        elif s == "CONTROL" and i + 1 < len(lines) and lines[i + 1].strip().isdigit():
+            d.in_block = True
+        elif s in ("CONTROL", "DESIGN") and i + 1 < len(lines) and lines[i + 1].strip().isdigit():
             count = int(lines[i + 1].strip())
-            for j in range(i + 2, min(i + 2 + count, len(lines))):
-                parts = lines[j].split()
-                if len(parts) >= 2:
-                    v = _number(parts[0], parts[1], j + 1, lines[j].find(parts[0]) + 1, out)
-                    if v is not None:
-                        settings[parts[1]] = Entry(parts[1], v, parts[0], j + 1, 1)
+            found = _settings(lines, i + 2, count, out)
+            settings += found if s == "CONTROL" else []
             i += 2 + count
             continue
-        elif "|" in ln and "# control vars" in ln:
-            n_controls = _count(ln, lineno, out)
-            for j in range(i + 1, min(i + 1 + n_controls, len(lines))):
-                name = lines[j].strip()
-                heads.append((name, j - i, j + 1, lines[j].find(name) + 1))
-            i += 1 + n_controls
+        elif "|" in ln and re.search(r"#\s*(control|design) vars", ln):
+            i = _variables(lines, i, d, out)
             continue
         elif "|" in ln:
-            (block if in_block else header).extend(_dermats_line(ln, lineno, n_controls, out))
+            (d.block if d.in_block else d.header).extend(_dermats_line(ln, lineno, d.counts, out))
         i += 1
-    header += list(settings.values())
-    return version, config, header, block, heads
+    return version, d.config, d.header + settings, d.block, d.heads, d.designs
 
 
-def _count(line: str, lineno: int, out: _Collector) -> int:
+def _settings(lines: list[str], first: int, count: int, out: _Collector) -> list[Entry]:
+    """The run case's control (or design variable) settings: ``value name`` lines."""
+    entries = []
+    for j in range(first, min(first + count, len(lines))):
+        parts = lines[j].split()
+        if len(parts) >= 2:
+            col = lines[j].find(parts[0]) + 1
+            v = _number(parts[0], parts[1], j + 1, col, out)
+            if v is not None:
+                entries.append(Entry(parts[1], v, parts[0], j + 1, col))
+    return entries
+
+
+def _variables(lines: list[str], i: int, d: _Dermats, out: _Collector) -> int:
+    """``N | # control vars`` (or ``# design vars``) and the N names after it; the next line."""
+    kind = "d" if "control vars" in lines[i] else "g"
+    n = _count(lines[i], i + 1, out, f"# {'control' if kind == 'd' else 'design'} vars")
+    d.counts[kind] = n
+    for j in range(i + 1, min(i + 1 + n, len(lines))):
+        name = lines[j].strip()
+        if kind == "d":
+            d.heads.append((name, str(j - i), j + 1, lines[j].find(name) + 1))
+        else:
+            d.designs.append(name)
+    return i + 1 + n
+
+
+def _count(line: str, lineno: int, out: _Collector, label: str) -> int:
     text = line.split("|", 1)[0].strip()
     if not text.isdigit():
         out.add(
             f'not a count (expected a whole number, got "{U.display_text(text)}")',
-            "# control vars",
+            label,
             lineno,
-            1,
+            max(line.find(text), 0) + 1 if text else 1,
         )
         return 0
     return int(text)
 
 
-def _dermats_line(line: str, lineno: int, n_controls: int, out: _Collector) -> list[Entry]:
-    """``values | [what :] LABEL, LABEL`` -> entries (``CYd*``: one value per control)."""
-    values_text, labels_text = line.split("|", 1)
+def _dermats_line(line: str, lineno: int, counts: dict, out: _Collector) -> list[Entry]:
+    """``values | [what :] LABEL, LABEL`` -> entries (``CYd*``: one value per control, ``CLg*``
+    one per design variable)."""
+    bar = line.index("|")
+    values_text, labels_text = line[:bar], line[bar + 1 :]
+    offset = bar + 1
     if ":" in labels_text:
+        offset += labels_text.index(":") + 1
         labels_text = labels_text.split(":", 1)[1]
     labels = [t.strip() for t in labels_text.split(",")]
     if not all(re.fullmatch(rf"{_LABEL}\*?", t) for t in labels):
         return []  # a comment line ("# surfaces", "Neutral point  Xnp")
+    columns = [line.find(t, offset) + 1 for t in labels]
     if len(labels) == 1 and labels[0].endswith("*"):
-        labels = [f"{labels[0][:-1]}{k}" for k in range(1, n_controls + 1)]
+        stem = labels[0][:-1]
+        n = counts["g"] if stem.endswith("g") else counts["d"]
+        labels, columns = [f"{stem}{k}" for k in range(1, n + 1)], columns * n
     tokens = list(re.finditer(r"\S+", values_text))
     entries = []
     for k, label in enumerate(labels):
         if k >= len(tokens):
-            label_col = line.find(label, len(values_text)) + 1
             out.add(
                 f"a label without a value (expected {len(labels)} values before "
                 f'"|", got {len(tokens)})',
                 label,
                 lineno,
-                label_col,
+                columns[k],
             )
             break
         tok = tokens[k]
@@ -541,7 +762,7 @@ def _dermats_line(line: str, lineno: int, n_controls: int, out: _Collector) -> l
         extra = tokens[len(labels)]
         out.add(
             f"a value without a label (expected {len(labels)} values for "
-            f"{', '.join(labels)}, got {len(tokens)})",
+            f"{', '.join(labels) or labels_text.strip()}, got {len(tokens)})",
             line=lineno,
             column=extra.start() + 1,
         )
@@ -553,15 +774,48 @@ def _dermats_line(line: str, lineno: int, n_controls: int, out: _Collector) -> l
 # ------------------------------------------------------------------------------------------------
 
 
+def profile_drag(st: AvlStability, stated: float | None = None) -> ProfileDrag:
+    """The profile drag CDo of AVL's eigenmode analysis: ``stated`` when given, else the run
+    case's CDvis (which is CDo when no section of the geometry has a CDCL polar), else 0.
+
+    Raises
+    ------
+    InputError
+        A negative CDvis, located at it (the check of its YAML twin, ``drag.CD0``).
+    """
+    if stated is not None:
+        return ProfileDrag(stated, CDoSource.STATED)
+    if not st.has("CDvis"):
+        return ProfileDrag(0.0, CDoSource.NONE)
+    e = st.entry("CDvis")
+    if e.value < 0:
+        raise InputError(
+            Problem(
+                f"must not be negative (expected CDvis >= 0, the profile drag, got {e.text})",
+                "CDvis",
+                st.file,
+                e.line,
+                e.column,
+            )
+        )
+    return ProfileDrag(e.value, CDoSource.CDVIS, e)
+
+
 def stability_coefficients(
-    st: AvlStability, aileron: AvlControl | None, rudder: AvlControl | None
+    st: AvlStability,
+    aileron: AvlControl | None,
+    rudder: AvlControl | None,
+    cdo: float = 0.0,
 ) -> dict[str, float]:
     """The model's coefficient keys (:data:`~flightmech.model.AERO_KEYS`, ``CY_p``, ``CY_r``) in
     AVL's conventions: stability axes at ``st.alpha``, per rad, rates per b/2V, moments on b,
-    AVL's control signs. Control derivatives are converted from per degree of AVL's control
+    AVL's control signs. ``CY_beta = CYb - cdo``: the side component of the profile drag CDo
+    along the velocity, which AVL's eigenmode analysis includes and its printed CYb does not
+    (:func:`profile_drag`). Control derivatives are converted from per degree of AVL's control
     variable to per rad; a control not mapped has zero derivatives; control moments printed in
     body axes (AVL <= 3.40) are rotated into the stability axes of the other derivatives."""
     out = {MODEL_KEY[k]: st.value(k) for k in MODEL_KEY}
+    out["CY_beta"] -= cdo
     per_rad = 180 / math.pi
     for role, ctrl in (("aileron", aileron), ("rudder", rudder)):
         x = DERIVATIVE[role]
@@ -573,6 +827,50 @@ def stability_coefficients(
         for role in CONTROL_ROLES:
             x = DERIVATIVE[role]
             out[f"Cl_{x}"], out[f"Cn_{x}"] = getattr(stab, f"Cl_{x}"), getattr(stab, f"Cn_{x}")
+    return out
+
+
+def longitudinal_coefficients(st: AvlStability, elevator: AvlControl) -> dict[str, float]:
+    """The longitudinal section's coefficients (flightmech.loader_longitudinal's keys) of the
+    file and one elevator, in AVL's conventions: stability axes at Alpha (the pitching moment is
+    the same in body axes), per rad, rates per q c/2V, AVL's sign of the elevator. The drag
+    derivatives (CD_alpha, CD_q, CD_delta_e) only where the file prints them (AVL 3.52).
+
+    Raises
+    ------
+    InputError
+        Derivatives the section needs and the file lacks (located at the end of the file), or
+        an elevator without CLdN and CmdN (located at its name).
+    """
+    absent = [k for k in LONGITUDINAL if not st.has(k)]
+    missing_control = [c for c in ("CL", "Cm") if getattr(elevator, c) is None]
+    problems = []
+    if absent:
+        problems.append(
+            Problem(
+                "missing values for the longitudinal section (expected "
+                f"{', '.join(LONGITUDINAL)}, got no {', '.join(absent)})",
+                file=st.file,
+            )
+        )
+    if missing_control:
+        labels = ", ".join(elevator.label(c) for c in missing_control)
+        problems.append(
+            Problem(
+                f"missing control derivatives of {elevator.name} ({elevator.key}) for the "
+                f"elevator (expected {elevator.label('CL')}, {elevator.label('Cm')}, got no "
+                f"{labels})",
+                elevator.name,
+                st.file,
+            )
+        )
+    if problems:
+        raise InputError(problems)
+    per_rad = 180 / math.pi
+    out = {key: st.value(label) for label, key in LONGITUDINAL_KEY.items() if st.has(label)}
+    for m in ("CL", "CD", "Cm"):
+        if getattr(elevator, m) is not None:
+            out[f"{m}_delta_e"] = getattr(elevator, m) * per_rad
     return out
 
 
@@ -600,91 +898,6 @@ def geometry(st: AvlStability, length: float) -> Geometry:
     unit; the lateral reference length is the span (b/2V rates)."""
     b = st.Bref * length
     return Geometry(S=st.Sref * length**2, l=b, b=b, c=st.Cref * length)
-
-
-# ------------------------------------------------------------------------------------------------
-# The loader's hook: aerodynamics: {avl: FILE, length_unit: ft, controls: {...}}
-# ------------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class AvlSection:
-    """What ``aerodynamics: {avl: ...}`` gives the loader (None fields: not available)."""
-
-    stability: AvlStability | None = None
-    aero: LateralAero | None = None
-    geometry: Geometry | None = None
-    file: str = ""  # absolute path of the ST file
-    at: tuple[int, int] = (0, 0)  # the avl key in the aircraft file
-    aileron: str | None = None  # AVL name of the mapped control
-    rudder: str | None = None
-    length_unit: str = ""
-    problems: tuple[Problem, ...] = ()  # of the ST file (errors and warnings)
-    provenance: tuple[Provenance, ...] = ()
-
-
-def aero_section(sec, conventions: dict[str, str], stated: dict, base: Path) -> AvlSection:
-    """Read ``aerodynamics`` of the AVL form.
-
-    Parameters
-    ----------
-    sec
-        The loader's located view of the ``aerodynamics`` section (``loader._Section``): its
-        problems (missing keys, a bad unit, a control the file has not) are reported through it.
-    conventions : dict
-        The file's conventions (``aileron``, ``rudder``: what a positive AVL deflection does).
-    stated : dict
-        Locations of the fields the file states (``conventions.aileron``, ...).
-    base : Path
-        Folder of the aircraft file (the ST path is relative to it).
-    """
-    name = sec.text("avl", required=True)
-    unit = sec.text("length_unit", required=True)
-    version = _version(sec)
-    length = _length(sec, unit)
-    refs = _control_refs(sec)
-    _stated_conventions(sec, conventions, stated)
-    if name is None:
-        return AvlSection()
-    shown = str(Path(sec.r.file).parent / name) if sec.r.file != "<string>" else name
-    path = (base / name).resolve()
-    if path.exists() and not Path(shown).exists():  # a bundled file named by its bare name
-        shown = str(path)
-    try:
-        st = read_st(path, shown, avl_version=version)
-    except InputError as exc:
-        return AvlSection(file=str(path), problems=exc.problems)
-    ctrls = {}
-    for role, (ref, at) in refs.items():
-        ctrls[role] = st.control(ref)
-        if ctrls[role] is None:
-            choices = ", ".join(f"{c.name} ({c.key})" for c in st.controls) or "none"
-            sec.r.error(
-                f"no such control in {shown} (expected an AVL control name or dN, one of "
-                f'{choices}, got "{U.display_text(ref)}")',
-                sec.path_of(f"controls.{role}"),
-                at,
-            )
-    problems = _beta_warning(st)
-    if length is None or any(ctrls.get(r) is None for r in refs):
-        return AvlSection(st, file=str(path), problems=problems)
-    coeffs = stability_coefficients(st, ctrls.get("aileron"), ctrls.get("rudder"))
-    aero = model_aero(
-        coeffs, st.alpha, aileron=conventions["aileron"], rudder=conventions["rudder"]
-    )
-    at = sec.where("avl")
-    return AvlSection(
-        stability=st,
-        aero=aero,
-        geometry=geometry(st, length),
-        file=str(path),
-        at=at,
-        aileron=ctrls["aileron"].name if ctrls.get("aileron") else None,
-        rudder=ctrls["rudder"].name if ctrls.get("rudder") else None,
-        length_unit=unit,
-        problems=problems,
-        provenance=_provenance(st, ctrls, aero, geometry(st, length), unit, at[0]),
-    )
 
 
 def parse_version(text: str) -> tuple[int, int]:
@@ -734,184 +947,35 @@ def length_factor(unit: str) -> float:
     return factor
 
 
-def _version(sec) -> tuple[int, int] | None:
-    text = sec.text("avl_version")
+def parse_cdo(value: str | float) -> float:
+    """A profile drag CDo as given (a number >= 0, finite).
+
+    Raises
+    ------
+    InputError
+        Not a number, not finite, or negative; the problem names the parameter ``cdo``.
+    """
     try:
-        return None if text is None else parse_version(text)
+        q = U.parse_quantity(value, U.DIMENSIONLESS)
     except InputError as exc:
-        sec.error(exc.problems[0].message, "avl_version")
-        return None
-
-
-def _length(sec, unit: str | None) -> float | None:
-    """Metres per AVL length unit (``length_unit``: the unit of the AVL geometry)."""
-    try:
-        return None if unit is None else length_factor(unit)
-    except InputError as exc:
-        sec.error(exc.problems[0].message, "length_unit")
-        return None
-
-
-def _control_refs(sec) -> dict[str, tuple[str, tuple[int, int]]]:
-    csec = sec.section("controls", CONTROL_ROLES)
-    refs = {}
-    for role in CONTROL_ROLES:
-        ref = csec.text(role)
-        if ref is not None:
-            refs[role] = (ref, csec.where(role))
-    return refs
-
-
-def _stated_conventions(sec, conventions: dict, stated: dict) -> None:
-    """AVL fixes the rate normalisation and angle basis; the control signs must be stated."""
-    for key, value in (("rate_normalisation", "b/2V"), ("angle_basis", "per_rad")):
-        path = f"conventions.{key}"
-        if path in stated and conventions[key] != value:
-            sec.r.error(
-                f"does not apply to AVL data (expected {value}, AVL's, or nothing, got "
-                f"{conventions[key]})",
-                path,
-                stated[path],
-            )
-    csec = sec.section("controls", CONTROL_ROLES)
-    choices = {"aileron": "stick_left or stick_right", "rudder": "left_pedal or right_pedal"}
-    for role in CONTROL_ROLES:
-        if csec.has(role) and f"conventions.{role}" not in stated:
-            sec.r.error(
-                f"sign not stated (expected conventions.{role}: {choices[role]}, what a positive "
-                "deflection of the AVL control does: it depends on the AVL model's hinge and "
-                "gain, got nothing)",
-                csec.path_of(role),
-                csec.where(role),
-            )
-
-
-def _beta_warning(st: AvlStability) -> tuple[Problem, ...]:
-    if st.beta == 0:
-        return ()
-    e = st.entry("Beta")
-    return (
-        Problem(
-            "sideslip in the run case (expected Beta = 0 for a lateral linearisation about "
-            f"beta = 0, got {e.text} deg): the derivatives are used as if taken at beta = 0",
-            "Beta",
-            st.file,
-            e.line,
-            e.column,
-            "warning",
-        ),
-    )
-
-
-def _provenance(st, ctrls, aero, geo, unit, line) -> tuple[Provenance, ...]:
-    """Where each value of the model came from: the AVL label, its text and place."""
-    rows = []
-    for k, u, lab, power in (
-        ("S", "m^2", "Sref", "^2"),
-        ("b", "m", "Bref", ""),
-        ("c", "m", "Cref", ""),
-    ):
-        e = st.entry(lab)
-        text = f"{lab} = {e.text} {unit}{power}"
-        rows.append(Provenance(f"geometry.{k}", getattr(geo, k), u, text, line, _at(st, e)))
-    rows.append(Provenance("geometry.l", geo.l, "m", "Bref", line, "the span: rates on b/2V"))
-    where = f"AVL stability axes at Alpha = {st.entry('Alpha').text} deg, rates b/2V"
-    for label, key in MODEL_KEY.items():
-        e = st.entry(label)
-        rows.append(
-            Provenance(
-                f"aerodynamics.{key}",
-                getattr(aero, key),
-                "1/rad",
-                f"{label} = {e.text}",
-                line,
-                f"{_at(st, e)}: {where}; body axes, l/V here",
+        raise InputError(Problem(exc.problems[0].message, "cdo", kind="parameter")) from None
+    if q.value < 0:
+        raise InputError(
+            Problem(
+                f"must not be negative (expected CDo >= 0, the profile drag, got {q.text})",
+                "cdo",
+                kind="parameter",
             )
         )
-    for role in CONTROL_ROLES:
-        rows += _control_provenance(st, ctrls.get(role), role, aero, line)
-    return tuple(rows)
+    return q.value
 
 
-def _at(st: AvlStability, e: Entry) -> str:
-    return f"{st.file}:{e.line}:{e.column}"
-
-
-def _control_provenance(st, ctrl, role, aero, line) -> list[Provenance]:
-    x = DERIVATIVE[role]
-    if ctrl is None:
-        return [
-            Provenance(f"aerodynamics.{m}_{x}", 0.0, "1/rad", "not mapped", line, f"no {role}")
-            for m in ("CY", "Cl", "Cn")
-        ]
-    axes = (
-        "body-axis moments (AVL <= 3.40 does not rotate them), rotated once"
-        if st.control_moment_axes is ControlAxes.BODY
-        else "stability-axis moments"
-    )
-    rows = []
-    for m in ("CY", "Cl", "Cn"):
-        e = st.entry(f"{m}d{ctrl.index}")
-        note = f"{_at(st, e)}: {ctrl.name} per {CONTROL_PER}" + (f"; {axes}" if m != "CY" else "")
-        rows.append(
-            Provenance(
-                f"aerodynamics.{m}_{x}",
-                getattr(aero, f"{m}_{x}"),
-                "1/rad",
-                f"{e.label} = {e.text}",
-                line,
-                note,
-            )
-        )
-    return rows
-
-
-def alpha_warning(
-    section: AvlSection,
-    condition: ConditionSpec,
-    lift: LiftModel | None,
-    mass: float | None,
-    display: str,
-) -> Problem | None:
-    """One warning when the file condition's alpha_e (stated, or trimmed with the lift model)
-    is more than :data:`ALPHA_TOLERANCE` from AVL's Alpha, the alpha of the derivatives' axes."""
-    st = section.stability
-    if st is None or section.geometry is None:
-        return None
-    alpha, how = condition.alpha, "stated"
-    if alpha is None and lift is not None and mass:
-        alpha, how = _trimmed(condition, lift, mass, section.geometry.S), "trimmed"
-    if alpha is None or abs(alpha - st.alpha) <= ALPHA_TOLERANCE:
-        return None
-    e = st.entry("Alpha")
-    return Problem(
-        f"AVL's Alpha = {e.text} deg ({st.file}:{e.line}:{e.column}), the alpha of the "
-        f"derivatives' stability axes, and the condition's {how} alpha_e = "
-        f"{math.degrees(alpha):.4g} deg differ by {math.degrees(abs(alpha - st.alpha)):.3g} deg "
-        "(expected within 0.1 deg: the derivatives are rotated to body axes through AVL's "
-        "Alpha and used at alpha_e as they are)",
-        "aerodynamics.avl",
-        display,
-        section.at[0],
-        section.at[1],
-        "warning",
-    )
-
-
-def _trimmed(condition: ConditionSpec, lift: LiftModel, mass: float, area: float):
-    from .condition import air_data, trim
-    from .errors import FlightmechError
-
-    try:
-        rho, V, _a, _m = air_data(condition)
-        tr = trim(
-            lift,
-            mass=mass,
-            area=area,
-            dynamic_pressure=0.5 * rho * V**2,
-            load_factor=condition.load_factor,
-            g=condition.g,
-        )
-    except FlightmechError:
-        return None
-    return float(tr.alpha)
+def half_unit(text: str) -> float:
+    """Half a unit of the last digit of a printed number (``"1034.0"`` -> 0.05, ``"1.26E+03"``
+    -> 5.0): the round-off of what was printed."""
+    m = re.fullmatch(r"\s*[+-]?(\d*)(?:\.(\d*))?(?:[EeDd]([+-]?\d+))?\s*", text)
+    if m is None:
+        return 0.0
+    decimals = len(m.group(2) or "")
+    exponent = int(m.group(3) or 0)
+    return 0.5 * 10.0 ** (exponent - decimals)

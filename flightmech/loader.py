@@ -47,6 +47,7 @@ from .errors import AtmosphereRangeError, InputError, Problem, TrimError, UnitEr
 from .loader_longitudinal import read_longitudinal
 from .model import (
     AERO_KEYS,
+    PLAUSIBILITY,
     Aircraft,
     AlphaDrop,
     ConditionSpec,
@@ -59,6 +60,7 @@ from .model import (
     MassProperties,
     Place,
     Provenance,
+    implausible_sign,
 )
 
 MAX_BYTES = 1_000_000
@@ -952,7 +954,7 @@ class _Parts:
     given_derivatives: dict[str, float] | None = None
     source_key: dict[str, str] = field(default_factory=dict)
     alphas: dict[str, float] = field(default_factory=dict)  # section -> alpha of its axes
-    avl: Any = None  # flightmech.avl.AvlSection: aerodynamics from an AVL file
+    avl: Any = None  # flightmech.loader_avl.AvlSection: aerodynamics from an AVL file
 
 
 def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
@@ -988,9 +990,10 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
     longitudinal = read_longitudinal(parts, lift)
     if r.errors or parts.aero is None or parts.model_geometry is None or parts.mass is None:
         return None
-    _plausibility(r, parts.aero, parts.source_key, parts.given_derivatives)
-    if parts.avl is not None:
-        from .avl import alpha_warning
+    if parts.avl is None:  # the AVL form's are located in the ST file (loader_avl)
+        _plausibility(r, parts.aero, parts.source_key, parts.given_derivatives)
+    else:
+        from .loader_avl import alpha_warning
 
         w = alpha_warning(parts.avl, parts.condition, lift, parts.mass.m, r.file)
         r.warnings += [w] if w else []
@@ -1226,19 +1229,22 @@ def _coefficients(parts: _Parts) -> None:
 
 def _avl(parts: _Parts) -> bool:
     """``aerodynamics: {avl: FILE, ...}``: coefficients and geometry of an AVL stability file
-    (flightmech/avl.py); False for the other forms."""
+    (flightmech/loader_avl.py); False for the other forms. A ``geometry`` section given with it
+    must agree with AVL's reference values; AVL's serve the model (and the longitudinal
+    section)."""
     node = parts.top.node.value["aerodynamics"]
     if node.kind != "map" or "avl" not in node.value:
         return False
-    from . import avl
+    from . import loader_avl
 
     r = parts.top.r
-    if parts.geometry.node is not None:
-        parts.geometry.error("given with aerodynamics.avl (expected none: the AVL file's is used)")
-    sec = parts.top.section("aerodynamics", avl.SECTION_KEYS)
-    parts.avl = got = avl.aero_section(sec, parts.conventions, r.where, resolve_path(r.file).parent)
+    sec = parts.top.section("aerodynamics", loader_avl.SECTION_KEYS)
+    parts.avl = got = loader_avl.aero_section(
+        sec, parts.conventions, r.where, resolve_path(r.file).parent
+    )
     for p in got.problems:
         (r.warnings if p.severity == "warning" else r.errors).append(p)
+    _avl_geometry(parts, got, loader_avl.geometry_disagreements)
     r.provenance += got.provenance
     parts.aero, parts.model_geometry = got.aero, got.geometry
     parts.conventions.update(rate_normalisation="b/2V", angle_basis="per_rad")
@@ -1247,6 +1253,24 @@ def _avl(parts: _Parts) -> bool:
         parts.alphas["aerodynamics"] = got.stability.alpha
     r.where["aerodynamics.axes_alpha"] = got.at  # the stability axes at AVL's Alpha
     return True
+
+
+def _avl_geometry(parts: _Parts, got, disagreements) -> None:
+    """The reference geometry of the AVL form: AVL's; a value the file also gives must agree."""
+    r = parts.top.r
+    if got.geometry is None:  # the ST file was reported: nothing of the geometry is missing
+        r.failed.update(f"geometry.{k}" for k in GEOMETRY_KEYS)
+        return
+    written = {p.path: p.text for p in r.provenance}
+    given = {
+        k: (getattr(parts, k), written.get(f"geometry.{k}", ""))
+        for k in GEOMETRY_KEYS
+        if getattr(parts, k) is not None
+    }
+    for key, message in disagreements(got, given).items():
+        parts.geometry.error(message, key)
+    g = got.geometry
+    parts.S, parts.l, parts.b, parts.c = g.S, g.l, g.b, g.c
 
 
 def _coefficient_geometry(parts: _Parts) -> float | None:
@@ -1709,16 +1733,6 @@ def _handling(top: _Section) -> HandlingSpec:
     return HandlingSpec(**out)
 
 
-PLAUSIBILITY = (
-    ("Cl_p", "l_p", lambda v: v >= 0, "roll damping not negative", "< 0"),
-    ("Cn_r", "n_r", lambda v: v >= 0, "yaw damping not negative", "< 0"),
-    ("Cn_beta", "n_beta", lambda v: v <= 0, "weathercock stability not positive", "> 0"),
-    ("Cl_beta", "l_beta", lambda v: v > 0, "dihedral effect destabilising", "<= 0"),
-    ("CY_beta", "Y_beta", lambda v: v > 0, "side force with sideslip positive", "<= 0"),
-)
-"""Plausibility checks: (coefficient, derivative, is_bad, what, expected sign)."""
-
-
 def _plausibility(
     r: _Reader, aero: LateralAero, source_key: dict[str, str], given: dict[str, float] | None
 ) -> None:
@@ -1737,7 +1751,7 @@ def _plausibility(
             if v is None:
                 continue
         if bad(v):
-            r.warn(f"implausible sign: {what} (expected {name} {sign}, got {v:.4g})", path)
+            r.warn(implausible_sign(name, what, sign, v), path)
 
 
 # ------------------------------------------------------------------------------------------------

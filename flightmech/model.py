@@ -487,3 +487,18 @@ class Aircraft:
 def field_names(cls: type) -> tuple[str, ...]:
     """Names of the fields of a dataclass, in order."""
     return tuple(f.name for f in fields(cls))
+
+
+PLAUSIBILITY = (
+    ("Cl_p", "l_p", lambda v: v >= 0, "roll damping not negative", "< 0"),
+    ("Cn_r", "n_r", lambda v: v >= 0, "yaw damping not negative", "< 0"),
+    ("Cn_beta", "n_beta", lambda v: v <= 0, "weathercock stability not positive", "> 0"),
+    ("Cl_beta", "l_beta", lambda v: v > 0, "dihedral effect destabilising", "<= 0"),
+    ("CY_beta", "Y_beta", lambda v: v > 0, "side force with sideslip positive", "<= 0"),
+)
+"""Plausibility checks: (coefficient, derivative, is_bad, what, expected sign)."""
+
+
+def implausible_sign(name: str, what: str, sign: str, value: float) -> str:
+    """The warning of a plausibility check (:data:`PLAUSIBILITY`) that fails."""
+    return f"implausible sign: {what} (expected {name} {sign}, got {value:.4g})"

@@ -38,10 +38,17 @@ CONDITION = """condition:
 """
 
 
-def hook_yaml(st: str, *, extra: str = "", controls: str | None = None, lift: str = "") -> str:
+def hook_yaml(
+    st: str,
+    *,
+    extra: str = "",
+    controls: str | None = None,
+    lift: str = "",
+    signs: str = "  aileron: stick_right\n  rudder: left_pedal\n",
+) -> str:
     controls = controls or "    aileron: aileron\n    rudder: d5\n"
     return (
-        "name: b737 (AVL)\nconventions:\n  aileron: stick_right\n  rudder: left_pedal\n"
+        f"name: b737 (AVL)\nconventions:\n{signs}"
         + MASS
         + f"aerodynamics:\n  avl: {st}\n  length_unit: ft\n  controls:\n{controls}"
         + lift
@@ -203,7 +210,7 @@ def test_bad_files_are_located(tmp_path):
     assert "a body-axis SB file?" in _bad(tmp_path, B737_SB.read_text())
     nan = text.replace("Cld1 =   0.000000", "Cld1 =   NaN     ")
     assert _bad(tmp_path, nan) == (
-        'bad.st:60:27: Cld1: not a finite number (expected a number, got "NaN")'
+        'bad.st:60:27: Cld1: not a finite number (expected a finite number, got "NaN")'
     )
     stars = text.replace("Clp =  -0.570732", "Clp = **********")
     assert 'bad.st:52:25: Clp: not a number (expected a number, got "**********")' in _bad(
@@ -254,10 +261,10 @@ def test_bad_hook_fields_are_located(tmp_path):
     assert "plane.yaml:13:14: aerodynamics.controls.aileron: no such control in" in err
     assert (
         "b737.st (expected an AVL control name or dN, one of slat (d1), flap (d2), aileron (d3), "
-        'elevator (d4), rudder (d5), got "ailron")'
+        'elevator (d4), rudder (d5), or none, got "ailron")'
     ) in err
     assert "plane.yaml:14:13: aerodynamics.controls.rudder: sign not stated" in err
-    assert "plane.yaml:18:1: geometry: given with aerodynamics.avl" in err
+    assert "geometry" not in err  # compared with AVL's once the length unit is known
     r = run_fm("check", write(tmp_path, hook_yaml("missing.st")))
     assert r.code == 2 and "missing.st: no such file (expected an existing AVL ST file)" in r.err
 
@@ -286,7 +293,7 @@ def test_hook_model_geometry_provenance_and_files(tmp_path):
 
 
 def test_unmapped_rudder_gives_zero_derivatives_and_a_note(tmp_path):
-    text = hook_yaml("b737.st", controls="    aileron: d3\n")
+    text = hook_yaml("b737.st", controls="    aileron: d3\n", signs="  aileron: stick_right\n")
     ac = L.load(write(tmp_path, text))
     assert ac.aero.CY_delta_r == ac.aero.Cl_delta_r == ac.aero.Cn_delta_r == 0.0
     rows = {p.path: p for p in ac.provenance}
@@ -488,6 +495,9 @@ def test_doc_error_examples_are_the_real_messages(tmp_path):
     assert nan in doc
     blank = _bad(tmp_path, text.replace("Clb =  -0.276089", "Clb =           "), "plane.st")
     assert blank in doc
+    light = (ROOT / "aircraft" / "avl" / "lightplane.st").read_text()
+    negative = _bad(tmp_path, light.replace("Sref =  174.00", "Sref = -174.00"), "plane.st")
+    assert negative in doc
 
 
 def test_hook_conventions_version_and_unit_checks(tmp_path):

@@ -56,7 +56,7 @@ def _summary(ac: Aircraft, cond: FlightCondition | None, problem: str) -> Table:
             [f"mass.{k} (body)", getattr(m, k), "kg*m^2", written.get(f"mass.{k}"), ""]
             for k in ("Ix", "Iy", "Iz", "Ixz")
         ),
-        *_axes_rows(ac, written),
+        *_axes_rows(ac, written, notes),
     ]
     if ac.lift is not None:
         fitted = f"fitted to alpha_1g = {written.get('lift.alpha_1g')}" if ac.lift.fitted else ""
@@ -73,9 +73,10 @@ def _summary(ac: Aircraft, cond: FlightCondition | None, problem: str) -> Table:
     return Table("summary", "Summary (--detail: every value and the resolved model)", COLUMNS, rows)
 
 
-def _axes_rows(ac: Aircraft, written: dict) -> list[list]:
-    """The alpha of data given in stability axes: stated, or the alpha_e of the data's condition
-    (rotated to body axes once, at load)."""
+def _axes_rows(ac: Aircraft, written: dict, notes: dict) -> list[list]:
+    """The alpha of data given in stability axes: stated, the alpha of an AVL file (its
+    provenance says so), or the alpha_e of the data's condition (rotated to body axes once, at
+    load)."""
     c = ac.conventions
     form = "aerodynamics" if c.form == "coefficients" else "derivatives"
     rows = []
@@ -86,7 +87,9 @@ def _axes_rows(ac: Aircraft, written: dict) -> list[list]:
         if axes != "stability" or alpha is None:
             continue
         stated = written.get(f"{section}.axes_alpha")
-        note = "stated" if stated else "the alpha_e of the data's condition"
+        note = notes.get(f"{section}.axes_alpha") or (
+            "stated" if stated else "the alpha_e of the data's condition"
+        )
         rows.append(
             [f"{section}.axes_alpha", math.degrees(alpha), "deg", stated, f"{note}; rotated once"]
         )
