@@ -830,6 +830,50 @@ def stability_coefficients(
     return out
 
 
+def lift_line(st: AvlStability) -> tuple[float, float]:
+    """(CL0, CL_alpha) of the lift line through AVL's run case (Alpha, CLtot) with slope CLa.
+
+    Raises
+    ------
+    InputError
+        CLa = 0, located at it (the check of its YAML twin, ``lift.CL_alpha``).
+    """
+    e = st.entry("CLa")
+    if e.value == 0:
+        raise InputError(
+            Problem(
+                f"zero lift-curve slope (expected CLa != 0, got {e.text})",
+                "CLa",
+                st.file,
+                e.line,
+                e.column,
+            )
+        )
+    return st.CL0, st.CL_alpha
+
+
+def drag_coefficient(st: AvlStability) -> float:
+    """CDtot, the drag of the run case (``drag.CD0`` of the longitudinal section).
+
+    Raises
+    ------
+    InputError
+        CDtot < 0, located at it (the check of its YAML twin, ``drag.CD0``).
+    """
+    e = st.entry("CDtot")
+    if e.value < 0:
+        raise InputError(
+            Problem(
+                f"must not be negative (expected CDtot >= 0, the drag, got {e.text})",
+                "CDtot",
+                st.file,
+                e.line,
+                e.column,
+            )
+        )
+    return e.value
+
+
 def longitudinal_coefficients(st: AvlStability, elevator: AvlControl) -> dict[str, float]:
     """The longitudinal section's coefficients (flightmech.loader_longitudinal's keys) of the
     file and one elevator, in AVL's conventions: stability axes at Alpha (the pitching moment is

@@ -459,3 +459,29 @@ def test_a_geometry_that_disagrees_is_an_error_at_the_value(
     line = len(p.read_text().splitlines())
     assert f"b737.yaml:{line}:6: geometry.{key}: disagrees with AVL's " in r.err
     assert expected % st in r.err and "AVL's coefficients are normalised by" in r.err
+
+
+def test_import_checks_what_it_writes_and_reports_everything_at_once(tmp_path):
+    """What fm import avl writes gets its YAML twin's check at the AVL value: CLa != 0 (the
+    lift line, lift.CL_alpha), CDtot >= 0 (drag.CD0, with --elevator); a bad option and a bad
+    file are reported together."""
+    text = PAIR.read_text()
+    st = tmp_path / "x.st"
+    st.write_text(text.replace("CLa =   4.410000", "CLa =   0.000000"))
+    line, col = located(st.read_text(), "0.000000    CLb")
+    r = run_fm("import", "avl", st, *IMPORT)
+    assert r.code == 2 and r.out == ""
+    assert (
+        f"x.st:{line}:{col}: CLa: zero lift-curve slope (expected CLa != 0, got 0.000000)" in r.err
+    )
+    st.write_text(text.replace("CDtot =   0.00530", "CDtot =  -0.00530"))
+    line, col = located(st.read_text(), "-0.00530")
+    elevator = ("--elevator", "d3", "--elevator-positive", "trailing_edge_down")
+    r = run_fm("import", "avl", st, *IMPORT, *elevator)
+    assert r.code == 2 and f"x.st:{line}:{col}: CDtot: must not be negative" in r.err
+    assert run_fm("import", "avl", st, *IMPORT).code == 0  # no drag written without --elevator
+    st.write_text(text.replace("Cld1 =   0.000000", "Cld1 =   NaN     "))
+    r = run_fm("import", "avl", st, "--length-unit", "kg", "--cdo", "-1")
+    assert r.code == 2
+    assert "--length-unit: not a length unit" in r.err and "--cdo: must not be negative" in r.err
+    assert "Cld1: not a finite number" in r.err

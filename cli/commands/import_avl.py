@@ -122,7 +122,9 @@ def avl(
     _collect(problems, _length, length_unit)
     version = _collect(problems, _version, avl_version)
     stated_cdo = _collect(problems, _cdo, cdo)
-    st = A.read_st(file, file, avl_version=version)
+    st = _collect(problems, A.read_st, file, file, avl_version=version)
+    if st is None:
+        raise InputError(problems)
     roles = {
         "aileron": (aileron, aileron_positive),
         "rudder": (rudder, rudder_positive),
@@ -130,12 +132,15 @@ def avl(
     }
     ctrls = _collect(problems, _controls, st, roles)
     drag = _collect(problems, A.profile_drag, st, stated_cdo)
+    blocks = (_collect(problems, _template_blocks, template) if template else {}) or {}
+    if "lift" not in blocks:
+        _collect(problems, A.lift_line, st)
     longitudinal = None
     if ctrls and ctrls["elevator"] is not None:
         longitudinal = _collect(problems, A.longitudinal_coefficients, st, ctrls["elevator"])
+        _collect(problems, A.drag_coefficient, st)
     if problems:
         raise InputError(problems)
-    blocks = _template_blocks(template) if template else {}
     conversion = _Conversion(st, file, length_unit, ctrls, roles, drag, longitudinal)
     text = _yaml(conversion, blocks)
     inputs = (str(Path(file).resolve()),) + ((str(Path(template).resolve()),) if template else ())
@@ -160,10 +165,10 @@ class _Conversion:
         )
 
 
-def _collect(problems: list[Problem], fn, *args):
+def _collect(problems: list[Problem], fn, *args, **kwargs):
     """``fn(*args)``, its problems added to ``problems`` (all options are checked at once)."""
     try:
-        return fn(*args)
+        return fn(*args, **kwargs)
     except InputError as exc:
         problems.extend(exc.problems)
         return None
@@ -408,11 +413,12 @@ def _lift_lines(cv: _Conversion, blocks) -> list[str]:
     if "lift" in blocks:
         return ["", blocks["lift"].rstrip("\n") + "   # from --template"]
     a, cl = st.entry("Alpha"), st.entry("CLtot")
+    cl0, cla = A.lift_line(st)
     return [
         "",
         f"lift:                         # the line through AVL's run case ({cv.shown})",
-        f"  CL0: {_num(st.CL0)}  # CLtot - CLa * Alpha = {cl.text} - CLa * {a.text} deg",
-        f"  CL_alpha: {_num(st.CL_alpha)}  # CLa [1/rad] (line {st.entry('CLa').line})",
+        f"  CL0: {_num(cl0)}  # CLtot - CLa * Alpha = {cl.text} - CLa * {a.text} deg",
+        f"  CL_alpha: {_num(cla)}  # CLa [1/rad] (line {st.entry('CLa').line})",
     ]
 
 
@@ -423,7 +429,7 @@ def _longitudinal_lines(cv: _Conversion) -> list[str]:
     out = [
         "",
         "drag:                         # AVL's run case: CD = CDtot at the condition (k = 0)",
-        f"  CD0: {_num(cd.value)}  # CDtot = {cd.text} ({cv.shown}:{cd.line})",
+        f"  CD0: {_num(A.drag_coefficient(st))}  # CDtot = {cd.text} ({cv.shown}:{cd.line})",
         "",
         "longitudinal:                 # AVL stability axes, per rad, rates q c/2V",
         "  rate_normalisation: c/2V    # AVL: q c/2V",
