@@ -360,6 +360,7 @@ def parse_st(
     _require(out, derivs, LATERAL, "Stability-axis derivatives block", len(lines))
     _check_reference(out, entries)
     ctrls = _controls(out, heads, derivs, entries)
+    _columns_without_control(out, heads, block)
     axes, padded = _control_axes(out, fmt, heads, avl_version)
     if out.problems:
         raise InputError(sorted(out.problems, key=lambda p: (p.line, p.column)))
@@ -468,6 +469,29 @@ def _controls(out, heads, derivs, header) -> tuple[AvlControl, ...]:
         if control is not None:
             result.append(control)
     return tuple(result)
+
+
+_CONTROL_LABEL_RE = re.compile(r"(?:CL|CY|CD|Cl|Cm|Cn|CDff|e)d(\d+)")
+
+
+def _columns_without_control(out: _Collector, heads, block: list[Entry]) -> None:
+    """A control derivative (``CYd5``) whose index no control has: a column the line naming
+    the controls does not name (an edited file)."""
+    named = {h[1] for h in heads}
+    seen = set()
+    for e in block:
+        m = _CONTROL_LABEL_RE.fullmatch(e.label)
+        if m is None or m.group(1) in named or m.group(1) in seen:
+            continue
+        seen.add(m.group(1))  # one problem per column: at its first value
+        have = ", ".join(f"d{d}" for d in sorted(named, key=int)) or "none"
+        out.add(
+            f"a control column without a control (expected a column of the controls the "
+            f"file names, {have}, got d{m.group(1)})",
+            e.label,
+            e.line,
+            e.column,
+        )
 
 
 def _control(out, name, index, digits, at, derivs, header) -> AvlControl | None:

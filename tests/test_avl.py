@@ -498,6 +498,9 @@ def test_doc_error_examples_are_the_real_messages(tmp_path):
     light = (ROOT / "aircraft" / "avl" / "lightplane.st").read_text()
     negative = _bad(tmp_path, light.replace("Sref =  174.00", "Sref = -174.00"), "plane.st")
     assert negative in doc
+    pair = (DATA / "pair.st").read_text()
+    head = pair.replace("elevator     d3     rudder       d4 ", "elevator     d3 ")
+    assert _bad(tmp_path, head, "plane.st") in doc
 
 
 def test_hook_conventions_version_and_unit_checks(tmp_path):

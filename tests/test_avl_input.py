@@ -307,7 +307,8 @@ def test_blank_line_between_dermats_and_its_version(tmp_path):
 
 def test_control_rows_with_too_few_or_too_many_columns_are_located(tmp_path):
     """DERMATS: a control count above the values of a CLd* row is located at the CLd* label,
-    a value beyond the count at that value (never column 0)."""
+    a value beyond the count at that value (never column 0); readable: a column no control
+    names at its first value, a control without its column at its name."""
     text = PAIR_DERMATS.read_text()
     five = text.replace("   4  | # control vars\n", "   5  | # control vars\nspoiler\n", 1)
     got = bad(tmp_path, five)
@@ -318,6 +319,12 @@ def test_control_rows_with_too_few_or_too_many_columns_are_located(tmp_path):
     line, col = located(more, "1.0E+00  | y force CY")
     got = bad(tmp_path, more)
     assert f"bad.st:{line}:{col}: a value without a label (expected 4 values for CYd1" in got
+    fewer = PAIR.read_text().replace("elevator     d3     rudder       d4 ", "elevator     d3 ")
+    line, col = located(fewer, "CLd4 =   0.000000", 9)
+    assert bad(tmp_path, fewer) == (
+        f"bad.st:{line}:{col}: CLd4: a control column without a control (expected a column of "
+        "the controls the file names, d1, d2, d3, got d4)"
+    )
     head = PAIR.read_text().replace("rudder       d4 ", "rudder       d4     spoiler      d5")
     line, col = located(head, "spoiler      d5")
     got = bad(tmp_path, head)
