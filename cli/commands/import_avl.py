@@ -51,12 +51,13 @@ LengthOpt = Annotated[
 
 
 def _control_opt(role: str) -> object:
-    more = " (writes the longitudinal section)" if role == "elevator" else ""
+    what = (
+        "its name or dN (writes the drag and longitudinal sections), or none"
+        if role == "elevator"
+        else "its name or dN, or none (zero derivatives)"
+    )
     return typer.Option(
-        f"--{role}",
-        help=f"The AVL control that is the {role}: its name or dN, or none (zero "
-        f"derivatives){more}.",
-        show_default=False,
+        f"--{role}", help=f"The AVL control that is the {role}: {what}.", show_default=False
     )
 
 
