@@ -296,12 +296,12 @@ WITH_CONDITION = ["derivatives", "turn", "modes", "tf", "response", "sweep"]
 WITH_PLOT = ["response", "sweep"]
 
 
-def _csv(cmd: str, *more: str) -> tuple[str, ...]:
+def _csv_args(cmd: str, *more: str) -> tuple[str, ...]:
     return (*COMMANDS[cmd], "-f", "csv", *more)
 
 
 def _first_csv_line(cmd: str) -> str:
-    r = run_fm(*_csv(cmd))
+    r = run_fm(*_csv_args(cmd))
     assert r.code == 0, r.err
     return r.out.splitlines()[0]
 
@@ -309,7 +309,7 @@ def _first_csv_line(cmd: str) -> str:
 @pytest.mark.parametrize("cmd", COMMANDS)
 def test_folder_path_with_a_slash_is_refused(tmp_path, cmd):
     for target in (tmp_path / "new", tmp_path):  # a missing and an existing folder
-        r = run_fm(*_csv(cmd, "-o", f"{target}/"))
+        r = run_fm(*_csv_args(cmd, "-o", f"{target}/"))
         assert r.code == 2, r.err
         assert r.err == f'--output: is a folder path (expected a file path, got "{target}/")\n'
     assert sorted(tmp_path.iterdir()) == []
@@ -317,7 +317,7 @@ def test_folder_path_with_a_slash_is_refused(tmp_path, cmd):
 
 @pytest.mark.parametrize("cmd", COMMANDS)
 def test_output_into_a_missing_folder_is_refused(tmp_path, cmd):
-    r = run_fm(*_csv(cmd, "-o", str(tmp_path / "no" / "out.csv")))
+    r = run_fm(*_csv_args(cmd, "-o", str(tmp_path / "no" / "out.csv")))
     assert r.code == 2, r.err
     assert r.err == (
         f'--output: folder does not exist (expected an existing folder, got "{tmp_path / "no"}")\n'
@@ -328,7 +328,7 @@ def test_output_into_a_missing_folder_is_refused(tmp_path, cmd):
 @pytest.mark.parametrize("cmd", COMMANDS)
 def test_output_onto_an_existing_folder_is_refused(tmp_path, cmd):
     (tmp_path / "d.csv").mkdir()
-    r = run_fm(*_csv(cmd, "-o", str(tmp_path / "d.csv")))
+    r = run_fm(*_csv_args(cmd, "-o", str(tmp_path / "d.csv")))
     assert r.code == 2, r.err
     folder = tmp_path / "d.csv"
     assert (
@@ -356,7 +356,7 @@ def test_replaced_file_keeps_its_mode(tmp_path, cmd):
     old = tmp_path / "old.csv"
     old.write_text(OLD)
     old.chmod(0o604)
-    assert run_fm(*_csv(cmd, "-o", str(old))).code == 0
+    assert run_fm(*_csv_args(cmd, "-o", str(old))).code == 0
     assert stat.S_IMODE(old.stat().st_mode) == 0o604
     assert old.read_text().splitlines()[0] == _first_csv_line(cmd)
 
@@ -368,7 +368,7 @@ def test_symlink_is_followed_and_kept(tmp_path, cmd):
     real.write_text(OLD)
     link = tmp_path / "link.csv"
     os.symlink(real, link)
-    r = run_fm(*_csv(cmd, "-o", str(link)))
+    r = run_fm(*_csv_args(cmd, "-o", str(link)))
     assert r.code == 0, r.err
     assert link.is_symlink() and os.readlink(link) == str(real)
     assert real.read_text().splitlines()[0] == _first_csv_line(cmd)
@@ -380,7 +380,7 @@ def test_dangling_symlink_creates_its_target(tmp_path, cmd):
     real = tmp_path / "real.csv"
     link = tmp_path / "link.csv"
     os.symlink(real, link)
-    assert run_fm(*_csv(cmd, "-o", str(link))).code == 0
+    assert run_fm(*_csv_args(cmd, "-o", str(link))).code == 0
     assert link.is_symlink() and real.read_text().splitlines()[0] == _first_csv_line(cmd)
 
 
@@ -393,7 +393,7 @@ def test_fifo_is_written_in_place(tmp_path, cmd):
     got = []
     reader = threading.Thread(target=lambda: got.append(fifo.read_text()), daemon=True)
     reader.start()
-    r = run_fm(*_csv(cmd, "-o", str(fifo)))
+    r = run_fm(*_csv_args(cmd, "-o", str(fifo)))
     reader.join(timeout=30)
     assert r.code == 0, r.err
     assert stat.S_ISFIFO(fifo.stat().st_mode)
@@ -417,7 +417,7 @@ def _device(tmp_path: Path) -> Path:
 def test_device_is_written_in_place(tmp_path, cmd):
     dev = _device(tmp_path)
     before = os.stat(dev)
-    r = run_fm(*_csv(cmd, "-o", str(dev)))
+    r = run_fm(*_csv_args(cmd, "-o", str(dev)))
     assert r.code == 0, r.err
     after = os.stat(dev)
     assert stat.S_ISCHR(after.st_mode) and after.st_ino == before.st_ino
@@ -446,7 +446,7 @@ def test_dev_stdout_names_the_open_descriptor():
 def test_dev_stdout_in_a_shell_group_keeps_the_log(tmp_path, cmd):
     """`{ echo before; fm ... -o /dev/stdout; echo after; } > log` keeps all three parts."""
     stdout = _stdout_link(tmp_path)
-    args = " ".join(f"'{a}'" for a in (*FM, *_csv(cmd, "-o", stdout)))
+    args = " ".join(f"'{a}'" for a in (*FM, *_csv_args(cmd, "-o", stdout)))
     p = subprocess.run(
         ["bash", "-c", f"{{ echo before; {args}; echo after; }} > log.txt"],
         capture_output=True,
@@ -464,7 +464,7 @@ def test_dev_stdout_in_a_shell_group_keeps_the_log(tmp_path, cmd):
 @pytest.mark.parametrize("cmd", COMMANDS)
 def test_too_long_name_is_a_clean_error(tmp_path, cmd, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    r = run_fm(*_csv(cmd, "-o", "x" * 300))
+    r = run_fm(*_csv_args(cmd, "-o", "x" * 300))
     assert r.code == 2, r.err
     assert r.err.startswith("--output: file name too long (expected at most 255 bytes")
     assert "internal error" not in r.err and list(tmp_path.iterdir()) == []
@@ -473,7 +473,7 @@ def test_too_long_name_is_a_clean_error(tmp_path, cmd, monkeypatch):
 @pytest.mark.parametrize("cmd", COMMANDS)
 @pytest.mark.parametrize("name", ["", " ", "a\0b"])
 def test_empty_or_nul_name_is_a_clean_error(cmd, name):
-    r = run_fm(*_csv(cmd, "-o", name))
+    r = run_fm(*_csv_args(cmd, "-o", name))
     assert r.code == 2, r.err
     assert (
         r.err == "--output: not a valid file name (expected a path, got an empty name or a NUL)\n"
@@ -482,7 +482,7 @@ def test_empty_or_nul_name_is_a_clean_error(cmd, name):
 
 @pytest.mark.parametrize("cmd", COMMANDS)
 def test_unwritable_place_is_a_clean_error(cmd):
-    r = run_fm(*_csv(cmd, "-o", "/proc/fm-test.csv"))  # not writable, even by root
+    r = run_fm(*_csv_args(cmd, "-o", "/proc/fm-test.csv"))  # not writable, even by root
     assert r.code == 2, r.err
     assert r.err.startswith('--output: cannot write "/proc/fm-test.csv" (')
 
@@ -498,7 +498,7 @@ def test_signal_while_writing_leaves_the_old_file(tmp_path, monkeypatch, cmd, si
     signum = getattr(signal, sig)
     monkeypatch.setattr(out_mod.os, "fsync", lambda fd: os.kill(os.getpid(), signum))
     before = signal.getsignal(signum)
-    r = run_fm(*_csv(cmd, "-o", str(target)))
+    r = run_fm(*_csv_args(cmd, "-o", str(target)))
     assert r.code == 128 + signum, r.err
     assert r.err.endswith(f"terminated ({sig})\n")
     assert target.read_text() == OLD and leftovers(tmp_path) == []
@@ -534,7 +534,7 @@ def test_plot_and_output_to_the_same_file_is_refused(tmp_path, cmd, monkeypatch)
     monkeypatch.chdir(tmp_path)
     os.symlink("f.png", "g.png")
     for out, plot in (("f.png", "f.png"), ("./f.png", "f.png"), ("g.png", "f.png")):
-        r = run_fm(*_csv(cmd, "-o", out, "--plot", plot))
+        r = run_fm(*_csv_args(cmd, "-o", out, "--plot", plot))
         assert r.code == 2, r.err
         assert r.err == (
             f'--plot: same file as --output (expected two different files, got "{plot}" for both)\n'
@@ -552,9 +552,9 @@ def test_plot_path_problems_are_clean_errors(tmp_path, cmd, monkeypatch):
         "no/d.png": '--plot: folder does not exist (expected an existing folder, got "no")\n',
     }
     for plot, err in cases.items():
-        r = run_fm(*_csv(cmd, "--plot", plot))
+        r = run_fm(*_csv_args(cmd, "--plot", plot))
         assert (r.code, r.err) == (2, err)
-    r = run_fm(*_csv(cmd, "--plot", "x" * 300 + ".png"))
+    r = run_fm(*_csv_args(cmd, "--plot", "x" * 300 + ".png"))
     assert r.code == 2 and r.err.startswith("--plot: file name too long (expected at most 255")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["dd.png"]
 
@@ -569,8 +569,8 @@ def test_plot_through_a_symlink_and_with_the_umask(tmp_path, cmd):
     new = tmp_path / "new.png"
     mask = os.umask(0o022)
     try:
-        assert run_fm(*_csv(cmd, "--plot", str(link), "-o", os.devnull)).code == 0
-        assert run_fm(*_csv(cmd, "--plot", str(new), "-o", os.devnull)).code == 0
+        assert run_fm(*_csv_args(cmd, "--plot", str(link), "-o", os.devnull)).code == 0
+        assert run_fm(*_csv_args(cmd, "--plot", str(new), "-o", os.devnull)).code == 0
     finally:
         os.umask(mask)
     assert link.is_symlink() and os.readlink(link) == str(real)
@@ -612,7 +612,7 @@ def test_output_onto_the_condition_file_is_refused(tmp_path, cmd):
     cond = tmp_path / "c.yaml"
     cond.write_text("altitude: 20000 ft\nmach: 0.7\n")
     os.link(cond, tmp_path / "hard.yaml")
-    r = run_fm(*_csv(cmd, "--condition", str(cond), "-o", str(tmp_path / "hard.yaml")))
+    r = run_fm(*_csv_args(cmd, "--condition", str(cond), "-o", str(tmp_path / "hard.yaml")))
     assert r.code == 2, r.err
     assert "--output: refusing to overwrite an input file" in r.err
     assert cond.read_text() == "altitude: 20000 ft\nmach: 0.7\n"
@@ -635,7 +635,7 @@ def test_output_onto_a_bundled_aircraft_file_is_refused(cmd):
     """`fm CMD mirage.yaml -o <the bundled mirage.yaml>`: the bare name resolves to that file."""
     before = MIRAGE.read_bytes()
     try:
-        r = run_fm(*_csv(cmd, "-o", str(MIRAGE)))
+        r = run_fm(*_csv_args(cmd, "-o", str(MIRAGE)))
         assert r.code == 2, r.err
         assert "--output: refusing to overwrite an input file" in r.err
     finally:

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import pytest
 
-from .conftest import MIRAGE, ROOT, run_fm
+from .conftest import MIRAGE, ROOT, fm_json, run_fm
 
 html5lib = pytest.importorskip("html5lib")
 
@@ -164,15 +164,9 @@ def test_bundled_list_is_fm_aircraft():
 # ------------------------------------------------------------------------------------------------
 
 
-def _json(*args: str) -> dict:
-    r = run_fm(*args, "-f", "json")
-    assert r.code == 0, r.err
-    return json.loads(r.out)
-
-
 def test_numbers_are_the_commands_numbers():
     tree, _text = parse(page_of("mirage.yaml", "-n", "4"))
-    modes = _json("modes", "mirage.yaml", "-n", "4")["modes"]
+    modes = fm_json("modes", "mirage.yaml", "-n", "4")["modes"]
     zeta = cell(tree, "lateral-modes", "roots", ("dutch roll",), "ζ")
     assert agrees(zeta, modes["dutch_roll"]["zeta"]) and zeta == "0.16159"
     spiral = cell(tree, "lateral-modes", "roots", ("spiral",), "root [1/s]")
@@ -180,16 +174,16 @@ def test_numbers_are_the_commands_numbers():
     t2 = cell(tree, "lateral-modes", "times", ("spiral",), "T2 [s]")
     assert agrees(t2, modes["spiral"]["t_double_s"])
     # the turn: a standard-rate turn at the file's condition, whatever -n says
-    turn = _json("turn", "mirage.yaml", "--omega", "3deg/s")
+    turn = fm_json("turn", "mirage.yaml", "--omega", "3deg/s")
     full_b = next(s for s in turn["solutions"] if s["case"] == "b" and s["model"] == "full")
     bank = cell(tree, "lateral-turn", "cases", ("(b) β = 0", "full"), "φ [deg]")
     assert agrees(bank, math.degrees(full_b["phi_rad"]))
     n = cell(tree, "lateral-turn", "cases", ("(b) β = 0", "full"), "n")
     assert agrees(n, full_b["load_factor"]) and float(n) < 2  # not the -n 4 of the modes
-    tf = _json("tf", "mirage.yaml", "-n", "4")
+    tf = fm_json("tf", "mirage.yaml", "-n", "4")
     gain = cell(tree, "lateral-tf", "numerators", ("φ/δa",), "G(0)")
     assert agrees(gain, tf["static_gains"][0][0])
-    resp = _json("response", "mirage.yaml", "-n", "4", "-i", "aileron")
+    resp = fm_json("response", "mirage.yaml", "-n", "4", "-i", "aileron")
     peak = cell(tree, "lateral-response", "summary", ("p",), "peak", report=1)
     assert agrees(peak, math.degrees(resp["summary"]["p"]["peak_rad_s"]))
 
@@ -406,7 +400,7 @@ def test_longitudinal_sections_exactly_when_the_file_has_the_axis(name):
 
 def test_longitudinal_numbers_are_the_commands_numbers():
     tree, _text = parse(page_of("nt33a.yaml"))
-    modes = _json("modes", "nt33a.yaml", "--axis", "longitudinal")["modes"]
+    modes = fm_json("modes", "nt33a.yaml", "--axis", "longitudinal")["modes"]
     for label, key in (("short period", "short_period"), ("phugoid", "phugoid")):
         zeta = cell(tree, "longitudinal-modes", "longitudinal_roots", (label,), "ζ")
         assert agrees(zeta, modes[key]["zeta"]), (label, zeta)

@@ -25,7 +25,7 @@ from flightmech.loader import load_aircraft
 from flightmech.modal import analyse_modes, analyse_modes_batch
 
 from . import single_point as P
-from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
+from .conftest import AIRBUS, MACH2, MIRAGE, close, run_fm
 
 FIGURES = ("sigma", "omega_d", "omega_n", "zeta", "time_constant", "t_half")
 FIGURES += ("t_double", "period", "cycles", "phi_beta")
@@ -41,13 +41,6 @@ FIELDS = {
     MIRAGE: ("derivatives.n_beta", 2.0, 9.0),
     MACH2: ("aerodynamics.Cl_p", -0.3, -0.05),
 }
-
-
-def _close(a, b, rel=1e-9, abs_=1e-12) -> bool:
-    a, b = complex(a), complex(b)
-    if not (np.isfinite(a) and np.isfinite(b)):
-        return (a == b) or (np.isnan(a) and np.isnan(b))
-    return abs(a - b) <= abs_ + rel * max(abs(a), abs(b))
 
 
 def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
@@ -66,7 +59,7 @@ def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
         if key not in keys:
             continue
         mode = single.mode(key)
-        assert _close(fig["eigenvalue"][flat], P.root(mode)), (key, flat)
+        assert close(fig["eigenvalue"][flat], P.root(mode), rel=1e-9, abs_=1e-12), (key, flat)
         for f in FIGURES:
             got = S.figure(fig, f)[flat]
             if f in ("t_half", "t_double") and got == math.inf:
@@ -74,7 +67,7 @@ def _same_as_single(result: S.SweepResult, flat: int, aircraft, spec) -> None:
             expected = P.figure(mode, f)
             if np.isnan(expected):  # does not apply at the single point: NaN or inf here
                 continue
-            assert _close(got, expected, rel=1e-8), (key, f, flat)
+            assert close(got, expected, rel=1e-8, abs_=1e-12), (key, f, flat)
         assert int(fig["stability"][flat]) == int(P.stability(mode))
     if single.handling is not None:
         assert int(result.levels["overall"][flat]) == P.level(single, "overall")

@@ -3,16 +3,13 @@ problems of the library (``kind="parameter"``, named by the parameter, never an 
 
 from __future__ import annotations
 
-import csv
-import io
-
 import numpy as np
 import pytest
 
 from flightmech import sweeps as S
 from flightmech.errors import InputError
 
-from .conftest import run_fm
+from .conftest import fm_csv, run_fm
 
 
 def _err(*args: str) -> str:
@@ -49,18 +46,12 @@ def test_a_range_of_four_parts_is_an_invalid_range_not_an_invalid_unit():
     assert "invalid unit" not in err
 
 
-def _csv(*args: str) -> list[dict]:
-    r = run_fm("sweep", *args, "-f", "csv")
-    assert r.code == 0, r.err
-    return list(csv.DictReader(io.StringIO(r.out)))
-
-
 def test_flight_levels_in_a_field_range_as_in_the_altitude_option():
     """`--set condition.altitude=FL100:FL200:2` works like `--altitude FL100:FL200:2` (one
     parser): the same roots at 10 000 ft and 20 000 ft, the field in feet. (The Mach-2 aircraft
     states its lift slope; a lift fitted at the file's condition would move with the field.)"""
-    by_field = _csv("mach2.yaml", "--set", "condition.altitude=FL500:FL600:2")
-    by_option = _csv("mach2.yaml", "--altitude", "FL500:FL600:2")
+    by_field = fm_csv("sweep", "mach2.yaml", "--set", "condition.altitude=FL500:FL600:2")
+    by_option = fm_csv("sweep", "mach2.yaml", "--altitude", "FL500:FL600:2")
     assert [float(r["condition.altitude_ft"]) for r in by_field[::3]] == [50000.0, 60000.0]
     assert [float(r["altitude_m"]) for r in by_option[::3]] == pytest.approx([15240.0, 18288.0])
     for a, b in zip(by_field, by_option, strict=True):

@@ -8,8 +8,6 @@ tests go through ``fm sweep --format csv`` and compare with ``analyse_modes`` at
 
 from __future__ import annotations
 
-import csv
-import io
 from dataclasses import replace
 
 import numpy as np
@@ -20,18 +18,17 @@ from flightmech.loader import load_aircraft
 from flightmech.modal import analyse_modes
 
 from . import single_point as P
-from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
+from .conftest import AIRBUS, MACH2, MIRAGE, fm_csv
 
 CLEAR = 0.25
 """Two real roots of a group whose magnitudes differ by more than 4x: the point alone orders
 them beyond doubt, so the sweep must not have needed the tracks there."""
 
 
-def _csv(*args: str) -> dict[int, dict[str, dict]]:
-    r = run_fm("sweep", *args, "--format", "csv")
-    assert r.code == 0, r.err
+def _points(*args: str) -> dict[int, dict[str, dict]]:
+    """``fm sweep ARGS --format csv``: the rows by point and mode."""
     points: dict[int, dict[str, dict]] = {}
-    for row in csv.DictReader(io.StringIO(r.out)):
+    for row in fm_csv("sweep", *args):
         points.setdefault(int(row["point"]), {})[row["mode"]] = row
     return points
 
@@ -84,7 +81,7 @@ def _compare(point: dict[str, dict], single) -> None:
 
 def _check(path, args: tuple[str, ...], values, make) -> None:
     """Every point of ``fm sweep PATH ARGS`` against the single-point analysis at its value."""
-    points = _csv(str(path), *args)
+    points = _points(str(path), *args)
     assert len(points) == len(values)
     tracked = 0
     for k, v in enumerate(values, start=1):
@@ -101,7 +98,7 @@ def _check(path, args: tuple[str, ...], values, make) -> None:
 
 def test_coarse_load_factor_sweep_of_mach2_names_as_fm_modes():
     """`-n -1:6:4`: at n = 6 the spiral is +0.0372 (unstable) and the roll -0.403."""
-    points = _csv("mach2.yaml", "-n", "-1:6:4")
+    points = _points("mach2.yaml", "-n", "-1:6:4")
     assert float(points[4]["spiral"]["root_re_1_s"]) == pytest.approx(0.0372, abs=5e-5)
     assert points[4]["spiral"]["stability"] == "UNSTABLE"
     assert float(points[4]["roll"]["root_re_1_s"]) == pytest.approx(-0.403, abs=5e-4)
@@ -111,7 +108,7 @@ def test_coarse_load_factor_sweep_of_mach2_names_as_fm_modes():
 
 def test_coarse_three_point_sweep_gives_the_roll_time_constant_of_fm_modes():
     """`-n -1:3:3`: at n = 3 tau_R = 2.38 s, Level 2 (as `fm modes mach2.yaml -n 3`)."""
-    points = _csv("mach2.yaml", "-n", "-1:3:3")
+    points = _points("mach2.yaml", "-n", "-1:3:3")
     roll = points[3]["roll"]
     assert float(roll["time_constant_s"]) == pytest.approx(2.38, abs=5e-3)
     assert roll["level"] == "2"

@@ -16,7 +16,7 @@ import pytest
 from flightmech import units as U
 from flightmech.unitsystem import IMPERIAL, SI
 
-from .conftest import run_fm
+from .conftest import fm_json, run_fm
 
 FT = 0.3048
 LBF = 0.45359237 * 9.80665
@@ -28,12 +28,6 @@ COMMANDS = ("aircraft", "check", "derivatives", "turn", "modes", "tf", "response
 @pytest.fixture(autouse=True)
 def _wide(monkeypatch):
     monkeypatch.setenv("COLUMNS", "400")
-
-
-def _json(*args):
-    r = run_fm(*args, "-f", "json")
-    assert r.code == 0, r.err
-    return json.loads(r.out)
 
 
 def test_the_factors_are_the_definitions():
@@ -62,8 +56,8 @@ def test_units_of_each_dimension():
 
 
 def test_derivatives_in_imperial_units():
-    si = _json("derivatives", "airbus.yaml")["derivatives"]
-    imp = _json("derivatives", "airbus.yaml", "--units", "imperial")["derivatives"]
+    si = fm_json("derivatives", "airbus.yaml")["derivatives"]
+    imp = fm_json("derivatives", "airbus.yaml", "--units", "imperial")["derivatives"]
     c, ci = si["condition"], imp["condition"]
     assert ci["V_ft_s"] == pytest.approx(c["V_m_s"] / FT, rel=REL)
     assert ci["altitude_ft"] == pytest.approx(30000.0, rel=REL)
@@ -92,7 +86,7 @@ def test_derivatives_table_and_csv():
 
 
 def test_modes_condition_line():
-    si = _json("modes", "airbus.yaml")
+    si = fm_json("modes", "airbus.yaml")
     r = run_fm("modes", "airbus.yaml", "--units", "imperial")
     V = si["derivatives"]["condition"]["V_m_s"] if "derivatives" in si else 242.53894215749028
     kt = 1852 / 3600
@@ -105,8 +99,8 @@ def test_modes_condition_line():
 
 
 def test_turn_radius_and_speed():
-    si = _json("turn", "airbus.yaml", "--bank", "30")
-    imp = _json("turn", "airbus.yaml", "--bank", "30", "--units", "imperial")
+    si = fm_json("turn", "airbus.yaml", "--bank", "30")
+    imp = fm_json("turn", "airbus.yaml", "--bank", "30", "--units", "imperial")
     R = si["turn"]["radius_m"]
     assert imp["turn"]["radius_ft"] == pytest.approx(R / FT, rel=REL)
     V = si["condition"]["speed_m_s"]
@@ -136,7 +130,7 @@ def test_sweep_csv_headers(option, values, key, factor):
 
 
 def test_check_model_condition_and_values():
-    tables = _json("check", "airbus.yaml", "--units", "imperial")["tables"]
+    tables = fm_json("check", "airbus.yaml", "--units", "imperial")["tables"]
     by = {row["quantity"]: row for row in tables["model"]["rows"] + tables["condition"]["rows"]}
     assert by["geometry.S"]["value"] == pytest.approx(260 / FT**2, rel=REL)
     assert by["geometry.S"]["unit"] == "ft^2"
@@ -222,8 +216,8 @@ SI_SUFFIXES = ("_m", "_m_s", "_m_s2", "_kg", "_N", "_N_m", "_N_m_s", "_kg_m2", "
     ],
     ids=lambda a: a[0],
 )
-def test_no_si_key_is_left_in_imperial_json(args):
-    doc = _json(*args, "--units", "imperial")
+def test_no_si_key_is_left_in_imperialfm_json(args):
+    doc = fm_json(*args, "--units", "imperial")
     keys: list[str] = []
 
     def walk(x):
