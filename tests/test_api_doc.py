@@ -1,67 +1,42 @@
-"""docs/api.md is run: every ``python`` block executes, the session prints exactly what the page
-shows, and its figures are the command line's (the CLI is built on the same calls).
+"""docs/api.md is run: every ``python`` block executes and prints what the page shows under it
+(compared number by number, tests/docexamples.py), and its figures are the command line's (the
+CLI is built on the same calls).
 
-Tolerances: the page prints 4-5 significant digits; the CLI's JSON carries full precision, so the
-API and the CLI must agree to rounding (rel 1e-12), and the printed text must match exactly.
+Tolerances: the page prints 4-5 significant digits (the comparison with the page is to those
+digits); the CLI's JSON carries full precision, so the API and the CLI must agree to rounding
+(rel 1e-12).
 """
 
 from __future__ import annotations
-
-import contextlib
-import io
-import json
-import re
 
 import pytest
 
 import flightmech as fm
 
-from .conftest import ROOT, run_fm
+from . import docexamples as D
+from .conftest import fm_json
 
-DOC = (ROOT / "docs" / "api.md").read_text(encoding="utf-8")
-BLOCKS = re.findall(r"```(python|text)\n(.*?)```", DOC, flags=re.S)
-PYTHON = [code for kind, code in BLOCKS if kind == "python"]
-
-
-def _run(code: str) -> tuple[str, dict]:
-    out = io.StringIO()
-    scope: dict = {}
-    with contextlib.redirect_stdout(out):
-        exec(compile(code, "docs/api.md", "exec"), scope)
-    return out.getvalue(), scope
+EXAMPLES = D.examples("docs/api.md")
 
 
-def test_the_page_has_a_session_and_its_output():
-    kinds = [k for k, _ in BLOCKS]
-    assert kinds[:2] == ["python", "text"], "the session is followed by what it prints"
+def test_the_page_has_sessions_and_their_output():
+    assert all(e.kind == "script" for e in EXAMPLES) and len(EXAMPLES) >= 4
+    assert EXAMPLES[0].shown and EXAMPLES[1].shown  # the session, the longitudinal axis
 
 
-@pytest.mark.parametrize("code", PYTHON, ids=[f"block{i}" for i in range(len(PYTHON))])
-def test_every_python_block_runs(code, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    _run(code)
+@pytest.mark.parametrize("example", EXAMPLES, ids=str)
+def test_every_python_block_prints_what_the_page_shows(example):
+    D.verify(example)
 
 
 @pytest.fixture(scope="module")
 def session():
-    printed, scope = _run(PYTHON[0])
-    return printed, scope
-
-
-def test_the_session_prints_what_the_page_shows(session):
-    printed, _ = session
-    assert printed == BLOCKS[1][1]
-
-
-def _json(*args):
-    r = run_fm(*args, "--format", "json")
-    assert r.code == 0, r.err
-    return json.loads(r.out)
+    return D.namespace(EXAMPLES[0])
 
 
 def test_modes_figures_are_the_cli_s(session):
-    _, s = session
-    cli = _json("modes", "mirage.yaml", "--load-factor", "4")
+    s = session
+    cli = fm_json("modes", "mirage.yaml", "--load-factor", "4")
     api = s["m"].to_dict()
     for key in api:
         assert cli[key] == api[key], key
@@ -70,32 +45,32 @@ def test_modes_figures_are_the_cli_s(session):
 
 
 def test_derivatives_figures_are_the_cli_s(session):
-    _, s = session
-    cli = _json("derivatives", "mirage.yaml", "--altitude", "20000ft", "--load-factor", "4")
+    s = session
+    cli = fm_json("derivatives", "mirage.yaml", "--altitude", "20000ft", "--load-factor", "4")
     api = s["d"].to_dict()
     assert cli["derivatives"]["l_beta_1_s2"] == pytest.approx(api["l_beta_1_s2"], rel=1e-12)
     assert cli["derivatives"] == api
 
 
 def test_turn_figures_are_the_cli_s(session):
-    _, s = session
-    cli = _json("turn", "airbus.yaml", "--omega", "1.5deg/s", "--model", "simplified")
+    s = session
+    cli = fm_json("turn", "airbus.yaml", "--omega", "1.5deg/s", "--model", "simplified")
     assert cli["solutions"] == s["t"].to_dict()["solutions"]
 
 
 def test_transfer_and_response_figures_are_the_cli_s(session):
-    _, s = session
-    tf = _json("tf", "mirage.yaml")
+    s = session
+    tf = fm_json("tf", "mirage.yaml")
     assert tf["functions"] == s["ts"].to_dict()["functions"]
     args = ("response", "mirage.yaml", "--input", "aileron", "--shape", "pulse")
-    resp = _json(*args, "--amplitude", "-0.1deg", "--width", "1.25s")
+    resp = fm_json(*args, "--amplitude", "-0.1deg", "--width", "1.25s")
     assert resp["summary"]["phi"]["peak_rad"] == pytest.approx(s["r"].x[0].max(), rel=1e-12)
     assert resp["summary"] == s["r"].to_dict()["summary"]
 
 
 def test_sweep_figures_are_the_cli_s(session):
-    _, s = session
-    cli = _json("sweep", "mirage.yaml", "--load-factor", "1:4:4")
+    s = session
+    cli = fm_json("sweep", "mirage.yaml", "--load-factor", "1:4:4")
     sigma = [p["modes"]["spiral"]["sigma_1_s"] for p in cli["points"]]
     assert sigma == pytest.approx(list(s["s"].modes["spiral"]["sigma"]), rel=1e-12)
 
@@ -110,19 +85,14 @@ def test_the_api_names_are_few_and_none_is_a_submodule():
         assert getattr(fm, name) is not None
 
 
-README_PYTHON = re.findall(
-    r"```python\n(.*?)```", (ROOT / "README.md").read_text(encoding="utf-8"), flags=re.S
-)
+README_PYTHON = [e for e in D.examples("README.md") if e.is_python]
 
 
-@pytest.mark.parametrize(
-    "code", README_PYTHON, ids=[f"readme{i}" for i in range(len(README_PYTHON))]
-)
-def test_readme_python_runs_and_matches_the_cli(code, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    _, scope = _run(code)
-    m = scope["m"]
-    cli = _json("modes", "mirage.yaml", "--load-factor", "4")
+@pytest.mark.parametrize("example", README_PYTHON, ids=str)
+def test_readme_python_matches_the_cli(example):
+    """The README's Python block (run by tests/test_readme.py) gives the CLI's figures."""
+    m = D.namespace(example)["m"]
+    cli = fm_json("modes", "mirage.yaml", "--load-factor", "4")
     assert cli["modes"]["spiral"]["t_double_s"] == pytest.approx(m.spiral.t_double, rel=1e-12)
     assert cli["handling"]["levels"]["overall"] == m.levels.overall
 
@@ -132,8 +102,8 @@ def test_a_mode_reads_the_same_in_fm_modes_and_fm_sweep():
     keys and values of fm modes' record (what does not apply left out in both, the root as
     {re, im}); only fm modes' form and the sweep's per-mode Level are their own. Values to
     rounding (rel 1e-9: the sweep trims the batch, fm modes one point)."""
-    modes = _json("modes", "mirage.yaml", "--load-factor", "4")["modes"]
-    swept = _json("sweep", "mirage.yaml", "--load-factor", "4:5:2")["points"][0]["modes"]
+    modes = fm_json("modes", "mirage.yaml", "--load-factor", "4")["modes"]
+    swept = fm_json("sweep", "mirage.yaml", "--load-factor", "4:5:2")["points"][0]["modes"]
     assert set(swept) == set(modes)
     for key, rec in modes.items():
         other = swept[key]

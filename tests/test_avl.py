@@ -20,7 +20,8 @@ import pytest
 from flightmech import avl
 from flightmech import loader as L
 from flightmech.errors import InputError
-from tests.conftest import AIRCRAFT, ROOT, run_fm
+from tests import docexamples as D
+from tests.conftest import AIRCRAFT, ROOT, assert_close_tree, run_fm
 
 DATA = ROOT / "tests" / "data" / "avl"
 B737, B737_SB, B737_352 = DATA / "b737.st", DATA / "b737.sb", DATA / "avl352" / "b737.st"
@@ -382,26 +383,11 @@ def test_import_round_trip_modes(tmp_path):
     ja = json.loads(run_fm("modes", imported, "-f", "json").out)
     jb = json.loads(run_fm("modes", hook, "-f", "json").out)
     assert ja["header"].pop("file") != jb["header"].pop("file")
-    _close(ja, jb)
+    assert_close_tree(ja, jb, rel=1e-12, abs_=1e-15)
 
 
 def _tables(text: str) -> list[str]:
     return [ln for ln in text.splitlines() if not ln.strip().startswith(("file", "fm modes"))]
-
-
-def _close(a, b, path=""):
-    if isinstance(a, dict):
-        assert set(a) == set(b), path
-        for k in a:
-            _close(a[k], b[k], f"{path}.{k}")
-    elif isinstance(a, list):
-        assert len(a) == len(b), path
-        for i, (x, y) in enumerate(zip(a, b, strict=True)):
-            _close(x, y, f"{path}[{i}]")
-    elif isinstance(a, float) and isinstance(b, float):
-        assert a == pytest.approx(b, rel=1e-12, abs=1e-15), path
-    else:
-        assert a == b, path
 
 
 # ------------------------------------------------------------------------------------------------
@@ -444,40 +430,17 @@ def test_bundled_example_listed_and_trimmed_at_avl_alpha():
 # ------------------------------------------------------------------------------------------------
 
 DOC = ROOT / "docs" / "avl.md"
+EXAMPLES = D.examples("docs/avl.md")
 
 
-def test_doc_python_session(monkeypatch):
-    import doctest
-
-    monkeypatch.chdir(ROOT)
-    blocks = re.findall(r"```python\n(.*?)```", DOC.read_text(encoding="utf-8"), flags=re.S)
-    parser, runner = doctest.DocTestParser(), doctest.DocTestRunner()
-    for n, block in enumerate(blocks):
-        runner.run(parser.get_doctest(block, {}, f"docs/avl.md[{n}]", str(DOC), 0))
-    assert blocks and runner.failures == 0 and runner.tries >= 5
+def test_the_page_has_examples():
+    kinds = [e.kind for e in EXAMPLES]
+    assert kinds.count("console") == 2 and kinds.count("doctest") == 1
 
 
-def _doc_console() -> list[tuple[str, list[str]]]:
-    out = []
-    for block in re.findall(r"```console\n(.*?)```", DOC.read_text(encoding="utf-8"), flags=re.S):
-        lines = block.splitlines()
-        out.append((lines[0][2:], lines[1:]))
-    return out
-
-
-@pytest.mark.parametrize("cmd,shown", _doc_console(), ids=lambda x: str(x)[:40])
-def test_doc_console_examples(cmd, shown, monkeypatch):
-    import shlex
-
-    monkeypatch.chdir(ROOT)
-    r = run_fm(*shlex.split(cmd)[1:])
-    assert r.code == 0, r.err
-    for line in shown:  # a CSV line: its cells in order; a YAML line: as shown
-        if "," in line and not line.startswith(" "):
-            cells = [c for c in line.split(",") if c != "..."]
-            assert ",".join(cells) in r.out or all(c in r.out for c in cells), line
-        else:
-            assert line in r.out, line
+@pytest.mark.parametrize("example", EXAMPLES, ids=str)
+def test_doc_example(example, tmp_path):
+    D.verify(example, tmp_path)
 
 
 def test_doc_error_examples_are_the_real_messages(tmp_path):

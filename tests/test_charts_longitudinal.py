@@ -255,27 +255,6 @@ def test_readme_image_is_what_the_command_draws(tmp_path):
     assert np.mean(np.abs(shipped - fresh) > 0.1) < 0.03
 
 
-def _doc_plot_commands():
-    import re
-
-    text = (ROOT / "docs" / "modes.md").read_text(encoding="utf-8")
-    section = text.split("## Level charts (--plot)", 1)[1].split("\n## ", 1)[0]
-    return re.findall(r"^fm (modes .+)$", section, flags=re.M)
-
-
-def test_modes_doc_plot_examples_run(tmp_path, monkeypatch):
-    import shlex
-
-    cmds = _doc_plot_commands()
-    assert len(cmds) >= 2
-    monkeypatch.chdir(tmp_path)  # the figures land here
-    for cmd in cmds:
-        argv = shlex.split(cmd)
-        r = run_fm(*argv, "-o", str(tmp_path / "o.txt"))
-        assert r.code == 0, (cmd, r.err)
-        assert (tmp_path / argv[argv.index("--plot") + 1]).exists()
-
-
 def test_divergent_short_period_is_said_not_drawn():
     pytest.importorskip("matplotlib")
     from flightmech_cli.level_plot import longitudinal_modes_figure

@@ -9,13 +9,9 @@ back is ~1e-18, not 0).
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
-import io
 import json
 import math
-import re
-import shlex
 
 import pytest
 import yaml
@@ -26,7 +22,8 @@ import flightmech as fm
 from flightmech import conventions as C
 from flightmech.model import AERO_KEYS, Conventions, Geometry, LateralAero
 
-from .conftest import ROOT, run_fm
+from . import docexamples as D
+from .conftest import ROOT, close, run_fm
 
 DATA = ROOT / "tests" / "data" / "conventions"
 FILES = sorted(p.name for p in DATA.glob("*.yaml"))
@@ -42,16 +39,12 @@ def _written(name: str) -> dict[str, float]:
     return {k: float(v) for k, v in aero.items() if k not in ("axes", "axes_alpha")}
 
 
-def _close(got: float, want: float) -> bool:
-    return abs(got - want) <= (ABS if want == 0 else REL * abs(want))
-
-
 @pytest.mark.parametrize("name", FILES)
 def test_file_coefficients_are_the_files_numbers(name):
     ac = _load(name)
     back = fm.in_conventions(ac.aero, ac)
     for k, want in _written(name).items():
-        assert _close(getattr(back, k), want), (k, getattr(back, k), want)
+        assert close(getattr(back, k), want, rel=REL, abs_=ABS), (k, getattr(back, k), want)
 
 
 @pytest.mark.parametrize("name", FILES)
@@ -61,7 +54,7 @@ def test_round_trip_through_notes_coefficients(name):
     there = C.file_coefficients(ac.aero, ac.geometry, c)
     again = C.notes_coefficients(there, ac.geometry, c)
     for k in AERO_KEYS:
-        assert _close(getattr(again, k), getattr(ac.aero, k)), k
+        assert close(getattr(again, k), getattr(ac.aero, k), rel=REL, abs_=ABS), k
 
 
 def test_cy_p_cy_r_normalisation_and_axes():
@@ -78,9 +71,13 @@ def test_cy_p_cy_r_normalisation_and_axes():
     k = b / (2 * l)
     want_p = (math.cos(a) * -0.075 - math.sin(a) * 0.214) * k
     want_r = (math.sin(a) * -0.075 + math.cos(a) * 0.214) * k
-    assert _close(notes.CY_p, want_p) and _close(notes.CY_r, want_r)
+    assert close(notes.CY_p, want_p, rel=REL, abs_=ABS) and close(
+        notes.CY_r, want_r, rel=REL, abs_=ABS
+    )
     back = C.file_coefficients(notes, ac.geometry, c)
-    assert _close(back.CY_p, -0.075) and _close(back.CY_r, 0.214)
+    assert close(back.CY_p, -0.075, rel=REL, abs_=ABS) and close(
+        back.CY_r, 0.214, rel=REL, abs_=ABS
+    )
 
 
 @pytest.mark.parametrize("name", FILES)
@@ -95,7 +92,7 @@ def test_fm_check_detail_conventions_file(name):
         if row["quantity"].startswith("coefficient")
     }
     for k, want in _written(name).items():
-        assert _close(got[k], want), (k, got[k], want)
+        assert close(got[k], want, rel=REL, abs_=ABS), (k, got[k], want)
 
 
 def test_notes_is_the_default_and_unchanged():
@@ -197,45 +194,18 @@ def test_bad_choice_is_a_usage_error():
 # docs/conventions.md: every example is run
 # ------------------------------------------------------------------------------------------------
 
-DOC = (ROOT / "docs" / "conventions.md").read_text(encoding="utf-8")
+EXAMPLES = D.examples("docs/conventions.md")
 
 
-def _console() -> list[tuple[str, list[str]]]:
-    out = []
-    for block in re.findall(r"```console\n(.*?)```", DOC, flags=re.S):
-        for part in re.split(r"^\$ ", block, flags=re.M)[1:]:
-            cmd, *shown = part.splitlines()
-            out.append((cmd, shown))
-    return out
+def test_the_page_has_examples():
+    kinds = [e.kind for e in EXAMPLES]
+    assert kinds.count("console") >= 5 and kinds.count("script") == 1
+    assert all(e.shown for e in EXAMPLES)
 
 
-def _words(text: str) -> str:
-    return " ".join(text.split())
-
-
-@pytest.mark.parametrize(("cmd", "shown"), _console(), ids=[c for c, _ in _console()])
-def test_doc_console_examples(cmd, shown, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    args = shlex.split(cmd)
-    assert args[0] == "fm"
-    r = run_fm(*args[1:])
-    assert r.code == 0, r.err
-    lines = {_words(x) for x in r.out.splitlines()}
-    for line in shown:
-        assert _words(line) in lines, (
-            f"docs/conventions.md shows {line!r}; `{cmd}` printed:\n{r.out}"
-        )
-
-
-def test_doc_python_example_prints_what_the_page_shows(monkeypatch):
-    monkeypatch.chdir(ROOT)
-    blocks = re.findall(r"```(python|text)\n(.*?)```", DOC, flags=re.S)
-    (_, code), (kind, shown) = blocks[0], blocks[1]
-    assert kind == "text"
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out):
-        exec(compile(code, "docs/conventions.md", "exec"), {})
-    assert out.getvalue() == shown
+@pytest.mark.parametrize("example", EXAMPLES, ids=str)
+def test_doc_example(example, tmp_path):
+    D.verify(example, tmp_path)
 
 
 # ------------------------------------------------------------------------------------------------

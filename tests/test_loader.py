@@ -676,13 +676,15 @@ def test_condition_replace_errors_name_the_parameter(airbus):
 # The examples of docs/aircraft-format.md
 # ------------------------------------------------------------------------------------------------
 
-FORMAT_DOC = AIRBUS.parent.parent / "docs" / "aircraft-format.md"
+FORMAT_DOC = "docs/aircraft-format.md"
 
 
 def _doc_blocks(language: str) -> list[str]:
-    import re
+    """The bodies of the page's fences of a language (the aircraft files it shows)."""
+    from . import docexamples as D
 
-    return re.findall(rf"```{language}\n(.*?)```", FORMAT_DOC.read_text(encoding="utf-8"), re.S)
+    text = (D.ROOT / FORMAT_DOC).read_text(encoding="utf-8")
+    return [f.body for f in D.fences(text) if f.language == language]
 
 
 def test_aircraft_format_annotated_example_is_the_bundled_airbus(tmp_path, airbus):
@@ -720,14 +722,15 @@ def test_aircraft_format_textbook_example_is_the_bundled_c182(tmp_path):
     assert r.code == 0 and r.err == "" and "W: 2650 lbf" in r.out
 
 
-def test_aircraft_format_python_example_prints_what_it_shows(capsys):
-    """Each Python block of docs/aircraft-format.md runs and prints its ``# ...`` lines."""
-    blocks = _doc_blocks("python")
-    assert blocks
-    for code in blocks:
-        shown = [line[2:] for line in code.splitlines() if line.startswith("# ")]
-        exec(compile(code, str(FORMAT_DOC), "exec"), {})
-        assert capsys.readouterr().out.splitlines() == shown
+def test_aircraft_format_python_examples_print_what_they_show():
+    """Each Python block of docs/aircraft-format.md runs and prints its closing ``# ...`` lines
+    (number by number, tests/docexamples.py)."""
+    from . import docexamples as D
+
+    scripts = D.examples(FORMAT_DOC)
+    assert len(scripts) == 2 and all(e.kind == "script" and e.shown for e in scripts)
+    for example in scripts:
+        D.verify(example)
 
 
 def test_no_function_body_over_80_lines_in_the_model_building_modules():
@@ -757,11 +760,12 @@ def test_no_function_body_over_80_lines_in_the_model_building_modules():
 
 
 def test_docstring_examples_of_the_api_run():
-    """The examples in the docstrings of flightmech.load and flightmech.derivatives."""
-    import doctest
-
+    """The examples in the docstrings of flightmech.load and flightmech.derivatives, compared
+    number by number (tests/docexamples.py)."""
     from flightmech import lateral, loader
 
+    from . import docexamples as D
+
     for module in (loader, lateral):
-        result = doctest.testmod(module, optionflags=doctest.ELLIPSIS)
+        result = D.testmod(module)
         assert result.attempted >= 2 and result.failed == 0, module.__name__

@@ -24,6 +24,7 @@ import flightmech as fm
 from flightmech import longitudinal as L
 from flightmech.longmodal import longitudinal_modes
 
+from . import docexamples as D
 from .conftest import AIRCRAFT, ROOT
 
 COEFF = AIRCRAFT / "nt33a.yaml"
@@ -234,28 +235,29 @@ def _section(path, heading: str, until: str) -> str:
     return text.split(heading, 1)[1].split(until, 1)[0]
 
 
-def test_reference_case_r9_commands_run(fm):
-    """The commands listed in docs/reference-cases.md, case R9, run and print its figures."""
-    r9 = _section(ROOT / "docs" / "reference-cases.md", "\n## R9 ", "\n## Corrections")
-    block = r9.split("```\n", 2)[1]
-    commands = [line.split()[1:] for line in block.splitlines() if line.startswith("fm ")]
-    assert len(commands) == 5
-    for words in commands:
-        words = [str(ROOT / w) if w.startswith("tests/") else w for w in words]
-        r = fm(*words)
-        assert r.code == 0, (words, r.err)
-        if words[0] == "modes" and words[1] == "nt33a.yaml":
-            assert "1.5951" in r.out and "0.094993" in r.out
-    assert "0.62175" in fm("modes", DERIV, "--axis", "longitudinal").out
+R9 = [e for e in D.examples("docs/reference-cases.md") if "nt33a" in e.source]
+"""The commands listed in docs/reference-cases.md, case R9."""
+
+
+@pytest.mark.parametrize("example", R9, ids=str)
+def test_reference_case_r9_command_runs(example):
+    """Each command of case R9 runs (tests/docexamples.py) and prints the case's figures."""
+    out = D.verify(example).run.out
+    if example.argv[:2] == ["modes", "nt33a.yaml"]:
+        assert "1.5951" in out and "0.094993" in out  # omega_sp; zeta_p, CR-2144 prints 0.095
+    if "nt33a_derivatives" in example.source:
+        assert "0.62175" in out  # zeta_sp of the derivative-level file
+
+
+def test_reference_case_r9_lists_its_commands():
+    assert len(R9) == 5
 
 
 def test_aircraft_format_longitudinal_examples(tmp_path):
     """The two examples of docs/aircraft-format.md, "Longitudinal section", in the NT-33A file
     in place of its own sections: both load and give the NT-33A's short period."""
-    import re
-
     doc = _section(ROOT / "docs" / "aircraft-format.md", "## Longitudinal section", "\n## ZZZ")
-    blocks = re.findall(r"```yml\n(.*?)```", doc, re.S)
+    blocks = [f.body for f in D.fences(doc) if f.language == "yml"]
     assert len(blocks) == 2
     base = COEFF.read_text()
     without_all = base[: base.index("lift:")] + base[base.index("handling:") :]

@@ -1,70 +1,60 @@
-"""Every example of docs/montecarlo.md and docs/scaling.md runs, the Python one prints what the
-page says, and the figures the page quotes are those the command prints."""
+"""Every example of docs/montecarlo.md and docs/scaling.md runs (tests/docexamples.py; the
+``--scheduler`` one on a local Dask cluster started here), the Python one prints what the page
+says (number by number), and the figures the page quotes are those the command prints."""
 
 from __future__ import annotations
 
-import contextlib
-import io
-import shlex
+import dataclasses
 
 import pytest
 
-from .conftest import ROOT, run_fm
+from . import docexamples as D
+from .conftest import run_fm
 
-PAGES = {name: (ROOT / "docs" / name).read_text() for name in ("montecarlo.md", "scaling.md")}
-DOC = PAGES["montecarlo.md"]
-
-
-def _console(page: str) -> list[list[str]]:
-    return [shlex.split(line[2:]) for line in page.splitlines() if line.startswith("$ fm ")]
-
-
-EXAMPLES = [argv for page in PAGES.values() for argv in _console(page)]
-
-
-def _correlation_file(folder) -> None:
-    block = DOC.split("```yaml\n", 1)[1].split("```", 1)[0]
-    (folder / "correlation.yaml").write_text(block)
+PAGES = ("docs/montecarlo.md", "docs/scaling.md")
+EXAMPLES = [e for page in PAGES for e in D.examples(page)]
+SCHEDULER = "tcp://127.0.0.1:8786"
+"""The address of the scheduler in docs/scaling.md's example."""
 
 
 def test_the_pages_have_examples():
-    assert len(_console(DOC)) >= 5 and _console(PAGES["scaling.md"])
+    mc = D.examples("docs/montecarlo.md")
+    assert sum(e.kind == "console" for e in mc) >= 7 and any(e.shown for e in mc if e.is_python)
+    assert len(D.examples("docs/scaling.md")) >= 3
+    assert any(SCHEDULER in e.source for e in EXAMPLES)
 
 
-@pytest.mark.parametrize("argv", EXAMPLES, ids=" ".join)
-def test_example_runs(argv, tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    _correlation_file(tmp_path)
-    if "--plot" in argv:
-        pytest.importorskip("matplotlib")
-    if "--scheduler" in argv:
-        pytest.skip("needs a running Dask scheduler (tests/test_montecarlo.py starts one)")
-    r = run_fm(*argv[1:])
-    assert r.code == 0, (argv, r.err)
-    if "--plot" in argv:
-        assert (tmp_path / argv[argv.index("--plot") + 1]).stat().st_size > 10_000
+@pytest.fixture(scope="module")
+def cluster():
+    """A two-worker local Dask cluster, in place of the page's scheduler."""
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as c:
+        yield c
+
+
+@pytest.mark.parametrize("example", EXAMPLES, ids=str)
+def test_example(example, tmp_path, request):
+    if SCHEDULER in example.source:
+        address = request.getfixturevalue("cluster").scheduler_address
+        example = dataclasses.replace(example, source=example.source.replace(SCHEDULER, address))
+    outcome = D.verify(example, tmp_path)
+    assert example.is_python or outcome.run.out or outcome.files
 
 
 def test_the_quoted_figures_are_printed():
-    argv = _console(DOC)[0]
-    r = run_fm(*argv[1:])
+    """The prose under the first example: P(unstable) 1 with its interval, the Levels'
+    probabilities, the driver of zeta_d, and the same output with --workers 2."""
+    first = D.examples("docs/montecarlo.md")[0]
+    r = D.run(first).run
     assert r.code == 0
     rows = {" ".join(line.split()[:3]): line.split() for line in r.out.splitlines()}
     assert rows["spiral 1 0.99996"][3] == "1"  # P(unstable) = 1, interval 0.99996 to 1
     assert "Level 1 0.01811" in " ".join(r.out.split())
     assert "Level 2 0.98189" in " ".join(r.out.split())
     assert "n_r -0.99" in " ".join(r.out.split())  # the driver of zeta_d
-    assert run_fm(*argv[1:], "--workers", "2").out == r.out  # "digit for digit"
-
-
-def test_python_example_prints_what_the_page_says(monkeypatch):
-    monkeypatch.chdir(ROOT)
-    block = DOC.split("```python\n", 1)[1].split("```", 1)[0]
-    want = DOC.split("prints\n\n```text\n", 1)[1].split("```", 1)[0].splitlines()
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out):
-        exec(compile(block, "docs/montecarlo.md", "exec"), {})
-    assert out.getvalue().splitlines() == want
+    assert run_fm(*first.argv, "--workers", "2").out == r.out  # "digit for digit"
 
 
 def test_the_pages_state_the_constants_of_the_code():
@@ -73,6 +63,7 @@ def test_the_pages_state_the_constants_of_the_code():
 
     assert mc.EXACT_LIMIT == 2_000_000 and mc.BINS == 2048 and mc.PILOT == 4096
     assert mc.RESERVOIR == 1048576 == 32 * mc.CHUNK
-    for page in PAGES.values():
-        assert "2·10⁶ samples times swept values" in " ".join(page.split())
-        assert "2048" in page and "4096" in page and "1048576" in page
+    for page in PAGES:
+        text = (D.ROOT / page).read_text(encoding="utf-8")
+        assert "2·10⁶ samples times swept values" in " ".join(text.split())
+        assert "2048" in text and "4096" in text and "1048576" in text

@@ -1,79 +1,37 @@
-"""The examples of docs/report.md are run: every ``$ fm ...`` line of a ``console`` block, in a
-fresh folder (a bare aircraft name is the bundled file), with the exit status 0, the lines shown
-under it on stderr, and the page written (to the ``-o`` file, or to stdout for ``> FILE``)."""
+"""The examples of docs/report.md and of ``fm report --help`` are run (tests/docexamples.py),
+each in a fresh folder (a bare aircraft name is the bundled file): the exit status 0, the lines
+shown under it on stderr, and the page written (to the ``-o`` file, or to stdout for
+``> FILE``), a whole HTML document."""
 
 from __future__ import annotations
 
 import re
-import shlex
 
 import pytest
 
-from .conftest import ROOT, run_fm
+from . import docexamples as D
+from .conftest import run_fm
 
-DOC = ROOT / "docs" / "report.md"
-
-
-def _examples() -> list[tuple[str, str]]:
-    text = DOC.read_text(encoding="utf-8")
-    out = []
-    for block in re.findall(r"```console\n(.*?)```", text, flags=re.S):
-        lines = block.splitlines()
-        cmds = [i for i, line in enumerate(lines) if line.startswith("$ ")]
-        for k, i in enumerate(cmds):
-            end = cmds[k + 1] if k + 1 < len(cmds) else len(lines)
-            out.append((lines[i][2:], "\n".join(lines[i + 1 : end])))
-    return out
-
-
-EXAMPLES = _examples()
+EXAMPLES = list(D.examples("docs/report.md"))
+HELP = [e for e in D.examples(D.HELP) if e.argv[0] == "report"]
 
 
 def test_examples_exist():
-    assert len(EXAMPLES) >= 3 and all(c.startswith("fm report ") for c, _ in EXAMPLES)
+    assert len(EXAMPLES) >= 3 and all(e.argv[0] == "report" for e in EXAMPLES)
+    assert len(HELP) >= 2
 
 
-@pytest.mark.parametrize("cmd,shown", EXAMPLES, ids=[c[:60] for c, _ in EXAMPLES])
-def test_example(cmd, shown, tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    args = shlex.split(cmd)[1:]
-    redirect = None
-    if ">" in args:
-        i = args.index(">")
-        redirect, args = args[i + 1], args[:i]
-    r = run_fm(*args)
-    assert r.code == 0, r.err
-    for line in shown.splitlines():
-        assert line in r.err
-    if redirect:
-        assert r.out.startswith("<!DOCTYPE html>\n")
-    else:
-        target = tmp_path / args[args.index("-o") + 1]
-        assert target.read_text(encoding="utf-8").startswith("<!DOCTYPE html>\n")
-        assert r.out == ""
-    if "--sweep-load-factor" in args:
-        assert 'id="sweep"' in (r.out or target.read_text(encoding="utf-8"))
-
-
-def _help_examples() -> list[str]:
-    from flightmech_cli.commands.report import report
-
-    text = " ".join(report.__doc__.split())
-    return re.findall(r"(fm report [^;]+?)(?:;|$)", text.split("Examples:", 1)[1])
-
-
-@pytest.mark.parametrize("cmd", _help_examples())
-def test_help_example(cmd, tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    r = run_fm("report", "--help")
-    assert " ".join(cmd.split()[:3]) in " ".join(r.out.split())
-    args = shlex.split(cmd)[1:]
-    if ">" in args:
-        args = args[: args.index(">")]
-    r = run_fm(*args)
-    assert r.code == 0, r.err
-    page = r.out or (tmp_path / args[args.index("-o") + 1]).read_text(encoding="utf-8")
+@pytest.mark.parametrize("example", EXAMPLES + HELP, ids=str)
+def test_example(example, tmp_path):
+    if example.kind == "help":
+        D.check_in_the_help(example)
+    outcome = D.verify(example, tmp_path)
+    ((name, _size),) = outcome.files
+    page = (tmp_path / name).read_text(encoding="utf-8")
     assert page.startswith("<!DOCTYPE html>\n") and page.rstrip().endswith("</html>")
+    assert outcome.run.out == ""  # the page goes to the file, not to stdout
+    if any(w.startswith("--sweep-") for w in example.argv):
+        assert 'id="sweep"' in page
 
 
 def test_the_sweep_options_examples_are_ranges():

@@ -1,8 +1,9 @@
-"""The examples of docs/turn.md are run, and the public API of the turn is what ``fm turn`` uses.
+"""The examples of docs/turn.md are run and compared with the page number by number
+(tests/docexamples.py), and the public API of the turn is what ``fm turn`` uses.
 
-* every ``$ fm ...`` line of a ``console`` block: the exit status shown (``[exit N]``, default 0)
-  and every number of the sample output in the real output (as tests/test_readme.py does);
-* every ``python`` block is executed (its asserts are the check);
+* every ``$ fm ...`` of a ``console`` block: the exit status shown (``[exit N]``, default 0) and
+  the lines shown (warnings on stderr);
+* the ``python`` block is executed (its asserts are the check);
 * ``flightmech.turn`` takes numbers in SI or unit strings, names its parameters in its errors,
   and its ``to_dict()`` is the core of ``fm turn --format json``, which calls it exactly once.
 """
@@ -12,7 +13,6 @@ from __future__ import annotations
 import json
 import math
 import re
-import shlex
 from dataclasses import replace
 
 import pytest
@@ -22,54 +22,20 @@ from flightmech.errors import InputError
 from flightmech.loader import load_aircraft
 from flightmech.turning import CASES, MODELS, Reason, turn
 
-from .conftest import AIRBUS, MACH2, MIRAGE, ROOT, run_fm
+from . import docexamples as D
+from .conftest import AIRBUS, MACH2, MIRAGE, run_fm
 
-DOC = ROOT / "docs" / "turn.md"
-NUMBER = re.compile(r"(?<![\w.])[-+]?\d+\.\d+(?:e[-+]?\d+)?(?![\w.])")
-
-
-def _console_examples() -> list[tuple[str, str]]:
-    text = DOC.read_text(encoding="utf-8")
-    out = []
-    for block in re.findall(r"```console\n(.*?)```", text, flags=re.S):
-        cmd, shown = None, []
-        for line in [*block.splitlines(), "$ "]:
-            if line.startswith("$ "):
-                if cmd:
-                    out.append((cmd, "\n".join(shown)))
-                cmd, shown = line[2:].strip() or None, []
-            else:
-                shown.append(line)
-    return out
-
-
-CONSOLE = _console_examples()
-PYTHON = re.findall(r"```python\n(.*?)```", DOC.read_text(encoding="utf-8"), flags=re.S)
+EXAMPLES = D.examples("docs/turn.md")
 
 
 def test_doc_has_examples():
-    assert len(CONSOLE) >= 4 and len(PYTHON) >= 1
+    kinds = [e.kind for e in EXAMPLES]
+    assert kinds.count("console") >= 4 and kinds.count("script") >= 1
 
 
-@pytest.mark.parametrize(("cmd", "shown"), CONSOLE, ids=[c for c, _ in CONSOLE])
-def test_doc_console_example(cmd, shown, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    args = shlex.split(cmd)
-    assert args[0] == "fm"
-    m = re.search(r"\[exit (\d+)\]", shown)
-    r = run_fm(*args[1:])
-    assert r.code == (int(m.group(1)) if m else 0), r.err
-    for number in NUMBER.findall(shown):
-        assert number in r.out + r.err, f"docs/turn.md shows {number} but `{cmd}` printed:\n{r.err}"
-    for line in shown.splitlines():
-        if line.startswith(("warning:", "--")):
-            assert line in (r.out + r.err).splitlines(), line
-
-
-@pytest.mark.parametrize("code", PYTHON)
-def test_doc_python_example(code, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    exec(compile(code, str(DOC), "exec"), {})
+@pytest.mark.parametrize("example", EXAMPLES, ids=str)
+def test_doc_example(example, tmp_path):
+    D.verify(example, tmp_path)
 
 
 # ------------------------------------------------------------------------------------------------
