@@ -14,7 +14,7 @@ EXAMPLES = D.examples("docs/modes.md")
 
 def test_the_page_has_examples():
     kinds = [e.kind for e in EXAMPLES]
-    assert kinds.count("console") >= 4 and kinds.count("doctest") == 2
+    assert kinds.count("console") >= 4 and kinds.count("doctest") == 3
     assert kinds.count("table") == 5 and kinds.count("command") >= 3
     assert all("--plot" in e.argv for e in EXAMPLES if e.kind == "command")
 
