@@ -21,7 +21,15 @@ from flightmech.modal import (
 )
 from flightmech.registry import Stability
 
-from .output import STABILITY_WORDS, Column, Table, format_root, mode_label
+from .output import (
+    STABILITY_WORDS,
+    Column,
+    Table,
+    fmt_polynomial,
+    fmt_roots,
+    format_root,
+    mode_label,
+)
 
 _FORM_SUFFIX = {
     ModeForm.OVERDAMPED: " (overdamped)",
@@ -44,6 +52,11 @@ def _g(x: float) -> str:
 # ------------------------------------------------------------------------------------------------
 # The root pattern in words
 # ------------------------------------------------------------------------------------------------
+
+
+def _two(a: complex, b: complex) -> str:
+    """Two real roots: ``-1.1532 and -0.5``, or one double root ``-1.1532 (double)``."""
+    return fmt_roots([a, b]) if a == b else f"{format_root(a)} and {format_root(b)}"
 
 
 def _pattern_found(p: RootPattern) -> str:
@@ -87,10 +100,15 @@ def _pattern_found(p: RootPattern) -> str:
             )
         return text
     if base == "four_real" and p.shapes_used:
+        rest = f"spiral {f(r[0])}, roll {f(r[1])} (share {sh[0]:.3g}, {sh[1]:.3g})"
+        if r[2] == r[3]:  # a double root: rule 4 words it (critically damped)
+            return (
+                f"four real roots: the dutch roll is the two with the most sideslip "
+                f"({fmt_roots(r[2:])}, share {sh[2]:.3g}, {sh[3]:.3g}); {rest}"
+            )
         return (
             f"four real roots: the dutch roll is overdamped ({f(r[2])} and {f(r[3])}, the two "
-            f"roots with the most sideslip: share {sh[2]:.3g}, {sh[3]:.3g}); spiral {f(r[0])}, "
-            f"roll {f(r[1])} (share {sh[0]:.3g}, {sh[1]:.3g})"
+            f"roots with the most sideslip: share {sh[2]:.3g}, {sh[3]:.3g}); {rest}"
         )
     if base == "four_real":
         return (
@@ -103,7 +121,7 @@ def _pattern_found(p: RootPattern) -> str:
         return (
             f"one complex pair with little sideslip, a coupled roll-spiral oscillation {f(r[0])} "
             f"(sideslip share {sh[0]:.3g}), and two real roots with more, an overdamped dutch "
-            f"roll ({f(r[2])} and {f(r[3])}: {sh[2]:.3g}, {sh[3]:.3g})"
+            f"roll ({_two(r[2], r[3])}: {sh[2]:.3g}, {sh[3]:.3g})"
         )
     return (
         "roots not closed under complex conjugation: not named (" + ", ".join(f(z) for z in r) + ")"
@@ -148,16 +166,20 @@ _REASONS = {
 def spiral_text(sc: SpiralCriterion) -> str:
     """The spiral criterion of the approximation beside the exact sign of A4, in words."""
     q = sc.Q_rbeta
+    # Q_rbeta zero to rounding is exactly 0 (flightmech.rounding): the approximation's a = 0
+    sign = "0" if q == 0 else f"{_g(q)} {'<' if q < 0 else '>='} 0"
+    predicted = "neutral" if q == 0 else "stable" if sc.predicts_stable else "divergent"
     head = (
         f"spiral criterion of the approximation (note 001 §6.2): Q_rβ = l_r n_β - l_β n_r = "
-        f"{_g(q)} {'<' if q < 0 else '>='} 0, which predicts a "
-        f"{'stable' if sc.predicts_stable else 'divergent'} spiral. "
+        f"{sign}, which predicts a {predicted} spiral. "
         f"Exactly, A4 = -(g/V) T_β + q_e tanθ_e (A_β + (Y_β/V) Q_pr) = {_g(sc.A4_gravity)} + "
         f"({_g(sc.A4_pitch_rate)}) = {_g(sc.A4)}"
     )
     if sc.spiral is None:
         return head + "; there is no separate spiral root to judge."
-    root = f"the spiral root is {sc.spiral.real:+.5g} ({STABILITY_WORDS[sc.stability]})"
+    real = sc.spiral.real
+    value = _g(real) if real == 0 else f"{real:+.5g}"
+    root = f"the spiral root is {value} ({STABILITY_WORDS[sc.stability]})"
     if sc.stability is Stability.NEUTRAL:
         return (
             head + f"; {root}: A4 is zero to rounding, so neither Q_rβ nor the sign of A4 decides "
@@ -184,7 +206,7 @@ def spiral_text(sc: SpiralCriterion) -> str:
 
 def spiral_warning(sc: SpiralCriterion) -> str:
     """One line for the short form, when the approximation's criterion mislabels the spiral."""
-    sign = "< 0" if sc.predicts_stable else ">= 0"
+    sign = "< 0" if sc.predicts_stable else "= 0" if sc.Q_rbeta == 0 else ">= 0"
     return (
         f"spiral: the approximation's criterion Q_rβ = l_r n_β - l_β n_r {sign} mislabels this "
         "spiral (--detail says why)"
@@ -616,14 +638,9 @@ def condition_columns() -> list[Column]:
 
 
 def polynomial_text(coeffs) -> str:
-    """``s^4 + 2.3294 s^3 + ...`` from the coefficients (1, A1, A2, A3, A4)."""
-    a = [float(c) for c in coeffs]
-    text = "s^4"
-    for k, c in enumerate(a[1:], start=1):
-        power = 4 - k
-        term = f"{abs(c):.5g}" + (f" s^{power}" if power > 1 else " s" if power == 1 else "")
-        text += f" {'-' if c < 0 else '+'} {term}"
-    return text
+    """``s^4 + 2.3294 s^3 + ...`` from the coefficients (1, A1, A2, A3, A4); a zero coefficient
+    is left out (:func:`~flightmech_cli.output.fmt_polynomial`)."""
+    return fmt_polynomial(coeffs)
 
 
 # ================================================================================================

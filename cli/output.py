@@ -37,7 +37,8 @@ The renderers
 One formatter (:func:`fmt_number`) makes every table cell: ``—`` for not applicable, ``∞`` and
 ``-∞`` for infinite, ``a + bi`` for a complex number, numbers with the column's significant
 digits. Roots and polynomials in words: :func:`fmt_root` (``a ± bi`` for a pair),
-:func:`fmt_roots`, :func:`fmt_polynomial`.
+:func:`fmt_roots` (a repeated root once, with its multiplicity: ``-1.1532 (double)``),
+:func:`fmt_polynomial`, :func:`fmt_factored` (``(s + 1.1532)^2``).
 
 The writer
 ----------
@@ -66,6 +67,7 @@ from typing import Any
 from flightmech.errors import InputError, Problem
 from flightmech.facts import OMIT, Record, json_value, unit_key
 from flightmech.registry import Stability
+from flightmech.rounding import multiplicities
 from flightmech.unitsystem import SI, UnitSystem
 
 FORMATS = ("table", "csv", "json")
@@ -294,40 +296,83 @@ def _g(x: float, digits: int) -> str:
     return fmt_number(float(x) + 0.0, digits)  # + 0.0: no "-0"
 
 
-def fmt_root(z: complex, digits: int = 5) -> str:
+MULTIPLICITY_WORDS = {2: "double", 3: "triple", 4: "quadruple"}
+"""How a repeated root's multiplicity reads (``-1.1532 (double)``); higher ones as ``×m``."""
+
+
+def multiplicity_word(m: int) -> str:
+    """``double``, ``triple``, ``quadruple``, or ``×m``."""
+    return MULTIPLICITY_WORDS.get(m, f"×{m}")
+
+
+def fmt_root(z: complex, digits: int = 5, multiplicity: int = 1) -> str:
     """A root: a real one as a number, one of a complex pair as ``a ± bi`` (the pair's two
-    roots in one text); ``—`` when it does not apply (NaN)."""
+    roots in one text); ``—`` when it does not apply (NaN); a repeated one with its
+    multiplicity, ``-1.1532 (double)``."""
     z = complex(z)
     if math.isnan(z.real) or math.isnan(z.imag):
         return "—"
-    if z.imag == 0:
-        return _g(z.real, digits)
-    return f"{_g(z.real, digits)} ± {_g(abs(z.imag), digits)}i"
+    text = _g(z.real, digits)
+    if z.imag != 0:
+        text += f" ± {_g(abs(z.imag), digits)}i"
+    return text if multiplicity == 1 else f"{text} ({multiplicity_word(multiplicity)})"
 
 
-def fmt_roots(roots, digits: int = 5, *, none: str = "none") -> str:
-    """Roots as ``-0.40 ± 2.51i, -1.2``: each complex pair once (the root with ``im > 0``, or an
-    unpaired one as it is), in the given order; ``none`` when there are none."""
-    zs = [complex(z) for z in roots]
-    parts, used = [], [False] * len(zs)
-    for k, z in enumerate(zs):
+def _with_mates(roots) -> list[tuple[complex, int, bool]]:
+    """The distinct roots (:func:`flightmech.rounding.multiplicities`) as (root, multiplicity,
+    paired): each complex pair once (the first of its two roots), in the given order."""
+    groups = multiplicities(roots)
+    out, used = [], [False] * len(groups)
+    for k, (z, m) in enumerate(groups):
         if used[k]:
             continue
         used[k] = True
+        mate = None
         if z.imag != 0:
             tol = 1e-9 * abs(z)
             mate = next(
                 (
-                    m
-                    for m in range(k + 1, len(zs))
-                    if not used[m] and abs(zs[m] - z.conjugate()) <= tol
+                    i
+                    for i in range(k + 1, len(groups))
+                    if not used[i] and abs(groups[i][0] - z.conjugate()) <= tol
                 ),
                 None,
             )
             if mate is not None:
                 used[mate] = True
-        parts.append(fmt_root(z, digits))
+        out.append((z, m, mate is not None))
+    return out
+
+
+def fmt_roots(roots, digits: int = 5, *, none: str = "none") -> str:
+    """Roots as ``-0.40 ± 2.51i, -1.2``: each complex pair once (the root with ``im > 0``, or an
+    unpaired one as it is), in the given order; a repeated root (listed once per multiplicity,
+    exactly equal) once, with its multiplicity: ``-1.1532 (double)``; ``none`` when there are
+    none."""
+    parts = [fmt_root(z, digits, m) for z, m, _paired in _with_mates(roots)]
     return ", ".join(parts) if parts else none
+
+
+def fmt_factored(roots, var: str = "s", digits: int = 5) -> str:
+    """The monic polynomial of a set of roots as a product of its real factors ``(s + 1.4554)``
+    and quadratics ``(s^2 + 0.84897 s + 6.8678)``, largest real part first; a root at the origin
+    as ``s``, a repeated factor with its power: ``(s + 1.1532)^2``; ``1`` for no roots."""
+    groups = _with_mates(roots)
+    groups.sort(key=lambda g: -abs(g[0].real))
+    out = []
+    for z, m, paired in groups:
+        power = f"^{m}" if m > 1 else ""
+        if abs(z.imag) <= 1e-12 * max(1.0, abs(z)):  # a real root (a pair that close: twice)
+            n = 2 * m if paired else m
+            power = f"^{n}" if n > 1 else ""
+            r = z.real + 0.0
+            sign = "-" if r > 0 else "+"
+            out.append(f"{var}{power}" if r == 0 else f"({var} {sign} {_g(abs(r), digits)}){power}")
+            continue
+        b, c = -2 * z.real, abs(z) ** 2
+        middle = "" if b == 0 else f"{'+' if b > 0 else '-'} {_g(abs(b), digits)} {var} "
+        out.append(f"({var}^2 {middle}+ {_g(c, digits)}){power}")
+    return "".join(out) if out else "1"
 
 
 def fmt_polynomial(coefs, var: str = "s", digits: int = 5) -> str:

@@ -42,6 +42,7 @@ from .longitudinal import (
 from .modal import REAL_TOL, Mode, ModeForm, mode_metrics
 from .model import Aircraft, ConditionSpec
 from .registry import Stability
+from .rounding import cluster_roots, leaf, quartic_axis_pair, snap_axis, snap_origin
 
 POLY_RTOL = 1e-8
 """Largest relative difference between the closed-form and the numerical quartic."""
@@ -62,10 +63,20 @@ def closed_form_quartic(A) -> np.ndarray:
         A3 = -(D123 - a11 a34 + a14 a31 - a22 a34 + a24 a32)
         A4 = -det[[a11, a12, a14], [a21, a22, a24], [a31, a32, a34]]
 
-    D123 the determinant of the upper-left 3 x 3 block (u, alpha, q).
+    D123 the determinant of the upper-left 3 x 3 block (u, alpha, q). A coefficient zero to
+    rounding (below 64 eps times the sum of the magnitudes of its terms,
+    :mod:`flightmech.rounding`) is exactly 0.
     """
+    terms = quartic_terms(A)
+    return np.stack([np.ones_like(terms[0].value)] + [t.resolved() for t in terms], axis=-1)
+
+
+def quartic_terms(A, number=leaf) -> tuple:
+    """A1..A4 of :func:`closed_form_quartic` before the zero rule, each entry of A taken as
+    ``number(entry)``: :func:`flightmech.rounding.leaf` (a value with the sum of the magnitudes of
+    its terms) or an exact fraction (the tests)."""
     A = np.asarray(A, dtype=float)
-    a = {(i + 1, j + 1): A[..., i, j] for i in range(4) for j in range(4)}
+    a = {(i + 1, j + 1): number(A[..., i, j]) for i in range(4) for j in range(4)}
 
     def det3(r, cols):
         (i, j, k), (p, q, s) = r, cols
@@ -93,7 +104,19 @@ def closed_form_quartic(A) -> np.ndarray:
         + a[2, 4] * a[3, 2]
     )
     A4 = -det3((1, 2, 3), (1, 2, 4))
-    return np.stack([np.ones_like(A1), A1, A2, A3, A4], axis=-1)
+    return A1, A2, A3, A4
+
+
+def eigenvalues(A) -> np.ndarray:
+    """The eigenvalues of longitudinal state matrices (..., 4, 4): a repeated root (closer than
+    sqrt(eps) max|root|) once per multiplicity, exactly equal, and a root on the imaginary axis
+    exactly where the closed-form quartic puts it (0 where A4 is zero to rounding, a pair +-i w
+    where its Hurwitz determinant is; :mod:`flightmech.rounding`)."""
+    A = np.asarray(A, dtype=float)
+    terms = quartic_terms(A)
+    closed = np.stack([np.ones_like(terms[0].value)] + [t.resolved() for t in terms], axis=-1)
+    lam = snap_origin(cluster_roots(np.linalg.eigvals(A)), closed)
+    return snap_axis(lam, quartic_axis_pair(*terms))
 
 
 @dataclass(frozen=True)
@@ -501,8 +524,8 @@ def analyse(
     A = np.asarray(d.state_matrix(), dtype=float)
     if A.shape != (4, 4) or not np.all(np.isfinite(A)):
         raise AnalysisError("longitudinal analysis needs one condition with a finite state matrix")
-    lam = np.linalg.eigvals(A)
     closed = closed_form_quartic(A)
+    lam = eigenvalues(A)
     numeric = np.real(np.poly(lam))
     err = _relative(closed[1:], numeric[1:], lam)
     if np.any(err > POLY_RTOL):

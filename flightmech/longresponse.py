@@ -17,6 +17,7 @@ import numpy as np
 from .errors import AnalysisError, InputError, Problem
 from .facts import Record, record
 from .longtransfer import OUTPUTS, UNITS, ElevatorTransferSet, elevator_transfer_functions
+from .rounding import cluster_roots
 
 SHAPES = ("step", "pulse", "pulse-step", "doublet", "custom")
 """The elevator input shapes: those of :func:`flightmech.timeresp.shaped_input`, and ``custom``
@@ -133,7 +134,7 @@ def _partial_fractions(ts: ElevatorTransferSet):
     """(the roots s_k, output -> (G0, r_k)) of the step responses y(t) = G0 + sum_k r_k e^(s_k t),
     r_k = N(s_k)/(s_k D'(s_k)); None without distinct, non-zero roots."""
     den = np.array(ts.denominator)
-    roots = np.roots(den)
+    roots = cluster_roots(np.roots(den))  # a repeated root: exactly equal, not distinct
     if not _distinct(roots):
         return None
     dder = np.polyder(den)

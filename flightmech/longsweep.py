@@ -30,7 +30,7 @@ import numpy as np
 from . import registry
 from .facts import record, unit_key
 from .liftrange import LiftRange, lift_range
-from .longmodal import KINDS
+from .longmodal import KINDS, eigenvalues
 from .modal import REAL_TOL, mode_metrics
 from .registry import Stability, figure_applies
 
@@ -244,7 +244,7 @@ def evaluate(aircraft, cond, m: int, aircraft_class=None, category=None) -> Long
         model, aircraft.lift, m=mass.m, Iy=mass.Iy, S=aircraft.geometry.S, cond=cond
     )
     A = np.ascontiguousarray(np.broadcast_to(state_matrix(d), (m, 4, 4)))
-    lam = np.linalg.eigvals(A)
+    lam = eigenvalues(A)  # as longmodal's: a repeated root once per multiplicity, ...
     kind, named = name_batch(lam)
     scale = np.max(np.abs(lam), axis=1, keepdims=True)
     modes = {key: _figures(z, present, pair, scale) for key, (z, present, pair) in named.items()}

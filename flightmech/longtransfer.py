@@ -13,12 +13,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.polynomial import polynomial as P
 
 from .errors import AnalysisError
 from .facts import Record, json_value, record
 from .longitudinal import STATES, LongitudinalDerivatives
 from .longmodal import POLY_RTOL, closed_form_quartic
+from .rounding import cluster_roots, leaf, value_of
 
 OUTPUTS = ("u", "alpha", "theta", "q", "gamma", "n_z")
 """The outputs: the states, gamma = theta - alpha and the normal load factor at the c.g.
@@ -27,26 +27,65 @@ UNITS = {"u": "m/s", "alpha": "rad", "theta": "rad", "q": "rad/s", "gamma": "rad
 """SI unit of each output (per rad of elevator)."""
 
 
-def _entry(A, i: int, j: int) -> np.ndarray:
+def _entry(A, i: int, j: int, number) -> list:
     """(sI - A)[i, j] as ascending polynomial coefficients."""
-    return np.array([-A[i, j], 1.0]) if i == j else np.array([-A[i, j]])
+    return [number(-A[i, j]), number(1.0)] if i == j else [number(-A[i, j])]
 
 
-def _det3(m) -> np.ndarray:
-    """Determinant of a 3 x 3 matrix of polynomials (ascending coefficients)."""
+def _det3(m) -> list:
+    """Determinant of a 3 x 3 matrix of polynomials (ascending coefficient lists)."""
 
     def minor(r1, r2, c1, c2):
-        return P.polysub(P.polymul(m[r1][c1], m[r2][c2]), P.polymul(m[r1][c2], m[r2][c1]))
+        return _psub(_pmul(m[r1][c1], m[r2][c2]), _pmul(m[r1][c2], m[r2][c1]))
 
-    t0 = P.polymul(m[0][0], minor(1, 2, 1, 2))
-    t1 = P.polymul(m[0][1], minor(1, 2, 0, 2))
-    t2 = P.polymul(m[0][2], minor(1, 2, 0, 1))
-    return P.polyadd(P.polysub(t0, t1), t2)
+    t0 = _pmul(m[0][0], minor(1, 2, 1, 2))
+    t1 = _pmul(m[0][1], minor(1, 2, 0, 2))
+    t2 = _pmul(m[0][2], minor(1, 2, 0, 1))
+    return _padd(_psub(t0, t1), t2)
 
 
-def _column(A, B, cols, k):
+def _pmul(a: list, b: list) -> list:
+    """Product of two polynomials (ascending coefficient lists, any number type)."""
+    out = [0.0 * a[0]] * (len(a) + len(b) - 1)
+    for i, x in enumerate(a):
+        for j, y in enumerate(b):
+            out[i + j] = out[i + j] + x * y
+    return out
+
+
+def _padd(a: list, b: list, sign: float = 1.0) -> list:
+    n = max(len(a), len(b))
+    zero = 0.0 * a[0]
+    a, b = a + [zero] * (n - len(a)), b + [zero] * (n - len(b))
+    return [x + y if sign > 0 else x - y for x, y in zip(a, b, strict=True)]
+
+
+def _psub(a: list, b: list) -> list:
+    return _padd(a, b, -1.0)
+
+
+def _column(A, B, cols, k, number):
     """Rows 0-2 of sI - A restricted to ``cols``, the column of state ``k`` replaced by B."""
-    return [[np.array([B[i]]) if j == k else _entry(A, i, j) for j in cols] for i in range(3)]
+    return [[[number(B[i])] if j == k else _entry(A, i, j, number) for j in cols] for i in range(3)]
+
+
+def cramer_terms(A, B, number=leaf) -> dict[str, list]:
+    """The numerators of :func:`cramer_numerators` as ascending coefficient lists before the zero
+    rule, each entry of A and B taken as ``number(entry)``: :func:`flightmech.rounding.leaf`
+    (values with the sum of the magnitudes of their terms) or an exact fraction (the tests)."""
+    A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float).ravel()
+    s = [0.0 * number(1.0), number(1.0)]
+    out = {}
+    for k, name in ((0, "u"), (1, "alpha")):
+        first = _det3(_column(A, B, (0, 1, 2), k, number))
+        second = _det3(_column(A, B, (0, 1, 3), k, number))
+        out[name] = _padd(_pmul(s, first), second)
+    theta_cols = [
+        [_entry(A, i, 0, number), _entry(A, i, 1, number), [number(B[i])]] for i in range(3)
+    ]
+    out["theta"] = _det3(theta_cols)
+    out["q"] = _pmul(s, out["theta"])
+    return out
 
 
 def cramer_numerators(A, B) -> dict[str, np.ndarray]:
@@ -57,23 +96,27 @@ def cramer_numerators(A, B) -> dict[str, np.ndarray]:
     * theta (column 3 replaced by B): N = det3(cols 0, 1, B), the q-column's -1 times its
       cofactor sign -1;
     * q = s theta.
+
+    A coefficient zero to rounding (below 64 eps times the sum of the magnitudes of its terms,
+    :mod:`flightmech.rounding`) is exactly 0.
     """
-    A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float).ravel()
-    out = {}
-    for k, name in ((0, "u"), (1, "alpha")):
-        first = _det3(_column(A, B, (0, 1, 2), k))
-        second = _det3(_column(A, B, (0, 1, 3), k))
-        out[name] = P.polyadd(P.polymul([0.0, 1.0], first), second)
-    theta_cols = [[_entry(A, i, 0), _entry(A, i, 1), np.array([B[i]])] for i in range(3)]
-    out["theta"] = _det3(theta_cols)
-    out["q"] = P.polymul([0.0, 1.0], out["theta"])
-    return {k: _descending(v) for k, v in out.items()}
+    return {k: _descending(v) for k, v in cramer_terms(A, B).items()}
 
 
-def _descending(c) -> np.ndarray:
-    """Ascending coefficients -> descending, padded to degree 3."""
-    c = np.trim_zeros(np.asarray(c, dtype=float), "b") if np.any(c) else np.zeros(1)
-    return np.concatenate([np.zeros(4 - len(c)), c[::-1]])
+def output_terms(A, B, V_g: float, number=leaf) -> dict[str, list]:
+    """:func:`cramer_terms` with gamma = theta - alpha and n_z = (V/g) s gamma, the load factor
+    per rad of elevator, in the same arithmetic (ascending coefficient lists)."""
+    t = cramer_terms(A, B, number)
+    t["gamma"] = _psub(t["theta"], t["alpha"])
+    t["n_z"] = _pmul([0.0 * number(1.0), number(V_g)], t["gamma"])  # (V/g) s gamma
+    return t
+
+
+def _descending(c, degree: int = 3) -> np.ndarray:
+    """Ascending coefficients (with the zero rule) -> descending floats, padded to ``degree``."""
+    c = np.asarray([value_of(x) for x in c], dtype=float)
+    c = np.trim_zeros(c, "b") if np.any(c) else np.zeros(1)
+    return np.concatenate([np.zeros(degree + 1 - len(c)), c[::-1]])
 
 
 def identity_numerators(A, B) -> dict[str, np.ndarray]:
@@ -167,7 +210,8 @@ def elevator_transfer_functions(d: LongitudinalDerivatives) -> ElevatorTransferS
     if A.shape != (4, 4):
         raise AnalysisError("elevator transfer functions take one condition")
     den = closed_form_quartic(A)
-    nums = cramer_numerators(A, B)
+    terms = output_terms(A, B, float(d.V) / float(d.g))
+    nums = {k: _descending(terms[k]) for k in STATES}
     other = identity_numerators(A, B)
     scale = max(max(abs(float(x)) for x in v) for v in nums.values()) or 1.0
     err = max(float(np.max(np.abs(nums[k] - other[k]))) for k in nums) / scale
@@ -176,11 +220,10 @@ def elevator_transfer_functions(d: LongitudinalDerivatives) -> ElevatorTransferS
             f"elevator numerators: Cramer's rule and det(sI - A + B C) - det(sI - A) disagree "
             f"(relative {err:.3g})"
         )
-    nums["gamma"] = nums["theta"] - nums["alpha"]
-    V, g = float(d.V), float(d.g)
-    nums["n_z"] = (V / g) * np.concatenate([nums["gamma"], [0.0]])  # s gamma, degree 4
+    nums["gamma"] = _descending(terms["gamma"])
+    nums["n_z"] = _descending(terms["n_z"], 4)  # s gamma, degree 4
     funcs = tuple(_function(k, nums[k], den) for k in OUTPUTS)
-    z = sorted(np.roots(np.trim_zeros(nums["theta"], "f")), key=abs)
+    z = sorted(cluster_roots(np.roots(np.trim_zeros(nums["theta"], "f"))), key=abs)
     return ElevatorTransferSet(
         denominator=tuple(float(x) for x in den),
         functions=funcs,
@@ -191,7 +234,7 @@ def elevator_transfer_functions(d: LongitudinalDerivatives) -> ElevatorTransferS
 
 def _function(name: str, num: np.ndarray, den: np.ndarray) -> ElevatorTransfer:
     trimmed = np.trim_zeros(num, "f")
-    zeros = tuple(complex(x) for x in np.roots(trimmed)) if len(trimmed) > 1 else ()
+    zeros = tuple(complex(x) for x in cluster_roots(np.roots(trimmed))) if len(trimmed) > 1 else ()
     gain = None if den[-1] == 0 else float(num[-1] / den[-1])
     return ElevatorTransfer(name, UNITS[name], tuple(float(x) for x in num), zeros, gain)
 

@@ -134,6 +134,7 @@ from . import registry
 from .errors import AnalysisError, InputError, Problem
 from .facts import Record, json_value, record, unit_key
 from .registry import Stability
+from .rounding import Bounded, cluster_roots, leaf, quartic_axis_pair, snap_axis, snap_origin
 
 if TYPE_CHECKING:
     from .condition import FlightCondition
@@ -653,6 +654,85 @@ def _f(x):
     return float(a) if a.ndim == 0 else a
 
 
+def polynomial_leaves(d) -> dict[str, np.ndarray]:
+    """The numbers the closed-form A1..A4 are sums of products of (floats, broadcast shapes).
+
+    ``ct``, ``st`` (cos, sin theta_e), ``s_al``, ``c_al`` (the sideslip row's sin(alpha_e) +
+    Y_p/V and cos(alpha_e) - Y_r/V), ``qt`` (q_e tan(theta_e)) [1/s], ``gv`` (g/V) [1/s], ``yv``,
+    ``yp``, ``yr`` (Y_beta/V [1/s], Y_p/V, Y_r/V [-]), ``lb``, ``lp``, ``lr``, ``nb``, ``np``,
+    ``nr`` [1/s^2, 1/s] (:func:`polynomial_forms`).
+    """
+    th = np.asarray(d.theta, dtype=float)
+    V = np.asarray(d.V, dtype=float)
+    out = {
+        "ct": np.cos(th),
+        "st": np.sin(th),
+        "s_al": d.sideslip_p,  # sin(alpha_e) + Y_p/V, the (beta, p) entry
+        "c_al": d.sideslip_r,  # cos(alpha_e) - Y_r/V, minus the (beta, r) one
+        "qt": np.asarray(d.q_e, dtype=float) * np.tan(th),  # q_e tan(theta_e)
+        "gv": np.asarray(d.g, dtype=float) / V,  # g / V_e
+        "yv": np.asarray(d.Y_beta, dtype=float) / V,  # Y_beta / V_e
+        "yp": np.asarray(d.Y_p, dtype=float) / V,  # Y_p / V_e
+        "yr": np.asarray(d.Y_r, dtype=float) / V,  # Y_r / V_e
+        "lb": d.l_beta,
+        "lp": d.l_p,
+        "lr": d.l_r,
+        "nb": d.n_beta,
+        "np": d.n_p,
+        "nr": d.n_r,
+    }
+    return {k: np.asarray(v, dtype=float) for k, v in out.items()}
+
+
+def polynomial_forms(x) -> dict:
+    """The closed forms of note 001 §7 for A1..A4 and their intermediates from the leaves ``x``
+    (:func:`polynomial_leaves`), in any arithmetic with +, - and *: rounded values with their
+    bounds (:class:`flightmech.rounding.Bounded`) or exact fractions (the tests).
+
+    Returns the :class:`PolynomialTerms` fields by name (``Yv_p``, ``Yv_r`` are leaves).
+    """
+    lb, lp, lr, nb, np_, nr = (x[k] for k in ("lb", "lp", "lr", "nb", "np", "nr"))
+    ct, st, s_al, c_al = x["ct"], x["st"], x["s_al"], x["c_al"]
+    qt, gv, yv = x["qt"], x["gv"], x["yv"]
+    B_alpha = lb * s_al - nb * c_al  # note 001 §7, B_alpha (sin, cos alpha_e -> s_al, c_al)
+    Q_pr = lp * nr - lr * np_  # note 001 §7, Q_pr
+    B_theta = lb * ct + nb * st  # note 001 §7, B_theta
+    Q_pbeta = lp * nb - lb * np_  # note 001 §7, Q_pbeta
+    Q_rbeta = lr * nb - lb * nr  # note 001 §7, Q_rbeta
+    A_beta = Q_pbeta * c_al + Q_rbeta * s_al  # note 001 §7, A_beta (cos, sin -> c_al, s_al)
+    T_beta = Q_rbeta * ct - Q_pbeta * st  # note 001 §7, T_beta
+    A1 = -(yv + nr + lp) - qt  # note 001 §7, A1
+    A2 = -B_alpha + Q_pr + yv * (lp + nr) + qt * (lp + nr + yv)  # note 001 §7, A2
+    A3 = (
+        -A_beta - yv * Q_pr - gv * B_theta + qt * (B_alpha - Q_pr - yv * (lp + nr))
+    )  # note 001 §7, A3
+    A4 = -gv * T_beta + qt * (A_beta + yv * Q_pr)  # note 001 §7, A4
+    return {
+        "qe_tan_theta": qt,
+        "g_over_V": gv,
+        "Yv_beta": yv,
+        "B_alpha": B_alpha,
+        "Q_pr": Q_pr,
+        "B_theta": B_theta,
+        "A_beta": A_beta,
+        "Q_pbeta": Q_pbeta,
+        "Q_rbeta": Q_rbeta,
+        "T_beta": T_beta,
+        "A1": A1,
+        "A2": A2,
+        "A3": A3,
+        "A4": A4,
+        "Yv_p": x["yp"],
+        "Yv_r": x["yr"],
+    }
+
+
+def polynomial_bounds(d) -> dict[str, Bounded]:
+    """:func:`polynomial_forms` of ``d`` with each value's sum of the magnitudes of its terms
+    (before a value zero to rounding is made 0)."""
+    return polynomial_forms({k: leaf(v) for k, v in polynomial_leaves(d).items()})
+
+
 def closed_form_polynomial(d) -> PolynomialTerms:
     """Coefficients of the lateral-directional characteristic equation by note 001 §7.
 
@@ -665,6 +745,9 @@ def closed_form_polynomial(d) -> PolynomialTerms:
     Returns
     -------
     PolynomialTerms
+        A value zero to rounding (below 64 eps times the sum of the magnitudes of its terms,
+        :mod:`flightmech.rounding`) is exactly 0: A4 of a neutral spiral, Q_rbeta when
+        l_r n_beta = l_beta n_r.
 
     Notes
     -----
@@ -682,34 +765,30 @@ def closed_form_polynomial(d) -> PolynomialTerms:
     /V_e (docs/reference-cases.md, correction 10); extended to Y_p, Y_r != 0 (docs/model.md §3).
     docs/model.md §3 checks them against numpy.poly(A).
     """
-    th = np.asarray(d.theta, dtype=float)
-    V = np.asarray(d.V, dtype=float)
-    lb, lp, lr = d.l_beta, d.l_p, d.l_r
-    nb, np_, nr = d.n_beta, d.n_p, d.n_r
-    yv = np.asarray(d.Y_beta, dtype=float) / V  # Y_beta / V_e
-    yp = np.asarray(d.Y_p, dtype=float) / V  # Y_p / V_e
-    yr = np.asarray(d.Y_r, dtype=float) / V  # Y_r / V_e
-    s_al = np.asarray(d.sideslip_p, dtype=float)  # sin(alpha_e) + Y_p/V, the (beta, p) entry
-    c_al = np.asarray(d.sideslip_r, dtype=float)  # cos(alpha_e) - Y_r/V, minus the (beta, r) one
-    qt = np.asarray(d.q_e, dtype=float) * np.tan(th)  # q_e tan(theta_e)
-    gv = np.asarray(d.g, dtype=float) / V  # g / V_e
-    B_alpha = lb * s_al - nb * c_al  # note 001 §7, B_alpha (sin, cos alpha_e -> s_al, c_al)
-    Q_pr = lp * nr - lr * np_  # note 001 §7, Q_pr
-    B_theta = lb * np.cos(th) + nb * np.sin(th)  # note 001 §7, B_theta
-    Q_pbeta = lp * nb - lb * np_  # note 001 §7, Q_pbeta
-    Q_rbeta = lr * nb - lb * nr  # note 001 §7, Q_rbeta
-    A_beta = Q_pbeta * c_al + Q_rbeta * s_al  # note 001 §7, A_beta (cos, sin -> c_al, s_al)
-    T_beta = Q_rbeta * np.cos(th) - Q_pbeta * np.sin(th)  # note 001 §7, T_beta
-    A1 = -(yv + nr + lp) - qt  # note 001 §7, A1
-    A2 = -B_alpha + Q_pr + yv * (lp + nr) + qt * (lp + nr + yv)  # note 001 §7, A2
-    A3 = (
-        -A_beta - yv * Q_pr - gv * B_theta + qt * (B_alpha - Q_pr - yv * (lp + nr))
-    )  # note 001 §7, A3
-    A4 = -gv * T_beta + qt * (A_beta + yv * Q_pr)  # note 001 §7, A4
-    return PolynomialTerms(
-        *(_f(x) for x in (qt, gv, yv, B_alpha, Q_pr, B_theta, A_beta, Q_pbeta, Q_rbeta, T_beta)),
-        *(_f(x) for x in (A1, A2, A3, A4, yp, yr)),
-    )
+    return _resolved_terms(polynomial_bounds(d))
+
+
+def _resolved_terms(bounds: dict[str, Bounded]) -> PolynomialTerms:
+    return PolynomialTerms(**{k: _f(v.resolved()) for k, v in bounds.items()})
+
+
+def neutral_roots(roots, d) -> np.ndarray:
+    """The eigenvalues (N, 4) of derivatives ``d`` (one point, or N points of one batch shape)
+    with the roots the closed-form polynomial puts on the imaginary axis put there exactly: a
+    root at the origin where A4 is zero to rounding, the real part of a pair +-i w where the
+    quartic's Hurwitz determinant is (:mod:`flightmech.rounding`)."""
+    b = polynomial_bounds(d)
+    lam = np.asarray(roots, dtype=complex)
+    n = lam.reshape(-1, 4).shape[0]
+
+    def per_point(x) -> np.ndarray:  # a scalar or an array of the batch shape, as (N,)
+        a = np.asarray(x, dtype=float)
+        return np.broadcast_to(a.reshape(-1) if a.size == n else a.reshape(-1)[:1], (n,))
+
+    coef = [b[k].resolved() for k in ("A1", "A2", "A3", "A4")]
+    closed = np.stack([np.ones(n)] + [per_point(c) for c in coef], axis=-1)
+    w2 = per_point(quartic_axis_pair(*(b[k] for k in ("A1", "A2", "A3", "A4"))))
+    return snap_axis(snap_origin(lam.reshape(n, 4), closed), w2).reshape(lam.shape)
 
 
 def coefficients_from_roots(roots) -> np.ndarray:
@@ -737,6 +816,9 @@ def eigen_batch(A) -> tuple[np.ndarray, np.ndarray]:
     Returns
     -------
     (eigenvalues (N, 4) complex [1/s], eigenvectors (N, 4, 4) complex, in columns)
+        Eigenvalues closer than sqrt(eps) max|root| are one repeated root, listed once per
+        multiplicity (:func:`flightmech.rounding.cluster_roots`); the eigenvectors are
+        ``numpy.linalg.eig``'s.
 
     Raises
     ------
@@ -752,7 +834,7 @@ def eigen_batch(A) -> tuple[np.ndarray, np.ndarray]:
             "check the derivatives and the flight condition"
         )
     lam, vec = np.linalg.eig(A)
-    return lam.astype(complex), vec.astype(complex)
+    return cluster_roots(lam), vec.astype(complex)
 
 
 # ================================================================================================
@@ -972,13 +1054,17 @@ def approximations(d, basis: str = "uncoupled") -> Approximations:
     g = np.asarray(d.g, dtype=float)
     roll = lp  # note 001 §6.1: s = l_p
     roll_gain = _div(-lda, lp, lp != 0, np.nan)  # note 001 §6.1: -l_delta_a / l_p
-    Q_pr = lp * nr - lr * np_  # note 001 §6.2, Q_pr
-    Q_pbeta = lp * nb - lb * np_  # note 001 §6.2, Q_pbeta
-    Q_rbeta = lr * nb - lb * nr  # note 001 §6.2, Q_rbeta
+    # note 001 §6.2: Q_pr = l_p n_r - l_r n_p, Q_pbeta = l_p n_beta - l_beta n_p,
+    # Q_rbeta = l_r n_beta - l_beta n_r; zero to rounding is 0 (flightmech.rounding): the
+    # Q_rbeta of a neutral spiral, and so its root a
+    Q_pr, Q_pbeta, Q_rbeta = (
+        np.asarray((leaf(a) * leaf(b) - leaf(c) * leaf(e)).resolved())
+        for a, b, c, e in ((lp, nr, lr, np_), (lp, nb, lb, np_), (lr, nb, lb, nr))
+    )
     ratio = _div(Q_pr, Q_pbeta, Q_pbeta != 0, np.nan)
     W = V + Y * ratio  # note 001 §6.2: W = V + Y_beta Q_pr / Q_pbeta
     W_factor = 1.0 + _div(Y, V, V != 0, np.nan) * ratio
-    spiral = -_div(g, W, W != 0, np.nan) * _div(Q_rbeta, Q_pbeta, Q_pbeta != 0, np.nan)
+    spiral = -_div(g, W, W != 0, np.nan) * _div(Q_rbeta, Q_pbeta, Q_pbeta != 0, np.nan) + 0.0
     omega_0 = np.sqrt(np.where(nb > 0, nb, np.nan))  # note 001 §6.3: omega_0 = sqrt(n_beta)
     xi = _div(-nr, 2 * omega_0, np.isfinite(omega_0), np.nan)  # xi = -n_r / (2 sqrt(n_beta))
     disc = nr * nr / 4 - nb  # roots of s^2 - n_r s + n_beta: n_r/2 +- sqrt(disc)
@@ -1142,9 +1228,10 @@ def analyse_modes_batch(d) -> ModeBatch:
     terms = PolynomialTerms(
         *(_flatten(getattr(terms, k), shape, n) for k in PolynomialTerms.__dataclass_fields__)
     )
-    lam, vec = eigen_batch(A)
-    numeric = coefficients_from_roots(lam)
     closed = terms.coefficients
+    lam, vec = eigen_batch(A)
+    lam = neutral_roots(lam, d)  # a root at 0, a pair +-i w where the polynomial says so
+    numeric = coefficients_from_roots(lam)
     rho = np.max(np.abs(lam), axis=1, keepdims=True)
     e_k = coefficients_from_roots(-np.abs(lam))[:, 1:]
     floor = 1e-6 * rho ** np.arange(1, 5)

@@ -69,6 +69,7 @@ from .facts import record, unit_key
 from .modal import HandlingBatch, ModeBatch, RootClasses
 from .model import Aircraft, ConditionSpec, alpha_drop
 from .registry import Stability, figure_applies, mode_info, mode_keys
+from .rounding import cluster_roots
 
 CHUNK = 32768
 """Points per chunk [-]: bounds the memory of a sweep (about 60 MB of work arrays per chunk)."""
@@ -822,6 +823,9 @@ def eigen_components(A: np.ndarray, lam: np.ndarray) -> tuple[np.ndarray, np.nda
 def eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Eigenvalues (N, 4), sideslip shares and |phi/beta| of (N, 4, 4) state matrices.
 
+    Eigenvalues closer than sqrt(eps) max|root| are one repeated root, listed once per
+    multiplicity (:func:`flightmech.rounding.cluster_roots`), as in :func:`flightmech.modal.modes`.
+
     Raises
     ------
     AnalysisError
@@ -842,7 +846,7 @@ def eigen(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if bad.any():
         lam_b, vec_b = eigen_batch(A[bad])
         lam[bad], share[bad], pb[bad] = lam_b, sideslip_share(vec_b), phi_beta_ratio(vec_b)
-    return lam, share, pb
+    return cluster_roots(lam), share, pb  # a repeated root once per multiplicity, exactly equal
 
 
 # ------------------------------------------------------------------------------------------------

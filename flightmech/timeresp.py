@@ -193,9 +193,10 @@ class NoClosedForm:
         size 1/|s|, would cancel to more than the check's tolerance) or ``"repeated_root"`` (two
         roots closer than ``limit`` max|s|).
     roots : tuple of complex
-        The root at the origin, or the two roots that coincide [1/s].
+        The root at the origin, or the two roots that coincide [1/s]; a repeated root (the roots
+        of :mod:`flightmech.rounding`'s cluster, exactly equal) once per multiplicity.
     ratio : float
-        |s| / max|s| or |s_i - s_j| / max|s| [-].
+        |s| / max|s| or |s_i - s_j| / max|s| [-] (0 for a repeated root).
     limit : float
         :data:`ORIGIN_TOL` or :data:`SEPARATION_TOL` [-].
     """
@@ -230,6 +231,8 @@ def no_closed_form(roots, rel: float = SEPARATION_TOL) -> NoClosedForm | None:
     if np.any(diff <= rel * scale):
         i, j = np.unravel_index(int(np.argmin(diff)), diff.shape)
         pair = (complex(roots[i]), complex(roots[j]))
+        if pair[0] == pair[1]:  # a repeated root (flightmech.rounding): all its copies
+            pair = tuple(complex(z) for z in roots if z == roots[i])
         return NoClosedForm("repeated_root", pair, float(diff[i, j]) / scale, rel)
     return None
 

@@ -41,6 +41,7 @@ import numpy as np
 
 from .errors import AnalysisError, InputError, Problem
 from .lateral import LateralDerivatives
+from .rounding import Bounded, cluster_roots, leaf, permanent, stack
 
 if TYPE_CHECKING:
     from .modal import RootPattern
@@ -75,6 +76,143 @@ def _controls(d: LateralDerivatives):
     return Yd, ld, nd
 
 
+def closed_form_leaves(d: LateralDerivatives) -> dict[str, np.ndarray]:
+    """The numbers the closed forms of note 001 §7 are sums of products of (floats).
+
+    Parameters
+    ----------
+    d : LateralDerivatives
+        Primed derivatives at one condition (or arrays of conditions).
+
+    Returns
+    -------
+    dict
+        With the shape of the condition: ``ct``, ``st`` (cos, sin theta_e), ``ca``, ``sa``
+        (c_alpha = cos(alpha_e) - Y_r/V, s_alpha = sin(alpha_e) + Y_p/V), ``cos_th_al``
+        (cos(theta_e - alpha_e)), ``qt`` (q_e tan(theta_e)) [1/s], ``gV`` (g/V) [1/s], ``Y``
+        (Y_beta/V) [1/s], ``yp``, ``yr`` (Y_p/V, Y_r/V) [-], ``lb``, ``lp``, ``lr``, ``nb``,
+        ``np``, ``nr`` [1/s^2, 1/s]. With a trailing axis (delta_a, delta_r): ``Yd`` (Y_delta/V)
+        [1/s], ``ld``, ``nd`` [1/s^2]. Every closed form is built from these by +, -, * and a
+        division by ``ct`` (:func:`closed_form_terms`).
+    """
+    th = np.asarray(d.theta, dtype=float)
+    Yd, ld, nd = _controls(d)
+    out = {
+        "ct": np.cos(th),
+        "st": np.sin(th),
+        "ca": d.sideslip_r,
+        "sa": d.sideslip_p,
+        "cos_th_al": np.cos(th - np.asarray(d.alpha, dtype=float)),
+        "qt": d.q_e * np.tan(d.theta),
+        "gV": d.g / d.V,
+        "Y": d.Y_beta / d.V,
+        "yp": d.Y_p / d.V,
+        "yr": d.Y_r / d.V,
+        "lb": d.l_beta,
+        "lp": d.l_p,
+        "lr": d.l_r,
+        "nb": d.n_beta,
+        "np": d.n_p,
+        "nr": d.n_r,
+    }
+    out = {k: np.asarray(v, dtype=float) for k, v in out.items()}
+    return {**out, "Yd": Yd, "ld": ld, "nd": nd}
+
+
+def _per_input(x):
+    """A number of the condition's shape with a trailing axis for the two inputs."""
+    return x[..., None]
+
+
+def closed_form_terms(x) -> tuple[dict, tuple]:
+    """The intermediates and the numerators of note 001 §7 from the leaves ``x``.
+
+    Parameters
+    ----------
+    x : mapping
+        :func:`closed_form_leaves`, each leaf as a number type with +, -, *, / and ``[..., None]``
+        indexing: :class:`flightmech.rounding.Bounded` (values with their rounding bound, what
+        :func:`numerators_closed_form` uses) or arrays of exact fractions (the true values of
+        the forms at those leaves, in the tests).
+
+    Returns
+    -------
+    (intermediates, numerators)
+        The intermediates by name (those of :func:`closed_form_intermediates`); the numerators
+        as four outputs (phi, beta, p, r) of four coefficients (N0..N3), each with the trailing
+        input axis.
+    """
+    lb, lp, lr, nb, n_p, nr = (x[k] for k in ("lb", "lp", "lr", "nb", "np", "nr"))
+    ct, st, ca, sa = x["ct"], x["st"], x["ca"], x["sa"]
+    ld, nd = x["ld"], x["nd"]
+    ct_, st_, ca_, sa_ = (_per_input(v) for v in (ct, st, ca, sa))
+    lb_, lp_, lr_, nb_, np_, nr_ = (_per_input(v) for v in (lb, lp, lr, nb, n_p, nr))
+    k = {
+        "Q_pr": lp * nr - lr * n_p,  # note 001 §7, Q_pr = l_p n_r - l_r n_p
+        "Q_pbeta": lp * nb - lb * n_p,  # Q_pbeta = l_p n_beta - l_beta n_p
+        "Q_rbeta": lr * nb - lb * nr,  # Q_rbeta = l_r n_beta - l_beta n_r
+        "B_theta": lb * ct + nb * st,  # B_theta = l_beta cos(theta_e) + n_beta sin(theta_e)
+    }
+    k["T_beta"] = k["Q_rbeta"] * ct - k["Q_pbeta"] * st  # T_beta = Q_rbeta cos - Q_pbeta sin
+    Q_rd = lr_ * nd - ld * nr_  # note 001 §7, Q_rdelta = l_r n_delta - l_delta n_r
+    Q_pd = lp_ * nd - ld * np_  # Q_pdelta = l_p n_delta - l_delta n_p
+    Q_bd = lb_ * nd - ld * nb_  # Q_betadelta = l_beta n_delta - l_delta n_beta
+    Dth = ld * ct_ + nd * st_  # Delta_theta = l_delta cos(theta_e) + n_delta sin(theta_e)
+    T_d = Q_rd * ct_ - Q_pd * st_  # T_delta (correction 10: with Q_pdelta of its input)
+    A_d = Q_pd * ca_ + Q_rd * sa_  # A_delta = Q_pdelta c_alpha + Q_rdelta s_alpha
+    Da = ld * sa_ - nd * ca_  # Delta_alpha = l_delta s_alpha - n_delta c_alpha
+    k.update(Q_rdelta=Q_rd, Q_pdelta=Q_pd, Q_betadelta=Q_bd, Delta_theta=Dth, T_delta=T_d)
+    k.update(A_delta=A_d, Delta_alpha=Da)
+    return k, _numerator_forms(x, k)
+
+
+def _numerator_forms(x, k) -> tuple:
+    """The four numerators of note 001 §7 (module docstring, :func:`numerators_closed_form`)."""
+    Q_pr, Q_pb, Q_rb, B_th, T_b = (
+        _per_input(k[n]) for n in ("Q_pr", "Q_pbeta", "Q_rbeta", "B_theta", "T_beta")
+    )
+    Q_rd, Q_pd, Q_bd = k["Q_rdelta"], k["Q_pdelta"], k["Q_betadelta"]
+    Dth, T_d, A_d, Da = k["Delta_theta"], k["T_delta"], k["A_delta"], k["Delta_alpha"]
+    Yd, ld, nd = x["Yd"], x["ld"], x["nd"]
+    ct, st, ca, sa, gV, qt, Y, yp, yr, lb, nb, cos_th_al = (
+        _per_input(x[n])
+        for n in ("ct", "st", "ca", "sa", "gV", "qt", "Y", "yp", "yr", "lb", "nb", "cos_th_al")
+    )
+    lpnr = _per_input(x["lp"]) + _per_input(x["nr"])
+    # cos(th - al) with the sideslip row's entries: ct c_al + st s_al (the note's when 0)
+    cos_th_al = cos_th_al - ct * yr + st * yp
+    phi = (
+        0.0 * Dth,  # no s^3 term
+        Dth / ct,  # note 001 §7 a), s^2: Delta_theta / cos(theta_e)
+        (Yd * B_th - Y * Dth + T_d) / ct,  # a), s^1
+        (Yd * T_b - Y * T_d - Q_bd * cos_th_al) / ct,  # a), s^0
+    )
+    beta = (
+        Yd,  # note 001 §7 b), s^3: Y_delta / V
+        Da - lpnr * Yd - qt * Yd,  # b), s^2
+        A_d + Yd * Q_pr + gV * Dth + qt * (Yd * lpnr - Da),  # b), s^1
+        gV * T_d - qt * (A_d + Yd * Q_pr),  # b), s^0
+    )
+    p = (
+        ld,  # note 001 §7 c), s^3: l_delta
+        Q_rd + Yd * lb - Y * ld - qt * ld,  # c), s^2
+        Yd * Q_rb - Y * Q_rd - ca * Q_bd + qt * (Y * ld - Yd * lb - Q_rd),  # c), s^1, correction 10
+        gV * st * Q_bd + qt * (Y * Q_rd - Yd * Q_rb + ca * Q_bd),  # c), s^0, correction 10
+    )
+    r = (
+        nd,  # note 001 §7 d), s^3: n_delta
+        Yd * nb - Y * nd - Q_pd - qt * nd,  # d), s^2
+        Y * Q_pd - sa * Q_bd - Yd * Q_pb + qt * (Y * nd + Q_pd - Yd * nb),  # d), s^1
+        -gV * ct * Q_bd + qt * (Yd * Q_pb + sa * Q_bd - Y * Q_pd),  # d), s^0, correction 10
+    )
+    return phi, beta, p, r
+
+
+def _bounded_terms(d: LateralDerivatives) -> tuple[dict, tuple]:
+    """:func:`closed_form_terms` of ``d`` with every value's rounding bound."""
+    return closed_form_terms({k: leaf(v) for k, v in closed_form_leaves(d).items()})
+
+
 def closed_form_intermediates(d: LateralDerivatives) -> dict[str, np.ndarray]:
     """The intermediate quantities of the closed-form numerators (note 001 §7).
 
@@ -91,7 +229,8 @@ def closed_form_intermediates(d: LateralDerivatives) -> dict[str, np.ndarray]:
         (delta_a, delta_r): ``Q_rdelta``, ``Q_pdelta``, ``Q_betadelta``, ``Delta_theta``,
         ``T_delta``, ``A_delta``, ``Delta_alpha``. With a side force of p and r, ``A_delta`` and
         ``Delta_alpha`` take c_alpha = cos(alpha_e) - Y_r/V for cos(alpha_e) and
-        s_alpha = sin(alpha_e) + Y_p/V for sin(alpha_e) (docs/model.md §5).
+        s_alpha = sin(alpha_e) + Y_p/V for sin(alpha_e) (docs/model.md §5). A value zero to
+        rounding (:mod:`flightmech.rounding`) is exactly 0.
 
     References
     ----------
@@ -99,45 +238,22 @@ def closed_form_intermediates(d: LateralDerivatives) -> dict[str, np.ndarray]:
     docs/reference-cases.md, correction 10); note 001 §7 (B_theta, Q_pr, Q_pbeta, Q_rbeta, T_beta of
     A1..A4).
     """
-    th = np.asarray(d.theta, dtype=float)
-    lb, lp, lr = d.l_beta, d.l_p, d.l_r
-    nb, n_p, nr = d.n_beta, d.n_p, d.n_r
-    Yd, ld, nd = _controls(d)
-    ct, st = np.cos(th), np.sin(th)
-    # cos(alpha_e) - Y_r/V and sin(alpha_e) + Y_p/V: minus the r and the p entries of the
-    # sideslip row of A, where the note's forms have cos(alpha_e), sin(alpha_e) (alpha_e appears
-    # nowhere else in A, so the forms hold with them: docs/model.md §5)
-    ca, sa = np.asarray(d.sideslip_r, dtype=float), np.asarray(d.sideslip_p, dtype=float)
-    ct_, st_, ca_, sa_ = (np.asarray(x)[..., None] for x in (ct, st, ca, sa))
-    lb_, lp_, lr_, nb_, np_, nr_ = (
-        np.asarray(x, dtype=float)[..., None] for x in (lb, lp, lr, nb, n_p, nr)
-    )
-    Q_pr = lp * nr - lr * n_p  # note 001 §7, Q_pr = l_p n_r - l_r n_p
-    Q_pbeta = lp * nb - lb * n_p  # Q_pbeta = l_p n_beta - l_beta n_p
-    Q_rbeta = lr * nb - lb * nr  # Q_rbeta = l_r n_beta - l_beta n_r
-    B_theta = lb * ct + nb * st  # B_theta = l_beta cos(theta_e) + n_beta sin(theta_e)
-    T_beta = Q_rbeta * ct - Q_pbeta * st  # T_beta = Q_rbeta cos(theta_e) - Q_pbeta sin(theta_e)
-    Q_rdelta = lr_ * nd - ld * nr_  # note 001 §7, Q_rdelta = l_r n_delta - l_delta n_r
-    Q_pdelta = lp_ * nd - ld * np_  # Q_pdelta = l_p n_delta - l_delta n_p
-    Q_betadelta = lb_ * nd - ld * nb_  # Q_betadelta = l_beta n_delta - l_delta n_beta
-    Delta_theta = ld * ct_ + nd * st_  # Delta_theta = l_delta cos(theta_e) + n_delta sin(theta_e)
-    T_delta = Q_rdelta * ct_ - Q_pdelta * st_  # T_delta (correction 10: with Q_pdelta of its input)
-    A_delta = Q_pdelta * ca_ + Q_rdelta * sa_  # A_delta = Q_pdelta c_alpha + Q_rdelta s_alpha
-    Delta_alpha = ld * sa_ - nd * ca_  # Delta_alpha = l_delta s_alpha - n_delta c_alpha
-    return {
-        "Q_pr": np.asarray(Q_pr, dtype=float),
-        "Q_pbeta": np.asarray(Q_pbeta, dtype=float),
-        "Q_rbeta": np.asarray(Q_rbeta, dtype=float),
-        "B_theta": np.asarray(B_theta, dtype=float),
-        "T_beta": np.asarray(T_beta, dtype=float),
-        "Q_rdelta": Q_rdelta,
-        "Q_pdelta": Q_pdelta,
-        "Q_betadelta": Q_betadelta,
-        "Delta_theta": Delta_theta,
-        "T_delta": T_delta,
-        "A_delta": A_delta,
-        "Delta_alpha": Delta_alpha,
-    }
+    k, _num = _bounded_terms(d)
+    return {name: np.asarray(v.resolved(), dtype=float) for name, v in k.items()}
+
+
+def numerator_terms(d: LateralDerivatives) -> Bounded:
+    """The closed-form numerators with the sum of the magnitudes of their terms.
+
+    Returns
+    -------
+    flightmech.rounding.Bounded
+        ``value`` and ``magnitude`` of shape (..., 4, 2, 4), as :func:`numerators_closed_form`
+        (before a value zero to rounding is made 0).
+    """
+    _k, num = _bounded_terms(d)
+    rows = [stack(c, axis=-1) for c in num]
+    return stack(rows, axis=-3)
 
 
 def numerators_closed_form(d: LateralDerivatives) -> np.ndarray:
@@ -152,7 +268,9 @@ def numerators_closed_form(d: LateralDerivatives) -> np.ndarray:
     -------
     numpy.ndarray
         Shape (..., 4, 2, 4): output (phi, beta, p, r), input (delta_a, delta_r), coefficient
-        (N0, N1, N2, N3) of N0 s^3 + N1 s^2 + N2 s + N3 [SI, per rad]. N0 of phi is 0.
+        (N0, N1, N2, N3) of N0 s^3 + N1 s^2 + N2 s + N3 [SI, per rad]. N0 of phi is 0, and so is
+        every coefficient zero to rounding: below 64 eps times the sum of the magnitudes of its
+        terms (:mod:`flightmech.rounding`, :func:`numerator_terms`).
 
     Notes
     -----
@@ -183,53 +301,7 @@ def numerators_closed_form(d: LateralDerivatives) -> np.ndarray:
     ----------
     note 001 §7, transfer functions a) phi, b) beta, c) p, d) r; docs/model.md §5 and correction 10.
     """
-    k = closed_form_intermediates(d)
-    al = np.asarray(d.alpha, dtype=float)[..., None]
-    th = np.asarray(d.theta, dtype=float)[..., None]
-    gV = np.asarray(d.g / d.V, dtype=float)[..., None]
-    qt = np.asarray(d.q_e * np.tan(d.theta), dtype=float)[..., None]
-    Y = np.asarray(d.Y_beta / d.V, dtype=float)[..., None]
-    lb, nb = (np.asarray(x, dtype=float)[..., None] for x in (d.l_beta, d.n_beta))
-    lpnr = np.asarray(d.l_p + d.n_r, dtype=float)[..., None]
-    Q_pr, Q_pb, Q_rb, B_th, T_b = (
-        k[n][..., None] for n in ("Q_pr", "Q_pbeta", "Q_rbeta", "B_theta", "T_beta")
-    )
-    Q_rd, Q_pd, Q_bd = k["Q_rdelta"], k["Q_pdelta"], k["Q_betadelta"]
-    Dth, T_d, A_d, Da = k["Delta_theta"], k["T_delta"], k["A_delta"], k["Delta_alpha"]
-    Yd, ld, nd = _controls(d)
-    # cos, sin(alpha_e) with the side force of r and p
-    ca, sa = (np.asarray(x, dtype=float)[..., None] for x in (d.sideslip_r, d.sideslip_p))
-    ct, st = np.cos(th), np.sin(th)
-    yp, yr = (np.asarray(x / d.V, dtype=float)[..., None] for x in (d.Y_p, d.Y_r))
-    # cos(th - al) with the sideslip row's entries: ct c_al + st s_al (the note's when 0)
-    cos_th_al = np.cos(th - al) - ct * yr + st * yp
-    zero = np.zeros_like(Dth)
-    phi = (
-        zero,
-        Dth / ct,  # note 001 §7 a), s^2: Delta_theta / cos(theta_e)
-        (Yd * B_th - Y * Dth + T_d) / ct,  # a), s^1
-        (Yd * T_b - Y * T_d - Q_bd * cos_th_al) / ct,  # a), s^0
-    )
-    beta = (
-        Yd,  # note 001 §7 b), s^3: Y_delta / V
-        Da - lpnr * Yd - qt * Yd,  # b), s^2
-        A_d + Yd * Q_pr + gV * Dth + qt * (Yd * lpnr - Da),  # b), s^1
-        gV * T_d - qt * (A_d + Yd * Q_pr),  # b), s^0
-    )
-    p = (
-        ld,  # note 001 §7 c), s^3: l_delta
-        Q_rd + Yd * lb - Y * ld - qt * ld,  # c), s^2
-        Yd * Q_rb - Y * Q_rd - ca * Q_bd + qt * (Y * ld - Yd * lb - Q_rd),  # c), s^1, correction 10
-        gV * st * Q_bd + qt * (Y * Q_rd - Yd * Q_rb + ca * Q_bd),  # c), s^0, correction 10
-    )
-    r = (
-        nd,  # note 001 §7 d), s^3: n_delta
-        Yd * nb - Y * nd - Q_pd - qt * nd,  # d), s^2
-        Y * Q_pd - sa * Q_bd - Yd * Q_pb + qt * (Y * nd + Q_pd - Yd * nb),  # d), s^1
-        -gV * ct * Q_bd + qt * (Yd * Q_pb + sa * Q_bd - Y * Q_pd),  # d), s^0, correction 10
-    )
-    rows = [np.stack(np.broadcast_arrays(*c), axis=-1) for c in (phi, beta, p, r)]
-    return np.stack(np.broadcast_arrays(*rows), axis=-3)
+    return numerator_terms(d).resolved()
 
 
 # ------------------------------------------------------------------------------------------------
@@ -253,12 +325,51 @@ def _cubic_from_values(values: np.ndarray, radius) -> np.ndarray:
     return np.moveaxis(coef.real[::-1], 0, -1)  # (..., [c3, c2, c1, c0])
 
 
+def _dft_magnitude(sizes: np.ndarray, radius) -> np.ndarray:
+    """The sum of the magnitudes of the terms of each coefficient of :func:`_cubic_from_values`:
+    ``sum_k sizes_k / (4 radius^m)``, ``sizes`` (nodes first) bounding each value's terms."""
+    total = np.sum(sizes, axis=0) / 4.0
+    m = np.arange(4).reshape((4,) + (1,) * total.ndim)
+    return np.moveaxis((total / np.asarray(radius) ** m)[::-1], 0, -1)
+
+
+def cramer_numerator_terms(A: np.ndarray, B: np.ndarray, *, radius: float = 1.0) -> Bounded:
+    """:func:`numerators_cramer` with the sum of the magnitudes of the terms of each coefficient.
+
+    The terms of a coefficient are those of the four determinants it is the discrete Fourier
+    transform of; the magnitudes of the terms of det(M) sum to the permanent of ``|M|``.
+
+    Returns
+    -------
+    flightmech.rounding.Bounded
+        ``value`` and ``magnitude`` of shape (..., 4, 2, 4) (before a value zero to rounding is
+        made 0).
+    """
+    A = np.asarray(A, dtype=float)
+    B = np.asarray(B, dtype=float)
+    n_in = B.shape[-1]
+    s = radius * _NODES
+    eye = np.eye(4)
+    sIA = s[:, None, None] * eye - A[..., None, :, :]  # (..., k, 4, 4)
+    # M[..., k, x, j, :, :]: column x of (s_k I - A) replaced by B[:, j]
+    M = np.broadcast_to(sIA[..., :, None, None, :, :], sIA.shape[:-2] + (4, n_in, 4, 4)).copy()
+    for x in range(4):
+        M[..., :, x, :, :, x] = np.moveaxis(B, -1, -2)[..., None, :, :]  # note 001 §7, Cramer
+    det = np.linalg.det(M)  # (..., k, x, j)
+    sizes = permanent(np.abs(M))
+    return Bounded(
+        _cubic_from_values(np.moveaxis(det, -3, 0), radius),
+        _dft_magnitude(np.moveaxis(sizes, -3, 0), radius),
+    )
+
+
 def numerators_cramer(A: np.ndarray, B: np.ndarray, *, radius: float = 1.0) -> np.ndarray:
     """Numerators N0..N3 by Cramer's rule on (sI - A) X = B U.
 
     N_xj(s) = det(M_x(s)), with M_x(s) = sI - A whose column x is replaced by column j of B; a
     polynomial of degree <= 3 in s, evaluated at four points ``radius * (1, i, -1, -i)`` and
-    recovered exactly by a discrete Fourier transform.
+    recovered exactly by a discrete Fourier transform. A coefficient zero to rounding (below 64
+    eps times the sum of the magnitudes of its terms, :func:`cramer_numerator_terms`) is 0.
 
     Parameters
     ----------
@@ -279,24 +390,15 @@ def numerators_cramer(A: np.ndarray, B: np.ndarray, *, radius: float = 1.0) -> n
     ----------
     note 001 §7 (G_phi,delta as a ratio of determinants, Cramer's rule); docs/model.md §5.
     """
-    A = np.asarray(A, dtype=float)
-    B = np.asarray(B, dtype=float)
-    n_in = B.shape[-1]
-    s = radius * _NODES
-    eye = np.eye(4)
-    sIA = s[:, None, None] * eye - A[..., None, :, :]  # (..., k, 4, 4)
-    # M[..., k, x, j, :, :]: column x of (s_k I - A) replaced by B[:, j]
-    M = np.broadcast_to(sIA[..., :, None, None, :, :], sIA.shape[:-2] + (4, n_in, 4, 4)).copy()
-    for x in range(4):
-        M[..., :, x, :, :, x] = np.moveaxis(B, -1, -2)[..., None, :, :]  # note 001 §7, Cramer
-    det = np.linalg.det(M)  # (..., k, x, j)
-    return _cubic_from_values(np.moveaxis(det, -3, 0), radius)
+    return cramer_numerator_terms(A, B, radius=radius).resolved()
 
 
 def characteristic_polynomial_cramer(A: np.ndarray, *, radius: float = 1.0) -> np.ndarray:
     """Coefficients (1, A1, A2, A3, A4) of det(sI - A), from its values on a circle.
 
-    det(s I - A) - s^4 is a cubic, recovered like the numerators of :func:`numerators_cramer`.
+    det(s I - A) - s^4 is a cubic, recovered like the numerators of :func:`numerators_cramer`;
+    a coefficient zero to rounding is 0 (the terms of det(s_k I - A) - s_k^4 bounded by the
+    permanent of ``|s_k I - A|`` and ``|s_k|^4``).
 
     Parameters
     ----------
@@ -316,8 +418,13 @@ def characteristic_polynomial_cramer(A: np.ndarray, *, radius: float = 1.0) -> n
     """
     A = np.asarray(A, dtype=float)
     s = radius * _NODES
-    det = np.linalg.det(s[:, None, None] * np.eye(4) - A[..., None, :, :])  # (..., k)
-    cubic = _cubic_from_values(np.moveaxis(det - s**4, -1, 0), radius)
+    M = s[:, None, None] * np.eye(4) - A[..., None, :, :]  # (..., k, 4, 4)
+    det = np.linalg.det(M)  # (..., k)
+    sizes = permanent(np.abs(M)) + np.abs(s) ** 4
+    cubic = Bounded(
+        _cubic_from_values(np.moveaxis(det - s**4, -1, 0), radius),
+        _dft_magnitude(np.moveaxis(sizes, -1, 0), radius),
+    ).resolved()
     return np.concatenate([np.ones(cubic.shape[:-1] + (1,)), cubic], axis=-1)
 
 
@@ -369,7 +476,8 @@ class TransferFunction:
     denominator : numpy.ndarray
         (1, A1, A2, A3, A4) = det(sI - A).
     zeros : numpy.ndarray
-        Roots of N(s) [1/s] (complex; fewer than 3 when leading coefficients vanish).
+        Roots of N(s) [1/s] (complex; fewer than 3 when leading coefficients vanish; a repeated
+        one listed once per multiplicity, exactly equal).
     static_gain : float
         G(0) = N3 / A4 [rad/rad or (rad/s)/rad]. With a root of D(s) at the origin (a neutral
         spiral, see :func:`static_gain`) it is the limit of N/D after cancelling the factors s
@@ -390,8 +498,8 @@ class TransferFunction:
 
     @property
     def poles(self) -> np.ndarray:
-        """Roots of D(s) [1/s]."""
-        return np.roots(self.denominator)
+        """Roots of D(s) [1/s] (a repeated one listed once per multiplicity)."""
+        return cluster_roots(np.roots(self.denominator))
 
     def __call__(self, s):
         """G(s) for a complex frequency ``s`` (scalar or array) [1/s]."""
@@ -507,13 +615,16 @@ class TransferSet:
     A, B : numpy.ndarray
         State (4, 4) and input (4, 2) matrices [SI].
     denominator : numpy.ndarray
-        (1, A1, A2, A3, A4) = det(sI - A) (characteristic polynomial of A, from its eigenvalues).
+        (1, A1, A2, A3, A4) = det(sI - A) by the closed forms of note 001 §7
+        (:func:`flightmech.modal.closed_form_polynomial`); a coefficient zero to rounding is 0.
     denominator_cramer : numpy.ndarray
         The same from det(sI - A) on a circle (independent check).
     denominator_error : float
         max |D - D_cramer| / max |D| [-].
     roots : numpy.ndarray
-        Eigenvalues of A [1/s] (complex, 4).
+        Eigenvalues of A [1/s] (complex, 4, sorted): a repeated root (closer than sqrt(eps)
+        max|s|) appears once per multiplicity, exactly equal; a root at the origin is exactly 0
+        when A4 is (:mod:`flightmech.rounding`).
     pattern : flightmech.modal.RootPattern
         The named roots (kind "standard": spiral a, roll b, dutch roll u + iv).
     numerators : numpy.ndarray
@@ -741,16 +852,26 @@ def static_gain(numerator, denominator, roots) -> float:
     return float(n[3 - k] / den[4 - k])  # G(0) of N/s^k over D/s^k
 
 
-def _checked_denominator(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-    """(roots, D from the eigenvalues, D by Cramer's evaluation, relative difference)."""
-    roots = np.sort_complex(np.linalg.eigvals(A))
-    den = np.real(np.poly(roots))
+def _checked_denominator(
+    d: LateralDerivatives, A: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """(roots, D by the closed forms, D by Cramer's evaluation, relative difference).
+
+    The roots are the eigenvalues of A, a repeated one listed once per multiplicity, and on the
+    imaginary axis exactly where the closed-form polynomial puts them
+    (:func:`flightmech.modal.neutral_roots`).
+    """
+    from .modal import closed_form_polynomial, neutral_roots
+
+    den = np.asarray(closed_form_polynomial(d).coefficients, dtype=float)
+    roots = cluster_roots(np.sort_complex(np.linalg.eigvals(A)))
+    roots = np.sort_complex(neutral_roots(roots, d))
     den_c = characteristic_polynomial_cramer(A)
     err = float(np.max(np.abs(den - den_c)) / np.max(np.abs(den)))
     if err > CHECK_TOLERANCE:
         raise AnalysisError(
-            "characteristic polynomial check failed: det(sI - A) from the eigenvalues "
-            f"{den.tolist()} and from Cramer's evaluation {den_c.tolist()} differ by "
+            "characteristic polynomial check failed: det(sI - A) by the closed forms (note 001 "
+            f"§7) {den.tolist()} and by Cramer's evaluation {den_c.tolist()} differ by "
             f"{err:.2e} relative (expected <= {CHECK_TOLERANCE:g})"
         )
     return roots, den, den_c, err
@@ -767,7 +888,7 @@ def _function(o: str, u: str, n, nc, den, roots) -> TransferFunction:
             f"relative (expected <= {CHECK_TOLERANCE:g})"
         )
     trimmed = trim_polynomial(n)
-    zeros = np.roots(trimmed) if trimmed.size > 1 else np.zeros(0, dtype=complex)
+    zeros = cluster_roots(np.roots(trimmed)) if trimmed.size > 1 else np.zeros(0, dtype=complex)
     return TransferFunction(
         output=o,
         input=u,
@@ -815,7 +936,7 @@ def transfer_set(d: LateralDerivatives) -> TransferSet:
                 kind="parameter",
             )
         )
-    roots, den, den_c, den_err = _checked_denominator(A)
+    roots, den, den_c, den_err = _checked_denominator(d, A)
     num = numerators_closed_form(d)
     num_c = numerators_cramer(A, B)
     pattern = name_roots(roots, state_matrix=A)

@@ -69,6 +69,7 @@ from .errors import InputError, Problem, TrimError
 from .facts import record, unit_key
 from .lateral import LateralDerivatives, lateral_derivatives
 from .model import Aircraft, ConditionSpec, ControlLimits, LiftModel
+from .rounding import leaf
 
 MODELS = ("simplified", "full")
 """The two turn models, in display order."""
@@ -106,10 +107,6 @@ FULL_TOLERANCE = 1e-10
 """Largest residual accepted from the full model's solver, relative to the size of the terms of
 each equation (:func:`full_residual_scales`) and never finer than this value itself in the scaled
 units of :func:`full_residuals` (side force over g, moments over I_x, I_z, the flight path) [-]."""
-
-SPIRAL_ROUNDING = 64 * float(np.finfo(float).eps)
-"""The spiral term n_beta l_r - n_r l_beta is taken as exactly zero when it is below this times
-|n_beta l_r| + |n_r l_beta| (about 1.4e-14: the rounding of the two products) [-]."""
 
 
 @dataclass(frozen=True)
@@ -330,11 +327,11 @@ class TurnCoefficients:
         Its sign does not depend on I_xz: with the I_xz-coupled (primed) derivatives the same
         expression is ``(N_beta L_r - N_r L_beta) / (I_x I_z - I_xz^2)``.
         """
-        a, b = self.n_beta * self.l_r, self.n_r * self.l_beta
-        q = a - b  # note 000 eq (22)
-        # equal terms to rounding (a neutral spiral, l_r n_beta = l_beta n_r): exactly zero, so
-        # that cases (c), (d) give delta = 0 and the remark says neutral, not a sign of rounding
-        return np.where(np.abs(q) <= SPIRAL_ROUNDING * (np.abs(a) + np.abs(b)), 0.0, q) + 0.0
+        q = leaf(self.n_beta) * leaf(self.l_r) - leaf(self.n_r) * leaf(self.l_beta)  # eq (22)
+        # equal terms to rounding (a neutral spiral, l_r n_beta = l_beta n_r): exactly zero
+        # (flightmech.rounding), so that cases (c), (d) give delta = 0 and the remark says
+        # neutral, not a sign of rounding
+        return q.resolved()
 
 
 def turn_coefficients(d: LateralDerivatives) -> TurnCoefficients:
@@ -699,8 +696,8 @@ def simplified_load_factors(omega, speed, g, phi, *, Y_beta=None, beta=None) -> 
     n = np.cos(phi) + w * np.sin(phi) / g
     if Y_beta is not None and beta is not None:
         n_y = Y_beta * np.asarray(beta) / g  # eq (11): Omega V cos(phi) - g sin(phi) = Y_beta beta
-    else:
-        n_y = (w * np.cos(phi) - g * np.sin(phi)) / g
+    else:  # zero to rounding in the coordinated turn (flightmech.rounding)
+        n_y = (leaf(w) * leaf(np.cos(phi)) - leaf(g) * leaf(np.sin(phi))).resolved() / g
     return n, n_y
 
 
@@ -893,10 +890,11 @@ def full_load_factors(data: FullTurnData, omega, beta, phi, theta, alpha) -> tup
     w = V * np.sin(alpha) * np.cos(beta)
     g = data.g
     fx = q * w - r * v + g * np.sin(theta)
-    fy = r * u - p * w - g * np.cos(theta) * np.sin(phi)
+    # the side force is zero to rounding in a turn without sideslip (flightmech.rounding)
+    fy = leaf(r) * leaf(u) - leaf(p) * leaf(w) - leaf(g * np.cos(theta)) * leaf(np.sin(phi))
     fz = p * v - q * u - g * np.cos(theta) * np.cos(phi)
     n = (fx * np.sin(alpha) - fz * np.cos(alpha)) / g
-    return n, fy / g
+    return n, fy.resolved() / g
 
 
 def _trim_alpha(data: FullTurnData, n: float) -> float:

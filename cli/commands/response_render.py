@@ -14,12 +14,13 @@ import math
 import numpy as np
 
 from flightmech.conventions import in_force
+from flightmech.rounding import multiplicities
 from flightmech.timeresp import NoClosedForm, StepCoefficients, TimeResponse
 from flightmech.transfer import INPUTS, OUTPUTS
 from flightmech.unitsystem import SI, UnitSystem
 
 from ..common import conventions_lines, sign_reading
-from ..output import Column, Report, Table
+from ..output import Column, Report, Table, fmt_root, fmt_roots, multiplicity_word
 from .tf_render import condition_line, pattern_text
 
 SYMBOL = {"phi": "φ", "beta": "β", "p": "p", "r": "r"}
@@ -57,22 +58,19 @@ def describe(resp: TimeResponse) -> str:
     return f"{sig.control}: {text} (note's input {NOTE_LETTER[sig.shape]})"
 
 
-def _root_text(z: complex) -> str:
-    if abs(z.imag) > 0:
-        return f"{z.real:.5g} {'+' if z.imag > 0 else '-'} {abs(z.imag):.5g}i"
-    return f"{z.real:.5g}"
-
-
 def why_text(why: NoClosedForm) -> str:
     """Why there is no partial-fraction form, in words."""
     if why.reason == "root_at_origin":
         return (
-            f"a root at or near the origin ({_root_text(why.roots[0])} 1/s, |s| <= "
+            f"a root at or near the origin ({fmt_roots(why.roots)} 1/s, |s| <= "
             f"{why.limit:g} max|s|: the partial-fraction terms, of size 1/|s|, would cancel to "
             "more than the check's tolerance)"
         )
-    pair = " and ".join(_root_text(z) for z in why.roots)
-    return f"a repeated root ({pair} 1/s, closer than {why.limit:g} max|s|)"
+    groups = multiplicities(why.roots)
+    if len(groups) == 1:  # one repeated root, listed once per multiplicity
+        ((z, m),) = groups
+        return f"a {multiplicity_word(m)} root ({fmt_root(z)} 1/s)"
+    return f"two roots closer than {why.limit:g} max|s| ({fmt_roots(why.roots)} 1/s)"
 
 
 def method_text(resp: TimeResponse) -> str:

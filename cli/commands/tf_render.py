@@ -8,8 +8,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from flightmech.transfer import (
     INPUTS,
     Cancellation,
@@ -21,7 +19,7 @@ from flightmech.transfer import (
 from flightmech.unitsystem import SI, UnitSystem
 
 from ..common import conventions_lines, quantity_text
-from ..output import Column, Report, Table
+from ..output import Column, Report, Table, fmt_factored, fmt_polynomial, fmt_roots
 
 SYMBOL = {"phi": "φ", "beta": "β", "p": "p", "r": "r", "delta_a": "δa", "delta_r": "δr"}
 GAIN_UNIT = {"phi": "rad/rad", "beta": "rad/rad", "p": "(rad/s)/rad", "r": "(rad/s)/rad"}
@@ -43,46 +41,15 @@ def tf_name(output: str, input: str) -> str:
 
 
 def polynomial_text(coefs, var: str = "s", digits: int = 5) -> str:
-    """Human-readable polynomial, e.g. ``-85.61 s^2 - 69.184 s - 554.47``."""
-    c = trim_polynomial(coefs)
-    deg = c.size - 1
-    parts: list[str] = []
-    for i, a in enumerate(c):
-        if a == 0.0:
-            continue
-        p = deg - i
-        mag = f"{abs(a):.{digits}g}"
-        power = var + (f"^{p}" if p > 1 else "")
-        term = mag if p == 0 else (("" if mag == "1" else mag + " ") + power)
-        sign = "-" if a < 0 else "+"
-        parts.append((sign if parts or a < 0 else "") + (" " if parts else "") + term)
-    text = " ".join(parts) if parts else "0"
-    return text.replace("- ", "-", 1) if text.startswith("- ") else text
+    """Human-readable polynomial, e.g. ``-85.61 s^2 - 69.184 s - 554.47`` (leading zeros
+    trimmed; :func:`~flightmech_cli.output.fmt_polynomial`)."""
+    return fmt_polynomial(trim_polynomial(coefs), var, digits)
 
 
 def factored_text(roots, digits: int = 5) -> str:
-    """Product of real factors (s - r) and quadratics (s^2 + 2 zeta w s + w^2) of a root set."""
-    out: list[str] = []
-    roots = np.asarray(roots, dtype=complex)
-    done = np.zeros(len(roots), dtype=bool)
-    order = np.argsort(-np.abs(roots.real))
-    for i in order:
-        if done[i]:
-            continue
-        z = roots[i]
-        done[i] = True
-        if abs(z.imag) <= 1e-12 * max(1.0, abs(z)):
-            out.append(f"(s {'-' if z.real > 0 else '+'} {abs(z.real):.{digits}g})")
-            continue
-        j = next(
-            (k for k in order if not done[k] and abs(roots[k] - z.conjugate()) < 1e-9 * abs(z)),
-            None,
-        )
-        if j is not None:
-            done[j] = True
-        b, c = -2 * z.real, abs(z) ** 2
-        out.append(f"(s^2 {'+' if b >= 0 else '-'} {abs(b):.{digits}g} s + {c:.{digits}g})")
-    return "".join(out) if out else "1"
+    """Product of real factors (s - r) and quadratics (s^2 + 2 zeta w s + w^2) of a root set
+    (:func:`~flightmech_cli.output.fmt_factored`)."""
+    return fmt_factored(roots, digits=digits)
 
 
 def factored_denominator(ts: TransferSet) -> str:
@@ -131,26 +98,8 @@ def mode_rows(ts: TransferSet) -> list[list]:
 
 
 def zeros_text(zeros) -> str:
-    """Zeros as ``-0.40 ± 2.51i, -1.2``."""
-    parts, seen = [], set()
-    for k, z in enumerate(zeros):
-        if k in seen:
-            continue
-        if abs(z.imag) > 1e-12 * max(1.0, abs(z)):
-            j = next(
-                (
-                    m
-                    for m in range(k + 1, len(zeros))
-                    if m not in seen and abs(zeros[m] - z.conjugate()) <= 1e-9 * abs(z)
-                ),
-                None,
-            )
-            if j is not None:
-                seen.add(j)
-            parts.append(f"{z.real:.5g} ± {abs(z.imag):.5g}i")
-        else:
-            parts.append(f"{z.real:.5g}")
-    return ", ".join(parts) if parts else "none"
+    """Zeros as ``-0.40 ± 2.51i, -1.2`` (:func:`~flightmech_cli.output.fmt_roots`)."""
+    return fmt_roots(zeros)
 
 
 def reading_text(rf: RollFactor, ts: TransferSet) -> str:
