@@ -301,6 +301,60 @@ def test_coefficients_against_record_numpy_poly_and_exact_cramer(path):
             assert ts.denominator[k] == 0.0 and ts.denominator_cramer[k] == 0.0
 
 
+@pytest.mark.parametrize("path", FILES, ids=lambda p: p.name)
+def test_polynomial_terms_against_record(path):
+    """A1..A4 and their intermediates (fm modes --detail): unchanged where not zero to rounding;
+    where now 0, the recorded value was below the bound."""
+    from flightmech.modal import closed_form_polynomial, polynomial_bounds
+
+    d = _derivatives(path)
+    now, bounds = closed_form_polynomial(d), polynomial_bounds(d)
+    for name, before in RECORD[str(path.relative_to(ROOT))]["polynomial"].items():
+        value = getattr(now, name)
+        if value == 0.0:
+            assert before == 0 or abs(before) < ZERO_FACTOR * EPS * bounds[name].magnitude, name
+        else:
+            assert value == pytest.approx(before, rel=RTOL_UNCHANGED), (path.name, name)
+
+
+def test_longitudinal_against_record_numpy_poly_and_exact():
+    """The NT-33A's longitudinal quartic and elevator numerators: as recorded, as numpy.poly(A),
+    and as the exact values of the same forms (fractions)."""
+    from flightmech.longitudinal import derivatives
+    from flightmech.longmodal import closed_form_quartic, quartic_terms
+    from flightmech.longtransfer import elevator_transfer_functions, output_terms
+
+    path = AIRCRAFT / "nt33a.yaml"
+    rec = RECORD["aircraft/nt33a.yaml"]["longitudinal"]
+    d = derivatives(load_aircraft(path).aircraft)
+    A, B = np.asarray(d.state_matrix(), dtype=float), np.asarray(d.input_matrix(), dtype=float)
+    quartic = closed_form_quartic(A)
+    assert quartic == pytest.approx(rec["quartic"], rel=RTOL_UNCHANGED)
+    assert quartic == pytest.approx(np.real(np.poly(A)), rel=1e-12)
+
+    def number(x):
+        return Fraction(float(x))
+
+    # the same forms at the same leaves in exact arithmetic: the float values differ by their
+    # rounding, a few eps times the terms' magnitudes (within 3x the largest coefficient here)
+    for k, e in enumerate(quartic_terms(A, number), start=1):
+        assert abs(quartic[k] - float(e)) <= 1e-15 * np.max(np.abs(quartic))
+    ets = elevator_transfer_functions(d)
+    true = output_terms(A, B, float(d.V) / float(d.g), number)
+    for f in ets.functions:
+        before = np.asarray(rec["numerators"][f.output])
+        now = np.asarray(f.numerator)
+        exact_desc = [float(c) for c in true[f.output][::-1]]
+        exact_desc = [0.0] * (now.size - len(exact_desc)) + exact_desc
+        scale = float(np.max(np.abs(now)))
+        for k in range(now.size):
+            if now[k] == 0.0:
+                assert abs(exact_desc[k]) <= 1e-14 * scale and abs(before[k]) <= 1e-14 * scale
+            else:
+                assert now[k] == pytest.approx(before[k], rel=RTOL_UNCHANGED), (f.output, k)
+                assert abs(now[k] - exact_desc[k]) <= 1e-14 * scale, (f.output, k)
+
+
 def test_the_structural_zeros_named_in_the_issue():
     """phi/delta_a's s^3 coefficient by Cramer's rule was 9.2371e-14 on the Mirage: now 0, as
     the closed form's; the neutral spiral's A4, Q_rbeta, T_beta are 0 and its spiral root too."""
