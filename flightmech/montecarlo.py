@@ -1859,7 +1859,8 @@ def monte_carlo(
     aircraft_class, category : str, optional
         MIL-F-8785C class and category (the file's by default).
     workers : int
-        Local processes (1: in this process).
+        Local processes at most (1: in this process); they are started only when the run is
+        long enough to pay for them, at most one per core (:func:`flightmech.parallel.pool_size`).
     scheduler : str, optional
         Address of a Dask distributed scheduler (``tcp://host:8786``); needs the ``dask`` extra.
     summary : str
@@ -1874,8 +1875,11 @@ def monte_carlo(
     Raises
     ------
     InputError
-        (``kind="parameter"``: ``sample.PATH``, ``samples``, ``seed``, ``workers``) bad
-        distributions or counts; a sampled value the model refuses, with the remedy.
+        (``kind="parameter"``: ``sample.PATH``, ``samples``, ``seed``, ``workers``,
+        ``scheduler``) bad distributions, counts or scheduler address; a sampled value the model
+        refuses, with the remedy.
+    AnalysisError
+        Nothing answers at the scheduler's address (:data:`flightmech.parallel.CONNECT_TIMEOUT`).
 
     Examples
     --------
@@ -1886,6 +1890,10 @@ def monte_carlo(
     1.0
     """
     _checked_count(samples, seed, workers)
+    if scheduler is not None:  # a malformed address is refused before anything is computed
+        from .parallel import scheduler_address
+
+        scheduler_address(scheduler)
     plan = plan_monte_carlo(
         aircraft,
         condition,

@@ -103,7 +103,10 @@ def test_zero_width_is_fm_modes():
     assert r.unstable["spiral"].probability[0] == 1.0  # R7: the spiral diverges at n = 4
 
 
-def test_same_numbers_on_any_number_of_workers():
+def test_same_numbers_on_any_number_of_workers(monkeypatch):
+    from flightmech import parallel
+
+    monkeypatch.setattr(parallel, "PAYBACK_WORK", 0.0)  # the pool starts, however short the run
     kw = dict(sample=MIRAGE_NR, samples=70_000, seed=11, load_factor=4)  # 3 chunks
     one = _dump(monte_carlo("mirage.yaml", **kw))
     assert _dump(monte_carlo("mirage.yaml", workers=2, **kw)) == one

@@ -91,7 +91,10 @@ def test_streaming_mean_is_the_mean_of_the_samples():
         assert f.sem[0] == pytest.approx(float(np.std(v, ddof=1)) / math.sqrt(v.size), rel=1e-10)
 
 
-def test_histogram_mode_is_the_same_on_1_and_2_workers():
+def test_histogram_mode_is_the_same_on_1_and_2_workers(monkeypatch):
+    from flightmech import parallel
+
+    monkeypatch.setattr(parallel, "PAYBACK_WORK", 0.0)  # the pool starts, however short the run
     one = _dump(monte_carlo("mirage.yaml", summary="histogram", **RUN))
     assert _dump(monte_carlo("mirage.yaml", summary="histogram", workers=2, **RUN)) == one
 

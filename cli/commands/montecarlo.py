@@ -50,15 +50,20 @@ CorrelationOpt = Annotated[
 WorkersOpt = Annotated[
     int,
     typer.Option(
-        "--workers", help="Local processes for the Monte Carlo chunks [-] (identical results)."
+        "--workers",
+        help="Local processes for the Monte Carlo chunks, at most [-] (identical results). They "
+        "are started only when the chunks after the first are expected to take more than 4 s "
+        "of CPU (about 7e5 samples times swept values), at most one per core, and help only "
+        "where a second core is free.",
     ),
 ]
 SchedulerOpt = Annotated[
     str | None,
     typer.Option(
         "--scheduler",
-        help="Address of a Dask distributed scheduler (tcp://HOST:8786) to run the Monte Carlo "
-        "chunks on (pip install 'flightmech[dask]'; identical results).",
+        help="Address of a Dask distributed scheduler, SCHEME://HOST:PORT (tcp://HOST:8786), to "
+        "run the Monte Carlo chunks on (pip install 'flightmech[dask]'; identical results); one "
+        "that does not answer within 5 s ends the run (exit 1).",
         show_default=False,
     ),
 ]
@@ -163,6 +168,10 @@ def run(file, sweep_args, condition_args, mc_args, aircraft_class, category, fmt
         raise InputError(
             Problem(f"expected one of {', '.join(SUMMARY_MODES)}, got {summary!r}", "--summary")
         )
+    if scheduler is not None:  # a malformed address is refused before the run is planned
+        from flightmech.parallel import scheduler_address
+
+        scheduler_address(scheduler)
     cls = _option_checked(aircraft_class, "--class", hq.normalise_class)
     cat = _option_checked(category, "--category", hq.normalise_category)
     base, plan = _plan(file, sweep_args, condition_args, mc_args, cls, cat)
