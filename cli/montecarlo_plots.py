@@ -2,10 +2,11 @@
 
 :func:`monte_carlo_figure` takes the summary and the samples kept by the command and returns a
 :class:`matplotlib.figure.Figure` built without pyplot: the root cloud on the s-plane coloured
-by the overall Level, the distributions (empirical CDFs) of zeta_d, omega_nd, tau_R and the
-spiral's T2 with the MIL-F-8785C Level bounds drawn (from :func:`flightmech.montecarlo
-.level_bounds`, the handling module's tables), and the probability of each overall Level against
-the swept parameter (or, without one, at the single condition).
+by the overall Level, the distributions (empirical CDFs) of zeta_d and omega_nd (where the dutch
+roll is a pair), tau_R and the spiral's T2 with the MIL-F-8785C Level bounds drawn (from
+:func:`flightmech.montecarlo.level_bounds`, the handling module's tables; on a logarithmic axis
+where the values and bounds span more than a decade, :func:`log_axis`), and the probability of
+each overall Level against the swept parameter (or, without one, at the single condition).
 """
 
 from __future__ import annotations
@@ -45,6 +46,19 @@ def _cloud(ax, data: dict) -> None:
         ax.legend(fontsize=7, markerscale=1.5)
 
 
+LOG_SPAN = 10.0
+"""A distribution whose positive values and Level bounds span more than this ratio is drawn on
+a logarithmic axis (a time to double of 3e5 s beside the 4, 8 and 20 s bounds)."""
+
+
+def log_axis(values: np.ndarray, bounds) -> bool:
+    """True when the samples and the finite Level bounds of a panel are all positive and span
+    more than :data:`LOG_SPAN` (what a linear axis would squeeze into one corner)."""
+    finite = [float(b) for b in bounds or () if np.isfinite(b)]
+    v = np.concatenate([values[np.isfinite(values)], finite])
+    return bool(v.size) and bool((v > 0).all()) and float(v.max()) > LOG_SPAN * float(v.min())
+
+
 def _cdf(ax, values: np.ndarray, title: str, xlabel: str, bounds, side: str) -> None:
     v = np.sort(values[np.isfinite(values)])
     if v.size:
@@ -54,6 +68,8 @@ def _cdf(ax, values: np.ndarray, title: str, xlabel: str, bounds, side: str) -> 
             ax.axvline(
                 b, color=LEVEL_COLOURS[level], ls="--", lw=1, label=f"Level {level} {side} {b:g}"
             )
+    if log_axis(v, bounds):
+        ax.set_xscale("log")
     ax.set_title(title)
     ax.set_xlabel(xlabel)
     ax.set_ylabel("fraction of samples ≤ x")
@@ -98,6 +114,7 @@ def _levels(ax, result) -> None:
 def monte_carlo_figure(result, cloud, *, title: str = ""):
     """The figure of a run (swept value 0 for the cloud and the distributions)."""
     from flightmech.montecarlo import level_bounds
+    from flightmech.registry import PAIR_FIGURES
 
     Figure = _figure_class()
     plan = result.plan
@@ -108,9 +125,12 @@ def monte_carlo_figure(result, cloud, *, title: str = ""):
     _cloud(fig.add_subplot(grid[0, 0]), data)
     modes = data["modes"]
 
-    def values(key, fig_key):
+    def values(key, fig_key):  # the figures of an oscillation where the mode is a pair
         m = modes.get(key)
-        return np.zeros(0) if m is None else m[fig_key][m["present"]]
+        if m is None:
+            return np.zeros(0)
+        where = m["present"] & ((m["eigenvalue"].imag != 0) if fig_key in PAIR_FIGURES else True)
+        return m[fig_key][where]
 
     panels = [
         ("dutch_roll", "zeta", "dutch roll damping ζ_d", "ζ_d [-]", "dutch_roll_zeta", "≥"),

@@ -343,8 +343,9 @@ def read_text(path: str | os.PathLike, display: str | None = None) -> str:
     return text[1:] if text.startswith("\ufeff") else text
 
 
-def parse_yaml(text: str, display: str) -> Node:
-    """Parse YAML text into a located :class:`Node` tree.
+def parse_yaml(text: str, display: str, expected: str = "a mapping of aircraft data") -> Node:
+    """Parse YAML text into a located :class:`Node` tree (``expected``: what the file should
+    hold, for the message of an empty one).
 
     Raises
     ------
@@ -384,7 +385,7 @@ def parse_yaml(text: str, display: str) -> Node:
     if root is None:
         raise InputError(
             Problem(
-                "empty file (expected a mapping of aircraft data, got no YAML document)",
+                f"empty file (expected {expected}, got no YAML document)",
                 file=display,
                 line=1,
                 column=1,
@@ -1987,7 +1988,7 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
         once.
     """
     display = _one_line(str(path))
-    root = parse_yaml(read_text(path, display), display)
+    root = parse_yaml(read_text(path, display), display, "condition data as key: value pairs")
     r = _Reader(display)
     r.root_at = (root.line, root.column)
     if root.kind != "map":

@@ -42,11 +42,13 @@ numbers): differences along the sweep are not sampling noise.
 
 Summary (:class:`MonteCarloResult`): per mode and figure the 5/50/95 % quantiles (linear
 interpolation of the order statistics) and the mean with its standard error, over the samples
-where the figure exists and is finite, with that count; where it does not (mode absent, its root
-pattern changed from the nominal one, an infinite time, a figure that does not apply) counted
-and reported as fractions; the probability of each Level per requirement and overall with a 95 %
-Wilson score interval; the probability that each mode is unstable; the Spearman rank
-correlation of each sampled parameter with each figure, largest first.
+where the figure exists and is finite, with that count (zeta, omega_n and the period over the
+samples where the mode is a complex pair: :data:`~flightmech.registry.PAIR_FIGURES`); where it
+does not (mode absent, its root pattern changed from the nominal one, an infinite time, a figure
+that does not apply, zeta and omega_n of a real root) counted and reported as fractions; the
+probability of each Level per requirement and overall with a 95 % Wilson score interval; the
+probability that each mode is unstable; the Spearman rank correlation of each sampled parameter
+with each figure, largest first.
 
 Each chunk returns a partial summary (:class:`ChunkPart`: integer counts, the chunk's mean and
 sum of squared deviations of each figure, and its values or its histogram), merged in chunk
@@ -72,6 +74,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import sys
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
@@ -81,7 +84,7 @@ import numpy as np
 from .errors import InputError, Problem
 from .facts import record, unit_key
 from .model import Aircraft, ConditionSpec
-from .registry import Stability, figure_applies, mode_keys, requirement_keys
+from .registry import PAIR_FIGURES, Stability, figure_applies, mode_keys, requirement_keys
 
 CHUNK = 32768
 """Samples per chunk [-]: fixed, so that the results do not depend on the number of workers."""
@@ -127,6 +130,10 @@ MIL-F-8785C tables grade)."""
 
 WILSON_Z = 1.959963984540054
 """z of the two-sided 95 % Wilson score interval of the probabilities."""
+
+NORMAL_REACH = 10.0
+"""Standard deviations from the mean a normal's samples must be able to reach as doubles [-]
+(the standard normal draws of 10^9 samples stay within about 6.1)."""
 
 KINDS_OF_DISTRIBUTION = {"normal": 2, "uniform": 2, "triangular": 3}
 """Distribution names and their number of positional parameters."""
@@ -180,9 +187,30 @@ class Distribution:
         p = self.parameters
         return {"normal": p[0], "uniform": 0.5 * (p[0] + p[1]), "triangular": p[1]}[self.kind]
 
+    @property
+    def scale(self) -> float:
+        """1, or, where the width of a uniform or triangular distribution overflows a double
+        (``uniform(-1e308, 1e308)``), the largest |parameter|: :meth:`cdf` and :meth:`ppf` then
+        work on the parameters divided by it."""
+        p = self.parameters
+        if self.kind == "normal" or math.isfinite((p[-1] - p[0]) * (p[-1] - p[0])):
+            return 1.0
+        return max(abs(v) for v in p)
+
+    def _unit_scale(self) -> Distribution:
+        s = self.scale
+        return replace(
+            self,
+            parameters=tuple(v / s for v in self.parameters),
+            lower=self.lower / s,
+            upper=self.upper / s,
+        )
+
     def cdf(self, x: np.ndarray) -> np.ndarray:
         """The untruncated cumulative distribution function."""
         x = np.asarray(x, dtype=float)
+        if self.scale != 1.0:
+            return self._unit_scale().cdf(x / self.scale)
         p = self.parameters
         if self.kind == "normal":
             from scipy.special import ndtr
@@ -202,6 +230,8 @@ class Distribution:
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
         """The untruncated inverse CDF of u in [0, 1]."""
+        if self.scale != 1.0:
+            return self.scale * self._unit_scale().ppf(u)
         p = self.parameters
         if self.kind == "normal":
             from scipy.special import ndtri
@@ -281,6 +311,7 @@ def parse_distribution(text: str, parameter: str) -> Distribution:
             parameter,
         )
     positional, bounds, relative = [], {"min": -math.inf, "max": math.inf}, None
+    given: set[str] = set()
     for k, part in enumerate(p.strip() for p in inner.split(",")):
         key, eq, value = part.partition("=")
         if eq:
@@ -289,6 +320,12 @@ def parse_distribution(text: str, parameter: str) -> Distribution:
                     f'unknown option "{key.strip()}" (expected min= or max=, got "{text}")',
                     parameter,
                 )
+            if key.strip() in given:
+                raise _problem(
+                    f'{key.strip()}= given twice (expected each bound once, got "{text}")',
+                    parameter,
+                )
+            given.add(key.strip())
             bounds[key.strip()] = _number(value, key.strip(), parameter, text)
         elif kind == "normal" and k == 1 and part.endswith("%"):
             relative = _number(part[:-1], "the relative sd", parameter, text) / 100
@@ -318,6 +355,12 @@ def _checked(d: Distribution, text: str, parameter: str) -> Distribution:
         raise _problem(
             f'negative standard deviation (expected sd >= 0, got {p[1]:g} in "{text}")', parameter
         )
+    if d.kind == "normal" and not math.isfinite(abs(p[0]) + NORMAL_REACH * p[1]):
+        raise _problem(
+            f"samples beyond the largest double (expected |MEAN| + {NORMAL_REACH:g} SD below "
+            f'{sys.float_info.max:.4g}, got "{text}")',
+            parameter,
+        )
     if d.kind == "uniform" and p[0] > p[1]:
         raise _problem(f'uniform(A, B) needs A <= B (got "{text}")', parameter)
     if d.kind == "triangular" and not p[0] <= p[1] <= p[2]:
@@ -340,61 +383,130 @@ def _checked(d: Distribution, text: str, parameter: str) -> Distribution:
 # ------------------------------------------------------------------------------------------------
 
 
+CORRELATION_FORM = "rank_correlation: [[PATH, PATH, RHO], ...]"
+"""What a rank-correlation file holds (the one key of its top level)."""
+
+
 def read_correlation(path: str | os.PathLike, names: Sequence[str]) -> np.ndarray:
     """The rank-correlation matrix of the sampled fields ``names`` from a YAML file.
 
     The file holds ``rank_correlation:`` with a list of ``[PATH, PATH, RHO]`` entries (Spearman's
-    rho of two sampled fields, -1 < rho < 1); pairs not listed are independent.
+    rho of two sampled fields, -1 < rho < 1, a number without a unit); pairs not listed are
+    independent, and each pair is listed once.
 
     Raises
     ------
     InputError
-        (located in the file) a bad entry, a path that is not sampled, a matrix that is not a
-        correlation matrix (not positive definite).
+        (located in the file, every problem at once) an empty file, a top level that is not
+        ``rank_correlation:`` alone, a bad entry, a path that is not sampled, a pair given twice
+        (both places named), a matrix that is not a correlation matrix (not positive definite).
     """
     from .loader import parse_yaml, read_text, resolve_path
 
     where = str(path)
-    root = parse_yaml(read_text(resolve_path(where), where), where)
-    index = {n: i for i, n in enumerate(names)}
-    rho = np.eye(len(names))
-    problems: list[Problem] = []
-    entries = root.value.get("rank_correlation") if root.kind == "map" else None
-    if entries is None or entries.kind != "seq":
+    root = parse_yaml(read_text(resolve_path(where), where), where, CORRELATION_FORM)
+    if root.kind != "map":
         raise InputError(
             Problem(
-                "expected a list rank_correlation: [[PATH, PATH, RHO], ...]",
-                "rank_correlation",
+                f"not a mapping (expected {CORRELATION_FORM}, got {root.describe()})",
                 file=where,
+                line=root.line,
+                column=root.column,
             )
         )
-    for k, e in enumerate(entries.value):
-        at = {"file": where, "line": e.line, "column": e.column}
-        ok = e.kind == "seq" and len(e.value) == 3 and all(v.kind == "scalar" for v in e.value)
-        a, b, r = (v.value for v in e.value) if ok else (None, None, None)
-        if not ok or not isinstance(r, int | float) or isinstance(r, bool) or not -1 < r < 1:
+    problems = _correlation_keys(root, where)
+    entries = root.value.get("rank_correlation")
+    if entries is not None and entries.kind != "seq":
+        problems.append(
+            Problem(
+                f"not a list (expected {CORRELATION_FORM}, got {entries.describe()})",
+                "rank_correlation",
+                where,
+                entries.line,
+                entries.column,
+            )
+        )
+    rho = np.eye(len(names))
+    if entries is not None and entries.kind == "seq":
+        problems += _correlation_entries(entries.value, names, rho, where)
+    if problems:
+        raise InputError(problems)
+    pearson_matrix(rho, where)
+    return rho
+
+
+def _correlation_keys(root, where: str) -> list[Problem]:
+    """Problems of the top level of a correlation file: an unknown key, the list missing."""
+    from .loader import did_you_mean
+
+    problems = []
+    for key, (line, column) in root.keys.items():
+        if key != "rank_correlation":
+            hint = did_you_mean(key, ["rank_correlation"])
+            extra = ', did you mean "rank_correlation"?' if hint else ""
             problems.append(
                 Problem(
-                    "expected [PATH, PATH, RHO] with -1 < RHO < 1", f"rank_correlation[{k}]", **at
+                    f'unknown key "{key}" (expected rank_correlation alone{extra})',
+                    key,
+                    where,
+                    line,
+                    column,
                 )
             )
+    if "rank_correlation" not in root.value:
+        got = ", ".join(f'"{k}"' for k in root.keys) or "no keys"
+        problems.append(
+            Problem(
+                f"missing rank_correlation (expected {CORRELATION_FORM}, got {got})",
+                "rank_correlation",
+                where,
+                root.line,
+                root.column,
+            )
+        )
+    return problems
+
+
+def _correlation_entries(entries, names: Sequence[str], rho: np.ndarray, where: str):
+    """Fill ``rho`` from the ``[PATH, PATH, RHO]`` entries; the problems of the bad ones."""
+    index = {n: i for i, n in enumerate(names)}
+    problems: list[Problem] = []
+    seen: dict[frozenset, tuple[int, float]] = {}  # pair -> (line, rho) where it was first given
+    for k, e in enumerate(entries):
+        at = {"path": f"rank_correlation[{k}]", "file": where, "line": e.line, "column": e.column}
+        ok = e.kind == "seq" and len(e.value) == 3 and all(v.kind == "scalar" for v in e.value)
+        if not ok:
+            got = f"a list of {len(e.value)}" if e.kind == "seq" else e.describe()
+            problems.append(Problem(f"expected [PATH, PATH, RHO], got {got}", **at))
+            continue
+        a, b, r = (v.value for v in e.value)
+        if isinstance(r, bool) or not isinstance(r, int | float) or not -1 < r < 1:
+            got = e.value[2].describe()
+            problems.append(Problem(f"expected RHO a number with -1 < RHO < 1, got {got}", **at))
             continue
         missing = [str(x) for x in (a, b) if x not in index]
         if missing or a == b:
             got = ", ".join(missing) if missing else f"{a} twice"
             problems.append(
                 Problem(
-                    f"expected two different sampled fields ({', '.join(names)}), got {got}",
-                    f"rank_correlation[{k}]",
+                    f"expected two different sampled fields ({', '.join(names)}), got {got}", **at
+                )
+            )
+            continue
+        pair = frozenset((a, b))
+        if pair in seen:
+            line, first = seen[pair]
+            problems.append(
+                Problem(
+                    f"the pair {a}, {b} is given twice (expected each pair once, got RHO {first:g} "
+                    f"at line {line} and {float(r):g} here)",
                     **at,
                 )
             )
             continue
+        seen[pair] = (e.line, float(r))
         rho[index[a], index[b]] = rho[index[b], index[a]] = float(r)
-    if problems:
-        raise InputError(problems)
-    pearson_matrix(rho, where)
-    return rho
+    return problems
 
 
 def pearson_matrix(rho: np.ndarray, where: str = "correlation") -> np.ndarray:
@@ -473,11 +585,25 @@ class Sampler:
         return np.stack(cols, axis=1) if cols else np.zeros((m, 0))
 
     def ranges(self) -> np.ndarray:
-        """(P, 2) least and greatest sample of each field over all chunks."""
+        """(P, 2) least and greatest sample of each field over all chunks.
+
+        Raises
+        ------
+        InputError
+            A sample that is not a finite number (naming its field).
+        """
         lo = np.full(len(self.names), np.inf)
         hi = np.full(len(self.names), -np.inf)
         for i in range(self.chunks):
             x = self.draw(i)
+            bad = ~np.isfinite(x).all(axis=0)
+            if bad.any():
+                j = int(np.argmax(bad))
+                raise _problem(
+                    f"a sample that is not a finite number (expected finite samples of "
+                    f"{self.names[j]}, got {x[~np.isfinite(x[:, j]), j][0]})",
+                    f"{PARAMETER}.{self.names[j]}",
+                )
             lo, hi = np.minimum(lo, x.min(axis=0)), np.maximum(hi, x.max(axis=0))
         return np.stack([lo, hi], axis=1)
 
@@ -559,8 +685,8 @@ def _fit(loads, name: str, dist: Distribution, lo: float, hi: float, fixed: Mapp
         p = exc.problems[0]
         raise _problem(
             f"{p.message}: the distribution reaches values the model refuses (its samples span "
-            f"{_text(float(f'{lo:.6g}'), dist.unit)} to {_text(float(f'{hi:.6g}'), dist.unit)}); "
-            "narrow it, or truncate it with min= / max=",
+            f"{lo:.6g} to {_text(float(f'{hi:.6g}'), dist.unit)}); narrow it, or truncate it "
+            "with min= / max=",
             where,
         ) from None
     if coef is None or not line._same_structure(ends):
@@ -1163,7 +1289,8 @@ class FigureSummary:
     mode, figure, unit : str
         Registry keys and the SI unit.
     count : ndarray int
-        Samples where the figure exists and is finite (the statistics are over those).
+        Samples where the figure exists and is finite (the statistics are over those; for
+        zeta, omega_n and the period, where the mode is also a complex pair).
     mean, sem : ndarray
         Mean and its standard error s/sqrt(count) (NaN below two samples).
     quantiles : ndarray (K, 3)
@@ -1174,7 +1301,7 @@ class FigureSummary:
     absent, changed, infinite, not_applicable : ndarray
         Fractions of all samples: the mode is not there; it is there but the pattern of the roots
         differs from the nominal one (its identity changed); the figure is infinite; it does
-        not apply (the period of a real root, the half-time of a growing mode).
+        not apply (the period, zeta or omega_n of a real root, the half-time of a growing mode).
     """
 
     mode: str
@@ -1666,7 +1793,10 @@ def summarise_chunk(task: Task) -> ChunkPart:
 
 def _figure_masks(r: ChunkResult, nominal_kind: int):
     """(mode, figure, mode arrays, values, present, same pattern, applies, used) of each mode
-    present in a chunk and each figure of :data:`SUMMARY_FIGURES`."""
+    present in a chunk and each figure of :data:`SUMMARY_FIGURES`: a figure applies where the
+    registry says (:func:`~flightmech.registry.figure_applies`), and those of an oscillation
+    (:data:`~flightmech.registry.PAIR_FIGURES`: zeta, omega_n, the period) only where the mode
+    is a complex pair."""
     for key, m in r.modes.items():
         present = m["present"]
         same = present & (r.kind == nominal_kind)
@@ -1674,6 +1804,8 @@ def _figure_masks(r: ChunkResult, nominal_kind: int):
         for f in SUMMARY_FIGURES:
             v = m[f]
             applies = same & figure_applies(f, osc, m["stability"])
+            if f in PAIR_FIGURES:
+                applies &= osc
             yield key, f, m, v, present, same, applies, applies & np.isfinite(v)
 
 
@@ -1743,9 +1875,8 @@ def _correlations(vals, used, x, x_ranks, cache) -> list[float]:
 def _monotone(f: str, m, used: np.ndarray, same: np.ndarray) -> int | None:
     """The sign of d f / d sigma when figure f is a strictly monotone function of sigma over the
     same samples on this chunk (so it has sigma's rank correlations up to the sign; 0: no
-    samples), else None: T1/2 = ln 2/(-s) increases with sigma, T2 = ln 2/sigma decreases,
-    omega_n = |sigma| of a real root follows its sign."""
-    if f not in ("t_half", "t_double", "omega_n"):
+    samples), else None: T1/2 = ln 2/(-s) increases with sigma, T2 = ln 2/sigma decreases."""
+    if f not in ("t_half", "t_double"):
         return None
     sigma = m["sigma"]
     if not np.array_equal(same & np.isfinite(sigma), used):
@@ -1753,10 +1884,6 @@ def _monotone(f: str, m, used: np.ndarray, same: np.ndarray) -> int | None:
     if not used.any():
         return 0
     s = sigma[used]
-    if f == "omega_n":
-        if (m["eigenvalue"].imag[used] != 0).any():
-            return None
-        return -1 if (s < 0).all() else (1 if (s > 0).all() else None)
     if f == "t_half":
         return 1 if (s < 0).all() else None
     return -1 if (s > 0).all() else None

@@ -186,6 +186,12 @@ FIGURES: tuple[FigureInfo, ...] = (
 )
 """The figures of a mode (:class:`flightmech.modal.Mode` has a field of each key)."""
 
+PAIR_FIGURES = ("omega_n", "zeta", "period")
+"""The figures of an oscillation: a summary over points or samples (a range, a mean, a
+quantile) takes them only where the mode is a complex pair. Of a real root zeta is +-1 and
+omega_n its |sigma| (what ``fm modes`` prints for it), which are no damping ratio or frequency
+of an oscillation to average with those of a pair."""
+
 UNNAMED = "root"
 """Key prefix of a root that could not be named: ``root_1``, ``root_2``, ..."""
 

@@ -22,6 +22,7 @@ from flightmech.montecarlo import (
     spearman,
     wilson,
 )
+from flightmech.registry import PAIR_FIGURES
 
 MIRAGE_NR = {"derivatives.n_r": "normal(-0.6362, 20%)", "derivatives.l_r": "normal(0.24042, 20%)"}
 
@@ -88,7 +89,8 @@ def test_zero_width_is_fm_modes():
         for fig in ("sigma", "zeta", "omega_n", "t_half", "t_double", "period"):
             want = getattr(mode, fig)
             s = r.figure(key, fig)
-            if want is None:  # does not apply: every sample says so
+            real = mode.root.imag == 0  # zeta, omega_n of a real root: no oscillation's
+            if want is None or (fig in PAIR_FIGURES and real):  # every sample says so
                 assert s.count[0] == 0 and s.not_applicable[0] == 1.0
                 continue
             q = s.quantiles[0]

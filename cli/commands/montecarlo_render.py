@@ -264,9 +264,10 @@ def _figure_table(result):
                  ", ".join(excl) or "—", ", ".join(drive) or "—"]
             )  # fmt: skip
     notes = [
-        "statistics over the samples where the figure exists and is finite (n); excluded: the "
-        "mode absent, its root pattern changed from the nominal one, an infinite time, a figure "
-        "that does not apply (fractions of all samples)"
+        "statistics over the samples where the figure exists and is finite (n): ζ, ω_n and T "
+        "where the mode is a complex pair; excluded: the mode absent, its root pattern changed "
+        "from the nominal one, an infinite time, a figure that does not apply (ζ, ω_n or T of a "
+        "real root; fractions of all samples)"
     ]
     if binned:
         notes.append(

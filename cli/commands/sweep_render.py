@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from flightmech.registry import Stability, figure_applies, unnamed_key
+from flightmech.registry import PAIR_FIGURES, Stability, figure_applies, unnamed_key
 
 from .. import fastcsv
 from ..output import STABILITY_WORDS, mode_label
@@ -360,7 +360,7 @@ def _groups(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 # ------------------------------------------------------------------------------------------------
 
 SUMMARY_FIGURES = ("sigma", "omega_n", "zeta", "period", "t_half", "t_double")
-OSCILLATORY = ("omega_n", "zeta", "period")
+OSCILLATORY = PAIR_FIGURES
 
 
 class Summary:
