@@ -722,10 +722,16 @@ class _Reader:
             shown = q.text if q.unit or not display_unit else f"{q.text} {display_unit}"
             self.error(f"must be positive (expected a value > 0, got {shown})", path, v)
             return None
-        self.provenance.append(
-            Provenance(path, q.value, _si_unit(q.dimension), str(v.text), v.line)
-        )
+        si = _si_unit(q.dimension)
+        read = q.unit or default_unit or ("" if si == "Mach" else si)
+        self.provenance.append(Provenance(path, q.value, si, str(v.text), v.line, read_unit=read))
         return q
+
+
+def si_unit_of(dim: U.Dimension) -> str:
+    """The SI unit the loader gives values of a dimension in (``kg*m^2``, ``1/s`` for a rate
+    derivative per radian, ``""`` dimensionless, ``Mach``): the unit of their CSV/JSON keys."""
+    return _si_unit(dim)
 
 
 def _si_unit(dim: U.Dimension) -> str:
@@ -1798,9 +1804,24 @@ def _apply_overrides(root: Node, overrides: dict[str, str | float], display: str
             )
             continue
         old = node.value[leaf]
+        value = _in_file_unit(value, old)
         node.value[leaf] = Node("scalar", value, old.line, old.column, text=str(value))
     if problems:
         raise InputError(problems)
+
+
+def _in_file_unit(value: str | float, old: Node) -> str | float:
+    """An override as the loader reads it: a bare number in the unit written on the field in the
+    file (a field written as a flight level: ft); anything else as given."""
+    if isinstance(value, bool) or old.kind != "scalar" or old.value is None:
+        return value
+    bare = isinstance(value, int | float) or (
+        isinstance(value, str) and U.written_unit(value) == ""
+    )
+    written = U.written_unit(str(old.text or old.value))
+    if not bare or not written:
+        return value
+    return f"{str(value).strip()} {'ft' if written == 'FL' else written}"
 
 
 def load_text(
@@ -1819,7 +1840,8 @@ def load_text(
     display : str
         File name used in messages.
     overrides : dict, optional
-        Field values by dotted path, applied before validation (used by sweeps).
+        Field values by dotted path, applied before validation (used by sweeps); a bare number
+        is in the unit written on that field in the text.
     parsed : Node, optional
         ``parse_yaml(text, display)`` already done (:func:`file_loader`); it is not changed.
 
@@ -1913,7 +1935,10 @@ def load(path: str | os.PathLike, *, overrides: dict[str, str | float] | None = 
         aircraft (:func:`bundled_aircraft`), as on the command line (``"mirage.yaml"``).
     overrides : dict, optional
         Field values by dotted path, applied before validation (``{"mass.Ix": "9000 kg*m^2"}``);
-        a problem of an overridden value names the parameter ``overrides.PATH``.
+        a bare number is in the unit written on that field in the file (``{"mass.Ix": 949}`` is
+        949 slug*ft^2 where the file says ``Ix: 948 slug*ft^2``; a field written bare takes it
+        as the file does); a problem of an overridden value names the parameter
+        ``overrides.PATH``.
 
     Returns
     -------

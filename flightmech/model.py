@@ -436,7 +436,13 @@ class Conventions:
 
 @dataclass(frozen=True)
 class Provenance:
-    """Where one resolved value came from (for ``fm check``)."""
+    """Where one resolved value came from (for ``fm check``).
+
+    ``value`` is in ``unit`` (SI); ``text`` is what the file says; ``read_unit`` the unit the
+    number of ``text`` was read in: the one written there, else what a bare number of that field
+    means (its SI unit, ``deg`` for an angle, ``per deg`` under ``angle_basis: per_deg``);
+    ``FL`` for a flight level; empty where the value was not read from a number.
+    """
 
     path: str
     value: float | str
@@ -444,6 +450,7 @@ class Provenance:
     text: str
     line: int = 0
     note: str = ""
+    read_unit: str = ""
 
 
 @dataclass(frozen=True)

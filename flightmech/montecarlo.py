@@ -5,7 +5,8 @@ question is how likely each MIL-F-8785C Level is. :func:`monte_carlo` draws samp
 the aircraft file from stated distributions, evaluates the exact lateral model at every sample
 (vectorised, in chunks) and summarises the modes and the Levels.
 
-Distributions (:func:`parse_distribution`), values in the file's units as ``--set`` takes them:
+Distributions (:func:`parse_distribution`), values as ``--set`` takes them (a bare number in the
+unit written on the field in the file):
 
 * ``normal(MEAN, SD)``, the standard deviation absolute or relative to |MEAN| (``normal(-7.5,
   15%)``);
@@ -162,7 +163,8 @@ class Distribution:
     parameters : tuple of float
         normal (mean, sd) with the sd absolute; uniform (a, b); triangular (a, mode, b).
     unit : str
-        Unit of the values as the loader takes them ("" for the field's default unit).
+        Unit of the values ("": a bare number, in the unit written on the field in the file,
+        which :func:`plan_monte_carlo` names here).
     lower, upper : float
         Truncation bounds (-inf, inf: none).
     relative_sd : float or None
@@ -729,17 +731,11 @@ def leaf_model(
     check_physical(model, sampler)
     if any(len(t) > 1 for t in terms.values()):
         _check_joint(loads, model, sampler, ranges)
-    warnings = tuple(_sample_warning(w, sampler.names) for w in loads.warnings.values())
-    return model, warnings
-
-
-def _sample_warning(w: Problem, names: Sequence[str]) -> Problem:
-    """A loader warning about a sampled field, as a warning of that sampled parameter."""
-    path = w.path.removeprefix("overrides.")
-    if path not in names:
-        return w
-    message = f"{w.message} at an end of the sampled range"
-    return Problem(message, f"{PARAMETER}.{path}", severity=w.severity, kind="parameter")
+    spans = {
+        n: f"the sampled range {lo:.6g} to {hi:.6g} {d.unit}".rstrip()
+        for n, d, (lo, hi) in zip(sampler.names, sampler.distributions, ranges, strict=True)
+    }
+    return model, loads.field_warnings(lambda n: f"{PARAMETER}.{n}", spans)
 
 
 def _check_joint(loads, model: LeafModel, sampler: Sampler, ranges: np.ndarray) -> None:
@@ -946,7 +942,13 @@ class MonteCarloPlan:
         The one point at the file's values of the sampled fields, at each swept value.
     aircraft_class, category : str or None
     warnings : tuple of Problem
-        Loader warnings met at the sampled ranges' ends.
+        Loader warnings met at the sampled values the model was loaded at.
+    si : tuple of (float, str)
+        Per sampled field: the SI value of one unit of its distribution's numbers and the SI
+        unit (:meth:`sampled_si`: the samples as the CSV and JSON give them).
+    inert : tuple of str
+        The sampled fields that enter no term of the model at the analysed conditions
+        (:func:`inert_samples`): their samples change nothing.
     """
 
     sampler: Sampler
@@ -958,6 +960,17 @@ class MonteCarloPlan:
     aircraft_class: str | None
     category: str | None
     warnings: tuple[Problem, ...] = ()
+    si: tuple[tuple[float, str], ...] = ()
+    inert: tuple[str, ...] = ()
+
+    def sampled_key(self, j: int) -> str:
+        """The CSV/JSON key of sampled field j, with its SI unit (``mass.Ix_kg_m2``)."""
+        return unit_key(self.sampler.names[j], self.si[j][1] if self.si else "")
+
+    def sampled_si(self, x: np.ndarray) -> dict[str, np.ndarray]:
+        """The samples ``x`` (M, P), in their distributions' units, in SI by field path."""
+        factors = [f for f, _u in self.si] or [1.0] * x.shape[1]
+        return {n: x[:, j] * factors[j] for j, n in enumerate(self.sampler.names)}
 
     @property
     def swept(self) -> int:
@@ -1069,8 +1082,10 @@ class MonteCarloPlan:
         """The run's parameters as a JSON-ready record."""
         out: dict[str, Any] = {"aircraft": self.aircraft.name}
         out["sampled"] = [
-            record([("name", n), ("key", unit_key(n, d.unit)), *d.to_dict().items()])
-            for n, d in zip(self.sampler.names, self.sampler.distributions, strict=True)
+            record([("name", n), ("key", self.sampled_key(j)), *d.to_dict().items()])
+            for j, (n, d) in enumerate(
+                zip(self.sampler.names, self.sampler.distributions, strict=True)
+            )
         ]
         out["samples"] = self.sampler.total
         out["seed"] = self.sampler.seed
@@ -1161,7 +1176,7 @@ def plan_monte_carlo(
         Bad distributions, counts, correlation, parameters; a sampled range the model refuses;
         a non-physical sample.
     """
-    from .sweeps import _axes, _source, check_field_paths
+    from .sweeps import _axes, _source, check_field_paths, in_si, once_per_kind
 
     total, seed, _ = _checked_count(samples, seed, 1)
     if not sample:
@@ -1203,9 +1218,11 @@ def plan_monte_carlo(
             else read_correlation(correlation, names)
         )
         cholesky = np.linalg.cholesky(pearson_matrix(rho))
+    fixed = {a.name: a.texts[0] for a in axes if a.is_field and a.size == 1}
+    stated = _file_units(path, fixed, names, dists)  # a bare number: the file's unit
+    dists = tuple(replace(d, unit=u) for d, (u, _f, _si) in zip(dists, stated, strict=True))
     sampler = Sampler(names, dists, seed, total, cholesky, chunk)
     ranges = sampler.ranges()
-    fixed = {a.name: a.texts[0] for a in axes if a.is_field and a.size == 1}
     axis = swept[0] if swept else None
     per_value = (
         [fixed]
@@ -1224,9 +1241,60 @@ def plan_monte_carlo(
         evaluate_model(models[min(k, len(models) - 1)].base, c, 1, cls, cat)
         for k, c in enumerate(conditions)
     )
-    warnings = tuple({str(w): w for b in built for w in b[1]}.values())
-    single = tuple(a for a in axes if a.size == 1)
-    return MonteCarloPlan(sampler, axis, single, models, conditions, nominal, cls, cat, warnings)
+    warnings = once_per_kind(w for b in built for w in b[1])
+    provenance = models[0].base.provenance
+    axis = None if axis is None else in_si(axis, provenance)
+    single = tuple(in_si(a, provenance) for a in axes if a.size == 1)
+    si = tuple((f, u) for _u, f, u in stated)
+    plan = MonteCarloPlan(
+        sampler, axis, single, models, conditions, nominal, cls, cat, warnings, si
+    )
+    return replace(plan, inert=inert_samples(plan, ranges))
+
+
+def inert_samples(plan: MonteCarloPlan, ranges: np.ndarray) -> tuple[str, ...]:
+    """The sampled fields that enter no term of the model at the analysed conditions: the state
+    matrix the same to round-off (:func:`flightmech.sweeps.moves_within`) with the field at the
+    least, middle and greatest of its samples (the others at the first sample), at up to
+    :data:`~flightmech.sweeps.INERT_PROBES` swept values."""
+    from .lateral import lateral_derivatives
+    from .sweeps import INERT_PROBES, moves_within, spread_indices
+
+    out = []
+    first = plan.sampler.draw(0)[:1]
+    for j, name in enumerate(plan.sampler.names):
+        x = np.repeat(first, 3, axis=0)
+        x[:, j] = [ranges[j, 0], 0.5 * (ranges[j, 0] + ranges[j, 1]), ranges[j, 1]]
+        per_value = []
+        for k in spread_indices(plan.swept, INERT_PROBES):
+            ac, changes = plan.models[min(int(k), len(plan.models) - 1)].aircraft(x)
+            spec = plan.conditions[int(k)]
+            try:
+                d, _cond = lateral_derivatives(ac, replace(spec, **changes) if changes else spec)
+            except ArithmeticError:  # no trim at a value: not judged
+                break
+            per_value.append(np.broadcast_to(np.asarray(d.state_matrix()), (3, 4, 4)))
+        else:
+            facts = [np.stack(per_value, axis=1).reshape(3, -1)]
+            if moves_within(facts, x[:, j]):
+                out.append(name)
+    return tuple(out)
+
+
+def _file_units(path: str, fixed: Mapping[str, str], names, dists) -> list[tuple[str, float, str]]:
+    """(the unit of its numbers, the SI value of one such unit, the SI unit) of each sampled
+    field: the distribution's unit, else the one the loader reads the field's bare number in
+    (written on the field in the file, else the field's own meaning of a bare number)."""
+    from .loader import file_loader
+    from .sweeps import si_factor
+
+    provenance = {p.path: p for p in file_loader(path)(dict(fixed) or None).provenance}
+    out = []
+    for name, d in zip(names, dists, strict=True):
+        unit = d.unit or (provenance[name].read_unit if name in provenance else "")
+        unit = "ft" if unit == "FL" else unit
+        out.append((unit, *si_factor(unit)))
+    return out
 
 
 # ------------------------------------------------------------------------------------------------

@@ -9,7 +9,8 @@ the aircraft has a MIL-F-8785C class and category, the Levels. The parameters ar
   alpha_e trimmed at n, theta_e = alpha_e; docs/model.md §3), the Mach number, the true airspeed
   and the geopotential altitude, as arrays in SI;
 * any numeric field of the aircraft file by its dotted path (``aerodynamics.Cn_beta``,
-  ``derivatives.l_p``, ``mass.Ix``), in the file's own units.
+  ``derivatives.l_p``, ``mass.Ix``): a bare number in the unit written on that field in the
+  file (:func:`field_axis`), the axis' values in SI once planned (:func:`in_si`).
 
 How the points are computed (no Python loop per point)
 ------------------------------------------------------
@@ -67,7 +68,7 @@ from .condition import held_alpha
 from .errors import InputError, Problem, TrimError
 from .facts import record, unit_key
 from .modal import HandlingBatch, ModeBatch, RootClasses
-from .model import Aircraft, ConditionSpec, alpha_drop
+from .model import Aircraft, ConditionSpec, Provenance, alpha_drop
 from .registry import Stability, figure_applies, mode_info, mode_keys
 
 CHUNK = 32768
@@ -234,14 +235,22 @@ class SweepAxis:
     name : str
         A key of :data:`CONDITION_PARAMETERS` or the dotted path of a field of the aircraft file.
     values : ndarray
-        Condition parameters: SI values. Fields: the numbers in :attr:`unit`.
+        The values in SI (a field's as :func:`field_axis` gives them: the numbers as stated,
+        until :func:`in_si` converts them; every axis of a plan is in SI).
     unit : str
-        Unit of :attr:`values` ("" for none, or a field's default unit).
+        SI unit of :attr:`values` ("" for none).
+    stated : ndarray or None
+        Fields: the numbers as stated, what the loader is given (:attr:`texts`).
+    stated_unit : str
+        Fields: the unit of :attr:`stated`; "" for a bare number, which the loader reads in the
+        unit written on the field in the file (:func:`in_si` then names that unit).
     """
 
     name: str
     values: np.ndarray
     unit: str = ""
+    stated: np.ndarray | None = None
+    stated_unit: str = ""
 
     @property
     def is_field(self) -> bool:
@@ -268,8 +277,35 @@ class SweepAxis:
 
     @property
     def texts(self) -> tuple[str, ...]:
-        """Fields: each value as given to the loader (number and unit)."""
-        return tuple(f"{float(v)!r} {self.unit}".strip() for v in self.values)
+        """Fields: each value as given to the loader (the stated number and unit)."""
+        numbers = self.values if self.stated is None else self.stated
+        return tuple(f"{float(v)!r} {self.stated_unit}".strip() for v in numbers)
+
+
+def in_si(axis: SweepAxis, provenance: Sequence[Provenance]) -> SweepAxis:
+    """A field axis with its values in SI and its stated unit named: a bare number in the unit
+    the loader read the field in (``provenance``, of a load with the axis' first value: the unit
+    written on the field in the file, else what a bare number of that field means there)."""
+    if not axis.is_field or axis.stated is None:
+        return axis
+    read = axis.stated_unit
+    if not read:
+        read = next((p.read_unit for p in provenance if p.path == axis.name), "")
+    read = "ft" if read == "FL" else read  # a flight level's bare number: feet
+    factor, si = si_factor(read)
+    return replace(axis, values=axis.stated * factor, unit=si, stated_unit=read)
+
+
+def si_factor(unit: str) -> tuple[float, str]:
+    """(SI value of one ``unit``, the SI unit) of numbers stated in ``unit`` ("" or an unknown
+    unit: (1, ""))."""
+    from .loader import si_unit_of
+
+    try:
+        factor, dimension = U.unit_factor(unit)
+    except InputError:
+        return 1.0, ""
+    return factor, si_unit_of(dimension)
 
 
 def _values(start: float, stop: float, count: int) -> np.ndarray:
@@ -308,11 +344,14 @@ def condition_axis(name: str, value: str | float | Sequence[float] | np.ndarray)
 
 
 def field_axis(path: str, value: str | float | Sequence[float] | np.ndarray | tuple) -> SweepAxis:
-    """A field of the aircraft file from values in the file's units.
+    """A field of the aircraft file from values as stated (:func:`in_si` puts them in SI once
+    the file says what a bare number of the field means).
 
     ``value``: a ``START:STOP:COUNT`` string (``8000:10000kg*m^2:5``, ``FL100:FL200:3``), one
-    value as text or a number, an array of numbers (the field's default unit), or a tuple
-    ``(array, unit)``. The loader converts each value as it would the file's own text.
+    value as text or a number, an array of numbers, or a tuple ``(array, unit)``. A bare number
+    is in the unit written on that field in the file (``mass.Ix`` of ``Ix: 948 slug*ft^2``:
+    slug*ft^2; a field written bare takes it as the file does). The loader converts each value
+    as it would the file's own text.
 
     Raises
     ------
@@ -322,14 +361,15 @@ def field_axis(path: str, value: str | float | Sequence[float] | np.ndarray | tu
     where = field_parameter(path)
     if isinstance(value, str):
         a, b, count, unit = range_ends(value, where)
-        return SweepAxis(path, _values(a, b, count), unit)
+        arr = _values(a, b, count)
+        return SweepAxis(path, arr, unit, stated=arr, stated_unit=unit)
     unit = ""
     if isinstance(value, tuple) and len(value) == 2 and isinstance(value[1], str):
         value, unit = value
     arr = np.atleast_1d(np.asarray(value, dtype=float))
     if arr.ndim != 1 or arr.size == 0 or not np.isfinite(arr).all():
         raise _problem(f"expected a finite number or 1-D array, got shape {arr.shape}", where)
-    return SweepAxis(path, arr, unit)
+    return SweepAxis(path, arr, unit, stated=arr, stated_unit=unit.strip())
 
 
 # ------------------------------------------------------------------------------------------------
@@ -444,12 +484,14 @@ def check_field_paths(path: str, names: Sequence[str]) -> None:
 
 
 class _Loads:
-    """Loads of one file with field overrides, warnings collected once each."""
+    """Loads of one file with field overrides, warnings collected once each with the overrides
+    of the load that first met them (``met``)."""
 
     def __init__(self, path: str, fixed: Mapping[str, str]):
         self.path = path
         self.fixed = dict(fixed)
         self.warnings: dict[str, Problem] = {}
+        self.met: dict[str, dict[str, str]] = {}
         self.loader: Callable[[dict | None], Aircraft] | None = None  # read and parsed once
 
     def load(self, overrides: Mapping[str, str]):
@@ -464,11 +506,44 @@ class _Loads:
         except InputError as exc:
             raise InputError([_as_parameter(p, every) for p in exc.problems]) from None
         for w in ac.warnings:
-            self.warnings.setdefault(str(w), w)
+            if str(w) not in self.warnings:
+                self.warnings[str(w)] = w
+                self.met[str(w)] = every
         return Loaded(ac, ac.warnings)
 
     def leaves(self, overrides: Mapping[str, str]) -> dict[tuple[str, str], Any]:
         return _leaves(self.load(overrides).aircraft)
+
+    def field_warnings(self, parameter: Callable[[str], str], ranges: Mapping[str, str]):
+        """The warnings met, once each; one about a field the loads set (a key of ``ranges``:
+        its range as text) as a warning of that field's ``parameter(path)``, saying the value
+        it was first met at (:func:`once_per_kind`: at other values it is the same warning)."""
+        out = []
+        for key, w in self.warnings.items():
+            path = w.path.removeprefix("overrides.")
+            if path == w.path or path not in ranges:  # another field, or the file's own value
+                out.append(w)
+                continue
+            value, unit = _number_unit(self.met[key][path], path)
+            at = f"{value:.6g} {unit}".strip()
+            message = f"{w.message} at {path} = {at} (of {ranges[path]})"
+            out.append(Problem(message, parameter(path), severity=w.severity, kind="parameter"))
+        return once_per_kind(out)
+
+
+_GOT_RE = re.compile(r"got [^)]*")
+_MET_AT_RE = re.compile(r" at \S+ = .*$")
+
+
+def once_per_kind(problems: Iterable[Problem]) -> tuple[Problem, ...]:
+    """Problems once per place and message, the values they got and where they were met left
+    aside (a loader warning met at several values of a swept or sampled field is one warning:
+    the first)."""
+    out: dict[tuple, Problem] = {}
+    for p in problems:
+        kind = _GOT_RE.sub("got", _MET_AT_RE.sub("", p.message))
+        out.setdefault((p.path, p.kind, p.file, p.line, p.column, p.severity, kind), p)
+    return tuple(out.values())
 
 
 def _as_parameter(p: Problem, fields: Mapping[str, str]) -> Problem:
@@ -662,8 +737,15 @@ def field_table(
     if long_i == 1:
         methods.reverse()
         degrees.reverse()
-    warnings = tuple({**{str(w): w for w in base.warnings}, **loads.warnings}.values())
+    ranges = {a.name: _range_text(a, "the swept range") for a in axes}
+    warnings = loads.field_warnings(field_parameter, ranges)
     return FieldTable(base.aircraft, varying, tuple(methods), tuple(degrees), warnings)
+
+
+def _range_text(axis: SweepAxis, what: str) -> str:
+    """``the swept range -1 to 1 deg`` (the stated numbers)."""
+    v = axis.values if axis.stated is None else axis.stated
+    return f"{what} {float(v.min()):.6g} to {float(v.max()):.6g} {axis.stated_unit}".rstrip()
 
 
 # ------------------------------------------------------------------------------------------------
@@ -975,7 +1057,7 @@ class SweepChunk:
     index : tuple of ndarray
         Grid index of each point along each swept axis, (M,) each.
     parameters : dict
-        Axis name -> (M,) values (SI for condition parameters, the file's units for fields).
+        Axis name -> (M,) values in SI (fields too: :func:`in_si`).
     batch : flightmech.modal.ModeBatch
         The modes of the points in the final slot order: ``batch.mode(key)`` gives the figures
         of one mode as (M,) arrays (NaN where absent), ``batch.classes.kind`` the pattern codes.
@@ -1123,6 +1205,9 @@ class SweepPlan:
     warnings : tuple of Problem
         Warnings of the sweep itself, once each: a stated alpha held at every point of a sweep
         over speed, Mach or altitude (:func:`~flightmech.condition.held_alpha`).
+    inert : tuple of str
+        The swept fields that enter no term of the model at the analysed conditions
+        (:func:`inert_fields`): the results do not change along them.
     """
 
     fields: FieldTable
@@ -1133,6 +1218,7 @@ class SweepPlan:
     category: str | None = None
     chunk: int = CHUNK
     warnings: tuple[Problem, ...] = ()
+    inert: tuple[str, ...] = ()
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -1452,6 +1538,9 @@ def plan_sweep(
     else:
         table = FieldTable(ac if ac is not None else _load(path), {}, ())
     base = table.base
+    axes = [in_si(a, base.provenance) for a in axes]
+    swept = tuple(a for a in axes if a.size > 1)
+    single = tuple(a for a in axes if a.size == 1)
     own = condition is None
     spec = base.condition if own else condition
     for a in axes:
@@ -1465,7 +1554,72 @@ def plan_sweep(
     if (cls is None) != (cat is None):
         cls = cat = None
     held = held_alpha(spec, tuple(a.name for a in swept), base.lift is not None)
-    return SweepPlan(table, spec, swept, single, cls, cat, chunk, (held,) if held else ())
+    plan = SweepPlan(table, spec, swept, single, cls, cat, chunk, (held,) if held else ())
+    return replace(plan, inert=inert_fields(plan))
+
+
+INERT_PROBES = 9
+"""Values of the other swept parameter at which :func:`inert_fields` compares the model."""
+
+INERT_RTOL = 1e-9
+"""A field is inert where the model moves less than this fraction of the field's own relative
+change [-]: round-off (a primed derivative unprimed with Ix and primed again moves A by about
+1e-16 of its largest entry), against a field that enters a term, which moves it by a fraction
+of the order of the field's own change."""
+
+INERT_SMALLEST_CHANGE = 1e-6
+"""Below this relative change of a field over its range [-] round-off and a real effect cannot
+be told apart: the field is not judged."""
+
+
+def spread_indices(size: int, count: int) -> np.ndarray:
+    """Up to ``count`` indices of ``range(size)`` spread evenly, the ends included."""
+    return np.unique(np.round(np.linspace(0, size - 1, min(size, count))).astype(np.intp))
+
+
+def moves_within(facts: Sequence[np.ndarray], x: np.ndarray) -> bool:
+    """Whether the model facts (each (V, ...) at V values ``x`` of a field) move by no more than
+    round-off: for every value k, max |f[k] - f[0]| <= :data:`INERT_RTOL` * max |f[0]| times the
+    field's relative change |x[k] - x[0]| / max(|x[0]|, |x[k]|); False (judged as moving) when
+    that change is below :data:`INERT_SMALLEST_CHANGE`."""
+    for k in range(1, x.size):
+        dx = abs(x[k] - x[0]) / max(abs(x[0]), abs(x[k]), 1e-300)
+        if not dx >= INERT_SMALLEST_CHANGE:
+            return False
+        for f in facts:
+            scale = float(np.max(np.abs(f[0]), initial=0.0))
+            if not float(np.max(np.abs(f[k] - f[0]), initial=0.0)) <= INERT_RTOL * dx * scale:
+                return False
+    return True
+
+
+def inert_fields(plan: SweepPlan) -> tuple[str, ...]:
+    """The swept fields of the file that enter no term of the model at the analysed conditions:
+    the state matrix (and, with a longitudinal section, the longitudinal roots, CL_e and n/alpha)
+    the same to round-off (:func:`moves_within`) at the first, middle and last value of the field,
+    at :data:`INERT_PROBES` values of the other swept parameter (``mass.Ix`` of a derivative-level
+    file at q_e = 0). A point without trim leaves the field undecided (not listed)."""
+    out = []
+    for i, axis in enumerate(plan.axes):
+        if not axis.is_field:
+            continue
+        j = 1 - i if len(plan.axes) == 2 else None
+        own = spread_indices(axis.size, 3)
+        other = np.zeros(1, int) if j is None else spread_indices(plan.axes[j].size, INERT_PROBES)
+        mine, theirs = (g.ravel() for g in np.meshgrid(own, other, indexing="ij"))
+        index = (mine,) if j is None else ((mine, theirs) if i == 0 else (theirs, mine))
+        try:
+            A, cond = plan.matrices(index, mine.size)
+            facts = [np.asarray(A).reshape(own.size, -1)]
+            if plan.aircraft.longitudinal is not None:
+                lon = _long("evaluate_chunk", plan, index, cond, mine.size)
+                more = np.column_stack([np.abs(lon.roots), lon.CL_e, lon.n_alpha])
+                facts.append(more.reshape(own.size, -1))
+        except (TrimError, InputError, ArithmeticError):
+            continue
+        if moves_within(facts, axis.values[own]):
+            out.append(axis.name)
+    return tuple(out)
 
 
 def _load(path: str) -> Aircraft:
@@ -1523,7 +1677,7 @@ class SweepResult:
     ----------
     plan : SweepPlan
     parameters : dict
-        Axis name -> (N,) values (SI for condition parameters, the file's units for fields).
+        Axis name -> (N,) values in SI (fields too: :func:`in_si`).
     kind : ndarray, int, (N,)
         Pattern codes (index into :data:`flightmech.modal.KINDS`).
     roots : ndarray, complex, (N, 4)
@@ -1669,7 +1823,8 @@ def sweep(
         Values in SI [-, -, m/s, m]; a number (or one value) fixes the parameter; a string is a
         value with a unit or ``START:STOP:COUNT`` (``"0:40000ft:41"``).
     fields : mapping, optional
-        Dotted path of a field of the file -> its values: an array in the field's default unit,
+        Dotted path of a field of the file -> its values: an array of bare numbers (in the unit
+        written on that field in the file; a field written bare takes them as the file does),
         ``(array, unit)``, or a ``START:STOP:COUNT`` string in any unit of that field.
     aircraft_class, category : str, optional
         MIL-F-8785C class and category of the Levels (the file's by default).

@@ -603,6 +603,19 @@ def convert(value_si, unit: str):
     return np.asarray(value_si, dtype=float) / factor
 
 
+def written_unit(text: str) -> str | None:
+    """The unit of a ``"NUMBER UNIT"`` text as written: ``""`` for a bare number, ``"FL"`` for a
+    flight level, None when the text is not a number with an optional unit.
+
+    >>> written_unit("948 slug*ft^2"), written_unit("-0.484"), written_unit("FL300")
+    ('slug*ft^2', '', 'FL')
+    """
+    if _FL_RE.fullmatch(text):
+        return "FL"
+    match = _NUMBER_RE.fullmatch(text)
+    return None if match is None else match.group(2)
+
+
 def _describe_value(value: object) -> str:
     if value is None:
         return "null"

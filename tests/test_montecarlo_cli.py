@@ -24,7 +24,7 @@ def test_csv_streams_one_row_per_sample_and_mode():
     rows = list(csv.DictReader(io.StringIO(r.out)))
     assert len(rows) == 300 * 3  # spiral, roll, dutch roll at every sample
     assert {row["mode"] for row in rows} == {"spiral", "roll", "dutch_roll"}
-    assert rows[0]["derivatives.n_r"] and rows[0]["sample"] == "1"  # an integer
+    assert rows[0]["derivatives.n_r_1_s"] and rows[0]["sample"] == "1"  # SI key; an integer
     js = json.loads(run_fm(*DONE, "--samples", "300", "--format", "json").out)
     unstable = js["summary"][0]["modes"]["spiral"]["unstable"]["count"]
     assert unstable == sum(r["stability"] == "UNSTABLE" for r in rows if r["mode"] == "spiral")
@@ -93,8 +93,8 @@ def test_truncation_keeps_samples_inside():
         "--samples", "2000", "--format", "csv",
     )  # fmt: skip
     assert r.code == 0, r.err
-    ix = [float(row["mass.Ix"]) for row in csv.DictReader(io.StringIO(r.out))]
-    assert min(ix) >= 1000 and max(ix) <= 12000
+    ix = [float(row["mass.Ix_kg_m2"]) for row in csv.DictReader(io.StringIO(r.out))]
+    assert min(ix) >= 1000 and max(ix) <= 12000  # the Mirage's file: Ix in kg*m^2
 
 
 def test_summary_help_states_the_constants():

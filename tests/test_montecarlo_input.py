@@ -1,10 +1,12 @@
-"""Monte Carlo input refused or reported as it is (issue 21, items 4.1, 4.2) and statistics
+"""Monte Carlo input refused or reported as it is (issue 21, items 4.1, 4.2, 1.2) and statistics
 that mean something (4.3):
 
 * a correlation pair given twice and a bound given twice in a distribution are refused, located;
 * a distribution whose width overflows a double is sampled without overflow (the messages name
   finite samples), one whose samples would overflow is refused; an empty correlation file, an
   unknown top key, a bad entry each get their own located message with what was got;
+* a loader warning about a swept or sampled field says at which value it was met, once;
+* a field that enters no term of the model at the analysed conditions is reported, once;
 * zeta, omega_n and the period are summarised over the samples where the mode is a complex pair
   (a real root's zeta is +-1), and a figure of times spanning decades is drawn on a log axis."""
 
@@ -20,6 +22,7 @@ import pytest
 import flightmech as fm
 from flightmech.errors import InputError
 from flightmech.montecarlo import monte_carlo, parse_distribution, plan_monte_carlo
+from flightmech.sweeps import moves_within
 
 from .conftest import run_fm
 
@@ -159,6 +162,90 @@ def test_an_empty_condition_file_says_condition_data(tmp_path):
     f.write_text("")
     with pytest.raises(InputError, match="empty file \\(expected condition data"):
         fm.load_condition(str(f))
+
+
+def _warnings(err: str, field: str) -> list[str]:
+    return [line for line in err.splitlines() if line.startswith("warning:") and field in line]
+
+
+def test_a_sampled_fields_warning_says_where_it_was_met_once():
+    r = run_fm("sweep", "c182.yaml", "--sample", "aerodynamics.Cl_p=uniform(-13, 13)",
+               "--samples", "1000")  # fmt: skip
+    assert r.code == 0, r.err
+    (w,) = _warnings(r.err, "Cl_p")  # once, whatever the loads it was met at
+    assert w.startswith("warning: --sample aerodynamics.Cl_p: implausible sign: roll damping")
+    assert "at an end" not in w
+    m = re.search(r"at aerodynamics\.Cl_p = (\S+) \(of the sampled range (\S+) to (\S+)\)$", w)
+    assert m, w
+    at, lo, hi = (float(v) for v in m.groups())
+    assert -13 <= lo < 0 < at <= hi <= 13  # the sign warning is met at a positive value
+
+
+def test_a_swept_fields_warning_names_the_option_and_the_value_once():
+    r = run_fm("sweep", "c182.yaml", "--set", "aerodynamics.Cl_p=-1:1:50", "-f", "csv")
+    assert r.code == 0, r.err
+    (w,) = _warnings(r.err, "Cl_p")
+    assert w.startswith("warning: --set aerodynamics.Cl_p: implausible sign")
+    assert "overrides." not in w and "fields." not in w
+    m = re.search(r"at aerodynamics\.Cl_p = (\S+) \(of the swept range -1 to 1\)$", w)
+    assert m and 0 < float(m.group(1)) <= 1, w
+
+
+# ------------------------------------------------------------------------------------------------
+# 1.2 A field that enters no term of the model
+# ------------------------------------------------------------------------------------------------
+
+
+def test_moves_within_round_off_only():
+    x = np.array([8000.0, 9000.0, 10000.0])
+    base = np.array([[1.0, -50.0, 0.03]])
+    same = [np.vstack([base, base * (1 + 2e-16), base * (1 - 3e-16)])]
+    assert moves_within(same, x)
+    moved = [np.vstack([base, base * (1 + 1e-6), base])]
+    assert not moves_within(moved, x)
+    assert not moves_within(same, np.array([1.0, 1.0 + 1e-9, 1.0 + 2e-9]))  # cannot tell
+
+
+INERT = "enters no term of the model at the analysed conditions"
+
+
+@pytest.mark.parametrize(
+    ("args", "inert"),
+    [
+        (("mirage.yaml", "--set", "mass.Ix=8000:10000:3"), True),  # derivative level, q_e = 0
+        (("mirage.yaml", "--set", "mass.Ixz=1000:2000:3"), True),  # primed derivatives given
+        (("mirage.yaml", "--set", "mass.Ix=8000:10000:3", "-n", "2"), False),  # q_e != 0
+        (("mirage.yaml", "--set", "mass.Ix=8000:10000:3", "-n", "1:2:2"), False),  # n = 2 too
+        (("mirage.yaml", "--set", "limits.delta_a=10:20:3"), True),  # the modes use no limit
+        (("c182.yaml", "--set", "mass.Ix=900:1000:3"), False),  # coefficients: l_p = ... / Ix
+        (("nt33a.yaml", "--set", "mass.Iy=20000:21000:3"), False),  # the longitudinal axis
+    ],
+)
+def test_a_field_that_enters_no_term_is_reported_once(args, inert):
+    for fmt in ("table", "csv"):
+        r = run_fm("sweep", *args, "-f", fmt)
+        assert r.code == 0, r.err
+        assert r.err.count(INERT) == (1 if inert else 0), r.err
+    path = args[2].split("=")[0]
+    kw = {"load_factor": args[4]} if len(args) > 3 else {}
+    s = fm.sweep(args[0], fields={path: args[2].split("=")[1]}, **kw)
+    assert s.plan.inert == ((path,) if inert else ())
+    roots = s.roots if s.longitudinal is None else np.hstack([s.roots, s.longitudinal.roots])
+    ends = np.sort_complex(roots[0]), np.sort_complex(roots[s.size - 1])
+    if inert:  # what the warning claims: the same roots at both ends, to round-off
+        np.testing.assert_allclose(ends[0], ends[1], rtol=1e-12)
+    else:
+        assert np.max(np.abs(ends[0] - ends[1])) > 1e-9
+
+
+def test_a_sampled_field_that_enters_no_term_is_reported_once():
+    both = {"mass.Ix": "normal(9000, 10%)", "derivatives.n_r": "normal(-0.6362, 20%)"}
+    assert plan_monte_carlo("mirage.yaml", sample=both, samples=50).inert == ("mass.Ix",)
+    assert plan_monte_carlo("mirage.yaml", sample=both, samples=50, load_factor=2).inert == ()
+    r = run_fm("sweep", "mirage.yaml", "--sample", "mass.Ix=normal(9000, 10%)", "--sample", NR,
+               "--samples", "50", "-f", "json")  # fmt: skip
+    assert r.code == 0, r.err
+    assert r.err.count(INERT) == 1 and r.err.startswith(f"warning: --sample mass.Ix: {INERT}")
 
 
 # ------------------------------------------------------------------------------------------------

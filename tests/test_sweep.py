@@ -368,7 +368,7 @@ def test_grid_csv_with_set_and_units():
     assert r.code == 0, r.err
     rows = list(csv.DictReader(io.StringIO(r.out)))
     assert len(rows) == 4 * 3 * 3
-    assert "aerodynamics.Cn_beta" in rows[0] and "altitude_m" in rows[0]
+    assert "aerodynamics.Cn_beta_1_rad" in rows[0] and "altitude_m" in rows[0]  # SI suffixes
     assert float(rows[-1]["altitude_m"]) == pytest.approx(35000 * 0.3048)
 
 
@@ -428,7 +428,7 @@ def test_a_field_with_a_kink_is_interpolated_piecewise():
     """The derivative-level Mirage's condition.altitude across the tropopause (11 km: the ISA
     density has a kink there): the range is halved where no polynomial agrees, a few values next
     to the kink are loaded; every value equals the loader."""
-    axis = S.field_axis("condition.altitude", "5000:12000:2001")
+    axis = S.field_axis("condition.altitude", "5000:12000m:2001")  # the file writes ft
     table = S.field_table(str(MIRAGE), [axis])
     assert table.methods == ("piecewise",)
     for k in (0, 857, 1714, 1715, 1716, 2000):  # 11 000 m is value 1714.28...
@@ -436,6 +436,6 @@ def test_a_field_with_a_kink_is_interpolated_piecewise():
         for (sec, name), arr in table.varying.items():
             expected = getattr(getattr(ac, sec), name)
             assert arr[k] == pytest.approx(expected, rel=1e-9), (sec, name, k)
-    r = run_fm("sweep", "mirage.yaml", "--set", "condition.altitude=5000:12000:50")
+    r = run_fm("sweep", "mirage.yaml", "--set", "condition.altitude=5000:12000m:50")
     assert r.code == 0, r.err
     assert "condition.altitude: model fields interpolated piecewise" in r.out

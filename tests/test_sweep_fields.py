@@ -169,10 +169,10 @@ def test_thrust_angle_sweep_through_the_bracketed_trim():
     result = fm.sweep(
         fm.load(MACH2), load_factor=np.array([15.0, 16.0]), fields={"thrust.angle": "0:2deg:3"}
     )
-    values = result.parameters["thrust.angle"]
+    values = result.parameters["thrust.angle"]  # SI: rad
     n = result.parameters["load_factor"]
     for k in range(n.size):
-        ac = fm.load(MACH2, overrides={"thrust.angle": f"{float(values[k])!r} deg"})
+        ac = fm.load(MACH2, overrides={"thrust.angle": f"{float(values[k])!r} rad"})
         m = fm.modes(ac, ac.condition.replace(load_factor=float(n[k])))
         want = np.sort_complex(np.array([complex(z) for z in m.pattern.roots]))
         got = np.sort_complex(result.roots[k])

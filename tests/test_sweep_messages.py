@@ -57,11 +57,13 @@ def _csv(*args: str) -> list[dict]:
 
 def test_flight_levels_in_a_field_range_as_in_the_altitude_option():
     """`--set condition.altitude=FL100:FL200:2` works like `--altitude FL100:FL200:2` (one
-    parser): the same roots at 10 000 ft and 20 000 ft, the field in feet. (The Mach-2 aircraft
-    states its lift slope; a lift fitted at the file's condition would move with the field.)"""
+    parser): the same roots at 50 000 ft and 60 000 ft, the field's column in SI as the
+    option's (the exact factor 0.3048 m/ft). (The Mach-2 aircraft states its lift slope; a lift
+    fitted at the file's condition would move with the field.)"""
     by_field = _csv("mach2.yaml", "--set", "condition.altitude=FL500:FL600:2")
     by_option = _csv("mach2.yaml", "--altitude", "FL500:FL600:2")
-    assert [float(r["condition.altitude_ft"]) for r in by_field[::3]] == [50000.0, 60000.0]
+    field_m = [float(r["condition.altitude_m"]) for r in by_field[::3]]
+    assert field_m == pytest.approx([15240.0, 18288.0], rel=1e-15)  # one rounding of 0.3048 x
     assert [float(r["altitude_m"]) for r in by_option[::3]] == pytest.approx([15240.0, 18288.0])
     for a, b in zip(by_field, by_option, strict=True):
         assert a["mode"] == b["mode"]

@@ -142,6 +142,11 @@ def _plan(file, sweep_args, condition_args, mc_args, cls, cat):
     for w in plan.warnings:
         if (w.line, w.column, w.path, w.message) not in seen:
             print(problem_text(w), file=sys.stderr)
+    from .sweep import inert_warning
+
+    for name in plan.inert:
+        print(inert_warning(f"sample.{name}", name, "its samples change no result and its rank "
+                            "correlations are noise"), file=sys.stderr)  # fmt: skip
     return base, plan
 
 

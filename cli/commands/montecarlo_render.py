@@ -24,10 +24,8 @@ def _sample_axes(plan):
 
     axes = [] if plan.axis is None else [plan.axis]
     axes.append(SweepAxis("sample", np.zeros(1), ""))
-    axes += [
-        SweepAxis(n, np.zeros(1), d.unit)
-        for n, d in zip(plan.sampler.names, plan.sampler.distributions, strict=True)
-    ]
+    names = plan.sampler.names
+    axes += [SweepAxis(n, np.zeros(1), unit) for n, (_f, unit) in zip(names, plan.si, strict=True)]
     return axes
 
 
@@ -45,7 +43,7 @@ def _csv_chunk(plan, r):
 
     x = plan.sampler.draw(r.chunk)
     params = {"sample": np.arange(r.start + 1, r.start + r.size + 1, dtype=float)}
-    params.update({n: x[:, j] for j, n in enumerate(plan.sampler.names)})
+    params.update(plan.sampled_si(x))
     if plan.axis is not None:
         params[plan.axis.name] = np.full(r.size, float(plan.axis.values[r.swept]))
     return replace(r.sweep_chunk, parameters=params)
@@ -134,14 +132,15 @@ def _header(result, file: str, base) -> list[tuple[str, str]]:
     corr = "rank-correlated, Gaussian copula" if s.cholesky is not None else "independent"
     lines.append(("samples", f"{s.total} ({corr}), seed {s.seed}, chunks of {s.chunk}"))
     if plan.axis is not None:
+        from .sweep_render import range_text
+
         a = plan.axis
-        unit = f" {a.unit}" if a.unit else ""
         lines.append(
-            ("swept", f"{a.name} {a.values[0]:.6g} to {a.values[-1]:.6g}{unit}, {a.size} values "
-             "(the same samples at each)")
-        )  # fmt: skip
+            ("swept", f"{a.name} {range_text(a)}, {a.size} values (the same samples at each)")
+        )
     for a in plan.fixed:
-        lines.append(("fixed", f"{a.name} = {float(a.values[0]):.6g} {a.unit}".rstrip()))
+        v = a.texts[0] if a.is_field else f"{float(a.values[0]):.6g} {a.unit}".rstrip()
+        lines.append(("fixed", f"{a.name} = {v}"))
     if plan.aircraft_class:
         lines.append(
             ("handling", f"MIL-F-8785C Class {plan.aircraft_class}, Category {plan.category}")

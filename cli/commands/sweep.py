@@ -369,10 +369,25 @@ def _chunks(base, spec, axes, cls, cat, progress):
     seen = {_where(w) for w in base.warnings}
     for w in head.plan.fields.warnings:
         if _where(w) not in seen:
-            print(str(w), file=sys.stderr)
+            print(problem_text(w), file=sys.stderr)
     for w in head.plan.warnings:  # the sweep's own (a stated alpha held over a speed sweep)
         print(problem_text(w), file=sys.stderr)
+    from flightmech.sweeps import field_parameter
+
+    for name in head.plan.inert:
+        same = "every result is the same along its range"
+        print(inert_warning(field_parameter(name), name, same), file=sys.stderr)
     return head, chunks
+
+
+def inert_warning(parameter: str, path: str, consequence: str) -> str:
+    """The warning of a swept or sampled field that enters no term of the model at the analysed
+    conditions (:attr:`flightmech.sweeps.SweepPlan.inert`)."""
+    hint = ""
+    if path.startswith("mass.I"):
+        hint = "; a derivative-level file's inertias enter only through q_e, at n other than 1"
+    message = f"enters no term of the model at the analysed conditions: {consequence}{hint}"
+    return problem_text(Problem(message, parameter, severity="warning", kind="parameter"))
 
 
 def _run(file, base, spec, axes, cls, cat, fmt, output, plot, system=None, conventions="notes"):

@@ -58,14 +58,23 @@ def mode_rows(chunk) -> list[tuple[str, np.ndarray, dict]]:
 
 
 def axes_text(plan, units=None) -> str:
-    """``n -1 to 6 (71 points) × M 0.5 to 0.9 (5 points)`` (values in ``units``, default SI)."""
-    parts = []
-    for a in plan.axes:
-        f = units.factor(a.unit) if units is not None else 1.0
-        lo, hi = float(a.values[0]) * f, float(a.values[-1]) * f
-        unit = f" {units.unit_of(a.unit) if units is not None else a.unit}" if a.unit else ""
-        parts.append(f"{a.symbol} {lo:.6g} to {hi:.6g}{unit} ({a.size} points)")
-    return " × ".join(parts)
+    """``n -1 to 6 (71 points) × M 0.5 to 0.9 (5 points)`` (values in ``units``, default SI); a
+    field stated in another unit also as stated (``Ix 948 to 949 slug*ft^2 = 1285.32 to 1286.67
+    kg*m^2``)."""
+    return " × ".join(f"{a.symbol} {range_text(a, units)} ({a.size} points)" for a in plan.axes)
+
+
+def range_text(a, units=None) -> str:
+    """``0.5 to 0.9``, ``1285.32 to 1286.67 kg*m^2`` (in ``units``, default SI); a field stated
+    in another unit first as stated: ``948 to 949 slug*ft^2 = 1285.32 to 1286.67 kg*m^2``."""
+    f = units.factor(a.unit) if units is not None else 1.0
+    lo, hi = float(a.values[0]) * f, float(a.values[-1]) * f
+    shown = units.unit_of(a.unit) if units is not None else a.unit
+    text = f"{lo:.6g} to {hi:.6g}" + (f" {shown}" if a.unit else "")
+    if a.is_field and a.stated is not None and a.stated_unit not in ("", shown):
+        s0, s1 = float(a.stated[0]), float(a.stated[-1])
+        text = f"{s0:.6g} to {s1:.6g} {a.stated_unit} = {text}"
+    return text
 
 
 # ------------------------------------------------------------------------------------------------
