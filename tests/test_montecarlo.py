@@ -22,6 +22,7 @@ from flightmech.montecarlo import (
     spearman,
     wilson,
 )
+from flightmech.registry import PAIR_FIGURES
 
 MIRAGE_NR = {"derivatives.n_r": "normal(-0.6362, 20%)", "derivatives.l_r": "normal(0.24042, 20%)"}
 
@@ -88,7 +89,8 @@ def test_zero_width_is_fm_modes():
         for fig in ("sigma", "zeta", "omega_n", "t_half", "t_double", "period"):
             want = getattr(mode, fig)
             s = r.figure(key, fig)
-            if want is None:  # does not apply: every sample says so
+            real = mode.root.imag == 0  # zeta, omega_n of a real root: no oscillation's
+            if want is None or (fig in PAIR_FIGURES and real):  # every sample says so
                 assert s.count[0] == 0 and s.not_applicable[0] == 1.0
                 continue
             q = s.quantiles[0]
@@ -103,7 +105,10 @@ def test_zero_width_is_fm_modes():
     assert r.unstable["spiral"].probability[0] == 1.0  # R7: the spiral diverges at n = 4
 
 
-def test_same_numbers_on_any_number_of_workers():
+def test_same_numbers_on_any_number_of_workers(monkeypatch):
+    from flightmech import parallel
+
+    monkeypatch.setattr(parallel, "PAYBACK_WORK", 0.0)  # the pool starts, however short the run
     kw = dict(sample=MIRAGE_NR, samples=70_000, seed=11, load_factor=4)  # 3 chunks
     one = _dump(monte_carlo("mirage.yaml", **kw))
     assert _dump(monte_carlo("mirage.yaml", workers=2, **kw)) == one
