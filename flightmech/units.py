@@ -18,11 +18,12 @@ Unit names are case-sensitive (``Pa``, not ``pa``), except ``Mach``. A unit expr
 
     expression := ["per"] product | "1/" product | "/" product
     product    := factor (("*" | "·" | " ") factor | "/" factor)*
-    factor     := NAME [("^" | "**") INTEGER | "²" | "³"]
+    factor     := (NAME | "(" product ")") [("^" | "**") INTEGER | "²" | "³"]
 
 Operators apply left to right, so ``a/b/c`` is ``a/(b*c)`` and ``a/b*c`` is ``(a/b)*c``.
-``per X`` and ``/X`` mean ``1/(X)``. ``Mach`` stands alone: it cannot be combined with other
-units. The flight-level form ``FL300`` (or ``FL 300``) is 300 hundreds of feet, a length.
+``per X`` and ``/X`` mean ``1/(X)``; parentheses group, as in ``1/(m*s)`` (the form fm writes
+a unit with several factors below the line in). ``Mach`` stands alone: it cannot be combined
+with other units. The flight-level form ``FL300`` (or ``FL 300``) is 300 hundreds of feet, a length.
 
 Known unit names: m, km, cm, mm, ft, in, nmi, mi, kg, g, lbm (alias lb), slug, N, kN, lbf, s,
 min, h, rad, deg (alias °), kt (aliases kts, kn), mph, Pa, hPa, kPa, psf, psi, K, Mach. Compound
@@ -325,7 +326,7 @@ _NONFINITE_RE = re.compile(r"\s*[+-]?\.?(?:nan|inf(?:inity)?)\b.*", re.IGNORECAS
 _FL_RE = re.compile(r"\s*FL\s*(.*?)\s*", re.DOTALL)
 _TOKEN_RE = re.compile(
     r"(?P<space>\s+)|(?P<pow>(?:\^|\*\*)\s*(?P<exp>[+-]?\d+))|(?P<sup>[²³])"
-    r"|(?P<mul>[*·])|(?P<div>/)|(?P<name>[A-Za-z°]+)"
+    r"|(?P<mul>[*·])|(?P<div>/)|(?P<name>[A-Za-z°]+)|(?P<open>\()|(?P<close>\))"
 )
 _SUPERSCRIPTS = {"²": 2, "³": 3}
 _GRAMMAR_HINT = 'expected unit names joined by "*", "/" or a space, with powers such as "^2"'
@@ -485,7 +486,7 @@ def _unit_tokens(body: str, text: str) -> list[tuple[str, str]]:
         if kind == "space":
             before = cleaned[-1][0] if cleaned else None
             after = tokens[i + 1][0] if i + 1 < len(tokens) else None
-            if before in ("name", "pow", "sup") and after == "name":
+            if before in ("name", "pow", "sup", "close") and after in ("name", "open"):
                 cleaned.append(("mul", " "))
         else:
             cleaned.append((kind, value))
@@ -493,27 +494,47 @@ def _unit_tokens(body: str, text: str) -> list[tuple[str, str]]:
 
 
 def _unit_factors(cleaned: list[tuple[str, str]], text: str) -> list[tuple[str, int]]:
-    """factor [power] ((mul | div) factor [power])*, applied left to right: (name, power)."""
+    """factor [power] ((mul | div) factor [power])*, applied left to right, a factor a name or a
+    parenthesised product: (name, power) pairs."""
+    factors, i = _product(cleaned, 0, text)
+    if i != len(cleaned):
+        raise _fail(f'invalid unit "{display_text(text)}" ({_GRAMMAR_HINT})')
+    return factors
+
+
+def _product(
+    cleaned: list[tuple[str, str]], i: int, text: str
+) -> tuple[list[tuple[str, int]], int]:
+    """The product that starts at token ``i``: its (name, power) pairs and the next token."""
     factors: list[tuple[str, int]] = []
-    sign, i = 1, 0
+    sign = 1
     while True:
-        if i >= len(cleaned) or cleaned[i][0] != "name":
-            raise _fail(f'invalid unit "{display_text(text)}" ({_GRAMMAR_HINT})')
-        name, power = cleaned[i][1], 1
-        i += 1
+        group, i = _factor(cleaned, i, text)
+        power = 1
         if i < len(cleaned) and cleaned[i][0] == "pow":
             power = int(cleaned[i][1])
             i += 1
         elif i < len(cleaned) and cleaned[i][0] == "sup":
             power = _SUPERSCRIPTS[cleaned[i][1]]
             i += 1
-        factors.append((name, sign * power))
-        if i == len(cleaned):
-            return factors
+        factors += [(name, sign * power * p) for name, p in group]
+        if i == len(cleaned) or cleaned[i][0] == "close":
+            return factors, i
         if cleaned[i][0] not in ("mul", "div"):
             raise _fail(f'invalid unit "{display_text(text)}" ({_GRAMMAR_HINT})')
         sign = -1 if cleaned[i][0] == "div" else 1
         i += 1
+
+
+def _factor(cleaned: list[tuple[str, str]], i: int, text: str) -> tuple[list[tuple[str, int]], int]:
+    """A name, or a parenthesised product, at token ``i``."""
+    if i < len(cleaned) and cleaned[i][0] == "name":
+        return [(cleaned[i][1], 1)], i + 1
+    if i < len(cleaned) and cleaned[i][0] == "open":
+        group, j = _product(cleaned, i + 1, text)
+        if j < len(cleaned) and cleaned[j][0] == "close":
+            return group, j + 1
+    raise _fail(f'invalid unit "{display_text(text)}" ({_GRAMMAR_HINT})')
 
 
 def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[float, Dimension]:
@@ -730,8 +751,9 @@ def _check(quantity: Quantity, dims: tuple[Dimension, ...]) -> None:
 def format_unit_suffix(unit: str) -> str:
     """Turn a display unit into a CSV column-name suffix.
 
-    Rule: ``/``, ``*``, ``·`` and spaces become ``_``; ``^`` is dropped; ``²`` and ``³`` become
-    ``2`` and ``3``; ``°`` becomes ``deg``.
+    Rule: ``/``, ``*``, ``·`` and spaces become ``_``; ``^`` and parentheses are dropped; ``²``
+    and ``³`` become ``2`` and ``3``; ``°`` becomes ``deg``: ASCII snake case
+    (``1/(m*s)`` -> ``1_m_s``).
 
     Parameters
     ----------
@@ -752,7 +774,8 @@ def format_unit_suffix(unit: str) -> str:
     """
     text = unit.strip().replace("**", "^").replace("°", "deg")
     text = text.replace("²", "2").replace("³", "3").replace("^", "")
-    return re.sub(r"\s*[/*·]\s*|\s+", "_", text)
+    text = text.replace("(", " ").replace(")", " ").strip()
+    return re.sub(r"(?:\s*[/*·]\s*|\s+)+", "_", text)
 
 
 def value_of(

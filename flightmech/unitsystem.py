@@ -201,11 +201,12 @@ def _convert_json(system: UnitSystem, value: Any, unit: str) -> Any:
 
 _SUFFIX_UNITS = tuple(
     sorted(
-        {*SI_UNITS.values(), "N*m*s", "m/s^2/rad", "N*m/rad", "N*m*s/rad"},
+        {*SI_UNITS.values(), "N*m*s", "m/s^2/rad", "N*m/rad", "N*m*s/rad", "1/m", "1/(m*s)"},
         key=lambda u: -len(U.format_unit_suffix(u)),
     )
 )
-"""SI units recognised in JSON keys, longest suffix first (``N_m_s`` before ``N_m``)."""
+"""SI units recognised in JSON keys, longest suffix first (``N_m_s`` before ``N_m``, ``1_m_s``
+of the per-length derivatives M_u, M_w before the speed's ``m_s``)."""
 
 SI = UnitSystem("si")
 """SI: every value as the analyses give it."""
