@@ -317,9 +317,11 @@ def conventions_lines(aircraft: Aircraft, conventions: str = "notes") -> list[tu
         ("conventions", _in_force_text(in_force(aircraft, conventions))),
         ("file declared", "; ".join(declared)),
     ]
-    if aircraft.geometry.unit_reference:
+    g = aircraft.geometry
+    unit = [x for x, flag in (("S = 1 m^2", g.unit_reference), ("l = 1 m", g.unit_length)) if flag]
+    if unit:
         lines.append(
-            ("reference", "derivative-level file: coefficients referred to S = 1 m^2, l = 1 m")
+            ("reference", f"derivative-level file: coefficients referred to {', '.join(unit)}")
         )
     return lines
 

@@ -1254,8 +1254,10 @@ def _coefficient_geometry(parts: _Parts) -> float | None:
     missing of the geometry."""
     geo, span = parts.geometry, parts.conventions["rate_normalisation"] == "b/2V"
     if geo.node is None:
+        chord = ", and c for the longitudinal section" if parts.top.has("longitudinal") else ""
         parts.top.r.missing(
-            f"missing section (expected a mapping with S and {'b' if span else 'l'}, got nothing)",
+            f"missing section (expected a mapping with S and {'b' if span else 'l'}{chord}, got "
+            "nothing)",
             "geometry",
             None,
         )
@@ -1303,20 +1305,67 @@ def _derivative_level(parts: _Parts) -> None:
     vals = _read_derivatives(sec, parts.conventions["angle_basis"], parts.source_key)
     complete = vals is not None and ref_ok and parts.mass_given is not None
     parts.given_derivatives = vals if complete and parts.primed is not None else None
-    geo = parts.geometry
-    if geo.has("S") != geo.has("l"):
-        geo.error(
-            "geometry incomplete (expected both S and l, or neither for a "
-            f"derivative-level file, got only {'S' if geo.has('S') else 'l'})"
-        )
-    elif parts.given_derivatives is not None and (parts.S is None) == (parts.l is None):
+    if _derivative_geometry(parts) and parts.given_derivatives is not None:
+        length = parts.l if parts.l is not None else parts.b  # l = b when l is not given
         parts.model_geometry = Geometry(
-            S=parts.S if parts.S else 1.0,
-            l=parts.l if parts.l else 1.0,
+            S=parts.S if parts.S is not None else 1.0,
+            l=length if length is not None else 1.0,
             b=parts.b,
             c=parts.c,
             unit_reference=parts.S is None,
+            unit_length=length is None,
         )
+
+
+def _area_users(parts: _Parts) -> list[str]:
+    """What of a derivative-level file needs the reference area S: the coefficients of the
+    lift, drag and longitudinal sections are referred to it (the lateral derivatives are
+    dimensional, and a lift curve fitted from alpha_1g is referred to whatever S is)."""
+    top = parts.top.node.value
+    lift = top.get("lift")
+    trim = [
+        k
+        for k, given in (("lift.CL_alpha", _has_key(lift, "CL_alpha")), ("drag", "drag" in top))
+        if given
+    ]
+    users = [f"the trim ({', '.join(trim)})"] if trim else []
+    if "longitudinal" in top:
+        users.append("the longitudinal section")
+    return users
+
+
+def _has_key(node: Node | None, key: str) -> bool:
+    return node is not None and node.kind == "map" and key in node.value
+
+
+def _derivative_geometry(parts: _Parts) -> bool:
+    """The geometry of a derivative-level file: asked only for what its analyses use (S for the
+    sections of :func:`_area_users`; c is asked by the longitudinal section), the message naming
+    them; True when nothing needed is missing. Without S the coefficients are referred to
+    S = 1 m^2, without l to the span b, else to 1 m (:class:`Geometry`)."""
+    users = _area_users(parts)
+    if parts.S is not None or not users:
+        return True
+    geo, r = parts.geometry, parts.top.r
+    if geo.node is None:
+        chord = " and the mean chord c" if "longitudinal" in parts.top.node.value else ""
+        r.missing(
+            f"missing section (expected a mapping with the reference area S{chord} for "
+            f"{_joined(users)}, got nothing)",
+            "geometry",
+            None,
+        )
+    elif not r.blocked("geometry.S"):
+        geo.missing(
+            f"missing (expected the reference area S [m^2] for {_joined(users)}, got nothing)",
+            "S",
+        )
+    return False
+
+
+def _joined(items: list[str]) -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
 def _derivative_aero(parts: _Parts, alpha: float | None) -> None:

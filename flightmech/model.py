@@ -13,9 +13,10 @@ into an :class:`Aircraft` with
   ``delta_r > 0`` is left pedal (``Cn_delta_r < 0``).
 
 A derivative-level file (the Mirage of note 001 gives only dimensional derivatives) is converted to
-the same coefficients referred to its geometry, or, when the file gives none, to a unit reference
-``S = 1 m^2``, ``l = 1 m`` (then ``Cl_beta`` is ``L_beta / q`` in m^3, and so on); the flag
-:attr:`Geometry.unit_reference` says so.
+the same coefficients referred to its geometry (``l = b`` when only the span is given), or, where
+the file gives none, to a unit reference ``S = 1 m^2``, ``l = 1 m`` (then ``Cl_beta`` is
+``L_beta / q`` in m^3, and so on); the flags :attr:`Geometry.unit_reference` and
+:attr:`Geometry.unit_length` say so.
 """
 
 from __future__ import annotations
@@ -67,8 +68,11 @@ class Geometry:
     b, c : float or None
         Span and mean chord [m], when given.
     unit_reference : bool
-        True when the file gave no geometry and the coefficients are referred to S = 1 m^2,
-        l = 1 m (derivative-level files).
+        True when a derivative-level file gave no S (nothing it has needs one): the
+        coefficients are referred to S = 1 m^2.
+    unit_length : bool
+        True when a derivative-level file gave neither l nor b: the lateral coefficients are
+        referred to l = 1 m (their derivatives are dimensional: l cancels out of every figure).
     """
 
     S: float
@@ -76,6 +80,7 @@ class Geometry:
     b: float | None = None
     c: float | None = None
     unit_reference: bool = False
+    unit_length: bool = False
 
 
 @dataclass(frozen=True)

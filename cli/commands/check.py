@@ -47,10 +47,11 @@ def _summary(ac: Aircraft, cond: FlightCondition | None, problem: str) -> Table:
     written = {p.path: p.text for p in ac.provenance}
     notes = {p.path: p.note for p in ac.provenance}
     g, m = ac.geometry, ac.mass
-    unit_ref = "unit reference (derivative-level file)" if g.unit_reference else ""
+    unit_ref = "unit reference (derivative-level file)"
+    length = written.get("geometry.l") or (written.get("geometry.b") and "l = b")
     rows = [
-        ["geometry.S", g.S, "m^2", written.get("geometry.S"), unit_ref],
-        ["geometry.l", g.l, "m", written.get("geometry.l"), unit_ref],
+        ["geometry.S", g.S, "m^2", written.get("geometry.S"), unit_ref if g.unit_reference else ""],
+        ["geometry.l", g.l, "m", length, unit_ref if g.unit_length else ""],
         ["mass.m", m.m, "kg", written.get("mass.m"), notes.get("mass.m", "")],
         *(
             [f"mass.{k} (body)", getattr(m, k), "kg*m^2", written.get(f"mass.{k}"), ""]
@@ -131,10 +132,9 @@ def _model_rows(ac: Aircraft, conventions: str = "notes") -> list[list]:
     """The resolved model in the internal convention, the coefficients in ``conventions``
     (``--detail``)."""
     g, m = ac.geometry, ac.mass
-    unit_ref = "unit reference" if g.unit_reference else ""
     rows = [
-        ["geometry.S", g.S, "m^2", unit_ref],
-        ["geometry.l", g.l, "m", unit_ref],
+        ["geometry.S", g.S, "m^2", "unit reference" if g.unit_reference else ""],
+        ["geometry.l", g.l, "m", "unit reference" if g.unit_length else ""],
         ["geometry.b", g.b, "m", ""],
         ["mass.m", m.m, "kg", ""],
         *([f"mass.{k} (body)", getattr(m, k), "kg*m^2", ""] for k in ("Ix", "Iy", "Iz", "Ixz")),
