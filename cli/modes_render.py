@@ -651,6 +651,13 @@ _LONG_APPROX = {
 }
 """The label of each longitudinal approximation (flightmech.longmodal.APPROXIMATION_METHODS)."""
 
+_LONG_ABSENT = {
+    "no_lift": "does not exist at CL_e ≤ 0 (n ≤ 0): the exchange of speed and height it describes "
+    "needs a positive lift",
+    "no_alpha_moment": "does not exist without an α term in the q row (M_α = M_ẇ = 0)",
+}
+"""Why an approximation does not exist (flightmech.longmodal.ABSENT_REASONS)."""
+
 _LONG_REQUIREMENTS = {
     "phugoid_zeta": "phugoid ζ",
     "phugoid_t_double": "phugoid T2",
@@ -773,12 +780,18 @@ def long_approximations_table(res) -> Table:
         ]
         for c in res.comparisons
     ]
+    notes = ["—: the full mode is not a pair (or the approximation has no ω_n)"]
+    notes += [
+        f"{_LONG_APPROX[c.method].split(' (')[0]}: {_LONG_ABSENT[c.absent]}"
+        for c in res.comparisons
+        if c.absent is not None
+    ]
     return Table(
         "longitudinal_approximations",
         "Longitudinal approximations against the full 4th-order roots",
         cols,
         rows,
-        notes=["—: the full mode is not a pair (or the approximation has no ω_n)"],
+        notes=notes,
     )
 
 

@@ -205,15 +205,35 @@ def _modes(pattern: LongPattern, named: dict) -> tuple[Mode, ...]:
 # ------------------------------------------------------------------------------------------------
 
 
+ABSENT_REASONS = ("no_lift", "no_alpha_moment")
+"""Why an approximation does not exist at a condition (:attr:`Approximation.absent`):
+
+* ``no_lift``: Lanchester's phugoid at CL_e <= 0 (n <= 0: the exchange of speed and height it
+  describes needs a positive lift, and zeta = CD/(sqrt(2) CL) has no value at CL = 0);
+* ``no_alpha_moment``: the quasi-static phugoid when the q row has no alpha term (a32 = 0), so
+  that q' = 0 does not give alpha.
+"""
+
+
 @dataclass(frozen=True)
 class Approximation:
-    """One approximate mode: its (upper) root, omega_n and zeta (NaN where they do not apply)."""
+    """One approximate mode: its (upper) root, omega_n and zeta (NaN where they do not apply).
+
+    ``absent``: None when the approximation exists at the condition, else one of
+    :data:`ABSENT_REASONS` (the root, omega_n and zeta are then NaN).
+    """
 
     method: str
     mode: str
     root: complex
     omega_n: float
     zeta: float
+    absent: str | None = None
+
+
+def _absent(method: str, mode: str, reason: str) -> Approximation:
+    nan = float("nan")
+    return Approximation(method, mode, complex(nan, nan), nan, nan, reason)
 
 
 APPROXIMATION_METHODS = (
@@ -256,13 +276,18 @@ def approximations(d: LongitudinalDerivatives) -> tuple[Approximation, ...]:
         A[1, 1] * A[2, 2] - A[1, 2] * A[2, 1],
     )
     V = float(d.V)
-    w = math.sqrt(2) * d.g / V
-    z = float(d.CD_e) / (math.sqrt(2) * float(d.CL_e))
-    lan = Approximation(
-        "lanchester", "phugoid", complex(-z * w, w * math.sqrt(max(1 - z * z, 0.0))), w, z
-    )
     speed = _second_order("phugoid_speed", "phugoid", float(d.X_u), -d.g * float(d.Z_u) / V)
-    return sp, lan, speed, _quasi_static_phugoid(A)
+    return sp, _lanchester(d), speed, _quasi_static_phugoid(A)
+
+
+def _lanchester(d: LongitudinalDerivatives) -> Approximation:
+    """omega = sqrt(2) g/V, zeta = CD/(sqrt(2) CL); absent at CL_e <= 0 (``no_lift``)."""
+    if not float(d.CL_e) > 0:
+        return _absent("lanchester", "phugoid", "no_lift")
+    w = math.sqrt(2) * d.g / float(d.V)
+    z = float(d.CD_e) / (math.sqrt(2) * float(d.CL_e))
+    root = complex(-z * w, w * math.sqrt(max(1 - z * z, 0.0)))
+    return Approximation("lanchester", "phugoid", root, w, z)
 
 
 def _quasi_static_phugoid(A: np.ndarray) -> Approximation:
@@ -274,8 +299,7 @@ def _quasi_static_phugoid(A: np.ndarray) -> Approximation:
     """
     a = A
     if a[2, 1] == 0:
-        nan = float("nan")
-        return Approximation("phugoid_quasi_static", "phugoid", complex(nan, nan), nan, nan)
+        return _absent("phugoid_quasi_static", "phugoid", "no_alpha_moment")
     D = a[1, 2] - a[1, 1] * a[2, 2] / a[2, 1]
     tu = -(a[1, 0] - a[1, 1] * a[2, 0] / a[2, 1]) / D  # theta' = tu u + tt theta
     tt = -a[1, 3] / D
@@ -300,6 +324,8 @@ class Comparison:
     full_zeta: float | None
     error_omega_n: float | None
     error_zeta: float | None
+    absent: str | None = None
+    """None, or why the approximation does not exist here (:data:`ABSENT_REASONS`)."""
 
     def to_dict(self) -> dict:
         return Record(
@@ -307,6 +333,7 @@ class Comparison:
                 [
                     ("method", self.method),
                     ("mode", self.mode),
+                    ("absent", self.absent),
                     ("approx_omega_n_rad_s", self.approx_omega_n),
                     ("approx_zeta", self.approx_zeta),
                     ("full_omega_n_rad_s", self.full_omega_n),
@@ -341,6 +368,7 @@ def _comparisons(approx, modes) -> tuple[Comparison, ...]:
                 full_z,
                 _pct(a.omega_n, full_w),
                 _pct(a.zeta, full_z),
+                a.absent,
             )
         )
     return tuple(out)
