@@ -8,6 +8,7 @@ import sys
 from dataclasses import dataclass
 from typing import Annotated
 
+import numpy as np
 import typer
 
 from flightmech import units as U
@@ -296,6 +297,35 @@ def _in_force_text(out: OutputConventions) -> str:
             text += " (coefficients; dimensional derivatives and matrices in body axes, per rad)"
         return text
     return "; ".join(parts)
+
+
+ALPHA_RULE = "α(n) = α_stated + α_lift(n) − α_lift(n_stated), α_lift the lift model's trim"
+"""How a stated alpha moves to another load factor (flightmech.condition.Trim.stated_at)."""
+
+
+def moved_alpha_lines(condition) -> list[tuple[str, str]]:
+    """The header line of a stated alpha taken to another load factor (a
+    :class:`flightmech.condition.FlightCondition`, or None), empty otherwise."""
+    tr = None if condition is None else condition.trim
+    if tr is None or tr.stated_at is None:
+        return []
+    stated = math.degrees(float(np.ravel(np.asarray(tr.alpha) - np.asarray(tr.moved))[0]))
+    head = f"stated {stated:.6g} deg at n {tr.stated_at:g}"
+    if np.ndim(tr.moved) == 0:
+        at = f"; at n {float(condition.load_factor):g} moved by {math.degrees(tr.moved):+.4g} deg"
+    else:
+        at = "; at each n moved"
+    return [("alpha_e", f"{head}{at}: {ALPHA_RULE}")]
+
+
+def sweep_alpha_lines(spec, swept: tuple[str, ...]) -> list[tuple[str, str]]:
+    """The header line of a sweep over the load factor that moves a stated alpha (the plan's
+    :class:`flightmech.model.ConditionSpec`), empty otherwise."""
+    if "load_factor" not in swept or spec.alpha is None or np.ndim(spec.alpha) != 0:
+        return []
+    at = spec.alpha_load_factor if spec.alpha_load_factor is not None else spec.load_factor
+    head = f"stated {math.degrees(float(spec.alpha)):.6g} deg at n {float(np.max(at)):g}"
+    return [("alpha_e", f"{head}; at each n moved: {ALPHA_RULE}")]
 
 
 def conventions_lines(aircraft: Aircraft, conventions: str = "notes") -> list[tuple[str, str]]:

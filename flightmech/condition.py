@@ -19,7 +19,7 @@ import numpy as np
 from .atmosphere import isa
 from .errors import InputError, Problem, TrimError
 from .facts import record, unit_key
-from .model import Aircraft, ConditionSpec, LiftModel
+from .model import Aircraft, AlphaMove, ConditionSpec, LiftModel
 
 MACH_SPEED_TOLERANCE = 0.005
 """Relative tolerance when both Mach and speed are given [-]."""
@@ -41,6 +41,12 @@ class Trim:
         Drag coefficient [-], when a drag polar is given.
     solved : bool
         True when alpha came from the trim equations, False when it was stated.
+    stated_at : float or None
+        A stated alpha taken to another load factor than its own: the load factor it was
+        stated at (:attr:`flightmech.model.ConditionSpec.alpha_load_factor`); None otherwise.
+    moved : float or ndarray
+        Then alpha_lift(n) - alpha_lift(stated_at), the lift model's trim at the condition's
+        load factor less that at the stated one, added to the stated alpha [rad]; 0 otherwise.
     """
 
     alpha: float | np.ndarray
@@ -48,10 +54,15 @@ class Trim:
     CL: float | np.ndarray | None
     CD: float | np.ndarray | None
     solved: bool
+    stated_at: float | None = None
+    moved: float | np.ndarray = 0.0
 
     def to_dict(self) -> dict:
         """JSON-ready record (docs/api.md, "JSON"): ``alpha_e_rad``, ``F_N``, ``CL``, ``CD``,
-        ``solved``; a thrust or drag that is not modelled is left out."""
+        ``solved``, and for a stated alpha moved to another load factor ``alpha_stated_at_n``
+        and ``alpha_moved_rad``; a thrust or drag that is not modelled is left out."""
+        moved = [] if self.stated_at is None else [("alpha_stated_at_n", self.stated_at)]
+        moved += [("alpha_moved_rad", _plain(self.moved))] if moved else []
         return record(
             [
                 ("alpha_e_rad", _plain(self.alpha)),
@@ -59,6 +70,7 @@ class Trim:
                 ("CL", _plain(self.CL)),
                 ("CD", _plain(self.CD)),
                 ("solved", self.solved),
+                *moved,
             ]
         )
 
@@ -541,23 +553,27 @@ def _lift_context(q, shape: tuple, i: int) -> str:
 def no_alpha(spec: ConditionSpec) -> Problem:
     """Why alpha_e cannot be had at ``spec`` for an aircraft without a lift model.
 
-    When a change dropped a stated alpha (``ConditionSpec.replace(load_factor=...)``, a sweep
-    over the load factor, a condition file's ``load_factor``), the problem names what dropped
-    it (a parameter, ``kind="parameter"``, or the condition file's field, located); otherwise
-    it is located at the condition section of the file (:attr:`ConditionSpec.origin`), or, for
-    a condition the caller built, names the parameter ``condition``.
+    When a change of the load factor took a stated alpha to another load factor
+    (``ConditionSpec.replace(load_factor=...)``, a sweep over the load factor, a condition file's
+    ``load_factor``), the problem names what changed it (a parameter, ``kind="parameter"``, or
+    the condition file's field, located): the alpha would move with the lift model's trim.
+    Otherwise it is located at the condition section of the file
+    (:attr:`ConditionSpec.origin`), or, for a condition the caller built, names the parameter
+    ``condition``.
     """
-    drop = spec.alpha_dropped
-    if drop is not None:
+    if spec.alpha is not None and spec.alpha_load_factor is not None:
+        move = spec.alpha_moved or AlphaMove()
         message = (
-            f"drops the stated alpha of {math.degrees(drop.alpha):.6g} deg, and without a lift "
-            "section alpha cannot be trimmed at the new load factor (expected an alpha given "
-            "with it, or a lift section in the aircraft file, got neither)"
+            f"takes the stated alpha of {math.degrees(float(np.max(spec.alpha))):.6g} deg, which "
+            f"holds at n = {float(np.max(spec.alpha_load_factor)):g}, to another load factor, "
+            "where it moves with the lift model's trim, and the aircraft file has no lift "
+            "section (expected an alpha given with the load factor, or a lift section in the "
+            "aircraft file, got neither)"
         )
-        if drop.kind == "parameter":
-            return Problem(message, drop.by, kind="parameter")
-        place = drop.place
-        return Problem(message, drop.by, place.file, place.line, place.column)
+        if move.kind == "parameter":
+            return Problem(message, move.by, kind="parameter")
+        place = move.place
+        return Problem(message, move.by, place.file, place.line, place.column)
     message = (
         "alpha_e cannot be resolved (expected condition.alpha, e.g. alpha: 2 deg, or a lift "
         "section to trim it, e.g. lift: {CL_alpha: 5.0, CL0: 0.3}, got neither)"
@@ -611,22 +627,16 @@ def resolve_condition(aircraft: Aircraft, spec: ConditionSpec | None = None) -> 
     qbar = 0.5 * np.asarray(density) * np.asarray(speed) ** 2
     n = np.asarray(spec.load_factor, dtype=float)
     if spec.alpha is not None:
-        tr = Trim(_scalar(spec.alpha), spec.thrust, None, None, False)
+        tr = _stated(aircraft, spec, qbar, n)
     elif aircraft.lift is None:
         raise InputError(no_alpha(spec))
     else:
-        tr = trim(
-            aircraft.lift,
-            mass=aircraft.mass.m,
-            area=aircraft.geometry.S,
-            dynamic_pressure=qbar,
-            load_factor=n,
-            g=spec.g,
-        )
+        tr = _lift_trim(aircraft, spec, qbar, n)
         if tr.thrust is None and spec.thrust is not None:
-            tr = Trim(tr.alpha, spec.thrust, tr.CL, tr.CD, True)
+            tr = replace(tr, thrust=spec.thrust)
     alpha = tr.alpha
-    theta = alpha if spec.theta is None else spec.theta  # gamma = 0: theta_e = alpha_e
+    # gamma = 0: theta_e = alpha_e; a stated theta moves with a stated alpha (gamma kept)
+    theta = alpha if spec.theta is None else np.asarray(spec.theta) + np.asarray(tr.moved)
     with np.errstate(over="ignore"):  # V near zero: an infinite q_e is refused by derivatives
         q_e = spec.g * (n - 1.0) / np.asarray(speed)  # note 001 §7: q_e = g (n - 1) / V
     return FlightCondition(
@@ -643,3 +653,30 @@ def resolve_condition(aircraft: Aircraft, spec: ConditionSpec | None = None) -> 
         g=spec.g,
         trim=tr,
     )
+
+
+def _lift_trim(aircraft: Aircraft, spec: ConditionSpec, qbar, n) -> Trim:
+    """The lift model's trim at the load factor ``n`` (:func:`trim`)."""
+    return trim(
+        aircraft.lift,
+        mass=aircraft.mass.m,
+        area=aircraft.geometry.S,
+        dynamic_pressure=qbar,
+        load_factor=n,
+        g=spec.g,
+    )
+
+
+def _stated(aircraft: Aircraft, spec: ConditionSpec, qbar, n) -> Trim:
+    """A stated alpha: as stated at its own load factor; at another one moved by the lift
+    model's trim, alpha + alpha_lift(n) - alpha_lift(n_stated) (continuous in n, equal to the
+    stated alpha at its n); an InputError (:func:`no_alpha`) without a lift model."""
+    at = spec.alpha_load_factor
+    if at is None or np.all(np.asarray(at, dtype=float) == n):
+        return Trim(_scalar(spec.alpha), spec.thrust, None, None, False)
+    if aircraft.lift is None:
+        raise InputError(no_alpha(spec))
+    moved = _lift_trim(aircraft, spec, qbar, n).alpha - _lift_trim(aircraft, spec, qbar, at).alpha
+    moved = np.where(n == np.asarray(at, dtype=float), 0.0, moved)  # exactly the stated alpha
+    alpha = np.asarray(spec.alpha, dtype=float) + moved
+    return Trim(_scalar(alpha), spec.thrust, None, None, False, _scalar(at), _scalar(moved))

@@ -48,7 +48,7 @@ from .loader_longitudinal import read_longitudinal
 from .model import (
     AERO_KEYS,
     Aircraft,
-    AlphaDrop,
+    AlphaMove,
     ConditionSpec,
     ControlLimits,
     Conventions,
@@ -59,6 +59,7 @@ from .model import (
     MassProperties,
     Place,
     Provenance,
+    load_factor_change,
 )
 
 MAX_BYTES = 1_000_000
@@ -2026,8 +2027,10 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
     None, ``load_factor`` 1). With ``base``, the values the file gives replace those of ``base``
     with the rules of :meth:`ConditionSpec.replace`: ``altitude`` drops a stated ``density`` and
     ``speed_of_sound`` of the base, ``speed`` drops its Mach number and ``mach`` its speed,
-    ``load_factor`` without ``alpha`` drops a stated alpha and theta (so that alpha is trimmed at
-    the new load factor), ``alpha`` without ``theta`` drops a stated theta (gamma = 0).
+    ``load_factor`` without ``alpha`` keeps a stated alpha and theta at the load factor they were
+    stated at (at the new one they move with the lift model's trim,
+    :attr:`ConditionSpec.alpha_load_factor`), ``alpha`` without ``theta`` drops a stated theta
+    (gamma = 0).
 
     Raises
     ------
@@ -2062,12 +2065,11 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
     if base is None:
         return spec
     given = {k for k in CONDITION_KEYS if sec.has(k)}
-    out = _over(base, spec, given)
-    if "load_factor" in given and "alpha" not in given and base.alpha is not None:
+    move = None
+    if "load_factor" in given:
         place = Place(display, *sec.where("load_factor"))
-        drop = AlphaDrop(float(base.alpha), sec.path_of("load_factor"), "field", place)
-        out = replace(out, alpha_dropped=drop)
-    return out
+        move = AlphaMove(sec.path_of("load_factor"), "field", place)
+    return _over(base, spec, given, move)
 
 
 def _refuse_aircraft_file(root: Node, display: str) -> None:
@@ -2088,15 +2090,20 @@ def _refuse_aircraft_file(root: Node, display: str) -> None:
     )
 
 
-def _over(base: ConditionSpec, spec: ConditionSpec, given: set[str]) -> ConditionSpec:
-    """``base`` with the fields ``given`` by ``spec``, with the rules of the options."""
+def _over(
+    base: ConditionSpec, spec: ConditionSpec, given: set[str], move: AlphaMove | None
+) -> ConditionSpec:
+    """``base`` with the fields ``given`` by ``spec``, with the rules of the options (a stated
+    alpha of ``base`` keeps its load factor, ``move`` the record of what changed it)."""
     fields = dict(base.__dict__)
     if "altitude" in given:
         fields.update(density=None, speed_of_sound=None)
     if "speed" in given or "mach" in given:
         fields.update(speed=None, mach=None)
     if "load_factor" in given and "alpha" not in given:
-        fields.update(alpha=None, theta=None)
+        fields.update(load_factor_change(base, move))
+    if "alpha" in given:
+        fields.update(alpha_load_factor=None, alpha_moved=None)
     if "alpha" in given and "theta" not in given:
         fields.update(theta=None)  # gamma = 0: theta_e follows the new alpha_e
     for k in given:

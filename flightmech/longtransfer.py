@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.polynomial import polynomial as P
 
+from .condition import FlightCondition
 from .errors import AnalysisError
 from .facts import Record, json_value, record
 from .longitudinal import STATES, LongitudinalDerivatives
@@ -140,12 +141,15 @@ class ElevatorTransferSet:
         zero in the left half-plane), slower first.
     numerator_error : float
         Largest relative difference between the two routes of the numerators.
+    condition : FlightCondition or None
+        The resolved condition (atmosphere, trim) of the derivatives.
     """
 
     denominator: tuple[float, ...]
     functions: tuple[ElevatorTransfer, ...]
     inverse_T_theta: tuple[complex, ...]
     numerator_error: float
+    condition: FlightCondition | None = None
 
     def tf(self, output: str) -> ElevatorTransfer:
         """The transfer function of one output."""
@@ -186,6 +190,7 @@ def elevator_transfer_functions(d: LongitudinalDerivatives) -> ElevatorTransferS
         functions=funcs,
         inverse_T_theta=tuple(complex(-x) for x in z),
         numerator_error=err,
+        condition=d.condition,
     )
 
 

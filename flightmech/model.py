@@ -193,35 +193,39 @@ class Place:
 
 
 @dataclass(frozen=True)
-class AlphaDrop:
-    """A stated alpha that a change of the condition dropped, so that alpha is trimmed.
+class AlphaMove:
+    """What took a stated alpha to another load factor than the one it was stated at.
+
+    A stated alpha holds at its own load factor; at another one it moves with the lift model's
+    trim (:attr:`ConditionSpec.alpha_load_factor`). When there is no lift model, a problem names
+    what changed the load factor.
 
     Attributes
     ----------
-    alpha : float
-        The alpha that was stated [rad].
     by : str
-        What dropped it: a parameter of :meth:`ConditionSpec.replace` or of a sweep
-        (``load_factor``, ``kind == "parameter"``), or a field of a condition file
-        (``kind == "field"``, with its :attr:`place`).
+        A parameter of :meth:`ConditionSpec.replace` or of a sweep (``load_factor``,
+        ``kind == "parameter"``), or a field of a condition file (``kind == "field"``, with its
+        :attr:`place`).
     kind : str
         ``"parameter"`` or ``"field"``.
     place : Place or None
-        Where the field that dropped it is (a condition file).
+        Where the field is (a condition file).
     """
 
-    alpha: float
     by: str = "load_factor"
     kind: str = "parameter"
     place: Place | None = None
 
 
-def alpha_drop(spec: ConditionSpec, by: str = "load_factor") -> AlphaDrop | None:
-    """The record of ``spec``'s stated alpha dropped by the parameter ``by`` (None when ``spec``
-    states no alpha: then the drop of an earlier change is kept)."""
-    if spec.alpha is None or np.ndim(spec.alpha) != 0:
-        return spec.alpha_dropped
-    return AlphaDrop(float(spec.alpha), by)
+def load_factor_change(spec: ConditionSpec, move: AlphaMove | None = None) -> dict[str, Any]:
+    """The fields a change of the load factor without a new alpha sets on ``spec``: a stated
+    alpha keeps the load factor it was stated at (:attr:`ConditionSpec.alpha_load_factor`, that
+    of an earlier change kept) and the record of what moved it; nothing without a stated
+    alpha (alpha is then trimmed at the new load factor)."""
+    if spec.alpha is None:
+        return {}
+    at = spec.alpha_load_factor if spec.alpha_load_factor is not None else spec.load_factor
+    return {"alpha_load_factor": at, "alpha_moved": move or AlphaMove()}
 
 
 @dataclass(frozen=True)
@@ -244,11 +248,18 @@ class ConditionSpec:
     speed_of_sound : float or None
         Speed of sound [m/s], overriding the atmosphere.
     alpha : float or None
-        Angle of attack at the reference point [rad]; trimmed when None.
+        Angle of attack at the reference point [rad], at the load factor
+        :attr:`alpha_load_factor`; trimmed when None.
     theta : float or None
-        Pitch angle [rad]; equal to alpha (gamma = 0) when None.
+        Pitch angle [rad], with alpha; equal to alpha (gamma = 0) when None.
     load_factor : float
         Load factor n [-] (1: level flight; n != 1: lowest point of a pull-up or push-over).
+    alpha_load_factor : float or None
+        The load factor at which the stated alpha (and theta) hold; None: at
+        :attr:`load_factor`. At another load factor n the analyses use
+        ``alpha + alpha_lift(n) - alpha_lift(alpha_load_factor)`` (theta moved as much),
+        alpha_lift the lift model's trim (:func:`flightmech.condition.resolve_condition`): the
+        results are continuous in n and equal to the stated condition's at its n.
     g : float
         Acceleration of gravity [m/s^2].
     thrust : float or None
@@ -256,9 +267,9 @@ class ConditionSpec:
     origin : Place or None
         Where the condition was read (the ``condition`` section of the aircraft file, or a
         condition file): a problem of the condition as a whole is located there. Not compared.
-    alpha_dropped : AlphaDrop or None
-        A stated alpha that a change dropped (``replace(load_factor=...)``): when alpha then
-        cannot be trimmed, the problem names what dropped it. Not compared.
+    alpha_moved : AlphaMove or None
+        What took a stated alpha to another load factor (``replace(load_factor=...)``): when
+        there is no lift model to move it with, the problem names it. Not compared.
     """
 
     altitude: Value | None = None
@@ -271,8 +282,9 @@ class ConditionSpec:
     load_factor: Value = 1.0
     g: float = 9.80665
     thrust: Value | None = None
+    alpha_load_factor: Value | None = None
     origin: Place | None = field(default=None, compare=False, repr=False)
-    alpha_dropped: AlphaDrop | None = field(default=None, compare=False, repr=False)
+    alpha_moved: AlphaMove | None = field(default=None, compare=False, repr=False)
 
     def updated(self, **changes: float | None) -> ConditionSpec:
         """Return a copy with the given fields replaced as they are (SI; None values ignored).
@@ -289,11 +301,11 @@ class ConditionSpec:
         ``altitude="FL300"``, ``mach="0.8 Mach"``, ``alpha="4 deg"``. A value None leaves its
         field as it is. Rules: ``altitude`` drops a stated density and speed of sound; ``speed``
         drops the Mach number and ``mach`` the speed (a speed in Mach, ``speed="0.8 Mach"``, is a
-        Mach number); ``load_factor`` without ``alpha`` drops a stated alpha and theta (alpha is
-        trimmed at the new load factor); ``alpha`` without ``theta`` drops a stated theta
-        (gamma = 0: theta_e = alpha_e). A stated alpha dropped by ``load_factor`` is recorded
-        (:attr:`alpha_dropped`): an aircraft without a lift model cannot trim alpha, and the
-        problem then names ``load_factor`` as what dropped it.
+        Mach number); ``load_factor`` without ``alpha`` keeps a stated alpha and theta at the
+        load factor they were stated at (:attr:`alpha_load_factor`: at the new one they move with
+        the lift model's trim; without a lift model the problem names ``load_factor``);
+        ``alpha`` (with or without ``load_factor``) holds at the new load factor; ``alpha``
+        without ``theta`` drops a stated theta (gamma = 0: theta_e = alpha_e).
 
         Raises
         ------
@@ -410,11 +422,11 @@ def _replace_condition(spec: ConditionSpec, changes: dict[str, Any]) -> Conditio
     if "speed" in values or "mach" in values:
         fields_.update(speed=None, mach=None)
     if "load_factor" in values and "alpha" not in values:
-        fields_.update(alpha=None, theta=None, alpha_dropped=alpha_drop(spec, "load_factor"))
+        fields_.update(load_factor_change(spec))
     if "alpha" in values and "theta" not in values:
         fields_.update(theta=None)  # gamma = 0: theta_e follows the new alpha_e
     if "alpha" in values:
-        fields_.update(alpha_dropped=None)
+        fields_.update(alpha_load_factor=None, alpha_moved=None)
     fields_.update(values)
     if "speed" in in_mach:  # a speed given in Mach units is a Mach number
         fields_.update(mach=fields_.pop("speed"), speed=None)

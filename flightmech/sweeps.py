@@ -67,7 +67,7 @@ from .condition import held_alpha
 from .errors import InputError, Problem, TrimError
 from .facts import record, unit_key
 from .modal import HandlingBatch, ModeBatch, RootClasses
-from .model import Aircraft, ConditionSpec, alpha_drop
+from .model import Aircraft, ConditionSpec, load_factor_change
 from .registry import Stability, figure_applies, mode_info, mode_keys
 
 CHUNK = 32768
@@ -1356,9 +1356,10 @@ def _condition_changes(spec: ConditionSpec, axis: SweepAxis, own: bool) -> dict[
     """The fields of the condition a fixed or swept condition parameter replaces.
 
     A speed drops a stated Mach number and a Mach number a stated speed. On the aircraft's own
-    condition (``own``) an altitude also drops a stated density and speed of sound, and a load
-    factor a stated alpha and theta (alpha is then trimmed at each n); a condition given by the
-    caller keeps what it states.
+    condition (``own``) an altitude also drops a stated density and speed of sound; a condition
+    given by the caller keeps what it states. A load factor keeps a stated alpha and theta at
+    the load factor they were stated at (:func:`flightmech.model.load_factor_change`: at each n
+    they move with the lift model's trim), on either condition.
     """
     changes: dict[str, Any] = {}
     if axis.name == "altitude" and own:
@@ -1367,8 +1368,8 @@ def _condition_changes(spec: ConditionSpec, axis: SweepAxis, own: bool) -> dict[
         changes.update(mach=None)
     elif axis.name == "mach":
         changes.update(speed=None)
-    elif axis.name == "load_factor" and own:
-        changes.update(alpha=None, theta=None, alpha_dropped=alpha_drop(spec, "load_factor"))
+    elif axis.name == "load_factor":
+        changes.update(load_factor_change(spec))
     return changes
 
 

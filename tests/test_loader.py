@@ -492,7 +492,9 @@ def test_condition_file_replaces_with_the_option_rules(tmp_path, airbus):
     assert spec.altitude == 5000 and spec.speed == 180
     assert spec.mach is None  # speed drops the Mach number of the base
     assert spec.density is None and spec.speed_of_sound is None  # altitude drops them
-    assert spec.alpha is None and spec.theta is None  # n without alpha: trimmed again
+    # n without alpha: alpha and theta kept at the base's load factor (moved with the trim)
+    assert (spec.alpha, spec.theta, spec.alpha_load_factor) == (0.07, 0.07, 1.0)
+    assert spec.alpha_moved.kind == "field" and spec.alpha_moved.place.line == 3
     assert spec.thrust == base.thrust and spec.g == base.g  # not given: kept
     f.write_text("speed: 0.7 Mach\n")
     spec = load_condition(f, base=base)
@@ -523,7 +525,8 @@ def _spec(aircraft, **opts):
 
 def test_override_rules(airbus):
     """cli/common.py apply_condition: --altitude drops density and speed of sound, --speed drops
-    Mach, --mach drops speed, --load-factor without --alpha drops a stated alpha."""
+    Mach, --mach drops speed, --load-factor without --alpha keeps a stated alpha at its own
+    load factor (moved with the trim at the new one)."""
     ac = airbus.with_condition(
         ConditionSpec(
             altitude=9144.0, mach=0.8, density=0.4, speed_of_sound=300.0, alpha=0.05, theta=0.05
@@ -539,7 +542,7 @@ def test_override_rules(airbus):
     s = _spec(dataclasses.replace(ac, condition=ac.condition.updated(speed=240.0)), mach="0.75")
     assert s.mach == 0.75 and s.speed is None
     s = _spec(ac, load_factor="4")
-    assert s.load_factor == 4 and s.alpha is None and s.theta is None
+    assert s.load_factor == 4 and (s.alpha, s.theta, s.alpha_load_factor) == (0.05, 0.05, 1.0)
     no_theta = ac.with_condition(dataclasses.replace(ac.condition, theta=None))
     s = _spec(no_theta, load_factor="4", alpha="15.3")
     assert s.alpha == pytest.approx(15.3 * DEG) and s.theta is None  # theta = alpha
@@ -646,7 +649,9 @@ def test_condition_replace_accepts_unit_strings(airbus):
     np.testing.assert_array_equal(c.replace(load_factor=n).load_factor, n)
     stated = c.updated(alpha=0.05, theta=0.05, density=0.4)
     s = stated.replace(load_factor=2)
-    assert s.alpha is None and s.theta is None  # trimmed again at the new load factor
+    # kept at the load factor they were stated at; at n = 2 they move with the lift model's trim
+    assert (s.alpha, s.theta, s.alpha_load_factor, s.load_factor) == (0.05, 0.05, 1.0, 2.0)
+    assert s.replace(load_factor=3).alpha_load_factor == 1.0  # still stated at n = 1
     s = stated.replace(alpha="4 deg")
     assert s.alpha == pytest.approx(4 * DEG) and s.theta is None  # gamma = 0
     assert stated.replace(altitude="5 km").density is None

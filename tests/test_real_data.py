@@ -345,9 +345,9 @@ def _stated_alpha_doc(c182_doc) -> dict:
 
 
 DROPPED = (
-    "drops the stated alpha of 1.5 deg, and without a lift section alpha cannot be trimmed at the "
-    "new load factor (expected an alpha given with it, or a lift section in the aircraft file, got "
-    "neither)"
+    "takes the stated alpha of 1.5 deg, which holds at n = 1, to another load factor, where it "
+    "moves with the lift model's trim, and the aircraft file has no lift section (expected an "
+    "alpha given with the load factor, or a lift section in the aircraft file, got neither)"
 )
 
 
@@ -356,6 +356,9 @@ def test_load_factor_option_that_drops_alpha_says_so(tmp_path, c182_doc):
     for cmd in (["modes"], ["derivatives"], ["tf"], ["response", "-i", "rudder"]):
         r = run_fm(*cmd, str(path), "-n", "1.5")
         assert r.code == 2 and r.err == f"--load-factor: {DROPPED}\n", (cmd, r.err)
+        # at the condition's own load factor the stated alpha holds: nothing to move
+        same = run_fm(*cmd, str(path), "-n", "1")
+        assert same.code == 0 and same.out == run_fm(*cmd, str(path)).out, (cmd, same.err)
     assert run_fm("modes", str(path), "-n", "1.5", "--alpha", "3").code == 0
     assert run_fm("modes", str(path)).code == 0
 

@@ -35,11 +35,21 @@ from ..common import (
     check_units,
     conventions_lines,
     load,
+    moved_alpha_lines,
 )
 from ..output import Column, Report, Table, emit
 
 STATE = ("phi", "beta", "p", "r")
 INPUTS = ("delta_a", "delta_r")
+
+
+def _alpha_source(tr) -> str:
+    """How alpha_e was had: trimmed, stated, or stated at another load factor and moved."""
+    if tr.solved:
+        return "trimmed"
+    if tr.stated_at is None:
+        return "stated"
+    return f"stated at n {tr.stated_at:g}, moved with the lift model's trim"
 
 
 def condition_rows(cond, d=None) -> list[list]:
@@ -53,7 +63,7 @@ def condition_rows(cond, d=None) -> list[list]:
         ["M", cond.mach, "", "Mach number"],
         ["qbar", cond.dynamic_pressure, "Pa", "dynamic pressure 1/2 rho V^2"],
         ["n", cond.load_factor, "", "load factor"],
-        ["alpha_e", math.degrees(cond.alpha), "deg", "trimmed" if tr.solved else "stated"],
+        ["alpha_e", math.degrees(cond.alpha), "deg", _alpha_source(tr)],
         ["theta_e", math.degrees(cond.theta), "deg", "pitch angle (gamma = 0: theta_e = alpha_e)"],
         ["q_e", cond.pitch_rate, "rad/s", "body pitch rate g (n - 1) / V"],
         ["q_e*tan(theta_e)", cond.pitch_rate * math.tan(cond.theta), "rad/s", "A[0,0]"],
@@ -136,7 +146,11 @@ def build_report(
     b_rows = [[f"d{s}/dt"] + list(map(float, B[i])) for i, s in enumerate(STATE)]
     return Report(
         f"fm derivatives: {ac.name}",
-        header=[("file", file), *conventions_lines(ac, conventions)],
+        header=[
+            ("file", file),
+            *conventions_lines(ac, conventions),
+            *moved_alpha_lines(d.condition),
+        ],
         tables=[
             Table("condition", "Flight condition and trim", SYMBOL_COLUMNS, crow),
             Table(

@@ -41,6 +41,7 @@ from ..common import (
     check_units,
     conventions_lines,
     load,
+    moved_alpha_lines,
     quantity_text,
 )
 from ..output import Report, Table, emit
@@ -144,6 +145,7 @@ def build_report(
     approximations depend on the sign of a control)."""
     header = [("file", file), *conventions_lines(ac, conventions)]
     header.append(("condition", _condition_line(res, units)))
+    header += moved_alpha_lines(res.condition)
     if detail:
         poly = words.polynomial_text(res.polynomial.coefficients)
         header.append(("polynomial", poly + " = det(sI - A)"))
@@ -339,6 +341,7 @@ def longitudinal_report(lon, ac, file: str, *, detail: bool, fmt: str = "table")
         f"gamma_e {math.degrees(d.gamma_e):.4g} deg, CL_e {d.CL_e:.4g}, CD_e {d.CD_e:.4g}"
     )
     header = [("file", file), *conventions_lines(ac), ("condition", line)]
+    header += moved_alpha_lines(lon.condition)
     if detail:
         header.append(("polynomial", words.polynomial_text(lon.polynomial) + " = det(sI - A)"))
     header.append(("roots", words.long_pattern_text(lon)))

@@ -505,6 +505,7 @@ def summary_lines(modes_report: Report) -> list[tuple[str, str]]:
     of fm modes."""
     header = dict(modes_report.header)
     lines = [("condition", header["condition"])]
+    lines += [("alpha_e", header["alpha_e"])] if "alpha_e" in header else []
     handling = [t for t in modes_report.tables if t.key == "handling"]
     if handling:
         lines.append(("MIL-F-8785C", handling[0].title.removeprefix("MIL-F-8785C Levels, ")))

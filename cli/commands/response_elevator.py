@@ -13,7 +13,7 @@ from pathlib import Path
 from flightmech import units as U
 from flightmech.errors import InputError, Problem
 
-from ..common import conventions_lines, parse_option
+from ..common import conventions_lines, moved_alpha_lines, parse_option
 from ..output import Column, Report, Table, emit, open_output
 
 ELEVATOR = ("elevator", "delta_e")
@@ -140,7 +140,7 @@ def report(resp, ac, file, angles, fmt) -> Report:
             Table("ramps", "The input's changes of slope (shifted ramps)",
                   [Column("t", "t", "s"), Column("slope", "Δ(dδe/dt)", unit)], ramps)
         )  # fmt: skip
-    header = [("file", file), *conventions_lines(ac)]
+    header = [("file", file), *conventions_lines(ac), *moved_alpha_lines(resp.transfer.condition)]
     if resp.source is not None:
         header.append(("input", f"custom, from {resp.source} (linear between its rows)"))
     report = Report(

@@ -18,7 +18,7 @@ from flightmech.timeresp import NoClosedForm, StepCoefficients, TimeResponse
 from flightmech.transfer import INPUTS, OUTPUTS
 from flightmech.unitsystem import SI, UnitSystem
 
-from ..common import conventions_lines, sign_reading
+from ..common import conventions_lines, moved_alpha_lines, sign_reading
 from ..output import Column, Report, Table
 from .tf_render import condition_line, pattern_text
 
@@ -260,6 +260,7 @@ def build_report(
         ("file", file),
         *conventions_lines(ac, conventions),
         ("condition", condition_line(resp.transfer, units)),
+        *moved_alpha_lines(resp.transfer.derivatives.condition),
         ("input", describe(resp) + (signs if conventions == "file" else "")),
         ("time", f"0 to {resp.t[-1]:.6g} s, {resp.t.size} samples"),
         ("method", method_text(resp)),

@@ -499,11 +499,12 @@ def _point_text(plan, flat: int, units=None) -> str:
 def _header(
     plan, file: str, base, summary: Summary, conventions="notes", units=None
 ) -> list[tuple[str, str]]:
-    from ..common import conventions_lines
+    from ..common import conventions_lines, sweep_alpha_lines
 
     header = [("file", file), *conventions_lines(base, conventions)]
     grid = f": {plan.size} points" if len(plan.axes) > 1 else ""
     header.append(("sweep", axes_text(plan, units) + grid))
+    header += sweep_alpha_lines(plan.condition, tuple(a.name for a in plan.axes))
     for a in plan.axes:
         if a.is_field:
             how = {

@@ -14,7 +14,7 @@ import typer
 
 from flightmech.errors import InputError, Problem
 
-from ..common import conventions_lines
+from ..common import conventions_lines, moved_alpha_lines
 from ..output import Column, Report, Table, emit, fmt_polynomial, fmt_roots
 
 SYMBOL = {"u": "u", "alpha": "α", "theta": "θ", "q": "q", "gamma": "γ", "n_z": "n_z"}
@@ -121,7 +121,7 @@ def report(ac, file: str, fmt: str, *, detail: bool) -> Report:
         )
     out = Report(
         f"fm tf: {ac.name} (elevator)",
-        header=[("file", file), *conventions_lines(ac)],
+        header=[("file", file), *conventions_lines(ac), *moved_alpha_lines(t.condition)],
         tables=tables,
         data=t.to_dict(),
         csv_table="elevator_csv",

@@ -20,7 +20,7 @@ from flightmech.transfer import (
 )
 from flightmech.unitsystem import SI, UnitSystem
 
-from ..common import conventions_lines, quantity_text
+from ..common import conventions_lines, moved_alpha_lines, quantity_text
 from ..output import Column, Report, Table
 
 SYMBOL = {"phi": "φ", "beta": "β", "p": "p", "r": "r", "delta_a": "δa", "delta_r": "δr"}
@@ -351,6 +351,7 @@ def build_report(
         ("file", file),
         *conventions_lines(ac, conventions),
         ("condition", condition_line(ts, units)),
+        *moved_alpha_lines(ts.derivatives.condition),
         ("D(s)", polynomial_text(ts.denominator)),
         ("factored", factored_denominator(ts)),
         ("roots", pattern_text(ts)),
@@ -451,6 +452,7 @@ def frequency_report(
         ("file", file),
         *conventions_lines(ac, conventions),
         *([("condition", condition_line(ts, units))] if ts is not None else []),
+        *(moved_alpha_lines(ts.derivatives.condition) if ts is not None else []),
         (
             "frequencies",
             f"{fr.omega.size} points, {fr.omega.min():.4g} to {fr.omega.max():.4g} rad/s",
