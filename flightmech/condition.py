@@ -627,11 +627,11 @@ def resolve_condition(aircraft: Aircraft, spec: ConditionSpec | None = None) -> 
     qbar = 0.5 * np.asarray(density) * np.asarray(speed) ** 2
     n = np.asarray(spec.load_factor, dtype=float)
     if spec.alpha is not None:
-        tr = _stated(aircraft, spec, qbar, n)
+        tr = _stated(aircraft, spec, qbar, speed, n)
     elif aircraft.lift is None:
         raise InputError(no_alpha(spec))
     else:
-        tr = _lift_trim(aircraft, spec, qbar, n)
+        tr = _lift_trim(aircraft, spec, qbar, speed, n)
         if tr.thrust is None and spec.thrust is not None:
             tr = replace(tr, thrust=spec.thrust)
     alpha = tr.alpha
@@ -655,10 +655,12 @@ def resolve_condition(aircraft: Aircraft, spec: ConditionSpec | None = None) -> 
     )
 
 
-def _lift_trim(aircraft: Aircraft, spec: ConditionSpec, qbar, n) -> Trim:
-    """The lift model's trim at the load factor ``n`` (:func:`trim`)."""
+def _lift_trim(aircraft: Aircraft, spec: ConditionSpec, qbar, speed, n) -> Trim:
+    """The lift model's trim at the load factor ``n`` (:func:`trim`), with the elevator that
+    holds the pitching moment when the longitudinal model gives Cm0 (:func:`elevator_lift`)."""
+    lift = elevator_lift(aircraft.lift, aircraft.longitudinal, speed=speed, load_factor=n, g=spec.g)
     return trim(
-        aircraft.lift,
+        lift,
         mass=aircraft.mass.m,
         area=aircraft.geometry.S,
         dynamic_pressure=qbar,
@@ -667,7 +669,33 @@ def _lift_trim(aircraft: Aircraft, spec: ConditionSpec, qbar, n) -> Trim:
     )
 
 
-def _stated(aircraft: Aircraft, spec: ConditionSpec, qbar, n) -> Trim:
+def elevator_lift(lift: LiftModel, longitudinal, *, speed, load_factor, g: float) -> LiftModel:
+    """The lift curve of the trim with the elevator that holds the pitching moment: ``lift``
+    itself unless the longitudinal model (:class:`flightmech.longitudinal.LongitudinalModel`,
+    or None) gives Cm0, so that alpha_e and delta_e solve lift and moment together.
+
+    With q_hat = q_e c/(2V) = g (n - 1) c/(2 V^2), the moment
+    ``Cm0 + Cm_alpha alpha + Cm_delta_e delta_e + Cm_q q_hat = 0`` gives delta_e(alpha), and the
+    lift ``CL0 + CL_alpha alpha + CL_delta_e delta_e + CL_q q_hat`` is then the straight line
+    ``CL0' + CL_alpha' alpha``::
+
+        CL_alpha' = CL_alpha - CL_delta_e Cm_alpha / Cm_delta_e
+        CL0'      = CL0 + CL_q q_hat - CL_delta_e (Cm0 + Cm_q q_hat) / Cm_delta_e
+
+    which :func:`trim` solves with the drag polar of that total lift (the drag of the elevator,
+    CD_delta_e, is not in the polar). Arrays of speed and load factor give arrays of CL0'.
+    """
+    lon = longitudinal
+    if lift is None or lon is None or lon.Cm0 is None or lon.Cm_delta_e == 0:
+        return lift
+    V = np.asarray(speed, dtype=float)
+    q_hat = g * (np.asarray(load_factor, dtype=float) - 1.0) * lon.c / (2.0 * V**2)
+    ratio = lon.CL_delta_e / lon.Cm_delta_e
+    cl0 = lift.CL0 + lon.CL_q * q_hat - ratio * (lon.Cm0 + lon.Cm_q * q_hat)
+    return replace(lift, CL0=_scalar(cl0), CL_alpha=lift.CL_alpha - ratio * lon.Cm_alpha)
+
+
+def _stated(aircraft: Aircraft, spec: ConditionSpec, qbar, speed, n) -> Trim:
     """A stated alpha: as stated at its own load factor; at another one moved by the lift
     model's trim, alpha + alpha_lift(n) - alpha_lift(n_stated) (continuous in n, equal to the
     stated alpha at its n); an InputError (:func:`no_alpha`) without a lift model."""
@@ -676,7 +704,8 @@ def _stated(aircraft: Aircraft, spec: ConditionSpec, qbar, n) -> Trim:
         return Trim(_scalar(spec.alpha), spec.thrust, None, None, False)
     if aircraft.lift is None:
         raise InputError(no_alpha(spec))
-    moved = _lift_trim(aircraft, spec, qbar, n).alpha - _lift_trim(aircraft, spec, qbar, at).alpha
+    at_n = _lift_trim(aircraft, spec, qbar, speed, n).alpha
+    moved = at_n - _lift_trim(aircraft, spec, qbar, speed, at).alpha
     moved = np.where(n == np.asarray(at, dtype=float), 0.0, moved)  # exactly the stated alpha
     alpha = np.asarray(spec.alpha, dtype=float) + moved
     return Trim(_scalar(alpha), spec.thrust, None, None, False, _scalar(at), _scalar(moved))

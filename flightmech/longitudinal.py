@@ -414,11 +414,16 @@ class ElevatorTrim:
     ----------
     delta_e : float or None
         Elevator to trim at the condition [rad], ``-(Cm0 + Cm_alpha alpha_e + Cm_q q_hat_e) /
-        Cm_delta_e`` with q_hat_e = q_e c/(2V); None when the file gives no Cm0.
+        Cm_delta_e`` with q_hat_e = q_e c/(2V); None when the file gives no Cm0. With Cm0 the
+        condition's alpha_e (when trimmed) solves lift and moment together
+        (:func:`flightmech.condition.elevator_lift`), so that this delta_e also satisfies the
+        lift equation.
     delta_e_per_g : float
-        d(delta_e)/dn in a steady pull-up [rad per g]: Cramer's rule on
-        ``CL_alpha da + CL_de dde = CW dn - CL_q q_hat``, ``Cm_alpha da + Cm_de dde = -Cm_q q_hat``
-        with q_hat = dn g c / (2 V^2), CW = m g / (q S).
+        d(delta_e)/dn of that trim [rad per g]: Cramer's rule on
+        ``a11 da + CL_de e dde = CW dn - CL_q e q_hat``, ``Cm_alpha da + Cm_de dde = -Cm_q q_hat``
+        with q_hat = dn g c / (2 V^2), CW = m g / (q S); without drag data a11 = CL_alpha and
+        e = 1, with a drag polar the normal component of the thrust adds its slope
+        (:func:`_lift_slopes`).
     alpha_per_g : float
         d(alpha)/dn of the same solution [rad per g].
     static_margin : float
@@ -426,9 +431,10 @@ class ElevatorTrim:
     manoeuvre_margin : float
         H_m = K_n - Cm_q/(2 mu - CL_q), mu = 2 m/(rho S c): the distance of the stick-fixed
         manoeuvre point aft of the c.g., fraction of c [-]. With the c.g. there (Cm_alpha
-        changed by CL_alpha H_m, Cm_q and CL_q kept) the elevator per g is zero: the numerator
-        of its Cramer quotient, -CW [Cm_alpha (1 - CL_q/(2 mu)) + CL_alpha Cm_q/(2 mu)],
-        vanishes (q_hat/CW = 1/(2 mu) per g).
+        changed by CL_alpha H_m, Cm_q and CL_q kept) the elevator per g without the thrust's
+        normal component is zero: the numerator of its Cramer quotient,
+        -CW [Cm_alpha (1 - CL_q/(2 mu)) + CL_alpha Cm_q/(2 mu)], vanishes (q_hat/CW = 1/(2 mu)
+        per g), the textbook definition.
     n_alpha : float
         n/alpha = CL_alpha q S / (m g) [g per rad] (MIL-F-8785C 3.2.2.1.1).
     mu : float
@@ -457,22 +463,33 @@ class ElevatorTrim:
         )
 
 
-def elevator_trim(model: LongitudinalModel, d: LongitudinalDerivatives) -> ElevatorTrim:
-    """Elevator to trim, elevator per g and the margins at one condition (scalar ``d``)."""
+def elevator_trim(
+    model: LongitudinalModel, d: LongitudinalDerivatives, lift: LiftModel | None = None
+) -> ElevatorTrim:
+    """Elevator to trim, elevator per g and the margins at one condition (scalar ``d``).
+
+    The elevator and alpha per g are the derivatives d/dn of the trim the condition solves
+    (:func:`flightmech.condition.trim` with :func:`flightmech.condition.elevator_lift`): with a
+    drag polar in ``lift`` (the aircraft's lift model) the normal component of the thrust,
+    D tan(alpha + alpha_F), is in the lift equation, so that its derivatives are evaluated at
+    the lift model's trim at the condition's load factor (:func:`_lift_point`).
+    """
     V, qS = float(d.V), float(d.qbar) * d.S
     CW = d.m * d.g / qS
     cla = float(d.CL_alpha)
     mu = 2 * d.m / (float(d.rho) * d.S * d.c)
     g_hat = d.g * d.c / (2 * V**2)  # q c / 2V per g of pull-up
-    det = cla * model.Cm_delta_e - model.CL_delta_e * model.Cm_alpha
+    a11, e = _lift_slopes(model, d, lift, cla)
+    a12 = model.CL_delta_e * e
+    det = a11 * model.Cm_delta_e - a12 * model.Cm_alpha
     if det == 0:
         raise AnalysisError(
             "no elevator trim: CL_alpha Cm_delta_e - CL_delta_e Cm_alpha is zero (the elevator "
             "has no pitch authority)"
         )
-    rhs_l, rhs_m = CW - model.CL_q * g_hat, -model.Cm_q * g_hat
-    dde = (cla * rhs_m - model.Cm_alpha * rhs_l) / det
-    dal = (rhs_l * model.Cm_delta_e - model.CL_delta_e * rhs_m) / det
+    rhs_l, rhs_m = CW - model.CL_q * g_hat * e, -model.Cm_q * g_hat
+    dde = (a11 * rhs_m - model.Cm_alpha * rhs_l) / det
+    dal = (rhs_l * model.Cm_delta_e - a12 * rhs_m) / det
     de = None
     if model.Cm0 is not None:
         q_hat = float(d.q_e) * d.c / (2 * V)
@@ -489,6 +506,49 @@ def elevator_trim(model: LongitudinalModel, d: LongitudinalDerivatives) -> Eleva
         n_alpha=float(cla / CW),
         mu=float(mu),
     )
+
+
+def _lift_slopes(model: LongitudinalModel, d, lift: LiftModel | None, cla: float):
+    """(d/dalpha of the trim's lift equation, its factor e on the lift of delta_e and q).
+
+    The slope of the trim is the lift model's CL_alpha (``lift``: the lift section, which the
+    trim solves with), else the perturbation model's ``cla``. Without drag data: (CL_alpha, 1).
+    With the polar CD = CD0 + k CL^2 the lift equation of the trim is
+    CL + CD tan(alpha + alpha_F) = n m g/(q S), whose derivative in alpha is
+    CL_alpha e + CD / cos^2(alpha + alpha_F) with e = 1 + 2 k CL tan(alpha + alpha_F), and in
+    delta_e and q_hat the lift's CL_delta_e e and CL_q e; evaluated at :func:`_lift_point`.
+    """
+    slope = cla if lift is None else float(lift.CL_alpha)
+    point = _lift_point(model, d, lift)
+    if point is None:
+        return slope, 1.0
+    alpha, CL, CD = point
+    t = math.tan(alpha + lift.thrust_angle)
+    e = 1.0 + 2.0 * lift.k * CL * t
+    return slope * e + CD / math.cos(alpha + lift.thrust_angle) ** 2, e
+
+
+def _lift_point(model: LongitudinalModel, d, lift: LiftModel | None):
+    """(alpha, CL, CD) of the lift model's trim at the condition's load factor (None without a
+    drag polar): the condition's own trim when it was solved, else the trim a stated alpha moves
+    with (:func:`flightmech.condition.resolve_condition`), else, when there is none at n, the
+    polar at the condition's alpha_e."""
+    from .condition import elevator_lift, trim
+    from .errors import TrimError
+
+    if lift is None or lift.CD0 is None:
+        return None
+    cond = d.condition
+    if cond is not None and cond.trim.solved and cond.trim.CL is not None:
+        return float(cond.alpha), float(cond.trim.CL), float(cond.trim.CD)
+    own = elevator_lift(lift, model, speed=d.V, load_factor=d.n, g=d.g)
+    try:
+        tr = trim(own, mass=d.m, area=d.S, dynamic_pressure=d.qbar, load_factor=d.n, g=d.g)
+    except TrimError:
+        alpha = float(d.alpha_e)
+        CL = float(own.CL0 + own.CL_alpha * alpha)
+        return alpha, CL, lift.CD0 + lift.k * CL**2
+    return float(tr.alpha), float(tr.CL), float(tr.CD)
 
 
 def field_names() -> tuple[str, ...]:

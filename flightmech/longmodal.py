@@ -40,7 +40,7 @@ from .longitudinal import (
     elevator_trim,
 )
 from .modal import REAL_TOL, Mode, ModeForm, mode_metrics
-from .model import Aircraft, ConditionSpec
+from .model import Aircraft, ConditionSpec, LiftModel
 from .registry import Stability
 
 POLY_RTOL = 1e-8
@@ -522,8 +522,10 @@ def analyse(
     *,
     aircraft_class: str | None = None,
     category: str | None = None,
+    lift: LiftModel | None = None,
 ) -> LongitudinalModes:
-    """The longitudinal modes of one condition from its derivatives (scalar fields)."""
+    """The longitudinal modes of one condition from its derivatives (scalar fields); ``lift``,
+    the aircraft's lift model, for the elevator per g (:func:`elevator_trim`)."""
     from .handling import longitudinal_levels
 
     A = np.asarray(d.state_matrix(), dtype=float)
@@ -541,7 +543,7 @@ def analyse(
     pattern, named = name_roots(lam)
     modes = _modes(pattern, named)
     approx = approximations(d)
-    trim = elevator_trim(model, d)
+    trim = elevator_trim(model, d, lift)
     ph, sp, notes = grading_inputs(modes)
     cap = None if sp is None or sp[1] is None else sp[1] ** 2 / trim.n_alpha
     hq, levels = None, LongitudinalLevels()
@@ -673,7 +675,7 @@ def longitudinal_modes(
     if np.ndim(d.V) != 0:
         raise AnalysisError("longitudinal_modes takes one condition (scalar fields)")
     cls, cat = (None, None) if grading is None else grading
-    res = analyse(model, d, aircraft_class=cls, category=cat)
+    res = analyse(model, d, aircraft_class=cls, category=cat, lift=aircraft.lift)
     return replace(res, lift_range=lift_range(aircraft.lift, d.CL_e))
 
 

@@ -224,7 +224,7 @@ def add_longitudinal(report: Report, ac: Aircraft) -> None:
 
     states = longitudinal.STATES
     d = longitudinal.derivatives(ac)
-    trim = longitudinal.elevator_trim(ac.longitudinal, d)
+    trim = longitudinal.elevator_trim(ac.longitudinal, d, ac.lift)
     A, B = d.state_matrix(), d.input_matrix()
     rows = [[q.symbol, getattr(d, q.name), q.unit, ""] for q in longitudinal.DERIVATIVES]
     rows += [["CL_e", d.CL_e, "", "n m g/(q S)"], ["CD_e", d.CD_e, "", "drag polar at CL_e"]]
