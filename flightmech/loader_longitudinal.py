@@ -62,6 +62,11 @@ DERIVATIVE_DIMS = {
 REQUIRED_DERIVATIVES = ("X_u", "X_w", "Z_u", "Z_w", "M_u", "M_w", "M_q", "Z_delta_e", "M_delta_e")
 DERIVATIVE_SECTION_KEYS = ("axes", "reference", *DERIVATIVE_DIMS)
 REFERENCE_KEYS = ("altitude", "mach", "speed", "density", "speed_of_sound", "alpha", "g")
+LIFT_SLOPE_TOLERANCE = 0.01
+"""Largest relative difference between the lift-curve slope a derivative-form section implies
+(CL_alpha = -Z_w m V/(q S) - CD) and the lift section's before a warning: the two are one slope
+written twice, and tables printed to three digits (CR-2144) agree to a few 0.1 % (the NT-33A's
+Z_w gives 5.216 against its 5.22, 0.07 %)."""
 
 
 def read_longitudinal(parts: _Parts, lift: LiftModel | None) -> LongitudinalModel | None:
@@ -250,6 +255,26 @@ CONVERTED = (
 """The coefficients a derivative-form file is converted to."""
 
 
+def _slope_warning(sec, dsec, lift: LiftModel | None, implied: float) -> None:
+    """A located warning (at the lift section's slope) when the slope the derivatives imply and
+    the lift section's differ by more than :data:`LIFT_SLOPE_TOLERANCE` (docs/model.md says which
+    figure uses which)."""
+    if lift is None or abs(implied - lift.CL_alpha) <= LIFT_SLOPE_TOLERANCE * abs(lift.CL_alpha):
+        return
+    r = sec.r
+    key = "lift.alpha_1g" if lift.fitted else "lift.CL_alpha"
+    zw = r.where.get(dsec.path_of("Z_w"), (0, 0))[0]
+    r.warn(
+        f"lift-curve slope differs from the longitudinal derivatives' (expected {key}"
+        f"{' to give a CL_alpha' if lift.fitted else ''} within {LIFT_SLOPE_TOLERANCE:.0%} of "
+        f"{implied:.4g}, the slope -Z_w m V/(q S) - CD of longitudinal.derivatives.Z_w at line "
+        f"{zw}, got {lift.CL_alpha:.4g}): the trim (alpha_e, delta_e_trim, d(alpha)/dn, "
+        "d(delta_e)/dn) follows the lift section, the small-perturbation model (A, the modes, "
+        "n/alpha, CAP, the margins) the derivatives",
+        key,
+    )
+
+
 def _from_derivatives(sec, parts, lift, opts, c) -> LongitudinalModel | None:
     from .condition import air_data
     from .errors import InputError
@@ -294,6 +319,7 @@ def _from_derivatives(sec, parts, lift, opts, c) -> LongitudinalModel | None:
         thrust_variation=opts["thrust"],
         T_u=opts["T_u"] or 0.0,
     )
+    _slope_warning(sec, dsec, lift, float(co["CL_alpha"]))
     return LongitudinalModel(
         form="derivatives",
         c=c,
