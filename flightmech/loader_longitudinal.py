@@ -60,7 +60,7 @@ DERIVATIVE_DIMS = {
 }
 """The dimensional derivatives and the dimensions their values may have (SI when bare)."""
 REQUIRED_DERIVATIVES = ("X_u", "X_w", "Z_u", "Z_w", "M_u", "M_w", "M_q", "Z_delta_e", "M_delta_e")
-DERIVATIVE_SECTION_KEYS = ("axes", "reference", *DERIVATIVE_DIMS)
+DERIVATIVE_SECTION_KEYS = ("axes", "wdot_derivatives", "reference", *DERIVATIVE_DIMS)
 REFERENCE_KEYS = ("altitude", "mach", "speed", "density", "speed_of_sound", "alpha", "g")
 LIFT_SLOPE_TOLERANCE = 0.01
 """Largest relative difference between the lift-curve slope a derivative-form section implies
@@ -241,6 +241,10 @@ CONVERTED = (
     "CL_alpha",
     "CD_alpha",
     "CL_alpha_dot",
+    "CD_alpha_dot",
+    "CL_u_dot",
+    "CD_u_dot",
+    "Cm_u_dot",
     "CL_q",
     "CL_delta_e",
     "CD_delta_e",
@@ -278,12 +282,13 @@ def _slope_warning(sec, dsec, lift: LiftModel | None, implied: float) -> None:
 def _from_derivatives(sec, parts, lift, opts, c) -> LongitudinalModel | None:
     from .condition import air_data
     from .errors import InputError
-    from .longitudinal import LongitudinalModel, equivalent_coefficients
+    from .longitudinal import WDOT_READINGS, LongitudinalModel, equivalent_coefficients
 
     dsec = sec.section("derivatives", DERIVATIVE_SECTION_KEYS)
     if dsec.node is None:
         return None
     axes = dsec.choice("axes", ("body", "stability"), "body")
+    wdot = dsec.choice("wdot_derivatives", WDOT_READINGS, WDOT_READINGS[0])
     ref, where = _reference(dsec, parts, axes)
     given = _derivative_values(dsec, parts.conventions["angle_basis"] == "per_deg")
     cm0 = sec.value("Cm0", U.DIMENSIONLESS, None)
@@ -318,6 +323,7 @@ def _from_derivatives(sec, parts, lift, opts, c) -> LongitudinalModel | None:
         CD_ref=CD_ref,
         thrust_variation=opts["thrust"],
         T_u=opts["T_u"] or 0.0,
+        wdot=wdot,
     )
     _slope_warning(sec, dsec, lift, float(co["CL_alpha"]))
     return LongitudinalModel(

@@ -13,10 +13,12 @@ Internal convention (whatever form the file used, the loader converts it once):
   ``lift`` and ``drag`` sections (:class:`flightmech.model.LiftModel`): one source.
 
 The state is ``x = (u, alpha, q, theta)`` [m/s, rad, rad/s, rad] and the input ``delta_e``
-[rad]; ``alpha = w / V`` in stability axes, with Z_wdot and M_wdot folded into the alpha and q
-rows. The dimensional derivatives (:class:`LongitudinalDerivatives`) are per unit mass (X, Z)
-and per unit pitch inertia (M), CR-2144 style: X_u [1/s], X_w [1/s], Z_wdot [-], Z_q [m/s per
-rad/s], M_w [1/(m s)], M_wdot [1/m], M_q [1/s], X_delta_e [m/s^2 per rad], M_delta_e [1/s^2].
+[rad]; ``alpha = w / V`` in stability axes. The acceleration derivatives (Z_wdot, M_wdot, and the
+X_wdot, X_udot, Z_udot, M_udot that a body-axis w_dot derivative creates in stability axes) form
+a mass matrix E, E x' = F x + G delta_e, solved once for A = E^-1 F (:func:`state_matrix`). The
+dimensional derivatives (:class:`LongitudinalDerivatives`) are per unit mass (X, Z) and per unit
+pitch inertia (M), CR-2144 style: X_u [1/s], X_w [1/s], Z_wdot [-], Z_q [m/s per rad/s],
+M_w [1/(m s)], M_wdot [1/m], M_q [1/s], X_delta_e [m/s^2 per rad], M_delta_e [1/s^2].
 """
 
 from __future__ import annotations
@@ -40,6 +42,17 @@ INPUTS = ("delta_e",)
 
 THRUST_VARIATIONS = ("constant_thrust", "constant_power", "T_u")
 """How thrust varies with speed: T_u = 0, T_u = -T/V (= -D/V in level flight), or stated."""
+
+WDOT_READINGS = ("alpha_dot", "w_dot_body")
+"""What the Z_wdot, M_wdot of a body-axis derivative section differentiate
+(``derivatives.wdot_derivatives``, :func:`equivalent_coefficients`):
+
+* ``alpha_dot`` (the default): derivatives per unit of V alpha_dot, alpha_dot being the same in
+  body and stability axes (CR-2144 computes M_wdot from Cm_alpha_dot); the force turns with the
+  axes (Z_wdot cos alpha, X_wdot = Z_wdot sin alpha), the moment does not;
+* ``w_dot_body``: derivatives per unit of the body-axis w_dot = u_dot_s sin alpha + w_dot_s
+  cos alpha, which creates u_dot derivatives in stability axes (M_udot = M_wdot sin alpha, ...).
+"""
 
 COEFFICIENT_KEYS = (
     "CL_alpha_dot",
@@ -88,6 +101,10 @@ class LongitudinalModel:
     CL_u, CD_u, Cm_u : float
         Per unit of ``u / V`` (``M C_M``) [-]; the aerodynamic part only, without the ``2 C``
         terms of the dimensional (starred) X_u*, Z_u*, M_u*.
+    CD_alpha_dot, CL_u_dot, CD_u_dot, Cm_u_dot : float
+        The acceleration derivatives other than CL_alpha_dot, Cm_alpha_dot, per unit of
+        ``alpha_dot c/2V`` and of ``(u_dot/V) c/2V`` [-]; zero but where a body-axis derivative
+        section's w_dot derivatives turn into them (:data:`WDOT_READINGS`).
     thrust_variation : str
         One of :data:`THRUST_VARIATIONS`.
     T_u : float
@@ -116,6 +133,10 @@ class LongitudinalModel:
     speed_basis: str = "u"
     """``"u"``: CL_u, CD_u, Cm_u are per unit of u/V; ``"mach"``: they are CL_M, CD_M, Cm_M (per
     unit Mach), multiplied by the Mach number of each condition (CL_u = M CL_M)."""
+    CD_alpha_dot: float = 0.0
+    CL_u_dot: float = 0.0
+    CD_u_dot: float = 0.0
+    Cm_u_dot: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -140,6 +161,9 @@ class LongitudinalDerivatives:
     M_q : [1/s]
     X_delta_e, Z_delta_e : [m/s^2 per rad]
     M_delta_e : [1/s^2 per rad]
+    X_wdot, X_udot, Z_udot : [-]; M_udot : [1/m] (the acceleration derivatives of the mass
+        matrix besides Z_wdot, M_wdot; zero but for :data:`WDOT_READINGS` ``w_dot_body`` and a
+        body-axis ``alpha_dot`` X_wdot)
     """
 
     V: Value
@@ -173,6 +197,10 @@ class LongitudinalDerivatives:
     Z_delta_e: Value
     M_delta_e: Value
     condition: FlightCondition | None = None
+    X_wdot: Value = 0.0
+    X_udot: Value = 0.0
+    Z_udot: Value = 0.0
+    M_udot: Value = 0.0
 
     def state_matrix(self) -> np.ndarray:
         """A for x = (u, alpha, q, theta), shape (..., 4, 4)."""
@@ -215,6 +243,10 @@ DERIVATIVES = (
     DerivativeInfo("M_wdot", "M_ẇ", "1/m"),
     DerivativeInfo("M_q", "M_q", "1/s"),
     DerivativeInfo("M_delta_e", "M_δe", "1/s^2"),
+    DerivativeInfo("X_wdot", "X_ẇ", ""),
+    DerivativeInfo("X_udot", "X_u̇", ""),
+    DerivativeInfo("Z_udot", "Z_u̇", ""),
+    DerivativeInfo("M_udot", "M_u̇", "1/m"),
 )
 """The dimensional derivatives, in the order of ``fm derivatives``; angles per rad."""
 
@@ -263,7 +295,9 @@ def derivatives_from_model(
     (m V); M_w = qS c Cm_alpha / (Iy V); Z_wdot = -qS c CL_alpha_dot / (2 m V^2);
     M_wdot = qS c^2 Cm_alpha_dot / (2 Iy V^2); Z_q = -qS c CL_q / (2 m V); X_q = 0;
     M_q = qS c^2 Cm_q / (2 Iy V); X_de = -qS CD_de / m; Z_de = -qS CL_de / m;
-    M_de = qS c Cm_de / Iy.
+    M_de = qS c Cm_de / Iy; the other acceleration derivatives as Z_wdot and M_wdot:
+    X_wdot = -qS c CD_alpha_dot / (2 m V^2), X_udot = -qS c CD_u_dot / (2 m V^2),
+    Z_udot = -qS c CL_u_dot / (2 m V^2), M_udot = qS c^2 Cm_u_dot / (2 Iy V^2).
     """
     V = np.asarray(cond.speed, dtype=float)
     rho = np.asarray(cond.density, dtype=float)
@@ -290,6 +324,10 @@ def derivatives_from_model(
         X_delta_e=-qS * model.CD_delta_e / m,
         Z_delta_e=-qS * model.CL_delta_e / m,
         M_delta_e=qS * c * model.Cm_delta_e / Iy,
+        X_wdot=-qS * c * model.CD_alpha_dot / (2 * m * V**2),
+        X_udot=-qS * c * model.CD_u_dot / (2 * m * V**2),
+        Z_udot=-qS * c * model.CL_u_dot / (2 * m * V**2),
+        M_udot=qS * c**2 * model.Cm_u_dot / (2 * Iy * V**2),
     )
     return LongitudinalDerivatives(
         V=_s(V),
@@ -358,40 +396,57 @@ longitudinal_derivatives = derivatives
 
 
 def state_matrix(d: LongitudinalDerivatives) -> np.ndarray:
-    """A of x = (u, alpha, q, theta), stability axes, Z_wdot and M_wdot folded in.
+    """A of x = (u, alpha, q, theta), stability axes, the mass matrix solved (A = E^-1 F).
 
     With w = V alpha and theta_e = gamma_e (stability axes), at the lowest point of a pull-up
     (body pitch rate q_e, the axes turning with it)::
 
-        u'             = X_u u + (X_w - q_e) V alpha + X_q q - g cos(gamma) theta
-        (1 - Z_wdot) V alpha' = (Z_u + q_e) u + Z_w V alpha + (V + Z_q) q - g sin(gamma) theta
-        q'             = M_u u + M_w V alpha + M_wdot V alpha' + M_q q
-        theta'         = q
+        (1 - X_udot) u' - X_wdot V alpha' = X_u u + (X_w - q_e) V alpha + X_q q
+                                            - g cos(gamma) theta
+        (1 - Z_wdot) V alpha' - Z_udot u' = (Z_u + q_e) u + Z_w V alpha + (V + Z_q) q
+                                            - g sin(gamma) theta
+        q' - M_udot u' - M_wdot V alpha'  = M_u u + M_w V alpha + M_q q
+        theta'                            = q
+
+    solved for (u', alpha') by elimination (:func:`_solved_rows`), then q'. Without X_udot,
+    X_wdot, Z_udot, M_udot (every coefficient file) this is Z_wdot and M_wdot folded into the
+    alpha and q rows, as CR-2144 writes it.
     """
     V = np.asarray(d.V, dtype=float)
-    k = 1.0 / (1.0 - np.asarray(d.Z_wdot, dtype=float))
     g, gam = d.g, np.asarray(d.gamma_e, dtype=float)
-    zu = k * (d.Z_u + d.q_e) / V
-    za = k * d.Z_w
-    zq = k * (1.0 + d.Z_q / V)
-    zt = -k * g * np.sin(gam) / V
-    Ma, Mad = d.M_w * V, d.M_wdot * V
     zero = np.zeros_like(V)
-    rows = [
-        [d.X_u, (d.X_w - d.q_e) * V, d.X_q, -g * np.cos(gam)],
-        [zu, za, zq, zt],
-        [d.M_u + Mad * zu, Ma + Mad * za, d.M_q + Mad * zq, Mad * zt],
-        [zero, zero, zero + 1.0, zero],
-    ]
+    fu = [d.X_u, (d.X_w - d.q_e) * V, d.X_q, -g * np.cos(gam)]
+    fa = [(d.Z_u + d.q_e) / V, d.Z_w, 1.0 + d.Z_q / V, -g * np.sin(gam) / V]  # per unit V
+    fq = [d.M_u, d.M_w * V, d.M_q, zero]
+    au, aa, aq = _solved_rows(d, fu, fa, fq)
+    rows = [au, aa, aq, [zero, zero, zero + 1.0, zero]]
     return _matrix([x for row in rows for x in row], 4)
 
 
-def input_matrix(d: LongitudinalDerivatives) -> np.ndarray:
-    """B of u = (delta_e,), shape (..., 4, 1)."""
+def _solved_rows(d: LongitudinalDerivatives, fu, fa, fq):
+    """The u', alpha', q' rows of E^-1 (fu, fa, fq) for the mass matrix of :func:`state_matrix`
+    (``fa``: the alpha row divided by V). With k = 1/(1 - Z_wdot)::
+
+        alpha' = k (fa + (Z_udot/V) u')
+        u'     = (fu + X_wdot V k fa) / (1 - X_udot - k X_wdot Z_udot)
+        q'     = fq + M_udot u' + M_wdot V alpha'
+    """
     V = np.asarray(d.V, dtype=float)
     k = 1.0 / (1.0 - np.asarray(d.Z_wdot, dtype=float))
-    za = k * d.Z_delta_e / V
-    return _matrix([d.X_delta_e, za, d.M_delta_e + d.M_wdot * V * za, np.zeros_like(V)], 1)
+    xw = d.X_wdot * V * k
+    den = 1.0 - d.X_udot - xw * d.Z_udot / V
+    au = [(u + xw * a) / den for u, a in zip(fu, fa, strict=True)]
+    aa = [k * (a + d.Z_udot / V * u) for a, u in zip(fa, au, strict=True)]
+    Mad = d.M_wdot * V
+    aq = [q + d.M_udot * u + Mad * a for q, u, a in zip(fq, au, aa, strict=True)]
+    return au, aa, aq
+
+
+def input_matrix(d: LongitudinalDerivatives) -> np.ndarray:
+    """B of u = (delta_e,), shape (..., 4, 1): E^-1 G (:func:`_solved_rows`)."""
+    V = np.asarray(d.V, dtype=float)
+    (bu,), (ba,), (bq,) = _solved_rows(d, [d.X_delta_e], [d.Z_delta_e / V], [d.M_delta_e])
+    return _matrix([bu, ba, bq, np.zeros_like(V)], 1)
 
 
 def _matrix(entries, columns: int) -> np.ndarray:
@@ -570,6 +625,7 @@ def equivalent_coefficients(
     CD_ref: float,
     thrust_variation: str,
     T_u: float,
+    wdot: str = "alpha_dot",
 ) -> dict[str, float]:
     """Coefficients (internal convention) of dimensional derivatives at a reference condition.
 
@@ -577,9 +633,15 @@ def equivalent_coefficients(
     M_delta_e (SI, per rad; X_u, Z_u, M_u starred: derivatives of the whole force, 2 C terms
     included) in axes at ``axes_alpha`` to the velocity (0 for stability axes, alpha_e for body
     axes). They are rotated to stability axes (x_b = x_s cos a - z_s sin a, z_b = x_s sin a +
-    z_s cos a, for forces and for the velocity perturbations; the u_dot derivatives that the
-    rotation of Z_wdot, M_wdot would create are neglected, a cos(alpha) effect), then divided as
+    z_s cos a, for forces and for the velocity perturbations), then divided as
     :func:`derivatives_from_model` multiplies, at CL_ref = m g / (q S) and CD_ref.
+
+    Z_wdot and M_wdot are read as ``wdot`` says (:data:`WDOT_READINGS`), exactly: as
+    ``alpha_dot`` derivatives (per unit of V alpha_dot, the same in both axes) only their force
+    turns, Z_wdot cos a into Z_wdot and Z_wdot sin a into X_wdot, M_wdot unchanged; as
+    ``w_dot_body`` derivatives they rotate as the velocity derivatives do, which gives
+    X_udot = Z_wdot sin^2 a, X_wdot = Z_udot = Z_wdot sin a cos a, Z_wdot cos^2 a,
+    M_udot = M_wdot sin a and M_wdot cos a: the mass matrix of :func:`state_matrix`.
     """
     ca, sa = math.cos(axes_alpha), math.sin(axes_alpha)
     T = np.array([[ca, -sa], [sa, ca]])  # stability -> body components
@@ -588,7 +650,12 @@ def equivalent_coefficients(
     Ms = np.array([given["M_u"], given["M_w"]]) @ T
     _Xq, Zq = T.T @ np.array([0.0, given["Z_q"]])  # X_q: the model has none (CD_q = 0)
     Xd, Zd = T.T @ np.array([given["X_delta_e"], given["Z_delta_e"]])
-    Zwd, Mwd = given["Z_wdot"] * ca, given["M_wdot"] * ca
+    Db = np.array([[0.0, 0.0], [0.0, given["Z_wdot"]]])  # X, Z per (u_dot, w_dot) of the axes
+    Mb = np.array([0.0, given["M_wdot"]])
+    if wdot == "w_dot_body":
+        Ds, Mds = T.T @ Db @ T, Mb @ T
+    else:  # per V alpha_dot = w_dot of the stability axes: the force turns, the moment does not
+        Ds, Mds = T.T @ Db, Mb
     qbar = 0.5 * rho * V**2
     qS = qbar * S
     CL_ref = m * g / qS
@@ -599,11 +666,15 @@ def equivalent_coefficients(
         "CD_alpha": CL_ref - Fs[0, 1] / f,
         "CL_u": -Fs[1, 0] / f - 2 * CL_ref,
         "CL_alpha": -Fs[1, 1] / f - CD_ref,
-        "CL_alpha_dot": -Zwd * 2 * m * V**2 / (qS * c),
+        "CL_alpha_dot": -Ds[1, 1] * 2 * m * V**2 / (qS * c),
+        "CD_alpha_dot": -Ds[0, 1] * 2 * m * V**2 / (qS * c),
+        "CL_u_dot": -Ds[1, 0] * 2 * m * V**2 / (qS * c),
+        "CD_u_dot": -Ds[0, 0] * 2 * m * V**2 / (qS * c),
+        "Cm_u_dot": Mds[0] * 2 * Iy * V**2 / (qS * c**2),
         "CL_q": -Zq * 2 * m * V / (qS * c),
         "Cm_u": Ms[0] * Iy * V / (qS * c),
         "Cm_alpha": Ms[1] * Iy * V / (qS * c),
-        "Cm_alpha_dot": Mwd * 2 * Iy * V**2 / (qS * c**2),
+        "Cm_alpha_dot": Mds[1] * 2 * Iy * V**2 / (qS * c**2),
         "Cm_q": given["M_q"] * 2 * Iy * V / (qS * c**2),
         "CD_delta_e": -Xd * m / qS,
         "CL_delta_e": -Zd * m / qS,

@@ -246,7 +246,7 @@ def test_reference_case_r9_commands_run(fm):
         assert r.code == 0, (words, r.err)
         if words[0] == "modes" and words[1] == "nt33a.yaml":
             assert "1.5951" in r.out and "0.094993" in r.out
-    assert "0.62175" in fm("modes", DERIV, "--axis", "longitudinal").out
+    assert "0.62183" in fm("modes", DERIV, "--axis", "longitudinal").out
 
 
 def test_aircraft_format_longitudinal_examples(tmp_path):
