@@ -20,8 +20,10 @@ CONSEQUENCE = (
 )
 
 
-def lift_warning(lift) -> str | None:
-    """The warning of a single condition outside the lift model's range (None inside it)."""
+def lift_warning(lift, axes: str = "longitudinal") -> str | None:
+    """The warning of a single condition outside the lift model's range (None inside it); the
+    ``axes`` whose figures it is about (``lateral``, ``longitudinal``, ``lateral and
+    longitudinal``)."""
     if lift is None or not lift.beyond:
         return None
     need = ""
@@ -31,5 +33,6 @@ def lift_warning(lift) -> str | None:
         )
     return (
         f"lift: the condition needs CL_e = {lift.CL_e:.4g}{need}: outside the lift model's range "
-        f"({LIFT_LIMIT_WORDS[lift.limit]}); {CONSEQUENCE.replace(' there', '')}"
+        f"({LIFT_LIMIT_WORDS[lift.limit]}); "
+        f"{CONSEQUENCE.replace(' there', '').replace('longitudinal', axes)}"
     )

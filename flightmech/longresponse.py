@@ -17,6 +17,7 @@ import numpy as np
 from .errors import AnalysisError, InputError, Problem
 from .facts import Record, record
 from .longtransfer import OUTPUTS, UNITS, ElevatorTransferSet, elevator_transfer_functions
+from .perturbation import RangeExcess, beyond_range
 
 SHAPES = ("step", "pulse", "pulse-step", "doublet", "custom")
 """The elevator input shapes: those of :func:`flightmech.timeresp.shaped_input`, and ``custom``
@@ -93,6 +94,9 @@ class ElevatorResponse:
     transfer: ElevatorTransferSet
     ramps: tuple[tuple[float, float], ...] = ()
     source: str | None = None
+    beyond: tuple[RangeExcess, ...] = ()
+    """The outputs that leave the small-perturbation range (|alpha| beyond 15 deg, |theta|
+    beyond 60 deg: :func:`flightmech.perturbation.beyond_range`), empty inside it."""
 
     def to_dict(self) -> dict:
         return Record(
@@ -107,6 +111,7 @@ class ElevatorResponse:
                     ("closed_form", self.closed_form),
                     ("deviation", self.deviation),
                     ("summaries", [s.to_dict() for s in self.summaries]),
+                    ("beyond_range", list(self.beyond)),
                 ]
             )
         )
@@ -272,6 +277,7 @@ def elevator_response(
         transfer=ts,
         ramps=ramps,
         source=signal.source,
+        beyond=beyond_range(OUTPUTS, outputs, t),
     )
 
 

@@ -139,6 +139,7 @@ if TYPE_CHECKING:
     from .condition import FlightCondition
     from .handling import HandlingQualities
     from .lateral import LateralDerivatives
+    from .liftrange import LiftRange
     from .longmodal import LongitudinalModes
     from .model import Aircraft, ConditionSpec
 
@@ -1634,6 +1635,10 @@ class ModeAnalysis:
     batch: ModeBatch
     longitudinal: LongitudinalModes | None = None
     """The longitudinal modes (:mod:`flightmech.longmodal`) when asked for (``axis``)."""
+    lift_range: LiftRange | None = None
+    """Whether the condition's CL_e = n m g/(q S) lies inside the lift model's range
+    (:func:`flightmech.liftrange.lift_range`), set by :func:`modes` for an aircraft with a lift
+    model (its trim); None without one."""
 
     def mode(self, key: str) -> Mode | None:
         """The mode with this key, or None."""
@@ -2081,6 +2086,11 @@ def modes(
         both = axis_wanted(aircraft, axis)
     d, cond = lateral_derivatives(aircraft, condition)
     res = analyse_modes(d, aircraft_class=cls, category=cat, condition=cond)
+    if aircraft.lift is not None:
+        from .liftrange import lift_range
+
+        CL_e = float(d.load_factor) * d.m * float(d.g) / (float(d.qbar) * aircraft.geometry.S)
+        res = replace(res, lift_range=lift_range(aircraft.lift, CL_e))
     if not both:
         return res
     from .longmodal import longitudinal_modes
@@ -2213,6 +2223,8 @@ def _analysis_dict(res: ModeAnalysis) -> dict:
     }
     if res.aircraft_class is not None:
         out["handling"] = _handling_dict(res)
+    if res.lift_range is not None:
+        out["lift_range"] = res.lift_range.to_dict()
     if res.longitudinal is not None:
         out["longitudinal"] = res.longitudinal.to_dict()
     return Record(out)

@@ -48,6 +48,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .errors import AnalysisError, InputError, Problem
+from .perturbation import RangeExcess, beyond_range
 from .transfer import INPUTS, OUTPUTS, TransferSet
 
 if TYPE_CHECKING:
@@ -1229,6 +1230,10 @@ class TimeResponse:
     summary : tuple of OutputSummary
     transfer : TransferSet
         The transfer functions the response was computed from.
+    beyond : tuple of RangeExcess
+        The outputs that leave the small-perturbation range of the linear model
+        (:func:`flightmech.perturbation.beyond_range`: |beta| beyond 15 deg, |phi| beyond
+        60 deg), empty inside it.
     """
 
     t: np.ndarray
@@ -1244,6 +1249,7 @@ class TimeResponse:
     coefficients: StepCoefficients | None
     transfer: TransferSet
     summary: tuple[OutputSummary, ...] = field(default_factory=tuple)
+    beyond: tuple[RangeExcess, ...] = ()
 
     def input_dict(self) -> dict:
         """JSON record of the input: shape, its parameters, the breakpoints (SI)."""
@@ -1286,6 +1292,7 @@ class TimeResponse:
                 ("check", check),
                 ("coefficients", self.coefficients),
                 ("summary", {s.output: s.to_dict() for s in self.summary}),
+                ("beyond_range", list(self.beyond)),
                 ("series", series),
             ]
         )
@@ -1466,6 +1473,7 @@ def simulate(
         coefficients=c,
         transfer=ts,
         summary=_summaries(ts, signal, t, x),
+        beyond=beyond_range(OUTPUTS, x, t),
     )
 
 

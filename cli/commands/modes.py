@@ -242,7 +242,7 @@ def modes(
     if res.longitudinal is not None:
         report.tables += longitudinal_tables(res.longitudinal, detail=detail)
         report.notes.append(f"longitudinal verdict: {_long_verdict(res.longitudinal)}")
-        report.warnings += _lift_warnings(res.longitudinal)
+    report.warnings += _lift_warnings(res)
     if fmt == "csv":
         report.tables = [words.csv_table(res)]
     elif fmt == "json":  # the API's facts (to_dict) under the title and header, no printed table
@@ -297,11 +297,19 @@ def _long_verdict(lon) -> str:
     return text
 
 
-def _lift_warnings(lon) -> list[str]:
-    """The warning of a condition outside the lift model's range (flightmech.liftrange)."""
+def _lift_warnings(res) -> list[str]:
+    """The warning of a condition outside the lift model's range (flightmech.liftrange): of the
+    lateral analysis (``res`` a ModeAnalysis, its longitudinal modes at the same condition), or
+    of the longitudinal one alone (a LongitudinalModes)."""
     from ..lift_words import lift_warning
 
-    text = lift_warning(lon.lift_range)
+    lon = getattr(res, "longitudinal", res)
+    lateral = res.lift_range if res is not lon else None
+    if lateral is not None:
+        axes = "lateral and longitudinal" if lon is not None else "lateral"
+        text = lift_warning(lateral, axes)
+    else:
+        text = None if lon is None else lift_warning(lon.lift_range)
     return [] if text is None else [f"warning: {text}"]
 
 

@@ -15,6 +15,7 @@ from flightmech.errors import InputError, Problem
 
 from ..common import conventions_lines, moved_alpha_lines, parse_option
 from ..output import Column, Report, Table, emit, open_output
+from .response_render import range_warnings
 
 ELEVATOR = ("elevator", "delta_e")
 """The --input values that select the elevator."""
@@ -149,6 +150,7 @@ def report(resp, ac, file, angles, fmt) -> Report:
         tables=tables,
         data=resp.to_dict(),
         csv_table="series",
+        warnings=range_warnings(resp.beyond),
     )
     if fmt == "csv":
         report.tables = [_series(resp, angles)]

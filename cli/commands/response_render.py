@@ -219,8 +219,30 @@ def series_rows(resp: TimeResponse, ang: Angles, start: int = 0, stop: int | Non
     return block.T.tolist()
 
 
+_ANGLE_SYMBOLS = {"phi": "φ", "beta": "β", "alpha": "α", "theta": "θ"}
+"""The symbols of the outputs flightmech.perturbation bounds."""
+
+
+def range_warnings(beyond) -> list[str]:
+    """The warning of a response that leaves the small-perturbation range
+    (:func:`flightmech.perturbation.beyond_range`), empty inside it."""
+    if not beyond:
+        return []
+    parts = [
+        f"{_ANGLE_SYMBOLS[e.output]} reaches {math.degrees(e.peak):.4g} deg (beyond "
+        f"±{math.degrees(e.limit):g} deg from t = {e.first_time:.4g} s)"
+        for e in beyond
+    ]
+    return [
+        f"warning: response: {'; '.join(parts)}: outside the small-perturbation range of the "
+        "linear model (|β|, |α| ≤ 15 deg, |φ|, |θ| ≤ 60 deg); the series there is the solution "
+        "of the linear equations, not a motion of the aircraft"
+    ]
+
+
 def _warnings(resp: TimeResponse) -> list[str]:
     out = [] if resp.agrees in (None, True) else [f"warning: {check_text(resp)}"]
+    out += range_warnings(resp.beyond)
     inert = resp.transfer.inert_inputs
     for u in resp.signal.controls:
         if u in inert:
