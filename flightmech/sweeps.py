@@ -1001,6 +1001,9 @@ class SweepChunk:
     q_e: np.ndarray
     plan: SweepPlan
     longitudinal: Any = None  # flightmech.longsweep.LongitudinalBatch, None without the section
+    lift: Any = None
+    """flightmech.liftrange.LiftRange at each point, for an aircraft with a lift model and no
+    longitudinal section (whose batch has it: ``longitudinal.lift``); None otherwise."""
 
     @property
     def size(self) -> int:
@@ -1038,6 +1041,19 @@ class SweepChunk:
         if self.longitudinal is not None:
             _long("add_records", out, self.longitudinal)
         return out
+
+
+def _lateral_lift(aircraft: Aircraft, cond, m: int):
+    """The lift model's range at the M points of a chunk (:func:`flightmech.liftrange.lift_range`
+    at CL_e = n m g/(q S)), for an aircraft with a lift model and no longitudinal section."""
+    if aircraft.lift is None or aircraft.longitudinal is not None:
+        return None
+    from .liftrange import lift_range
+
+    n = np.asarray(cond.load_factor, dtype=float)
+    qS = np.asarray(cond.dynamic_pressure, dtype=float) * aircraft.geometry.S
+    CL_e = np.broadcast_to(n * aircraft.mass.m * cond.g / qS, (m,))
+    return lift_range(aircraft.lift, np.array(CL_e))
 
 
 def mode_level_key(key: str) -> str | None:
@@ -1295,6 +1311,7 @@ class SweepPlan:
             longitudinal=_long("evaluate_chunk", self, index, cond, m)
             if self.aircraft.longitudinal is not None
             else None,
+            lift=_lateral_lift(self.aircraft, cond, m),
         )
 
     def _names(self, lam, classes, grid, r0: int, c0: int, carry: dict):

@@ -138,3 +138,25 @@ def test_a_small_response_says_nothing():
         run_fm("response", ROOT / "aircraft" / "airbus.yaml", "-i", "aileron", "-f", "json").out
     )
     assert data["beyond_range"] == []
+
+
+def test_a_lateral_sweep_flags_the_points_beyond_the_lift_range():
+    """The sweep's points have the single analysis's flags (c182: n = 10.5 and 20 of 1:20:3)."""
+    ac = fm.load(C182)
+    ns = [1.0, 10.5, 20.0]
+    single = [fm.modes(ac, ac.condition.replace(load_factor=n)).lift_range.beyond for n in ns]
+    assert single == [False, True, True]
+    table = run_fm("sweep", C182, "-n", "1:20:3")
+    text = " ".join(table.out.split())
+    assert "lift: 2 of 3 points outside the lift model's range" in text
+    assert "the lateral figures there are those of the linear model" in text
+    summary = json.loads(run_fm("sweep", C182, "-n", "1:20:3", "-f", "json").out)["summary"]
+    lift = summary["lift_range"]
+    assert (lift["points_beyond"], lift["first_beyond"], lift["last_beyond"]) == (
+        2,
+        {"load_factor": 10.5},
+        {"load_factor": 20.0},
+    )
+    assert lift["CL_e_max"] == pytest.approx(_cl_e(ac, 20.0), rel=1e-12)
+    inside = json.loads(run_fm("sweep", C182, "-n", "1:2:3", "-f", "json").out)["summary"]
+    assert inside["lift_range"]["points_beyond"] == 0

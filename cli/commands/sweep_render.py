@@ -374,6 +374,11 @@ class Summary:
         self.tracked = 0
         self.levels: dict[str, set] = {}
         self.last: dict[str, tuple] = {}  # mode -> (stability, flat index) at the last point
+        self.beyond = 0  # points outside the lift model's range (flightmech.liftrange)
+        self.beyond_first: int | None = None
+        self.beyond_last: int | None = None
+        self.cl_max: tuple[float, int] | None = None
+        self.limit: str | None = None
 
     def add(self, chunk) -> None:
         from flightmech.modal import KINDS
@@ -386,6 +391,57 @@ class Summary:
         levels = chunk.levels()
         for lk, v in (levels or {}).items():
             self.levels.setdefault(lk, set()).update(int(x) for x in np.unique(v[v > 0]))
+        if chunk.longitudinal is None and chunk.lift is not None:
+            self._add_lift(chunk.lift, chunk.start)
+
+    def _add_lift(self, lift, start: int) -> None:
+        """The points of a chunk outside the lift model's range (``lift``: its LiftRange)."""
+        self.limit = lift.limit
+        beyond = np.flatnonzero(np.asarray(lift.beyond, dtype=bool))
+        if beyond.size:
+            self.beyond += int(beyond.size)
+            if self.beyond_first is None:
+                self.beyond_first = start + int(beyond[0])
+            self.beyond_last = start + int(beyond[-1])
+        cl = np.asarray(lift.CL_e, dtype=float)
+        i = int(np.argmax(cl))
+        if self.cl_max is None or cl[i] > self.cl_max[0]:
+            self.cl_max = (float(cl[i]), start + i)
+
+    def lift_note(self, units=None) -> str | None:
+        """The points outside the lift model's range in words (None when there are none)."""
+        if not self.beyond:
+            return None
+        where = _point_text(self.plan, self.beyond_first, units)
+        if self.beyond_last != self.beyond_first:
+            where += " … " + _point_text(self.plan, self.beyond_last, units)
+        cl, at = self.cl_max
+        both = self.plan.aircraft.longitudinal is not None
+        consequence = CONSEQUENCE.replace(
+            "longitudinal", "lateral and longitudinal" if both else "lateral"
+        )
+        column = " (lift_beyond in the CSV and JSON)" if both else ""
+        return (
+            f"lift: {self.beyond} of {self.plan.size} points outside the lift model's range "
+            f"({LIFT_LIMIT_WORDS[self.limit]}), {where}; CL_e up to {cl:.4g} at "
+            f"{_point_text(self.plan, at, units)}: {consequence}{column}"
+        )
+
+    def lift_dict(self) -> dict | None:
+        """The lift model's range over the sweep as plain data (None without a lift model)."""
+        from flightmech.facts import json_value
+
+        if self.limit is None:
+            return None
+        lift = {"limit": self.limit, "points_beyond": self.beyond}
+        if self.beyond_first is not None:
+            lift.update(first_beyond=self.plan.point(self.beyond_first))
+            lift.update(last_beyond=self.plan.point(self.beyond_last))
+        if self.cl_max is not None:
+            lift.update(
+                CL_e_max=json_value(self.cl_max[0]), CL_e_max_at=self.plan.point(self.cl_max[1])
+            )
+        return lift
 
     def _add_mode(self, chunk, key: str, mask: np.ndarray, fig: dict) -> None:
         from flightmech.sweeps import figure
@@ -432,6 +488,9 @@ class Summary:
             out["modes"][key] = d
         if self.levels:
             out["levels"] = {k: sorted(v) for k, v in self.levels.items()}
+        lift = self.lift_dict()
+        if lift is not None:
+            out["lift_range"] = lift
         return out
 
 
@@ -600,6 +659,9 @@ def table_report(
             f"every {shown.stride}-th point shown (of {plan.size}); --format csv gives them all"
         )
     tables = [_summary_table(plan, summary, units), Table("points", "Points", cols, rows, notes)]
+    note = summary.lift_note(units) if plan.aircraft.longitudinal is None else None
+    if note is not None:  # long_table_report adds it for both axes
+        tables[0].notes.append(note)
     header = _header(plan, file, base, summary, conventions, units)
     report = Report(f"fm sweep: {plan.aircraft.name}", header=header, tables=tables)
     if units is not None:
@@ -773,11 +835,6 @@ class LongSummary(Summary):
     def __init__(self, plan):
         super().__init__(plan)
         self.long_kinds: dict[str, int] = {}
-        self.beyond = 0
-        self.beyond_first: int | None = None
-        self.beyond_last: int | None = None
-        self.cl_max: tuple[float, int] | None = None
-        self.limit: str | None = None
 
     def add(self, chunk) -> None:
         from flightmech.longmodal import KINDS
@@ -791,46 +848,15 @@ class LongSummary(Summary):
         for lk, v in (lon.levels or {}).items():
             name = "longitudinal_overall" if lk == "overall" else lk
             self.levels.setdefault(name, set()).update(int(x) for x in np.unique(v[v > 0]))
-        self.limit = lon.lift.limit
-        beyond = np.flatnonzero(np.asarray(lon.lift.beyond, dtype=bool))
-        if beyond.size:
-            self.beyond += int(beyond.size)
-            if self.beyond_first is None:
-                self.beyond_first = chunk.start + int(beyond[0])
-            self.beyond_last = chunk.start + int(beyond[-1])
-        i = int(np.argmax(lon.CL_e))
-        if self.cl_max is None or lon.CL_e[i] > self.cl_max[0]:
-            self.cl_max = (float(lon.CL_e[i]), chunk.start + i)
+        self._add_lift(lon.lift, chunk.start)
 
     def as_dict(self) -> dict:
-        from flightmech.facts import json_value
-
         out = super().as_dict()
+        lift = out.pop("lift_range", None)
         out["longitudinal_patterns"] = self.long_kinds
-        lift = {"limit": self.limit, "points_beyond": self.beyond}
-        if self.beyond_first is not None:
-            lift.update(first_beyond=self.plan.point(self.beyond_first))
-            lift.update(last_beyond=self.plan.point(self.beyond_last))
-        if self.cl_max is not None:
-            lift.update(
-                CL_e_max=json_value(self.cl_max[0]), CL_e_max_at=self.plan.point(self.cl_max[1])
-            )
-        out["lift_range"] = lift
+        if lift is not None:
+            out["lift_range"] = lift
         return out
-
-    def lift_note(self, units=None) -> str | None:
-        """The points outside the lift model's range in words (None when there are none)."""
-        if not self.beyond:
-            return None
-        where = _point_text(self.plan, self.beyond_first, units)
-        if self.beyond_last != self.beyond_first:
-            where += " … " + _point_text(self.plan, self.beyond_last, units)
-        cl, at = self.cl_max
-        return (
-            f"lift: {self.beyond} of {self.plan.size} points outside the lift model's range "
-            f"({LIFT_LIMIT_WORDS[self.limit]}), {where}; CL_e up to {cl:.4g} at "
-            f"{_point_text(self.plan, at, units)}: {CONSEQUENCE} (lift_beyond in the CSV and JSON)"
-        )
 
 
 class LongShown(Shown):
