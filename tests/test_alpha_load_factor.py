@@ -181,3 +181,15 @@ def test_an_alpha_given_with_the_load_factor_holds_there():
     spec = ac.condition.replace(load_factor=2, alpha="5 deg")
     assert spec.alpha_load_factor is None
     assert resolve_condition(ac, spec).alpha == pytest.approx(math.radians(5), abs=1e-15)
+
+
+def test_the_docs_quote_the_header_and_the_message(tmp_path):
+    """docs/aircraft-format.md quotes the header line of `fm modes nt33a.yaml -n 1.5` and the
+    message of a file without a lift section (the c182 of tests/test_real_data.py)."""
+    text = " ".join((ROOT / "docs" / "aircraft-format.md").read_text().split())
+    out = " ".join(run_fm("modes", NT33A, "-n", "1.5").out.split())
+    assert "alpha_e: stated 2.2 deg at n 1; at n 1.5 moved by +4.351 deg:" in out
+    assert "`alpha_e: stated 2.2 deg at n 1; at n 1.5 moved by +4.351 deg: …`" in text
+    from .test_real_data import DROPPED
+
+    assert f"`--load-factor: {DROPPED}`" in text

@@ -417,7 +417,7 @@ def _close(a, b, path=""):
         ("modes",),
         ("turn", "--bank", "30"),
         ("tf",),
-        ("response", "--input", "aileron"),
+        ("response", "--input", "aileron", "--duration", "10s"),  # |phi| < 60 deg: no warning
         ("sweep", "--load-factor", "1:2:3"),
     ],
 )

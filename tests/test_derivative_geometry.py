@@ -135,3 +135,13 @@ def test_a_coefficient_file_without_geometry_asks_for_c_too(tmp_path):
         p.path == "geometry" and "c for the longitudinal section" in p.message
         for p in exc.value.problems
     )
+
+
+def test_the_docs_quote_the_message(tmp_path):
+    """docs/aircraft-format.md quotes the message of a file with lift, drag and longitudinal
+    sections and no S."""
+    text = " ".join((ROOT / "docs" / "aircraft-format.md").read_text().split())
+    with pytest.raises(InputError) as exc:
+        fm.load(_file(tmp_path, "geometry:\n  c: 6.72 ft\n"))
+    (p,) = exc.value.problems
+    assert f"`geometry.S: {p.message}`" in text

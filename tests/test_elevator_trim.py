@@ -176,3 +176,15 @@ def test_without_the_lift_model_the_per_g_is_the_textbook_cramer_form(nt33a):
     ratio = (d.CL_alpha + d.CD_e / math.cos(d.alpha_e) ** 2) / d.CL_alpha
     assert abs(with_thrust.alpha_per_g) < abs(t.alpha_per_g)
     assert t.alpha_per_g / with_thrust.alpha_per_g == pytest.approx(ratio, rel=2e-2)
+
+
+def test_the_docs_figures_of_the_nt33a(nt33a):
+    """docs/model.md: "dδe/dn −5.415 deg/g against the textbook −5.524", "by 2.6 %"."""
+    text = " ".join((ROOT / "docs" / "model.md").read_text().split())
+    assert "(dδe/dn −5.415 deg/g against the textbook −5.524)" in text
+    d = L.derivatives(nt33a)
+    with_thrust = math.degrees(L.elevator_trim(nt33a.longitudinal, d, nt33a.lift).delta_e_per_g)
+    textbook = math.degrees(L.elevator_trim(nt33a.longitudinal, d).delta_e_per_g)
+    assert (round(with_thrust, 3), round(textbook, 3)) == (-5.415, -5.524)
+    assert "stiffens the lift equation by 2.6 %" in text
+    assert round(100 * d.CD_e / nt33a.lift.CL_alpha, 1) == 2.6

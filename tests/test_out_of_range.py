@@ -160,3 +160,15 @@ def test_a_lateral_sweep_flags_the_points_beyond_the_lift_range():
     assert lift["CL_e_max"] == pytest.approx(_cl_e(ac, 20.0), rel=1e-12)
     inside = json.loads(run_fm("sweep", C182, "-n", "1:2:3", "-f", "json").out)["summary"]
     assert inside["lift_range"]["points_beyond"] == 0
+
+
+def test_the_docs_example_of_the_warning_is_what_fm_prints():
+    """docs/transfer.md quotes the warning of `fm response mirage.yaml -i aileron`."""
+    import re
+
+    text = " ".join((ROOT / "docs" / "transfer.md").read_text().split())
+    quoted = re.search(r"`(warning: response: φ reaches [^`]*)`", text).group(1)
+    head, tail = quoted.split("(…)")
+    run = run_fm("response", ROOT / "aircraft" / "mirage.yaml", "-i", "aileron")
+    (line,) = run.err.splitlines()
+    assert line.startswith(head) and line.endswith(tail)

@@ -287,10 +287,11 @@ COMMANDS = {
     "turn": ("turn", "mirage.yaml", "--bank", "30"),
     "modes": ("modes", "mirage.yaml"),
     "tf": ("tf", "mirage.yaml"),
-    "response": ("response", "mirage.yaml", "-i", "aileron", "--duration", "2s"),
+    "response": ("response", "mirage.yaml", "-i", "aileron", "--duration", "1.5s"),
     "sweep": ("sweep", "mirage.yaml", "-n", "1:2:3"),
 }
-"""One quick run of each command, without --format and --output."""
+"""One quick run of each command, without --format and --output (the response short enough for
+phi to stay inside the small-perturbation range, so that nothing is warned)."""
 WITH_FILE = [k for k in COMMANDS if k != "aircraft"]
 WITH_CONDITION = ["derivatives", "turn", "modes", "tf", "response", "sweep"]
 WITH_PLOT = ["response", "sweep"]

@@ -130,7 +130,7 @@ def test_c182_runs_through_every_command(tmp_path):
         ["modes", "c182.yaml"],
         ["modes", "c182.yaml", "-n", "2"],
         ["tf", "c182.yaml"],
-        ["response", "c182.yaml", "-i", "aileron"],
+        ["response", "c182.yaml", "-i", "aileron", "--duration", "10s"],  # |phi| < 60 deg
         ["turn", "c182.yaml", "--omega", "10deg/s"],
         ["sweep", "c182.yaml", "--speed", "40:80:5", "-f", "csv"],
     ):

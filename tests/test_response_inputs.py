@@ -58,7 +58,8 @@ def test_near_duplicate_times_are_an_exact_jump(tmp_path, gap):
     f = _write(tmp_path, f"t_s,delta_a_deg\n0,0\n0.3,0\n{t2!r},1\n")
     r = run_fm("response", "mirage.yaml", "--shape", "custom", "--file", str(f), "-f", "csv")
     assert r.code == 0, r.err
-    assert r.err == ""  # no DISAGREE warning
+    # no DISAGREE warning; phi beyond 60 deg is said (flightmech.perturbation)
+    assert [w for w in r.err.splitlines() if "small-perturbation range" not in w] == []
     assert f"{_phi_end(r.out):.5g}" == "-838.67"
     table = run_fm("response", "mirage.yaml", "--shape", "custom", "--file", str(f))
     assert "agree" in table.out and "DISAGREE" not in table.out
