@@ -38,6 +38,9 @@ COMMANDS = [
     ["modes"],
     ["tf"],
     ["response", "--input", "aileron", "--duration", "2s"],
+    ["sweep", "-n", "1:2:2"],
+    ["turn", "--omega", "5deg/s"],
+    ["check"],
 ]
 
 
