@@ -89,7 +89,8 @@ LoadFactorOpt = Annotated[
     typer.Option(
         "--load-factor",
         "-n",
-        help="Load factor n [-] (negative: push-over); q_e = g (n - 1) / V, alpha_e trimmed at n.",
+        help="Load factor n [-] (negative: push-over); q_e = g (n - 1) / V, alpha_e trimmed at n "
+        "(a stated alpha_e moved with the trim).",
         show_default=False,
     ),
 ]
@@ -224,8 +225,8 @@ def apply_condition(aircraft: Aircraft, opts: ConditionOptions) -> Aircraft:
     overwritten by ``--output``); the options then change single values with the rules of
     :meth:`ConditionSpec.replace` (``--altitude`` drops an explicit density or speed of sound,
     ``--speed`` drops the Mach number and ``--mach`` the speed, ``--load-factor`` without
-    ``--alpha`` drops a stated alpha so that alpha is trimmed at the new load factor; ``--mach``
-    and ``--speed`` together are refused). Problems name the options.
+    ``--alpha`` keeps a stated alpha at its own load factor, to move with the lift model's trim
+    at the new one; ``--mach`` and ``--speed`` together are refused). Problems name the options.
     """
     ac = aircraft
     if opts.condition:

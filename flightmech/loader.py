@@ -1324,11 +1324,8 @@ def _area_users(parts: _Parts) -> list[str]:
     dimensional, and a lift curve fitted from alpha_1g is referred to whatever S is)."""
     top = parts.top.node.value
     lift = top.get("lift")
-    trim = [
-        k
-        for k, given in (("lift.CL_alpha", _has_key(lift, "CL_alpha")), ("drag", "drag" in top))
-        if given
-    ]
+    trim = ["lift.CL_alpha"] if _has_key(lift, "CL_alpha") else []
+    trim += ["drag"] if "drag" in top else []
     users = [f"the trim ({', '.join(trim)})"] if trim else []
     if "longitudinal" in top:
         users.append("the longitudinal section")
