@@ -8,6 +8,7 @@ import sys
 from dataclasses import dataclass
 from typing import Annotated
 
+import numpy as np
 import typer
 
 from flightmech import units as U
@@ -88,7 +89,8 @@ LoadFactorOpt = Annotated[
     typer.Option(
         "--load-factor",
         "-n",
-        help="Load factor n [-] (negative: push-over); q_e = g (n - 1) / V, alpha_e trimmed at n.",
+        help="Load factor n [-] (negative: push-over); q_e = g (n - 1) / V, alpha_e trimmed at n "
+        "(a stated alpha_e moved with the trim).",
         show_default=False,
     ),
 ]
@@ -223,8 +225,8 @@ def apply_condition(aircraft: Aircraft, opts: ConditionOptions) -> Aircraft:
     overwritten by ``--output``); the options then change single values with the rules of
     :meth:`ConditionSpec.replace` (``--altitude`` drops an explicit density or speed of sound,
     ``--speed`` drops the Mach number and ``--mach`` the speed, ``--load-factor`` without
-    ``--alpha`` drops a stated alpha so that alpha is trimmed at the new load factor; ``--mach``
-    and ``--speed`` together are refused). Problems name the options.
+    ``--alpha`` keeps a stated alpha at its own load factor, to move with the lift model's trim
+    at the new one; ``--mach`` and ``--speed`` together are refused). Problems name the options.
     """
     ac = aircraft
     if opts.condition:
@@ -298,6 +300,35 @@ def _in_force_text(out: OutputConventions) -> str:
     return "; ".join(parts)
 
 
+ALPHA_RULE = "α(n) = α_stated + α_lift(n) − α_lift(n_stated), α_lift the lift model's trim"
+"""How a stated alpha moves to another load factor (flightmech.condition.Trim.stated_at)."""
+
+
+def moved_alpha_lines(condition) -> list[tuple[str, str]]:
+    """The header line of a stated alpha taken to another load factor (a
+    :class:`flightmech.condition.FlightCondition`, or None), empty otherwise."""
+    tr = None if condition is None else condition.trim
+    if tr is None or tr.stated_at is None:
+        return []
+    stated = math.degrees(float(np.ravel(np.asarray(tr.alpha) - np.asarray(tr.moved))[0]))
+    head = f"stated {stated:.6g} deg at n {tr.stated_at:g}"
+    if np.ndim(tr.moved) == 0:
+        at = f"; at n {float(condition.load_factor):g} moved by {math.degrees(tr.moved):+.4g} deg"
+    else:
+        at = "; at each n moved"
+    return [("alpha_e", f"{head}{at}: {ALPHA_RULE}")]
+
+
+def sweep_alpha_lines(spec, swept: tuple[str, ...]) -> list[tuple[str, str]]:
+    """The header line of a sweep over the load factor that moves a stated alpha (the plan's
+    :class:`flightmech.model.ConditionSpec`), empty otherwise."""
+    if "load_factor" not in swept or spec.alpha is None or np.ndim(spec.alpha) != 0:
+        return []
+    at = spec.alpha_load_factor if spec.alpha_load_factor is not None else spec.load_factor
+    head = f"stated {math.degrees(float(spec.alpha)):.6g} deg at n {float(np.max(at)):g}"
+    return [("alpha_e", f"{head}; at each n moved: {ALPHA_RULE}")]
+
+
 def conventions_lines(aircraft: Aircraft, conventions: str = "notes") -> list[tuple[str, str]]:
     """Header lines echoing the conventions in force and what the file declared (the units line
     is added by :func:`cli.output.in_units` when the units are not SI)."""
@@ -317,9 +348,11 @@ def conventions_lines(aircraft: Aircraft, conventions: str = "notes") -> list[tu
         ("conventions", _in_force_text(in_force(aircraft, conventions))),
         ("file declared", "; ".join(declared)),
     ]
-    if aircraft.geometry.unit_reference:
+    g = aircraft.geometry
+    unit = [x for x, flag in (("S = 1 m^2", g.unit_reference), ("l = 1 m", g.unit_length)) if flag]
+    if unit:
         lines.append(
-            ("reference", "derivative-level file: coefficients referred to S = 1 m^2, l = 1 m")
+            ("reference", f"derivative-level file: coefficients referred to {', '.join(unit)}")
         )
     return lines
 

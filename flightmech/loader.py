@@ -49,7 +49,7 @@ from .model import (
     AERO_KEYS,
     PLAUSIBILITY,
     Aircraft,
-    AlphaDrop,
+    AlphaMove,
     ConditionSpec,
     ControlLimits,
     Conventions,
@@ -61,6 +61,7 @@ from .model import (
     Place,
     Provenance,
     implausible_sign,
+    load_factor_change,
 )
 
 MAX_BYTES = 1_000_000
@@ -1285,8 +1286,10 @@ def _coefficient_geometry(parts: _Parts) -> float | None:
     missing of the geometry."""
     geo, span = parts.geometry, parts.conventions["rate_normalisation"] == "b/2V"
     if geo.node is None:
+        chord = ", and c for the longitudinal section" if parts.top.has("longitudinal") else ""
         parts.top.r.missing(
-            f"missing section (expected a mapping with S and {'b' if span else 'l'}, got nothing)",
+            f"missing section (expected a mapping with S and {'b' if span else 'l'}{chord}, got "
+            "nothing)",
             "geometry",
             None,
         )
@@ -1334,20 +1337,64 @@ def _derivative_level(parts: _Parts) -> None:
     vals = _read_derivatives(sec, parts.conventions["angle_basis"], parts.source_key)
     complete = vals is not None and ref_ok and parts.mass_given is not None
     parts.given_derivatives = vals if complete and parts.primed is not None else None
-    geo = parts.geometry
-    if geo.has("S") != geo.has("l"):
-        geo.error(
-            "geometry incomplete (expected both S and l, or neither for a "
-            f"derivative-level file, got only {'S' if geo.has('S') else 'l'})"
-        )
-    elif parts.given_derivatives is not None and (parts.S is None) == (parts.l is None):
+    if _derivative_geometry(parts) and parts.given_derivatives is not None:
+        length = parts.l if parts.l is not None else parts.b  # l = b when l is not given
         parts.model_geometry = Geometry(
-            S=parts.S if parts.S else 1.0,
-            l=parts.l if parts.l else 1.0,
+            S=parts.S if parts.S is not None else 1.0,
+            l=length if length is not None else 1.0,
             b=parts.b,
             c=parts.c,
             unit_reference=parts.S is None,
+            unit_length=length is None,
         )
+
+
+def _area_users(parts: _Parts) -> list[str]:
+    """What of a derivative-level file needs the reference area S: the coefficients of the
+    lift, drag and longitudinal sections are referred to it (the lateral derivatives are
+    dimensional, and a lift curve fitted from alpha_1g is referred to whatever S is)."""
+    top = parts.top.node.value
+    lift = top.get("lift")
+    trim = ["lift.CL_alpha"] if _has_key(lift, "CL_alpha") else []
+    trim += ["drag"] if "drag" in top else []
+    users = [f"the trim ({', '.join(trim)})"] if trim else []
+    if "longitudinal" in top:
+        users.append("the longitudinal section")
+    return users
+
+
+def _has_key(node: Node | None, key: str) -> bool:
+    return node is not None and node.kind == "map" and key in node.value
+
+
+def _derivative_geometry(parts: _Parts) -> bool:
+    """The geometry of a derivative-level file: asked only for what its analyses use (S for the
+    sections of :func:`_area_users`; c is asked by the longitudinal section), the message naming
+    them; True when nothing needed is missing. Without S the coefficients are referred to
+    S = 1 m^2, without l to the span b, else to 1 m (:class:`Geometry`)."""
+    users = _area_users(parts)
+    if parts.S is not None or not users:
+        return True
+    geo, r = parts.geometry, parts.top.r
+    if geo.node is None:
+        chord = " and the mean chord c" if "longitudinal" in parts.top.node.value else ""
+        r.missing(
+            f"missing section (expected a mapping with the reference area S{chord} for "
+            f"{_joined(users)}, got nothing)",
+            "geometry",
+            None,
+        )
+    elif not r.blocked("geometry.S"):
+        geo.missing(
+            f"missing (expected the reference area S [m^2] for {_joined(users)}, got nothing)",
+            "S",
+        )
+    return False
+
+
+def _joined(items: list[str]) -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
 def _derivative_aero(parts: _Parts, alpha: float | None) -> None:
@@ -2027,8 +2074,10 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
     None, ``load_factor`` 1). With ``base``, the values the file gives replace those of ``base``
     with the rules of :meth:`ConditionSpec.replace`: ``altitude`` drops a stated ``density`` and
     ``speed_of_sound`` of the base, ``speed`` drops its Mach number and ``mach`` its speed,
-    ``load_factor`` without ``alpha`` drops a stated alpha and theta (so that alpha is trimmed at
-    the new load factor), ``alpha`` without ``theta`` drops a stated theta (gamma = 0).
+    ``load_factor`` without ``alpha`` keeps a stated alpha and theta at the load factor they were
+    stated at (at the new one they move with the lift model's trim,
+    :attr:`ConditionSpec.alpha_load_factor`), ``alpha`` without ``theta`` drops a stated theta
+    (gamma = 0).
 
     Raises
     ------
@@ -2063,12 +2112,11 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
     if base is None:
         return spec
     given = {k for k in CONDITION_KEYS if sec.has(k)}
-    out = _over(base, spec, given)
-    if "load_factor" in given and "alpha" not in given and base.alpha is not None:
+    move = None
+    if "load_factor" in given:
         place = Place(display, *sec.where("load_factor"))
-        drop = AlphaDrop(float(base.alpha), sec.path_of("load_factor"), "field", place)
-        out = replace(out, alpha_dropped=drop)
-    return out
+        move = AlphaMove(sec.path_of("load_factor"), "field", place)
+    return _over(base, spec, given, move)
 
 
 def _refuse_aircraft_file(root: Node, display: str) -> None:
@@ -2089,15 +2137,20 @@ def _refuse_aircraft_file(root: Node, display: str) -> None:
     )
 
 
-def _over(base: ConditionSpec, spec: ConditionSpec, given: set[str]) -> ConditionSpec:
-    """``base`` with the fields ``given`` by ``spec``, with the rules of the options."""
+def _over(
+    base: ConditionSpec, spec: ConditionSpec, given: set[str], move: AlphaMove | None
+) -> ConditionSpec:
+    """``base`` with the fields ``given`` by ``spec``, with the rules of the options (a stated
+    alpha of ``base`` keeps its load factor, ``move`` the record of what changed it)."""
     fields = dict(base.__dict__)
     if "altitude" in given:
         fields.update(density=None, speed_of_sound=None)
     if "speed" in given or "mach" in given:
         fields.update(speed=None, mach=None)
     if "load_factor" in given and "alpha" not in given:
-        fields.update(alpha=None, theta=None)
+        fields.update(load_factor_change(base, move))
+    if "alpha" in given:
+        fields.update(alpha_load_factor=None, alpha_moved=None)
     if "alpha" in given and "theta" not in given:
         fields.update(theta=None)  # gamma = 0: theta_e follows the new alpha_e
     for k in given:

@@ -60,8 +60,13 @@ DERIVATIVE_DIMS = {
 }
 """The dimensional derivatives and the dimensions their values may have (SI when bare)."""
 REQUIRED_DERIVATIVES = ("X_u", "X_w", "Z_u", "Z_w", "M_u", "M_w", "M_q", "Z_delta_e", "M_delta_e")
-DERIVATIVE_SECTION_KEYS = ("axes", "reference", *DERIVATIVE_DIMS)
+DERIVATIVE_SECTION_KEYS = ("axes", "wdot_derivatives", "reference", *DERIVATIVE_DIMS)
 REFERENCE_KEYS = ("altitude", "mach", "speed", "density", "speed_of_sound", "alpha", "g")
+LIFT_SLOPE_TOLERANCE = 0.01
+"""Largest relative difference between the lift-curve slope a derivative-form section implies
+(CL_alpha = -Z_w m V/(q S) - CD) and the lift section's before a warning: the two are one slope
+written twice, and tables printed to three digits (CR-2144) agree to a few 0.1 % (the NT-33A's
+Z_w gives 5.216 against its 5.22, 0.07 %)."""
 
 
 def read_longitudinal(parts: _Parts, lift: LiftModel | None) -> LongitudinalModel | None:
@@ -237,6 +242,10 @@ CONVERTED = (
     "CL_alpha",
     "CD_alpha",
     "CL_alpha_dot",
+    "CD_alpha_dot",
+    "CL_u_dot",
+    "CD_u_dot",
+    "Cm_u_dot",
     "CL_q",
     "CL_delta_e",
     "CD_delta_e",
@@ -251,15 +260,36 @@ CONVERTED = (
 """The coefficients a derivative-form file is converted to."""
 
 
+def _slope_warning(sec, dsec, lift: LiftModel | None, implied: float) -> None:
+    """A located warning (at the lift section's slope) when the slope the derivatives imply and
+    the lift section's differ by more than :data:`LIFT_SLOPE_TOLERANCE` (docs/model.md says which
+    figure uses which)."""
+    if lift is None or abs(implied - lift.CL_alpha) <= LIFT_SLOPE_TOLERANCE * abs(lift.CL_alpha):
+        return
+    r = sec.r
+    key = "lift.alpha_1g" if lift.fitted else "lift.CL_alpha"
+    zw = r.where.get(dsec.path_of("Z_w"), (0, 0))[0]
+    r.warn(
+        f"lift-curve slope differs from the longitudinal derivatives' (expected {key}"
+        f"{' to give a CL_alpha' if lift.fitted else ''} within {LIFT_SLOPE_TOLERANCE:.0%} of "
+        f"{implied:.4g}, the slope -Z_w m V/(q S) - CD of longitudinal.derivatives.Z_w at line "
+        f"{zw}, got {lift.CL_alpha:.4g}): the trim (alpha_e, delta_e_trim, d(alpha)/dn, "
+        "d(delta_e)/dn) follows the lift section, the small-perturbation model (A, the modes, "
+        "n/alpha, CAP, the margins) the derivatives",
+        key,
+    )
+
+
 def _from_derivatives(sec, parts, lift, opts, c) -> LongitudinalModel | None:
     from .condition import air_data
     from .errors import InputError
-    from .longitudinal import LongitudinalModel, equivalent_coefficients
+    from .longitudinal import WDOT_READINGS, LongitudinalModel, equivalent_coefficients
 
     dsec = sec.section("derivatives", DERIVATIVE_SECTION_KEYS)
     if dsec.node is None:
         return None
     axes = dsec.choice("axes", ("body", "stability"), "body")
+    wdot = dsec.choice("wdot_derivatives", WDOT_READINGS, WDOT_READINGS[0])
     ref, where = _reference(dsec, parts, axes)
     given = _derivative_values(dsec, parts.conventions["angle_basis"] == "per_deg")
     cm0 = sec.value("Cm0", U.DIMENSIONLESS, None)
@@ -294,7 +324,9 @@ def _from_derivatives(sec, parts, lift, opts, c) -> LongitudinalModel | None:
         CD_ref=CD_ref,
         thrust_variation=opts["thrust"],
         T_u=opts["T_u"] or 0.0,
+        wdot=wdot,
     )
+    _slope_warning(sec, dsec, lift, float(co["CL_alpha"]))
     return LongitudinalModel(
         form="derivatives",
         c=c,

@@ -68,7 +68,7 @@ from .condition import held_alpha
 from .errors import InputError, Problem, TrimError
 from .facts import record, unit_key
 from .modal import HandlingBatch, ModeBatch, RootClasses
-from .model import Aircraft, ConditionSpec, Provenance, alpha_drop
+from .model import Aircraft, ConditionSpec, Provenance, load_factor_change
 from .registry import Stability, figure_applies, mode_info, mode_keys
 from .rounding import cluster_roots
 
@@ -1087,6 +1087,9 @@ class SweepChunk:
     q_e: np.ndarray
     plan: SweepPlan
     longitudinal: Any = None  # flightmech.longsweep.LongitudinalBatch, None without the section
+    lift: Any = None
+    """flightmech.liftrange.LiftRange at each point, for an aircraft with a lift model and no
+    longitudinal section (whose batch has it: ``longitudinal.lift``); None otherwise."""
 
     @property
     def size(self) -> int:
@@ -1124,6 +1127,19 @@ class SweepChunk:
         if self.longitudinal is not None:
             _long("add_records", out, self.longitudinal)
         return out
+
+
+def _lateral_lift(aircraft: Aircraft, cond, m: int):
+    """The lift model's range at the M points of a chunk (:func:`flightmech.liftrange.lift_range`
+    at CL_e = n m g/(q S)), for an aircraft with a lift model and no longitudinal section."""
+    if aircraft.lift is None or aircraft.longitudinal is not None:
+        return None
+    from .liftrange import lift_range
+
+    n = np.asarray(cond.load_factor, dtype=float)
+    qS = np.asarray(cond.dynamic_pressure, dtype=float) * aircraft.geometry.S
+    CL_e = np.broadcast_to(n * aircraft.mass.m * cond.g / qS, (m,))
+    return lift_range(aircraft.lift, np.array(CL_e))
 
 
 def mode_level_key(key: str) -> str | None:
@@ -1393,6 +1409,7 @@ class SweepPlan:
             longitudinal=_long("evaluate_chunk", self, index, cond, m)
             if self.aircraft.longitudinal is not None
             else None,
+            lift=_lateral_lift(self.aircraft, cond, m),
         )
 
     def _names(self, lam, classes, grid, r0: int, c0: int, carry: dict):
@@ -1454,9 +1471,10 @@ def _condition_changes(spec: ConditionSpec, axis: SweepAxis, own: bool) -> dict[
     """The fields of the condition a fixed or swept condition parameter replaces.
 
     A speed drops a stated Mach number and a Mach number a stated speed. On the aircraft's own
-    condition (``own``) an altitude also drops a stated density and speed of sound, and a load
-    factor a stated alpha and theta (alpha is then trimmed at each n); a condition given by the
-    caller keeps what it states.
+    condition (``own``) an altitude also drops a stated density and speed of sound; a condition
+    given by the caller keeps what it states. A load factor keeps a stated alpha and theta at
+    the load factor they were stated at (:func:`flightmech.model.load_factor_change`: at each n
+    they move with the lift model's trim), on either condition.
     """
     changes: dict[str, Any] = {}
     if axis.name == "altitude" and own:
@@ -1465,8 +1483,8 @@ def _condition_changes(spec: ConditionSpec, axis: SweepAxis, own: bool) -> dict[
         changes.update(mach=None)
     elif axis.name == "mach":
         changes.update(speed=None)
-    elif axis.name == "load_factor" and own:
-        changes.update(alpha=None, theta=None, alpha_dropped=alpha_drop(spec, "load_factor"))
+    elif axis.name == "load_factor":
+        changes.update(load_factor_change(spec))
     return changes
 
 

@@ -248,7 +248,7 @@ def test_reference_case_r9_command_runs(example):
     if example.argv[:2] == ["modes", "nt33a.yaml"]:
         assert "1.5951" in out and "0.094993" in out  # omega_sp; zeta_p, CR-2144 prints 0.095
     if "nt33a_derivatives" in example.source:
-        assert "0.62175" in out  # zeta_sp of the derivative-level file
+        assert "0.62183" in out  # zeta_sp of the derivative-level file
 
 
 def test_reference_case_r9_lists_its_commands():

@@ -13,8 +13,9 @@ from pathlib import Path
 from flightmech import units as U
 from flightmech.errors import InputError, Problem
 
-from ..common import conventions_lines, parse_option
+from ..common import conventions_lines, moved_alpha_lines, parse_option
 from ..output import Column, Report, Table, emit, open_output
+from .response_render import range_warnings
 
 ELEVATOR = ("elevator", "delta_e")
 """The --input values that select the elevator."""
@@ -140,7 +141,7 @@ def report(resp, ac, file, angles, fmt) -> Report:
             Table("ramps", "The input's changes of slope (shifted ramps)",
                   [Column("t", "t", "s"), Column("slope", "Δ(dδe/dt)", unit)], ramps)
         )  # fmt: skip
-    header = [("file", file), *conventions_lines(ac)]
+    header = [("file", file), *conventions_lines(ac), *moved_alpha_lines(resp.transfer.condition)]
     if resp.source is not None:
         header.append(("input", f"custom, from {resp.source} (linear between its rows)"))
     report = Report(
@@ -149,6 +150,7 @@ def report(resp, ac, file, angles, fmt) -> Report:
         tables=tables,
         data=resp.to_dict(),
         csv_table="series",
+        warnings=range_warnings(resp.beyond),
     )
     if fmt == "csv":
         report.tables = [_series(resp, angles)]

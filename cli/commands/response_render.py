@@ -19,7 +19,7 @@ from flightmech.timeresp import NoClosedForm, StepCoefficients, TimeResponse
 from flightmech.transfer import INPUTS, OUTPUTS
 from flightmech.unitsystem import SI, UnitSystem
 
-from ..common import conventions_lines, sign_reading
+from ..common import conventions_lines, moved_alpha_lines, sign_reading
 from ..output import Column, Report, Table, fmt_root, fmt_roots, multiplicity_word
 from .tf_render import condition_line, pattern_text
 
@@ -217,8 +217,30 @@ def series_rows(resp: TimeResponse, ang: Angles, start: int = 0, stop: int | Non
     return block.T.tolist()
 
 
+_ANGLE_SYMBOLS = {"phi": "φ", "beta": "β", "alpha": "α", "theta": "θ"}
+"""The symbols of the outputs flightmech.perturbation bounds."""
+
+
+def range_warnings(beyond) -> list[str]:
+    """The warning of a response that leaves the small-perturbation range
+    (:func:`flightmech.perturbation.beyond_range`), empty inside it."""
+    if not beyond:
+        return []
+    parts = [
+        f"{_ANGLE_SYMBOLS[e.output]} reaches {math.degrees(e.peak):.4g} deg (beyond "
+        f"±{math.degrees(e.limit):g} deg from t = {e.first_time:.4g} s)"
+        for e in beyond
+    ]
+    return [
+        f"warning: response: {'; '.join(parts)}: outside the small-perturbation range of the "
+        "linear model (|β|, |α| ≤ 15 deg, |φ|, |θ| ≤ 60 deg); the series there is the solution "
+        "of the linear equations, not a motion of the aircraft"
+    ]
+
+
 def _warnings(resp: TimeResponse) -> list[str]:
     out = [] if resp.agrees in (None, True) else [f"warning: {check_text(resp)}"]
+    out += range_warnings(resp.beyond)
     inert = resp.transfer.inert_inputs
     for u in resp.signal.controls:
         if u in inert:
@@ -258,6 +280,7 @@ def build_report(
         ("file", file),
         *conventions_lines(ac, conventions),
         ("condition", condition_line(resp.transfer, units)),
+        *moved_alpha_lines(resp.transfer.derivatives.condition),
         ("input", describe(resp) + (signs if conventions == "file" else "")),
         ("time", f"0 to {resp.t[-1]:.6g} s, {resp.t.size} samples"),
         ("method", method_text(resp)),
