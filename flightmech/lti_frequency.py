@@ -1,0 +1,273 @@
+"""Frequency responses of a linear system, delays exact, with a continuous phase.
+
+G(j w) = C (j w I - A)^-1 B + D by a solve at each frequency, the internal delays closed
+exactly at e^(-j w tau) (:func:`flightmech.lft.delayed_values`). The second route evaluates the
+same delay-free system as N_ij(j w) / D(j w) from the Cramer numerators of
+:mod:`flightmech.rational` (then the same closure through the delays), and the two are
+compared (:data:`CHECK_TOLERANCE`).
+
+The phase is not unwrapped from samples (which fails where a lightly damped pair turns it by
+nearly 180 deg between two points) but summed from the factors of each channel, as
+:func:`flightmech.frequency.factor_phase` does for the lateral axis::
+
+    arg G(j w) = arg K + sum over zeros z of arg(j w - z) - sum over poles p of arg(j w - p),
+
+each term continuous in w, a root on the j w axis (to :data:`flightmech.rational.ORIGIN_TOL`)
+put on it so that its 180 deg turn is the left half-plane's limit, the whole shifted by a
+multiple of 360 deg into (-180, 180] deg at the lowest frequency. With delays the channel is not
+rational: its phase is that of the Pade realisation (from its factors) plus the continuous
+argument of G / G_pade, unwrapped from the lowest frequency (a smooth ratio: -w tau plus the
+Pade all-pass's bounded phase, the shared resonances cancelled), stated in ``approximation``.
+
+Units: w [rad/s]; |G| in the output's unit per the input's unit; phase [rad].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import AnalysisError, InputError, Problem
+from .rational import ORIGIN_TOL, gain_unit, numerators, trim_leading
+from .signals import Signal
+
+CHECK_TOLERANCE = 1e-8
+"""Largest |G - G_cramer| relative to max(|G|, 1e-12 of the channel's peak) [-]: both are exact
+to rounding times the condition number of j w I - A."""
+
+
+def checked_omega(omega) -> np.ndarray:
+    """Frequencies as a 1-D array of positive finite floats (InputError naming ``omega``)."""
+    try:
+        w = np.asarray(omega, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        w = None
+    if w is None or w.size == 0 or not np.all(np.isfinite(w)) or np.any(w <= 0):
+        raise InputError(
+            Problem(
+                f"must be positive finite frequencies in rad/s (got {omega!r})",
+                "omega",
+                kind="parameter",
+            )
+        )
+    return w
+
+
+def solve_values(A, B, C, D, omega) -> np.ndarray:
+    """C (j w I - A)^-1 B + D, (W, p, m) complex: one solve per frequency."""
+    A, B, C, D = (np.asarray(x, dtype=float) for x in (A, B, C, D))
+    w = np.asarray(omega, dtype=float)
+    if A.shape[0] == 0:
+        return np.broadcast_to(D + 0j, (w.size, *D.shape)).copy()
+    M = 1j * w[:, None, None] * np.eye(A.shape[0]) - A
+    X = np.linalg.solve(M, np.broadcast_to(B + 0j, (w.size, *B.shape)))
+    return C @ X + D
+
+
+def _factor_angles(jw: np.ndarray, roots: np.ndarray) -> np.ndarray:
+    """arg(j w - z) for each root, continuous in w > 0 ([90, 270) deg right of the axis)."""
+    a = np.angle(jw - roots[None, :])
+    return np.where(roots.real[None, :] > 0, np.mod(a, 2 * math.pi), a)
+
+
+def factor_phase(numerator, poles, omega) -> np.ndarray:
+    """Continuous phase [rad] of N(j w) / D(j w) from its factors (module docstring); NaN for
+    the zero numerator (an inert channel has no phase)."""
+    n = trim_leading(numerator)
+    w = np.asarray(omega, dtype=float)
+    if not np.any(n):
+        return np.full(w.shape, np.nan)
+    jw = 1j * w[:, None]
+    zeros = np.roots(n) if n.size > 1 else np.zeros(0, dtype=complex)
+    poles = np.asarray(poles, dtype=complex)
+    both = np.concatenate([poles, zeros])
+    scale = float(np.max(np.abs(both))) if both.size else 0.0
+    zeros, poles = (
+        np.where(np.abs(r.real) <= ORIGIN_TOL * scale, 1j * r.imag, r) for r in (zeros, poles)
+    )
+    phase = np.full(w.shape, math.pi if n[0] < 0 else 0.0)
+    phase = (
+        phase
+        + np.sum(_factor_angles(jw, zeros), axis=1)
+        - np.sum(_factor_angles(jw, poles), axis=1)
+    )
+    k = int(np.argmin(w))
+    return phase - 2 * math.pi * np.ceil((phase[k] - math.pi) / (2 * math.pi))
+
+
+def _check(values: np.ndarray, other: np.ndarray) -> float:
+    """Largest |G - G_other| relative to max(|G|, 1e-12 of the channel's peak) [-]."""
+    mag = np.abs(values)
+    finite = np.isfinite(mag) & np.isfinite(np.abs(other))
+    peak = np.max(np.where(finite, mag, 0.0), axis=0, keepdims=True)
+    scale = np.maximum(mag, 1e-12 * peak)
+    ok = finite & (scale > 0)
+    return float(np.max(np.abs(values - other)[ok] / scale[ok])) if ok.any() else 0.0
+
+
+@dataclass(frozen=True)
+class FrequencyData:
+    """G(j w) of every channel of a linear system.
+
+    Attributes
+    ----------
+    omega : numpy.ndarray
+        (W,) [rad/s].
+    outputs, inputs : tuple of Signal
+        Axes 1 and 2 of the arrays.
+    values : numpy.ndarray
+        (W, p, m) complex C (j w I - A)^-1 B + D, delays exact [output unit per input unit].
+    values_cramer : numpy.ndarray
+        (W, p, m) the same from the Cramer numerators (independent route).
+    phase : numpy.ndarray
+        (W, p, m) continuous phase [rad] (module docstring); NaN for an inert channel.
+    check_error : float
+        Largest relative difference of the two routes [-].
+    approximation : tuple of (float, int)
+        (tau [s], Pade order) of the Pade realisation the phase of a delayed system is
+        referred to (empty: no delay; the values themselves are exact).
+    """
+
+    omega: np.ndarray
+    outputs: tuple[Signal, ...]
+    inputs: tuple[Signal, ...]
+    values: np.ndarray
+    values_cramer: np.ndarray
+    phase: np.ndarray
+    check_error: float
+    approximation: tuple[tuple[float, int], ...] = ()
+
+    @property
+    def magnitude(self) -> np.ndarray:
+        """|G(j w)| (W, p, m) [output unit per input unit]."""
+        return np.abs(self.values)
+
+    @property
+    def magnitude_db(self) -> np.ndarray:
+        """20 log10 |G(j w)| (W, p, m) [dB]; -inf where |G| = 0."""
+        with np.errstate(divide="ignore"):
+            return 20.0 * np.log10(self.magnitude)
+
+    @property
+    def phase_deg(self) -> np.ndarray:
+        """The continuous phase in degrees (W, p, m)."""
+        return np.degrees(self.phase)
+
+    def channel(self, output: str, input: str) -> np.ndarray:
+        """G(j w) of ``output`` / ``input``, (W,) complex."""
+        i = [s.name for s in self.outputs].index(output)
+        j = [s.name for s in self.inputs].index(input)
+        return self.values[:, i, j]
+
+    def to_dict(self) -> dict:
+        """JSON record: the frequencies and one record per channel (re, im, magnitude, dB,
+        phase in deg, the gain's unit)."""
+        from .facts import Record, json_value, record
+
+        channels = []
+        mag, db, ph = self.magnitude, self.magnitude_db, self.phase_deg
+        for i, o in enumerate(self.outputs):
+            for j, u in enumerate(self.inputs):
+                g = self.values[:, i, j]
+                items = [
+                    ("output", o.name),
+                    ("input", u.name),
+                    ("unit", gain_unit(o, u)),
+                    ("re", [float(x) for x in g.real]),
+                    ("im", [float(x) for x in g.imag]),
+                    ("magnitude", [json_value(x) for x in mag[:, i, j]]),
+                    ("magnitude_db", [json_value(x) for x in db[:, i, j]]),
+                    ("phase_deg", [json_value(x) for x in ph[:, i, j]]),
+                ]
+                channels.append(Record(record(items)))
+        return record(
+            [
+                ("omega_rad_s", [float(x) for x in self.omega]),
+                ("check_error", self.check_error),
+                ("pade", [{"tau_s": t, "order": k} for t, k in self.approximation] or None),
+                ("channels", channels),
+            ]
+        )
+
+
+def _cramer_values(A, B, C, D, omega) -> np.ndarray:
+    """N_ij(j w) / D(j w) from the Cramer numerators, (W, p, m)."""
+    from .rational import characteristic_polynomial
+
+    jw = 1j * np.asarray(omega, dtype=float)
+    num = numerators(A, B, C, D)  # (p, m, n + 1)
+    den = np.polyval(characteristic_polynomial(A), jw)
+    powers = jw[:, None] ** np.arange(num.shape[-1] - 1, -1, -1)[None, :]  # (W, n + 1)
+    return np.einsum("wk,ijk->wij", powers, num) / den[:, None, None]
+
+
+def _phases(A, B, C, D, omega: np.ndarray) -> np.ndarray:
+    """(W, p, m) factor phases of the rational (delay-free or Pade) channels."""
+    num = numerators(A, B, C, D)
+    poles = np.linalg.eigvals(A) if np.size(A) else np.zeros(0, dtype=complex)
+    out = np.empty((omega.size, *num.shape[:2]))
+    for i in range(num.shape[0]):
+        for j in range(num.shape[1]):
+            out[:, i, j] = factor_phase(num[i, j], poles, omega)
+    return out
+
+
+def frequency_response(
+    augmented, shape: tuple[int, int], tau, signals, omega, rational=None
+) -> FrequencyData:
+    """The frequency response of a system (module docstring).
+
+    Parameters
+    ----------
+    augmented : (A, B, C, D)
+        The delay-free part with the delay channels: B = [B1 B2], C = [C1; C2],
+        D = [[D11 D12]; [D21 D22]] (:mod:`flightmech.lft`).
+    shape : (m, p)
+        External inputs and outputs.
+    tau : array_like
+        (q,) delays [s].
+    signals : (outputs, inputs)
+        Tuples of Signal.
+    omega : array_like
+        Frequencies > 0 [rad/s].
+    rational : (A, B, C, D, approximation), optional
+        The Pade realisation the phase of a delayed system is referred to (required with
+        delays).
+
+    Raises
+    ------
+    InputError
+        ``omega`` not positive finite numbers.
+    AnalysisError
+        The solve and the Cramer route disagree beyond :data:`CHECK_TOLERANCE`.
+    """
+    from .lft import delayed_values
+
+    w = checked_omega(omega)
+    m, p = shape
+    A, B, C, D = (np.asarray(x, dtype=float) for x in augmented)
+    tau = np.asarray(tau, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        values = delayed_values(solve_values(A, B, C, D, w), m, p, tau, w)
+        other = delayed_values(_cramer_values(A, B, C, D, w), m, p, tau, w)
+    err = _check(values, other)
+    if err > CHECK_TOLERANCE:
+        raise AnalysisError(
+            "frequency response check failed: C (jw I - A)^-1 B + D and N(jw)/D(jw) differ by "
+            f"{err:.2e} relative (expected <= {CHECK_TOLERANCE:g})"
+        )
+    approximation = ()
+    if tau.size:
+        *mats, approximation = rational
+        ref = solve_values(*mats, w)
+        order = np.argsort(w)  # unwrapped along increasing frequency
+        turn = np.empty(values.shape)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            turn[order] = np.unwrap(np.angle(values[order] / ref[order]), axis=0)
+        phase = _phases(*mats, w) + turn
+    else:
+        phase = _phases(A, B, C, D, w)
+    outputs, inputs = signals
+    return FrequencyData(w, outputs, inputs, values, other, phase, err, tuple(approximation))

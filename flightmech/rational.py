@@ -1,0 +1,339 @@
+"""Transfer functions of a state-space system by Cramer's rule, and the rounding rules of roots
+and coefficients.
+
+For y = C x + D u, x' = A x + B u, the transfer function of output i and input j is
+G_ij(s) = N_ij(s) / det(sI - A) with
+
+    N_ij(s) = det [[sI - A, -b_j], [c_i, d_ij]] = c_i adj(sI - A) b_j + d_ij det(sI - A)
+
+(the Schur complement of sI - A), a polynomial of degree <= n. It is evaluated at n + 1 points
+on a circle |s| = rho and recovered exactly by a discrete Fourier transform, as
+:func:`flightmech.transfer.numerators_cramer` does for the lateral axis. The radius is the power
+of two nearest the geometric mean of the non-zero |eigenvalues| of A (:func:`circle_radius`):
+with c_k the coefficient of s^k, the DFT returns each c_k rho^k with an error of about eps times
+the largest |c_j| rho^j, and the geometric mean of the roots is the radius at which the constant
+and the leading term are of one size (|c_0| = |c_n| rho^n for a monic polynomial), so that
+neither end of the polynomial is lost to the other; it also makes the result independent of the
+time unit (a power of two scales exactly).
+
+Two rules turn rounding into the values it stands for:
+
+* :func:`zero_to_rounding`: a computed value whose magnitude is at most 64 eps times the sum of
+  the magnitudes of the terms it was summed from is exactly 0 (the sum cannot tell it from 0);
+* :func:`repeated_roots`: roots closer than sqrt(eps) max|s| are one repeated root (a double
+  eigenvalue splits by about sqrt(eps) under rounding), replaced by the mean of the group
+  (:func:`merge_repeated`), which is accurate to eps where each member is only accurate to
+  sqrt(eps).
+
+Units: coefficients are SI; a gain is in the output's unit per the input's unit.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .signals import Signal
+
+EPS = float(np.finfo(float).eps)
+
+ROUNDING_FACTOR = 64.0
+"""A value at most this times eps times the sum of the magnitudes of its terms is 0 [-]."""
+
+REPEATED_TOL = math.sqrt(EPS)
+"""Roots closer than this times max|s| are one repeated root [-] (about 1.5e-8)."""
+
+ORIGIN_TOL = 1e-10
+"""A root with |s| <= ORIGIN_TOL max|s| lies at the origin for the static gain [-]: eigenvalues
+carry an absolute error of about 1e-16 max|s|, so below 1e-10 max|s| a root is known to no
+better than 1e-6 of itself and its sign is rounding (the tolerance of a neutral root of the
+modes, ``flightmech.modal.NEUTRAL_TOL``, which the lateral static gains use)."""
+
+
+def zero_to_rounding(values, magnitudes) -> np.ndarray:
+    """``values`` with each entry at most 64 eps times its ``magnitudes`` entry set to 0.
+
+    ``magnitudes`` is, for each value, the sum of the magnitudes of the terms it was computed
+    from: below 64 eps of it the value is rounding and stands for an exact zero.
+    """
+    v = np.array(values, copy=True)
+    v[np.abs(v) <= ROUNDING_FACTOR * EPS * np.asarray(magnitudes, dtype=float)] = 0
+    return v
+
+
+def repeated_roots(roots) -> list[np.ndarray]:
+    """Groups (index arrays) of the roots that are one repeated root: chained by distances of
+    at most sqrt(eps) max|s|. A simple root is a group of one."""
+    r = np.asarray(roots, dtype=complex).ravel()
+    if r.size == 0:
+        return []
+    tol = REPEATED_TOL * float(np.max(np.abs(r)))
+    near = np.abs(r[:, None] - r[None, :]) <= tol
+    group = -np.ones(r.size, dtype=int)
+    count = 0
+    for i in range(r.size):
+        if group[i] >= 0:
+            continue
+        stack, group[i] = [i], count
+        while stack:
+            k = stack.pop()
+            for j in np.flatnonzero(near[k] & (group < 0)):
+                group[j] = count
+                stack.append(j)
+        count += 1
+    return [np.flatnonzero(group == g) for g in range(count)]
+
+
+def merge_repeated(roots) -> np.ndarray:
+    """The roots with each group of :func:`repeated_roots` replaced by its mean (a group of
+    conjugates by a real mean), multiplicities kept, sorted by (real, imaginary) part."""
+    r = np.asarray(roots, dtype=complex).ravel().copy()
+    for g in repeated_roots(r):
+        if g.size > 1:
+            mean = complex(np.mean(r[g]))
+            if np.all(np.abs(r[g].imag) <= REPEATED_TOL * float(np.max(np.abs(r)))):
+                mean = complex(mean.real, 0.0)
+            r[g] = mean
+    return np.sort_complex(r)
+
+
+def circle_radius(A) -> float:
+    """Radius of the evaluation circle [1/s]: the power of two nearest the geometric mean of
+    the non-zero |eigenvalues| of A (1 when there is none; module docstring)."""
+    A = np.asarray(A, dtype=float)
+    if A.size == 0:
+        return 1.0
+    mags = np.abs(np.linalg.eigvals(A))
+    mags = mags[mags > ORIGIN_TOL * max(float(mags.max()), 1e-300)]
+    if mags.size == 0:
+        return 1.0
+    return float(2.0 ** round(float(np.mean(np.log2(mags)))))
+
+
+def polynomial_from_circle(values, radius: float) -> np.ndarray:
+    """Coefficients (highest power first) of a polynomial of degree < N from its values at the
+    N points ``radius * exp(2 pi i k / N)`` (first axis), each coefficient that is rounding
+    (:func:`zero_to_rounding` over the DFT's terms) exactly 0. Real polynomials: the real part.
+    """
+    values = np.asarray(values, dtype=complex)
+    N = values.shape[0]
+    k = np.arange(N)
+    w = np.exp(-2j * np.pi * np.outer(k, k) / N)  # (power m, node k)
+    scale = (float(radius) ** k).reshape((N,) + (1,) * (values.ndim - 1))
+    coef = np.tensordot(w, values, axes=(1, 0)).real / N / scale
+    terms = np.sum(np.abs(values), axis=0) / N / scale  # sum of |terms| of each coefficient
+    return np.moveaxis(zero_to_rounding(coef, terms)[::-1], 0, -1)
+
+
+def _nodes(count: int, radius: float) -> np.ndarray:
+    return radius * np.exp(2j * np.pi * np.arange(count) / count)
+
+
+def numerators(A, B, C, D, radius: float | None = None) -> np.ndarray:
+    """N_ij(s) = det [[sI - A, -b_j], [c_i, d_ij]] of every channel, by Cramer's rule.
+
+    Returns
+    -------
+    numpy.ndarray
+        (p, m, n + 1): output, input, coefficients highest power first [SI].
+    """
+    A, B, C, D = (np.asarray(x, dtype=float) for x in (A, B, C, D))
+    n, m, p = A.shape[0], B.shape[1], C.shape[0]
+    rho = circle_radius(A) if radius is None else float(radius)
+    s = _nodes(n + 1, rho)
+    M = np.zeros((n + 1, p, m, n + 1, n + 1), dtype=complex)
+    M[..., :n, :n] = s[:, None, None, None, None] * np.eye(n) - A
+    M[..., :n, n] = -B.T[None, None, :, :]  # column n: -b_j
+    M[..., n, :n] = C[None, :, None, :]  # row n: c_i
+    M[..., n, n] = D[None, :, :]
+    num = polynomial_from_circle(np.linalg.det(M), rho)
+    num[..., 0] = D  # the coefficient of s^n is d_ij exactly
+    lead = _markov_zeros(A, B, C)  # (p, m): leading Markov parameters c A^k b that are 0
+    for k in range(n):
+        num[..., k + 1] = np.where((D == 0) & (lead > k), 0.0, num[..., k + 1])
+    return num
+
+
+def _markov_zeros(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarray:
+    """(p, m) how many leading Markov parameters c_i A^k b_j (k = 0, 1, ...) are zero to
+    rounding (:func:`zero_to_rounding` with the terms |c| |A|^k |b|).
+
+    With d = 0, N(s) = D(s) sum_k c A^k b s^-(k+1), so N's coefficients of s^(n-1) ... s^(n-r)
+    are exactly zero when the first r Markov parameters are: the structural zeros of the leading
+    coefficients (a relative degree above one) are set exactly, not left to the DFT's rounding.
+    """
+    n = A.shape[0]
+    count = np.zeros((C.shape[0], B.shape[1]), dtype=int)
+    alive = np.ones_like(count, dtype=bool)
+    Ak, Mk = B.copy(), np.abs(B)
+    for _ in range(n):
+        value, terms = C @ Ak, np.abs(C) @ Mk
+        zero = zero_to_rounding(value, terms) == 0
+        alive &= zero
+        count += alive
+        Ak, Mk = A @ Ak, np.abs(A) @ Mk
+    return count
+
+
+def characteristic_polynomial(A, radius: float | None = None) -> np.ndarray:
+    """Coefficients (1, a_1, ..., a_n) of det(sI - A) from its values on the circle (the
+    independent route to ``numpy.poly`` of the eigenvalues)."""
+    A = np.asarray(A, dtype=float)
+    n = A.shape[0]
+    if n == 0:
+        return np.ones(1)
+    rho = circle_radius(A) if radius is None else float(radius)
+    s = _nodes(n, rho)
+    det = np.linalg.det(s[:, None, None] * np.eye(n) - A)
+    return np.concatenate([[1.0], polynomial_from_circle(det - s**n, rho)])
+
+
+def trim_leading(c) -> np.ndarray:
+    """The coefficients without their leading exact zeros; ``[0.0]`` for the zero polynomial."""
+    c = np.asarray(c, dtype=float)
+    nz = np.flatnonzero(c)
+    return c[nz[0] :] if nz.size else np.zeros(1)
+
+
+def origin_roots(roots) -> int:
+    """How many roots lie at the origin to rounding: |s| <= :data:`ORIGIN_TOL` max|s|."""
+    r = np.abs(np.asarray(roots, dtype=complex))
+    scale = float(np.max(r)) if r.size else 0.0
+    return int(np.sum(r <= ORIGIN_TOL * scale)) if scale > 0 else int(r.size)
+
+
+def static_gain(numerator, denominator, poles) -> float:
+    """G(0) of N(s)/D(s), with poles at the origin handled [output unit per input unit].
+
+    Without a pole at the origin G(0) = N(0)/D(0). With k poles at the origin
+    (:func:`origin_roots`), D = s^k D_k and G(0) is the limit after cancelling the factors s
+    that N shares (N has m zeros at the origin when its m lowest coefficients are zero to the
+    same rounding, |N_j| <= ORIGIN_TOL max_i |N_i| rho^(j - i), rho = max|s|): the ratio of the
+    coefficients of s^k when m = k, 0 when m > k, and ``inf`` when m < k (no static gain: a step
+    makes the output grow without bound). The zero numerator (an inert channel) has gain 0.
+    This is the rule of :func:`flightmech.transfer.static_gain`, for any degree.
+    """
+    n = np.asarray(numerator, dtype=float)[::-1]  # ascending
+    den = np.asarray(denominator, dtype=float)[::-1]
+    if not np.any(n):
+        return 0.0
+    k = origin_roots(poles)
+    if k == 0:
+        return float(n[0] / den[0])
+    rho = float(np.max(np.abs(poles)))
+    m = 0
+    while m < n.size:
+        size = max(abs(n[i]) * rho ** (m - i) for i in range(m, n.size))
+        if size == 0 or abs(n[m]) > ORIGIN_TOL * size:
+            break
+        m += 1
+    if m < k:
+        return math.inf
+    if m > k:
+        return 0.0
+    return float(n[k] / den[k])
+
+
+def gain_unit(output: Signal, input: Signal) -> str:
+    """The unit of a gain from ``input`` to ``output`` (``"rad/s/rad"``: (rad/s) per rad)."""
+    if not input.unit:
+        return output.unit
+    return f"{output.unit or '1'}/{input.unit}"
+
+
+@dataclass(frozen=True)
+class TransferFunction:
+    """One transfer function G(s) = N(s) / D(s) of a linear system.
+
+    Attributes
+    ----------
+    output, input : Signal
+    numerator : numpy.ndarray
+        Coefficients of N(s), highest power first, leading exact zeros removed (the zero
+        polynomial is ``[0.0]``) [SI: output unit per input unit times 1/s^k].
+    denominator : numpy.ndarray
+        Coefficients of D(s) = det(sI - A), monic, highest power first.
+    zeros : numpy.ndarray
+        Roots of N(s) [1/s] (repeated roots merged, :func:`merge_repeated`).
+    poles : numpy.ndarray
+        Roots of D(s): the eigenvalues of A [1/s] (repeated roots merged).
+    static_gain : float
+        G(0) with the origin rule of :func:`static_gain`; ``inf`` where a step grows without
+        bound [:attr:`gain_unit`].
+    radius : float
+        Radius of the circle Cramer's rule was evaluated on [1/s].
+    approximation : tuple of (float, int)
+        (tau [s], Pade order) of each internal delay replaced by its Pade approximation in the
+        system this was computed from (empty: no delay).
+    """
+
+    output: Signal
+    input: Signal
+    numerator: np.ndarray
+    denominator: np.ndarray
+    zeros: np.ndarray
+    poles: np.ndarray
+    static_gain: float
+    radius: float
+    approximation: tuple[tuple[float, int], ...] = ()
+
+    @property
+    def name(self) -> str:
+        """``output/input``."""
+        return f"{self.output.name}/{self.input.name}"
+
+    @property
+    def gain_unit(self) -> str:
+        """Unit of :attr:`static_gain` and of G(s) (output unit per input unit)."""
+        return gain_unit(self.output, self.input)
+
+    def __call__(self, s):
+        """G(s) for a complex frequency ``s`` (scalar or array) [1/s]."""
+        s = np.asarray(s, dtype=complex)
+        return np.polyval(self.numerator, s) / np.polyval(self.denominator, s)
+
+    def to_dict(self) -> dict:
+        """JSON record: signals with units, coefficients, zeros and poles as {re, im} [1/s],
+        the static gain (null when infinite) and its unit."""
+        from .facts import json_value, record
+
+        return record(
+            [
+                ("output", self.output.to_dict()),
+                ("input", self.input.to_dict()),
+                ("numerator", json_value(self.numerator.tolist())),
+                ("denominator", json_value(self.denominator.tolist())),
+                ("zeros_1_s", [complex(z) for z in self.zeros]),
+                ("poles_1_s", [complex(z) for z in self.poles]),
+                ("static_gain", self.static_gain),
+                ("gain_unit", self.gain_unit),
+                ("radius_1_s", self.radius),
+                ("pade", [{"tau_s": t, "order": k} for t, k in self.approximation] or None),
+            ]
+        )
+
+
+def transfer_function(A, B, C, D, i: int, j: int, output: Signal, input: Signal,
+                      approximation=()) -> TransferFunction:  # fmt: skip
+    """The :class:`TransferFunction` of output row ``i`` and input column ``j``."""
+    A = np.asarray(A, dtype=float)
+    rho = circle_radius(A)
+    b, c = np.asarray(B, dtype=float)[:, j : j + 1], np.asarray(C, dtype=float)[i : i + 1]
+    d = np.asarray(D, dtype=float)[i : i + 1, j : j + 1]
+    num = trim_leading(numerators(A, b, c, d, rho)[0, 0])
+    poles = merge_repeated(np.linalg.eigvals(A)) if A.size else np.zeros(0, dtype=complex)
+    den = np.real(np.poly(poles)) if poles.size else np.ones(1)
+    zeros = merge_repeated(np.roots(num)) if num.size > 1 else np.zeros(0, dtype=complex)
+    return TransferFunction(
+        output=output,
+        input=input,
+        numerator=num,
+        denominator=den,
+        zeros=zeros,
+        poles=poles,
+        static_gain=static_gain(num, den, poles),
+        radius=rho,
+        approximation=tuple(approximation),
+    )
