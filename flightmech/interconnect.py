@@ -120,7 +120,7 @@ def _assemble(st: _Stack, F: np.ndarray, inputs, outputs) -> LinearSystem:
 def append(*systems: LinearSystem, prefixes: Sequence[str] | None = None) -> LinearSystem:
     """The block-diagonal system: all inputs, all outputs, all states, in order.
 
-    With ``prefixes`` (one per system) every name of system i becomes ``"{prefix_i}.{name}"``;
+    With ``prefixes`` (one per system) every name of system i becomes ``"{prefix_i}_{name}"``;
     without, names are kept and must be unique (InputError otherwise).
     """
     if prefixes is not None:
@@ -234,8 +234,8 @@ def _names(system: LinearSystem, kind: str, names, size: int, parameter: str) ->
     )
     if len(idx) != size:
         raise _problem(
-            f"the controller needs {size} {kind[:-1]}s of the plant here, got {len(idx)} "
-            f"({', '.join(system.names(kind)[i] for i in idx)})",
+            f"wrong count of plant {kind} for the controller (expected {size}, got {len(idx)}: "
+            f"{', '.join(system.names(kind)[i] for i in idx)})",
             parameter,
         )
     return idx

@@ -47,7 +47,7 @@ def checked_omega(omega) -> np.ndarray:
     if w is None or w.size == 0 or not np.all(np.isfinite(w)) or np.any(w <= 0):
         raise InputError(
             Problem(
-                f"must be positive finite frequencies in rad/s (got {omega!r})",
+                f"bad frequencies (expected positive finite numbers in rad/s, got {omega!r})",
                 "omega",
                 kind="parameter",
             )

@@ -40,7 +40,8 @@ class Signal:
     Attributes
     ----------
     name : str
-        Non-empty, without surrounding spaces (``"phi"``, ``"delta_e"``, ``"act.x"``).
+        Non-empty, without surrounding spaces (``"phi"``, ``"delta_e"``, ``"act_x"``; python-control refuses a ``.`` in a
+        name, so prefixes join with ``_``).
     unit : str
         SI unit text as :func:`flightmech.units.unit_factor` parses it, with factor 1
         (``"rad"``, ``"rad/s"``, ``"m/s^2"``); ``""`` for a dimensionless signal.
@@ -54,7 +55,9 @@ class Signal:
 
         if not isinstance(self.name, str) or not self.name or self.name != self.name.strip():
             raise _problem(
-                f"a signal needs a name without surrounding spaces (got {self.name!r})", "name"
+                "bad signal name (expected a non-empty name without surrounding spaces, "
+                f"got {self.name!r})",
+                "name",
             )
         if not isinstance(self.unit, str):
             raise _problem(f"expected an SI unit text (got {self.unit!r})", "unit")
@@ -105,17 +108,17 @@ def _signal_problem(message: str) -> InputError:
 def _checked_history(t: np.ndarray, v: np.ndarray, m: int) -> tuple[np.ndarray, np.ndarray]:
     """Times and values checked, the first value held from t = 0."""
     if t.size == 0:
-        raise _signal_problem("an input needs at least one breakpoint (got no times)")
+        raise _signal_problem("an input needs breakpoints (expected at least one time, got none)")
     if v.shape != (t.size, m):
         raise _signal_problem(
             f"values must have one row of {m} input values per time (expected shape "
             f"({t.size}, {m}), got {v.shape})"
         )
     if not (np.all(np.isfinite(t)) and np.all(np.isfinite(v))):
-        raise _signal_problem("times and values must be finite numbers")
+        raise _signal_problem("bad numbers (expected finite times and values, got NaN or inf)")
     if t[0] < 0:
         raise _signal_problem(
-            f"times must be >= 0 (the system is at trim before t = 0), got {t[0]:g} s"
+            f"times must be >= 0 (expected t >= 0: the system is at trim before, got {t[0]:g} s)"
         )
     if np.any(np.diff(t) < 0):
         i = int(np.argmax(np.diff(t) < 0)) + 1
@@ -169,7 +172,7 @@ class InputSignal:
     def __post_init__(self):
         inputs = as_signals(self.inputs, "inputs")
         if not inputs:
-            raise _signal_problem("an input needs at least one channel (got none)")
+            raise _signal_problem("an input needs channels (expected at least one, got none)")
         t = np.asarray(self.times, dtype=float).ravel()
         v = np.asarray(self.values, dtype=float)
         if v.ndim == 1 and len(inputs) == 1:
@@ -320,7 +323,8 @@ class InputSignal:
                 continue
             if target.unit != s.unit:
                 raise _signal_problem(
-                    f"input {s.name!r} is in {target.unit!r} in the system (got {s.unit!r})"
+                    f"wrong unit of input {s.name!r} (expected {target.unit!r}, the system's, "
+                    f"got {s.unit!r})"
                 )
             values[:, column[s.name]] = self.values[:, j]
         return replace(self, inputs=inputs, values=values)
@@ -412,7 +416,7 @@ def shaped_input(
         raise _problem(f"unknown input (expected one of {', '.join(names)}, got {name!r})", "input")
     a = float(amplitude)
     if not math.isfinite(a):
-        raise _problem(f"must be finite (got {amplitude!r})", "amplitude")
+        raise _problem(f"must be finite (expected a number, got {amplitude!r})", "amplitude")
     T, g = _shape_times(key, width, gap)
     times, levels = ([0.0], [a]) if key == "step" else _breakpoints(key, a, T, g or 0.0)
     values = np.zeros((len(times), len(inputs)))

@@ -45,7 +45,7 @@ def _array(x, shape: tuple[int, int], name: str) -> np.ndarray:
     if a.ndim != 2 or a.shape != shape:
         raise _problem(f"wrong shape (expected {shape}, got {a.shape})", name)
     if not np.all(np.isfinite(a)):
-        raise _problem("must be finite numbers", name)
+        raise _problem("bad numbers (expected finite entries, got NaN or inf)", name)
     a.setflags(write=False)
     return a
 
@@ -59,7 +59,7 @@ class Delays:
     tau : numpy.ndarray
         (q,) delays [s], > 0.
     names : tuple of str
-        A name per channel (its Pade states are named ``"{name}.pade{k}"``).
+        A name per channel (its Pade states are named ``"{name}_pade{k}"``).
     B : numpy.ndarray
         (n, q) B2, how w enters x'.
     C : numpy.ndarray
@@ -306,12 +306,12 @@ class LinearSystem:
         return replace(self, **changes)
 
     def prefixed(self, prefix: str) -> LinearSystem:
-        """Every state, input, output and delay name as ``"{prefix}.{name}"``."""
+        """Every state, input, output and delay name as ``"{prefix}_{name}"``."""
 
         def pre(sigs):
-            return tuple(Signal(f"{prefix}.{s.name}", s.unit) for s in sigs)
+            return tuple(Signal(f"{prefix}_{s.name}", s.unit) for s in sigs)
 
-        d = replace(self.delays, names=tuple(f"{prefix}.{x}" for x in self.delays.names))
+        d = replace(self.delays, names=tuple(f"{prefix}_{x}" for x in self.delays.names))
         return replace(
             self,
             states=pre(self.states),
@@ -325,13 +325,13 @@ class LinearSystem:
     def pade(self, order: int = DEFAULT_PADE_ORDER) -> LinearSystem:
         """The delay-free system with each internal delay replaced by its (order, order) Pade
         approximation (:func:`flightmech.lft.pade_realisation`), its states appended and named
-        ``"{delay}.pade{k}"``; ``approximation`` records (tau, order) of each. A system without
+        ``"{delay}_pade{k}"``; ``approximation`` records (tau, order) of each. A system without
         delays is returned as it is."""
         from .lft import block_diagonal, close, pade_realisation
 
         order = int(order)
         if order < 1:
-            raise _problem(f"must be at least 1 (got {order})", "order")
+            raise _problem(f"must be at least 1 (expected an order >= 1, got {order})", "order")
         d = self.delays
         if d.count == 0:
             return self
@@ -356,7 +356,7 @@ class LinearSystem:
         G = np.vstack([np.eye(m), np.zeros((2 * q, m))])
         P = np.hstack([np.eye(p), np.zeros((p, 2 * q))])
         A2, B2, C2, D2 = close(A, B, C, D, F, G, P)
-        names = tuple(Signal(f"{x}.pade{k + 1}") for x in d.names for k in range(order))
+        names = tuple(Signal(f"{x}_pade{k + 1}") for x in d.names for k in range(order))
         return LinearSystem(
             A2, B2, C2, D2, self.states + names, self.inputs, self.outputs,
             approximation=self.approximation + tuple((float(t), order) for t in d.tau),
@@ -433,7 +433,7 @@ class LinearSystem:
 
     def to_control(self):
         """A python-control ``StateSpace`` with the signal names (of the Pade realisation when
-        there are delays: its states say ``.pade``).
+        there are delays: its states say ``_pade``).
 
         Raises
         ------
@@ -531,6 +531,6 @@ def delay(tau: float, signal: Signal | str, output: Signal | str | None = None) 
     z = np.zeros
     if tau == 0:
         return LinearSystem(z((0, 0)), z((0, 1)), z((1, 0)), np.ones((1, 1)), (), (u,), (y,))
-    d = Delays(np.array([tau]), (f"{u.name}.delay",), z((0, 1)), z((1, 0)),
+    d = Delays(np.array([tau]), (f"{u.name}_delay",), z((0, 1)), z((1, 0)),
                np.ones((1, 1)), np.ones((1, 1)), z((1, 1)))  # fmt: skip
     return LinearSystem(z((0, 0)), z((0, 1)), z((1, 0)), z((1, 1)), (), (u,), (y,), delays=d)
