@@ -3,7 +3,8 @@ and outputs, checked against exact matrix-exponential propagation.
 
 **Closed form.** With A = V Lambda V^-1 (right eigenvectors v_k, rows w_k of V^-1), the unit-step
 response of the states from rest is x(t) = P + sum_k r_k e^(s_k t) with the static part
-P = -A^-1 B and the residue matrices r_k = v_k w_k B / s_k; the outputs read
+P = -A^-1 B (summed from the residues, :func:`modal_residues`) and the residue matrices
+r_k = v_k w_k B / s_k; the outputs read
 C x + D u(t), so their static part is -C A^-1 B + D and their residues C v_k w_k B / s_k. An
 input made of jumps J_j at t_j and linear segments (a change dv_j over h_j) adds up to (the ramps
 summed by parts, as :func:`flightmech.timeresp.closed_form_response` does)::
@@ -165,13 +166,16 @@ def psi(x):
 
 def modal_residues(A, B, C) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(roots s_k, static parts (n + p, m), residues (k, n + p, m)) of the unit-step responses
-    of the states and of C x: P = -[I; C] A^-1 B, r_k = [I; C] v_k w_k B / s_k."""
+    of the states and of C x: r_k = [I; C] v_k w_k B / s_k and P = -[I; C] A^-1 B, computed
+    as -sum_k r_k (the same matrix, A^-1 = sum_k v_k w_k / s_k): the step response starts at
+    exactly P + sum_k r_k = 0 to rounding of the residues, where a P solved apart would differ
+    from them by eps cond(A) |P| (5e-9 of the response's size for a spiral root near 1e-8)."""
     A, B, C = (np.asarray(x, dtype=float) for x in (A, B, C))
     roots, V = np.linalg.eig(A)
     W = np.linalg.solve(V, np.eye(A.shape[0]))  # rows w_k
     M = np.vstack([np.eye(A.shape[0]), C])
-    P = -M @ np.linalg.solve(A, B)
     R = np.einsum("ik,kj->kij", M @ V, W @ B) / roots[:, None, None]
+    P = -np.real(np.sum(R, axis=0))
     return roots, P, R
 
 

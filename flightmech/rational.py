@@ -8,13 +8,18 @@ G_ij(s) = N_ij(s) / det(sI - A) with
 
 (the Schur complement of sI - A), a polynomial of degree <= n. It is evaluated at n + 1 points
 on a circle |s| = rho and recovered exactly by a discrete Fourier transform, as
-:func:`flightmech.transfer.numerators_cramer` does for the lateral axis. The radius is the power
-of two nearest the geometric mean of the non-zero |eigenvalues| of A (:func:`circle_radius`):
-with c_k the coefficient of s^k, the DFT returns each c_k rho^k with an error of about eps times
-the largest |c_j| rho^j, and the geometric mean of the roots is the radius at which the constant
-and the leading term are of one size (|c_0| = |c_n| rho^n for a monic polynomial), so that
-neither end of the polynomial is lost to the other; it also makes the result independent of the
-time unit (a power of two scales exactly).
+:func:`flightmech.transfer.numerators_cramer` does for the lateral axis; its two ends are known
+better than the transform gives them and are set apart: the coefficient of s^n is d_ij, and the
+constant N(0) is the determinant at s = 0 (so the static gain N(0)/D(0) carries the relative
+rounding of one determinant, not the transform's absolute rounding, which for a small constant
+beside large coefficients would be a relative 1e-9; leading zeros of a relative degree above one
+are set exactly from the Markov parameters). The radius is the power of two nearest max|s| of
+the eigenvalues of A (:func:`circle_radius`): the transform returns each c_k rho^k with an error
+of about eps times the largest |c_j| rho^j, and with rho at the largest root the error of c_k
+grows only with the ratios of rho to the n - k largest roots, those that make c_k (a radius at
+a geometric mean would be pulled far inside by a root near the origin, a neutral spiral, and
+lose the leading coefficients); a power of two scales exactly, so the result does not depend on
+the time unit.
 
 Two rules turn rounding into the values it stands for:
 
@@ -100,16 +105,13 @@ def merge_repeated(roots) -> np.ndarray:
 
 
 def circle_radius(A) -> float:
-    """Radius of the evaluation circle [1/s]: the power of two nearest the geometric mean of
-    the non-zero |eigenvalues| of A (1 when there is none; module docstring)."""
+    """Radius of the evaluation circle [1/s]: the power of two nearest max|eigenvalue| of A
+    (1 when A is nilpotent or empty; module docstring)."""
     A = np.asarray(A, dtype=float)
     if A.size == 0:
         return 1.0
-    mags = np.abs(np.linalg.eigvals(A))
-    mags = mags[mags > ORIGIN_TOL * max(float(mags.max()), 1e-300)]
-    if mags.size == 0:
-        return 1.0
-    return float(2.0 ** round(float(np.mean(np.log2(mags)))))
+    top = float(np.max(np.abs(np.linalg.eigvals(A))))
+    return float(2.0 ** round(math.log2(top))) if top > 0 else 1.0
 
 
 def polynomial_from_circle(values, radius: float) -> np.ndarray:
@@ -148,8 +150,13 @@ def numerators(A, B, C, D, radius: float | None = None) -> np.ndarray:
     M[..., :n, n] = -B.T[None, None, :, :]  # column n: -b_j
     M[..., n, :n] = C[None, :, None, :]  # row n: c_i
     M[..., n, n] = D[None, :, :]
-    num = polynomial_from_circle(np.linalg.det(M), rho)
+    values = np.linalg.det(M)
+    num = polynomial_from_circle(values, rho)
     num[..., 0] = D  # the coefficient of s^n is d_ij exactly
+    M0 = M[0].real.copy()  # N(0) by one determinant at s = 0, to its own relative rounding
+    M0[..., :n, :n] = -A
+    terms = np.sum(np.abs(values), axis=0) / (n + 1)  # the DFT's terms of the constant
+    num[..., -1] = zero_to_rounding(np.linalg.det(M0), terms) if n else D
     lead = _markov_zeros(A, B, C)  # (p, m): leading Markov parameters c A^k b that are 0
     for k in range(n):
         num[..., k + 1] = np.where((D == 0) & (lead > k), 0.0, num[..., k + 1])
@@ -187,7 +194,9 @@ def characteristic_polynomial(A, radius: float | None = None) -> np.ndarray:
     rho = circle_radius(A) if radius is None else float(radius)
     s = _nodes(n, rho)
     det = np.linalg.det(s[:, None, None] * np.eye(n) - A)
-    return np.concatenate([[1.0], polynomial_from_circle(det - s**n, rho)])
+    coef = polynomial_from_circle(det - s**n, rho)
+    coef[-1] = np.linalg.det(-A)  # D(0) by one determinant, to its own relative rounding
+    return np.concatenate([[1.0], coef])
 
 
 def trim_leading(c) -> np.ndarray:

@@ -40,8 +40,8 @@ class Signal:
     Attributes
     ----------
     name : str
-        Non-empty, without surrounding spaces (``"phi"``, ``"delta_e"``, ``"act_x"``; python-control refuses a ``.`` in a
-        name, so prefixes join with ``_``).
+        Non-empty, without surrounding spaces (``"phi"``, ``"delta_e"``, ``"act_x"``;
+        python-control refuses a ``.`` in a name, so prefixes join with ``_``).
     unit : str
         SI unit text as :func:`flightmech.units.unit_factor` parses it, with factor 1
         (``"rad"``, ``"rad/s"``, ``"m/s^2"``); ``""`` for a dimensionless signal.
@@ -362,7 +362,7 @@ def _shape_times(shape: str, width, gap) -> tuple[float | None, float | None]:
 
 def shaped_input(
     shape: str,
-    channel: str | Signal,
+    channel: str | Signal | tuple[str, str],
     amplitude: float,
     *,
     inputs: Sequence | None = None,
@@ -378,7 +378,7 @@ def shaped_input(
         ``pulse-step`` (``amplitude`` for ``width``, 0 for ``gap``, then a step to
         -``amplitude``), ``doublet`` (as ``pulse-step``, the last part a pulse of -``amplitude``
         of the same ``width``).
-    channel : str or Signal
+    channel : str, Signal or (name, unit)
         The channel moved (a name of ``inputs``).
     amplitude : float
         [the channel's SI unit].
@@ -407,10 +407,9 @@ def shaped_input(
     if key not in SHAPES:
         expected = ", ".join(SHAPES)
         raise _problem(f"unknown shape (expected one of {expected}, got {shape!r})", "shape")
-    if inputs is None:
-        inputs = (channel if isinstance(channel, Signal) else Signal(str(channel)),)
-    inputs = as_signals(inputs, "inputs")
-    name = channel.name if isinstance(channel, Signal) else str(channel)
+    chosen = as_signals([channel], "input")[0]
+    inputs = as_signals((chosen,) if inputs is None else inputs, "inputs")
+    name = chosen.name
     names = [s.name for s in inputs]
     if name not in names:
         raise _problem(f"unknown input (expected one of {', '.join(names)}, got {name!r})", "input")

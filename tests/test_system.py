@@ -206,12 +206,13 @@ def test_a_split_double_root_within_sqrt_eps_is_merged():
 
 
 def test_eigenvector_shares_name_the_roots_of_a_larger_system():
-    from .linsys_util import lateral_system
     import flightmech as fm
 
+    from .linsys_util import lateral_system
+
     air = lateral_system(fm.load("mirage.yaml"))
-    act = linear_system([[-20.0]], [[20.0]], states=[("act", "rad")], inputs=[("delta_a_cmd", "rad")],
-                        C=[[1.0]], outputs=[("delta_a", "rad")])  # fmt: skip
+    act = linear_system([[-20.0]], [[20.0]], [[1.0]], states=[("act", "rad")],
+                        inputs=[("delta_a_cmd", "rad")], outputs=[("delta_a", "rad")])  # fmt: skip
     both = series(act, air)
     e = both.eigen()
     airframe = both.shares(e.vectors, ["phi", "beta", "p", "r"])
@@ -299,7 +300,7 @@ def test_the_rounding_rules():
     groups = repeated_roots([1.0, 1.0 + 1e-9, 2.0, 1.0 + 2e-9])
     assert sorted(len(g) for g in groups) == [1, 3]
     assert len(repeated_roots([1.0, 1.0 + 1e-6])) == 2
-    assert REPEATED_TOL == pytest.approx(1.49e-8, rel=1e-2)
+    assert pytest.approx(1.49e-8, rel=1e-2) == REPEATED_TOL
     split = np.linalg.eigvals(np.array([[-1.0, 1.0], [1e-17, -1.0]]))  # split by 6e-9
     assert abs(split[0] - split[1]) > 1e-9
     np.testing.assert_allclose(merge_repeated(split), [-1.0, -1.0], rtol=0, atol=1e-15)
@@ -318,9 +319,9 @@ def _pair(seed, n1, n2, m, p, stable):
 @given(systems, st.integers(1, 4))
 def test_series_is_python_control_s(args, n2):
     seed, n1, m, p, stable = args
-    a, b = _pair(seed, n1, n2, m, p, stable)
-    b = b.rename(inputs={f"b_u{k}": f"a_y{k}" for k in range(m)} if m == p else {})
-    assume(m == p)
+    a = random_system(seed, n1, m, p, stable=stable, name="a")
+    b = random_system(seed + 1, n2, p, m, stable=stable, name="b")
+    b = b.rename(inputs={f"b_u{k}": f"a_y{k}" for k in range(p)})
     s = series(a, b)
     ref = control.series(a.to_control(), b.to_control())
     assume(_eig_condition(s.A) < 1e3)
@@ -403,7 +404,7 @@ def test_interconnection_errors():
         feedback(a, random_system(22, 1, 2, 1, name="k"))
 
 
-# -- frequency responses ----------------------------------------------------------------------------
+# -- frequency responses ------------------------------------------------------------------------
 
 
 @SETTINGS
