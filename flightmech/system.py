@@ -126,26 +126,30 @@ class Eigen:
     approximation: tuple[tuple[float, int], ...] = ()
 
     def shares(self, state_names: Sequence[str]) -> np.ndarray:
-        """(n,) each root's eigenvector share over ``state_names`` (:func:`shares`)."""
+        """(n,) each root's share over ``state_names`` (participation factors, :func:`shares`)."""
         return shares(self.vectors, self.states, state_names)
 
 
 def shares(vectors: np.ndarray, states: Sequence[Signal], state_names: Sequence[str]) -> np.ndarray:
-    """Each eigenvector's share over a subset of the states: sum over the subset of |v_i|^2
-    divided by sum over all states of |v_i|^2, in [0, 1] (n,).
+    """Each root's share over a subset of the states, from its participation factors (n,).
 
-    The entries are in the states' SI units, so the share of a root compares them as SI numbers:
-    it names the roots of a system with more states than the airframe's (an actuator's root has
-    a share near 0 over the airframe states, the airframe's roots near 1).
+    With the right eigenvectors v_k (the columns of ``vectors``) and the left ones w_k (the rows
+    of its inverse), the participation of state i in root k is |v_ik w_ki|; the share of the
+    subset is its sum over the subset divided by its sum over all states, in [0, 1]. Unlike the
+    entries of v_k alone it does not depend on the states' units or scaling (a state scaled by c
+    scales v_ik by c and w_ki by 1/c), so that it names the roots of a system with more states
+    than the airframe's: an actuator's, a filter's or a Pade root has a share near 0 over the
+    airframe states, the airframe's roots near 1.
     """
     names = [s.name for s in states]
     missing = [n for n in state_names if n not in names]
     if missing:
         raise _problem(f"unknown states {missing} (expected names of {names})", "state_names")
     idx = [names.index(n) for n in state_names]
-    w = np.abs(np.asarray(vectors)) ** 2
-    total = np.sum(w, axis=0)
-    return np.where(total > 0, np.sum(w[idx], axis=0) / np.where(total > 0, total, 1.0), 0.0)
+    V = np.asarray(vectors)
+    part = np.abs(V * np.linalg.pinv(V).T)  # |v_ik w_ki|
+    total = np.sum(part, axis=0)
+    return np.where(total > 0, np.sum(part[idx], axis=0) / np.where(total > 0, total, 1.0), 0.0)
 
 
 @dataclass(frozen=True)
@@ -382,7 +386,8 @@ class LinearSystem:
         return Eigen(values, vectors, s.states, s.approximation)
 
     def shares(self, vectors: np.ndarray, state_names: Sequence[str]) -> np.ndarray:
-        """Each eigenvector's share over the states ``state_names`` (:func:`shares`)."""
+        """Each root's share over the states ``state_names``, from the eigenvectors ``vectors``
+        (participation factors, :func:`shares`)."""
         return shares(vectors, self._rational().states, state_names)
 
     def transfer_function(self, output: str, input: str):

@@ -512,3 +512,23 @@ def test_a_zero_delay_is_the_identity():
     d = delay(0.0, "u")
     assert not d.has_delays and d.D.tolist() == [[1.0]]
     assert d.pade() is d
+
+
+@SETTINGS
+@given(systems)
+def test_shares_do_not_depend_on_the_states_scaling(args):
+    seed, n, m, p, stable = args
+    s = random_system(seed, n, m, p, stable=stable)
+    assume(_eig_condition(s.A) < 1e3)
+    c = np.exp(np.random.default_rng(seed).normal(size=n) * 3)  # states in other units
+    T = np.diag(c)
+    scaled = linear_system(T @ s.A @ np.linalg.inv(T), T @ s.B, s.C @ np.linalg.inv(T), s.D,
+                           states=s.states, inputs=s.inputs, outputs=s.outputs)  # fmt: skip
+    names = list(s.names("states"))[: max(1, n // 2)]
+    a, b = s.eigen(), scaled.eigen()
+    assert same_roots(a.values, b.values, 1e-9 * float(np.max(np.abs(a.values))))
+    gaps = np.abs(a.values[:, None] - a.values[None, :]) + np.eye(n) * 1e300
+    assume(n == 1 or gaps.min() > 1e-6 * float(np.max(np.abs(a.values))))
+    match = [int(np.argmin(np.abs(b.values - z))) for z in a.values]  # root for root
+    np.testing.assert_allclose(a.shares(names), b.shares(names)[match], atol=1e-8)
+    np.testing.assert_allclose(s.shares(a.vectors, s.names("states")), 1.0, atol=1e-12)
