@@ -31,7 +31,7 @@ import numpy as np
 
 from .errors import AnalysisError, InputError, Problem
 from .rational import ORIGIN_TOL, gain_unit, numerators, trim_leading
-from .signals import Signal
+from .signals import Signal, position
 
 CHECK_TOLERANCE = 1e-8
 """Largest |G - G_cramer| relative to max(|G|, 1e-12 of the channel's peak) [-]: both are exact
@@ -107,7 +107,7 @@ def _check(values: np.ndarray, other: np.ndarray) -> float:
     return float(np.max(np.abs(values - other)[ok] / scale[ok])) if ok.any() else 0.0
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # arrays: compared by identity
 class FrequencyData:
     """G(j w) of every channel of a linear system.
 
@@ -157,9 +157,7 @@ class FrequencyData:
 
     def channel(self, output: str, input: str) -> np.ndarray:
         """G(j w) of ``output`` / ``input``, (W,) complex."""
-        i = [s.name for s in self.outputs].index(output)
-        j = [s.name for s in self.inputs].index(input)
-        return self.values[:, i, j]
+        return self.values[:, position(self.outputs, output), position(self.inputs, input)]
 
     def to_dict(self) -> dict:
         """JSON record: the frequencies and one record per channel (re, im, magnitude, dB,

@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import AnalysisError, InputError, Problem
-from .signals import InputSignal, Signal
+from .signals import InputSignal, Signal, position
 
 AGREEMENT_TOLERANCE = 1e-6
 """Largest admitted difference of the two routes, relative to each channel's peak [-] (that of
@@ -329,7 +329,7 @@ def numerical(A, B, signal: InputSignal, t) -> np.ndarray:
 # ------------------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # arrays: compared by identity
 class LinearResponse:
     """The response of a linear system to an input history, from rest.
 
@@ -379,11 +379,11 @@ class LinearResponse:
 
     def output(self, name: str) -> np.ndarray:
         """The series (N,) of the output ``name``."""
-        return self.y[[s.name for s in self.outputs].index(name)]
+        return self.y[position(self.outputs, name)]
 
     def state(self, name: str) -> np.ndarray:
         """The series (N,) of the state ``name``."""
-        return self.x[[s.name for s in self.states].index(name)]
+        return self.x[position(self.states, name)]
 
     def to_dict(self) -> dict:
         """JSON record: the method, the check, the approximation and the series, keyed by name

@@ -252,7 +252,7 @@ def gain_unit(output: Signal, input: Signal) -> str:
     return f"{output.unit or '1'}/{input.unit}"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # arrays: compared by identity
 class TransferFunction:
     """One transfer function G(s) = N(s) / D(s) of a linear system.
 

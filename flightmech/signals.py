@@ -101,6 +101,18 @@ def as_signals(items: Iterable, parameter: str) -> tuple[Signal, ...]:
     return tuple(out)
 
 
+def position(
+    signals: Sequence[Signal], name: str, what: str = "signal", parameter: str = "name"
+) -> int:
+    """Position of the signal called ``name`` (InputError listing the names when none is)."""
+    names = [s.name for s in signals]
+    if name not in names:
+        raise _problem(
+            f"unknown {what} (expected one of {', '.join(names)}, got {name!r})", parameter
+        )
+    return names.index(name)
+
+
 def _signal_problem(message: str) -> InputError:
     return _problem(message, "signal")
 
@@ -137,7 +149,7 @@ def _frozen(a: np.ndarray) -> np.ndarray:
     return a
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # arrays: compared by identity
 class InputSignal:
     """A history U(t) of named input channels, linear between breakpoints, with jumps.
 
@@ -194,12 +206,7 @@ class InputSignal:
 
     def index(self, name: str) -> int:
         """Column of channel ``name`` (InputError listing the channels when there is none)."""
-        names = self.names
-        if name not in names:
-            raise _problem(
-                f"unknown input (expected one of {', '.join(names)}, got {name!r})", "input"
-            )
-        return names.index(name)
+        return position(self.inputs, name, "input", "input")
 
     def events(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Decomposition into shifted steps and ramps.

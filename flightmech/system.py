@@ -50,7 +50,7 @@ def _array(x, shape: tuple[int, int], name: str) -> np.ndarray:
     return a
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # arrays: compared by identity
 class Delays:
     """Internal delay channels w_i(t) = z_i(t - tau_i) of a system (:mod:`flightmech.lft`).
 
@@ -88,7 +88,7 @@ class Delays:
         return int(self.tau.size)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # arrays: compared by identity
 class OutputRow:
     """An output row y = c x + d u to add with :meth:`LinearSystem.with_outputs`.
 
@@ -105,7 +105,7 @@ class OutputRow:
     d: Mapping[str, float] | Sequence[float] | np.ndarray | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # arrays: compared by identity
 class Eigen:
     """Eigenvalues and right eigenvectors of a system's A.
 
@@ -152,7 +152,7 @@ def shares(vectors: np.ndarray, states: Sequence[Signal], state_names: Sequence[
     return np.where(total > 0, np.sum(part[idx], axis=0) / np.where(total > 0, total, 1.0), 0.0)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # arrays: compared by identity
 class LinearSystem:
     """x' = A x + B u, y = C x + D u with named signals and internal delays (frozen).
 

@@ -532,3 +532,38 @@ def test_shares_do_not_depend_on_the_states_scaling(args):
     match = [int(np.argmin(np.abs(b.values - z))) for z in a.values]  # root for root
     np.testing.assert_allclose(a.shares(names), b.shares(names)[match], atol=1e-8)
     np.testing.assert_allclose(s.shares(a.vectors, s.names("states")), 1.0, atol=1e-12)
+
+
+def test_unknown_names_in_results_are_parameter_problems():
+    from flightmech.signals import shaped_input
+
+    s = random_system(40, 2, 1, 1, stable=True)
+    fr = s.frequency_response([1.0])
+    r = s.response(shaped_input("step", "u0", 1.0), [0.0, 1.0])
+    for call in (lambda: fr.channel("y9", "u0"), lambda: r.output("x0"), lambda: r.state("y0")):
+        with pytest.raises(InputError, match="expected one of"):
+            call()
+    assert fr.channel("y0", "u0").shape == (1,) and r.state("x1").shape == (2,)
+
+
+def test_parallel_and_append_carry_the_delays_exactly():
+    a = random_system(41, 2, 1, 1, stable=True)
+    b = random_system(42, 3, 1, 1, stable=True, name="b")
+    b = b.rename(inputs={"b_u0": "u0"}, outputs={"b_y0": "y0"})  # shared names, own states
+    da = series(delay(0.2, "u0"), a)  # e^(-0.2 s) G_a
+    w = np.logspace(-1, 1.5, 50)
+    Ga = a.frequency_response(w).values[:, 0, 0]
+    Gb = b.frequency_response(w).values[:, 0, 0]
+    shift = np.exp(-0.2j * w)
+    par = parallel(da, b).frequency_response(w).values[:, 0, 0]
+    assert np.max(np.abs(par - (shift * Ga + Gb))) <= 1e-13 * np.max(np.abs(shift * Ga + Gb))
+    app = append(da, b.rename(inputs={"u0": "v0"}, outputs={"y0": "z0"}))
+    app = app.frequency_response(w).values
+    assert np.max(np.abs(app[:, 0, 0] - shift * Ga)) <= 1e-13 * np.max(np.abs(Ga))
+    assert np.max(np.abs(app[:, 1, 1] - Gb)) <= 1e-13 * np.max(np.abs(Gb))
+    assert np.all(app[:, 0, 1] == 0) and np.all(app[:, 1, 0] == 0)
+    twice = series(da, delay(0.3, "y0"))  # two delays, one channel each
+    assert twice.delays.tau.tolist() == [0.2, 0.3]
+    assert twice.delays.names == ("u0_delay", "y0_delay")
+    both = twice.frequency_response(w).values[:, 0, 0]
+    assert np.max(np.abs(both - np.exp(-0.5j * w) * Ga)) <= 1e-13 * np.max(np.abs(Ga))
