@@ -46,11 +46,20 @@ def _id(case):
     return f"{Path(case[0]).stem}" + ("" if case[1] is None else f"-n{case[1]:g}")
 
 
-def _gains_equal(a: float, b: float, scale: float) -> bool:
+def _gains_equal(a: float, b: float, scale: float, ref=None) -> bool:
     """Equal infinite gains, or finite ones to 1e-12 of the largest finite gain of the set (a
     small gain such as the C182's p/delta_a, 1e-7 of the set's largest, is the cancellation of
-    one determinant here and of the note's closed form there: 5e-11 of itself apart)."""
-    return (math.isinf(a) and math.isinf(b)) or abs(a - b) <= TOL * scale
+    one determinant here and of the note's closed form there: 5e-11 of itself apart). With the
+    reference transfer function, also within what coefficients equal to 1e-12 of their largest
+    allow: G(0) = N(0)/D(0) moves by |G| (max|N|/|N(0)| + max|D|/|D(0)|) 1e-12 (a root near the
+    origin, spiral_near_zero's 4e-9 max|s|, makes D(0) tiny beside the other coefficients)."""
+    if math.isinf(a) and math.isinf(b):
+        return True
+    tol = TOL * scale
+    if ref is not None and ref.numerator[-1] != 0 and ref.denominator[-1] != 0:
+        n, d = np.abs(ref.numerator), np.abs(ref.denominator)
+        tol = max(tol, TOL * abs(b) * (n.max() / n[-1] + d.max() / d[-1]))
+    return abs(a - b) <= tol
 
 
 def _scale(gains) -> float:
@@ -69,7 +78,7 @@ def test_lateral_transfer_functions(case):
             ref, mine = ts.tf(o, u), sys.transfer_function(o, u)
             assert relative(padded(mine.numerator, 4), ref.numerator) <= TOL, (o, u)
             assert relative(mine.denominator, ref.denominator) <= TOL
-            assert _gains_equal(mine.static_gain, ref.static_gain, scale), (o, u)
+            assert _gains_equal(mine.static_gain, ref.static_gain, scale, ref), (o, u)
     # phi/delta_a has N0 = 0 exactly (no phi row in B): a quadratic, as the note's
     assert sys.transfer_function("phi", "delta_a").numerator.size <= 3
 
