@@ -520,6 +520,65 @@ def input_matrix(d: LateralDerivatives) -> np.ndarray:
     )
 
 
+STATE_SIGNALS = (("phi", "rad"), ("beta", "rad"), ("p", "rad/s"), ("r", "rad/s"))
+"""(name, SI unit) of the lateral states X, in the order of :func:`state_matrix`."""
+
+INPUT_SIGNALS = (("delta_a", "rad"), ("delta_r", "rad"))
+"""(name, SI unit) of the lateral inputs U, in the order of :func:`input_matrix`."""
+
+
+def system(d: LateralDerivatives, station: tuple[float, float] | None = None):
+    """The lateral motion at one condition as a :class:`~flightmech.system.LinearSystem`.
+
+    States (phi, beta, p, r), inputs (delta_a, delta_r), outputs the states and the lateral
+    load factor at the c.g., the specific force along body y over g: ``n_y = (Y_beta beta + Y_p
+    p + Y_r r + Y_delta_a delta_a + Y_delta_r delta_r) / g`` (the side forces per unit mass; an
+    accelerometer does not sense gravity). With ``station = (x, z)``, the body-axis position of
+    a point from the c.g. [m] (x forward, z down), also ``n_y_station``: the acceleration of
+    the point adds omega' x rho + omega x (omega x rho), whose terms linear in the
+    perturbations are ``(x r' - z p' + q_e (x p + z r)) / g`` (p', r' from the rows of A and
+    B: C and D terms).
+
+    Parameters
+    ----------
+    d : LateralDerivatives
+        Scalar (one condition).
+    station : (float, float), optional
+        [m, m].
+
+    Returns
+    -------
+    flightmech.system.LinearSystem
+    """
+    from .system import OutputRow, linear_system
+
+    A, B = np.asarray(d.state_matrix(), dtype=float), np.asarray(d.input_matrix(), dtype=float)
+    if A.shape != (4, 4):
+        raise AnalysisError("a lateral system is one condition (got arrays of conditions)")
+    g = float(d.g)
+    c = np.array([0.0, d.Y_beta, d.Y_p, d.Y_r], dtype=float) / g
+    rows = [OutputRow(_signal("n_y"), c, np.array([d.Y_delta_a, d.Y_delta_r], dtype=float) / g)]
+    if station is not None:
+        x, z = (float(v) for v in station)
+        q_e = float(d.q_e)
+        kin = np.array([0.0, 0.0, q_e * x, q_e * z])
+        rows.append(
+            OutputRow(
+                _signal("n_y_station"),
+                c + (x * A[3] - z * A[2] + kin) / g,
+                rows[0].d + (x * B[3] - z * B[2]) / g,
+            )
+        )
+    sys = linear_system(A, B, states=STATE_SIGNALS, inputs=INPUT_SIGNALS)
+    return sys.with_outputs(rows)
+
+
+def _signal(name: str):
+    from .signals import Signal
+
+    return Signal(name, "")
+
+
 def _matrix(entries, columns: int) -> np.ndarray:
     """A (..., 4, columns) matrix from its entries row by row, each a number or an array; the
     arrays broadcast against each other."""

@@ -454,6 +454,58 @@ def input_matrix(d: LongitudinalDerivatives) -> np.ndarray:
     return _matrix([bu, ba, bq, np.zeros_like(V)], 1)
 
 
+STATE_SIGNALS = (("u", "m/s"), ("alpha", "rad"), ("q", "rad/s"), ("theta", "rad"))
+"""(name, SI unit) of the longitudinal states x, in the order of :func:`state_matrix`."""
+
+INPUT_SIGNALS = (("delta_e", "rad"),)
+"""(name, SI unit) of the longitudinal input, in the order of :func:`input_matrix`."""
+
+
+def system(d: LongitudinalDerivatives, station: tuple[float, float] | None = None):
+    """The longitudinal motion at one condition as a :class:`~flightmech.system.LinearSystem`.
+
+    States (u, alpha, q, theta) in stability axes, input delta_e, outputs the states, the
+    flight-path angle ``gamma = theta - alpha`` and the normal load factor at the c.g.
+    ``n_z = (V/g) gamma' = (V/g)(q - alpha')`` (alpha' from the alpha rows of A and B: a C row
+    and a D term). With ``station = (x, z)``, the body-axis position of a point from the c.g.
+    [m] (x forward, z down; turned into the stability axes by alpha_e), also ``n_z_station``:
+    the point's upward acceleration adds ``(x q' + 2 q_e z q) / g``, the terms of
+    omega' x rho + omega x (omega x rho) linear in the perturbations.
+
+    Parameters
+    ----------
+    d : LongitudinalDerivatives
+        Scalar (one condition).
+    station : (float, float), optional
+        [m, m].
+
+    Returns
+    -------
+    flightmech.system.LinearSystem
+    """
+    from .signals import Signal
+    from .system import OutputRow, linear_system
+
+    A, B = np.asarray(d.state_matrix(), dtype=float), np.asarray(d.input_matrix(), dtype=float)
+    if A.shape != (4, 4):
+        raise AnalysisError("a longitudinal system is one condition (got arrays of conditions)")
+    k = float(d.V) / float(d.g)
+    nz_c, nz_d = k * (np.eye(4)[2] - A[1]), -k * B[1]
+    rows = [
+        OutputRow(Signal("gamma", "rad"), {"theta": 1.0, "alpha": -1.0}),
+        OutputRow(Signal("n_z", ""), nz_c, nz_d),
+    ]
+    if station is not None:
+        a = float(d.condition.alpha) if d.condition is not None else 0.0
+        xb, zb = (float(v) for v in station)
+        x, z = xb * math.cos(a) + zb * math.sin(a), -xb * math.sin(a) + zb * math.cos(a)
+        g, q_e = float(d.g), float(d.q_e)
+        c = nz_c + (x * A[2] + 2.0 * q_e * z * np.eye(4)[2]) / g
+        rows.append(OutputRow(Signal("n_z_station", ""), c, nz_d + x * B[2] / g))
+    sys = linear_system(A, B, states=STATE_SIGNALS, inputs=INPUT_SIGNALS)
+    return sys.with_outputs(rows)
+
+
 def _matrix(entries, columns: int) -> np.ndarray:
     parts = [np.asarray(x, dtype=float) for x in entries]
     shape = np.broadcast_shapes(*(p.shape for p in parts))
