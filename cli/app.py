@@ -10,15 +10,33 @@ import importlib
 import sys
 
 import typer
+from typer.core import TyperGroup
 
 from flightmech import __version__
+
+from .errors import reader_closed_is_success
 
 EXIT_CODES_HELP = (
     "Exit status: 0 success; 1 the analysis could not be done, or a limit was exceeded under "
     "--strict; 2 bad input or usage."
 )
 
+
+class _Group(TyperGroup):
+    """The ``fm`` group: a reader that closes stdout early (``fm ... | head``), in the command or
+    in its help, ends it as a success (click would turn the broken pipe into exit 1)."""
+
+    def make_context(self, *args, **kwargs):
+        with reader_closed_is_success():
+            return super().make_context(*args, **kwargs)
+
+    def invoke(self, ctx):
+        with reader_closed_is_success():
+            return super().invoke(ctx)
+
+
 _app = typer.Typer(
+    cls=_Group,
     name="fm",
     help="Lateral-directional flight mechanics of an aircraft described in a YAML file. "
     + EXIT_CODES_HELP,

@@ -71,6 +71,21 @@ def report_problems(exc: InputError) -> None:
         print(problem_text(p), file=sys.stderr)
 
 
+class ReaderClosed(Exception):
+    """stdout was closed by its reader (``fm ... | head``): the output ends there, a success.
+    Not an OSError, so that click does not turn it into exit 1 on the way."""
+
+
+@contextlib.contextmanager
+def reader_closed_is_success():
+    """Inside the block, a broken pipe (the reader of stdout gone) raises :class:`ReaderClosed`
+    for :func:`run` to end with exit 0."""
+    try:
+        yield
+    except BrokenPipeError as exc:
+        raise ReaderClosed() from exc
+
+
 class Terminated(BaseException):
     """Raised by the SIGTERM/SIGHUP handler of :func:`run`, so that every ``with`` block unwinds
     (a temporary output file is removed, the old file stays) before fm exits with 128 + signum.
@@ -135,7 +150,7 @@ def _run(app, argv: list[str] | None) -> int:
     except AnalysisError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_ANALYSIS
-    except BrokenPipeError:
+    except (BrokenPipeError, ReaderClosed):
         quiet_stdout()
         return EXIT_OK
     except KeyboardInterrupt:
@@ -176,4 +191,8 @@ def _run(app, argv: list[str] | None) -> int:
             file=sys.stderr,
         )
         return EXIT_ANALYSIS
+    try:  # what is still buffered, here rather than at exit (where a closed pipe is noise)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        quiet_stdout()
     return rv if isinstance(rv, int) else EXIT_OK

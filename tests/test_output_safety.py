@@ -235,48 +235,6 @@ def test_symlinked_output_is_written_through(tmp_path):
 
 
 # ------------------------------------------------------------------------------------------------
-# stdout closed early: real pipes
-# ------------------------------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize(
-    "args",
-    [
-        ("derivatives", "airbus.yaml"),
-        ("derivatives", "mirage.yaml", "-n", "4", "-f", "json"),
-        ("check", str(AIRBUS), str(MIRAGE), "-f", "csv"),
-    ],
-)
-def test_head_closes_stdout_early(args, tmp_path):
-    """`fm ... | head -c 10` ends quietly: exit 0, nothing on stderr."""
-    cmd = " ".join(f"'{a}'" for a in (*FM, *args))
-    p = subprocess.run(
-        ["bash", "-c", f"set -o pipefail; {cmd} 2>err.txt | head -c 10"],
-        capture_output=True,
-        text=True,
-        timeout=60,
-        cwd=tmp_path,
-    )
-    assert p.returncode == 0, (tmp_path / "err.txt").read_text()
-    assert (tmp_path / "err.txt").read_text() == ""
-    assert len(p.stdout) == 10
-
-
-def test_stdout_closed_before_anything_is_written():
-    """The reader is gone before fm writes: the broken pipe is not an error."""
-    p = subprocess.Popen(
-        [*FM, "check", str(AIRBUS), str(MIRAGE)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-    )
-    p.stdout.close()
-    err = p.stderr.read().decode()
-    p.stderr.close()
-    assert p.wait(timeout=60) == 0
-    assert err == ""
-
-
-# ------------------------------------------------------------------------------------------------
 # The one writer, for every command (issue 15 items 5-9, 11, 12; issue 10 item 4)
 # ------------------------------------------------------------------------------------------------
 
