@@ -13,8 +13,11 @@ The scheme (docs/api.md, "JSON"):
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from typing import Any
+
+import numpy as np
 
 from .units import format_unit_suffix
 
@@ -78,3 +81,29 @@ class Record(dict):
 
     def to_dict(self) -> Record:
         return self
+
+
+@dataclass(frozen=True, eq=False)
+class Columns:
+    """The records of ``size`` rows held as columns (a chunk of sweep points at a time), in the
+    scheme above: :meth:`records` gives the rows as records.
+
+    ``members`` maps each key, in record order, to a (size,) array or to a nested
+    :class:`Columns` (an object member). An array is float (NaN: left out, infinite: null),
+    complex (``{re, im}``, left out where a part is NaN), integer, bool or object (text; None:
+    left out). ``present`` (size,) bool marks the rows that have this object at all (None: every
+    row); a nested object is left out of the rows that do not have it.
+    """
+
+    size: int
+    members: Mapping[str, Any]
+    present: np.ndarray | None = None
+
+    def records(self) -> list[Record | None]:
+        """The rows as records (None for a row that does not have this object)."""
+        values = [
+            (k, v.records() if isinstance(v, Columns) else np.asarray(v).tolist())
+            for k, v in self.members.items()
+        ]
+        here = [True] * self.size if self.present is None else self.present.tolist()
+        return [record((k, v[i]) for k, v in values) if here[i] else None for i in range(self.size)]

@@ -28,11 +28,11 @@ from typing import Any
 import numpy as np
 
 from . import registry
-from .facts import record, unit_key
+from .facts import Columns, unit_key
 from .liftrange import LiftRange, lift_range
 from .longmodal import KINDS
 from .modal import REAL_TOL, mode_metrics
-from .registry import Stability, figure_applies
+from .registry import STABILITY_KEYS, figure_applies
 
 MODE_KEYS = registry.mode_keys("longitudinal")
 """The named longitudinal modes, in registry order."""
@@ -329,52 +329,46 @@ def figure_columns() -> tuple[tuple[str, str], ...]:
     return tuple((f.key, unit_key(f.key, f.unit)) for f in registry.FIGURES if f.key != "phi_beta")
 
 
-def point_columns(batch: LongitudinalBatch) -> dict[str, list]:
-    """The per-point longitudinal facts as lists (JSON keys with unit suffixes)."""
+def point_columns(batch: LongitudinalBatch) -> Columns:
+    """The per-point longitudinal facts as JSON columns (keys with unit suffixes)."""
     lift = batch.lift
+    n = batch.size
     angle = lift.limit not in ("CL_max", "CL_ceiling")
-    bound = np.broadcast_to(np.degrees(lift.bound) if angle else lift.bound, (batch.size,))
-    cols: dict[str, list] = {
-        "pattern": [KINDS[k] for k in batch.kind.tolist()],
-        "CL_e": batch.CL_e.tolist(),
-        "CD_e": batch.CD_e.tolist(),
-        unit_key("alpha_linear", "deg"): (
-            [None] * batch.size
-            if lift.alpha_linear is None
-            else np.degrees(lift.alpha_linear).tolist()
-        ),
-        "lift_limit": [lift.limit] * batch.size,
-        unit_key("lift_bound", "deg" if angle else ""): bound.tolist(),
-        "lift_beyond": np.asarray(lift.beyond, dtype=bool).tolist(),
-        unit_key("n_alpha", "1/rad"): batch.n_alpha.tolist(),
-        unit_key("cap", "1/s^2"): batch.cap.tolist(),
+    bound = np.broadcast_to(np.degrees(lift.bound) if angle else lift.bound, (n,))
+    alpha_linear = np.full(n, np.nan) if lift.alpha_linear is None else lift.alpha_linear
+    cols: dict[str, Any] = {
+        "pattern": np.asarray(KINDS, dtype=object)[batch.kind],
+        "CL_e": batch.CL_e,
+        "CD_e": batch.CD_e,
+        unit_key("alpha_linear", "deg"): np.degrees(alpha_linear),
+        "lift_limit": np.full(n, lift.limit, dtype=object),
+        unit_key("lift_bound", "deg" if angle else ""): bound,
+        "lift_beyond": np.asarray(lift.beyond, dtype=bool),
+        unit_key("n_alpha", "1/rad"): batch.n_alpha,
+        unit_key("cap", "1/s^2"): batch.cap,
     }
     if batch.levels is not None:
-        cols["level_overall"] = batch.levels["overall"].tolist()
-    return cols
+        cols["level_overall"] = batch.levels["overall"]
+    return Columns(n, cols)
 
 
-def add_records(records: list[dict[str, Any]], batch: LongitudinalBatch | None) -> None:
-    """Add the longitudinal facts to the JSON records of a sweep's points (in place): the modes
-    present under ``modes`` (as the lateral ones), the point's facts under ``longitudinal``."""
-    if batch is None:
-        return
-    cols = point_columns(batch)
-    per_mode = {}
+def with_columns(columns: Columns, batch: LongitudinalBatch) -> Columns:
+    """The JSON columns of a sweep's points with the longitudinal facts: the modes present added
+    under ``modes`` (after the lateral ones), the point's facts under ``longitudinal``."""
+    n = batch.size
+    modes = dict(columns.members["modes"].members)
     for key in KEYS:
         m = batch.modes[key]
         if not m["present"].any():
             continue
-        mc: dict[str, list] = {"root": m["eigenvalue"].tolist()}
+        mc: dict[str, Any] = {"root": m["eigenvalue"]}
         for k, col in figure_columns():
-            mc[col] = m[k].tolist()
-        mc["stability"] = [Stability(int(s)).name.lower() for s in m["stability"].tolist()]
+            mc[col] = m[k]
+        mc["stability"] = np.asarray(STABILITY_KEYS, dtype=object)[np.asarray(m["stability"]) + 1]
         info = registry.mode_info(key)
         if batch.levels is not None and info is not None and info.requirement is not None:
-            mc["level"] = batch.levels[info.requirement].tolist()
-        per_mode[key] = (m["present"].tolist(), mc)
-    for i, rec in enumerate(records):
-        rec["longitudinal"] = record((k, v[i]) for k, v in cols.items())
-        for key, (present, mc) in per_mode.items():
-            if present[i]:
-                rec["modes"][key] = record((k, v[i]) for k, v in mc.items())
+            mc["level"] = batch.levels[info.requirement]
+        modes[key] = Columns(n, mc, np.asarray(m["present"], dtype=bool))
+    members = {**columns.members, "modes": Columns(n, modes)}
+    members["longitudinal"] = point_columns(batch)
+    return Columns(n, members)

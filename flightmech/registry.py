@@ -30,6 +30,11 @@ class Stability(enum.IntEnum):
     UNSTABLE = 1
 
 
+STABILITY_KEYS = tuple(s.name.lower() for s in sorted(Stability))
+"""The JSON word of each stability code, indexed by code + 1 (``stable``, ``neutral``,
+``unstable``)."""
+
+
 @dataclass(frozen=True)
 class RequirementInfo:
     """A family of MIL-F-8785C requirements that grades one kind of mode.

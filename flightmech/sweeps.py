@@ -65,10 +65,10 @@ from . import parallel
 from . import units as U
 from .condition import held_alpha
 from .errors import InputError, Problem, TrimError
-from .facts import record, unit_key
+from .facts import Columns, record, unit_key
 from .modal import HandlingBatch, ModeBatch, RootClasses
 from .model import Aircraft, ConditionSpec, alpha_drop
-from .registry import Stability, figure_applies, mode_info, mode_keys
+from .registry import STABILITY_KEYS, figure_applies, mode_info, mode_keys
 
 CHUNK = 32768
 """Points per chunk [-]: bounds the memory of a sweep (about 60 MB of work arrays per chunk)."""
@@ -1022,10 +1022,11 @@ class SweepChunk:
             return None
         return {k: np.asarray(getattr(self.handling, k)) for k in LEVEL_KEYS}
 
-    def records(self) -> list[dict[str, Any]]:
-        """One JSON-ready record per point (facts.py scheme, :func:`point_records`)."""
+    def columns(self) -> Columns:
+        """The JSON records of the points held as columns (facts.py scheme,
+        :func:`point_columns`; with the longitudinal facts when the sweep has them)."""
         modes = {k: self.mode(k) for k in MODE_KEYS_LATERAL}
-        out = point_records(
+        cols = point_columns(
             self.plan,
             self.start,
             self.parameters,
@@ -1036,8 +1037,12 @@ class SweepChunk:
             self.levels(),
         )
         if self.longitudinal is not None:
-            _long("add_records", out, self.longitudinal)
-        return out
+            cols = _long("with_columns", cols, self.longitudinal)
+        return cols
+
+    def records(self) -> list[dict[str, Any]]:
+        """One JSON-ready record per point (:meth:`columns` row by row)."""
+        return self.columns().records()
 
 
 def mode_level_key(key: str) -> str | None:
@@ -1050,7 +1055,7 @@ LEVEL_KEYS = ("dutch_roll", "roll", "spiral", "roll_spiral", "overall")
 """The Level arrays of :class:`flightmech.modal.HandlingBatch` a sweep reports."""
 
 
-def point_records(
+def point_columns(
     plan: SweepPlan,
     start: int,
     parameters: Mapping[str, np.ndarray],
@@ -1059,17 +1064,20 @@ def point_records(
     tracked: np.ndarray,
     modes: Mapping[str, Mapping[str, np.ndarray]],
     levels: Mapping[str, np.ndarray] | None,
-) -> list[dict[str, Any]]:
-    """Points as JSON-ready records (facts.py scheme): parameters, alpha_e, pattern, tracked,
-    the overall Level and the modes present (figures with unit-suffixed keys, stability, Level)."""
+) -> Columns:
+    """Points as JSON records held as columns (facts.py scheme): the point number, the
+    parameters, alpha_e, pattern, tracked, the overall Level and the modes present (each its
+    root, its figures with unit-suffixed keys where they apply, stability and Level)."""
     from .modal import KINDS
 
-    cols: dict[str, list] = {a.key: parameters[a.name].tolist() for a in plan.axes}
-    cols["alpha_e_deg"] = np.degrees(alpha).tolist()
-    cols["pattern"] = [KINDS[k] for k in kind.tolist()]
-    cols["tracked"] = tracked.tolist()
+    n = kind.size
+    cols: dict[str, Any] = {"point": np.arange(start + 1, start + n + 1)}
+    cols.update({a.key: parameters[a.name] for a in plan.axes})
+    cols["alpha_e_deg"] = np.degrees(alpha)
+    cols["pattern"] = np.asarray(KINDS, dtype=object)[kind]
+    cols["tracked"] = tracked
     if levels is not None:
-        cols["level_overall"] = levels["overall"].tolist()
+        cols["level_overall"] = levels["overall"]
     per_mode = {}
     for key in MODE_KEYS_LATERAL:
         m = modes[key]
@@ -1077,25 +1085,16 @@ def point_records(
             continue
         ev = m["eigenvalue"]
         pair, stability = ev.imag != 0, m["stability"]
-        mc: dict[str, list] = {"root": ev.tolist()}
+        mc: dict[str, Any] = {"root": ev}
         for k, col, _unit in figure_columns():  # left out where it does not apply, as fm modes
-            applies = figure_applies(k, pair, stability)
-            mc[col] = np.where(applies, figure(m, k), np.nan).tolist()
-        mc["stability"] = [Stability(int(s)).name.lower() for s in m["stability"].tolist()]
+            mc[col] = np.where(figure_applies(k, pair, stability), figure(m, k), np.nan)
+        mc["stability"] = np.asarray(STABILITY_KEYS, dtype=object)[np.asarray(stability) + 1]
         lk = mode_level_key(key)
         if lk is not None and levels is not None:
-            mc["level"] = levels[lk].tolist()
-        per_mode[key] = (m["present"].tolist(), mc)
-    out = []
-    for i in range(kind.size):
-        rec = record([("point", start + i + 1), *((k, v[i]) for k, v in cols.items())])
-        rec["modes"] = {
-            key: record((k, v[i]) for k, v in mc.items())
-            for key, (present, mc) in per_mode.items()
-            if present[i]
-        }
-        out.append(rec)
-    return out
+            mc["level"] = levels[lk]
+        per_mode[key] = Columns(n, mc, np.asarray(m["present"], dtype=bool))
+    cols["modes"] = Columns(n, per_mode)
+    return Columns(n, cols)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -1563,7 +1562,7 @@ class SweepResult:
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready: the plan's record and one record per point (facts.py scheme)."""
         out = self.plan.to_dict()
-        out["points"] = point_records(
+        cols = point_columns(
             self.plan,
             0,
             self.parameters,
@@ -1574,7 +1573,8 @@ class SweepResult:
             self.levels,
         )
         if self.longitudinal is not None:
-            _long("add_records", out["points"], self.longitudinal)
+            cols = _long("with_columns", cols, self.longitudinal)
+        out["points"] = cols.records()
         return out
 
 

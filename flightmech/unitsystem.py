@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from . import units as U
-from .facts import Record, unit_key
+from .facts import Columns, Record, unit_key
 
 NAMED_DIMENSIONS: tuple[tuple[str, U.Dimension], ...] = (
     ("length", U.LENGTH),
@@ -181,6 +181,20 @@ class UnitSystem:
         if isinstance(data, (list, tuple)):
             return [self.convert_record(v) for v in data]
         return data
+
+    def convert_columns(self, columns: Columns) -> Columns:
+        """:meth:`convert_record` of records held as columns (:class:`flightmech.facts.Columns`),
+        nested objects included: the same keys and values as the converted records."""
+        if self.is_si:
+            return columns
+        members = {}
+        for k, v in columns.members.items():
+            if isinstance(v, Columns):
+                members[k] = self.convert_columns(v)
+            else:
+                k2, v2 = self.convert_key(k, v)
+                members[k2] = v if v2 is v else np.asarray(v2)
+        return Columns(columns.size, members, columns.present)
 
 
 def _convert_json(system: UnitSystem, value: Any, unit: str) -> Any:
