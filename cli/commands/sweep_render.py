@@ -422,7 +422,8 @@ class Summary:
         where = self.plan.point
         for key, s in self.modes.items():
             d: dict = {"points": s["points"], "unstable_points": s["unstable"]}
-            for f, ((lo, ilo), (hi, ihi)) in s["figs"].items():
+            for f in (f for f in SUMMARY_FIGURES if f in s["figs"]):  # not the order first seen
+                (lo, ilo), (hi, ihi) = s["figs"][f]
                 d[f] = {"min": json_value(lo), "min_at": where(ilo)}
                 d[f].update(max=json_value(hi), max_at=where(ihi))
             d["stability_changes"] = [
