@@ -29,9 +29,9 @@ Prints, measured side by side on this machine, the medians of several runs of:
    ``--set aerodynamics.Cn_beta=0.05:1.75:1000000``, ``--format csv`` to a temporary file
    (target < 1 GB each).
 9. ``fm sweep airbus.yaml -n -1:6:100000`` written as a table, as ``--format csv -o FILE`` and
-   as ``--format json -o FILE``, fresh processes run interleaved (target: CSV and JSON each
-   <= 2x the table); and the same CSV and JSON without the ``fast`` extra (orjson blocked in
-   the process), for information.
+   as ``--format json -o FILE``, fresh processes run interleaved, each with orjson blocked (no
+   extra is needed: target CSV and JSON each <= 3x the table); and whether every root of the CSV
+   and the JSON reads back, bit for bit, as the API's value.
 7. ``fm check`` on each bad input file of the tests, in a fresh process (target < 1 s each;
    ``benchmarks/bad_inputs.py`` prints every row).
 8. Monte Carlo: ``fm sweep mirage.yaml -n 4`` with four sampled derivatives and 10^6 samples,
@@ -52,6 +52,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import json
 import os
 import statistics
 import subprocess
@@ -413,57 +414,76 @@ def report_memory(runs: list[dict]) -> None:
 
 
 WRITER_SWEEP = ("sweep", "airbus.yaml", "-n", "-1:6:{n}")
-NO_FAST = "import sys; sys.modules['orjson'] = None; from flightmech_cli.app import main; "
-NO_FAST += "sys.exit(main(sys.argv[1:]))"
-"""``fm`` with orjson blocked: the writer's plain path (each distinct value through repr)."""
+NO_EXTRA = "import sys; sys.modules['orjson'] = None; from flightmech_cli.app import main; "
+NO_EXTRA += "sys.exit(main(sys.argv[1:]))"
+"""``fm`` with orjson blocked (an import of it would fail): the writers need no extra."""
 
 
-def bench_writers(env: dict, repeat: int, points: int) -> dict[str, float]:
-    """9. the same sweep as a table, CSV and JSON to a file, in fresh processes side by side."""
+def bench_writers(env: dict, repeat: int, points: int) -> dict:
+    """9. the same sweep as a table, CSV and JSON to a file, fresh processes run interleaved,
+    orjson blocked in each; and whether every number of the CSV and JSON reads back as the API's
+    value."""
     args = [a.format(n=points) for a in WRITER_SWEEP]
     with tempfile.TemporaryDirectory() as tmp:
-        fm = [PY, "-m", "flightmech_cli", *args]
-        plain = [PY, "-c", NO_FAST, *args]
+        fm = [PY, "-c", NO_EXTRA, *args]
         cmds = {
             "table": [*fm, "-o", f"{tmp}/t.txt"],
             "csv": [*fm, "--format", "csv", "-o", f"{tmp}/s.csv"],
             "json": [*fm, "--format", "json", "-o", f"{tmp}/s.json"],
-            "csv_plain": [*plain, "--format", "csv", "-o", f"{tmp}/p.csv"],
-            "json_plain": [*plain, "--format", "json", "-o", f"{tmp}/p.json"],
         }
         out = _walls(cmds, env, repeat)
-        out["same"] = all(
-            Path(f"{tmp}/{a}").read_bytes() == Path(f"{tmp}/{b}").read_bytes()
-            for a, b in (("s.csv", "p.csv"), ("s.json", "p.json"))
-        )
+        out["exact"] = _writers_exact(f"{tmp}/s.csv", f"{tmp}/s.json", points)
+        out["mb"] = {k: Path(f"{tmp}/s.{k}").stat().st_size / 1e6 for k in ("csv", "json")}
     out["points"] = points
     return out
 
 
+def _writers_exact(csv_file: str, json_file: str, points: int) -> bool:
+    """Every root of the written CSV and JSON reads back, bit for bit, as the API's."""
+    import csv
+
+    import numpy as np
+
+    from flightmech.sweeps import sweep
+
+    r = sweep("airbus.yaml", load_factor=np.linspace(-1, 6, points))
+    want = {}
+    for key in r.modes:
+        m = r.mode(key)
+        for i in np.flatnonzero(m["present"]):
+            want[(int(i) + 1, key)] = complex(m["eigenvalue"][i])
+    with open(csv_file, newline="") as fh:
+        got = {
+            (int(row["point"]), row["mode"]): complex(
+                float(row["root_re_1_s"]), float(row["root_im_1_s"])
+            )
+            for row in csv.DictReader(fh)
+        }
+    with open(json_file) as fh:
+        doc = json.load(fh)
+    from_json = {
+        (p["point"], key): complex(m["root"]["re"], m["root"]["im"])
+        for p in doc["points"]
+        for key, m in p["modes"].items()
+    }
+    return got == want and from_json == want
+
+
 def report_writers(w: dict) -> None:
     """Print the rows of 9. with their targets."""
-    try:
-        from flightmech_cli.fastcsv import _orjson
-
-        fast = "orjson " + _orjson().__version__ if _orjson() else "not installed"
-    except ImportError:
-        fast = "?"
     print(f"\n9. fm sweep airbus.yaml -n -1:6:{w['points']}: table vs --format csv/json -o FILE")
-    print(f"  (fresh processes, interleaved; the fast extra: {fast})")
-    for key, label, target in (
-        ("csv", "--format csv -o FILE vs table [s]", 2.0),
-        ("json", "--format json -o FILE vs table [s]", 2.0),
-        ("csv_plain", "  without the fast extra: csv [s]", None),
-        ("json_plain", "  without the fast extra: json [s]", None),
+    print("  (fresh processes, interleaved; orjson blocked: no extra)")
+    for key, label in (
+        ("csv", f"--format csv -o FILE ({w['mb']['csv']:.0f} MB) vs table [s]"),
+        ("json", f"--format json -o FILE ({w['mb']['json']:.0f} MB) vs table [s]"),
     ):
         r = w[key] / w["table"]
-        flag = "" if target is None else ("met" if r <= target else "MISSED")
-        goal = "(for information)" if target is None else f"<= {target:g}x the table"
+        flag = "met" if r <= 3.0 else "MISSED"
         print(
             f"  {label:<44} {w[key]:>12.4g} {w['table']:>12.4g} {'s':<5} {r:>8.2f}x  "
-            f"{goal:<22} {flag}"
+            f"{'<= 3x the table':<22} {flag}"
         )
-    print(f"  same bytes with and without the extra: {'yes' if w['same'] else 'NO'}")
+    print(f"  every root read back from the CSV and the JSON as the API's: {w['exact']}")
 
 
 MC_SAMPLE = (

@@ -917,18 +917,9 @@ class MonteCarloPlan:
         scheduler: str | None = None,
         full: bool = False,
         progress: Callable[[int, int], None] | None = None,
-        ahead: bool = False,
     ) -> Iterator[ChunkResult]:
         """The chunk results in task order, computed locally, on ``workers`` processes or on
-        the Dask cluster at ``scheduler`` (identical results). With ``ahead`` the next chunk is
-        computed (or waited for) on a background thread while the caller works on the current
-        one (:func:`flightmech.parallel.ahead`; ``progress`` is then called from that thread)."""
-        from .parallel import ahead as computed_ahead
-
-        results = self._run(workers, scheduler, full, progress)
-        return computed_ahead(results) if ahead else results
-
-    def _run(self, workers, scheduler, full, progress) -> Iterator[ChunkResult]:
+        the Dask cluster at ``scheduler`` (identical results)."""
         from .parallel import map_tasks
 
         tasks = self.tasks(full)

@@ -63,33 +63,6 @@ def map_tasks(
         )
 
 
-def ahead(items: Iterator[T]) -> Iterator[T]:
-    """The items of an iterator, in order, each next one computed on a background thread while
-    the caller works on the current one.
-
-    At most two items are held (the caller's and the next). numpy's linear algebra and its array
-    operations release the interpreter lock, so the analysis of a sweep's next chunk goes on
-    while this one is written. The items are those of ``items`` (computed one after the other,
-    by the one thread); an exception raised by ``items`` is raised here, where its item would
-    have come. Closing this generator waits for the item being computed and closes ``items``.
-    """
-    from concurrent.futures import ThreadPoolExecutor
-
-    end = object()
-    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="flightmech-ahead") as pool:
-        pending = pool.submit(next, items, end)
-        try:
-            while (item := pending.result()) is not end:
-                pending = pool.submit(next, items, end)
-                yield item
-        finally:
-            if not pending.cancel():
-                pending.exception()  # wait for the item being computed (its error is dropped)
-            close = getattr(items, "close", None)
-            if close is not None:
-                close()
-
-
 def _processes(fn, tasks, workers: int) -> Iterator[Any]:
     """The pool's results in task order. Each worker is given one task at first; while they
     start (about a second: the interpreter and the imports) the parent computes the next tasks

@@ -61,7 +61,6 @@ from typing import Any
 
 import numpy as np
 
-from . import parallel
 from . import units as U
 from .condition import held_alpha
 from .errors import InputError, Problem, TrimError
@@ -1486,15 +1485,9 @@ def iter_sweep(
     category: str | None = None,
     chunk: int = CHUNK,
     progress: Callable[[int, int], None] | None = None,
-    ahead: bool = False,
 ) -> Iterator[SweepChunk]:
     """The chunks of a sweep, one at a time (bounded memory); arguments as :func:`sweep`, with
     the points per ``chunk`` and a ``progress(done, total)`` callable.
-
-    With ``ahead`` the next chunk is computed on a background thread while the caller works on
-    the current one (:func:`flightmech.parallel.ahead`: the same chunks, at most two held; what
-    lets ``fm sweep --format csv`` write one chunk while the next is analysed). ``progress``
-    is then called from that thread.
 
     Planning errors are raised at the call; errors of the points (no trim) as the chunks come.
     Each chunk's ``plan`` describes the sweep.
@@ -1511,7 +1504,7 @@ def iter_sweep(
         category=category,
         chunk=chunk,
     )
-    return parallel.ahead(plan.run(progress)) if ahead else plan.run(progress)
+    return plan.run(progress)
 
 
 @dataclass(frozen=True, eq=False)

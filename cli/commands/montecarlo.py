@@ -169,18 +169,15 @@ def run(file, sweep_args, condition_args, mc_args, aircraft_class, category, fmt
     check_outputs({"--output": output, "--plot": plot}, base.files)
     progress = _Progress()
     run = dict(workers=workers, scheduler=scheduler, progress=progress)
-    chunks = None
     try:
-        if fmt == "csv":  # each next chunk computed while the one before is written
-            chunks = plan.run(full=True, ahead=True, **run)
+        if fmt == "csv":
+            chunks = plan.run(full=True, **run)
             result, cloud = render.stream_csv(plan, chunks, output, base.files, plot, summary)
         else:
             cloud = render.Cloud(plan) if plot is not None else None
             keep = cloud.add if cloud is not None else None
             result = plan.summarise(summary=summary, keep=keep, **run)
     finally:
-        if chunks is not None:  # the chunk being computed ahead is waited for
-            chunks.close()
         progress.close()
     if fmt != "csv":
         render.emit_result(result, file, base, fmt, output)

@@ -1,5 +1,5 @@
 """The words of the Monte Carlo form of ``fm sweep``: the summary tables, the JSON, the
-per-sample CSV (through the sweep's CSV columns and the one streaming writer) and the samples
+per-sample CSV (the sweep's CSV columns, :mod:`flightmech_cli.rows`) and the samples
 kept for the figure. Everything is built from :class:`flightmech.montecarlo.MonteCarloResult`
 and the chunk results; nothing is computed that the core does not give.
 """
@@ -57,7 +57,7 @@ def stream_csv(plan, chunks, output, inputs: tuple, plot, summary: str):
     for the figure)."""
     from flightmech.montecarlo import Accumulator
 
-    from .. import fastcsv
+    from .. import rows
     from ..output import open_output
     from .sweep_render import CsvColumns
 
@@ -66,15 +66,14 @@ def stream_csv(plan, chunks, output, inputs: tuple, plot, summary: str):
     columns = CsvColumns(_CsvPlan(plan))
     sample = columns.header().index("sample")
     with open_output(output, inputs=inputs) as fh:
-        fh.write(",".join(columns.header()) + "\n")
-        with fastcsv.written_behind(fh) as write:  # each block written while the next is made
-            for r in chunks:
-                if acc is not None:
-                    acc.add(r)
-                    cloud.add(r)
-                values = columns.values(_csv_chunk(plan, r))
-                values[sample] = values[sample].astype(np.int64)  # exact: below 2**53
-                write(fastcsv.csv_bytes(values))
+        fh.write(rows.csv_header(columns.header()))
+        for r in chunks:
+            if acc is not None:
+                acc.add(r)
+                cloud.add(r)
+            values = columns.values(_csv_chunk(plan, r))
+            values[sample] = values[sample].astype(np.int64)  # exact: below 2**53
+            rows.write_csv(fh, values)
     return (acc.result() if acc is not None else None), cloud
 
 

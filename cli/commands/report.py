@@ -448,12 +448,9 @@ def sweep_section(ctx: Context, axes: list) -> Section:
     plan = head.plan
     summary, shown = render.Summary(plan), render.Shown(plan)
     sampler = TrackSampler(render.Sampler(plan))
-    try:
-        for chunk in itertools.chain([head], rest):
-            for part in (summary, sampler, shown):
-                part.add(chunk)
-    finally:
-        rest.close()  # the chunk being computed ahead is waited for
+    for chunk in itertools.chain([head], rest):
+        for part in (summary, sampler, shown):
+            part.add(chunk)
     rep = render.table_report(plan, ctx.file, base, summary, shown, ctx.conventions, ctx.units)
     title = f"{base.name}: sweep of {render.axes_text(plan)}"
     figures = [

@@ -3,10 +3,10 @@ any numeric field of the aircraft file, vectorised, streamed, with a root-locus 
 
 Options are parsed with the core's range parser (:func:`flightmech.sweeps.condition_axis`,
 :func:`~flightmech.sweeps.field_axis`), the sweep is one call of
-:func:`flightmech.sweeps.iter_sweep`, and the chunks are rendered as they come: CSV and JSON
-through the one streaming writer, the table through the report model of ``cli/output.py``, the
-figure by :mod:`flightmech_cli.plots`. rich is imported only for the table and the progress bar,
-matplotlib only when plotting.
+:func:`flightmech.sweeps.iter_sweep`, and the chunks are rendered as they come: CSV rows and
+JSON records by :mod:`flightmech_cli.rows` into the one writer of ``cli/output.py``, the table
+through its report model, the figure by :mod:`flightmech_cli.plots`. rich is imported only for
+the table and the progress bar, matplotlib only when plotting.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ import typer
 
 from flightmech.errors import InputError, Problem
 
-from .. import fastcsv
+from .. import rows
 from ..common import (
     AlphaOpt,
     ConditionFileOpt,
@@ -355,14 +355,12 @@ def _where(p) -> tuple:
 
 
 def _chunks(base, spec, axes, cls, cat, progress):
-    """The API call: the sweep's first chunk and the rest (each next chunk computed while the
-    one before is written), with the file's own warnings not repeated."""
+    """The API call: the sweep's first chunk and the rest, with the file's own warnings not
+    repeated."""
     from flightmech.sweeps import iter_sweep
 
     kwargs = _arguments(axes)
-    chunks = iter_sweep(
-        base, spec, aircraft_class=cls, category=cat, progress=progress, ahead=True, **kwargs
-    )
+    chunks = iter_sweep(base, spec, aircraft_class=cls, category=cat, progress=progress, **kwargs)
     head = next(chunks)
     # the file's own warnings were printed by load(); the sweep's loads name the file by its
     # absolute path, so a warning is the same one when its place and message are
@@ -377,7 +375,6 @@ def _chunks(base, spec, axes, cls, cat, progress):
 
 def _run(file, base, spec, axes, cls, cat, fmt, output, plot, system=None, conventions="notes"):
     progress = _Progress()
-    rest = None
     try:
         # the first chunk is computed before anything is written: a sweep that fails at once
         # (no trim, a condition out of range) leaves stdout empty, not a lone header
@@ -402,8 +399,6 @@ def _run(file, base, spec, axes, cls, cat, fmt, output, plot, system=None, conve
         else:
             _stream(plan, file, chunks, summary, sampler, fmt, output, base.files, system)
     finally:
-        if rest is not None:  # the chunk being computed ahead is waited for: nothing runs on
-            rest.close()
         progress.close()
     if sampler is not None:
         from ..plots import sweep_figure
@@ -417,41 +412,29 @@ def _run(file, base, spec, axes, cls, cat, fmt, output, plot, system=None, conve
 
 
 def _stream(plan, file, chunks, summary, sampler, fmt, output, inputs: tuple, system=None) -> None:
-    """CSV or JSON, chunk by chunk, through the one streaming writer (parameters in ``system``);
-    each chunk's text is written while the next is formatted (fastcsv.written_behind)."""
+    """CSV or JSON, chunk by chunk, through the one writer (parameters in ``system``)."""
     columns = render.columns_for(plan, system)
     system = columns.system
     with open_output(output, inputs=inputs) as fh:
-        if fmt == "csv":
-            fh.write(",".join(columns.header()) + "\n")
-        else:
-            fh.write(render.json_head(plan, file, columns))
+        csv = fmt == "csv"
+        head = rows.csv_header(columns.header()) if csv else render.json_head(plan, file, columns)
+        fh.write(head)
         first = True
-        with fastcsv.written_behind(fh) as write:
-            for chunk in chunks:
-                summary.add(chunk)
-                if sampler is not None:
-                    sampler.add(chunk)
-                write(_chunk_text(chunk, fmt, columns, first))
+        for chunk in chunks:
+            summary.add(chunk)
+            if sampler is not None:
+                sampler.add(chunk)
+            if csv:
+                rows.write_csv(fh, columns.values(chunk))
+            else:
+                rows.write_json_records(fh, system.convert_columns(chunk.columns()), first)
                 first = first and chunk.size == 0
-        if fmt == "json":
+        if not csv:
             fh.write(
                 '\n  ],\n  "summary": '
                 + json.dumps(summary.as_dict(), ensure_ascii=False, allow_nan=False)
                 + "\n}\n"
             )
-
-
-def _chunk_text(chunk, fmt: str, columns, first: bool) -> bytes | list[bytes]:
-    """A chunk's CSV rows or JSON point records (``,\n`` before them unless ``first``), UTF-8,
-    in one text or in pieces."""
-    if fmt == "csv":
-        return render.csv_chunk(columns, chunk)
-    system = columns.system
-    if system.is_si and chunk.longitudinal is None:  # the column writer (lateral records)
-        return render.json_pieces(chunk, first)
-    texts = [json.dumps(system.convert_record(rec), ensure_ascii=False) for rec in chunk.records()]
-    return (("" if first or not texts else ",\n") + ",\n".join(texts)).encode()
 
 
 def _save_figure(fig, path: str, inputs: tuple) -> None:
