@@ -46,30 +46,51 @@ def objects(items) -> np.ndarray:
 
 def float_texts(values: np.ndarray, special: dict, seen: list | None = None) -> np.ndarray:
     """The text of each float (an object array): ``repr`` of a finite value, ``special`` of
-    NaN and the infinities. A value equal, bit for bit, to the one before it reuses its text, and
-    so does a column equal to one in ``seen`` wherever it has a value (σ is the real part of the
-    root): ``seen`` collects the (bits, texts) of the columns of a block."""
+    NaN and the infinities.
+
+    A value equal, bit for bit, to the one in the row before it reuses its text. ``seen``
+    collects the (bits, texts) of the float columns of a block: a column whose values have the
+    magnitudes of an earlier column's wherever it has a value (σ is the real part of the root,
+    ω_n its magnitude for a real root) takes that column's texts, the sign flipped where the
+    signs differ (``repr(-x)`` is ``"-" + repr(x)``)."""
     a = np.asarray(values, dtype=np.float64)
     bits = a.view(np.int64)
     here = ~np.isnan(a)
-    first = np.flatnonzero(here)[:1]
-    for other, texts in seen or ():
-        if np.array_equal(other[first], bits[first]) and np.array_equal(other[here], bits[here]):
-            out = texts.copy()
-            out[~here] = special["nan"]
-            return out
-    new = np.ones(a.size, dtype=bool)
-    new[1:] = bits[1:] != bits[:-1]
     finite = np.isfinite(a)
-    new &= finite
-    out = objects(["", *map(float.__repr__, a[new].tolist())])[np.cumsum(new)]
+    out = _seen_texts(bits, here, seen or ())
+    if out is None:
+        new = np.ones(a.size, dtype=bool)
+        new[1:] = bits[1:] != bits[:-1]
+        new &= finite
+        out = objects(["", *map(float.__repr__, a[new].tolist())])[np.cumsum(new)]
+        if seen is not None:
+            seen.append((bits, out))
     if not finite.all():
         out[~here] = special["nan"]
         out[a == np.inf] = special["inf"]
         out[a == -np.inf] = special["-inf"]
-    if seen is not None:
-        seen.append((bits, out))
     return out
+
+
+MAGNITUDE = np.int64(0x7FFF_FFFF_FFFF_FFFF)
+"""The bits of a float but its sign."""
+
+
+def _seen_texts(bits: np.ndarray, here: np.ndarray, seen) -> np.ndarray | None:
+    """The texts of a column from an earlier one of the same magnitudes where it has values
+    (:func:`float_texts`), or None."""
+    first = np.flatnonzero(here)[:1]
+    magnitude = bits & MAGNITUDE
+    for other, texts in seen:
+        if not np.array_equal(other[first] & MAGNITUDE, magnitude[first]):
+            continue  # the usual case, told at one value
+        if not np.array_equal(other[here] & MAGNITUDE, magnitude[here]):
+            continue
+        out = texts.copy()
+        flip = np.flatnonzero(here & (other != bits))
+        out[flip] = [t[1:] if t[0] == "-" else "-" + t for t in texts[flip].tolist()]
+        return out
+    return None
 
 
 def _words(values: np.ndarray, fmt) -> np.ndarray:
@@ -120,22 +141,25 @@ def write_csv(stream: TextIO, arrays: Sequence[np.ndarray]) -> None:
         stream.write(csv_rows([a[i : i + BLOCK] for a in arrays]))
 
 
-def _json_values(values: np.ndarray, seen: list) -> np.ndarray:
-    """The JSON text of each value of a column that is not complex (``""``: left out)."""
+def _json_values(values: np.ndarray, seen: list) -> tuple[np.ndarray, np.ndarray]:
+    """The JSON text of each value of a column that is not complex, and where it is not left out
+    (NaN, None)."""
     a = np.asarray(values)
     if a.dtype == bool:
-        return objects(["false", "true"])[a.astype(np.intp)]
+        return objects(["false", "true"])[a.astype(np.intp)], np.ones(a.size, dtype=bool)
     if a.dtype.kind == "f":
-        return float_texts(a, JSON_SPECIAL, seen)
+        return float_texts(a, JSON_SPECIAL, seen), ~np.isnan(a)
     if a.dtype.kind in "iu":
-        return objects(list(map(str, a.tolist())))
-    return _words(a, lambda v: "" if v is None else json.dumps(v, ensure_ascii=False))
+        return objects(list(map(str, a.tolist()))), np.ones(a.size, dtype=bool)
+    texts = _words(a, lambda v: "" if v is None else json.dumps(v, ensure_ascii=False))
+    return texts, texts != ""
 
 
 def _pieces(columns: Columns, here: np.ndarray, seen: list) -> list[np.ndarray]:
     """The text of the rows of an object in pieces (object arrays, to be joined row by row):
     ``{``, each member's name (``, "key": `` after a member present in the row) and value,
-    ``}``; every piece ``""`` in a row that does not have the object, or the member."""
+    ``}``; every piece ``""`` in a row that does not have the object, or the member, and no piece
+    for a member that no row has."""
     if columns.present is not None:
         here = here & columns.present
     out = [objects(["", "{"])[here.astype(np.intp)]]
@@ -146,15 +170,16 @@ def _pieces(columns: Columns, here: np.ndarray, seen: list) -> list[np.ndarray]:
             value = Columns(columns.size, {"re": value.real, "im": value.imag}, ok)
         if isinstance(value, Columns):
             ok = here if value.present is None else here & value.present
-            pieces = _pieces(value, here, seen)
+            pieces = _pieces(value, ok, seen) if ok.any() else []
         else:
-            texts = _json_values(value, seen)
-            ok = here & (texts != "")
-            pieces = [np.where(ok, texts, "")]
-        name = json.dumps(key, ensure_ascii=False) + ": "
-        out.append(objects(["", name, ", " + name])[ok * (1 + earlier)])
-        out += pieces
-        earlier |= ok
+            texts, ok = _json_values(value, seen)
+            ok &= here
+            pieces = [texts if ok.all() else np.where(ok, texts, "")]
+        if ok.any():
+            name = json.dumps(key, ensure_ascii=False) + ": "
+            out.append(objects(["", name, ", " + name])[ok * (1 + earlier)])
+            out += pieces
+            earlier |= ok
     out.append(objects(["", "}"])[here.astype(np.intp)])
     return out
 

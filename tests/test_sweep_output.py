@@ -68,22 +68,28 @@ def test_every_float_reads_back_as_itself(values):
             assert _same(float(cell), x)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=300, deadline=None)
 @given(st.lists(FLOATS, min_size=1, max_size=40), st.data())
-def test_a_column_equal_to_an_earlier_one_where_it_has_values(values, data):
-    """sigma is the real part of the root: its texts are the root's, with empty cells (left out
-    members) where it has none; a column that differs anywhere is formatted itself."""
+def test_a_column_of_the_magnitudes_of_an_earlier_one(values, data):
+    """sigma is the real part of the root, omega_n its magnitude for a real root: their texts
+    are taken from the root's (the sign flipped where it differs), with empty cells (members left
+    out) where they have no value; a column that differs anywhere is formatted itself. The texts
+    are those of each column formatted alone."""
     a = np.array(values, dtype=float)
-    holes = np.array(data.draw(st.lists(st.booleans(), min_size=a.size, max_size=a.size)))
+    n = a.size
+    holes = np.array(data.draw(st.lists(st.booleans(), min_size=n, max_size=n)))
+    signs = np.array(data.draw(st.lists(st.sampled_from([1.0, -1.0]), min_size=n, max_size=n)))
     b = np.where(holes, np.nan, a)
-    c = b.copy()
-    c[data.draw(st.integers(0, a.size - 1))] = 0.5  # differs (or equals) at one place
+    c = np.where(holes, np.nan, np.copysign(a, signs * np.copysign(1.0, a)))  # sign changed
+    d = c.copy()
+    d[data.draw(st.integers(0, n - 1))] = 0.5  # differs (or not) at one place
+    columns = (a, b, c, np.abs(a), d)
     for special in (W.CSV_SPECIAL, W.JSON_SPECIAL):
         seen: list = []
-        texts = [W.float_texts(x, special, seen).tolist() for x in (a, b, c)]
-        assert texts == [W.float_texts(x, special).tolist() for x in (a, b, c)]
-    got = list(csv.reader(io.StringIO(W.csv_rows([np.arange(a.size), a, b, c]))))
-    for j, col in enumerate((a, b, c), start=1):
+        texts = [W.float_texts(x, special, seen).tolist() for x in columns]
+        assert texts == [W.float_texts(x, special).tolist() for x in columns]
+    got = list(csv.reader(io.StringIO(W.csv_rows([np.arange(n), *columns]))))
+    for j, col in enumerate(columns, start=1):
         back = [float(r[j]) if r[j] else math.nan for r in got]
         assert all(_same(x, y) for x, y in zip(back, col.tolist(), strict=True))
 

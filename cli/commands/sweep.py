@@ -421,12 +421,12 @@ def _stream(plan, file, chunks, summary, sampler, fmt, output, inputs: tuple, sy
         fh.write(head)
         first = True
         for chunk in chunks:
-            summary.add(chunk)
             if sampler is not None:
                 sampler.add(chunk)
             if csv:
                 rows.write_csv(fh, columns.values(chunk))
-            else:
+            else:  # the JSON document ends with the summary
+                summary.add(chunk)
                 rows.write_json_records(fh, system.convert_columns(chunk.columns()), first)
                 first = first and chunk.size == 0
         if not csv:
