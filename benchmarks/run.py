@@ -25,9 +25,9 @@ Prints, measured side by side on this machine, the medians of several runs of:
    turns, three rounds, medians.
 4. A step response of all eight channels on 10^4 samples: ``flightmech.timeresp.step_response``
    (with ``transfer_functions``) against ``control.step_response`` (target >= 20x faster).
-5. The peak memory (max RSS) and wall time of ``fm sweep airbus.yaml -n -1:6:1000000`` and of
-   ``--set aerodynamics.Cn_beta=0.05:1.75:1000000``, ``--format csv`` to a temporary file
-   (target < 1 GB each).
+5. The peak memory (max RSS) and wall time of ``fm sweep airbus.yaml -n -1:6:1000000`` as
+   ``--format csv`` and ``--format json`` and of ``--set aerodynamics.Cn_beta=0.05:1.75:1000000``
+   as CSV, to a temporary file (target < 1 GB each).
 9. ``fm sweep airbus.yaml -n -1:6:100000`` written as a table, as ``--format csv -o FILE`` and
    as ``--format json -o FILE``, fresh processes run interleaved, each with orjson blocked (no
    extra is needed: target CSV and JSON each <= 3x the table); and whether every root of the CSV
@@ -363,21 +363,23 @@ def bench_custom_input(rows: int = 10_000) -> list[tuple[str, float, float]]:
 
 
 MEMORY_SWEEPS = (
-    ("-n", "-1:6:{n}"),
-    ("--set", "aerodynamics.Cn_beta=0.05:1.75:{n}"),
+    ("-n", "-1:6:{n}", "csv"),
+    ("-n", "-1:6:{n}", "json"),
+    ("--set", "aerodynamics.Cn_beta=0.05:1.75:{n}", "csv"),
 )
-"""The streamed sweeps of 5.: a condition parameter and a field of the file (airbus.yaml)."""
+"""The streamed sweeps of 5.: a condition parameter as CSV and JSON, a field of the file as CSV
+(airbus.yaml)."""
 
 
 def bench_memory(env: dict, points: int) -> list[dict]:
-    """5. peak RSS of streamed sweeps written as CSV to a file, each in a fresh process."""
+    """5. peak RSS of streamed sweeps written to a file, each in a fresh process."""
     out = []
-    for option, value in MEMORY_SWEEPS:
+    for option, value, fmt in MEMORY_SWEEPS:
         with tempfile.TemporaryDirectory() as tmp:
-            target = Path(tmp) / "sweep.csv"
+            target = Path(tmp) / f"sweep.{fmt}"
             args = [option, value.format(n=points)]
             cmd = [PY, "-m", "flightmech_cli", "sweep", "airbus.yaml", *args]
-            cmd += ["--format", "csv", "--output", str(target)]
+            cmd += ["--format", fmt, "--output", str(target)]
             t = time.perf_counter()
             proc = subprocess.Popen(
                 cmd, env=env, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
@@ -387,15 +389,16 @@ def bench_memory(env: dict, points: int) -> list[dict]:
             if os.waitstatus_to_exitcode(status) != 0:
                 raise SystemExit(f"fm sweep {' '.join(args)} failed")
             with open(target, "rb") as fh:
-                rows = sum(1 for _ in fh) - 1
+                lines = sum(1 for _ in fh)
             size = target.stat().st_size
         out.append(
             {
                 "args": " ".join(args),
+                "format": fmt,
                 "points": points,
                 "rss_mb": usage.ru_maxrss / 1024,
                 "wall": wall,
-                "rows": rows,
+                "lines": lines,
                 "bytes": size,
             }
         )
@@ -405,11 +408,13 @@ def bench_memory(env: dict, points: int) -> list[dict]:
 def report_memory(runs: list[dict]) -> None:
     """Print the rows of 5. with their target."""
     for m in runs:
-        print(f"\n5. fm sweep airbus.yaml {m['args']} --format csv --output FILE")
+        fmt = m["format"]
+        print(f"\n5. fm sweep airbus.yaml {m['args']} --format {fmt} --output FILE")
         flag = "met" if m["rss_mb"] < 1024 else "MISSED"
+        size = f"{m['lines']} lines, {m['bytes'] / 1e6:.0f} MB of {fmt.upper()}"
         print(
             f"  peak RSS {m['rss_mb']:.0f} MB (target < 1024 MB: {flag}); "
-            f"wall {m['wall']:.1f} s; {m['rows']} rows, {m['bytes'] / 1e6:.0f} MB of CSV"
+            f"wall {m['wall']:.1f} s; {size}"
         )
 
 
