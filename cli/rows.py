@@ -6,8 +6,8 @@
   the floats is most of the work (``repr`` takes 0.2-0.4 us a value, a 10^5-point sweep has
   about 2*10^6 distinct ones), so a value is formatted once where it repeats plainly: a value
   equal, bit for bit, to the one in the row before it (a point's parameters on each of its mode
-  rows) and a column equal to an earlier one of the block wherever it has a value (sigma is the
-  real part of the root) reuse those texts.
+  rows) and a column equal in magnitude to an earlier one of the block wherever it has a value
+  (sigma is the real part of the root, omega_n its magnitude for a real root) reuse those texts.
 * **CSV**: NaN (a figure that does not apply) is an empty cell, an infinite value ``inf`` or
   ``-inf``, a flag ``yes``/``no``, a text quoted as RFC 4180 when it holds a comma, a quote or a
   line break.
