@@ -62,14 +62,13 @@ from typing import Any
 
 import numpy as np
 
-from . import parallel
 from . import units as U
 from .condition import held_alpha
 from .errors import InputError, Problem, TrimError
-from .facts import record, unit_key
+from .facts import Columns, record, unit_key
 from .modal import HandlingBatch, ModeBatch, RootClasses
 from .model import Aircraft, ConditionSpec, Provenance, load_factor_change
-from .registry import Stability, figure_applies, mode_info, mode_keys
+from .registry import STABILITY_KEYS, figure_applies, mode_info, mode_keys
 from .rounding import cluster_roots
 
 CHUNK = 32768
@@ -1111,10 +1110,11 @@ class SweepChunk:
             return None
         return {k: np.asarray(getattr(self.handling, k)) for k in LEVEL_KEYS}
 
-    def records(self) -> list[dict[str, Any]]:
-        """One JSON-ready record per point (facts.py scheme, :func:`point_records`)."""
+    def columns(self) -> Columns:
+        """The JSON records of the points held as columns (facts.py scheme,
+        :func:`point_columns`; with the longitudinal facts when the sweep has them)."""
         modes = {k: self.mode(k) for k in MODE_KEYS_LATERAL}
-        out = point_records(
+        cols = point_columns(
             self.plan,
             self.start,
             self.parameters,
@@ -1125,8 +1125,12 @@ class SweepChunk:
             self.levels(),
         )
         if self.longitudinal is not None:
-            _long("add_records", out, self.longitudinal)
-        return out
+            cols = _long("with_columns", cols, self.longitudinal)
+        return cols
+
+    def records(self) -> list[dict[str, Any]]:
+        """One JSON-ready record per point (:meth:`columns` row by row)."""
+        return self.columns().records()
 
 
 def _lateral_lift(aircraft: Aircraft, cond, m: int):
@@ -1152,7 +1156,7 @@ LEVEL_KEYS = ("dutch_roll", "roll", "spiral", "roll_spiral", "overall")
 """The Level arrays of :class:`flightmech.modal.HandlingBatch` a sweep reports."""
 
 
-def point_records(
+def point_columns(
     plan: SweepPlan,
     start: int,
     parameters: Mapping[str, np.ndarray],
@@ -1161,17 +1165,20 @@ def point_records(
     tracked: np.ndarray,
     modes: Mapping[str, Mapping[str, np.ndarray]],
     levels: Mapping[str, np.ndarray] | None,
-) -> list[dict[str, Any]]:
-    """Points as JSON-ready records (facts.py scheme): parameters, alpha_e, pattern, tracked,
-    the overall Level and the modes present (figures with unit-suffixed keys, stability, Level)."""
+) -> Columns:
+    """Points as JSON records held as columns (facts.py scheme): the point number, the
+    parameters, alpha_e, pattern, tracked, the overall Level and the modes present (each its
+    root, its figures with unit-suffixed keys where they apply, stability and Level)."""
     from .modal import KINDS
 
-    cols: dict[str, list] = {a.key: parameters[a.name].tolist() for a in plan.axes}
-    cols["alpha_e_deg"] = np.degrees(alpha).tolist()
-    cols["pattern"] = [KINDS[k] for k in kind.tolist()]
-    cols["tracked"] = tracked.tolist()
+    n = kind.size
+    cols: dict[str, Any] = {"point": np.arange(start + 1, start + n + 1)}
+    cols.update({a.key: parameters[a.name] for a in plan.axes})
+    cols["alpha_e_deg"] = np.degrees(alpha)
+    cols["pattern"] = np.asarray(KINDS, dtype=object)[kind]
+    cols["tracked"] = tracked
     if levels is not None:
-        cols["level_overall"] = levels["overall"].tolist()
+        cols["level_overall"] = levels["overall"]
     per_mode = {}
     for key in MODE_KEYS_LATERAL:
         m = modes[key]
@@ -1179,25 +1186,16 @@ def point_records(
             continue
         ev = m["eigenvalue"]
         pair, stability = ev.imag != 0, m["stability"]
-        mc: dict[str, list] = {"root": ev.tolist()}
+        mc: dict[str, Any] = {"root": ev}
         for k, col, _unit in figure_columns():  # left out where it does not apply, as fm modes
-            applies = figure_applies(k, pair, stability)
-            mc[col] = np.where(applies, figure(m, k), np.nan).tolist()
-        mc["stability"] = [Stability(int(s)).name.lower() for s in m["stability"].tolist()]
+            mc[col] = np.where(figure_applies(k, pair, stability), figure(m, k), np.nan)
+        mc["stability"] = np.asarray(STABILITY_KEYS, dtype=object)[np.asarray(stability) + 1]
         lk = mode_level_key(key)
         if lk is not None and levels is not None:
-            mc["level"] = levels[lk].tolist()
-        per_mode[key] = (m["present"].tolist(), mc)
-    out = []
-    for i in range(kind.size):
-        rec = record([("point", start + i + 1), *((k, v[i]) for k, v in cols.items())])
-        rec["modes"] = {
-            key: record((k, v[i]) for k, v in mc.items())
-            for key, (present, mc) in per_mode.items()
-            if present[i]
-        }
-        out.append(rec)
-    return out
+            mc["level"] = levels[lk]
+        per_mode[key] = Columns(n, mc, np.asarray(m["present"], dtype=bool))
+    cols["modes"] = Columns(n, per_mode)
+    return Columns(n, cols)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -1671,15 +1669,9 @@ def iter_sweep(
     category: str | None = None,
     chunk: int = CHUNK,
     progress: Callable[[int, int], None] | None = None,
-    ahead: bool = False,
 ) -> Iterator[SweepChunk]:
     """The chunks of a sweep, one at a time (bounded memory); arguments as :func:`sweep`, with
     the points per ``chunk`` and a ``progress(done, total)`` callable.
-
-    With ``ahead`` the next chunk is computed on a background thread while the caller works on
-    the current one (:func:`flightmech.parallel.ahead`: the same chunks, at most two held; what
-    lets ``fm sweep --format csv`` write one chunk while the next is analysed). ``progress``
-    is then called from that thread.
 
     Planning errors are raised at the call; errors of the points (no trim) as the chunks come.
     Each chunk's ``plan`` describes the sweep.
@@ -1696,7 +1688,7 @@ def iter_sweep(
         category=category,
         chunk=chunk,
     )
-    return parallel.ahead(plan.run(progress)) if ahead else plan.run(progress)
+    return plan.run(progress)
 
 
 @dataclass(frozen=True, eq=False)
@@ -1747,7 +1739,7 @@ class SweepResult:
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready: the plan's record and one record per point (facts.py scheme)."""
         out = self.plan.to_dict()
-        out["points"] = point_records(
+        cols = point_columns(
             self.plan,
             0,
             self.parameters,
@@ -1758,7 +1750,8 @@ class SweepResult:
             self.levels,
         )
         if self.longitudinal is not None:
-            _long("add_records", out["points"], self.longitudinal)
+            cols = _long("with_columns", cols, self.longitudinal)
+        out["points"] = cols.records()
         return out
 
 

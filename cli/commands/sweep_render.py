@@ -13,7 +13,6 @@ import numpy as np
 
 from flightmech.registry import PAIR_FIGURES, Stability, figure_applies, unnamed_key
 
-from .. import fastcsv
 from ..output import STABILITY_WORDS, mode_label
 
 TABLE_ROWS = 41
@@ -155,11 +154,6 @@ class CsvColumns:
         return out
 
 
-def csv_chunk(columns: CsvColumns, chunk) -> bytes:
-    """The CSV rows of a chunk (:meth:`CsvColumns.values`), UTF-8."""
-    return fastcsv.csv_bytes(columns.values(chunk))
-
-
 def json_head(plan, file: str, columns: CsvColumns) -> str:
     """The JSON document up to its list of points (the plan's record, the file, the units)."""
     head = {"file": file, **plan.to_dict(), "units": columns.units()}
@@ -170,198 +164,6 @@ def json_head(plan, file: str, columns: CsvColumns) -> str:
         par.update(key=system.convert_key(par["key"], None)[0], unit=system.unit_of(unit))
     text = json.dumps(head, indent=2, ensure_ascii=False, allow_nan=False)
     return text[: text.rfind("}")].rstrip() + ',\n  "points": [\n'
-
-
-def _json_special(prefix: bytes):
-    """A JSON member of a float that is not formatted on the fast path: left out for NaN,
-    ``null`` for infinite, else ``prefix`` + ``repr`` (the facts.py scheme, as json.dumps)."""
-
-    def special(x: float) -> bytes:
-        if x != x:
-            return b""
-        return prefix + (b"null" if math.isinf(x) else repr(x).encode())
-
-    return special
-
-
-def _member(key: str, first: bool = False) -> bytes:
-    """``, "key": `` (``"key": `` for the first member of a record)."""
-    text = json.dumps(key, ensure_ascii=False) + ": "
-    return (text if first else ", " + text).encode()
-
-
-def _literal(text: bytes) -> bytes:
-    """Template text as it is (``%`` doubled)."""
-    return text.replace(b"%", b"%%")
-
-
-def _json_number(x: float) -> bytes:
-    """A finite or infinite number as JSON: ``repr`` (as json.dumps), ``null`` for infinite."""
-    return b"null" if math.isinf(x) else repr(x).encode()
-
-
-class _PointLayout:
-    """A chunk's point records as columns: ``values`` (points × members: the point number, the
-    parameters, alpha_e and each mode's root and figures; NaN where a member is left out, a
-    figure that does not apply or a mode that is absent), the members' names, and the words of
-    each point (``codes``: pattern, tracked, the overall Level, and per mode its presence,
-    stability and Level) from which each point's template is made."""
-
-    def __init__(self, chunk, levels):
-        from flightmech.modal import KINDS
-        from flightmech.sweeps import MODE_KEYS_LATERAL, figure, figure_columns, mode_level_key
-
-        n = chunk.size
-        names = ["point", *(a.key for a in chunk.plan.axes), "alpha_e_deg"]
-        values = [chunk.start + np.arange(n) + 1.0]
-        values += [np.asarray(chunk.parameters[a.name], dtype=float) for a in chunk.plan.axes]
-        values.append(np.degrees(chunk.alpha))
-        codes = [chunk.kind, chunk.tracked]
-        if levels is not None:
-            codes.append(levels["overall"])
-        self.head = len(names)
-        self.modes = []  # (key, first column, columns, graded)
-        for key in MODE_KEYS_LATERAL:
-            m = chunk.mode(key)
-            present = np.asarray(m["present"], dtype=bool)
-            if not present.any():
-                continue
-            ev = np.where(present, np.asarray(m["eigenvalue"]), np.nan)
-            if np.isnan(ev[present].real).any() or np.isnan(ev[present].imag).any():
-                raise ValueError("a present mode without its root")  # see json_points
-            stab = np.asarray(m["stability"])
-            block = [ev.real, ev.imag]
-            for k, _col, _unit in figure_columns():  # NaN (left out) where it does not apply
-                v = np.asarray(figure(m, k), dtype=float)
-                block.append(np.where(figure_applies(k, ev.imag != 0, stab), v, np.nan))
-            lk = mode_level_key(key)
-            graded = lk is not None and levels is not None
-            codes += [present, np.where(present, stab + 1, 0)]
-            codes.append(np.where(present, levels[lk], 0) if graded else np.zeros(n, dtype=int))
-            self.modes.append((key, len(names), len(block), graded))
-            names += ["re", "im", *(col for _k, col, _u in figure_columns())]
-            values += block
-        self.names = names
-        self.values = np.stack(values, axis=1)
-        self.codes = np.stack([np.asarray(c, dtype=np.int64) for c in codes], axis=1)
-        self.kinds = KINDS
-        self.graded = levels is not None
-
-    def template(self, codes: np.ndarray, present: np.ndarray, fixed: dict[int, bytes]) -> bytes:
-        """The text of a point record: its words from ``codes``, the members ``present`` has,
-        each with ``%s`` for its number or, for the columns in ``fixed``, the number's text."""
-
-        def number(j: int) -> bytes:
-            return _literal(fixed[j]) if j in fixed else b"%s"
-
-        text = b'{"point": ' + number(0)
-        for j in range(1, self.head):
-            if present[j]:
-                text += _literal(_member(self.names[j])) + number(j)
-        words = [("pattern", self.kinds[codes[0]]), ("tracked", bool(codes[1]))]
-        if self.graded:
-            words.append(("level_overall", int(codes[2])))
-        for name, word in words:
-            text += _literal(_member(name) + json.dumps(word).encode())
-        modes = []
-        c = 3 if self.graded else 2
-        for key, start, size, graded in self.modes:
-            here, stab, level = codes[c : c + 3]
-            c += 3
-            if not here:
-                continue
-            mode = _literal(_member(key, True)) + b'{"root": {"re": ' + number(start)
-            mode += b', "im": ' + number(start + 1) + b"}"
-            for j in range(start + 2, start + size):
-                if present[j]:
-                    mode += _literal(_member(self.names[j])) + number(j)
-            mode += _literal(
-                _member("stability") + json.dumps(Stability(stab - 1).name.lower()).encode()
-            )
-            if graded:
-                mode += _literal(_member("level") + str(int(level)).encode())
-            modes.append(mode + b"}")
-        return text + _literal(_member("modes")) + b"{" + b", ".join(modes) + b"}}"
-
-
-def json_points(chunk, first: bool, *, encoded: bool = False) -> str | bytes:
-    """The point records of a chunk for the JSON document, ``,\n`` between them (and before the
-    first unless ``first``): the text of ``json.dumps(record, ensure_ascii=False)`` of each of
-    :meth:`flightmech.sweeps.SweepChunk.records` (:func:`json_pieces` joined); UTF-8 bytes when
-    ``encoded``."""
-    data = b"".join(json_pieces(chunk, first))
-    return data if encoded else data.decode()
-
-
-def json_pieces(chunk, first: bool) -> list[bytes]:
-    """:func:`json_points` in UTF-8 pieces (to be written one after the other, not joined):
-    built from columns, the points alike in their words and in which members they have sharing
-    one template, filled in one format with the numbers' texts
-    (:func:`flightmech_cli.fastcsv.float_cells`)."""
-    if chunk.size == 0:
-        return []
-    try:
-        layout = _PointLayout(chunk, chunk.levels())
-    except ValueError:  # a record the column writer does not make: the records, one by one
-        text = ("" if first else ",\n") + ",\n".join(
-            json.dumps(rec, ensure_ascii=False) for rec in chunk.records()
-        )
-        return [text.encode()]
-    pieces = [] if first else [b",\n"]
-    for k, lines in enumerate(_point_lines(layout, chunk.start)):
-        pieces += [b",\n", lines] if k else [lines]
-    return pieces
-
-
-def _point_lines(layout: _PointLayout, start: int) -> list[bytes]:
-    """The point records of a layout, ``,\n`` between them, in pieces to be joined: one template
-    per group of points alike (their words and the members they have; a number the same at all
-    of them is written into it), each group's numbers formatted at once, each run of consecutive
-    points of one group written by one format."""
-    values = layout.values
-    n = values.shape[0]
-    present = values == values
-    group, first, runs = _groups(np.column_stack([layout.codes, np.packbits(present, axis=1)]))
-    texts = fastcsv.int_cells(start + np.arange(n) + 1)  # the point numbers as integers
-    order = np.argsort(group, kind="stable")  # the points of each group, in order
-    bounds = np.searchsorted(group[order], np.arange(first.size + 1))
-    templates, cells, width = [], [], []
-    for g, row in enumerate(first.tolist()):  # per group: its template, its numbers' texts
-        sel = order[bounds[g] : bounds[g + 1]]
-        cols = np.flatnonzero(present[row])
-        block = values[np.ix_(sel, cols)]
-        bits = block.view(np.int64)
-        same = (bits == bits[0]).all(axis=0)  # bit for bit: -0.0 is not 0.0
-        same[0] = False  # the point number
-        fixed = fastcsv.float_cells(block[0, same], special=_json_number)
-        templates.append(
-            layout.template(
-                layout.codes[row], present[row], dict(zip(cols[same].tolist(), fixed, strict=True))
-            )
-        )
-        numbers = fastcsv.float_cells(block[:, ~same].ravel(), special=_json_number)
-        k = int((~same).sum())
-        numbers[::k] = [texts[i] for i in sel.tolist()]
-        cells.append(numbers)
-        width.append(k)
-    done = [0] * first.size  # the points of each group written so far
-    out = []
-    for a, b in zip(runs.tolist(), [*runs[1:].tolist(), n], strict=True):
-        g = int(group[a])
-        k, d = width[g], done[g]
-        out.append(b",\n".join([templates[g]] * (b - a)) % tuple(cells[g][d * k : (d + b - a) * k]))
-        done[g] += b - a
-    return out
-
-
-def _groups(keys: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(group of each row, first row of each group, first row of each run of consecutive rows of
-    one group) of the distinct rows of a 2-D array; a row equal to the one before it (the usual
-    case along a sweep) is not compared again."""
-    change = fastcsv.changed_rows(keys)
-    runs = np.flatnonzero(change)
-    _u, first, inverse = np.unique(keys[runs], axis=0, return_index=True, return_inverse=True)
-    return inverse.reshape(-1)[np.cumsum(change) - 1], runs[first], runs
 
 
 # ------------------------------------------------------------------------------------------------
@@ -487,7 +289,8 @@ class Summary:
         where = self.plan.point
         for key, s in self.modes.items():
             d: dict = {"points": s["points"], "unstable_points": s["unstable"]}
-            for f, ((lo, ilo), (hi, ihi)) in s["figs"].items():
+            for f in (f for f in SUMMARY_FIGURES if f in s["figs"]):  # not the order first seen
+                (lo, ilo), (hi, ihi) = s["figs"][f]
                 d[f] = {"min": json_value(lo), "min_at": where(ilo)}
                 d[f].update(max=json_value(hi), max_at=where(ihi))
             d["stability_changes"] = [
