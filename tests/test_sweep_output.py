@@ -226,8 +226,8 @@ SWEEPS = {
         {"load_factor": np.linspace(-1, 3, 7), "fields": {"mass.Ix": "5e6:6e6:3"}},
     ),  # fmt: skip
     "nt33a speed": (NT33A, {"speed": np.linspace(60, 95, 9)}),
-    "neutral spiral": (EDGE / "neutral_spiral.yaml", {"load_factor": np.linspace(0.5, 1.5, 5)}),
-    "unnamed roots": (EDGE / "roll_spiral_pair.yaml", {"load_factor": np.linspace(1, 3, 5)}),
+    "neutral spiral": (EDGE / "neutral_spiral.yaml", {"mach": np.linspace(0.6, 1.0, 5)}),
+    "unnamed roots": (EDGE / "roll_spiral_pair.yaml", {"mach": np.linspace(0.7, 0.9, 5)}),
 }
 """Lateral and both axes, a grid, infinite figures (a neutral root) and unnamed roots."""
 
@@ -402,7 +402,7 @@ def test_monte_carlo_csv_parses_to_the_samples(tmp_path, chunk):
     got = {}
     for row in rows:
         sample = (float(row["n"]), int(row["sample"]), row["mode"])
-        values = [float(row["derivatives.n_r"]), float(row["mass.Ix"])]
+        values = [float(row["derivatives.n_r_1_s"]), float(row["mass.Ix_kg_m2"])]  # SI = file
         got[sample] = (values, complex(float(row["root_re_1_s"]), float(row["root_im_1_s"])))
     assert got == want and len(rows) == 2 * 40 * 3
     assert all(row["sample"].isdigit() for row in rows)
