@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import os
-import sys
 from dataclasses import dataclass
 from typing import Annotated
 
@@ -18,7 +17,7 @@ from flightmech.loader import load_condition
 from flightmech.model import Aircraft
 from flightmech.unitsystem import SI, SYSTEMS, UnitSystem
 
-from .output import FORMATS
+from .output import FORMATS, warn
 
 # ------------------------------------------------------------------------------------------------
 # Shared option types (help states the unit; values accept "NUMBER UNIT")
@@ -260,7 +259,7 @@ def load(path: str, *, overrides: dict | None = None) -> Loaded:
     """Load an aircraft file (bare names resolve to the bundled files); warnings go to stderr."""
     aircraft = load_aircraft(path, overrides=overrides)
     for w in aircraft.warnings:
-        print(str(w), file=sys.stderr)
+        warn(str(w))
     return Loaded(aircraft)
 
 

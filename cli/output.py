@@ -24,9 +24,15 @@ It holds words and numbers, no layout: widths, wrapping and styles belong to the
 The renderers
 -------------
 * ``table`` (:func:`render_table`): every table with rich's ``Table`` through one ``Console``;
-  the width is ``COLUMNS``, else the terminal's, else 100 columns; text cells wrap, numbers are
-  right-aligned and kept whole; headers are bold on a terminal, plain text (no ANSI codes) when
-  piped, written to a file or with ``NO_COLOR``. rich is imported only here.
+  the width is ``COLUMNS``, else the terminal's, else 100 columns. No word or number is split
+  across lines: headers and text cells wrap between words (:func:`wrap`; a number written with
+  spaces, ``-0.42 ± 2.6i``, and an equality, ``φ = 0``, are one word), cells listing numbers
+  only after their commas, numbers are right-aligned; a table too wide even with every column
+  at its longest word is split into consecutive tables (:func:`table_parts`) that repeat its
+  ``key_columns``; prose wraps at the width. Headers are bold on a terminal, plain text (no ANSI
+  codes) when piped, written to a file or with ``NO_COLOR``. rich is imported only here.
+* messages (:func:`warn`): warnings on stderr wrap at the width of stderr; one located in a file
+  (``file:line:col: …``) stays one line.
 * ``csv`` (:func:`render_csv`): the ``csv_table`` with unit-suffixed headers
   (:func:`flightmech.facts.unit_key`: ``t_half_s``), numbers at full precision, an empty cell for
   a value that does not apply, ``inf`` for an infinite one.
@@ -50,6 +56,7 @@ from __future__ import annotations
 import contextlib
 import csv
 import errno
+import functools
 import io
 import json
 import math
@@ -58,7 +65,6 @@ import re
 import stat
 import sys
 import tempfile
-import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -128,6 +134,7 @@ class Table:
     rows: list[list[Any]] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     detail: bool = False  # shown only with --detail (JSON has every table)
+    key_columns: int = 1  # the leading columns a table too wide repeats in each of its parts
 
 
 @dataclass
@@ -222,7 +229,7 @@ def table_in_units(t: Table, units: UnitSystem) -> Table:
                 if c.in_row_unit and not c.unit and k < len(new):
                     new[k] = _converted(new[k], f)
         rows.append(new)
-    return Table(t.key, t.title, columns, rows, list(t.notes), t.detail)
+    return Table(t.key, t.title, columns, rows, list(t.notes), t.detail, t.key_columns)
 
 
 UNITS_WORDS = {
@@ -437,15 +444,16 @@ def render_csv(report: Report) -> str:
 # ------------------------------------------------------------------------------------------------
 
 
-def terminal_width(default: int = DEFAULT_WIDTH, *, to_terminal: bool = True) -> int:
+def terminal_width(default: int = DEFAULT_WIDTH, *, to_terminal: bool = True, stream=None) -> int:
     """The width to render for: ``COLUMNS`` when set, else the terminal's (when the output goes
-    to stdout and stdout is a terminal), else ``default``."""
+    to ``stream``, default stdout, and it is a terminal), else ``default``."""
     cols = os.environ.get("COLUMNS", "").strip()
     if cols.isdigit() and int(cols) > 0:
         return max(int(cols), 20)
+    stream = sys.stdout if stream is None else stream
     try:
-        if to_terminal and sys.stdout.isatty():
-            return max(os.get_terminal_size(sys.stdout.fileno()).columns, 20)
+        if to_terminal and stream.isatty():
+            return max(os.get_terminal_size(stream.fileno()).columns, 20)
     except (OSError, ValueError, AttributeError):
         pass
     return default
@@ -461,43 +469,173 @@ def styled_terminal() -> bool:
         return False
 
 
-def _wrap(text: str, width: int, indent: str = "") -> list[str]:
-    """Wrap one line of prose at ``width``, continuation lines indented two more."""
-    lead = indent + " " * (len(text) - len(text.lstrip(" ")))
-    return textwrap.wrap(
-        text.strip(), width=width, initial_indent=lead, subsequent_indent=lead + "  "
-    ) or [""]
+_NUMBER = re.compile(r"[-+−]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
 
 
-def _longest_word(text: str) -> int:
+def _is_number(word: str, imaginary: bool = False) -> bool:
+    w = word.lstrip("([").rstrip(",;)]")
+    if imaginary:
+        if not w.endswith("i"):
+            return False
+        w = w[:-1]
+    return _NUMBER.fullmatch(w) is not None
+
+
+def _bound(prev: str, word: str, nxt: str) -> bool:
+    """Whether ``word`` binds its neighbours: the sign inside a number written with spaces
+    (``a ± b``, ``a + bi``) or an equals sign (``δr = 0``)."""
+    if word in ("±", "="):
+        return True
+    return word in _SIGNS and _is_number(prev) and _is_number(nxt, imaginary=True)
+
+
+_SIGNS = ("+", "-", "−")
+
+
+def words(text: str) -> list[str]:
+    """The pieces of one line of text that a wrap never breaks: its words, a number written with
+    spaces (``-0.42448 ± 2.586i``, ``1 + 2i``) and an equality (``φ = 0``) kept as one piece, a
+    sign kept with the term after it (``- 0.21866``)."""
+    raw = text.split()
+    out: list[str] = []
+    k = 0
+    while k < len(raw):
+        if out and k + 1 < len(raw) and _bound(out[-1], raw[k], raw[k + 1]):
+            out[-1] = f"{out[-1]} {raw[k]} {raw[k + 1]}"
+            k += 2
+        elif raw[k] in _SIGNS and k + 1 < len(raw):
+            out.append(f"{raw[k]} {raw[k + 1]}")
+            k += 2
+        else:
+            out.append(raw[k])
+            k += 1
+    return out
+
+
+def _fill(pieces: list[str], width: int, first: str = "", rest: str = "") -> list[str]:
+    """Pieces on lines of at most ``width`` cells, one space between them; ``first`` and ``rest``
+    lead the first and the following lines. A piece longer than a whole line is cut (the last
+    resort: no width holds it)."""
     from rich.cells import cell_len
 
-    return max((cell_len(w) for w in text.split()), default=0)
+    lines: list[str] = []
+    line: str | None = None
+    for piece in pieces:
+        if line is not None and cell_len(line) + 1 + cell_len(piece) <= width:
+            line += " " + piece
+            continue
+        if line is not None:
+            lines.append(line)
+        lead = rest if lines else first
+        while cell_len(lead) + cell_len(piece) > width and len(piece) > 1:
+            room = max(width - cell_len(lead), 1)
+            lines.append(lead + piece[:room])
+            piece, lead = piece[room:], rest
+        line = lead + piece
+    lines.append(first if line is None else line)
+    return lines
 
 
-def _pieces(cell: str) -> list[str]:
+def wrap(text: str, width: int, *, number: bool = False) -> list[str]:
+    """Text on lines of at most ``width`` cells, broken only between words (a number written with
+    spaces is one word); ``number``: a cell listing numbers (``-1.2, 0.5 ± 2i``), broken only
+    after its commas. Line breaks in ``text`` are kept."""
+    lines: list[str] = []
+    for para in text.split("\n"):
+        lines += _fill(_number_pieces(para) if number else words(para), width)
+    return lines
+
+
+def _number_pieces(cell: str) -> list[str]:
     """The items of a cell that lists numbers (``-1.2, 0.5 ± 2i``), each kept on one line."""
     parts = cell.split(", ")
     return [p + "," for p in parts[:-1]] + parts[-1:]
 
 
-def _longest_piece(cell: str) -> int:
+def _wrap(text: str, width: int, indent: str = "") -> list[str]:
+    """One line of prose at ``width``, broken only between words, continuation lines indented
+    two more."""
+    lead = indent + " " * (len(text) - len(text.lstrip(" ")))
+    return _fill(words(text), width, lead, lead + "  ") if text.strip() else [""]
+
+
+def message_lines(text: str, width: int | None = None) -> list[str]:
+    """A message for stderr as printed: prose wrapped between its words at ``width`` (default:
+    the width of stderr, :func:`terminal_width`), continuation lines indented by two. A message
+    located in a file (``file:line:col: …``) stays one line, as compilers print theirs, so that
+    editors and ``grep`` read it whole."""
+    if located(text):
+        return [text]
+    w = width or terminal_width(stream=sys.stderr)
+    return [line for part in text.split("\n") for line in _wrap(part, w)]
+
+
+_LOCATED = re.compile(r"(?:(?:warning|note): )?\S.*?:\d+:\d+: ")
+
+
+def located(text: str) -> bool:
+    """Whether a message is located in a file: ``file:line:col: …`` (after an optional
+    ``warning:`` or ``note:``)."""
+    return _LOCATED.match(text) is not None
+
+
+def warn(text: str) -> None:
+    """Print one message on stderr (:func:`message_lines`)."""
+    print("\n".join(message_lines(text)), file=sys.stderr)
+
+
+def _widths(columns: list[Column], cells: list[list[str]]) -> tuple[list[int], list[int], list]:
+    """Per column: the natural width (nothing wrapped), the least width that breaks no word of
+    its heading and no word (text) or listed number (numbers) of its cells, and the longest
+    word of the text columns (their floor below 20 and 12 characters)."""
     from rich.cells import cell_len
 
-    return max(cell_len(p) for p in _pieces(cell))
+    natural, floor, word = [], [], []
+    for i, c in enumerate(columns):
+        col = [r[i] for r in cells]
+        lines = [line for x in col for line in x.split("\n")] or [""]
+        head_words = words(c.heading)
+        pieces = [p for line in lines for p in (words(line) if c.is_text else _number_pieces(line))]
+        natural.append(max(cell_len(c.heading), *(cell_len(x) for x in lines), 1))
+        floor.append(max(1, *(cell_len(w) for w in head_words + pieces)))
+        word.append(max((cell_len(w) for w in head_words), default=1))
+    return natural, floor, word
 
 
-def _pack(cell: str, width: int) -> str:
-    """A number column's cell on lines of at most ``width``, broken only after its commas."""
-    from rich.cells import cell_len
+def column_widths(columns: list[Column], cells: list[list[str]], width: int) -> tuple[list, int]:
+    """Widths of the columns of a table, and the gap between them (3, or 2 when narrow), that fit
+    ``width`` if they can without breaking a word: the natural widths when they fit; else the
+    widest columns are narrowed in stages (text to 20 characters, the headers of number columns
+    to their longest word, text to 12, text to its longest word). A table that does not fit
+    even then is split (:func:`table_parts`); a word is never broken."""
+    n = len(columns)
+    text = [c.is_text for c in columns]
+    natural, floor, _word = _widths(columns, cells)
+    number_head = [floor[i] if not text[i] else natural[i] for i in range(n)]
 
-    lines: list[str] = []
-    for piece in _pieces(cell):
-        if lines and cell_len(lines[-1]) + 1 + cell_len(piece) <= width:
-            lines[-1] += " " + piece
-        else:
-            lines.append(piece)
-    return "\n".join(lines)
+    def text_floor(least: int) -> list[int]:
+        return [
+            min(natural[i], max(floor[i], least)) if text[i] else number_head[i] for i in range(n)
+        ]
+
+    stages = (  # in turn: text to 20, number headers to a word, text to 12, to a word
+        [min(natural[i], max(floor[i], 20)) if text[i] else natural[i] for i in range(n)],
+        text_floor(20),
+        text_floor(12),
+        text_floor(0),
+    )
+    for gap in (3, 2):  # a narrower gap before a text column is narrowed to its longest word
+        widths = list(natural)
+        for stage in stages[:3] if gap == 3 else stages:
+            _shrink(widths, stage, width - gap * n)
+            if sum(widths) <= width - gap * n:
+                return widths, gap
+    # the last resort, for a word longer than a line (table_parts left it alone with the keys):
+    # text cut to fit
+    _shrink(
+        widths, [min(4, natural[i]) if text[i] else number_head[i] for i in range(n)], width - 2 * n
+    )
+    return widths, 2
 
 
 def _shrink(widths: list[int], floor: list[int], room: int) -> None:
@@ -510,42 +648,43 @@ def _shrink(widths: list[int], floor: list[int], room: int) -> None:
         widths[i] -= 1
 
 
-def column_widths(columns: list[Column], cells: list[list[str]], width: int) -> tuple[list, int]:
-    """Widths of the columns of a table, and the gap between them (3, or 2 when narrow), that fit
-    ``width``: the natural widths when they fit; else the widest columns are narrowed in stages
-    (text to 20 characters, the headers of number columns to their longest word, text to 12,
-    text to its longest word, and only then, with a gap of 2, words broken). A number is never
-    broken: a table of numbers too wide for ``width`` is wider than ``width``."""
-    from rich.cells import cell_len
-
+def table_parts(columns: list[Column], cells: list[list[str]], width: int, keys: int) -> list:
+    """The columns of a table in consecutive parts that each fit ``width`` without breaking a
+    word (the whole table when it fits): lists of column indices, each led by the ``keys`` key
+    columns. The fewest parts, as even in natural width as they can be; a part holds one column
+    besides the keys at least (a column wider than the terminal alone: its words are cut, the
+    last resort)."""
     n = len(columns)
-    text = [c.is_text for c in columns]
-    data = [max((_longest_piece(r[i]) for r in cells), default=0) for i in range(n)]
-    full = [max((cell_len(r[i]) for r in cells), default=0) for i in range(n)]
-    natural = [max(cell_len(c.heading), full[i], 1) for i, c in enumerate(columns)]
-    head_word = [_longest_word(c.heading) for c in columns]
-    words = [max(head_word[i], *(_longest_word(r[i]) for r in cells), 1) for i in range(n)]
-    number_floor = [max(data[i], head_word[i], 1) for i in range(n)]
+    keys = min(max(keys, 0), n - 1)
+    natural, floor, _word = _widths(columns, cells)
+    gap = 2
+    if sum(floor) + gap * n <= width:
+        return [list(range(n))]
+    lead = list(range(keys))
+    room = width - sum(floor[k] + gap for k in lead)
 
-    def text_floor(least: int) -> list[int]:
-        return [
-            min(natural[i], max(words[i], least)) if text[i] else number_floor[i] for i in range(n)
-        ]
+    def fits(i: int, j: int) -> bool:  # columns i..j-1 beside the keys
+        return j - i == 1 or sum(floor[i:j]) + gap * (j - i) <= room
 
-    floors = (  # in turn: text to 20, number headers to a word, text to 12, to a word, broken
-        [min(natural[i], max(words[i], 20)) if text[i] else natural[i] for i in range(n)],
-        text_floor(20),
-        text_floor(12),
-        text_floor(0),
-        [min(4, natural[i]) if text[i] else max(data[i], 1) for i in range(n)],
-    )
-    for gap in (3, 2):
-        widths = list(natural)
-        for floor in floors[:3] if gap == 3 else floors:
-            _shrink(widths, floor, width - gap * n)
-        if sum(widths) <= width - gap * n:
-            break
-    return widths, gap
+    @functools.cache
+    def best(i: int) -> tuple[int, int, int, tuple[int, ...]]:
+        """(parts, widest part, sum of the squared widths, cuts) of the columns from i on."""
+        if i == n:
+            return 0, 0, 0, ()
+        options = []
+        for j in range(i + 1, n + 1):
+            if not fits(i, j):
+                break
+            count, widest, squares, cuts = best(j)
+            w = sum(natural[i:j])
+            options.append((count + 1, max(widest, w), squares + w * w, (j, *cuts)))
+        return min(options)
+
+    parts, start = [], keys
+    for end in best(keys)[3]:
+        parts.append(lead + list(range(start, end)))
+        start = end
+    return parts
 
 
 class _Renderer:
@@ -580,17 +719,25 @@ class _Renderer:
             self.console.print(Text(line, style=style), crop=False)
 
     def table(self, t: Table) -> None:
-        from rich import box
-        from rich.table import Table as RichTable
-        from rich.text import Text
-
         self.prose(t.title, style="bold")
         self.buf.write("\n")
         cells = [
             [fmt_number(v, c.digits) for c, v in zip(t.columns, row, strict=False)]
             for row in t.rows
         ]
-        widths, gap = column_widths(t.columns, cells, self.width)
+        for part in table_parts(t.columns, cells, self.width, t.key_columns):
+            self.part([t.columns[i] for i in part], [[row[i] for i in part] for row in cells])
+        for n in t.notes:
+            self.prose(n, "  ")
+
+    def part(self, columns: list[Column], cells: list[list[str]]) -> None:
+        """One table (or one part of a split table): header row, a heavy rule, rows, each cell
+        wrapped between its words to its column's width."""
+        from rich import box
+        from rich.table import Table as RichTable
+        from rich.text import Text
+
+        widths, gap = column_widths(columns, cells, self.width)
         rt = RichTable(
             box=box.SIMPLE_HEAVY,
             show_edge=False,
@@ -599,25 +746,22 @@ class _Renderer:
             highlight=False,
             header_style="bold" if self.styled else "",
         )
-        for c, w in zip(t.columns, widths, strict=True):
-            rt.add_column(
-                Text(c.heading), justify="left" if c.is_text else "right", width=w, overflow="fold"
-            )
+        for c, w in zip(columns, widths, strict=True):
+            head = "\n".join(wrap(c.heading, w))
+            rt.add_column(Text(head), justify="left" if c.is_text else "right", width=w)
         for row in cells:
             rt.add_row(
                 *(
-                    Text(x if c.is_text else _pack(x, w))
-                    for c, w, x in zip(t.columns, widths, row, strict=True)
+                    Text("\n".join(wrap(x, w, number=not c.is_text)))
+                    for c, w, x in zip(columns, widths, row, strict=True)
                 )
             )
-        # a table of numbers too wide for the width is printed wider, its numbers whole
+        # a column wider than the terminal alone (a word longer than a line) is cut, not lost
         self.console.width = max(self.width, sum(widths) + gap * len(widths))
         with self.console.capture() as cap:
             self.console.print(rt)
         self.console.width = self.width
         self.buf.write("".join(" " + line for line in cap.get().splitlines(True)) + "\n")
-        for n in t.notes:
-            self.prose(n, "  ")
 
     def text(self) -> str:
         lines = self.buf.getvalue().splitlines()
@@ -976,9 +1120,9 @@ def emit(
     inputs: tuple = (),
     detail: bool = False,
 ) -> None:
-    """Render and write a report to stdout or ``output``; warnings to stderr."""
+    """Render and write a report to stdout or ``output``; warnings to stderr (:func:`warn`)."""
     for w in report.warnings:
-        print(w, file=sys.stderr)
+        warn(w)
     styled = output is None and styled_terminal()
     width = terminal_width(to_terminal=output is None)
     text = render(report, fmt, styled=styled, detail=detail, width=width)
@@ -1034,7 +1178,7 @@ def emit_many(
     """Render several reports (``(file, report)`` pairs) as one output; warnings to stderr."""
     for _name, rep in reports:
         for w in rep.warnings:
-            print(w, file=sys.stderr)
+            warn(w)
     styled = output is None and styled_terminal()
     width = terminal_width(to_terminal=output is None)
     text = render_many(reports, fmt, styled=styled, detail=detail, width=width)

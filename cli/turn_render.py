@@ -314,6 +314,7 @@ def cases_table(result: TurnResult) -> Table:
             ]
             for s in result.solutions
         ],
+        key_columns=2,  # case and model
     )
 
 
@@ -348,6 +349,7 @@ def ratios_table(result: TurnResult) -> Table:
             "ratios in rad per rad/s = s (note 000 prints β/Ω = V/Y_β = −5.537 s in case a); "
             "n_y = side force / weight; θ, α: full model only"
         ],
+        key_columns=2,  # case and model
     )
 
 

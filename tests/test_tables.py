@@ -144,27 +144,13 @@ def test_csv_from_the_same_model():
     assert out.render_csv(out.Report("r", tables=[t])) == "x_m_s,y\n1.5,\n"
 
 
-WIDE_TABLES: dict[str, str] = {}
-"""Tables whose numbers alone are wider than 80 columns (printed wider, numbers whole): the
-title of each. (None left: fm tf's numerators wrap their zeros, a text column.)"""
-
-
 @pytest.mark.parametrize("cmd", TABLE_COMMANDS)
 def test_every_line_fits_80_columns(cmd, monkeypatch):
     monkeypatch.setenv("COLUMNS", "80")
     r = run_fm(*TABLE_COMMANDS[cmd])
     assert r.code == 0, r.err
     assert "\x1b" not in r.out
-    lines = r.out.splitlines()
-    long = {i for i, line in enumerate(lines) if len(line) > 80}
-    if cmd in WIDE_TABLES:  # only inside that table (title .. the blank line after its rows)
-        start = next(i for i, line in enumerate(lines) if line.startswith(WIDE_TABLES[cmd]))
-        end = next(i for i in range(start + 4, len(lines)) if not lines[i].strip())
-        assert long and long <= set(range(start, end))
-        rows = [line.split() for line in lines[start:end] if line.startswith("  φ/δa")]
-        assert rows and rows[0][1:4] == ["0", "-85.61", "-69.184"]  # numbers whole
-    else:
-        assert long == set()
+    assert [line for line in r.out.splitlines() if len(line) > 80] == []
 
 
 @pytest.mark.parametrize("cmd", ["derivatives", "turn", "modes"])

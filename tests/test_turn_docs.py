@@ -43,6 +43,18 @@ def _console_examples() -> list[tuple[str, str]]:
     return out
 
 
+def _messages(text: str) -> list[str]:
+    """The lines of ``text`` with a message's continuation lines (indented by two, as fm wraps
+    them at the width) joined to the line they continue."""
+    out: list[str] = []
+    for line in text.splitlines():
+        if out and out[-1].startswith("warning:") and line.startswith("  "):
+            out[-1] += " " + line.strip()
+        else:
+            out.append(line)
+    return out
+
+
 CONSOLE = _console_examples()
 PYTHON = re.findall(r"```python\n(.*?)```", DOC.read_text(encoding="utf-8"), flags=re.S)
 
@@ -54,6 +66,7 @@ def test_doc_has_examples():
 @pytest.mark.parametrize(("cmd", "shown"), CONSOLE, ids=[c for c, _ in CONSOLE])
 def test_doc_console_example(cmd, shown, monkeypatch):
     monkeypatch.chdir(ROOT)
+    monkeypatch.setenv("COLUMNS", "100")  # the width of the examples
     args = shlex.split(cmd)
     assert args[0] == "fm"
     m = re.search(r"\[exit (\d+)\]", shown)
@@ -61,9 +74,10 @@ def test_doc_console_example(cmd, shown, monkeypatch):
     assert r.code == (int(m.group(1)) if m else 0), r.err
     for number in NUMBER.findall(shown):
         assert number in r.out + r.err, f"docs/turn.md shows {number} but `{cmd}` printed:\n{r.err}"
-    for line in shown.splitlines():
-        if line.startswith(("warning:", "--")):
-            assert line in (r.out + r.err).splitlines(), line
+    printed = _messages(r.out + r.err)
+    for message in _messages(shown):
+        if message.startswith(("warning:", "--")):
+            assert message in printed, message
 
 
 @pytest.mark.parametrize("code", PYTHON)

@@ -6,7 +6,6 @@ YAML with a comment on each saying where it came from, through the one writer.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -18,7 +17,7 @@ from flightmech.errors import InputError, Problem
 from flightmech.loader import parse_yaml, read_text
 
 from ..common import as_options
-from ..output import open_output
+from ..output import open_output, warn
 
 OPTIONS = {"length_unit": "--length-unit", "avl_version": "--avl-version"}
 """The option of each parameter of flightmech.avl that this command passes on."""
@@ -105,7 +104,7 @@ def avl(
     with open_output(output, inputs=inputs) as fh:
         fh.write(text)
     for line in _notes(st, ctrls, blocks):
-        print(line, file=sys.stderr)
+        warn(line)
 
 
 def _collect(problems: list[Problem], fn, *args):

@@ -132,11 +132,12 @@ def _plan(file, sweep_args, condition_args, mc_args, cls, cat):
         **_arguments(axes),
     )
     from ..errors import problem_text
+    from ..output import warn
 
     seen = {(w.line, w.column, w.path, w.message) for w in base.warnings}
     for w in plan.warnings:
         if (w.line, w.column, w.path, w.message) not in seen:
-            print(problem_text(w), file=sys.stderr)
+            warn(problem_text(w))
     return base, plan
 
 

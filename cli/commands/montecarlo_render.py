@@ -193,7 +193,8 @@ def _probability_tables(result):
         for k in range(K)
         for key, p in result.unstable.items()
     ]
-    tables.append(Table("instability", "Probability of instability", cols, rows))
+    keys = len(_swept_columns(result)) + 1  # the swept value and the mode: kept in each part
+    tables.append(Table("instability", "Probability of instability", cols, rows, key_columns=keys))
     if result.levels:
         from flightmech.montecarlo import LEVEL_CODES
 
@@ -217,7 +218,8 @@ def _probability_tables(result):
             "Level 3; not graded: no such mode at the sample",
             f"a Level not listed has no sample (probability below {upper:.2g} at 95%)",
         ]
-        tables.append(Table("levels", "Probability of each MIL-F-8785C Level", cols, rows, notes))
+        title = "Probability of each MIL-F-8785C Level"
+        tables.append(Table("levels", title, cols, rows, notes, key_columns=keys + 1))
     return tables
 
 
@@ -273,7 +275,10 @@ def _figure_table(result):
             "± q: the largest error bound of the three quantiles, from the merged histograms "
             "(half a bin width where a quantile falls in a regular bin); n, mean and s.e. exact"
         )
-    return Table("figures", "Figures of the modes over the samples", cols, rows, notes)
+    keys = len(_swept_columns(result)) + 2  # the swept value, the mode and the figure
+    return Table(
+        "figures", "Figures of the modes over the samples", cols, rows, notes, key_columns=keys
+    )
 
 
 def report(result, file: str, base):

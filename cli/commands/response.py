@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -39,7 +38,7 @@ from ..common import (
     parse_option,
 )
 from ..errors import option_name
-from ..output import check_outputs, emit, open_output, quiet_stdout
+from ..output import check_outputs, emit, open_output, quiet_stdout, warn
 from . import response_elevator
 from .response_render import build_report, describe, write_series_csv
 
@@ -186,7 +185,7 @@ def _save_plot(resp, path: str, angles: str, title: str) -> None:
 def _stream_csv(report, resp, angles: str, output: str | None, inputs: tuple) -> None:
     """The series as CSV through the one writer, in chunks (warnings to stderr first)."""
     for w in report.warnings:
-        print(w, file=sys.stderr)
+        warn(w)
     try:
         with open_output(output, inputs=inputs) as fh:
             write_series_csv(resp, angles, fh)

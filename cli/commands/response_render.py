@@ -181,7 +181,7 @@ def _note_table(c: StepCoefficients, moving: list[int]) -> Table:
         "Step coefficients per +1 deg (x in deg or deg/s): "
         "x(t) = δ0 [P + A e^(at) + B e^(bt) + K e^(ut) sin(vt + ψ)]"
     )
-    return Table("coefficients", title, cols, rows, notes=[note])
+    return Table("coefficients", title, cols, rows, notes=[note], key_columns=2)
 
 
 def _residues_table(resp: TimeResponse, moving: list[int]) -> Table:
@@ -199,7 +199,8 @@ def _residues_table(resp: TimeResponse, moving: list[int]) -> Table:
             rows.append(row)
     roots = ", ".join(f"s{q + 1} = {complex(s):.6g}" for q, s in enumerate(c.roots))
     title = "Step residues per +1 deg: x(t) = δ0 [P + Re Σ r_k e^(s_k t)]"
-    return Table("coefficients", title, cols, rows, notes=[roots + " [1/s]", method_text(resp)])
+    notes = [roots + " [1/s]", method_text(resp)]
+    return Table("coefficients", title, cols, rows, notes=notes, key_columns=2)  # output, input
 
 
 def series_columns(ang: Angles) -> list[Column]:

@@ -42,7 +42,7 @@ from ..common import (
     load,
 )
 from ..errors import problem_text
-from ..output import check_outputs, open_output
+from ..output import check_outputs, open_output, warn
 from . import montecarlo as mc
 from . import sweep_render as render
 
@@ -369,9 +369,9 @@ def _chunks(base, spec, axes, cls, cat, progress):
     seen = {_where(w) for w in base.warnings}
     for w in head.plan.fields.warnings:
         if _where(w) not in seen:
-            print(str(w), file=sys.stderr)
+            warn(str(w))
     for w in head.plan.warnings:  # the sweep's own (a stated alpha held over a speed sweep)
-        print(problem_text(w), file=sys.stderr)
+        warn(problem_text(w))
     return head, chunks
 
 

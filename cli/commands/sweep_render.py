@@ -567,7 +567,7 @@ def _summary_table(plan, summary: Summary, units=None):
         )
     names = ("mode", "quantity", "unit", "min", "min_at", "max", "max_at")
     cols = [Column(n, "at" if n.endswith("_at") else "") for n in names]
-    return Table("summary", "Modes over the sweep", cols, rows, notes)
+    return Table("summary", "Modes over the sweep", cols, rows, notes, key_columns=2)
 
 
 def table_report(
@@ -598,7 +598,9 @@ def table_report(
         notes.append(
             f"every {shown.stride}-th point shown (of {plan.size}); --format csv gives them all"
         )
-    tables = [_summary_table(plan, summary, units), Table("points", "Points", cols, rows, notes)]
+    keys = 1 + len(plan.axes)  # the point and its parameters: kept in each part of a split table
+    points = Table("points", "Points", cols, rows, notes, key_columns=keys)
+    tables = [_summary_table(plan, summary, units), points]
     header = _header(plan, file, base, summary, conventions, units)
     report = Report(f"fm sweep: {plan.aircraft.name}", header=header, tables=tables)
     if units is not None:
@@ -888,7 +890,10 @@ def long_table_report(
     notes = list(report.table("points").notes)
     if summary.beyond:
         notes.append(f"lift range: beyond: {LIFT_LIMIT_WORDS[summary.limit]}")
-    report.tables.append(Table("points_longitudinal", "Longitudinal points", cols, rows, notes))
+    keys = 1 + len(plan.axes)
+    report.tables.append(
+        Table("points_longitudinal", "Longitudinal points", cols, rows, notes, key_columns=keys)
+    )
     kinds = ", ".join(f"{k} {v}" for k, v in sorted(summary.long_kinds.items()))
     at = next(i for i, (k, _v) in enumerate(report.header) if k == "patterns") + 1
     report.header.insert(at, ("longitudinal", kinds))

@@ -472,7 +472,8 @@ def frequency_report(
             "turns by -180 deg across them, as in the limit from the left half-plane"
         )
     rows = frequency_rows(fr, gain_unit)
-    table = Table("frequency", "Frequency response G(jω)", FREQUENCY_COLUMNS, rows)
+    title = "Frequency response G(jω)"
+    table = Table("frequency", title, FREQUENCY_COLUMNS, rows, key_columns=3)  # ω, output, input
     return Report(
         f"fm tf: {ac.name}: frequency response",
         header=header,
