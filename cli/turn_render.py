@@ -346,7 +346,7 @@ def ratios_table(result: TurnResult) -> Table:
             for s in result.solutions
         ],
         notes=[
-            "ratios in rad per rad/s = s (note 000 prints β/Ω = V/Y_β = −5.537 s in case a); "
+            "ratios in rad per rad/s = s (simplified model, case a: β/Ω = V/Y_β, note 000); "
             "n_y = side force / weight; θ, α: full model only"
         ],
         key_columns=2,  # case and model

@@ -27,7 +27,7 @@ from flightmech_cli.turn_render import reading, spiral_remark, status
 
 from flightmech.errors import InputError
 from flightmech.lateral import lateral_derivatives, primed_derivatives
-from flightmech.loader import load_aircraft
+from flightmech.loader import bundled_aircraft, load_aircraft
 from flightmech.model import ControlLimits, LiftModel
 from flightmech.turning import (
     CASES,
@@ -707,3 +707,17 @@ def test_cli_usage_errors(args, where):
     assert r.code == 2
     assert where in r.err
     assert r.out == ""
+
+
+@pytest.mark.parametrize("file", bundled_aircraft())
+def test_no_reference_figure_leaks_into_another_turn(file):
+    """The ratio table's footnote states the relation of case (a), β/Ω = V/Y_β, for every
+    aircraft; the Airbus's figure of note 000 (−5.537 s) belongs to docs/reference-cases.md (R1)
+    and is printed by no turn, in no format (issue 21 item 1.9)."""
+    for args in (("--omega", "1.5deg/s"), ("--bank", "-30deg", "--detail")):
+        table = run_fm("turn", file, *args)
+        assert table.code == 0, table.err
+        assert "β/Ω = V/Y_β" in table.out  # the relation, with no number
+        for fmt in ("table", "csv", "json"):
+            r = run_fm("turn", file, *args, "-f", fmt)
+            assert "5.537" not in r.out and "prints" not in r.out, fmt
