@@ -31,8 +31,9 @@ The renderers
   at its longest word is split into consecutive tables (:func:`table_parts`) that repeat its
   ``key_columns``; prose wraps at the width. Headers are bold on a terminal, plain text (no ANSI
   codes) when piped, written to a file or with ``NO_COLOR``. rich is imported only here.
-* messages (:func:`warn`): warnings on stderr wrap at the width of stderr; one located in a file
-  (``file:line:col: …``) stays one line.
+* messages (:func:`warn`): warnings on stderr wrap at ``COLUMNS`` or the terminal's width; one
+  located in a file (``file:line:col: …``), or any to a stderr that is not a terminal without
+  ``COLUMNS`` (a log), stays one line.
 * ``csv`` (:func:`render_csv`): the ``csv_table`` with unit-suffixed headers
   (:func:`flightmech.facts.unit_key`: ``t_half_s``), numbers at full precision, an empty cell for
   a value that does not apply, ``inf`` for an infinite one.
@@ -561,12 +562,13 @@ def _wrap(text: str, width: int, indent: str = "") -> list[str]:
 
 def message_lines(text: str, width: int | None = None) -> list[str]:
     """A message for stderr as printed: prose wrapped between its words at ``width`` (default:
-    the width of stderr, :func:`terminal_width`), continuation lines indented by two. A message
-    located in a file (``file:line:col: …``) stays one line, as compilers print theirs, so that
-    editors and ``grep`` read it whole."""
-    if located(text):
+    ``COLUMNS``, else the width of stderr when it is a terminal), continuation lines indented by
+    two. Unwrapped: a message located in a file (``file:line:col: …``), as compilers print
+    theirs, so that editors and ``grep`` read it whole, and any message to a stderr that is not a
+    terminal (a log: one line per message) when ``COLUMNS`` is not set."""
+    w = width or terminal_width(0, stream=sys.stderr)
+    if located(text) or not w:
         return [text]
-    w = width or terminal_width(stream=sys.stderr)
     return [line for part in text.split("\n") for line in _wrap(part, w)]
 
 

@@ -38,6 +38,7 @@ OPTION_NAMES = {
     "bank": "--bank",
     "radius": "--radius",
     "load_factor": "--load-factor",
+    "direction": "--direction",
     "turn": "--omega/--bank/--radius/--load-factor",
     "model": "--model",
 }

@@ -76,6 +76,15 @@ MODELS = ("simplified", "full")
 TURN_INPUTS = ("omega", "bank", "radius", "load_factor")
 """The ways of specifying the turn (exactly one is given)."""
 
+DIRECTIONS = ("right", "left")
+"""The directions of a turn. One rule gives it (:func:`turn_rate`): ``direction`` when given,
+else the sign of omega, bank or radius (negative: left), else right; a negative value with
+``direction="right"`` is a contradiction, refused; a load factor is n > 1, never signed (a
+negative n is a push-over, not a left turn)."""
+
+SIGNED_INPUTS = ("omega", "bank", "radius")
+"""The specifications whose sign may state the direction (negative: left)."""
+
 _INPUT_DIMENSIONS = {
     "omega": U.ANGULAR_RATE,
     "bank": U.ANGLE,
@@ -390,8 +399,9 @@ def turn_rate(
     bank: float | None = None,
     radius: float | None = None,
     load_factor: float | None = None,
+    direction: str | None = None,
 ) -> tuple[float, str]:
-    """The turn rate from exactly one specification; left turns by a negative sign.
+    """The turn rate from exactly one specification, signed by the turn's direction (> 0 right).
 
     Parameters
     ----------
@@ -400,14 +410,19 @@ def turn_rate(
     g : float
         [m/s^2].
     omega : float, optional
-        Turn rate [rad/s], non-zero.
+        Turn rate [rad/s], non-zero; negative: a left turn.
     bank : float, optional
-        Coordinated bank [rad], 0 < |bank| < pi/2: ``Omega = g tan(phi) / V`` (note 000 eq 26).
+        Coordinated bank [rad], 0 < |bank| < pi/2: ``Omega = g tan(phi) / V`` (note 000 eq 26);
+        negative: a left turn.
     radius : float, optional
-        Turn radius [m], non-zero: ``Omega = V / R``.
+        Turn radius [m], non-zero: ``Omega = V / R``; negative: a left turn.
     load_factor : float, optional
-        Coordinated load factor, |n| > 1: ``n = 1 / cos(phi)``, so
-        ``Omega = g sqrt(n^2 - 1) / V``; the sign gives the direction.
+        Coordinated load factor, n > 1: ``n = 1 / cos(phi)``, so ``Omega = g sqrt(n^2 - 1) / V``.
+        Never signed: a negative load factor is a push-over, not a left turn.
+    direction : str, optional
+        ``"right"`` or ``"left"`` (:data:`DIRECTIONS`). The one rule: the turn is left when
+        ``direction`` is ``"left"`` or omega, bank or radius is negative, right otherwise; a
+        negative value with ``direction="right"`` is a contradiction.
 
     Returns
     -------
@@ -416,8 +431,9 @@ def turn_rate(
     Raises
     ------
     InputError
-        None or several given, a value out of range, or a turn rate outside
-        :func:`turn_rate_range`; the problem names the parameter (``kind="parameter"``).
+        None or several given, a value out of range, an unknown direction or one that
+        contradicts the sign, or a turn rate outside :func:`turn_rate_range`; the problem names
+        the parameter (``kind="parameter"``).
     """
     given = {
         k: v
@@ -438,7 +454,9 @@ def turn_rate(
     value = float(value)
     if not math.isfinite(value):
         _refuse(name, f"not finite (expected a finite value, got {value})")
-    om = _rate_of(name, value, speed, g)
+    left = _left(name, value, direction)
+    om = abs(_rate_of(name, value, speed, g))
+    om = -om if left else om
     lo, hi = turn_rate_range(speed, g)
     w = abs(om)
     finite = math.isfinite(speed / w) and math.isfinite(w * speed) and math.isfinite(w * speed / g)
@@ -456,6 +474,22 @@ def turn_rate(
 
 def _refuse(name: str, message: str) -> None:
     raise InputError(Problem(message, name, kind="parameter"))
+
+
+def _left(name: str, value: float, direction: str | None) -> bool:
+    """Whether the turn is left, by the one rule of :data:`DIRECTIONS`."""
+    if direction is not None and direction not in DIRECTIONS:
+        _refuse("direction", f"unknown direction (expected right or left, got {direction!r})")
+    negative = name in SIGNED_INPUTS and value < 0
+    if negative and direction == "right":
+        unit = INPUT_UNITS[name]
+        _refuse(
+            "direction",
+            f"contradicts the sign of {name} (expected a positive {name} for a right turn, or no "
+            f"direction: a negative {name} is a left turn; got right and {name} = {value:g} "
+            f"{unit})",
+        )
+    return negative or direction == "left"
 
 
 def _rate_of(name: str, value: float, speed: float, g: float) -> float:
@@ -478,17 +512,19 @@ def _rate_of(name: str, value: float, speed: float, g: float) -> float:
         if value == 0:
             _refuse(name, "zero radius (expected R != 0; > 0 right, < 0 left, got 0)")
         return speed / value  # R = V / Omega
-    if not abs(value) > 1:
-        _refuse(
-            name,
-            "load factor out of range (expected |n| > 1, the sign giving the direction; "
-            f"|n| = 1 is straight flight, got {value:g})",
+    if not value > 1:
+        why = (
+            "a negative load factor is a push-over, not a left turn: the direction of a turn is "
+            "its direction, right or left"
+            if value < 0
+            else "n = 1 is straight flight"
         )
+        _refuse(name, f"load factor out of range (expected n > 1; {why}; got {value:g})")
     # coordinated: n = 1 / cos(phi), tan(phi) = sqrt(n^2 - 1) = Omega V / g; beyond 1e150,
     # where n^2 would overflow, sqrt(n - 1) sqrt(n + 1)
-    n = abs(value)
+    n = value
     root = math.sqrt(n**2 - 1.0) if n < 1e150 else math.sqrt(n - 1.0) * math.sqrt(n + 1.0)
-    return math.copysign(g * root / speed, value)
+    return g * root / speed
 
 
 # ------------------------------------------------------------------------------------------------
@@ -1455,6 +1491,7 @@ def turn(
     bank: float | str | None = None,
     radius: float | str | None = None,
     load_factor: float | str | None = None,
+    direction: str | None = None,
     model: str = "both",
 ) -> TurnResult:
     """The four control cases of note 000's steady horizontal turn.
@@ -1468,8 +1505,12 @@ def turn(
         q_e terms) and the full model trims alpha at the turn's own load factor.
     omega, bank, radius, load_factor : float or str, optional
         Exactly one: turn rate [rad/s], coordinated bank [rad], radius [m] or coordinated load
-        factor [-], as numbers in SI or strings with units (``"1.5 deg/s"``, ``"30 deg"``,
-        ``"2 km"``); negative for a left turn (see :func:`turn_rate`).
+        factor [-] (n > 1, never signed), as numbers in SI or strings with units
+        (``"1.5 deg/s"``, ``"30 deg"``, ``"2 km"``).
+    direction : str, optional
+        ``"right"`` or ``"left"``. One rule (:data:`DIRECTIONS`, :func:`turn_rate`): the turn is
+        left when ``direction`` is ``"left"`` or omega, bank or radius is negative, right
+        otherwise; a negative value with ``direction="right"`` is refused.
     model : str
         ``"simplified"``, ``"full"`` or ``"both"``.
 
@@ -1504,7 +1545,7 @@ def turn(
     d, cond = lateral_derivatives(aircraft, _level(aircraft, spec))
     c = turn_coefficients(d)
     V, g = float(d.V), float(d.g)
-    om, name = turn_rate(V, g, **given)
+    om, name = turn_rate(V, g, **given, direction=direction)
     phi_c = float(coordinated_bank(om, V, g))
     data = full_turn_data(aircraft, d, spec) if "full" in models else None
     sols = [

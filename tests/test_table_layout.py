@@ -35,7 +35,7 @@ RUNS: dict[str, tuple[tuple[str, ...], ...]] = {
         ("turn", F, "--omega", "1.5deg/s"),
         ("turn", F, "--bank", "30deg", "--detail"),
         ("turn", F, "--radius", "1000", "--model", "simplified"),
-        ("turn", F, "-n", "2", "--detail"),
+        ("turn", F, "-n", "2", "--direction", "left", "--detail"),
     ),
     "modes": (
         ("modes", F),

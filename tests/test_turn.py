@@ -472,7 +472,7 @@ def test_turn_rate_specifications():
     assert turn_rate(V, g, radius=-5000.0)[0] == pytest.approx(-V / 5000.0)
     om, _ = turn_rate(V, g, load_factor=2.0)
     assert 1 / math.cos(float(coordinated_bank(om, V, g))) == pytest.approx(2.0)
-    assert turn_rate(V, g, load_factor=-2.0)[0] == pytest.approx(-om)
+    assert turn_rate(V, g, load_factor=2.0, direction="left")[0] == -om
 
 
 @pytest.mark.parametrize(
@@ -487,6 +487,10 @@ def test_turn_rate_specifications():
         {"radius": 0.0},
         {"load_factor": 1.0},
         {"load_factor": 0.5},
+        {"load_factor": -2.0},  # a push-over, not a left turn
+        {"load_factor": -2.0, "direction": "left"},
+        {"omega": -0.01, "direction": "right"},  # the sign and the direction contradict
+        {"bank": 0.3, "direction": "up"},
         {"omega": math.inf},
     ],
 )
@@ -664,12 +668,12 @@ def test_cli_radius_and_load_factor():
     data = json.loads(r.out)
     assert data["turn"]["omega_rad_s"] == pytest.approx(math.radians(1.5), rel=1e-4)
     assert data["turn"]["given"] == "radius" and data["turn"]["given_radius_m"] == 9264.3
-    r = run_fm("turn", MIRAGE, "--load-factor", "-2", "-f", "json")
+    r = run_fm("turn", MIRAGE, "--load-factor", "2", "--direction", "left", "-f", "json")
     assert r.code == 0, r.err
     data = json.loads(r.out)
     assert data["turn"]["direction"] == "left"
     assert data["turn"]["phi_coordinated_rad"] == pytest.approx(-math.pi / 3)
-    assert data["turn"]["given_load_factor"] == -2.0
+    assert data["turn"]["given_load_factor"] == 2.0
 
 
 def test_cli_mirage_bank_60():
@@ -696,6 +700,11 @@ def test_cli_strict_exit_status():
         (["--bank", "95deg"], "--bank"),
         (["--bank", "-90"], "--bank"),
         (["--load-factor", "1"], "--load-factor"),
+        (["--load-factor", "-1.5"], "a negative load factor is a push-over"),
+        (["-n", "-1.5", "--direction", "left"], "--load-factor"),
+        (["--omega", "-1", "--direction", "right"], "--direction: contradicts the sign"),
+        (["--radius", "-5km", "--direction", "right"], "--direction: contradicts the sign"),
+        (["--bank", "30", "--direction", "up"], "--direction: unknown direction"),
         (["--radius", "0"], "--radius"),
         (["--omega", "5m"], "--omega"),
         (["--omega", "1", "--model", "exact"], "--model"),
@@ -721,3 +730,43 @@ def test_no_reference_figure_leaks_into_another_turn(file):
         for fmt in ("table", "csv", "json"):
             r = run_fm("turn", file, *args, "-f", fmt)
             assert "5.537" not in r.out and "prints" not in r.out, fmt
+
+
+SPECS = {"omega": 1.5 * DEG, "bank": 30 * DEG, "radius": 9264.3}
+
+
+@pytest.mark.parametrize("name", [*SPECS, "load_factor"])
+def test_one_rule_for_the_direction(airbus, name):
+    """Issue 21 item 1.10: left when direction="left" or omega, bank or radius is negative, right
+    otherwise; the load factor is never signed. The left turn mirrors the right one, so the rule
+    is checked on the results: Ω, the coordinated bank and every case's angles change sign."""
+    value = SPECS.get(name, 2.0)
+    right = turn(airbus, **{name: value}, model="simplified")
+    assert right.direction == "right" and right.omega > 0
+    assert turn(airbus, **{name: value}, direction="right", model="simplified") == right
+    lefts = [turn(airbus, **{name: value}, direction="left", model="simplified")]
+    if name in SPECS:  # a negative value, alone or with direction="left"
+        lefts += [turn(airbus, **{name: -value}, direction=d, model="simplified") for d in
+                  (None, "left")]  # fmt: skip
+    for left in lefts:
+        assert left.direction == "left" and left.omega == -right.omega
+        assert left.phi_coordinated == -right.phi_coordinated
+        for a, b in zip(right.solutions, left.solutions, strict=True):
+            for v in ("beta", "phi", "delta_a", "delta_r"):
+                assert getattr(b, v) == pytest.approx(-getattr(a, v), rel=1e-12, abs=1e-15)
+
+
+def test_minus_n_is_the_load_factor_in_every_command():
+    """`-n` is a load factor everywhere: `fm modes -n 2` is a pull-up; `fm turn -n 2` is a right
+    turn at n = 2 and `-n 2 --direction left` a left one; `fm turn -n -2` is refused, with the
+    advice, as no turn has a negative load factor (a push-over in fm modes)."""
+    assert run_fm("modes", MIRAGE, "-n", "-2").code == 0  # a push-over
+    right = json.loads(run_fm("turn", MIRAGE, "-n", "2", "-f", "json").out)["turn"]
+    left = json.loads(run_fm("turn", MIRAGE, "-n", "2", "--direction", "left", "-f", "json").out)
+    assert right["direction"] == "right" and left["turn"]["direction"] == "left"
+    assert left["turn"]["omega_rad_s"] == -right["omega_rad_s"]
+    r = run_fm("turn", MIRAGE, "-n", "-2")
+    assert r.code == 2 and "--direction" not in r.out
+    assert r.err.startswith("--load-factor: load factor out of range (expected n > 1; a negative")
+    table = run_fm("turn", MIRAGE, "--bank", "30", "--direction", "left").out
+    assert "turn: left" in table and "(given --bank 30 --direction left)" in table

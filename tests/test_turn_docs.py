@@ -236,3 +236,12 @@ def test_stated_alpha_without_lift_runs_the_full_model(airbus):
     assert all(s.solved for s in t.solutions)
     assert all(s.alpha == pytest.approx(math.radians(3.0), abs=1e-15) for s in t.solutions)
     assert load_aircraft(AIRBUS).aircraft.lift is not None
+
+
+def test_help_example_runs():
+    """The example of `fm turn --help` (a left turn at n = 2) runs and is a left turn."""
+    text = " ".join(run_fm("turn", "--help").out.split())
+    (cmd,) = re.findall(r"e\.g\. (fm turn [^.;]+?\.yaml[^.;]*?)\.", text)
+    r = run_fm(*shlex.split(cmd)[1:])
+    assert r.code == 0, r.err
+    assert "turn: left" in r.out and "(given --load-factor 2 --direction left)" in r.out

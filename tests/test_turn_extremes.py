@@ -158,21 +158,21 @@ EXTREMES = [
     ("--radius", "-1e-300"),
     ("--radius", "1e300"),
     ("--load-factor", "1e300"),
-    ("--load-factor", "-1e300"),
+    ("--load-factor", "1e300", "--direction", "left"),
     ("--load-factor", "1.0000000001"),
 ]
 
 
 @pytest.mark.parametrize("file", [str(AIRBUS), str(MIRAGE), path("neutral_spiral")])
-@pytest.mark.parametrize(("option", "value"), EXTREMES)
-def test_extreme_turns_give_bounded_answers(file, option, value):
+@pytest.mark.parametrize("spec", EXTREMES, ids=" ".join)
+def test_extreme_turns_give_bounded_answers(file, spec):
     """Every format, with numpy warnings as errors (run_all_formats): exit 0, no NaN or inf
     token, no internal error; bounded lines and figures; a reason for every unsolved case."""
-    run_all_formats("turn", file, option, value)
-    r = run_fm("turn", file, option, value, "--detail")
+    run_all_formats("turn", file, *spec)
+    r = run_fm("turn", file, *spec, "--detail")
     _bounded(r.out, TABLE_WIDTH)
     _bounded(r.err, STDERR_WIDTH)
-    rows = _rows(run_fm("turn", file, option, value, "-f", "csv").out)
+    rows = _rows(run_fm("turn", file, *spec, "-f", "csv").out)
     for row in rows.values():
         if row["solved"] == "False":
             assert row["status"].startswith("no solution: ") and len(row["status"]) > 20

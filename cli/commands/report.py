@@ -69,8 +69,9 @@ TurnBankOpt = Annotated[
     str | None,
     typer.Option(
         "--turn-bank",
-        help="Bank angle of the steady-turn table [deg, or with unit: 0.5rad] (default: a "
-        "standard-rate turn, 3 deg/s). The condition options (-n ...) never set the turn.",
+        help="Bank angle of the steady-turn table [deg, or with unit: 0.5rad]; < 0: a left turn, "
+        "as in fm turn (default: a standard-rate turn, 3 deg/s, right). The condition options "
+        "(-n ...) never set the turn.",
         show_default=False,
     ),
 ]

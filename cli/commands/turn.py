@@ -42,8 +42,8 @@ OmegaOpt = Annotated[
     str | None,
     typer.Option(
         "--omega",
-        help="Turn rate about the vertical [deg/s, or with unit: 90deg/min, 0.0262rad/s]; "
-        "> 0 right turn, < 0 left.",
+        help="Turn rate about the vertical [deg/s, or with unit: 90deg/min, 0.0262rad/s], "
+        "non-zero; < 0: a left turn (see --direction).",
         show_default=False,
     ),
 ]
@@ -51,7 +51,8 @@ BankOpt = Annotated[
     str | None,
     typer.Option(
         "--bank",
-        help="Coordinated bank [deg], 0 < |bank| < 90: Omega = g tan(bank) / V; < 0 left.",
+        help="Coordinated bank [deg], 0 < |bank| < 90: Omega = g tan(bank) / V; < 0: a left "
+        "turn (see --direction).",
         show_default=False,
     ),
 ]
@@ -59,7 +60,8 @@ RadiusOpt = Annotated[
     str | None,
     typer.Option(
         "--radius",
-        help="Turn radius [m, or with unit: 5nmi, 30000ft]: Omega = V / R; < 0 left.",
+        help="Turn radius [m, or with unit: 5nmi, 30000ft], non-zero: Omega = V / R; < 0: a "
+        "left turn (see --direction).",
         show_default=False,
     ),
 ]
@@ -68,7 +70,18 @@ TurnLoadFactorOpt = Annotated[
     typer.Option(
         "--load-factor",
         "-n",
-        help="Coordinated load factor [-], |n| > 1: n = 1 / cos(bank); < 0 left.",
+        help="Coordinated load factor [-], n > 1: n = 1 / cos(bank). Never negative (a "
+        "negative n is a push-over in every other command): a left turn is --direction left.",
+        show_default=False,
+    ),
+]
+DirectionOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--direction",
+        help="Direction of the turn [-]: right or left. One rule: the turn is left when "
+        "--direction left is given or --omega, --bank or --radius is negative, right otherwise; "
+        "a negative value with --direction right is an error.",
         show_default=False,
     ),
 ]
@@ -143,6 +156,11 @@ def _parse_turn(texts: dict[str, str | None], model: str) -> dict[str, float | N
     return values
 
 
+def _direction(text: str | None) -> str | None:
+    """The --direction option as the API takes it (case aside); the API checks it."""
+    return None if text is None else text.strip().lower()
+
+
 def _signs_words(out) -> str:
     """``δa > 0: stick to the RIGHT; δr > 0: LEFT pedal (the file's signs)``."""
     stick = AILERON_WORDS[out.aileron].split()[1].upper()
@@ -156,6 +174,7 @@ def turn(
     bank: BankOpt = None,
     radius: RadiusOpt = None,
     load_factor: TurnLoadFactorOpt = None,
+    direction: DirectionOpt = None,
     model: ModelOpt = "both",
     detail: DetailOpt = False,
     strict: StrictOpt = False,
@@ -175,7 +194,9 @@ def turn(
     load factor and radius, and what the signs mean; --detail adds the difference full -
     simplified and the models' assumptions.
 
-    Give exactly one of --omega, --bank, --radius, --load-factor (negative: left turn).
+    Give exactly one of --omega, --bank, --radius, --load-factor (n > 1). The direction: left
+    with --direction left or a negative --omega, --bank or --radius, else right (--direction
+    right with a negative value is an error); e.g. fm turn c182.yaml -n 2 --direction left.
     A case beyond the aircraft's control limits or without a solution is flagged (exit 0,
     or 1 with --strict). CSV: one row per case and model, all values.
     """
@@ -188,10 +209,14 @@ def turn(
         ac, ConditionOptions(condition, altitude, mach, speed, density, None, None, None, g)
     )
     try:
-        result: TurnResult = turn_api(ac, ac.condition, model=model, **values)
+        result: TurnResult = turn_api(
+            ac, ac.condition, model=model, direction=_direction(direction), **values
+        )
     except InputError as exc:
         raise _rename(exc) from None
     given_text = next(t for t in texts.values() if t is not None)
+    if direction is not None:
+        given_text += f" --direction {_direction(direction)}"
     report = build_report(
         result,
         file=file,
