@@ -20,7 +20,8 @@ EXIT_CODES_HELP = (
 
 _app = typer.Typer(
     name="fm",
-    help="Lateral-directional flight mechanics of an aircraft described in a YAML file. "
+    help="Lateral-directional and longitudinal flight mechanics of an aircraft described in a "
+    "YAML file. "
     + EXIT_CODES_HELP,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
@@ -57,7 +58,7 @@ def _root(
         False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
     ),
 ) -> None:
-    """Lateral-directional flight mechanics from a YAML aircraft file."""
+    """Lateral-directional and longitudinal flight mechanics from a YAML aircraft file."""
 
 
 _registered: set[str] = set()

@@ -1,7 +1,7 @@
 """Output of the command line: the report model, its renderers, and the one writer.
 
-The report model (neutral: a terminal renderer today, an HTML renderer later reuse it)
---------------------------------------------------------------------------------------
+The report model (neutral: the terminal renderer and the HTML one of fm report share it)
+----------------------------------------------------------------------------------------
 A command's render step builds a :class:`Report` from the API result:
 
 * ``title`` and ``header``: the report's title and its header lines, ``(label, text)`` pairs;

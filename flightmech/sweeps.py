@@ -1,4 +1,5 @@
-"""Vectorised parameter sweeps of the lateral-directional modes.
+"""Vectorised parameter sweeps of the lateral-directional modes (and the longitudinal ones, for a
+file with a longitudinal section, through :mod:`.longsweep`).
 
 :func:`sweep` (all points in memory) and :func:`iter_sweep` (chunk by chunk, for streaming) vary
 one or two parameters (two make a grid, in C order: the last one varies fastest) and, at every

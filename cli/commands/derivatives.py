@@ -1,4 +1,5 @@
-"""``fm derivatives FILE``: dimensional and primed derivatives, state matrices, trim."""
+"""``fm derivatives FILE``: dimensional and primed derivatives, state matrices, trim; the
+longitudinal block for a file with a longitudinal section."""
 
 from __future__ import annotations
 
@@ -94,7 +95,9 @@ def derivatives(
     units: UnitsOpt = "si",
 ) -> None:
     """Dimensional derivatives (with the pitch-rate terms at load factor n), the primed
-    (Ixz-coupled) ones, the state matrix A and input matrix B, and the trim.
+    (Ixz-coupled) ones, the state matrix A and input matrix B, and the trim; for a file with a
+    longitudinal section also the longitudinal derivatives (stability axes), their A and B, the
+    elevator trim, the elevator per g and the margins.
 
     CSV: one row, columns with unit suffixes (l_beta_1_s2, Yv_beta_1_s, L_p_N_m_s ...).
     """

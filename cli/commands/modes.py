@@ -1,4 +1,5 @@
-"""``fm modes FILE``: lateral-directional modes, the notes' approximations, MIL-F-8785C Levels.
+"""``fm modes FILE``: lateral-directional (and longitudinal) modes, the notes' approximations,
+MIL-F-8785C Levels.
 
 Options -> one :func:`flightmech.modal.modes` call -> the report of :mod:`..modes_render`.
 """

@@ -557,7 +557,9 @@ def report(
     it opens offline and prints to A4 or Letter): the aircraft and condition with the
     conventions in force, the derivatives, the modes with their MIL-F-8785C Levels and level
     chart, the steady turn (standard rate, or --turn-bank), the transfer functions with Bode
-    plots, step and pulse responses of each control and, with --sweep-load-factor (or
+    plots, step and pulse responses of each control, for a file with a longitudinal section the
+    same for the longitudinal axis (short period and phugoid with the ω_sp-n/α chart, the
+    elevator's transfer functions and responses) and, with --sweep-load-factor (or
     --sweep-mach, --sweep-speed, --sweep-altitude), a sweep with its root locus and level track.
     Every number is the one the matching command prints (fm check, derivatives, modes --detail,
     turn --detail, tf, response, sweep). The condition options set the modes, transfer functions and

@@ -1,4 +1,5 @@
-"""``fm response FILE``: time response of phi, beta, p, r to aileron or rudder inputs."""
+"""``fm response FILE``: time response of phi, beta, p, r to aileron or rudder inputs, and of u,
+alpha, theta, q, gamma, n_z to the elevator (:mod:`.response_elevator`)."""
 
 from __future__ import annotations
 
@@ -52,8 +53,9 @@ InputOpt = Annotated[
     typer.Option(
         "--input",
         "-i",
-        help="Control moved: aileron (delta_a) or rudder (delta_r). Required for every shape but "
-        "custom; with custom, use only this column of the file.",
+        help="Control moved: aileron (delta_a), rudder (delta_r) or elevator (delta_e: the "
+        "outputs u, α, θ, q, γ, n_z; the file needs a longitudinal section). Required for every "
+        "shape but custom; with custom, use only this column of the file.",
         show_default=False,
     ),
 ]
@@ -72,8 +74,8 @@ AmplitudeOpt = Annotated[
     typer.Option(
         "--amplitude",
         help="Control deflection [deg, or with unit: 0.002rad]; the note's plots use -0.1deg "
-        "(> 0: stick left / left pedal, or as the file says with --conventions file); not used "
-        "with custom.",
+        "(> 0: stick left / left pedal / elevator trailing edge down, or as the file says with "
+        "--conventions file); not used with custom.",
     ),
 ]
 WidthOpt = Annotated[
@@ -221,12 +223,15 @@ def response(
     units: UnitsOpt = "si",
 ) -> None:
     """Time response of phi, beta, p, r to a step, pulse, pulse-step, doublet or custom
-    control input: closed form (superposition of shifted steps, partial fractions of note 001
-    §7 / docs/model.md §5) checked against a matrix-exponential solution.
+    aileron or rudder input, and of u, alpha, theta, q, gamma, n_z to the elevator (--input
+    elevator, a file with a longitudinal section): closed form (superposition of shifted steps,
+    partial fractions of note 001 §7 / docs/model.md §5) checked against a matrix-exponential
+    solution.
 
     Table: summary (peak, time of peak, final value, value at the end), the input as shifted
     steps, the step coefficients P, A, B, K, psi per +1 deg. CSV: the time series t_s, phi_deg,
-    beta_deg, p_deg_s, r_deg_s, delta_a_deg, delta_r_deg (rad with --angles rad). JSON: the same
+    beta_deg, p_deg_s, r_deg_s, delta_a_deg, delta_r_deg (rad with --angles rad; the elevator's:
+    t_s, u_m_s, alpha_deg, theta_deg, q_deg_s, gamma_deg, n_z_g, delta_e_deg). JSON: the same
     facts in SI (docs/transfer.md, "JSON").
     """
     fmt, conv, system = check_format(fmt), check_conventions(conventions), check_units(units)

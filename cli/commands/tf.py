@@ -1,4 +1,5 @@
-"""``fm tf FILE``: the eight transfer functions phi, beta, p, r over delta_a, delta_r."""
+"""``fm tf FILE``: the eight transfer functions phi, beta, p, r over delta_a, delta_r (and, with
+``--input elevator``, u, alpha, theta, q, gamma, n_z over delta_e: :mod:`.tf_elevator`)."""
 
 from __future__ import annotations
 
@@ -123,7 +124,8 @@ def tf(
     """The eight transfer functions G = N(s)/D(s) of phi, beta, p, r for delta_a and delta_r:
     numerators by the note's closed forms checked against Cramer's rule, the factored
     denominator, zeros, static gains, and the phi/delta_a factor K(s^2 + 2 xi_rho omega_rho s +
-    omega_rho^2) against the dutch roll.
+    omega_rho^2) against the dutch roll. With --input elevator (a file with a longitudinal
+    section): the transfer functions of u, alpha, theta, q, gamma and n_z over delta_e.
 
     CSV: one row per transfer function (N0..N3 closed form and Cramer, A1..A4, static gain,
     zeros), SI with angles in rad. JSON: the same facts (docs/transfer.md, "JSON").
