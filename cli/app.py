@@ -21,8 +21,7 @@ EXIT_CODES_HELP = (
 _app = typer.Typer(
     name="fm",
     help="Lateral-directional and longitudinal flight mechanics of an aircraft described in a "
-    "YAML file. "
-    + EXIT_CODES_HELP,
+    "YAML file. " + EXIT_CODES_HELP,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
     rich_markup_mode=None,

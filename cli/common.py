@@ -255,6 +255,19 @@ class Loaded:
         return self.aircraft.files
 
 
+def require_longitudinal(ac: Aircraft, option: str, value: str) -> None:
+    """The one refusal of a longitudinal request (``--input elevator``, ``--axis longitudinal``)
+    on a file without a longitudinal section, whatever the command and its path."""
+    if ac.longitudinal is None:
+        raise InputError(
+            Problem(
+                f"the aircraft file has no longitudinal section (expected one for {option} "
+                f"{value}, got none)",
+                option,
+            )
+        )
+
+
 def load(path: str, *, overrides: dict | None = None) -> Loaded:
     """Load an aircraft file (bare names resolve to the bundled files); warnings go to stderr."""
     aircraft = load_aircraft(path, overrides=overrides)

@@ -580,8 +580,10 @@ def handling_table(res: ModeAnalysis) -> Table | None:
     )
 
 
-def _csv_columns() -> list[Column]:
-    """The columns of the one-row-per-mode CSV (both axes)."""
+def _csv_columns(graded: bool) -> list[Column]:
+    """The columns of the one-row-per-mode CSV (both axes); ``graded``: with the MIL-F-8785C
+    Level of the mode and of its axis (``level``, ``level_overall``: 1, 2, 3, 4 worse than Level
+    3, empty for a mode no requirement grades), as the sweep's CSV has them."""
     return [
         Column("mode"),
         Column("form"),
@@ -592,22 +594,34 @@ def _csv_columns() -> list[Column]:
         Column("root_re", unit="1/s"),
         Column("root_im", unit="1/s"),
         *(Column(f.key, unit=f.unit) for f in registry.FIGURES),
+        *((Column("level", digits=1), Column("level_overall", digits=1)) if graded else ()),
     ]
 
 
+def _level_cells(handling, mode_key: str) -> list:
+    """``level`` and ``level_overall`` of a mode's row (both None when the axis is not graded)."""
+    if handling is None:
+        return [None, None]
+    info = registry.mode_info(mode_key)
+    family = None if info is None else info.requirement
+    return [handling.family_level(family), handling.level_code]
+
+
 def csv_table(res: ModeAnalysis) -> Table:
-    """One row per mode, the figures under their registry keys with unit suffixes (the
-    longitudinal modes after the lateral ones when the analysis has them)."""
+    """One row per mode, the figures under their registry keys with unit suffixes and the
+    Levels (the longitudinal modes after the lateral ones when the analysis has them)."""
     d = res.derivatives
-    cols = _csv_columns()
+    lon = res.longitudinal
+    graded = res.handling is not None or (lon is not None and lon.handling is not None)
     rows = []
     for m in res.modes:
         head = [m.key, m.form.value, m.stability.name.lower(), res.pattern.kind]
         head += [float(d.load_factor), float(d.V), m.root.real, m.root.imag]
         rows.append(head + [getattr(m, f.key) for f in registry.FIGURES])
-    if res.longitudinal is not None:
-        rows += long_csv_rows(res.longitudinal)
-    return Table("csv", "Modes (one row per mode)", cols, rows)
+        rows[-1] += _level_cells(res.handling, m.key) if graded else []
+    if lon is not None:
+        rows += long_csv_rows(lon, graded)
+    return Table("csv", "Modes (one row per mode)", _csv_columns(graded), rows)
 
 
 def condition_columns() -> list[Column]:
@@ -837,10 +851,12 @@ def long_handling_table(res) -> Table | None:
 
 def long_csv_table(res) -> Table:
     """The longitudinal modes alone (``--axis longitudinal``), columns as :func:`csv_table`."""
-    return Table("csv", "Longitudinal modes (one row per mode)", _csv_columns(), long_csv_rows(res))
+    graded = res.handling is not None
+    title = "Longitudinal modes (one row per mode)"
+    return Table("csv", title, _csv_columns(graded), long_csv_rows(res, graded))
 
 
-def long_csv_rows(res) -> list[list]:
+def long_csv_rows(res, graded: bool) -> list[list]:
     """The rows of the longitudinal modes in the columns of :func:`csv_table`."""
     d = res.derivatives
     rows = []
@@ -848,4 +864,5 @@ def long_csv_rows(res) -> list[list]:
         head = [m.key, m.form.value, m.stability.name.lower(), res.pattern.kind]
         head += [float(d.n), float(d.V), m.root.real, m.root.imag]
         rows.append(head + [getattr(m, f.key) for f in registry.FIGURES])
+        rows[-1] += _level_cells(res.handling, m.key) if graded else []
     return rows

@@ -192,12 +192,15 @@ ROW_UNIT_COLUMNS = frozenset({"value", "closed_form", "numeric", "uncoupled", "p
 # ------------------------------------------------------------------------------------------------
 
 
-def _converted(v: Any, f: float) -> Any:
-    """One cell times a factor: numbers, complex numbers and arrays; others as they are."""
-    if f == 1.0 or v is None or isinstance(v, (bool, str)):
+def _converted(v: Any, f) -> Any:
+    """One cell times an exact factor, rounded once (:func:`flightmech.units.scale`): numbers,
+    complex numbers and arrays; others as they are."""
+    from flightmech.units import scale
+
+    if f == 1 or v is None or isinstance(v, (bool, str)):
         return v
     if isinstance(v, (int, float, complex)) or hasattr(v, "dtype"):
-        return v * f
+        return scale(v, f)
     if isinstance(v, (list, tuple)):
         return [_converted(x, f) for x in v]
     return v
@@ -214,16 +217,16 @@ def table_in_units(t: Table, units: UnitSystem) -> Table:
         Column(c.name, c.label, units.unit_of(c.unit), c.digits, c.text, c.row_unit)
         for c in t.columns
     ]
-    factors = [units.factor(c.unit) if c.unit else 1.0 for c in t.columns]
+    factors = [units.exact_factor(c.unit) if c.unit else 1 for c in t.columns]
     rows = []
     for row in t.rows:
         new = [_converted(v, f) for v, f in zip(row, factors, strict=False)]
         if unit_at is not None and isinstance(row[unit_at], str) and row[unit_at]:
             unit = row[unit_at]
             try:
-                f = units.factor(unit)
+                f = units.exact_factor(unit)
             except (InputError, ValueError):
-                f = 1.0  # a unit cell that is words, not a unit: left as it is
+                f = 1  # a unit cell that is words, not a unit: left as it is
             else:
                 new[unit_at] = units.unit_of(unit)
             for k, c in enumerate(t.columns):

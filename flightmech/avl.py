@@ -595,11 +595,12 @@ def model_aero(
     return aero_to_body(LateralAero(**c), alpha)
 
 
-def geometry(st: AvlStability, length: float) -> Geometry:
+def geometry(st: AvlStability, length: U.Factor) -> Geometry:
     """The reference geometry in SI from AVL's Sref, Bref, Cref and the metres per AVL length
-    unit; the lateral reference length is the span (b/2V rates)."""
-    b = st.Bref * length
-    return Geometry(S=st.Sref * length**2, l=b, b=b, c=st.Cref * length)
+    unit (exact: each value rounded once, :func:`flightmech.units.scale`); the lateral reference
+    length is the span (b/2V rates)."""
+    b = U.scale(st.Bref, length)
+    return Geometry(S=U.scale(st.Sref, length**2), l=b, b=b, c=U.scale(st.Cref, length))
 
 
 # ------------------------------------------------------------------------------------------------
@@ -708,8 +709,8 @@ def parse_version(text: str) -> tuple[int, int]:
     return int(m.group(1)), int(m.group(2).ljust(2, "0"))
 
 
-def length_factor(unit: str) -> float:
-    """Metres per unit of the AVL geometry (``"ft"`` -> 0.3048).
+def length_factor(unit: str) -> U.Factor:
+    """Metres per unit of the AVL geometry, exact (``"ft"`` -> 0.3048 as a Fraction).
 
     Raises
     ------
@@ -731,7 +732,7 @@ def length_factor(unit: str) -> float:
                 kind="parameter",
             )
         )
-    return factor
+    return U.exact_factor(unit)
 
 
 def _version(sec) -> tuple[int, int] | None:
@@ -743,7 +744,7 @@ def _version(sec) -> tuple[int, int] | None:
         return None
 
 
-def _length(sec, unit: str | None) -> float | None:
+def _length(sec, unit: str | None) -> U.Factor | None:
     """Metres per AVL length unit (``length_unit``: the unit of the AVL geometry)."""
     try:
         return None if unit is None else length_factor(unit)

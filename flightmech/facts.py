@@ -23,9 +23,15 @@ OMIT = object()
 
 
 def unit_key(name: str, unit: str) -> str:
-    """The key of a quantity in CSV headers and JSON records: ``t_half`` + ``s`` -> ``t_half_s``."""
+    """The key of a quantity in CSV headers and JSON records: ``t_half`` + ``s`` -> ``t_half_s``;
+    a name that ends with its unit already is not suffixed twice (``magnitude_db`` + ``dB`` ->
+    ``magnitude_dB``, never ``magnitude_db_dB``)."""
     suffix = format_unit_suffix(unit) if unit else ""
-    return f"{name}_{suffix}" if suffix else name
+    if not suffix:
+        return name
+    if name.lower().endswith("_" + suffix.lower()):
+        return name[: len(name) - len(suffix)] + suffix
+    return f"{name}_{suffix}"
 
 
 def json_value(v: Any) -> Any:

@@ -194,7 +194,7 @@ class FrequencyResponse:
 
     def to_dict(self) -> dict:
         """JSON record (docs/transfer.md, "Frequency response"): one record per channel."""
-        from .facts import Record, json_value, record
+        from .facts import Record, json_value, record, unit_key
 
         channels = []
         mag, db, ph = self.magnitude, self.magnitude_db, self.phase_deg
@@ -208,7 +208,7 @@ class FrequencyResponse:
                     ("re", [float(x) for x in g.real]),
                     ("im", [float(x) for x in g.imag]),
                     ("magnitude", [json_value(x) for x in mag[:, i, j]]),
-                    ("magnitude_db", [json_value(x) for x in db[:, i, j]]),
+                    (unit_key("magnitude_db", "dB"), [json_value(x) for x in db[:, i, j]]),
                     ("phase_deg", [json_value(x) for x in ph[:, i, j]]),
                 ]
                 channels.append(Record(record(items)))
@@ -378,7 +378,7 @@ def elevator_response(aircraft: Aircraft, condition: ConditionSpec | None = None
         )
     poles = np.roots(np.asarray(ets.denominator))
     phase = np.stack([factor_phase(np.asarray(f.numerator), poles, w) for f in ets.functions], -1)
-    gains = np.array([[np.inf if f.gain is None else f.gain] for f in ets.functions])
+    gains = np.array([[f.gain] for f in ets.functions])
     pairs = sorted((abs(complex(z)) for z in poles if complex(z).imag > 0), reverse=True)
     return FrequencyResponse(
         omega=w,

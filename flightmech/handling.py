@@ -383,6 +383,23 @@ class HandlingQualities:
     notes: tuple[str, ...]
     """Codes of :data:`GRADING_NOTES`."""
 
+    @property
+    def level_code(self) -> int:
+        """The overall Level as a code: 1, 2, 3, or :data:`WORSE_THAN_LEVEL_3`."""
+        return WORSE_THAN_LEVEL_3 if self.level is None else self.level
+
+    def family_level(self, family: str | None) -> int | None:
+        """The Level code of one requirement family (a mode's, ``registry.mode_info(key)
+        .requirement``): the worst over its requirements, 1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`;
+        None when no requirement of the family was graded (an unnamed root, a mode no
+        requirement grades)."""
+        codes = [
+            WORSE_THAN_LEVEL_3 if r.level is None else r.level
+            for r in self.requirements
+            if r.family == family
+        ]
+        return max(codes) if codes else None
+
 
 # --------------------------------------------------------------------------------------------
 # Class and Category names

@@ -228,8 +228,8 @@ def model_of(aircraft: Aircraft) -> LongitudinalModel:
     if aircraft.longitudinal is None:
         raise InputError(
             Problem(
-                "missing section (expected a longitudinal section for the longitudinal "
-                "analysis, got none)",
+                "the aircraft file has no longitudinal section (expected one for the "
+                "longitudinal analysis, got none)",
                 "longitudinal",
             )
         )

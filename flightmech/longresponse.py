@@ -413,7 +413,7 @@ def _summary(k, t, y, ts, final_input) -> OutputPeak:
     i = int(np.argmax(np.abs(y)))
     gain = ts.tf(k).gain
     stable = all(np.real(np.roots(ts.denominator)) < 0)
-    final = gain * final_input if gain is not None and stable else None
+    final = gain * final_input if stable else None
     return OutputPeak(k, UNITS[k], float(y[i]), float(t[i]), final, float(y[-1]))
 
 

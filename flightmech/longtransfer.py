@@ -19,12 +19,14 @@ from .errors import AnalysisError
 from .facts import Record, json_value, record
 from .longitudinal import STATES, LongitudinalDerivatives
 from .longmodal import POLY_RTOL, closed_form_quartic
+from .transfer import origin_roots, static_gain
 
 OUTPUTS = ("u", "alpha", "theta", "q", "gamma", "n_z")
 """The outputs: the states, gamma = theta - alpha and the normal load factor at the c.g.
 n_z = (V/g) gamma' [g per rad of elevator]."""
-UNITS = {"u": "m/s", "alpha": "rad", "theta": "rad", "q": "rad/s", "gamma": "rad", "n_z": ""}
-"""SI unit of each output (per rad of elevator)."""
+UNITS = {"u": "m/s", "alpha": "rad", "theta": "rad", "q": "rad/s", "gamma": "rad", "n_z": "g"}
+"""Unit of each output (its transfer function per rad of elevator): SI, and for n_z the load
+factor in g (the normal acceleration over g: "g" is that multiple here, not the gram)."""
 
 
 def _entry(A, i: int, j: int) -> np.ndarray:
@@ -102,15 +104,17 @@ class ElevatorTransfer:
         Descending coefficients (degree 3, leading zeros kept; degree 4 for n_z).
     zeros : tuple of complex
         Roots of the numerator.
-    gain : float or None
-        Static gain N(0)/D(0) [unit per rad] (None when D(0) = 0).
+    gain : float
+        Static gain G(0) [unit per rad]: N(0)/D(0), or with a root of D at the origin the limit
+        after cancelling the factors s that N shares (:func:`flightmech.transfer.static_gain`);
+        ``inf`` when the output grows without bound under a step.
     """
 
     output: str
     unit: str
     numerator: tuple[float, ...]
     zeros: tuple[complex, ...]
-    gain: float | None
+    gain: float
 
     def to_dict(self) -> dict:
         return Record(
@@ -140,12 +144,16 @@ class ElevatorTransferSet:
         zero in the left half-plane), slower first.
     numerator_error : float
         Largest relative difference between the two routes of the numerators.
+    origin_roots : int
+        Roots of the denominator at the origin to rounding
+        (:func:`flightmech.transfer.origin_roots`; A4 = 0): the static gains are then limits.
     """
 
     denominator: tuple[float, ...]
     functions: tuple[ElevatorTransfer, ...]
     inverse_T_theta: tuple[complex, ...]
     numerator_error: float
+    origin_roots: int = 0
 
     def tf(self, output: str) -> ElevatorTransfer:
         """The transfer function of one output."""
@@ -157,6 +165,7 @@ class ElevatorTransferSet:
             functions={f.output: f.to_dict() for f in self.functions},
             inverse_T_theta=json_value(list(self.inverse_T_theta)),
             numerator_error=self.numerator_error,
+            origin_roots=self.origin_roots,
         )
 
 
@@ -179,20 +188,22 @@ def elevator_transfer_functions(d: LongitudinalDerivatives) -> ElevatorTransferS
     nums["gamma"] = nums["theta"] - nums["alpha"]
     V, g = float(d.V), float(d.g)
     nums["n_z"] = (V / g) * np.concatenate([nums["gamma"], [0.0]])  # s gamma, degree 4
-    funcs = tuple(_function(k, nums[k], den) for k in OUTPUTS)
+    roots = np.linalg.eigvals(A)
+    funcs = tuple(_function(k, nums[k], den, roots) for k in OUTPUTS)
     z = sorted(np.roots(np.trim_zeros(nums["theta"], "f")), key=abs)
     return ElevatorTransferSet(
         denominator=tuple(float(x) for x in den),
         functions=funcs,
         inverse_T_theta=tuple(complex(-x) for x in z),
         numerator_error=err,
+        origin_roots=origin_roots(roots),
     )
 
 
-def _function(name: str, num: np.ndarray, den: np.ndarray) -> ElevatorTransfer:
+def _function(name: str, num: np.ndarray, den: np.ndarray, roots) -> ElevatorTransfer:
     trimmed = np.trim_zeros(num, "f")
     zeros = tuple(complex(x) for x in np.roots(trimmed)) if len(trimmed) > 1 else ()
-    gain = None if den[-1] == 0 else float(num[-1] / den[-1])
+    gain = static_gain(num, den, roots)  # the lateral functions' rule, a root at 0 handled
     return ElevatorTransfer(name, UNITS[name], tuple(float(x) for x in num), zeros, gain)
 
 

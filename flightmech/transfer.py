@@ -697,23 +697,25 @@ def origin_roots(roots) -> int:
 
 
 def static_gain(numerator, denominator, roots) -> float:
-    """G(0) of N(s)/D(s), with a root of D at the origin handled [rad/rad or (rad/s)/rad].
+    """G(0) of N(s)/D(s), with a root of D at the origin handled [unit of the output per rad].
 
-    Without a root at the origin, ``G(0) = N3 / A4`` (note 001 §7). When D has k roots at the
-    origin (:func:`origin_roots`; a neutral spiral gives k = 1 and A4 = 0 to rounding), D = s^k
-    D_k(s) and G(0) is the limit after cancelling the factors s that N shares: N has a zero at
-    the origin when its lowest coefficient is zero to the same rounding,
+    For the lateral functions (note 001 §7) and the elevator's (:mod:`.longtransfer`) alike:
+    without a root at the origin, ``G(0) = N3 / A4`` (the lowest coefficients). When D has k
+    roots at the origin (:func:`origin_roots`; a neutral spiral gives k = 1 and A4 = 0 to
+    rounding), D = s^k D_k(s) and G(0) is the limit after cancelling the factors s that N
+    shares: N has a zero at the origin when its lowest coefficient is zero to the same rounding,
     ``|N_j| <= NEUTRAL_TOL max_i |N_i| rho^(j-i)`` with rho = max|s|. If N shares all k factors,
     G(0) = N_(3-k) / A_(4-k) (p/delta_a with a neutral spiral: N2/A3, the steady roll rate per
-    unit aileron); if it shares more, 0; if fewer, ``inf`` — no static gain: a step input makes
-    the output grow without bound (with k = 1, as a ramp of slope N3/A3 per unit input).
+    unit aileron; the coefficients of s^k); if it shares more, 0; if fewer, ``inf`` — no static
+    gain: a step input makes the output grow without bound (with k = 1, as a ramp of slope
+    N3/A3 per unit input).
 
     Parameters
     ----------
     numerator : array_like
-        (N0, N1, N2, N3).
+        Descending coefficients, any degree ((N0, N1, N2, N3) for the lateral functions).
     denominator : array_like
-        (1, A1, A2, A3, A4).
+        Descending coefficients ((1, A1, A2, A3, A4)).
     roots : array_like
         Roots of the denominator [1/s].
     """
@@ -723,7 +725,7 @@ def static_gain(numerator, denominator, roots) -> float:
     den = np.asarray(denominator, dtype=float)
     k = origin_roots(roots)
     if k == 0:
-        return float(n[3] / den[4])  # note 001 §7: G(0) = N3 / A4
+        return float(n[-1] / den[-1])  # note 001 §7: G(0) = N3 / A4
     rho = float(np.max(np.abs(roots)))
     m = 0  # zeros of N at the origin
     while m < n.size:
@@ -738,7 +740,7 @@ def static_gain(numerator, denominator, roots) -> float:
         return math.inf
     if m > k:
         return 0.0
-    return float(n[3 - k] / den[4 - k])  # G(0) of N/s^k over D/s^k
+    return float(n[n.size - 1 - k] / den[den.size - 1 - k])  # G(0) of N/s^k over D/s^k
 
 
 def _checked_denominator(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:

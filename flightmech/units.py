@@ -32,6 +32,19 @@ ft = 0.3048 m, in = 0.0254 m, nmi = 1852 m, mi = 1609.344 m, lbm = 0.45359237 kg
 lbf = lbm * 9.80665 m/s^2, slug = lbf*s^2/ft, kt = nmi/h, deg = pi/180 rad, min = 60 s,
 h = 3600 s.
 
+Exact conversion
+----------------
+Every factor but the degree's is a ratio of decimals, held exactly (a :class:`~fractions.Fraction`,
+:func:`exact_factor`), and a value is converted by :func:`scale`: the number as a decimal (as
+written, or a computed double as the shortest decimal that reads back as it, the one Python
+prints) times the exact factor, rounded once to the nearest double. So ``176 ft/s`` is 53.6448
+m/s, not 53.644800000000004, and 1524 m is 5000 ft, not 4999.999999999999. The degree, pi/180,
+is irrational: its factor is the double nearest to it, and a conversion in degrees is a product
+of doubles. Arrays (sweeps, time series) are multiplied in extended precision
+(``numpy.longdouble``) and rounded once to doubles: the same result as a scalar's but for a
+value within about 1e-19 of a rounding tie, one unit in the last place apart (and a plain
+double product where the platform's long double is no wider than a double).
+
 Errors
 ------
 Every error is a :class:`~flightmech.errors.UnitError` holding a single
@@ -66,6 +79,8 @@ import functools
 import math
 import re
 from dataclasses import dataclass
+from decimal import Context
+from fractions import Fraction
 
 import numpy as np
 
@@ -78,6 +93,8 @@ __all__ = [
     "parse_quantity",
     "convert",
     "unit_factor",
+    "exact_factor",
+    "scale",
     "format_unit_suffix",
     "DIMENSIONLESS",
     "LENGTH",
@@ -245,56 +262,61 @@ class Quantity:
 # Unit table
 # ---------------------------------------------------------------------------------------------
 
-_FT = 0.3048
-_IN = 0.0254
-_NMI = 1852.0
-_MI = 1609.344
-_LBM = 0.45359237
-_LBF = _LBM * G0
-_SLUG = _LBF / _FT  # lbf*s^2/ft [kg]
-_DEG = math.pi / 180.0
+Factor = Fraction | float
+"""A factor to SI: exact (a Fraction) where the unit's definition is a ratio of decimals, else
+the double nearest to it (the degree)."""
 
-_UNITS: dict[str, tuple[float, Dimension]] = {
+_ONE = Fraction(1)
+_FT = Fraction("0.3048")
+_IN = Fraction("0.0254")
+_NMI = Fraction(1852)
+_MI = Fraction("1609.344")
+_LBM = Fraction("0.45359237")
+_LBF = _LBM * Fraction(str(G0))  # lbm * 9.80665 m/s^2, exactly
+_SLUG = _LBF / _FT  # lbf*s^2/ft [kg]
+_DEG = math.pi / 180.0  # irrational: the double nearest to it
+
+_UNITS: dict[str, tuple[Factor, Dimension]] = {
     # length
-    "m": (1.0, LENGTH),
-    "km": (1000.0, LENGTH),
-    "cm": (0.01, LENGTH),
-    "mm": (0.001, LENGTH),
+    "m": (_ONE, LENGTH),
+    "km": (Fraction(1000), LENGTH),
+    "cm": (Fraction(1, 100), LENGTH),
+    "mm": (Fraction(1, 1000), LENGTH),
     "ft": (_FT, LENGTH),
     "in": (_IN, LENGTH),
     "nmi": (_NMI, LENGTH),
     "mi": (_MI, LENGTH),
     # mass
-    "kg": (1.0, MASS),
-    "g": (0.001, MASS),
+    "kg": (_ONE, MASS),
+    "g": (Fraction(1, 1000), MASS),
     "lbm": (_LBM, MASS),
     "lb": (_LBM, MASS),
     "slug": (_SLUG, MASS),
     # force
-    "N": (1.0, FORCE),
-    "kN": (1000.0, FORCE),
+    "N": (_ONE, FORCE),
+    "kN": (Fraction(1000), FORCE),
     "lbf": (_LBF, FORCE),
     # time
-    "s": (1.0, TIME),
-    "min": (60.0, TIME),
-    "h": (3600.0, TIME),
+    "s": (_ONE, TIME),
+    "min": (Fraction(60), TIME),
+    "h": (Fraction(3600), TIME),
     # angle
-    "rad": (1.0, ANGLE),
+    "rad": (_ONE, ANGLE),
     "deg": (_DEG, ANGLE),
     "°": (_DEG, ANGLE),
     # speed
-    "kt": (_NMI / 3600.0, SPEED),
-    "kts": (_NMI / 3600.0, SPEED),
-    "kn": (_NMI / 3600.0, SPEED),
-    "mph": (_MI / 3600.0, SPEED),
+    "kt": (_NMI / 3600, SPEED),
+    "kts": (_NMI / 3600, SPEED),
+    "kn": (_NMI / 3600, SPEED),
+    "mph": (_MI / 3600, SPEED),
     # pressure
-    "Pa": (1.0, PRESSURE),
-    "hPa": (100.0, PRESSURE),
-    "kPa": (1000.0, PRESSURE),
+    "Pa": (_ONE, PRESSURE),
+    "hPa": (Fraction(100), PRESSURE),
+    "kPa": (Fraction(1000), PRESSURE),
     "psf": (_LBF / _FT**2, PRESSURE),
     "psi": (_LBF / _IN**2, PRESSURE),
     # temperature
-    "K": (1.0, TEMPERATURE),
+    "K": (_ONE, TEMPERATURE),
 }
 
 # Common compound units, offered as suggestions next to the names above.
@@ -320,6 +342,7 @@ _SUGGESTIONS: tuple[str, ...] = (
 )
 
 _NUMBER = r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?"
+_NUMBER_TEXT = re.compile(_NUMBER)
 _NUMBER_RE = re.compile(rf"\s*({_NUMBER})\s*(.*?)\s*", re.DOTALL)
 _NONFINITE_RE = re.compile(r"\s*[+-]?\.?(?:nan|inf(?:inity)?)\b.*", re.IGNORECASE | re.DOTALL)
 _FL_RE = re.compile(r"\s*FL\s*(.*?)\s*", re.DOTALL)
@@ -516,13 +539,14 @@ def _unit_factors(cleaned: list[tuple[str, str]], text: str) -> list[tuple[str, 
         i += 1
 
 
-def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[float, Dimension]:
-    """Factor to SI and dimension of a unit expression (see the module docstring)."""
+def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[Factor, Dimension]:
+    """Factor to SI (exact where it can be: :data:`Factor`) and dimension of a unit expression
+    (see the module docstring)."""
     text = unit.strip()
     if not text:
-        return 1.0, DIMENSIONLESS
+        return _ONE, DIMENSIONLESS
     if text.lower() == "mach":
-        return 1.0, MACH
+        return _ONE, MACH
 
     body = text
     invert = False
@@ -540,7 +564,8 @@ def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[floa
             'Mach combined with other units (expected "NUMBER Mach" alone, '
             f'got "{display_text(text)}")'
         )
-    factor, dimension = 1.0, DIMENSIONLESS
+    factor: Factor = _ONE
+    dimension = DIMENSIONLESS
     for i, (name, power) in enumerate(factors):
         if name not in _UNITS:
             raise _unknown_in(text, factors, i, expected, invert)
@@ -548,7 +573,7 @@ def _parse_unit(unit: str, expected: tuple[Dimension, ...] | None) -> tuple[floa
         factor *= f**power
         dimension = dimension * d**power
     if invert:
-        factor, dimension = 1.0 / factor, dimension**-1
+        factor, dimension = 1 / factor, dimension**-1
     return factor, dimension
 
 
@@ -574,7 +599,60 @@ def unit_factor(unit: str) -> tuple[float, Dimension]:
         Unknown unit name, invalid expression or Mach combined with other units (messages in
         the module docstring).
     """
-    return _parse_unit(unit, None)
+    factor, dimension = _parse_unit(unit, None)
+    return float(factor), dimension
+
+
+def exact_factor(unit: str) -> Factor:
+    """The factor to SI of a unit expression, exact where its definition is (a Fraction:
+    ``Fraction(381, 1250)`` for ``"ft"``), else the nearest double (``"deg"``).
+
+    Raises
+    ------
+    UnitError
+        As :func:`unit_factor`.
+    """
+    return _parse_unit(unit, None)[0]
+
+
+_WIDE = Context(prec=40)
+
+
+def _long(f: Fraction) -> np.longdouble:
+    """A Fraction in extended precision, through 40 significant digits."""
+    return np.longdouble(str(_WIDE.divide(f.numerator, f.denominator)))
+
+
+def scale(value, factor: Factor):
+    """``value`` times ``factor``, rounded once to a double (module docstring, "Exact
+    conversion"): a number (as a double, or as its decimal text: ``scale("176", ...)``), a
+    complex number or an array; a float factor is a plain product.
+
+    >>> scale("176", exact_factor("ft/s"))
+    53.6448
+    >>> scale(1524.0, 1 / exact_factor("ft"))
+    5000.0
+    """
+    if not isinstance(factor, Fraction):
+        if isinstance(value, str):
+            value = float(value)
+        return value * factor if np.ndim(value) == 0 else np.asarray(value, dtype=float) * factor
+    if isinstance(value, str):
+        try:
+            exact = Fraction(value.strip())
+        except ValueError:  # not a plain decimal (" 1_000", "inf"): its double
+            return float(value) * float(factor)
+        return float(exact * factor)
+    if isinstance(value, complex) or np.iscomplexobj(value):
+        return complex(scale(value.real, factor), scale(value.imag, factor))
+    if np.ndim(value) == 0:  # a double is the decimal it prints as (its shortest text)
+        x = float(value)
+        return float(Fraction(repr(x)) * factor) if math.isfinite(x) else x * float(factor)
+    a = np.asarray(value, dtype=float)
+    if factor == 1:
+        return a.copy()
+    with np.errstate(over="ignore", invalid="ignore"):
+        return (a.astype(np.longdouble) * _long(factor)).astype(float)
 
 
 def convert(value_si, unit: str):
@@ -598,9 +676,7 @@ def convert(value_si, unit: str):
         If *unit* is unknown or invalid.
     """
     factor, _ = _parse_unit(unit, None)
-    if np.ndim(value_si) == 0:
-        return float(value_si) / factor
-    return np.asarray(value_si, dtype=float) / factor
+    return scale(value_si, 1 / factor)
 
 
 def _describe_value(value: object) -> str:
@@ -678,7 +754,7 @@ def parse_quantity(
                 'invalid flight level (expected "FL" and a whole number of hundreds of feet '
                 f'such as "FL300", got "{display_text(text)}")'
             )
-        quantity = Quantity(int(digits) * 100 * _FT, LENGTH, text, "FL")
+        quantity = Quantity(float(int(digits) * 100 * _FT), LENGTH, text, "FL")
         _check(quantity, dims)
         return quantity
 
@@ -698,7 +774,7 @@ def parse_quantity(
     if not unit:
         return _bare(number, text, dims, default_unit)
     factor, dimension = _parse_unit(unit, dims)
-    quantity = Quantity(number * factor, dimension, text, unit)
+    quantity = Quantity(scale(number_text, factor), dimension, text, unit)
     _check(quantity, dims)
     return quantity
 
@@ -716,7 +792,8 @@ def _bare(
         raise ValueError(
             f"default_unit {default_unit!r} is {dimension}, not {_describe_expected(dims)}"
         )
-    return Quantity(number * factor, dimension, text, "")
+    return Quantity(scale(text if _NUMBER_TEXT.fullmatch(text) else number, factor), dimension,
+                    text, "")  # fmt: skip
 
 
 def _check(quantity: Quantity, dims: tuple[Dimension, ...]) -> None:

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from fractions import Fraction
 from typing import Any
 
 import numpy as np
@@ -114,31 +115,36 @@ class UnitSystem:
         return None
 
     def factor(self, unit: str) -> float:
-        """Value in this system's unit of one ``unit``: ``IMPERIAL.factor("m")`` is 1/0.3048."""
+        """Value in this system's unit of one ``unit``: ``IMPERIAL.factor("m")`` is 1/0.3048
+        (the double nearest to it; :meth:`exact_factor` is the ratio itself)."""
+        return float(self.exact_factor(unit))
+
+    def exact_factor(self, unit: str) -> U.Factor:
+        """:meth:`factor` exactly: the ratio of the two units' exact SI values
+        (:func:`flightmech.units.exact_factor`), a Fraction when both are."""
         target = self.unit_of(unit)
         if target == unit:
-            return 1.0
-        f_from, d_from = U.unit_factor(unit)
-        f_to, d_to = U.unit_factor(target)
+            return Fraction(1)
+        f_from, d_from = U.exact_factor(unit), U.unit_factor(unit)[1]
+        f_to, d_to = U.exact_factor(target), U.unit_factor(target)[1]
         if d_from != d_to:  # the tables above are wrong: a programming error
             raise ValueError(f"{unit!r} -> {target!r}: dimensions differ")
         return f_from / f_to
+
+    def scale(self, value: Any, unit: str) -> Any:
+        """A number, complex number or array given in ``unit``, in this system's unit, rounded
+        once (:func:`flightmech.units.scale`); None stays None."""
+        if value is None or not unit:
+            return value
+        f = self.exact_factor(unit)
+        return value if f == 1 else U.scale(value, f)
 
     def convert(self, value: Any, unit: str | U.Dimension) -> Any:
         """A value given in ``unit`` (a unit text, or a Dimension: the value in SI) in this
         system's unit; None stays None, arrays are converted element-wise."""
         if isinstance(unit, U.Dimension):
             unit = self.si_text(unit)
-        if value is None or not unit:
-            return value
-        f = self.factor(unit)
-        if f == 1.0:
-            return value
-        if isinstance(value, complex):
-            return value * f
-        if np.ndim(value) == 0:
-            return float(value) * f
-        return np.asarray(value) * f
+        return self.scale(value, unit)
 
     def si_text(self, dimension: U.Dimension) -> str:
         """The SI unit text of a dimension (the named one when there is one)."""
@@ -185,13 +191,12 @@ class UnitSystem:
 
 def _convert_json(system: UnitSystem, value: Any, unit: str) -> Any:
     """A JSON value (number, null, list of them, {re, im}) converted from ``unit``."""
-    f = system.factor(unit)
     if isinstance(value, bool) or value is None:
         return value
     if isinstance(value, (int, float)):
-        return value * f
+        return system.scale(value, unit)
     if hasattr(value, "tolist"):
-        return (np.asarray(value) * f).tolist()
+        return np.asarray(system.scale(value, unit)).tolist()
     if isinstance(value, (list, tuple)):
         return [_convert_json(system, v, unit) for v in value]
     if isinstance(value, dict) and set(value) <= {"re", "im"}:

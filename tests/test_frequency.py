@@ -157,7 +157,7 @@ def test_to_dict_scheme():
     assert len(d["channels"]) == 8
     c = d["channels"][0]
     assert (c["output"], c["input"]) == ("phi", "delta_a")
-    assert set(c) >= {"magnitude", "magnitude_db", "phase_deg", "re", "im", "static_gain"}
+    assert set(c) >= {"magnitude", "magnitude_dB", "phase_deg", "re", "im", "static_gain"}
     assert d["dutch_roll_omega_n_rad_s"] == pytest.approx(fr.dutch_roll_omega_n)
 
 
@@ -167,14 +167,14 @@ def test_cli_frequency_csv_rows_and_units(tmp_path):
     rows = list(csv.DictReader(io.StringIO(r.out)))
     assert len(rows) == 400 * 8
     assert list(rows[0]) == ["omega_rad_s", "output", "input", "magnitude", "gain_unit",
-                             "magnitude_db_dB", "phase_deg", "re", "im"]  # fmt: skip
+                             "magnitude_dB", "phase_deg", "re", "im"]  # fmt: skip
     fr = fm.frequency_response(fm.load("mirage.yaml"))
     w = np.array([float(x["omega_rad_s"]) for x in rows[::8]])
     np.testing.assert_allclose(w, fr.omega, rtol=1e-15)
     assert float(rows[0]["omega_rad_s"]) == 0.01 and float(rows[-1]["omega_rad_s"]) == 100
     ph = np.array([float(x["phase_deg"]) for x in rows]).reshape(400, 4, 2)
     np.testing.assert_allclose(ph, fr.phase_deg, rtol=1e-15)
-    db = np.array([float(x["magnitude_db_dB"]) for x in rows]).reshape(400, 4, 2)
+    db = np.array([float(x["magnitude_dB"]) for x in rows]).reshape(400, 4, 2)
     mag = np.array([float(x["magnitude"]) for x in rows]).reshape(400, 4, 2)
     np.testing.assert_allclose(db, 20 * np.log10(mag), rtol=1e-12)
     assert {x["gain_unit"] for x in rows if x["output"] == "p"} == {"(rad/s)/rad"}

@@ -577,7 +577,7 @@ def test_cli_response_elevator(fm, tmp_path):
            "-f", "csv")  # fmt: skip
     assert r.code == 0, r.err
     assert (
-        r.out.splitlines()[0] == "t_s,u_m_s,alpha_deg,theta_deg,q_deg_s,gamma_deg,n_z,delta_e_deg"
+        r.out.splitlines()[0] == "t_s,u_m_s,alpha_deg,theta_deg,q_deg_s,gamma_deg,n_z_g,delta_e_deg"
     )
     data = json.loads(fm("response", NT33A, "--input", "elevator", "-f", "json").out)
     assert data["closed_form"] is True

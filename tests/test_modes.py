@@ -848,7 +848,8 @@ def test_cli_csv_one_row_per_mode():
     rows = list(csv.DictReader(io.StringIO(r.out)))
     assert [row["mode"] for row in rows] == ["spiral", "roll", "dutch_roll"]
     header = list(rows[0])
-    assert header[8:] == [unit_key(f.key, f.unit) for f in FIGURES]  # the registry's figures
+    figures = [unit_key(f.key, f.unit) for f in FIGURES]  # the registry's figures, then the Levels
+    assert header[8:] == [*figures, "level", "level_overall"]
     for col in ("sigma_1_s", "omega_n_rad_s", "t_half_s", "t_double_s", "period_s", "zeta"):
         assert col in rows[0]
     assert float(rows[0]["t_half_s"]) == pytest.approx(150.99, rel=1e-4)

@@ -525,7 +525,7 @@ def test_cli_plot_file_created(tmp_path, suffix, magic):
         (("--input", "aileron", "--dt", "30s"), "larger than the duration"),
         (("--input", "aileron", "--duration", "-5s"), "positive"),
         (("--input", "aileron", "--dt", "0s"), "positive"),
-        (("--input", "elevator",), "--input: elevator needs a longitudinal section"),
+        (("--input", "elevator",), "--input: the aircraft file has no longitudinal section"),
         (("--shape", "step",), "--input"),
         (("--shape", "custom",), "--file"),
         (("--input", "aileron", "--file", "x.csv"), "only for --shape custom"),

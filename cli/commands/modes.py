@@ -43,6 +43,7 @@ from ..common import (
     conventions_lines,
     load,
     quantity_text,
+    require_longitudinal,
 )
 from ..output import Report, Table, emit
 from .derivatives import condition_rows
@@ -308,14 +309,7 @@ def _longitudinal_only(ac, file, cls, cat, *, detail, fmt, output, plot=None) ->
     """``--axis longitudinal``: one :func:`flightmech.longitudinal_modes` call."""
     from flightmech.longmodal import longitudinal_modes
 
-    if ac.longitudinal is None:
-        raise InputError(
-            Problem(
-                "the aircraft file has no longitudinal section (expected one for --axis "
-                "longitudinal, got none)",
-                "--axis",
-            )
-        )
+    require_longitudinal(ac, "--axis", "longitudinal")
     try:
         lon = longitudinal_modes(ac, ac.condition, aircraft_class=cls, category=cat)
     except InputError as exc:

@@ -12,8 +12,9 @@ from pathlib import Path
 
 from flightmech import units as U
 from flightmech.errors import InputError, Problem
+from flightmech.longtransfer import UNITS
 
-from ..common import conventions_lines, parse_option
+from ..common import conventions_lines, parse_option, require_longitudinal
 from ..output import Column, Report, Table, emit, open_output
 
 ELEVATOR = ("elevator", "delta_e")
@@ -31,7 +32,7 @@ def _display(key: str, angles: str) -> tuple[float, str]:
         "theta": (180 / math.pi if deg else 1.0, "deg" if deg else "rad"),
         "gamma": (180 / math.pi if deg else 1.0, "deg" if deg else "rad"),
         "q": (180 / math.pi if deg else 1.0, "deg/s" if deg else "rad/s"),
-        "n_z": (1.0, ""),
+        "n_z": (1.0, UNITS["n_z"]),  # a load factor, in g
     }[key]
 
 
@@ -81,14 +82,7 @@ def run(
         "duration": parse_option(duration, "--duration", U.TIME, "s").value,
         "dt": parse_option(dt, "--dt", U.TIME, "s").value,
     }
-    if ac.longitudinal is None:
-        raise InputError(
-            Problem(
-                "elevator needs a longitudinal section in the aircraft file (expected one, got "
-                "none; the lateral inputs are aileron and rudder)",
-                "--input",
-            )
-        )
+    require_longitudinal(ac, "--input", "elevator")
     try:
         resp = longitudinal_response(ac, ac.condition, **kw)
     except InputError as exc:

@@ -33,6 +33,7 @@ from ..common import (
     check_format,
     check_units,
     load,
+    require_longitudinal,
 )
 from ..output import check_outputs, emit
 from . import tf_elevator
@@ -130,7 +131,7 @@ def tf(
     CSV: one row per transfer function (N0..N3 closed form and Cramer, A1..A4, static gain,
     zeros), SI with angles in rad. JSON: the same facts (docs/transfer.md, "JSON").
     With --frequency: the frequency response G(jω), one row per ω and transfer function
-    (omega_rad_s, output, input, magnitude, magnitude_db_dB, phase_deg, re, im); --bode FILE.png
+    (omega_rad_s, output, input, magnitude, magnitude_dB, phase_deg, re, im); --bode FILE.png
     draws it.
     """
     fmt, conv, system = check_format(fmt), check_conventions(conventions), check_units(units)
@@ -164,13 +165,11 @@ def tf(
         save_bode(fr, bode, f"{ac.name}: frequency response ({condition_line(ts)})", ac.files)
 
 
-ELEVATOR_GAINS = "|G| in (m/s)/rad (u), rad/rad = deg/deg (α, θ, γ), (rad/s)/rad (q), g/rad (n_z)"
-
-
 def _elevator(ac, file, fmt, output, detail, frequency, omega, bode, conv, system) -> None:
     """``--input elevator``: the elevator's transfer functions, or their frequency response
     (``--frequency``), and the Bode plots (``--bode``)."""
     check_outputs({"--output": output, "--bode": bode}, ac.files)  # before computing
+    require_longitudinal(ac, "--input", "elevator")  # every path: table, --frequency, --bode
     fr = None
     if frequency is not None or bode is not None:
         from flightmech.frequency import elevator_response
@@ -179,7 +178,7 @@ def _elevator(ac, file, fmt, output, detail, frequency, omega, bode, conv, syste
     if frequency is not None:
         report = frequency_report(
             fr, None, file, ac, fmt, conv, system, gain_unit=tf_elevator.GAIN_UNIT,
-            gain_text=ELEVATOR_GAINS,
+            gain_text=tf_elevator.GAIN_WORDS,
         )  # fmt: skip
         emit(report, fmt, output, inputs=ac.files)
     else:

@@ -13,19 +13,30 @@ from typing import Annotated
 import typer
 
 from flightmech.errors import InputError, Problem
+from flightmech.longtransfer import UNITS
 
-from ..common import conventions_lines
+from ..common import conventions_lines, require_longitudinal
 from ..output import Column, Report, Table, emit, fmt_polynomial, fmt_roots
 
 SYMBOL = {"u": "u", "alpha": "α", "theta": "θ", "q": "q", "gamma": "γ", "n_z": "n_z"}
-GAIN_UNIT = {
-    "u": "(m/s)/rad",
-    "alpha": "rad/rad",
-    "theta": "rad/rad",
-    "q": "(rad/s)/rad",
-    "gamma": "rad/rad",
-    "n_z": "g/rad",
-}
+GAIN_UNIT = {k: (f"({u})/rad" if "/" in u else f"{u}/rad") for k, u in UNITS.items()}
+"""The unit of each transfer function, from its output's unit (:data:`UNITS`): ``(m/s)/rad``."""
+
+
+def _gain_words() -> str:
+    """``|G| in (m/s)/rad (u), rad/rad = deg/deg (α, θ, γ), ...``: the outputs by unit."""
+    by_unit: dict[str, list[str]] = {}
+    for k, unit in GAIN_UNIT.items():
+        by_unit.setdefault(unit, []).append(SYMBOL[k])
+    parts = [
+        f"{u}{' = deg/deg' if u == 'rad/rad' else ''} ({', '.join(names)})"
+        for u, names in by_unit.items()
+    ]
+    return "|G| in " + ", ".join(parts)
+
+
+GAIN_WORDS = _gain_words()
+"""The units of |G| of the elevator's frequency response, in words."""
 
 InputOpt = Annotated[
     str | None,
@@ -61,14 +72,7 @@ def report(ac, file: str, fmt: str, *, detail: bool) -> Report:
         longitudinal_transfer_functions,
     )
 
-    if ac.longitudinal is None:
-        raise InputError(
-            Problem(
-                "elevator needs a longitudinal section in the aircraft file (expected one, got "
-                "none)",
-                "--input",
-            )
-        )
+    require_longitudinal(ac, "--input", "elevator")
     t = longitudinal_transfer_functions(ac, ac.condition)
     cols = [
         Column("output", text=True),
@@ -98,6 +102,7 @@ def report(ac, file: str, fmt: str, *, detail: bool) -> Report:
                 "D(s) = " + fmt_polynomial(t.denominator) + " (the longitudinal quartic)",
                 f"1/T_θ1, 1/T_θ2 = {inv} 1/s (minus the zeros of θ/δe)",
                 "γ = θ - α; n_z = (V/g) s γ, the normal load factor at the c.g. per rad",
+                *_gain_notes(t),
             ],
         )
     ]
@@ -133,16 +138,28 @@ def report(ac, file: str, fmt: str, *, detail: bool) -> Report:
     return out
 
 
+def _gain_notes(t) -> list[str]:
+    """What a static gain means when D(s) has a root at the origin (A4 = 0)."""
+    if not t.origin_roots:
+        return []
+    return [
+        "D(s) has a root at the origin to rounding (|s| <= 1e-10 max|s|, A4 = 0): a static gain "
+        "is the limit of N(s)/D(s) at s = 0 after cancelling the factors s that N(s) shares, ∞ "
+        "where N(s) shares fewer (a step input then makes the output grow without bound)"
+    ]
+
+
 def _csv(t) -> Table:
     from flightmech.longtransfer import OUTPUTS
 
     cols = [Column("output"), *(Column(f"N{k}") for k in range(4, -1, -1)), Column("gain")]
+    cols.append(Column("gain_unit"))
     cols += [Column(f"A{k}") for k in range(1, 5)]
     rows = []
     for f in t.functions:
         num = list(f.numerator)
         num = [0.0] * (5 - len(num)) + num
-        rows.append([f.output, *num, f.gain, *t.denominator[1:]])
+        rows.append([f.output, *num, f.gain, GAIN_UNIT[f.output], *t.denominator[1:]])
     assert [r[0] for r in rows] == list(OUTPUTS)
     return Table("elevator_csv", "Elevator transfer functions (one row each)", cols, rows)
 
