@@ -15,6 +15,7 @@ from flightmech.frequency import FrequencyResponse
 from .commands import tf_elevator
 from .commands.tf_render import GAIN_UNIT as LATERAL_GAIN_UNIT
 from .commands.tf_render import SYMBOL as LATERAL_SYMBOL
+from .figures import figure_title
 
 SYMBOL = {**LATERAL_SYMBOL, **tf_elevator.SYMBOL, "delta_e": "δe"}
 GAIN_UNIT = {**LATERAL_GAIN_UNIT, **tf_elevator.GAIN_UNIT}
@@ -97,5 +98,5 @@ def bode_figure(fr: FrequencyResponse, *, title: str = ""):
     axes[0, 0].set_title("magnitude")
     axes[0, 1].set_title("phase (continuous across resonances)")
     if title:
-        fig.suptitle(title)
+        figure_title(fig, title)
     return fig

@@ -1,6 +1,7 @@
 """Figure files of the command line: the accepted types and the one writer for them.
 
-No matplotlib here: the figure is built by the caller; it is written through
+No matplotlib at import: the figure is built by the caller and takes its title from
+:func:`figure_title` (wrapped to the figure's width); it is written through
 :func:`flightmech_cli.output.open_output` (atomic, the umask's mode, inputs never overwritten).
 """
 
@@ -22,6 +23,32 @@ def check_figure(path: str, inputs: tuple, option: str) -> None:
             Problem(f"unsupported figure type (expected a .png or .svg file, got {path!r})", option)
         )
     check_outputs({option: path}, inputs)
+
+
+def figure_title(fig, text: str) -> None:
+    """The figure's title (``suptitle``), wrapped between words so that no line is wider than the
+    figure: every figure fm draws takes its title here, a long aircraft name and input
+    description included (words are never broken: :func:`flightmech_cli.output.wrap`)."""
+    from .output import wrap
+
+    title = fig.suptitle(text)
+    renderer = _renderer(fig)
+    room = 0.96 * fig.bbox.width  # display units, as the text's extent
+    chars = len(text)
+    while chars > 8 and title.get_window_extent(renderer).width > room:
+        chars = int(chars * 0.9)
+        title.set_text("\n".join(wrap(text, chars)))
+
+
+def _renderer(fig):
+    """A renderer to measure text with: the figure's own canvas's, else an Agg canvas's (a figure
+    built without one; saving it to any format later is unaffected)."""
+    get = getattr(fig.canvas, "get_renderer", None)
+    if get is None:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        get = FigureCanvasAgg(fig).get_renderer
+    return get()
 
 
 def save_figure(fig, path: str, inputs: tuple, option: str) -> None:

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from . import charts
-from .figures import check_figure, save_figure
+from .figures import check_figure, figure_title, save_figure
 
 FILL = {1: "#c8e6c9", 2: "#fff3b0", 3: "#ffd8a8", charts.WORSE: "#f8c4c4"}
 """Region colours by Level (4: worse than Level 3)."""
@@ -189,7 +189,7 @@ def level_figure(
         _lateral_section(top, chart, pts)
         longitudinal_section(bottom, longitudinal, chart.aircraft_class, chart.category)
     if title:
-        fig.suptitle(title)
+        figure_title(fig, title)
     return fig
 
 
@@ -458,7 +458,7 @@ def longitudinal_figure(pts: charts.LongitudinalPoints, aircraft_class: str, cat
     fig = _new_figure(7.0)
     longitudinal_section(fig, pts, aircraft_class, category)
     if title:
-        fig.suptitle(title)
+        figure_title(fig, title)
     return fig
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .figures import figure_title
 from .output import mode_label
 from .plots import _figure_class
 
@@ -127,5 +128,5 @@ def monte_carlo_figure(result, cloud, *, title: str = ""):
     at = ""
     if plan.axis is not None:
         at = f" (distributions at {plan.axis.symbol} = {plan.axis.values[0]:.6g})"
-    fig.suptitle(f"{title}: {plan.sampler.total} samples{at}")
+    figure_title(fig, f"{title}: {plan.sampler.total} samples{at}")
     return fig

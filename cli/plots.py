@@ -13,6 +13,8 @@ import numpy as np
 
 from flightmech.errors import InputError, Problem
 
+from .figures import figure_title
+
 if TYPE_CHECKING:
     from flightmech.sweeps import SweepAxis
 
@@ -154,5 +156,5 @@ def sweep_figure(data: SweepPlotData, *, title: str = ""):
         _panel(panel, data, x, groups, key, ylabel, log)
         panel.set_xlabel(xlabel)
     if title:
-        fig.suptitle(title)
+        figure_title(fig, title)
     return fig

@@ -15,6 +15,7 @@ from flightmech.errors import InputError, Problem
 from flightmech.longtransfer import UNITS
 
 from ..common import conventions_lines, parse_option, require_longitudinal
+from ..figures import figure_title
 from ..output import Column, Report, Table, emit, open_output
 
 ELEVATOR = ("elevator", "delta_e")
@@ -190,7 +191,7 @@ def response_figure(resp, angles: str, title: str):
         ax.axhline(0.0, color="0.5", linewidth=0.6)
     axes[-1].set_xlabel("t [s]")
     axes[-1].set_xlim(resp.t[0], resp.t[-1])
-    fig.suptitle(title)
+    figure_title(fig, title)
     return fig
 
 

@@ -13,6 +13,8 @@ import numpy as np
 from flightmech.timeresp import TimeResponse
 from flightmech.transfer import INPUTS
 
+from ..figures import figure_title
+
 CONTROL_LABEL = {"delta_a": "δa", "delta_r": "δr"}
 OUTPUT_LABEL = (("φ", "angle"), ("β", "angle"), ("p", "rate"), ("r", "rate"))
 
@@ -50,5 +52,5 @@ def response_figure(resp: TimeResponse, *, angles: str = "deg", title: str = "")
     axes[-1].set_xlabel("t [s]")
     axes[-1].set_xlim(resp.t[0], resp.t[-1])
     if title:
-        fig.suptitle(title)
+        figure_title(fig, title)
     return fig
