@@ -45,6 +45,12 @@ Prints, measured side by side on this machine, the medians of several runs of:
    at dt = 1e-5 s over 19.99 s, 2*10^6 samples (target < 20 s; it did not finish in 600 s
    before the closed form was summed mode by mode and the exponential made one per distinct
    step length).
+10. ``fm report FILE -o FILE.html`` for each bundled aircraft with its default content (every
+   section and figure, no sweep), fresh processes run interleaved, the median of each
+   (target < 2 s each; 2.5 s for mirage.yaml and 4.6-8 s for nt33a.yaml before the figures'
+   minor ticks were drawn as two artists, the notes wrapped by measurement and the figures
+   built and rendered by a forked copy while the page goes on), with the load average and
+   the cores free before (the figures are shared between two cores).
 """
 
 from __future__ import annotations
@@ -511,6 +517,34 @@ def _free_cores() -> float:
     return min(2.0, 2 * one / two)
 
 
+def bench_report(env: dict, repeat: int) -> dict:
+    """10. fm report of each bundled aircraft, fresh processes interleaved: median wall [s]."""
+    from flightmech.loader import bundled_aircraft
+
+    with tempfile.TemporaryDirectory() as tmp:
+        cmds = {
+            name: [PY, "-m", "flightmech_cli", "report", name, "-o", str(Path(tmp) / "r.html")]
+            for name in bundled_aircraft()
+        }
+        before = {"load": _load(), "free": _free_cores()}
+        times: dict[str, list[float]] = {k: [] for k in cmds}
+        for _ in range(repeat + 1):  # the first round warms the byte-code cache up
+            for k, cmd in cmds.items():
+                t = time.perf_counter()
+                subprocess.run(cmd, env=env, check=True, cwd=ROOT, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL)  # fmt: skip
+                times[k].append(time.perf_counter() - t)
+        walls = {k: statistics.median(v[1:]) for k, v in times.items()}
+        return {**before, "walls": walls}
+
+
+def report_report(r: dict) -> None:
+    _head("10. fm report FILE -o FILE.html, fresh process (wall)", "fm report", "target")
+    for name, wall in r["walls"].items():
+        print(_row(name, wall, 2.0, "s", "< 2 s", wall < 2.0))
+    print(f"  load average before {r['load']}; cores free {r['free']:.2f}")
+
+
 def bench_montecarlo(env: dict, samples: int, repeat: int) -> dict:
     """8. fm sweep mirage.yaml -n 4 with four sampled derivatives: the summary with 1 and 2
     workers side by side (alternating, ``repeat`` times each, each run a fresh process, the load
@@ -611,8 +645,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--startup-only", action="store_true", help="only 1. (start-up)")
     ap.add_argument(
         "--only",
-        choices=("sweep", "memory", "montecarlo", "writers"),
-        help="run only 3., 5., 8. or 9.",
+        choices=("sweep", "memory", "montecarlo", "writers", "report"),
+        help="run only 3., 5., 8., 9. or 10.",
     )
     ap.add_argument("--mc-samples", type=int, default=1_000_000, help="samples of 8.")
     ap.add_argument("--mc-repeat", type=int, default=3, help="1- and 2-worker pairs of 8.")
@@ -649,6 +683,9 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         if args.only == "writers":
             report_writers(bench_writers(env, repeat, args.sweep_points))
+            return 0
+        if args.only == "report":
+            report_report(bench_report(env, repeat))
             return 0
         w = bench_startup(env, repeat * 2)
         _head("1. start-up (fresh process, wall time)", "fm", "floor")
@@ -727,6 +764,7 @@ def main(argv: list[str] | None = None) -> int:
 
         report_montecarlo(bench_montecarlo(env, args.mc_samples, args.mc_repeat), args.mc_samples)
         report_writers(bench_writers(env, repeat, args.sweep_points))
+        report_report(bench_report(env, repeat))
 
         from bad_inputs import TIME_LIMIT, rows  # benchmarks/bad_inputs.py, beside this file
 

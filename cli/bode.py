@@ -15,7 +15,7 @@ from flightmech.frequency import FrequencyResponse
 from .commands import tf_elevator
 from .commands.tf_render import GAIN_UNIT as LATERAL_GAIN_UNIT
 from .commands.tf_render import SYMBOL as LATERAL_SYMBOL
-from .figures import figure_title
+from .figures import figure_title, log_minor_ticks
 
 SYMBOL = {**LATERAL_SYMBOL, **tf_elevator.SYMBOL, "delta_e": "δe"}
 GAIN_UNIT = {**LATERAL_GAIN_UNIT, **tf_elevator.GAIN_UNIT}
@@ -77,7 +77,7 @@ def bode_figure(fr: FrequencyResponse, *, title: str = ""):
         ax_m.set_ylabel(f"|{SYMBOL[o]}/δ| [dB re 1 {unit}]")
         ax_p.set_ylabel(f"∠ {SYMBOL[o]}/δ [deg]")
         for ax in (ax_m, ax_p):
-            ax.grid(True, which="both", alpha=0.3)
+            ax.grid(True, which="major", alpha=0.3)
             for _label, wm, colour in marked:
                 ax.axvline(wm, color=colour, ls="--", lw=0.9)
             ax.set_xscale("log")
@@ -95,6 +95,8 @@ def bode_figure(fr: FrequencyResponse, *, title: str = ""):
     for ax in axes[-1]:
         ax.set_xlabel("ω [rad/s]")
         ax.set_xlim(float(w.min()), float(w.max()))
+    for ax in axes.flat:  # the limits are final (shared x)
+        log_minor_ticks(ax, "x", grid_alpha=0.3)
     axes[0, 0].set_title("magnitude")
     axes[0, 1].set_title("phase (continuous across resonances)")
     if title:

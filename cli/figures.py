@@ -7,6 +7,8 @@ No matplotlib at import: the figure is built by the caller and takes its title f
 
 from __future__ import annotations
 
+import contextlib
+
 FIGURE_SUFFIXES = (".png", ".svg")
 
 
@@ -29,15 +31,65 @@ def figure_title(fig, text: str) -> None:
     """The figure's title (``suptitle``), wrapped between words so that no line is wider than the
     figure: every figure fm draws takes its title here, a long aircraft name and input
     description included (words are never broken: :func:`flightmech_cli.output.wrap`)."""
+    fit_text(fig.suptitle(text), text, 0.96 * fig.bbox.width)
+
+
+def fit_text(artist, text: str, room: float) -> None:
+    """Set a text artist to ``text`` with each of its lines wrapped between words
+    (:func:`flightmech_cli.output.wrap`) so that none is wider than ``room`` display units:
+    measured, once for the characters a line holds and once for each narrowing (matplotlib's
+    own ``wrap=True`` measures word by word at every draw, a third of a level chart's time)."""
     from .output import wrap
 
-    title = fig.suptitle(text)
-    renderer = _renderer(fig)
-    room = 0.96 * fig.bbox.width  # display units, as the text's extent
-    chars = len(text)
-    while chars > 8 and title.get_window_extent(renderer).width > room:
-        chars = int(chars * 0.9)
-        title.set_text("\n".join(wrap(text, chars)))
+    renderer = _renderer(artist.get_figure(root=True))
+    paragraphs = text.split("\n")
+    artist.set_text(text)
+    width = artist.get_window_extent(renderer).width  # that of the widest line
+    chars = max(len(p) for p in paragraphs)
+    while width > room and chars > 8:
+        chars = max(8, min(chars - 1, int(chars * room / width)))
+        artist.set_text("\n".join(line for p in paragraphs for line in wrap(p, chars)))
+        width = artist.get_window_extent(renderer).width
+
+
+def log_minor_ticks(
+    ax, which: str = "x", *, grid_alpha: float | None = None, grid_zorder: float = 1.5
+) -> None:
+    """The minor ticks of a log axis, 2 to 9 times each power of ten in its limits, drawn as one
+    line of tick marks (matplotlib's own marker for a tick, its minor size and width) and, with
+    ``grid_alpha``, one collection of grid lines, instead of one matplotlib ``Tick`` (four
+    artists) per value: the same figure for a fraction of its drawing time (the Bode plot's
+    and the level charts' minor ticks were a third of ``fm report``'s figure time). Call it once
+    the axis's limits are final; the axis's own minor ticks are turned off."""
+    import numpy as np
+    from matplotlib import markers, rcParams
+    from matplotlib.collections import LineCollection
+    from matplotlib.lines import Line2D
+    from matplotlib.ticker import NullLocator
+    from matplotlib.transforms import blended_transform_factory
+
+    axis = ax.xaxis if which == "x" else ax.yaxis
+    lo, hi = sorted(ax.get_xlim() if which == "x" else ax.get_ylim())
+    decades = np.arange(np.floor(np.log10(lo)), np.ceil(np.log10(hi)) + 1)
+    at = (10.0 ** decades[:, None] * np.arange(2, 10)[None, :]).ravel()
+    at = at[(at >= lo) & (at <= hi)]
+    axis.set_minor_locator(NullLocator())
+    if which == "x":
+        where = blended_transform_factory(ax.transData, ax.transAxes)
+        xy, ends, marker = (at, np.zeros_like(at)), [[(v, 0), (v, 1)] for v in at], markers.TICKDOWN
+    else:
+        where = blended_transform_factory(ax.transAxes, ax.transData)
+        xy, ends, marker = (np.zeros_like(at), at), [[(0, v), (1, v)] for v in at], markers.TICKLEFT
+    tick = f"{which}tick"
+    ax.add_line(Line2D(*xy, transform=where, ls="none", marker=marker, clip_on=False,
+                       markersize=rcParams[f"{tick}.minor.size"], color=rcParams[f"{tick}.color"],
+                       markeredgewidth=rcParams[f"{tick}.minor.width"], zorder=2.5))  # fmt: skip
+    if grid_alpha is not None:
+        ax.add_collection(LineCollection(ends, transform=where, colors=rcParams["grid.color"],
+                                         linewidths=rcParams["grid.linewidth"],
+                                         linestyles=rcParams["grid.linestyle"],
+                                         alpha=grid_alpha, zorder=grid_zorder),
+                          autolim=False)  # fmt: skip
 
 
 def _renderer(fig):
@@ -85,3 +137,133 @@ def figure_svg(fig, prefix: str) -> str:
     head = re.sub(r'\s(width|height)="[^"]*"', "", text[:head_end])
     head += f' role="img" class="figure" data-figure="{prefix}"'
     return head + text[head_end:]
+
+
+def figures_svg(builds: list[tuple[object, str]], *, workers: int | None = None) -> list[str]:
+    """:func:`figure_svg` of each ``(build, prefix)`` (``build()`` makes the figure), in order:
+    the same texts as one by one (through :class:`SvgRenderer`)."""
+    with SvgRenderer(workers) as renderer:
+        for build, prefix in builds:
+            renderer.add(build, prefix)
+        return renderer.results()
+
+
+class SvgRenderer:
+    """Figures rendered to inline SVG (:func:`figure_svg`) as they are added, the same texts as
+    one by one.
+
+    A figure is added as the function that builds it. The speed trick of ``fm report``
+    (benchmarks/run.py, item 10: under 2 s for each bundled aircraft; the figures were three
+    quarters of its time): while this process goes on with the next sections, a forked copy of
+    it (a copy of its memory: the function and its data) builds the figure just added and
+    renders it into a temporary file, ``workers`` - 1 copies at a time (default ``workers``:
+    the cores this process may use, at most 2); the figures added while the copies are busy
+    are shared at the end between this process and as many new copies. A copy that fails
+    leaves its figures to this process; a platform without ``fork``, or a process with other
+    threads running (fork copies only this one), builds and renders every figure here.
+    tests/test_report_speed.py pins the texts against the plain loop.
+    """
+
+    def __init__(self, workers: int | None = None):
+        import os
+        import tempfile
+
+        if workers is None:
+            cores = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else {0}
+            workers = min(2, len(cores))
+        self.slots = max(0, workers - 1) if hasattr(os, "fork") else 0
+        self.figures: list[tuple[object, str]] = []  # (build, prefix)
+        self.running: dict[int, list[int]] = {}  # pid -> the indices it renders
+        self.done: dict[int, bool] = {}  # index -> rendered to its file by a copy
+        self.folder = tempfile.TemporaryDirectory(prefix="fm-figures-") if self.slots else None
+
+    def __enter__(self) -> SvgRenderer:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def add(self, build, prefix: str) -> None:
+        """Add a figure (``build()`` makes it): built and rendered now by a forked copy if one
+        is free, else at :meth:`results`."""
+        self.figures.append((build, prefix))
+        self._reap(block=False)
+        if len(self.running) < self.slots:
+            self._fork([len(self.figures) - 1])
+
+    def results(self) -> list[str]:
+        """The texts of every figure added, in order."""
+        taken = {k for ks in self.running.values() for k in ks} | set(self.done)
+        left = [k for k in range(len(self.figures)) if k not in taken]
+        shares = [left[w :: 1 + self.slots] for w in range(1 + self.slots)]
+        for share in shares[1:]:
+            self._fork(share)
+        out = {k: self._render(k) for k in shares[0]}
+        self._reap(block=True)
+        for k, ok in self.done.items():
+            text = self._read(k) if ok else None
+            out[k] = self._render(k) if text is None else text
+        return [out[k] for k in range(len(self.figures))]
+
+    def _render(self, k: int) -> str:
+        build, prefix = self.figures[k]
+        return figure_svg(build(), prefix)
+
+    def close(self) -> None:
+        """Stop the copies still running (after an error) and remove their files."""
+        import os
+        import signal
+
+        for pid in list(self.running):
+            with contextlib.suppress(OSError):
+                os.kill(pid, signal.SIGKILL)
+        self._reap(block=True)
+        if self.folder is not None:
+            self.folder.cleanup()
+
+    def _path(self, k: int) -> str:
+        import os
+
+        return os.path.join(self.folder.name, f"{k}.svg")
+
+    def _fork(self, ks: list[int]) -> None:
+        import os
+        import threading
+
+        if not ks or self.folder is None or threading.active_count() > 1:
+            return  # rendered here
+        try:
+            pid = os.fork()
+        except OSError:
+            return
+        if pid == 0:  # the copy: render, write, leave without running this process's exit code
+            code = 1
+            try:
+                for k in ks:
+                    text = self._render(k)
+                    with open(self._path(k), "w", encoding="utf-8") as fh:
+                        fh.write(text)
+                code = 0
+            finally:
+                os._exit(code)
+        self.running[pid] = ks
+
+    def _reap(self, *, block: bool) -> None:
+        import os
+
+        for pid, ks in list(self.running.items()):
+            try:
+                done, status = os.waitpid(pid, 0 if block else os.WNOHANG)
+            except ChildProcessError:
+                done, status = pid, 1
+            if done:
+                del self.running[pid]
+                ok = os.waitstatus_to_exitcode(status) == 0
+                self.done.update(dict.fromkeys(ks, ok))
+
+    def _read(self, k: int) -> str | None:
+        try:
+            with open(self._path(k), encoding="utf-8") as fh:
+                return fh.read()
+        except OSError:
+            return None

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from . import charts
-from .figures import check_figure, figure_title, save_figure
+from .figures import check_figure, figure_title, fit_text, log_minor_ticks, save_figure
 
 FILL = {1: "#c8e6c9", 2: "#fff3b0", 3: "#ffd8a8", charts.WORSE: "#f8c4c4"}
 """Region colours by Level (4: worse than Level 3)."""
@@ -113,6 +113,7 @@ def _line_panel(ax, line: charts.NumberLine, values, levels, track: bool) -> Non
     ax.xaxis.set_major_formatter(ScalarFormatter())
     ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlim(lo, hi)
+    log_minor_ticks(ax, "x")
     ax.set_ylim(0, 1)
     ax.set_yticks([])
     unit = f" [{line.unit}]" if line.unit else ""
@@ -156,10 +157,15 @@ def _legend(ax, loc: str = "upper right") -> None:
 
 
 def _notes_panel(text_ax, head: str, notes: list[str]) -> None:
+    """The notes in the panel ``text_ax``, wrapped between words to the figure's right edge
+    from the panel's left (figures.fit_text)."""
     text_ax.axis("off")
     text = head + "\n" + "\n".join("• " + n for n in notes)
-    text_ax.text(0, 1, text, va="top", ha="left", fontsize=8, wrap=True,
-                 transform=text_ax.transAxes)  # fmt: skip
+    artist = text_ax.text(0, 1, text, va="top", ha="left", fontsize=8,
+                          transform=text_ax.transAxes)  # fmt: skip
+    fig = text_ax.get_figure(root=True)
+    left = text_ax.get_position().x0  # of the root figure, before the layout's margins
+    fit_text(artist, text, 0.98 * (1 - left) * fig.bbox.width)
 
 
 def _new_figure(height: float):
@@ -374,7 +380,9 @@ def _short_period_panel(ax, chart: charts.ShortPeriodChart, pts: charts.Longitud
     figure = chart.reference.rsplit(", ", 1)[-1]
     ax.set_title(f"short period, 3.2.2.1.1 {figure} (Class {chart.aircraft_class}, "
                  f"Category {chart.category})")  # fmt: skip
-    ax.grid(True, which="both", alpha=0.25, zorder=0)
+    ax.grid(True, which="major", alpha=0.25, zorder=0)
+    for which in ("x", "y"):
+        log_minor_ticks(ax, which, grid_alpha=0.25)
 
 
 def _damping_panel(ax, line: charts.DampingLine, values, levels, track: bool) -> None:

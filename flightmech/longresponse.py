@@ -191,7 +191,7 @@ def _numerical(d, signal, t) -> dict[str, np.ndarray]:
     Be = np.asarray(d.input_matrix(), dtype=float)
     B2 = np.concatenate([Be, np.zeros_like(Be)], axis=1)  # the signal's first column is delta_e
     X = numerical_response(A, B2, signal, t)
-    de = np.array([float(signal(x)[0]) for x in t])
+    de = np.asarray(signal(t)[0], dtype=float)  # the input at every sample, in one call
     alpha_dot = A[1] @ X + Be[1, 0] * de
     out = dict(zip(("u", "alpha", "q", "theta"), (X[0], X[1], X[2], X[3]), strict=True))
     out["gamma"] = out["theta"] - out["alpha"]

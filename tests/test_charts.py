@@ -137,7 +137,7 @@ def test_modes_chart_shows_the_raise_when_it_applies():
     for l_beta in (-13, -60):  # omega^2 |phi/beta| = 11.7 and 57 (rad/s)^2
         m = fm.modes(fm.load("mirage.yaml", overrides={"derivatives.l_beta": l_beta}))
         fig = modes_chart(m)
-        texts = " ".join(t.get_text() for ax in fig.get_axes() for t in ax.texts)
+        texts = " ".join(" ".join(t.get_text().split()) for ax in fig.get_axes() for t in ax.texts)
         assert "Table VI" in fig.get_axes()[0].get_title()
         # at -13 the raise bends the floors inside the chart (above 3.4 rad/s) but not at the point
         assert "floors raised" in texts

@@ -7,7 +7,7 @@ the same arguments, and rendered by :mod:`flightmech_cli.html`: every word and n
 report is the one the matching command prints. The figures are those of ``--plot`` and
 ``--bode`` (:mod:`flightmech_cli.level_plot`, :mod:`~flightmech_cli.bode`,
 :mod:`.response_plot`, :mod:`~flightmech_cli.plots`), inline SVG through
-:func:`flightmech_cli.figures.figure_svg`.
+:func:`flightmech_cli.figures.figures_svg` (all of them at the end, shared between the free cores).
 
 The sections of an axis come from :data:`AXES`: the lateral-directional axis, and the
 longitudinal one when the aircraft has a longitudinal section.
@@ -134,6 +134,8 @@ class Context:
     category: str | None
     turn_bank: str | None
     sweep: dict  # parameter -> START:STOP:COUNT text
+    pending: list = dataclasses.field(default_factory=list)  # the page's Figures, in order
+    renderer: object = None  # figures.SvgRenderer of the page (build_page)
 
     @property
     def signed(self):
@@ -142,10 +144,21 @@ class Context:
         return with_file_signs(self.ac) if self.conventions == "file" else self.ac
 
 
-def _svg(fig, key: str) -> str:
-    from ..figures import figure_svg
+def _figure(ctx: Context, key: str, build, caption: str = "") -> Figure:
+    """The page's figure ``key``, made by ``build()``: built and rendered while the next
+    sections are (:class:`flightmech_cli.figures.SvgRenderer`), filled in by
+    :func:`render_figures`."""
+    item = Figure(key, "", caption)
+    ctx.renderer.add(build, key)
+    ctx.pending.append(item)
+    return item
 
-    return figure_svg(fig, key)
+
+def render_figures(ctx: Context) -> None:
+    """Every figure of the page as inline SVG, each into its Figure."""
+    for item, text in zip(ctx.pending, ctx.renderer.results(), strict=True):
+        item.svg = text
+    ctx.pending.clear()
 
 
 # ------------------------------------------------------------------------------------------------
@@ -210,8 +223,7 @@ def lateral_modes_section(ctx: Context, res) -> Section:
         return section
     from ..level_plot import modes_figure
 
-    fig = modes_figure(res, ctx.ac)
-    section.items.insert(0, Figure("lateral-levels", _svg(fig, "lateral-levels")))
+    section.items.insert(0, _figure(ctx, "lateral-levels", lambda: modes_figure(res, ctx.ac)))
     return section
 
 
@@ -283,8 +295,7 @@ def transfer_section(ctx: Context) -> Section:
     rep = build_report(ts, ctx.file, ctx.ac, "table", ctx.conventions, ctx.units)
     fr = response_of(ts, None)
     title = f"{ctx.ac.name}: frequency response ({condition_line(ts)})"
-    fig = bode_figure(fr, title=title)
-    figure = Figure("lateral-bode", _svg(fig, "lateral-bode"))
+    figure = _figure(ctx, "lateral-bode", lambda fr=fr, t=title: bode_figure(fr, title=t))
     return Section("lateral-tf", "Transfer functions and frequency responses", [rep, figure])
 
 
@@ -304,10 +315,13 @@ def response_section(ctx: Context) -> Section:
         section.items.append(
             build_report(resp, ctx.file, ctx.ac, "deg", "table", ctx.conventions, ctx.units)
         )
-        fig = response_figure(resp, angles="deg", title=f"{ctx.ac.name} — {describe(resp)}")
-        fig.set_size_inches(8.0, 7.5)
-        key = f"lateral-response-{k + 1}"
-        section.items.append(Figure(key, _svg(fig, key), describe(resp)))
+
+        def build(resp=resp):
+            fig = response_figure(resp, angles="deg", title=f"{ctx.ac.name} — {describe(resp)}")
+            fig.set_size_inches(8.0, 7.5)
+            return fig
+
+        section.items.append(_figure(ctx, f"lateral-response-{k + 1}", build, describe(resp)))
     return section
 
 
@@ -343,8 +357,9 @@ def longitudinal_modes_section(ctx: Context, lon) -> Section:
             "handling.category; --class, --category)."
         )
         return section
-    fig = longitudinal_modes_figure(lon, ctx.ac)
-    section.items.insert(0, Figure("longitudinal-levels", _svg(fig, "longitudinal-levels")))
+    section.items.insert(
+        0, _figure(ctx, "longitudinal-levels", lambda: longitudinal_modes_figure(lon, ctx.ac))
+    )
     return section
 
 
@@ -358,9 +373,9 @@ def elevator_sections(ctx: Context) -> list[Section]:
 
     tf_rep = tf_elevator.report(ctx.ac, ctx.file, "table", detail=False)
     tf_rep.units = ctx.units
-    fig = bode_figure(elevator_response(ctx.ac, ctx.ac.condition), title=f"{ctx.ac.name}: "
-                      "elevator frequency response")  # fmt: skip
-    bode = Figure("longitudinal-bode", _svg(fig, "longitudinal-bode"))
+    fr = elevator_response(ctx.ac, ctx.ac.condition)
+    heading = f"{ctx.ac.name}: elevator frequency response"
+    bode = _figure(ctx, "longitudinal-bode", lambda fr=fr, t=heading: bode_figure(fr, title=t))
     tf = Section("longitudinal-tf", "Elevator transfer functions and frequency responses",
                  [tf_rep, bode])  # fmt: skip
     resp_section = Section("longitudinal-response", "Elevator step and pulse responses")
@@ -376,9 +391,12 @@ def elevator_sections(ctx: Context) -> list[Section]:
         rep = response_elevator.report(resp, ctx.ac, ctx.file, "deg", "table")
         rep.units = ctx.units
         title = f"{ctx.ac.name} — elevator {shape}"
-        fig = response_elevator.response_figure(resp, "deg", title)
+
+        def build(resp=resp, title=title):
+            return response_elevator.response_figure(resp, "deg", title)
+
         key = f"longitudinal-response-{k + 1}"
-        resp_section.items += [rep, Figure(key, _svg(fig, key), f"elevator {shape}")]
+        resp_section.items += [rep, _figure(ctx, key, build, f"elevator {shape}")]
     return [tf, resp_section]
 
 
@@ -457,15 +475,17 @@ def sweep_section(ctx: Context, axes: list) -> Section:
         rest.close()  # the chunk being computed ahead is waited for
     rep = render.table_report(plan, ctx.file, base, summary, shown, ctx.conventions, ctx.units)
     title = f"{base.name}: sweep of {render.axes_text(plan)}"
-    figures = [
-        Figure("sweep-locus", _svg(sweep_figure(sampler.data(), title=title), "sweep-locus"))
-    ]
+    data = sampler.data()
+    figures = [_figure(ctx, "sweep-locus", lambda d=data, t=title: sweep_figure(d, title=t))]
     pts = sampler.points(track=len(plan.axes) == 1)
     section = Section("sweep", f"Sweep of {render.axes_text(plan, ctx.units)}", [rep, *figures])
     if pts is not None:
-        chart = sweep_chart(pts, sampler.aircraft_class, sampler.category,
-                            title=f"{title}: MIL-F-8785C Levels")  # fmt: skip
-        section.items.append(Figure("sweep-levels", _svg(chart, "sweep-levels")))
+        cls, cat = sampler.aircraft_class, sampler.category
+
+        def chart():
+            return sweep_chart(pts, cls, cat, title=f"{title}: MIL-F-8785C Levels")
+
+        section.items.append(_figure(ctx, "sweep-levels", chart))
     return section
 
 
@@ -516,6 +536,14 @@ def summary_lines(modes_report: Report) -> list[tuple[str, str]]:
 
 def build_page(ctx: Context) -> str:
     """The whole report as HTML text."""
+    from ..figures import SvgRenderer
+
+    with SvgRenderer() as renderer:
+        ctx.renderer = renderer
+        return _page(ctx)
+
+
+def _page(ctx: Context) -> str:
     sections = aircraft_sections(ctx)
     axes = _sweep_axes(ctx) if ctx.sweep else []
     summary: list[tuple[str, str]] = []
@@ -525,6 +553,7 @@ def build_page(ctx: Context) -> str:
         summary += lines
     if axes:
         sections.append(sweep_section(ctx, axes))
+    render_figures(ctx)
     lines = [("file", ctx.file), *conventions_lines(ctx.ac, ctx.conventions)[:1]]
     subtitle = [f"{label}: {text}" for label, text in lines]
     return page(f"{ctx.ac.name}: flight mechanics report", subtitle, summary, sections,
