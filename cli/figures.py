@@ -196,9 +196,8 @@ class SvgRenderer:
         taken = {k for ks in self.running.values() for k in ks} | set(self.done)
         left = [k for k in range(len(self.figures)) if k not in taken]
         shares = [left[w :: 1 + self.slots] for w in range(1 + self.slots)]
-        for share in shares[1:]:
-            self._fork(share)
-        out = {k: self._render(k) for k in shares[0]}
+        mine = shares[0] + [k for share in shares[1:] if not self._fork(share) for k in share]
+        out = {k: self._render(k) for k in sorted(mine)}
         self._reap(block=True)
         for k, ok in self.done.items():
             text = self._read(k) if ok else None
@@ -226,16 +225,17 @@ class SvgRenderer:
 
         return os.path.join(self.folder.name, f"{k}.svg")
 
-    def _fork(self, ks: list[int]) -> None:
+    def _fork(self, ks: list[int]) -> bool:
+        """Whether a forked copy now renders ``ks`` (False: they are this process's)."""
         import os
         import threading
 
         if not ks or self.folder is None or threading.active_count() > 1:
-            return  # rendered here
+            return False
         try:
             pid = os.fork()
         except OSError:
-            return
+            return False
         if pid == 0:  # the copy: render, write, leave without running this process's exit code
             code = 1
             try:
@@ -247,6 +247,7 @@ class SvgRenderer:
             finally:
                 os._exit(code)
         self.running[pid] = ks
+        return True
 
     def _reap(self, *, block: bool) -> None:
         import os

@@ -41,17 +41,40 @@ def _builds():
     ]
 
 
+FORKED = """
+import threading
+from tests.test_report_speed import _builds
+from flightmech_cli import figures
+assert threading.active_count() == 1
+builds = _builds()
+plain = [figures.figure_svg(build(), prefix) for build, prefix in builds]
+with figures.SvgRenderer(workers=2) as r:  # one added while a copy works, the rest at the end
+    for build, prefix in builds:
+        r.add(build, prefix)
+    took = len(r.running) + len(r.done)
+    assert r.slots == 1 and took >= 1, took  # a forked copy took one as it was added
+    assert r.results() == plain
+assert figures.figures_svg(builds, workers=2) == plain
+print("forked", took)
+"""
+
+
 @pytest.mark.skipif(not hasattr(os, "fork"), reason="the forked rendering needs os.fork")
 def test_forked_rendering_gives_the_texts_of_the_plain_loop():
-    builds = _builds()
+    """In a fresh process (no other thread: fork copies only the calling one, so a process with
+    threads renders here, one by one), the copies take figures and the texts are the loop's."""
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    p = subprocess.run([sys.executable, "-c", FORKED], capture_output=True, text=True,
+                       cwd=ROOT, timeout=300)  # fmt: skip
+    assert p.returncode == 0 and p.stdout.startswith("forked"), p.stderr
+    builds = _builds()  # and in this process, whatever its threads
     plain = [figures.figure_svg(build(), prefix) for build, prefix in builds]
     assert figures.figures_svg(builds, workers=1) == plain
     assert figures.figures_svg(builds, workers=2) == plain
-    with figures.SvgRenderer(workers=2) as r:  # one added while a copy works, the rest at the end
-        for build, prefix in builds:
-            r.add(build, prefix)
-        assert r.slots == 1 and len(r.running) + len(r.done) >= 1  # a copy took one
-        assert r.results() == plain
 
 
 @pytest.mark.skipif(not hasattr(os, "fork"), reason="the forked rendering needs os.fork")
