@@ -485,15 +485,15 @@ def _is_number(word: str, imaginary: bool = False) -> bool:
     return _NUMBER.fullmatch(w) is not None
 
 
+_SIGNS = ("+", "-", "−")
+
+
 def _bound(prev: str, word: str, nxt: str) -> bool:
     """Whether ``word`` binds its neighbours: the sign inside a number written with spaces
     (``a ± b``, ``a + bi``) or an equals sign (``δr = 0``)."""
     if word in ("±", "="):
         return True
     return word in _SIGNS and _is_number(prev) and _is_number(nxt, imaginary=True)
-
-
-_SIGNS = ("+", "-", "−")
 
 
 def words(text: str) -> list[str]:
@@ -589,22 +589,18 @@ def warn(text: str) -> None:
     print("\n".join(message_lines(text)), file=sys.stderr)
 
 
-def _widths(columns: list[Column], cells: list[list[str]]) -> tuple[list[int], list[int], list]:
-    """Per column: the natural width (nothing wrapped), the least width that breaks no word of
-    its heading and no word (text) or listed number (numbers) of its cells, and the longest
-    word of the text columns (their floor below 20 and 12 characters)."""
+def _widths(columns: list[Column], cells: list[list[str]]) -> tuple[list[int], list[int]]:
+    """Per column: the natural width (nothing wrapped) and the least width that breaks no word
+    of its heading and no word (text) or listed number (numbers) of its cells."""
     from rich.cells import cell_len
 
-    natural, floor, word = [], [], []
+    natural, floor = [], []
     for i, c in enumerate(columns):
-        col = [r[i] for r in cells]
-        lines = [line for x in col for line in x.split("\n")] or [""]
-        head_words = words(c.heading)
+        lines = [line for r in cells for line in r[i].split("\n")] or [""]
         pieces = [p for line in lines for p in (words(line) if c.is_text else _number_pieces(line))]
         natural.append(max(cell_len(c.heading), *(cell_len(x) for x in lines), 1))
-        floor.append(max(1, *(cell_len(w) for w in head_words + pieces)))
-        word.append(max((cell_len(w) for w in head_words), default=1))
-    return natural, floor, word
+        floor.append(max(1, *(cell_len(w) for w in words(c.heading) + pieces)))
+    return natural, floor
 
 
 def column_widths(columns: list[Column], cells: list[list[str]], width: int) -> tuple[list, int]:
@@ -615,7 +611,7 @@ def column_widths(columns: list[Column], cells: list[list[str]], width: int) -> 
     even then is split (:func:`table_parts`); a word is never broken."""
     n = len(columns)
     text = [c.is_text for c in columns]
-    natural, floor, _word = _widths(columns, cells)
+    natural, floor = _widths(columns, cells)
     number_head = [floor[i] if not text[i] else natural[i] for i in range(n)]
 
     def text_floor(least: int) -> list[int]:
@@ -661,7 +657,7 @@ def table_parts(columns: list[Column], cells: list[list[str]], width: int, keys:
     last resort)."""
     n = len(columns)
     keys = min(max(keys, 0), n - 1)
-    natural, floor, _word = _widths(columns, cells)
+    natural, floor = _widths(columns, cells)
     gap = 2
     if sum(floor) + gap * n <= width:
         return [list(range(n))]
