@@ -15,7 +15,7 @@ from flightmech.frequency import FrequencyResponse
 from .commands import tf_elevator
 from .commands.tf_render import GAIN_UNIT as LATERAL_GAIN_UNIT
 from .commands.tf_render import SYMBOL as LATERAL_SYMBOL
-from .figures import figure_title, log_minor_ticks
+from .figures import figure_title, log_minor_ticks, power_of_ten_labels
 
 SYMBOL = {**LATERAL_SYMBOL, **tf_elevator.SYMBOL, "delta_e": "δe"}
 GAIN_UNIT = {**LATERAL_GAIN_UNIT, **tf_elevator.GAIN_UNIT}
@@ -97,6 +97,7 @@ def bode_figure(fr: FrequencyResponse, *, title: str = ""):
         ax.set_xlim(float(w.min()), float(w.max()))
     for ax in axes.flat:  # the limits are final (shared x)
         log_minor_ticks(ax, "x", grid_alpha=0.3)
+        power_of_ten_labels(ax.xaxis)
     axes[0, 0].set_title("magnitude")
     axes[0, 1].set_title("phase (continuous across resonances)")
     if title:

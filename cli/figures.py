@@ -8,6 +8,7 @@ No matplotlib at import: the figure is built by the caller and takes its title f
 from __future__ import annotations
 
 import contextlib
+import math
 
 FIGURE_SUFFIXES = (".png", ".svg")
 
@@ -92,6 +93,24 @@ def log_minor_ticks(
                           autolim=False)  # fmt: skip
 
 
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def power_of_ten_labels(axis) -> None:
+    """Label a log axis's powers of ten as plain text, ``10⁻²``, ``10³`` (what matplotlib writes
+    with mathtext, whose parser was a tenth of a Bode plot's drawing time); other values as
+    ``%g``."""
+    from matplotlib.ticker import FuncFormatter
+
+    def label(x, _pos=None) -> str:
+        e = round(math.log10(x)) if x > 0 else None
+        if e is not None and math.isclose(x, 10.0**e, rel_tol=1e-9):
+            return f"10{str(e).translate(_SUPERSCRIPT)}"
+        return f"{x:g}"
+
+    axis.set_major_formatter(FuncFormatter(label))
+
+
 def _renderer(fig):
     """A renderer to measure text with: the figure's own canvas's, else an Agg canvas's (a figure
     built without one; saving it to any format later is unaffected)."""
@@ -157,11 +176,12 @@ class SvgRenderer:
     quarters of its time): while this process goes on with the next sections, a forked copy of
     it (a copy of its memory: the function and its data) builds the figure just added and
     renders it into a temporary file, ``workers`` - 1 copies at a time (default ``workers``:
-    the cores this process may use, at most 2); the figures added while the copies are busy
-    are shared at the end between this process and as many new copies. A copy that fails
-    leaves its figures to this process; a platform without ``fork``, or a process with other
-    threads running (fork copies only this one), builds and renders every figure here.
-    tests/test_report_speed.py pins the texts against the plain loop.
+    the cores this process may use, at most 2); the figures added while the copies were busy
+    are then taken one at a time, from a pipe holding their numbers, by this process and as
+    many new copies, each the next figure when it is free. A copy that fails leaves its figures
+    to this process; a platform without ``fork``, or a process with other threads running (fork
+    copies only this one), builds and renders every figure here. tests/test_report_speed.py
+    pins the texts against the plain loop.
     """
 
     def __init__(self, workers: int | None = None):
@@ -173,9 +193,12 @@ class SvgRenderer:
             workers = min(2, len(cores))
         self.slots = max(0, workers - 1) if hasattr(os, "fork") else 0
         self.figures: list[tuple[object, str]] = []  # (build, prefix)
-        self.running: dict[int, list[int]] = {}  # pid -> the indices it renders
-        self.done: dict[int, bool] = {}  # index -> rendered to its file by a copy
+        self.taken: set[int] = set()  # the figures a copy took as they were added
+        self.running: set[int] = set()  # the copies' pids
         self.folder = tempfile.TemporaryDirectory(prefix="fm-figures-") if self.slots else None
+        if self.slots:  # imported once here, not in every copy (a copy shares this memory)
+            import matplotlib.backends.backend_agg
+            import matplotlib.backends.backend_svg  # noqa: F401
 
     def __enter__(self) -> SvgRenderer:
         return self
@@ -188,20 +211,31 @@ class SvgRenderer:
         is free, else at :meth:`results`."""
         self.figures.append((build, prefix))
         self._reap(block=False)
-        if len(self.running) < self.slots:
-            self._fork([len(self.figures) - 1])
+        k = len(self.figures) - 1
+        if len(self.running) < self.slots and self._fork([k]):
+            self.taken.add(k)
 
     def results(self) -> list[str]:
         """The texts of every figure added, in order."""
-        taken = {k for ks in self.running.values() for k in ks} | set(self.done)
-        left = [k for k in range(len(self.figures)) if k not in taken]
-        shares = [left[w :: 1 + self.slots] for w in range(1 + self.slots)]
-        mine = shares[0] + [k for share in shares[1:] if not self._fork(share) for k in share]
-        out = {k: self._render(k) for k in sorted(mine)}
+        import os
+        import struct
+
+        left = [k for k in range(len(self.figures)) if k not in self.taken]
+        if self.slots and len(left) > 1:  # the numbers in a pipe: each process takes the next
+            r, w = os.pipe()
+            os.write(w, b"".join(struct.pack("<I", k) for k in left))
+            os.close(w)
+            for _ in range(self.slots):
+                self._fork(r)
+            out = {k: self._render(k) for k in _taken_from(r)}  # one taken, rendered, the next
+            os.close(r)
+        else:
+            out = {k: self._render(k) for k in left}
         self._reap(block=True)
-        for k, ok in self.done.items():
-            text = self._read(k) if ok else None
-            out[k] = self._render(k) if text is None else text
+        for k in range(len(self.figures)):
+            if k not in out:  # a copy's: its file, or here if the copy failed
+                text = self._read(k)
+                out[k] = self._render(k) if text is None else text
         return [out[k] for k in range(len(self.figures))]
 
     def _render(self, k: int) -> str:
@@ -225,12 +259,13 @@ class SvgRenderer:
 
         return os.path.join(self.folder.name, f"{k}.svg")
 
-    def _fork(self, ks: list[int]) -> bool:
-        """Whether a forked copy now renders ``ks`` (False: they are this process's)."""
+    def _fork(self, work) -> bool:
+        """Whether a forked copy now renders ``work``: a list of figures, or the read end of a
+        pipe of figure numbers (False: the figures are this process's)."""
         import os
         import threading
 
-        if not ks or self.folder is None or threading.active_count() > 1:
+        if self.folder is None or threading.active_count() > 1:
             return False
         try:
             pid = os.fork()
@@ -239,28 +274,27 @@ class SvgRenderer:
         if pid == 0:  # the copy: render, write, leave without running this process's exit code
             code = 1
             try:
-                for k in ks:
+                for k in work if isinstance(work, list) else _taken_from(work):
                     text = self._render(k)
-                    with open(self._path(k), "w", encoding="utf-8") as fh:
+                    with open(self._path(k) + ".part", "w", encoding="utf-8") as fh:
                         fh.write(text)
+                    os.replace(self._path(k) + ".part", self._path(k))  # whole, or not there
                 code = 0
             finally:
                 os._exit(code)
-        self.running[pid] = ks
+        self.running.add(pid)
         return True
 
     def _reap(self, *, block: bool) -> None:
         import os
 
-        for pid, ks in list(self.running.items()):
+        for pid in list(self.running):
             try:
-                done, status = os.waitpid(pid, 0 if block else os.WNOHANG)
+                done, _status = os.waitpid(pid, 0 if block else os.WNOHANG)
             except ChildProcessError:
-                done, status = pid, 1
+                done = pid
             if done:
-                del self.running[pid]
-                ok = os.waitstatus_to_exitcode(status) == 0
-                self.done.update(dict.fromkeys(ks, ok))
+                self.running.discard(pid)
 
     def _read(self, k: int) -> str | None:
         try:
@@ -268,3 +302,13 @@ class SvgRenderer:
                 return fh.read()
         except OSError:
             return None
+
+
+def _taken_from(fd: int):
+    """The figure numbers this process takes from the pipe ``fd`` (4 bytes each, one read each:
+    a read of a pipe is whole, so no two processes take the same number), until it is empty."""
+    import os
+    import struct
+
+    while len(data := os.read(fd, 4)) == 4:
+        yield struct.unpack("<I", data)[0]

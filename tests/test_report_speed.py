@@ -51,7 +51,7 @@ plain = [figures.figure_svg(build(), prefix) for build, prefix in builds]
 with figures.SvgRenderer(workers=2) as r:  # one added while a copy works, the rest at the end
     for build, prefix in builds:
         r.add(build, prefix)
-    took = len(r.running) + len(r.done)
+    took = len(r.taken)
     assert r.slots == 1 and took >= 1, took  # a forked copy took one as it was added
     assert r.results() == plain
 assert figures.figures_svg(builds, workers=2) == plain
@@ -152,3 +152,23 @@ def test_notes_are_wrapped_to_their_room_with_words_whole():
     assert artist.get_window_extent(renderer).width <= room
     assert artist.get_text().split() == text.split()  # every word, whole, in order
     assert artist.get_text().count("\n") > text.count("\n")
+
+
+def test_powers_of_ten_are_labelled_as_matplotlib_labels_them():
+    """power_of_ten_labels: the text of matplotlib's LogFormatterSciNotation (10^e, in mathtext)
+    as plain text with superscript digits, for every power of ten from 1e-12 to 1e12."""
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import LogFormatterSciNotation
+
+    ax = Figure().subplots()
+    ax.set_xscale("log")
+    figures.power_of_ten_labels(ax.xaxis)
+    ours = ax.xaxis.get_major_formatter()
+    theirs = LogFormatterSciNotation()
+    theirs.set_axis(ax.xaxis)
+    for e in range(-12, 13):
+        expected = theirs(10.0**e)  # "$\\mathdefault{10^{-2}}$"
+        exponent = expected.removeprefix("$\\mathdefault{10^{").removesuffix("}}$")
+        sup = str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")
+        assert ours(10.0**e).removeprefix("10").translate(sup) == exponent.replace("−", "-"), e
+    assert ours(2.5) == "2.5"
