@@ -38,8 +38,8 @@ class _Group(TyperGroup):
 _app = typer.Typer(
     cls=_Group,
     name="fm",
-    help="Lateral-directional flight mechanics of an aircraft described in a YAML file. "
-    + EXIT_CODES_HELP,
+    help="Lateral-directional and longitudinal flight mechanics of an aircraft described in a "
+    "YAML file. " + EXIT_CODES_HELP,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
     rich_markup_mode=None,
@@ -75,7 +75,7 @@ def _root(
         False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
     ),
 ) -> None:
-    """Lateral-directional flight mechanics from a YAML aircraft file."""
+    """Lateral-directional and longitudinal flight mechanics from a YAML aircraft file."""
 
 
 _registered: set[str] = set()

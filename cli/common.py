@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 import os
-import sys
 from dataclasses import dataclass
 from typing import Annotated
 
@@ -19,7 +18,7 @@ from flightmech.loader import load_condition
 from flightmech.model import Aircraft
 from flightmech.unitsystem import SI, SYSTEMS, UnitSystem
 
-from .output import FORMATS
+from .output import FORMATS, warn
 
 # ------------------------------------------------------------------------------------------------
 # Shared option types (help states the unit; values accept "NUMBER UNIT")
@@ -258,11 +257,24 @@ class Loaded:
         return self.aircraft.files
 
 
+def require_longitudinal(ac: Aircraft, option: str, value: str) -> None:
+    """The one refusal of a longitudinal request (``--input elevator``, ``--axis longitudinal``)
+    on a file without a longitudinal section, whatever the command and its path."""
+    if ac.longitudinal is None:
+        raise InputError(
+            Problem(
+                f"the aircraft file has no longitudinal section (expected one for {option} "
+                f"{value}, got none)",
+                option,
+            )
+        )
+
+
 def load(path: str, *, overrides: dict | None = None) -> Loaded:
     """Load an aircraft file (bare names resolve to the bundled files); warnings go to stderr."""
     aircraft = load_aircraft(path, overrides=overrides)
     for w in aircraft.warnings:
-        print(str(w), file=sys.stderr)
+        warn(str(w))
     return Loaded(aircraft)
 
 

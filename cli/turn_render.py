@@ -38,6 +38,7 @@ OPTION_NAMES = {
     "bank": "--bank",
     "radius": "--radius",
     "load_factor": "--load-factor",
+    "direction": "--direction",
     "turn": "--omega/--bank/--radius/--load-factor",
     "model": "--model",
 }
@@ -314,6 +315,7 @@ def cases_table(result: TurnResult) -> Table:
             ]
             for s in result.solutions
         ],
+        key_columns=2,  # case and model
     )
 
 
@@ -345,9 +347,10 @@ def ratios_table(result: TurnResult) -> Table:
             for s in result.solutions
         ],
         notes=[
-            "ratios in rad per rad/s = s (note 000 prints β/Ω = V/Y_β = −5.537 s in case a); "
+            "ratios in rad per rad/s = s (simplified model, case a: β/Ω = V/Y_β, note 000); "
             "n_y = side force / weight; θ, α: full model only"
         ],
+        key_columns=2,  # case and model
     )
 
 

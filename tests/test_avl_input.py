@@ -391,8 +391,10 @@ def test_check_names_avl_alpha():
     for args in ((), ("--detail",)):
         r = run_fm("check", BUNDLED, *args)
         assert r.code == 0
-        row = next(ln for ln in r.out.splitlines() if "aerodynamics.axes_alpha" in ln)
-        assert "AVL's Alpha" in row and "data's condition" not in row
+        rows = [ln for ln in r.out.splitlines() if "aerodynamics.axes_alpha" in ln]
+        # a table too wide for the terminal is split into parts that repeat the key column
+        assert any("AVL's Alpha" in row for row in rows), rows
+        assert not any("data's condition" in row for row in rows), rows
 
 
 # ------------------------------------------------------------------------------------------------

@@ -188,3 +188,13 @@ def test_stated_alpha_without_lift_runs_the_full_model(airbus):
     assert all(s.solved for s in t.solutions)
     assert all(s.alpha == pytest.approx(math.radians(3.0), abs=1e-15) for s in t.solutions)
     assert load_aircraft(AIRBUS).aircraft.lift is not None
+
+
+def test_help_examples_are_left_turns():
+    """The examples of `fm turn --help` (run through tests/docexamples.py with every command's
+    help) are left turns, one by --direction and one by a negative rate."""
+    (first, second) = [e for e in D.help_examples() if e.argv[0] == "turn"]
+    r = run_fm(*first.argv)
+    assert r.code == 0, r.err
+    assert "turn: left" in r.out and "(given --load-factor 2 --direction left)" in r.out
+    assert "turn: left" in run_fm(*second.argv).out

@@ -22,7 +22,7 @@ from flightmech.errors import InputError, Problem
 from flightmech.loader import did_you_mean, parse_yaml, read_text
 
 from ..common import as_options
-from ..output import open_output
+from ..output import open_output, warn
 
 OPTIONS = {"length_unit": "--length-unit", "avl_version": "--avl-version", "cdo": "--cdo"}
 """The option of each parameter of flightmech.avl that this command passes on."""
@@ -148,7 +148,7 @@ def avl(
     with open_output(output, inputs=inputs) as fh:
         fh.write(text)
     for line in _notes(conversion, blocks):
-        print(line, file=sys.stderr)
+        warn(line)
 
 
 class _Conversion:

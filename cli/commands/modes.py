@@ -1,4 +1,5 @@
-"""``fm modes FILE``: lateral-directional modes, the notes' approximations, MIL-F-8785C Levels.
+"""``fm modes FILE``: lateral-directional (and longitudinal) modes, the notes' approximations,
+MIL-F-8785C Levels.
 
 Options -> one :func:`flightmech.modal.modes` call -> the report of :mod:`..modes_render`.
 """
@@ -43,6 +44,7 @@ from ..common import (
     load,
     moved_alpha_lines,
     quantity_text,
+    require_longitudinal,
 )
 from ..output import Report, Table, emit
 from .derivatives import condition_rows
@@ -317,14 +319,7 @@ def _longitudinal_only(ac, file, cls, cat, *, detail, fmt, output, plot=None) ->
     """``--axis longitudinal``: one :func:`flightmech.longitudinal_modes` call."""
     from flightmech.longmodal import longitudinal_modes
 
-    if ac.longitudinal is None:
-        raise InputError(
-            Problem(
-                "the aircraft file has no longitudinal section (expected one for --axis "
-                "longitudinal, got none)",
-                "--axis",
-            )
-        )
+    require_longitudinal(ac, "--axis", "longitudinal")
     try:
         lon = longitudinal_modes(ac, ac.condition, aircraft_class=cls, category=cat)
     except InputError as exc:

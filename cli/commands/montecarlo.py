@@ -137,16 +137,17 @@ def _plan(file, sweep_args, condition_args, mc_args, cls, cat):
         **_arguments(axes),
     )
     from ..errors import problem_text
+    from ..output import warn
 
     seen = {(w.line, w.column, w.path, w.message) for w in base.warnings}
     for w in plan.warnings:
         if (w.line, w.column, w.path, w.message) not in seen:
-            print(problem_text(w), file=sys.stderr)
+            warn(problem_text(w))
     from .sweep import inert_warning
 
     for name in plan.inert:
-        print(inert_warning(f"sample.{name}", name, "its samples change no result and its rank "
-                            "correlations are noise"), file=sys.stderr)  # fmt: skip
+        warn(inert_warning(f"sample.{name}", name, "its samples change no result and its rank "
+                           "correlations are noise"))  # fmt: skip
     return base, plan
 
 

@@ -12,8 +12,10 @@ from pathlib import Path
 
 from flightmech import units as U
 from flightmech.errors import InputError, Problem
+from flightmech.longtransfer import UNITS
 
-from ..common import conventions_lines, moved_alpha_lines, parse_option
+from ..common import conventions_lines, moved_alpha_lines, parse_option, require_longitudinal
+from ..figures import figure_title
 from ..output import Column, Report, Table, emit, open_output
 from .response_render import range_warnings
 
@@ -32,7 +34,7 @@ def _display(key: str, angles: str) -> tuple[float, str]:
         "theta": (180 / math.pi if deg else 1.0, "deg" if deg else "rad"),
         "gamma": (180 / math.pi if deg else 1.0, "deg" if deg else "rad"),
         "q": (180 / math.pi if deg else 1.0, "deg/s" if deg else "rad/s"),
-        "n_z": (1.0, ""),
+        "n_z": (1.0, UNITS["n_z"]),  # a load factor, in g
     }[key]
 
 
@@ -82,14 +84,7 @@ def run(
         "duration": parse_option(duration, "--duration", U.TIME, "s").value,
         "dt": parse_option(dt, "--dt", U.TIME, "s").value,
     }
-    if ac.longitudinal is None:
-        raise InputError(
-            Problem(
-                "elevator needs a longitudinal section in the aircraft file (expected one, got "
-                "none; the lateral inputs are aileron and rudder)",
-                "--input",
-            )
-        )
+    require_longitudinal(ac, "--input", "elevator")
     try:
         resp = longitudinal_response(ac, ac.condition, **kw)
     except InputError as exc:
@@ -198,7 +193,7 @@ def response_figure(resp, angles: str, title: str):
         ax.axhline(0.0, color="0.5", linewidth=0.6)
     axes[-1].set_xlabel("t [s]")
     axes[-1].set_xlim(resp.t[0], resp.t[-1])
-    fig.suptitle(title)
+    figure_title(fig, title)
     return fig
 
 
