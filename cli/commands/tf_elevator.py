@@ -91,7 +91,7 @@ def report(ac, file: str, fmt: str, *, detail: bool) -> Report:
         ]
         for f in t.functions
     ]
-    inv = ", ".join(f"{z.real:.5g}" if z.imag == 0 else f"{z:.5g}" for z in t.inverse_T_theta)
+    inv = fmt_roots(t.inverse_T_theta)
     tables = [
         Table(
             "elevator",
