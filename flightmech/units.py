@@ -663,17 +663,26 @@ def scale(value, factor: Factor):
             exact = Fraction(value.strip())
         except ValueError:  # not a plain decimal (" 1_000", "inf"): its double
             return float(value) * float(factor)
-        return float(exact * factor)
+        return _double(exact * factor)
     if isinstance(value, complex) or np.iscomplexobj(value):
         return complex(scale(value.real, factor), scale(value.imag, factor))
     if np.ndim(value) == 0:  # a double is the decimal it prints as (its shortest text)
         x = float(value)
-        return float(Fraction(repr(x)) * factor) if math.isfinite(x) else x * float(factor)
+        return _double(Fraction(repr(x)) * factor) if math.isfinite(x) else x * float(factor)
     a = np.asarray(value, dtype=float)
     if factor == 1:
         return a.copy()
     with np.errstate(over="ignore", invalid="ignore"):
         return (a.astype(np.longdouble) * _long(factor)).astype(float)
+
+
+def _double(exact: Fraction) -> float:
+    """The double nearest an exact number; beyond the largest double, infinite with its sign
+    (as the product of two doubles would be)."""
+    try:
+        return float(exact)
+    except OverflowError:
+        return math.inf if exact > 0 else -math.inf
 
 
 def convert(value_si, unit: str):

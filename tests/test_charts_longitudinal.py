@@ -169,7 +169,7 @@ def _texts(fig) -> str:
     out = [t.get_text() for ax in fig.get_axes() for t in ax.texts]
     out += [ax.get_title() for ax in fig.get_axes()]
     out += [ax.get_xlabel() + " " + ax.get_ylabel() for ax in fig.get_axes()]
-    return " ".join(out)
+    return " ".join(" ".join(out).split())  # the notes are wrapped to their room: words only
 
 
 def test_sweep_chart_with_a_longitudinal_track():

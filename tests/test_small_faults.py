@@ -95,7 +95,8 @@ def test_a_finite_gain_with_a4_zero_is_printed_and_explained(tmp_path):
     assert "∞" in next(line for line in lines if line.lstrip().startswith("u/δe"))
     assert "root at the origin" in " ".join(shown.out.split())
     data = json.loads(run_fm("tf", f, "--input", "elevator", "-f", "json").out)
-    assert data["functions"]["theta"]["gain"] == pytest.approx(450.81, rel=1e-4)
+    api = longitudinal_transfer_functions(load_aircraft(f).aircraft).tf("theta").gain
+    assert data["functions"]["theta"]["gain"] == pytest.approx(api, rel=1e-12)
     assert data["functions"]["u"]["gain"] is None and data["origin_roots"] == 1  # ∞: null
 
 

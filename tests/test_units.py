@@ -593,3 +593,13 @@ def test_a_suggestion_is_never_of_another_dimension(unit, mangle):
             assert unit_factor(fixed)[1] == dim, (wrong, message)
     else:
         assert q.dimension == dim
+
+
+def test_an_exact_conversion_beyond_the_largest_double_is_infinite():
+    """A value whose exact product overflows a double is ±inf, as the product of two doubles
+    would be (not an OverflowError of the exact arithmetic)."""
+    from flightmech.units import exact_factor, scale
+
+    f = exact_factor("slug*ft^2")
+    assert scale("1.7e308", f) == math.inf and scale(-1.7e308, f) == -math.inf
+    assert scale("1e300", f) == pytest.approx(1e300 * float(f), rel=1e-15)
