@@ -675,12 +675,10 @@ def column_widths(columns: list[Column], cells: list[list[str]], width: int) -> 
             _shrink(widths, stage, width - gap * n)
             if sum(widths) <= width - gap * n:
                 return widths, gap
-    # the last resort, for a word longer than a line (table_parts left it alone with the keys):
-    # text cut to fit
-    _shrink(
-        widths, [min(4, natural[i]) if text[i] else number_head[i] for i in range(n)], width - 2 * n
-    )
-    return widths, 2
+    # the last resort, a word longer than a line (table_parts left it alone with the keys, a
+    # file path say): every column at its longest word, the table wider than the terminal, no
+    # word cut
+    return stages[-1], 2
 
 
 def _shrink(widths: list[int], floor: list[int], room: int) -> None:
@@ -697,8 +695,8 @@ def table_parts(columns: list[Column], cells: list[list[str]], width: int, keys:
     """The columns of a table in consecutive parts that each fit ``width`` without breaking a
     word (the whole table when it fits): lists of column indices, each led by the ``keys`` key
     columns. The fewest parts, as even in natural width as they can be; a part holds one column
-    besides the keys at least (a column wider than the terminal alone: its words are cut, the
-    last resort)."""
+    besides the keys at least (a column wider than the terminal alone: the part is wider than
+    the terminal, the last resort; no word is cut)."""
     n = len(columns)
     keys = min(max(keys, 0), n - 1)
     natural, floor = _widths(columns, cells)
@@ -801,7 +799,7 @@ class _Renderer:
                     for c, w, x in zip(columns, widths, row, strict=True)
                 )
             )
-        # a column wider than the terminal alone (a word longer than a line) is cut, not lost
+        # a column wider than the terminal alone (a word longer than a line) widens the table
         self.console.width = max(self.width, sum(widths) + gap * len(widths))
         with self.console.capture() as cap:
             self.console.print(rt)

@@ -125,11 +125,34 @@ _WITH_SPACES = re.compile(rf"{_NUM} ± {_NUM}i?|{_NUM} [-+] {_NUM}i\b|\S+ = \S+|
 and its term (``- 0.21866``): each kept on one line."""
 
 
+def _too_long_a_word(t: out.Table, width: int) -> bool:
+    """Whether a word of the table cannot share a line with the key columns at ``width`` (a long
+    file path): then, and only then, the table may be wider than the terminal."""
+    cells = [
+        [out.fmt_number(v, c.digits) for c, v in zip(t.columns, r, strict=False)] for r in t.rows
+    ]
+    _natural, floor = out._widths(t.columns, cells)
+    keys = min(max(t.key_columns, 0), len(t.columns) - 1)
+    lead = sum(floor[:keys]) + 2 * keys
+    return any(lead + f + 2 > width for f in floor[keys:])
+
+
+def test_a_word_longer_than_a_line_is_not_cut():
+    """A cell word (a file path) that cannot fit beside the key column makes the table wider than
+    the terminal, whole: never cut."""
+    path = "/" + "/".join(["a-long-folder-name"] * 5) + "/lightplane.st:16:13"
+    t = out.Table("t", "T", [out.Column("field"), out.Column("where")], [["x.y", path]])
+    text = _RENDER(out.Report("", tables=[t]), width=80)
+    assert path in text and _too_long_a_word(t, 80)
+
+
 def _check_table(t: out.Table, width: int) -> list[str]:
     """What breaks the rules in table ``t`` rendered at ``width`` (nothing: [])."""
     text = _RENDER(out.Report("", tables=[t]), width=width, detail=True)
     lines = text.splitlines()
     faults = [f"line of {len(line)} > {width}: {line!r}" for line in lines if len(line) > width]
+    if _too_long_a_word(t, width):
+        faults = []
     source, shown = _tokens(_source_words(t)), _tokens(text)
     faults += [f"pieces of broken words: {sorted(shown - source)[:8]}"] * bool(shown - source)
     faults += [f"words missing: {sorted(source - shown)[:8]}"] * bool(source - shown)
