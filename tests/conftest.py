@@ -81,6 +81,13 @@ def assert_close_tree(a, b, *, rel: float, abs_: float = 0.0, path: str = "") ->
         assert a == b, path
 
 
+@pytest.fixture(autouse=True)
+def _no_terminal_width(monkeypatch):
+    """Every test starts without ``COLUMNS`` (a shell that exports it, or a test that set it,
+    would change where tables and messages wrap); a test that wants a width sets it."""
+    monkeypatch.delenv("COLUMNS", raising=False)
+
+
 @pytest.fixture
 def fm():
     """The in-process ``fm`` runner."""
