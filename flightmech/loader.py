@@ -20,8 +20,9 @@ plausibility warnings are carried by the model (``Aircraft.warnings``). Each pro
 
 The file format is documented in ``docs/aircraft-format.md``. The public functions are
 :func:`load`, :func:`load_condition` and :func:`bundled_aircraft`. Each section of the file is
-read by one function (``_mass``, ``_coefficients``, ``_lift``, ...) through a :class:`_Section`,
-which builds the dotted path of a field from the section's, so that a field is named once. The
+read by one function (``_mass``, ``_coefficients``, ``_lift``, ...) through a
+:class:`~flightmech.loader_parts.Section`, which builds the dotted path of a field from the
+section's, so that a field is named once. The
 loader keeps no state between calls: an aircraft records the files it was read from
 (``Aircraft.files``).
 """
@@ -29,22 +30,35 @@ loader keeps no state between calls: an aircraft records the files it was read f
 from __future__ import annotations
 
 import copy
-import difflib
 import math
 import os
 import re
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
 
 import yaml
 
 from . import units as U
 from .axes import aero_to_body, inertia_to_body
 from .constants import G0
-from .errors import AtmosphereRangeError, InputError, Problem, TrimError, UnitError
+from .errors import InputError, Problem, TrimError
 from .loader_longitudinal import read_longitudinal
+from .loader_parts import (
+    CONDITION_KEYS,
+    PER_S,
+    PER_S2,
+    PER_S2_RAD,
+    PER_S_RAD,
+    Node,
+    Parts,
+    Reader,
+    Section,
+    did_you_mean,
+    one_line,
+    read_condition,
+)
+from .loader_parts import si_unit_of as si_unit_of  # the SI unit of the loader's values
 from .model import (
     AERO_KEYS,
     PLAUSIBILITY,
@@ -70,11 +84,6 @@ MAX_DEPTH = 32
 """Deepest accepted nesting of YAML collections."""
 MAX_NODES = 5_000
 """Most YAML nodes accepted in one file (the bundled aircraft have about 100)."""
-
-PER_S = U.Dimension(time=-1)
-PER_S2 = U.Dimension(time=-2)
-PER_S_RAD = U.Dimension(time=-1, angle=-1)
-PER_S2_RAD = U.Dimension(time=-2, angle=-1)
 
 TOP_KEYS = (
     "name",
@@ -135,59 +144,12 @@ DRAG_KEYS = ("CD0", "k")
 THRUST_KEYS = ("angle",)
 LIMIT_KEYS = ("delta_a", "delta_r")
 HANDLING_KEYS = ("class", "category", "flight_phase")
-CONDITION_KEYS = (
-    "altitude",
-    "mach",
-    "speed",
-    "density",
-    "speed_of_sound",
-    "alpha",
-    "theta",
-    "load_factor",
-    "g",
-    "thrust",
-)
 REFERENCE_KEYS = ("altitude", "mach", "speed", "density", "speed_of_sound", "g")
 
 
 # ------------------------------------------------------------------------------------------------
 # YAML with locations
 # ------------------------------------------------------------------------------------------------
-
-
-@dataclass
-class Node:
-    """A YAML node with its location (1-based line and column).
-
-    ``key_at`` is the location of the key that names the node in its parent mapping (None for the
-    root and list items): a missing field is reported there, at its parent section.
-    """
-
-    kind: str  # "map", "seq" or "scalar"
-    value: Any
-    line: int
-    column: int
-    text: str = ""
-    keys: dict[str, tuple[int, int]] = field(default_factory=dict)  # map: key -> location
-    key_at: tuple[int, int] | None = None
-
-    @property
-    def at(self) -> tuple[int, int]:
-        """Where the node is named: its key in the parent mapping, else its own start."""
-        return self.key_at or (self.line, self.column)
-
-    def describe(self) -> str:
-        """What the node is, for messages: 'a list', 'a mapping', or the scalar text."""
-        if self.kind == "map":
-            return "a mapping"
-        if self.kind == "seq":
-            return "a list"
-        if self.value is None:
-            return "nothing (null)"
-        if isinstance(self.value, bool):
-            return f"boolean {str(self.value).lower()}"
-        shown = U.display_text(self.text or self.value)
-        return f'"{shown}"' if isinstance(self.value, str) else shown
 
 
 class _Refused(Exception):
@@ -281,7 +243,7 @@ def read_text(path: str | os.PathLike, display: str | None = None) -> str:
         about the file as a whole carry no line (``FILE: what is wrong``); a NUL byte or an invalid
         UTF-8 sequence is located.
     """
-    display = _one_line(display or str(path))
+    display = one_line(display or str(path))
     p = Path(path)
     if p.is_dir():
         raise InputError(
@@ -419,11 +381,6 @@ def _yaml_message(exc: yaml.MarkedYAMLError) -> str:
     return f"{head}: {problem} (expected valid YAML)"
 
 
-def _one_line(text: str) -> str:
-    """A message or path on one line (control characters escaped), whatever the file held."""
-    return U.display_text(text, limit=10_000)
-
-
 _SCALARS = yaml.SafeLoader("")
 
 
@@ -509,402 +466,12 @@ for _section, _keys in SECTION_KEYS.items():
         SECTION_OF[_key] = (*SECTION_OF.get(_key, ()), _section or "the top level")
 
 
-def did_you_mean(word: str, choices, prefer=()) -> str | None:
-    """The closest valid name to ``word`` (case-insensitive match first), or None.
-
-    Names in ``prefer`` (the short aliases of a section) win a tie of similarity, so that a short
-    name written wrong is pointed to its alias, not to another short name (``Cl_dA`` -> ``Cl_da``,
-    not ``Cl_r``).
-    """
-    choices = list(choices)
-    lower: dict[str, str] = {}
-    for c in sorted(choices, key=lambda c: c not in prefer):
-        lower.setdefault(c.lower(), c)
-    if word.lower() in lower:
-        return lower[word.lower()]
-    best, score = None, 0.6
-    for c in sorted(choices, key=lambda c: c not in prefer):
-        for a, b in ((word, c), (word.lower(), c.lower())):
-            ratio = difflib.SequenceMatcher(None, a, b).ratio()
-            if ratio > score or (ratio == score and best is None):
-                best, score = c, ratio
-    return best
-
-
-class _Reader:
-    """Typed, located access to a :class:`Node` tree; problems are collected, not raised.
-
-    One cause gives one report: a field whose value was already reported (or whose section is
-    missing or not a mapping) is not reported again as missing, and a required key is not reported
-    missing when an unknown key of the same section suggested it ("did you mean").
-    """
-
-    def __init__(self, display: str):
-        self.file = display
-        self.errors: list[Problem] = []
-        self.warnings: list[Problem] = []
-        self.provenance: list[Provenance] = []
-        self.where: dict[str, tuple[int, int]] = {}
-        self.failed: set[str] = set()
-        self.suggested: set[str] = set()
-        self.root_at: tuple[int, int] = (1, 1)
-
-    def error(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
-        line, col = self._loc(at)
-        self.failed.add(path)
-        self.errors.append(Problem(_one_line(message), _one_line(path), self.file, line, col))
-
-    def blocked(self, path: str) -> bool:
-        """True when ``path`` or a section above it was already reported (or suggested by a
-        "did you mean" of an unknown key)."""
-        parts = path.split(".")
-        for i in range(len(parts)):
-            head = ".".join(parts[: i + 1])
-            if head in self.failed or head in self.suggested:
-                return True
-        return False
-
-    def failed_under(self, prefix: str) -> bool:
-        """True when some field under ``prefix`` was reported."""
-        return any(p == prefix or p.startswith(prefix + ".") for p in self.failed)
-
-    def missing(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
-        """Report a missing field at its parent section, unless the cause was already reported."""
-        if self.blocked(path):
-            return
-        self.error(message, path, at.at if isinstance(at, Node) else (at or self.root_at))
-
-    def require(self, node: Node | None, keys, section: str) -> None:
-        """Report the required ``keys`` absent from ``node``: once for several, at the section."""
-        if node is None:
-            return
-        absent = [k for k in keys if k not in node.value and not self.blocked(f"{section}.{k}")]
-        if len(absent) > 1:
-            self.error(
-                f"missing fields (expected {', '.join(absent)}, got nothing)", section, node.at
-            )
-            self.failed.update(f"{section}.{k}" for k in absent)
-
-    def warn(self, message: str, path: str) -> None:
-        line, col = self.where.get(path, (0, 0))
-        self.warnings.append(Problem(message, path, self.file, line, col, "warning"))
-
-    @staticmethod
-    def _loc(at) -> tuple[int, int]:
-        if at is None:
-            return (0, 0)
-        if isinstance(at, Node):
-            return (at.line, at.column)
-        return at
-
-    def mapping(
-        self, parent: Node, key: str, path: str, allowed, required=False, needs=None
-    ) -> Node | None:
-        node = parent.value.get(key)
-        if node is None:
-            if required:
-                self.missing(
-                    "missing section (expected a mapping with "
-                    f"{', '.join(needs or allowed)}, got nothing)",
-                    path,
-                    parent,
-                )
-            return None
-        self.where[path] = node.at
-        if node.kind != "map":
-            self.error(
-                f"not a mapping (expected key: value pairs, got {node.describe()})", path, node
-            )
-            return None
-        self.keys(node, path, allowed)
-        return node
-
-    def keys(self, node: Node, path: str, allowed) -> None:
-        for key, (line, col) in node.keys.items():
-            if key in allowed:
-                continue
-            hint = did_you_mean(key, allowed, prefer=AERO_ALIASES)
-            home = [s for s in SECTION_OF.get(key, ()) if s != path]
-            if home:
-                extra = f"; {key} belongs in {' or '.join(home)}"
-                for h in home:  # the section or field is then not reported missing as well
-                    self.suggested.update({h, f"{h}.{key}"})
-            elif hint:
-                extra = f', did you mean "{hint}"?'
-                self.suggested.add(f"{path}.{hint}" if path else hint)
-            else:
-                extra = f": {', '.join(allowed)}"
-            where = f"a key of {path}" if path else "a top-level key"
-            shown = U.display_text(key)
-            self.error(
-                f'unknown key "{shown}" (expected {where}{extra})',
-                f"{path}.{shown}" if path else shown,
-                (line, col),
-            )
-
-    def text(self, node: Node | None, key: str, path: str, required=False) -> str | None:
-        if node is None or key not in node.value:
-            if required:
-                self.missing("missing (expected a text, got nothing)", path, node)
-            return None
-        v = node.value[key]
-        self.where[path] = (v.line, v.column)
-        if v.kind != "scalar" or v.value is None or isinstance(v.value, bool | dict | list):
-            self.error(f"not a text (expected a text, got {v.describe()})", path, v)
-            return None
-        return str(v.value) if not isinstance(v.value, str) else v.value
-
-    def choice(self, node: Node | None, key: str, path: str, choices, default: str) -> str:
-        if node is None or key not in node.value:
-            return default
-        v = node.value[key]
-        self.where[path] = (v.line, v.column)
-        raw = v.value
-        if isinstance(raw, str) and raw in choices:
-            return raw
-        hint = did_you_mean(str(raw), choices) if isinstance(raw, str) else None
-        extra = f', did you mean "{hint}"?' if hint else ""
-        self.error(
-            f"not a valid choice (expected one of {', '.join(choices)}, got {v.describe()}{extra})",
-            path,
-            v,
-        )
-        return default
-
-    def boolean(self, node: Node | None, key: str, path: str, required=False) -> bool | None:
-        if node is None or key not in node.value:
-            if required:
-                self.missing("missing (expected true or false, got nothing)", path, node)
-            return None
-        v = node.value[key]
-        self.where[path] = (v.line, v.column)
-        if not isinstance(v.value, bool):
-            self.error(f"not a boolean (expected true or false, got {v.describe()})", path, v)
-            return None
-        return v.value
-
-    def quantity(
-        self,
-        node: Node | None,
-        key: str,
-        path: str,
-        expected,
-        *,
-        default_unit: str | None = None,
-        required: bool = False,
-        positive: bool = False,
-        display_unit: str | None = None,
-        allow_mach: bool = False,
-    ) -> U.Quantity | None:
-        if node is None or key not in node.value:
-            if required:
-                exp = expected if isinstance(expected, U.Dimension) else expected[0]
-                what = "a number" if exp == U.DIMENSIONLESS else f"a value in {exp}"
-                self.missing(f"missing (expected {what}, got nothing)", path, node)
-            return None
-        v = node.value[key]
-        self.where[path] = (v.line, v.column)
-        if v.kind != "scalar":
-            self.error(f"not a number (expected a number, got {v.describe()})", path, v)
-            return None
-        raw = v.value
-        if raw is None:
-            self.error("not a number (expected a number, got nothing (null))", path, v)
-            return None
-        if isinstance(raw, str | bool | int | float):
-            value_in = raw
-        else:
-            self.error(f"not a number (expected a number, got {v.describe()})", path, v)
-            return None
-        try:
-            q = U.parse_quantity(value_in, expected, default_unit=default_unit)
-        except UnitError as exc:
-            self.error(exc.problems[0].message, path, v)
-            return None
-        if positive and q.value <= 0:
-            shown = q.text if q.unit or not display_unit else f"{q.text} {display_unit}"
-            self.error(f"must be positive (expected a value > 0, got {shown})", path, v)
-            return None
-        si = _si_unit(q.dimension)
-        read = q.unit or default_unit or ("" if si == "Mach" else si)
-        self.provenance.append(Provenance(path, q.value, si, str(v.text), v.line, read_unit=read))
-        return q
-
-
-def si_unit_of(dim: U.Dimension) -> str:
-    """The SI unit the loader gives values of a dimension in (``kg*m^2``, ``1/s`` for a rate
-    derivative per radian, ``""`` dimensionless, ``Mach``): the unit of their CSV/JSON keys."""
-    return _si_unit(dim)
-
-
-def _si_unit(dim: U.Dimension) -> str:
-    if dim.mach:
-        return "Mach"
-    return _SI_NAMES.get(dim, str(dim).split("[")[-1].rstrip("]") if "[" in str(dim) else "")
-
-
-_SI_NAMES = {
-    U.DIMENSIONLESS: "",
-    U.LENGTH: "m",
-    U.MASS: "kg",
-    U.TIME: "s",
-    U.ANGLE: "rad",
-    U.SPEED: "m/s",
-    U.ANGULAR_RATE: "rad/s",
-    U.ACCELERATION: "m/s^2",
-    U.AREA: "m^2",
-    U.INERTIA: "kg*m^2",
-    U.FORCE: "N",
-    U.PRESSURE: "Pa",
-    U.DENSITY: "kg/m^3",
-    U.PER_ANGLE: "1/rad",
-    PER_S: "1/s",
-    PER_S2: "1/s^2",
-    PER_S_RAD: "1/s",
-    PER_S2_RAD: "1/s^2",
-}
-
-
-class _Section:
-    """One section of the file: its mapping node (None when absent or not a mapping) and its
-    dotted path; each field is named once, by its key, and its path built from the section's."""
-
-    def __init__(self, r: _Reader, node: Node | None, path: str):
-        self.r, self.node, self.path = r, node, path
-
-    def path_of(self, key: str) -> str:
-        return f"{self.path}.{key}" if self.path else key
-
-    def has(self, key: str) -> bool:
-        return self.node is not None and key in self.node.value
-
-    def where(self, key: str) -> tuple[int, int]:
-        """Location of a field already read."""
-        return self.r.where[self.path_of(key)]
-
-    def section(self, key: str, allowed, *, required=False, needs=None) -> _Section:
-        node = None
-        if self.node is not None:
-            node = self.r.mapping(self.node, key, self.path_of(key), allowed, required, needs)
-        return _Section(self.r, node, self.path_of(key))
-
-    def quantity(self, key: str, expected, **kw) -> U.Quantity | None:
-        return self.r.quantity(self.node, key, self.path_of(key), expected, **kw)
-
-    def value(self, key: str, expected, default=None, **kw):
-        """The SI value of a field, ``default`` when absent or invalid."""
-        q = self.quantity(key, expected, **kw)
-        return default if q is None else q.value
-
-    def text(self, key: str, required=False) -> str | None:
-        return self.r.text(self.node, key, self.path_of(key), required)
-
-    def choice(self, key: str, choices, default: str) -> str:
-        return self.r.choice(self.node, key, self.path_of(key), choices, default)
-
-    def boolean(self, key: str, required=False) -> bool | None:
-        return self.r.boolean(self.node, key, self.path_of(key), required)
-
-    def require(self, keys) -> None:
-        self.r.require(self.node, keys, self.path)
-
-    def missing(self, message: str, key: str) -> None:
-        """A required field absent: reported at this section (unless already reported)."""
-        self.r.missing(message, self.path_of(key), self.node)
-
-    def error(self, message: str, key: str | None = None, at=None) -> None:
-        """A problem of a field (at its value) or of the section (at its key)."""
-        path = self.path_of(key) if key else self.path
-        if at is None:
-            at = self.r.where.get(path) or (self.node.at if self.node is not None else None)
-        self.r.error(message, path, at)
-
-
 # ------------------------------------------------------------------------------------------------
 # Sections
 # ------------------------------------------------------------------------------------------------
 
 
-def _condition(sec: _Section, allowed=CONDITION_KEYS) -> ConditionSpec:
-    """A ``condition`` section (also ``derivatives.reference`` and a condition file)."""
-    if sec.node is None:
-        return ConditionSpec()
-    vals: dict[str, Any] = {"origin": Place(sec.r.file, *sec.node.at)}
-    alt = sec.quantity("altitude", U.LENGTH)
-    if alt is not None:
-        from .atmosphere import isa
-
-        try:
-            isa(alt.value)
-            vals["altitude"] = alt.value
-        except AtmosphereRangeError as exc:
-            sec.error(exc.problems[0].message, "altitude")
-    _speeds(sec, vals)
-    for key in ("alpha", "theta"):
-        q = sec.quantity(key, U.ANGLE, default_unit="deg") if key in allowed else None
-        if q is not None and abs(q.value) >= math.pi / 2:
-            sec.error(
-                f"angle out of range (expected |{key}| < 90 deg, got "
-                f"{math.degrees(q.value):g} deg)",
-                key,
-            )
-        elif q is not None:
-            vals[key] = q.value
-    for key, dim, kw in (
-        ("load_factor", U.DIMENSIONLESS, {}),
-        ("g", U.ACCELERATION, {"positive": True}),
-        ("thrust", U.FORCE, {}),
-    ):
-        q = sec.quantity(key, dim, **kw) if key in allowed or key == "g" else None
-        if q is not None:
-            vals[key] = q.value
-    return ConditionSpec(**vals)
-
-
-def _speeds(sec: _Section, vals: dict[str, float | None]) -> None:
-    """Mach, speed (a speed in Mach is a Mach number), density and speed of sound."""
-    mach = sec.quantity("mach", (U.DIMENSIONLESS, U.MACH), positive=True)
-    if mach is not None:
-        vals["mach"] = mach.value
-    spd = sec.quantity("speed", (U.SPEED, U.MACH), positive=True, display_unit="m/s")
-    if spd is not None and spd.dimension == U.MACH:
-        if "mach" in vals:
-            sec.error("Mach given twice (expected one of mach or speed in Mach, got both)", "speed")
-        vals["mach"] = spd.value
-    elif spd is not None:
-        vals["speed"] = spd.value
-    for key, dim, unit in (("density", U.DENSITY, "kg/m^3"), ("speed_of_sound", U.SPEED, "m/s")):
-        q = sec.quantity(key, dim, positive=True, display_unit=unit)
-        if q is not None:
-            vals[key] = q.value
-    if "mach" in vals and "speed" in vals:
-        _mach_speed(sec, vals, spd)
-
-
-def _mach_speed(sec: _Section, vals: dict[str, float | None], spd: U.Quantity) -> None:
-    """Both Mach and speed given: they must agree within the tolerance of the condition module."""
-    from .atmosphere import isa
-    from .condition import MACH_SPEED_TOLERANCE
-
-    a = vals.get("speed_of_sound")
-    if a is None and vals.get("altitude") is not None:
-        a = float(isa(vals["altitude"]).speed_of_sound)
-    if a is None:
-        return  # air_data reports the missing speed of sound
-    mach, speed = vals["mach"], vals["speed"]
-    expected = mach * a
-    if abs(speed - expected) > MACH_SPEED_TOLERANCE * expected:
-        mach_line = sec.r.where.get(sec.path_of("mach"), sec.where("speed"))[0]
-        written = f' from "{U.display_text(spd.text)}"' if spd.unit not in ("", "m/s") else ""
-        sec.error(
-            f"Mach and speed disagree (expected speed = mach * a = {mach:g} * {a:.2f} m/s = "
-            f"{expected:.2f} m/s within {MACH_SPEED_TOLERANCE:.1%} of the Mach number at line "
-            f"{mach_line}, or only one of them, got {speed:.2f} m/s{written})",
-            "speed",
-        )
-
-
-def _check_air(r: _Reader, spec: ConditionSpec, sec: _Section) -> bool:
+def _check_air(r: Reader, spec: ConditionSpec, sec: Section) -> bool:
     """Validate that a condition gives density and speed; report located problems."""
     from .condition import air_data
 
@@ -922,7 +489,7 @@ def _check_air(r: _Reader, spec: ConditionSpec, sec: _Section) -> bool:
     return True
 
 
-def _axes(sec: _Section) -> tuple[str, float | None]:
+def _axes(sec: Section) -> tuple[str, float | None]:
     """``axes`` and ``axes_alpha`` of the mass, aerodynamics or derivatives section (the stated
     alpha, or None: then the alpha_e of the data's condition, :func:`_one_alpha`)."""
     axes = sec.choice("axes", ("body", "stability"), "body")
@@ -935,37 +502,7 @@ def _axes(sec: _Section) -> tuple[str, float | None]:
     return axes, alpha
 
 
-@dataclass
-class _Parts:
-    """What the sections give, as they are read (None: absent or reported)."""
-
-    top: _Section
-    conventions: dict[str, str]
-    geometry: _Section
-    S: float | None = None
-    l: float | None = None
-    b: float | None = None
-    c: float | None = None
-    mass_given: MassProperties | None = None  # in the axes of the file, checked
-    mass: MassProperties | None = None  # body axes
-    mass_axes: tuple[str, float | None] = ("body", None)
-    condition: ConditionSpec = field(default_factory=ConditionSpec)
-    condition_section: _Section | None = None
-    aero_section: _Section | None = None
-    aero_given: LateralAero | None = None  # in the axes of the file, notes' signs and rates
-    aero_axes: tuple[str, float | None] = ("body", None)
-    aero: LateralAero | None = None
-    model_geometry: Geometry | None = None
-    reference: ConditionSpec | None = None
-    reference_given: bool = False
-    primed: bool | None = None
-    given_derivatives: dict[str, float] | None = None
-    source_key: dict[str, str] = field(default_factory=dict)
-    alphas: dict[str, float] = field(default_factory=dict)  # section -> alpha of its axes
-    avl: Any = None  # flightmech.loader_avl.AvlSection: aerodynamics from an AVL file
-
-
-def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
+def _build(root: Node, r: Reader, origin: str) -> Aircraft | None:
     if root.kind != "map":
         r.error(
             f"not a mapping (expected aircraft data as key: value pairs, got {root.describe()})",
@@ -975,11 +512,11 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
         return None
     r.root_at = (root.line, root.column)
     r.keys(root, "", TOP_KEYS)
-    top = _Section(r, root, "")
+    top = Section(r, root, "")
     name = top.text("name", required=True)
     description = top.text("description") or ""
     source = top.text("source") or ""
-    parts = _Parts(top, _conventions(top), top.section("geometry", GEOMETRY_KEYS))
+    parts = Parts(top, _conventions(top), top.section("geometry", GEOMETRY_KEYS))
     for key in GEOMETRY_KEYS:
         unit = "m^2" if key == "S" else "m"
         dim = U.AREA if key == "S" else U.LENGTH
@@ -988,7 +525,7 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
     csec = top.section(
         "condition", CONDITION_KEYS, required=True, needs=("altitude", "mach or speed")
     )
-    parts.condition, parts.condition_section = _condition(csec), csec
+    parts.condition, parts.condition_section = read_condition(csec), csec
     has_coeff = _lateral_form(parts, root)
     lift = _lift(top, parts.model_geometry, _mass_value(parts), parts.reference or parts.condition)
     limits, handling = _limits(top), _handling(top)
@@ -1024,7 +561,7 @@ def _build(root: Node, r: _Reader, origin: str) -> Aircraft | None:
     )
 
 
-def _lateral_form(parts: _Parts, root: Node) -> bool:
+def _lateral_form(parts: Parts, root: Node) -> bool:
     """Read the lateral data (coefficients or derivatives); True for coefficients."""
     top = parts.top
     has_coeff, has_deriv = top.has("aerodynamics"), top.has("derivatives")
@@ -1049,12 +586,12 @@ def _lateral_form(parts: _Parts, root: Node) -> bool:
     return has_coeff
 
 
-def _mass_value(parts: _Parts) -> float | bool:
+def _mass_value(parts: Parts) -> float | bool:
     """The mass for the fitted lift (False when it is not known)."""
     return parts.mass_given.m if parts.mass_given is not None else False
 
 
-def _conventions(top: _Section) -> dict[str, str]:
+def _conventions(top: Section) -> dict[str, str]:
     """The ``conventions`` section: the four declared conventions, with their defaults."""
     sec = top.section("conventions", CONVENTION_KEYS)
     return {
@@ -1065,7 +602,7 @@ def _conventions(top: _Section) -> dict[str, str]:
     }
 
 
-def _declared(parts: _Parts, has_coeff: bool) -> Conventions:
+def _declared(parts: Parts, has_coeff: bool) -> Conventions:
     """The conventions the file declared, echoed in outputs."""
     form = "aerodynamics" if has_coeff else "derivatives"
     stated = [a is not None for axes, a in (parts.mass_axes, parts.aero_axes) if axes != "body"]
@@ -1085,7 +622,7 @@ def _declared(parts: _Parts, has_coeff: bool) -> Conventions:
     )
 
 
-def _mass(parts: _Parts) -> MassProperties | None:
+def _mass(parts: Parts) -> MassProperties | None:
     """The ``mass`` section: mass (or weight) and inertias, in the axes of the file (rotated to
     body axes by :func:`_one_alpha`); None if incomplete."""
     top, r = parts.top, parts.top.r
@@ -1123,7 +660,7 @@ def _mass(parts: _Parts) -> MassProperties | None:
     return given
 
 
-def _mass_or_weight(sec: _Section, required: bool) -> float | None:
+def _mass_or_weight(sec: Section, required: bool) -> float | None:
     """``m`` [kg] or ``W`` [N] (m = W / g0, g0 = 9.80665 m/s^2: a weight in lbf or N is defined
     with standard gravity); both is an error naming both."""
     if sec.has("m") and sec.has("W"):
@@ -1161,7 +698,7 @@ def _mass_or_weight(sec: _Section, required: bool) -> float | None:
     return m
 
 
-def _weight_hint(sec: _Section, key: str, got: str, hint: str) -> None:
+def _weight_hint(sec: Section, key: str, got: str, hint: str) -> None:
     """A force given for ``m`` (a mass for ``W``): the wrong-dimension problem ends with the hint
     to write it under the other key."""
     path = sec.path_of(key)
@@ -1171,7 +708,7 @@ def _weight_hint(sec: _Section, key: str, got: str, hint: str) -> None:
             sec.r.errors[i] = replace(p, message=p.message[:-1] + f": {hint}: {shown})")
 
 
-def _aero_names(sec: _Section) -> dict[str, str]:
+def _aero_names(sec: Section) -> dict[str, str]:
     """The key each coefficient is written under (its full name or its alias); a coefficient
     given under both is reported, naming both."""
     names: dict[str, str] = {}
@@ -1198,7 +735,7 @@ def _aero_names(sec: _Section) -> dict[str, str]:
     return names
 
 
-def _coefficients(parts: _Parts) -> None:
+def _coefficients(parts: Parts) -> None:
     """The ``aerodynamics`` section (non-dimensional coefficients) and the geometry it needs."""
     if _avl(parts):
         return
@@ -1235,7 +772,7 @@ def _coefficients(parts: _Parts) -> None:
         parts.model_geometry = Geometry(S=parts.S, l=lref, b=parts.b, c=parts.c)
 
 
-def _avl(parts: _Parts) -> bool:
+def _avl(parts: Parts) -> bool:
     """``aerodynamics: {avl: FILE, ...}``: coefficients and geometry of an AVL stability file
     (flightmech/loader_avl.py); False for the other forms. A ``geometry`` section given with it
     must agree with AVL's reference values; AVL's serve the model (and the longitudinal
@@ -1263,7 +800,7 @@ def _avl(parts: _Parts) -> bool:
     return True
 
 
-def _avl_geometry(parts: _Parts, got, disagreements) -> None:
+def _avl_geometry(parts: Parts, got, disagreements) -> None:
     """The reference geometry of the AVL form: AVL's; a value the file also gives must agree."""
     r = parts.top.r
     if got.geometry is None:  # the ST file was reported: nothing of the geometry is missing
@@ -1281,7 +818,7 @@ def _avl_geometry(parts: _Parts, got, disagreements) -> None:
     parts.S, parts.l, parts.b, parts.c = g.S, g.l, g.b, g.c
 
 
-def _coefficient_geometry(parts: _Parts) -> float | None:
+def _coefficient_geometry(parts: Parts) -> float | None:
     """The reference length of coefficients (the span for b/2V without l); reports what is
     missing of the geometry."""
     geo, span = parts.geometry, parts.conventions["rate_normalisation"] == "b/2V"
@@ -1307,7 +844,7 @@ def _coefficient_geometry(parts: _Parts) -> float | None:
     return None
 
 
-def _derivative_level(parts: _Parts) -> None:
+def _derivative_level(parts: Parts) -> None:
     """The ``derivatives`` section (dimensional derivatives at a reference condition); their
     equivalent coefficients are built by :func:`_derivative_aero` once the alpha of their axes
     is known."""
@@ -1321,7 +858,7 @@ def _derivative_level(parts: _Parts) -> None:
     rsec = sec.section("reference", REFERENCE_KEYS)
     cond = parts.condition
     if rsec.node is not None:
-        reference = _condition(rsec, REFERENCE_KEYS)
+        reference = read_condition(rsec, REFERENCE_KEYS)
         parts.reference_given = True
     else:
         reference = ConditionSpec(
@@ -1349,7 +886,7 @@ def _derivative_level(parts: _Parts) -> None:
         )
 
 
-def _area_users(parts: _Parts) -> list[str]:
+def _area_users(parts: Parts) -> list[str]:
     """What of a derivative-level file needs the reference area S: the coefficients of the
     lift, drag and longitudinal sections are referred to it (the lateral derivatives are
     dimensional, and a lift curve fitted from alpha_1g is referred to whatever S is)."""
@@ -1367,7 +904,7 @@ def _has_key(node: Node | None, key: str) -> bool:
     return node is not None and node.kind == "map" and key in node.value
 
 
-def _derivative_geometry(parts: _Parts) -> bool:
+def _derivative_geometry(parts: Parts) -> bool:
     """The geometry of a derivative-level file: asked only for what its analyses use (S for the
     sections of :func:`_area_users`; c is asked by the longitudinal section), the message naming
     them; True when nothing needed is missing. Without S the coefficients are referred to
@@ -1397,7 +934,7 @@ def _joined(items: list[str]) -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
-def _derivative_aero(parts: _Parts, alpha: float | None) -> None:
+def _derivative_aero(parts: Parts, alpha: float | None) -> None:
     """Equivalent coefficients of the derivatives, referred to the file's geometry or to a unit
     one, in body axes with the notes' control signs; ``alpha``: of their stability axes."""
     stability = parts.aero_axes[0] == "stability"
@@ -1425,7 +962,7 @@ class _Alpha:
     why: str = ""  # why there is none
 
 
-def _condition_alpha(parts: _Parts, lift: LiftModel | None, reference: bool) -> _Alpha:
+def _condition_alpha(parts: Parts, lift: LiftModel | None, reference: bool) -> _Alpha:
     """alpha_e at the file's condition (stated, or trimmed with the lift model), or at the
     reference condition of the derivatives (trimmed in level flight) when ``reference``."""
     from .condition import air_data, trim
@@ -1456,7 +993,7 @@ def _condition_alpha(parts: _Parts, lift: LiftModel | None, reference: bool) -> 
     return _Alpha(float(tr.alpha), f"trimmed at {where} from the lift section, line {line}")
 
 
-def _axes_alpha(parts: _Parts, section: str, axes, alpha: _Alpha) -> float | None:
+def _axes_alpha(parts: Parts, section: str, axes, alpha: _Alpha) -> float | None:
     """The alpha of one section's stability axes: stated, else ``alpha``; a stated one farther
     than :data:`AXES_ALPHA_TOLERANCE` from ``alpha`` is warned about (both places, both
     values)."""
@@ -1487,7 +1024,7 @@ def _axes_alpha(parts: _Parts, section: str, axes, alpha: _Alpha) -> float | Non
     return stated
 
 
-def _one_alpha(parts: _Parts, lift: LiftModel | None) -> None:
+def _one_alpha(parts: Parts, lift: LiftModel | None) -> None:
     """Rotate the data given in stability axes to body axes, once: the stability axes are those
     of the data's condition (the file's condition; the reference of the derivatives), at the
     stated ``axes_alpha`` or else at that condition's alpha_e (stated or trimmed). The model is
@@ -1562,7 +1099,7 @@ def _signs(raw: dict[str, float], aileron: str, rudder: str) -> dict[str, float]
 
 
 def _read_derivatives(
-    sec: _Section, basis: str, source_key: dict[str, str]
+    sec: Section, basis: str, source_key: dict[str, str]
 ) -> dict[str, float] | None:
     """Read the dimensional derivatives: returns l_x, n_x (as given) and Y_x / V [1/s, or - for
     the rates] or Y_x [m/s^2, or m/s for the rates]."""
@@ -1592,7 +1129,7 @@ ACCELERATION_PER_RAD = U.Dimension(length=1, time=-2, angle=-1)
 
 
 def _side_force(
-    sec: _Section, x: str, per_deg: bool, vals: dict[str, float], source_key: dict[str, str]
+    sec: Section, x: str, per_deg: bool, vals: dict[str, float], source_key: dict[str, str]
 ) -> bool:
     """One side-force derivative: Y_x_V (= Y_v for beta) or Y_x; False if bad.
 
@@ -1669,7 +1206,7 @@ def _aero_from_derivatives(
     return LateralAero(**out)
 
 
-def _lift(top: _Section, geometry, mass, reference: ConditionSpec) -> LiftModel | None:
+def _lift(top: Section, geometry, mass, reference: ConditionSpec) -> LiftModel | None:
     """The ``lift``, ``drag`` and ``thrust`` sections: the model of the longitudinal trim."""
     lsec = top.section("lift", LIFT_KEYS)
     dsec = top.section("drag", DRAG_KEYS)
@@ -1744,7 +1281,7 @@ def _fitted_lift(alpha_1g, alpha0, geometry, mass, reference, common) -> LiftMod
     return LiftModel(CL0=-cla_fit * alpha0, CL_alpha=cla_fit, fitted=True, **common)
 
 
-def _limits(top: _Section) -> ControlLimits:
+def _limits(top: Section) -> ControlLimits:
     """The ``limits`` section: maximum control deflections (bare numbers in degrees)."""
     sec = top.section("limits", LIMIT_KEYS)
     return ControlLimits(
@@ -1755,7 +1292,7 @@ def _limits(top: _Section) -> ControlLimits:
     )
 
 
-def _handling(top: _Section) -> HandlingSpec:
+def _handling(top: Section) -> HandlingSpec:
     """The ``handling`` section: MIL-F-8785C class, flight-phase category and Flight Phase (the
     Flight Phase gives the Category when none is stated, and must be one of its own)."""
     sec = top.section("handling", HANDLING_KEYS)
@@ -1798,7 +1335,7 @@ def _handling(top: _Section) -> HandlingSpec:
 
 
 def _plausibility(
-    r: _Reader, aero: LateralAero, source_key: dict[str, str], given: dict[str, float] | None
+    r: Reader, aero: LateralAero, source_key: dict[str, str], given: dict[str, float] | None
 ) -> None:
     """Sign checks, as warnings located at the value in the file.
 
@@ -1931,7 +1468,7 @@ def load_text(
     if overrides:
         root = copy.deepcopy(root) if parsed is not None else root  # the overrides change it
         _apply_overrides(root, overrides, display)
-    r = _Reader(display)
+    r = Reader(display, homes=SECTION_OF, aliases=AERO_ALIASES)
     ac = _build(root, r, display)
     if r.errors or ac is None:
         errors = _relabel(r.errors, overrides)
@@ -2042,7 +1579,7 @@ def file_loader(path: str | os.PathLike) -> Callable[[dict[str, str | float] | N
     InputError
         As :func:`load`: reading and parsing here, the fields at each call.
     """
-    display = _one_line(str(path))
+    display = one_line(str(path))
     real = resolve_path(path)
     text = read_text(real, display)
     root = parse_yaml(text, display)
@@ -2085,9 +1622,9 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
         With every problem of the file, located; an aircraft file given instead is said so
         once.
     """
-    display = _one_line(str(path))
+    display = one_line(str(path))
     root = parse_yaml(read_text(path, display), display, "condition data as key: value pairs")
-    r = _Reader(display)
+    r = Reader(display, homes=SECTION_OF, aliases=AERO_ALIASES)
     r.root_at = (root.line, root.column)
     if root.kind != "map":
         raise InputError(
@@ -2100,13 +1637,13 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
             )
         )
     _refuse_aircraft_file(root, display)
-    top = _Section(r, root, "")
+    top = Section(r, root, "")
     if "condition" in root.value and len(root.value) == 1:
         sec = top.section("condition", CONDITION_KEYS)
     else:
         r.keys(root, "", CONDITION_KEYS)
         sec = top
-    spec = _condition(sec)
+    spec = read_condition(sec)
     if r.errors:
         raise InputError(_sorted(r.errors))
     if base is None:

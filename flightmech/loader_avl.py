@@ -1,6 +1,7 @@
 """The form ``aerodynamics: {avl: FILE, length_unit: ..., controls: {...}}`` of an aircraft file
-(read through the loader's ``_Section``, so that locations and messages are those of every other
-section; docs/avl.md). The ST file is parsed and converted by :mod:`flightmech.avl`.
+(read through a :class:`~flightmech.loader_parts.Section`, so that locations and messages are
+those of every other section; docs/avl.md). The ST file is parsed and converted by
+:mod:`flightmech.avl`.
 
 What the form gives the loader (:class:`AvlSection`): the lateral coefficients in the model's
 convention, the reference geometry from AVL's Sref, Bref and Cref (which also serves a
@@ -19,6 +20,7 @@ from pathlib import Path
 from . import avl as A
 from . import units as U
 from .errors import InputError, Problem
+from .loader_parts import Section
 from .model import (
     PLAUSIBILITY,
     ConditionSpec,
@@ -57,14 +59,14 @@ class AvlSection:
     provenance: tuple[Provenance, ...] = ()
 
 
-def aero_section(sec, conventions: dict[str, str], stated: dict, base: Path) -> AvlSection:
+def aero_section(sec: Section, conventions: dict[str, str], stated: dict, base: Path) -> AvlSection:
     """Read ``aerodynamics`` of the AVL form.
 
     Parameters
     ----------
-    sec
-        The loader's located view of the ``aerodynamics`` section (``loader._Section``): its
-        problems (missing keys, a bad unit, a control the file has not) are reported through it.
+    sec : Section
+        The located view of the ``aerodynamics`` section: its problems (missing keys, a bad
+        unit, a control the file has not) are reported through it.
     conventions : dict
         The file's conventions (``aileron``, ``rudder``: what a positive AVL deflection does).
     stated : dict

@@ -1,5 +1,6 @@
-"""The ``longitudinal`` section of an aircraft file (read through the loader's ``_Section``, so
-that locations and messages are those of every other section; docs/aircraft-format.md,
+"""The ``longitudinal`` section of an aircraft file (read through a
+:class:`~flightmech.loader_parts.Section`, so that locations and messages are those of every other
+section; docs/aircraft-format.md,
 "Longitudinal section").
 
 Two forms, one of them per file:
@@ -13,14 +14,9 @@ Two forms, one of them per file:
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from . import units as U
-
-if TYPE_CHECKING:
-    from .loader import _Parts, _Section
-    from .longitudinal import LongitudinalModel
-    from .model import LiftModel
+from .loader_parts import Parts, Section, read_condition
+from .model import THRUST_VARIATIONS, WDOT_READINGS, LiftModel, LongitudinalModel
 
 PER_S = U.Dimension(time=-1)
 PER_S_RAD = U.Dimension(time=-1, angle=-1)
@@ -69,14 +65,12 @@ written twice, and tables printed to three digits (CR-2144) agree to a few 0.1 %
 Z_w gives 5.216 against its 5.22, 0.07 %)."""
 
 
-def read_longitudinal(parts: _Parts, lift: LiftModel | None) -> LongitudinalModel | None:
+def read_longitudinal(parts: Parts, lift: LiftModel | None) -> LongitudinalModel | None:
     """The ``longitudinal`` section; None when absent or reported."""
     top = parts.top
     sec = top.section("longitudinal", LONGITUDINAL_KEYS)
     if sec.node is None:
         return None
-    from .longitudinal import THRUST_VARIATIONS  # only for a file with the section
-
     opts = {
         "rate": sec.choice("rate_normalisation", ("c/2V", "c/V"), "c/2V"),
         "elevator": sec.choice(
@@ -109,7 +103,7 @@ def read_longitudinal(parts: _Parts, lift: LiftModel | None) -> LongitudinalMode
     return _from_coefficients(sec, parts, lift, opts, c)
 
 
-def _coefficient(sec: _Section, key: str, per_deg: bool, required: bool = False):
+def _coefficient(sec: Section, key: str, per_deg: bool, required: bool = False):
     if key in RATE_KEYS or key in SPEED_KEYS or key in MACH_KEYS or key == "Cm0":
         return sec.value(key, (U.DIMENSIONLESS, U.PER_ANGLE), None, required=required)
     return sec.value(
@@ -122,8 +116,6 @@ def _coefficient(sec: _Section, key: str, per_deg: bool, required: bool = False)
 
 
 def _from_coefficients(sec, parts, lift, opts, c) -> LongitudinalModel | None:
-    from .longitudinal import LongitudinalModel
-
     per_deg = parts.conventions["angle_basis"] == "per_deg"
     sec.require(REQUIRED_COEFFICIENTS)
     vals = {k: _coefficient(sec, k, per_deg, k in REQUIRED_COEFFICIENTS) for k in COEFFICIENT_KEYS}
@@ -209,10 +201,8 @@ def _lift_and_drag(sec, parts, lift, vals) -> bool:
 def _reference(dsec, parts, axes: str):
     """The reference condition of the derivatives (default: the file's condition) and the
     section to report its problems at."""
-    from .loader import _condition
-
     rsec = dsec.section("reference", REFERENCE_KEYS)
-    ref = _condition(rsec, REFERENCE_KEYS) if rsec.node is not None else parts.condition
+    ref = read_condition(rsec, REFERENCE_KEYS) if rsec.node is not None else parts.condition
     where = rsec if rsec.node is not None else dsec
     if axes == "body" and ref.alpha is None:
         where.missing(
@@ -283,7 +273,7 @@ def _slope_warning(sec, dsec, lift: LiftModel | None, implied: float) -> None:
 def _from_derivatives(sec, parts, lift, opts, c) -> LongitudinalModel | None:
     from .condition import air_data
     from .errors import InputError
-    from .longitudinal import WDOT_READINGS, LongitudinalModel, equivalent_coefficients
+    from .longitudinal import equivalent_coefficients
 
     dsec = sec.section("derivatives", DERIVATIVE_SECTION_KEYS)
     if dsec.node is None:

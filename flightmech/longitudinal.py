@@ -31,7 +31,7 @@ import numpy as np
 from .condition import FlightCondition, resolve_condition
 from .errors import AnalysisError, InputError, Problem
 from .facts import record, unit_key
-from .model import Aircraft, ConditionSpec, LiftModel
+from .model import Aircraft, ConditionSpec, LiftModel, LongitudinalModel
 
 Value = float | np.ndarray
 
@@ -39,108 +39,6 @@ STATES = ("u", "alpha", "q", "theta")
 """The longitudinal state, in the order of the rows of A."""
 INPUTS = ("delta_e",)
 """The longitudinal input (the column of B)."""
-
-THRUST_VARIATIONS = ("constant_thrust", "constant_power", "T_u")
-"""How thrust varies with speed: T_u = 0, T_u = -T/V (= -D/V in level flight), or stated."""
-
-WDOT_READINGS = ("alpha_dot", "w_dot_body")
-"""What the Z_wdot, M_wdot of a body-axis derivative section differentiate
-(``derivatives.wdot_derivatives``, :func:`equivalent_coefficients`):
-
-* ``alpha_dot`` (the default): derivatives per unit of V alpha_dot, alpha_dot being the same in
-  body and stability axes (CR-2144 computes M_wdot from Cm_alpha_dot); the force turns with the
-  axes (Z_wdot cos alpha, X_wdot = Z_wdot sin alpha), the moment does not;
-* ``w_dot_body``: derivatives per unit of the body-axis w_dot = u_dot_s sin alpha + w_dot_s
-  cos alpha, which creates u_dot derivatives in stability axes (M_udot = M_wdot sin alpha, ...).
-"""
-
-COEFFICIENT_KEYS = (
-    "CL_alpha_dot",
-    "CL_q",
-    "CD_q",
-    "CL_delta_e",
-    "CD_alpha",
-    "CD_delta_e",
-    "Cm0",
-    "Cm_alpha",
-    "Cm_alpha_dot",
-    "Cm_q",
-    "Cm_delta_e",
-    "CL_u",
-    "CD_u",
-    "Cm_u",
-)
-"""The fields of :class:`LongitudinalModel` that are coefficients."""
-
-
-@dataclass(frozen=True)
-class LongitudinalModel:
-    """Longitudinal aerodynamic model in the internal convention (module docstring).
-
-    Attributes
-    ----------
-    form : str
-        ``"coefficients"`` or ``"derivatives"`` (what the file gave).
-    c : float
-        Mean aerodynamic chord, the reference length of Cm and of the rates [m].
-    CL_alpha : float or None
-        Lift-curve slope [1/rad]; None: the lift model's (``Aircraft.lift.CL_alpha``, coefficient
-        form). A derivative-form file sets the slope its Z_w implies.
-    CD_alpha : float or None
-        dCD/dalpha [1/rad]; None: the polar's ``2 k CL CL_alpha``.
-    CD_e : float or None
-        Drag coefficient of a derivative-form file without a drag polar (its reference CD, 0
-        when unknown: X_u* is then all in CD_u); None: the polar's ``CD0 + k CL^2``.
-    CL_alpha_dot, CL_q, Cm_alpha_dot, Cm_q : float
-        Per unit of ``alpha_dot c / 2V`` and ``q c / 2V`` [-].
-    CD_q : float
-        dCD/d(q c/2V) [-], the drag with pitch rate (AVL prints it; X_q = -q S c CD_q/(2 m V)).
-    CL_delta_e, CD_delta_e, Cm_delta_e : float
-        Per rad of elevator, trailing edge down positive [1/rad].
-    Cm0 : float or None
-        Pitching moment at zero alpha and elevator (for the elevator to trim); None: not given.
-    Cm_alpha : float
-        [1/rad].
-    CL_u, CD_u, Cm_u : float
-        Per unit of ``u / V`` (``M C_M``) [-]; the aerodynamic part only, without the ``2 C``
-        terms of the dimensional (starred) X_u*, Z_u*, M_u*.
-    CD_alpha_dot, CL_u_dot, CD_u_dot, Cm_u_dot : float
-        The acceleration derivatives other than CL_alpha_dot, Cm_alpha_dot, per unit of
-        ``alpha_dot c/2V`` and of ``(u_dot/V) c/2V`` [-]; zero but where a body-axis derivative
-        section's w_dot derivatives turn into them (:data:`WDOT_READINGS`).
-    thrust_variation : str
-        One of :data:`THRUST_VARIATIONS`.
-    T_u : float
-        dT/du [N/(m/s)] when ``thrust_variation == "T_u"``, else 0.
-    """
-
-    form: str
-    c: float
-    CL_alpha: float | None
-    CD_alpha: float | None
-    CD_e: float | None
-    CL_alpha_dot: float
-    CL_q: float
-    CL_delta_e: float
-    CD_delta_e: float
-    Cm0: float | None
-    Cm_alpha: float
-    Cm_alpha_dot: float
-    Cm_q: float
-    Cm_delta_e: float
-    CL_u: float = 0.0
-    CD_u: float = 0.0
-    Cm_u: float = 0.0
-    CD_q: float = 0.0
-    thrust_variation: str = "constant_thrust"
-    T_u: float = 0.0
-    speed_basis: str = "u"
-    """``"u"``: CL_u, CD_u, Cm_u are per unit of u/V; ``"mach"``: they are CL_M, CD_M, Cm_M (per
-    unit Mach), multiplied by the Mach number of each condition (CL_u = M CL_M)."""
-    CD_alpha_dot: float = 0.0
-    CL_u_dot: float = 0.0
-    CD_u_dot: float = 0.0
-    Cm_u_dot: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -166,8 +64,8 @@ class LongitudinalDerivatives:
     X_delta_e, Z_delta_e : [m/s^2 per rad]
     M_delta_e : [1/s^2 per rad]
     X_wdot, X_udot, Z_udot : [-]; M_udot : [1/m] (the acceleration derivatives of the mass
-        matrix besides Z_wdot, M_wdot; zero but for :data:`WDOT_READINGS` ``w_dot_body`` and a
-        body-axis ``alpha_dot`` X_wdot)
+        matrix besides Z_wdot, M_wdot; zero but for ``w_dot_body`` of
+        :data:`~flightmech.model.WDOT_READINGS` and a body-axis ``alpha_dot`` X_wdot)
     """
 
     V: Value
@@ -693,10 +591,10 @@ def equivalent_coefficients(
     z_s cos a, for forces and for the velocity perturbations), then divided as
     :func:`derivatives_from_model` multiplies, at CL_ref = m g / (q S) and CD_ref.
 
-    Z_wdot and M_wdot are read as ``wdot`` says (:data:`WDOT_READINGS`), exactly: as
-    ``alpha_dot`` derivatives (per unit of V alpha_dot, the same in both axes) only their force
-    turns, Z_wdot cos a into Z_wdot and Z_wdot sin a into X_wdot, M_wdot unchanged; as
-    ``w_dot_body`` derivatives they rotate as the velocity derivatives do, which gives
+    Z_wdot and M_wdot are read as ``wdot`` says (:data:`~flightmech.model.WDOT_READINGS`),
+    exactly: as ``alpha_dot`` derivatives (per unit of V alpha_dot, the same in both axes) only
+    their force turns, Z_wdot cos a into Z_wdot and Z_wdot sin a into X_wdot, M_wdot unchanged;
+    as ``w_dot_body`` derivatives they rotate as the velocity derivatives do, which gives
     X_udot = Z_wdot sin^2 a, X_wdot = Z_udot = Z_wdot sin a cos a, Z_wdot cos^2 a,
     M_udot = M_wdot sin a and M_wdot cos a: the mass matrix of :func:`state_matrix`.
     """

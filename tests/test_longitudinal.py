@@ -24,6 +24,7 @@ from flightmech import longitudinal as L
 from flightmech import registry
 from flightmech.errors import InputError
 from flightmech.longmodal import closed_form_quartic, longitudinal_modes, name_roots
+from flightmech.model import LONGITUDINAL_COEFFICIENTS
 
 from .conftest import AIRCRAFT, MIRAGE, ROOT
 
@@ -698,4 +699,4 @@ def test_cd_q_rate_normalisation_and_sweep(tmp_path):
     half = load_text(tmp_path, BASE.replace("  Cm_q: -10.0", "  Cm_q: -10.0\n  CD_q: 0.4"))
     full = BASE.replace("  Cm_q: -10.0", "  Cm_q: -5.0\n  CD_q: 0.2\n  rate_normalisation: c/V")
     assert load_text(tmp_path, full).longitudinal.CD_q == half.longitudinal.CD_q == 0.4
-    assert "CD_q" in L.COEFFICIENT_KEYS
+    assert "CD_q" in LONGITUDINAL_COEFFICIENTS
