@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Annotated
 
 import numpy as np
@@ -144,6 +144,20 @@ def parse_option(text: str | None, name: str, expected, default_unit: str | None
         raise InputError(Problem(exc.problems[0].message, name)) from None
 
 
+def parameter_value(text: str | None, parameter: str, parse):
+    """``parse(text)`` (None for None) for a parameter of the public API that an option sets; its
+    problem names ``parameter`` (``kind="parameter"``), for the error boundary to show as the
+    option (``aircraft_class``: ``--class``)."""
+    if text is None:
+        return None
+    try:
+        return parse(text)
+    except InputError as exc:
+        raise InputError(
+            [Problem(p.message, parameter, kind="parameter") for p in exc.problems]
+        ) from None
+
+
 def check_format(fmt: str) -> str:
     """Validate ``--format``."""
     f = fmt.lower()
@@ -178,40 +192,17 @@ def check_units(text: str) -> UnitSystem:
     return system
 
 
-CONDITION_OPTIONS = {
-    "altitude": "--altitude",
-    "mach": "--mach",
-    "speed": "--speed",
-    "density": "--density",
-    "alpha": "--alpha",
-    "theta": "--theta",
-    "load_factor": "--load-factor",
-    "g": "--g",
-}
-"""The option of each condition parameter of :meth:`ConditionSpec.replace`."""
-
 DEGREES = ("alpha", "theta")
 """Condition options whose bare numbers are degrees (the API takes radians)."""
 
 
-def as_options(exc: InputError, options: dict[str, str] = CONDITION_OPTIONS) -> InputError:
-    """The problems of an API call with each parameter shown as its option (``--load-factor``)."""
-    return InputError(
-        [
-            Problem(p.message, options.get(p.path, p.path), p.file, p.line, p.column, p.severity)
-            if p.kind == "parameter"
-            else p
-            for p in exc.problems
-        ]
-    )
-
-
-def _option_text(name: str, text: str) -> str:
-    """An option's text for :meth:`ConditionSpec.replace`: a bare angle is in degrees."""
-    if name in DEGREES:
+def with_unit(text: str, unit: str | None) -> str:
+    """An option's text as the library takes it: a bare finite number is in the option's own
+    unit (``unit``; the library's bare numbers are SI), anything else is passed as written."""
+    if unit:
         try:
             if math.isfinite(float(text)):
-                return f"{text} deg"
+                return f"{text} {unit}"
         except ValueError:
             pass
     return text
@@ -225,21 +216,19 @@ def apply_condition(aircraft: Aircraft, opts: ConditionOptions) -> Aircraft:
     :meth:`ConditionSpec.replace` (``--altitude`` drops an explicit density or speed of sound,
     ``--speed`` drops the Mach number and ``--mach`` the speed, ``--load-factor`` without
     ``--alpha`` keeps a stated alpha at its own load factor, to move with the lift model's trim
-    at the new one; ``--mach`` and ``--speed`` together are refused). Problems name the options.
+    at the new one; ``--mach`` and ``--speed`` together are refused). Problems name the
+    parameters, which the error boundary shows as their options.
     """
     ac = aircraft
     if opts.condition:
         spec = load_condition(opts.condition, base=ac.condition)
         ac = ac.with_condition(spec, file=os.path.abspath(opts.condition))
     changes = {
-        name: _option_text(name, text)
-        for name in CONDITION_OPTIONS
-        if (text := getattr(opts, name)) is not None
+        f.name: with_unit(text, "deg" if f.name in DEGREES else None)
+        for f in fields(ConditionOptions)
+        if f.name != "condition" and (text := getattr(opts, f.name)) is not None
     }
-    try:
-        return ac.with_condition(ac.condition.replace(**changes))
-    except InputError as exc:
-        raise as_options(exc) from None
+    return ac.with_condition(ac.condition.replace(**changes))
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,6 @@ error (exit 1); ``FM_DEBUG=1`` shows the traceback instead.
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 import os
 import signal
 import sys
@@ -28,6 +27,7 @@ import typer
 
 from flightmech.errors import AnalysisError, InputError, Problem
 
+from .options import as_option, running
 from .output import quiet_stdout
 
 EXIT_OK, EXIT_ANALYSIS, EXIT_INPUT = 0, 1, 2
@@ -35,34 +35,11 @@ INTERNAL_ERROR = "internal error"
 """Start of the message of an unexpected exception (the tests look for it)."""
 
 
-PARAMETER_OPTIONS = {
-    "aircraft_class": "--class",
-    "input": "--input",
-    "input_file": "--input-file",
-    "fields": "--set",
-    "overrides": "--set",
-    "g": "--g",
-}
-"""Parameters of the public API whose command-line option is not ``--`` + the name with ``-``."""
-
-
-def option_name(parameter: str) -> str:
-    """The option of a parameter: ``load_factor`` -> ``--load-factor``, ``aircraft_class`` ->
-    ``--class`` (:data:`PARAMETER_OPTIONS`), ``fields.mass.Ix`` -> ``--set mass.Ix``; a name
-    that already is an option is kept."""
-    if parameter.startswith("-"):
-        return parameter
-    head, dot, rest = parameter.partition(".")
-    option = PARAMETER_OPTIONS.get(head) or "--" + head.replace("_", "-")
-    return option + (" " + rest if rest else "")
-
-
 def problem_text(p: Problem) -> str:
     """One problem as printed: ``file:line:col: field.path: problem (expected …, got …)``; a
-    parameter of the public API is shown as its option (``--load-factor: …``)."""
-    if p.kind == "parameter" and p.path:
-        p = dataclasses.replace(p, path=option_name(p.path), kind="field")
-    return str(p)
+    parameter of the public API is shown as the option that sets it (``--load-factor: …``,
+    :func:`flightmech_cli.options.as_option`)."""
+    return str(as_option(p))
 
 
 def report_problems(exc: InputError) -> None:
@@ -123,7 +100,7 @@ def run(app, argv: list[str] | None = None) -> int:
 
     old = np.seterr(all="ignore")  # numerical edge cases are reported explicitly, not as warnings
     try:
-        with _signals_raise(), warnings.catch_warnings():
+        with _signals_raise(), warnings.catch_warnings(), running(app):
             warnings.simplefilter("ignore", RuntimeWarning)
             try:
                 return _run(app, argv)

@@ -25,6 +25,7 @@ from flightmech.turning import (
 from flightmech.unitsystem import SI, UnitSystem
 
 from .common import quantity_text
+from .options import option_of
 from .output import Column, Report, Table
 
 SYMBOLS = {f.key: f.symbol for f in SOLUTION_FIGURES}
@@ -32,17 +33,6 @@ SYMBOLS = {f.key: f.symbol for f in SOLUTION_FIGURES}
 
 ANGLES = ("beta", "phi", "delta_a", "delta_r")
 """The four lateral variables, in table order."""
-
-OPTION_NAMES = {
-    "omega": "--omega",
-    "bank": "--bank",
-    "radius": "--radius",
-    "load_factor": "--load-factor",
-    "direction": "--direction",
-    "turn": "--omega/--bank/--radius/--load-factor",
-    "model": "--model",
-}
-"""The option of each parameter of :func:`flightmech.turning.turn`."""
 
 _FIXED_LIMIT = 1e6
 """Beyond this magnitude a fixed-point figure is printed with 4 significant digits instead."""
@@ -514,7 +504,7 @@ def header(
         if (v := getattr(lim, k)) is not None
     )
     om = result.omega
-    given = f"{OPTION_NAMES[result.given]} {given_text}"
+    given = f"{option_of(result.given)} {given_text}"
     phi_c = result.phi_coordinated
     return [
         ("file", file),

@@ -28,7 +28,9 @@ class Problem:
     message : str
         What is wrong, with ``(expected ..., got ...)`` where that helps.
     path : str
-        Dotted field path, e.g. ``inertia.Ixz`` (empty for whole-file problems).
+        Dotted field path, e.g. ``inertia.Ixz`` (empty for whole-file problems); for a problem
+        about parameters, the parameter's name, or the names of several joined by ``/``
+        (``omega/bank/radius/load_factor``).
     file : str
         File name as the user gave it (empty for command-line options).
     line, column : int
@@ -39,6 +41,9 @@ class Problem:
         ``"field"`` when ``path`` is a field of a file (``mass.Ix``), ``"parameter"`` when it is
         the name of a parameter of a public function (``load_factor``): the command line shows a
         parameter as its option (``--load-factor``).
+    mentions : tuple of str
+        The parameters that the message names as words (``"got omega and bank"``), for a
+        problem of kind ``"parameter"``: the command line writes each as its option there too.
     """
 
     message: str
@@ -48,6 +53,7 @@ class Problem:
     column: int = 0
     severity: str = "error"
     kind: str = "field"
+    mentions: tuple[str, ...] = ()
 
     def __str__(self) -> str:
         where = ""

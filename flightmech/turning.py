@@ -388,14 +388,168 @@ def coordinated_bank(omega, speed, g):
     return np.arctan(np.asarray(omega) * np.asarray(speed) / g)  # note 000 eq (26)
 
 
+@dataclass(frozen=True)
+class TurnArguments:
+    """The arguments of a turn that need no aircraft, checked by :func:`turn_arguments`.
+
+    Attributes
+    ----------
+    given : str
+        The one specification given, one of :data:`TURN_INPUTS`.
+    value : float
+        Its value in SI, as given (:data:`INPUT_UNITS`: rad/s, rad, m or -).
+    left : bool
+        The turn is left, by the one rule of :data:`DIRECTIONS`.
+    models : tuple of str
+        The models to solve, in :data:`MODELS` order.
+    """
+
+    given: str
+    value: float
+    left: bool
+    models: tuple[str, ...]
+
+
+def turn_arguments(
+    *,
+    omega: float | str | None = None,
+    bank: float | str | None = None,
+    radius: float | str | None = None,
+    load_factor: float | str | None = None,
+    direction: str | None = None,
+    model: str = "both",
+) -> TurnArguments:
+    """The turn's specification, direction and model, checked without an aircraft: every
+    problem at once.
+
+    Parameters
+    ----------
+    omega, bank, radius, load_factor : float or str, optional
+        Exactly one: turn rate [rad/s], non-zero; coordinated bank [rad], 0 < |bank| < pi/2;
+        radius [m], non-zero; coordinated load factor [-], n > 1, never signed; numbers in SI or
+        strings with units (``"1.5 deg/s"``, ``"30 deg"``, ``"2 km"``). Negative omega, bank or
+        radius: a left turn.
+    direction : str, optional
+        ``"right"`` or ``"left"`` (:data:`DIRECTIONS`); a negative value with ``"right"`` is a
+        contradiction.
+    model : str
+        ``"simplified"``, ``"full"`` or ``"both"``.
+
+    Returns
+    -------
+    TurnArguments
+
+    Raises
+    ------
+    InputError
+        Every problem at once, each naming its parameter (``kind="parameter"``): a value that
+        cannot be read, not finite or out of its range; none or several specifications given
+        (one problem about ``omega/bank/radius/load_factor``, the parameters its message names
+        in ``mentions``); an unknown direction or one that contradicts the sign; an unknown
+        model.
+    """
+    given = {
+        k: v
+        for k, v in zip(TURN_INPUTS, (omega, bank, radius, load_factor), strict=True)
+        if v is not None
+    }
+    problems: list[Problem] = []
+    values = {k: _read(k, v, problems) for k, v in given.items()}
+    if direction is not None and direction not in DIRECTIONS:
+        problems.append(
+            _problem("direction", f"unknown direction (expected right or left, got {direction!r})")
+        )
+    if len(given) != 1:
+        problems.append(_not_one(tuple(given)))
+    name, value = next(iter(values.items())) if len(given) == 1 else ("", math.nan)
+    if name and value is not None:
+        problems += _value_problems(name, value, direction)
+    models: tuple[str, ...] = ()
+    try:
+        models = _models(model)
+    except InputError as exc:
+        problems += exc.problems
+    if problems:
+        raise InputError(problems)
+    negative = name in SIGNED_INPUTS and value < 0
+    return TurnArguments(name, value, negative or direction == "left", models)
+
+
+def _problem(name: str, message: str) -> Problem:
+    return Problem(message, name, kind="parameter")
+
+
+def _read(name: str, value: float | str, problems: list[Problem]) -> float | None:
+    """One specification in SI; None (its problem added) when it cannot be read."""
+    try:
+        return float(U.value_of(value, _INPUT_DIMENSIONS[name], name))
+    except InputError as exc:
+        problems += exc.problems
+        return None
+
+
+def _not_one(given: tuple[str, ...]) -> Problem:
+    """None or several specifications given."""
+    got = " and ".join(given) if given else "none"
+    return Problem(
+        f"give exactly one turn specification (expected one of {', '.join(TURN_INPUTS)}, got "
+        f"{got})",
+        "/".join(TURN_INPUTS),
+        kind="parameter",
+        mentions=TURN_INPUTS,
+    )
+
+
+def _value_problems(name: str, value: float, direction: str | None) -> list[Problem]:
+    """The problems of the one specification's value: not finite, out of its range, or of a
+    sign that contradicts ``direction``."""
+    if not math.isfinite(value):
+        return [_problem(name, f"not finite (expected a finite value, got {value})")]
+    out = []
+    if name in SIGNED_INPUTS and value < 0 and direction == "right":
+        unit = INPUT_UNITS[name]
+        out.append(
+            _problem(
+                "direction",
+                f"contradicts the sign of {name} (expected a positive {name} for a right turn, or "
+                f"no direction: a negative {name} is a left turn; got right and {name} = "
+                f"{value:g} {unit})",
+            )
+        )
+    wrong = _out_of_range(name, value)
+    return out + ([_problem(name, wrong)] if wrong else [])
+
+
+def _out_of_range(name: str, value: float) -> str | None:
+    """Why a finite specification is outside its range (None: it is inside)."""
+    if name == "omega" and value == 0:
+        return "zero turn rate is straight flight (expected Omega != 0; > 0 right, < 0 left)"
+    if name == "bank" and not 0 < abs(value) < math.pi / 2:
+        return (
+            "bank out of range (expected 0 < |bank| < 90 deg; > 0 right, < 0 left, got "
+            f"{math.degrees(value):g} deg)"
+        )
+    if name == "radius" and value == 0:
+        return "zero radius (expected R != 0; > 0 right, < 0 left, got 0)"
+    if name == "load_factor" and not value > 1:
+        why = (
+            "a negative load factor is a push-over, not a left turn: the direction of a turn is "
+            "its direction, right or left"
+            if value < 0
+            else "n = 1 is straight flight"
+        )
+        return f"load factor out of range (expected n > 1; {why}; got {value:g})"
+    return None
+
+
 def turn_rate(
     speed: float,
     g: float,
     *,
-    omega: float | None = None,
-    bank: float | None = None,
-    radius: float | None = None,
-    load_factor: float | None = None,
+    omega: float | str | None = None,
+    bank: float | str | None = None,
+    radius: float | str | None = None,
+    load_factor: float | str | None = None,
     direction: str | None = None,
 ) -> tuple[float, str]:
     """The turn rate from exactly one specification, signed by the turn's direction (> 0 right).
@@ -405,17 +559,18 @@ def turn_rate(
     speed : float
         True airspeed V [m/s].
     g : float
-        [m/s^2].
-    omega : float, optional
+        Gravity [m/s^2].
+    omega : float or str, optional
         Turn rate [rad/s], non-zero; negative: a left turn.
-    bank : float, optional
+    bank : float or str, optional
         Coordinated bank [rad], 0 < |bank| < pi/2: ``Omega = g tan(phi) / V`` (note 000 eq 26);
         negative: a left turn.
-    radius : float, optional
+    radius : float or str, optional
         Turn radius [m], non-zero: ``Omega = V / R``; negative: a left turn.
-    load_factor : float, optional
-        Coordinated load factor, n > 1: ``n = 1 / cos(phi)``, so ``Omega = g sqrt(n^2 - 1) / V``.
-        Never signed: a negative load factor is a push-over, not a left turn.
+    load_factor : float or str, optional
+        Coordinated load factor [-], n > 1: ``n = 1 / cos(phi)``, so
+        ``Omega = g sqrt(n^2 - 1) / V``. Never signed: a negative load factor is a push-over, not
+        a left turn.
     direction : str, optional
         ``"right"`` or ``"left"`` (:data:`DIRECTIONS`). The one rule: the turn is left when
         ``direction`` is ``"left"`` or omega, bank or radius is negative, right otherwise; a
@@ -423,100 +578,48 @@ def turn_rate(
 
     Returns
     -------
-    (omega [rad/s], name of the specification used)
+    omega : float
+        The turn rate [rad/s], > 0 right.
+    given : str
+        The name of the specification used (one of :data:`TURN_INPUTS`).
 
     Raises
     ------
     InputError
-        None or several given, a value out of range, an unknown direction or one that
-        contradicts the sign, or a turn rate outside :func:`turn_rate_range`; the problem names
-        the parameter (``kind="parameter"``).
+        The problems of :func:`turn_arguments`, or a turn rate outside
+        :func:`turn_rate_range`; the problem names the parameter (``kind="parameter"``).
     """
-    given = {
-        k: v
-        for k, v in zip(TURN_INPUTS, (omega, bank, radius, load_factor), strict=True)
-        if v is not None
-    }
-    if len(given) != 1:
-        got = ", ".join(given) if given else "none"
-        expected = ", ".join(TURN_INPUTS)
-        raise InputError(
-            Problem(
-                f"give exactly one turn specification (expected one of {expected}, got {got})",
-                "turn",
-                kind="parameter",
-            )
-        )
-    ((name, value),) = given.items()
-    value = float(value)
-    if not math.isfinite(value):
-        _refuse(name, f"not finite (expected a finite value, got {value})")
-    left = _left(name, value, direction)
+    args = turn_arguments(
+        omega=omega, bank=bank, radius=radius, load_factor=load_factor, direction=direction
+    )
+    name, value = args.given, args.value
     om = abs(_rate_of(name, value, speed, g))
-    om = -om if left else om
+    om = -om if args.left else om
     lo, hi = turn_rate_range(speed, g)
     w = abs(om)
     finite = math.isfinite(speed / w) and math.isfinite(w * speed) and math.isfinite(w * speed / g)
     if not (lo <= w <= hi and finite):
         unit = f" {INPUT_UNITS[name]}" if INPUT_UNITS[name] else ""
-        _refuse(
-            name,
-            f"the turn rate is outside the numerical range (expected {lo:.3g} <= |Omega| <= "
-            f"{hi:.3g} rad/s at V = {speed:g} m/s, where Omega, R = V/|Omega|, Omega V and "
-            f"Omega V/g are finite normal doubles; got {name} = {value:g}{unit} giving "
-            f"Omega = {om:g} rad/s)",
+        raise InputError(
+            _problem(
+                name,
+                f"the turn rate is outside the numerical range (expected {lo:.3g} <= |Omega| <= "
+                f"{hi:.3g} rad/s at V = {speed:g} m/s, where Omega, R = V/|Omega|, Omega V and "
+                f"Omega V/g are finite normal doubles; got {name} = {value:g}{unit} giving "
+                f"Omega = {om:g} rad/s)",
+            )
         )
     return om, name
 
 
-def _refuse(name: str, message: str) -> None:
-    raise InputError(Problem(message, name, kind="parameter"))
-
-
-def _left(name: str, value: float, direction: str | None) -> bool:
-    """Whether the turn is left, by the one rule of :data:`DIRECTIONS`."""
-    if direction is not None and direction not in DIRECTIONS:
-        _refuse("direction", f"unknown direction (expected right or left, got {direction!r})")
-    negative = name in SIGNED_INPUTS and value < 0
-    if negative and direction == "right":
-        unit = INPUT_UNITS[name]
-        _refuse(
-            "direction",
-            f"contradicts the sign of {name} (expected a positive {name} for a right turn, or no "
-            f"direction: a negative {name} is a left turn; got right and {name} = {value:g} "
-            f"{unit})",
-        )
-    return negative or direction == "left"
-
-
 def _rate_of(name: str, value: float, speed: float, g: float) -> float:
-    """The turn rate of one specification (see :func:`turn_rate`) [rad/s]."""
+    """The turn rate of one specification inside its range (see :func:`turn_rate`) [rad/s]."""
     if name == "omega":
-        if value == 0:
-            _refuse(
-                name, "zero turn rate is straight flight (expected Omega != 0; > 0 right, < 0 left)"
-            )
         return value
     if name == "bank":
-        if not 0 < abs(value) < math.pi / 2:
-            _refuse(
-                name,
-                "bank out of range (expected 0 < |bank| < 90 deg; > 0 right, < 0 left, got "
-                f"{math.degrees(value):g} deg)",
-            )
         return g * math.tan(value) / speed  # note 000 eq (26): tan(phi) = Omega V / g
     if name == "radius":
-        if value == 0:
-            _refuse(name, "zero radius (expected R != 0; > 0 right, < 0 left, got 0)")
         return speed / value  # R = V / Omega
-    if not value > 1:
-        why = (
-            "a negative load factor is a push-over, not a left turn: the direction of a turn is "
-            "its direction, right or left"
-            if value < 0
-            else "n = 1 is straight flight"
-        )
-        _refuse(name, f"load factor out of range (expected n > 1; {why}; got {value:g})")
     # coordinated: n = 1 / cos(phi), tan(phi) = sqrt(n^2 - 1) = Omega V / g; beyond 1e150,
     # where n^2 would overflow, sqrt(n - 1) sqrt(n + 1)
     n = value
@@ -1476,11 +1579,6 @@ def _level(aircraft: Aircraft, spec: ConditionSpec) -> ConditionSpec:
     return level
 
 
-def _specification(kwargs: dict[str, Any]) -> dict[str, float | None]:
-    """The turn specifications in SI (numbers, or strings with units through value_of)."""
-    return {k: U.value_of(kwargs[k], _INPUT_DIMENSIONS[k], k) for k in TURN_INPUTS}
-
-
 def turn(
     aircraft: Aircraft,
     condition: ConditionSpec | None = None,
@@ -1521,16 +1619,22 @@ def turn(
     Raises
     ------
     InputError
-        Bad turn specification or model name (the problem names the parameter), or a condition
-        that cannot be resolved.
+        The problems of :func:`turn_arguments` (all at once, each naming its parameter), a turn
+        rate outside :func:`turn_rate_range`, or a condition that cannot be resolved.
 
     References
     ----------
     note 000 §5, eqs (2)–(26); docs/model.md §4 and docs/reference-cases.md, case R1.
     """
-    spec_in = dict(omega=omega, bank=bank, radius=radius, load_factor=load_factor)
-    given = _specification(spec_in)
-    models = _models(model)
+    args = turn_arguments(
+        omega=omega,
+        bank=bank,
+        radius=radius,
+        load_factor=load_factor,
+        direction=direction,
+        model=model,
+    )
+    models = args.models
     spec = aircraft.condition if condition is None else condition
     if "full" in models and aircraft.lift is None and spec.alpha is None:
         raise InputError(
@@ -1543,7 +1647,7 @@ def turn(
     d, cond = lateral_derivatives(aircraft, _level(aircraft, spec))
     c = turn_coefficients(d)
     V, g = float(d.V), float(d.g)
-    om, name = turn_rate(V, g, **given, direction=direction)
+    om, name = turn_rate(V, g, **{args.given: args.value}, direction=direction)
     phi_c = float(coordinated_bank(om, V, g))
     data = full_turn_data(aircraft, d, spec) if "full" in models else None
     sols = [
@@ -1553,7 +1657,7 @@ def turn(
         aircraft=aircraft.name,
         omega=om,
         given=name,
-        given_value=float(given[name]),
+        given_value=args.value,
         speed=V,
         g=g,
         radius=V / abs(om),  # horizontal turn: R = V / Omega

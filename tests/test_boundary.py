@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import pytest
 from flightmech_cli import errors as boundary
+from flightmech_cli.app import app
+from flightmech_cli.options import running
 
 from flightmech.errors import AnalysisError, InputError, Problem
 
@@ -21,8 +23,11 @@ from flightmech.errors import AnalysisError, InputError, Problem
     ],
 )
 def test_parameter_is_shown_as_its_option(parameter, option):
+    """Inside a run of fm, through the options of its commands (flightmech_cli.options)."""
     p = Problem("must be positive (expected a value > 0, got -1)", parameter, kind="parameter")
-    assert boundary.problem_text(p) == f"{option}: must be positive (expected a value > 0, got -1)"
+    with running(app):
+        text = boundary.problem_text(p)
+    assert text == f"{option}: must be positive (expected a value > 0, got -1)"
 
 
 def test_field_problem_keeps_its_location():

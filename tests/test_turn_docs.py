@@ -90,8 +90,8 @@ def test_condition_defaults_to_the_aircraft_s(airbus):
         ({"bank": "95 deg"}, "bank"),
         ({"radius": "0 m"}, "radius"),
         ({"load_factor": 0.5}, "load_factor"),
-        ({"omega": 0.01, "bank": 0.3}, "turn"),
-        ({}, "turn"),
+        ({"omega": 0.01, "bank": 0.3}, "omega/bank/radius/load_factor"),
+        ({}, "omega/bank/radius/load_factor"),
         ({"omega": 0.01, "model": "exact"}, "model"),
     ],
 )
@@ -101,6 +101,8 @@ def test_errors_name_the_parameter(airbus, kwargs, where):
     (p,) = exc.value.problems
     assert p.path == where and p.kind == "parameter"
     assert "--" not in p.message  # no CLI option in the core
+    if "/" in where:  # the parameters the message names, for the command line to show as options
+        assert p.mentions == ("omega", "bank", "radius", "load_factor")
 
 
 def test_to_dict_follows_the_json_scheme(mach2):

@@ -21,11 +21,7 @@ from flightmech import units as U
 from flightmech.errors import InputError, Problem
 from flightmech.loader import did_you_mean, parse_yaml, read_text
 
-from ..common import as_options
 from ..output import open_output, warn
-
-OPTIONS = {"length_unit": "--length-unit", "avl_version": "--avl-version", "cdo": "--cdo"}
-"""The option of each parameter of flightmech.avl that this command passes on."""
 
 FROM_AVL = ("geometry", "aerodynamics", "derivatives", "conventions")
 """Sections of a template that the AVL file replaces."""
@@ -120,7 +116,7 @@ def avl(
     --elevator the drag and longitudinal sections, mass and condition as commented placeholders
     (or copied from --template); a comment says where each number came from."""
     problems: list[Problem] = []
-    _collect(problems, _length, length_unit)
+    _collect(problems, A.length_factor, length_unit)
     version = _collect(problems, _version, avl_version)
     stated_cdo = _collect(problems, _cdo, cdo)
     st = _collect(problems, A.read_st, file, file, avl_version=version)
@@ -175,25 +171,12 @@ def _collect(problems: list[Problem], fn, *args, **kwargs):
         return None
 
 
-def _length(unit: str) -> float:
-    try:
-        return A.length_factor(unit)
-    except InputError as exc:
-        raise as_options(exc, OPTIONS) from None
-
-
 def _version(text: str | None) -> tuple[int, int] | None:
-    try:
-        return None if text is None else A.parse_version(text)
-    except InputError as exc:
-        raise as_options(exc, OPTIONS) from None
+    return None if text is None else A.parse_version(text)
 
 
 def _cdo(text: str | None) -> float | None:
-    try:
-        return None if text is None else A.parse_cdo(text)
-    except InputError as exc:
-        raise as_options(exc, OPTIONS) from None
+    return None if text is None else A.parse_cdo(text)
 
 
 def _controls(st: A.AvlStability, roles: dict) -> dict[str, A.AvlControl | None]:

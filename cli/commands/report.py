@@ -50,8 +50,10 @@ from ..common import (
     check_units,
     conventions_lines,
     load,
+    parameter_value,
 )
 from ..html import Figure, Section, page
+from ..options import carried_by
 from ..output import Report, check_outputs, write_output
 from .sweep import CategoryOpt, ClassOpt  # the same options as fm sweep
 
@@ -197,14 +199,9 @@ def aircraft_sections(ctx: Context) -> list[Section]:
 def _modes(ctx: Context):
     from flightmech.modal import modes as analyse
 
-    from .modes import _as_options
-
-    try:
-        return analyse(
-            ctx.signed, ctx.ac.condition, aircraft_class=ctx.aircraft_class, category=ctx.category
-        )
-    except InputError as exc:
-        raise _as_options(exc) from None
+    return analyse(
+        ctx.signed, ctx.ac.condition, aircraft_class=ctx.aircraft_class, category=ctx.category
+    )
 
 
 def lateral_modes_section(ctx: Context, res) -> Section:
@@ -227,18 +224,19 @@ def lateral_modes_section(ctx: Context, res) -> Section:
     return section
 
 
+TURN_CARRIED = {"bank": "turn_bank"}
+"""The turn's parameter that ``--turn-bank`` carries."""
+
+
 def turn_values(bank: str | None) -> dict:
-    """The turn of the report (fm turn's parser): a standard rate, or ``bank``."""
-    from .turn import _parse_turn
+    """The turn of the report (fm turn's arguments, checked): a standard rate, or ``bank``."""
+    from .turn import turn_arguments
 
     texts = {"omega": None if bank else STANDARD_RATE, "bank": bank, "radius": None}
     try:
-        return _parse_turn({**texts, "load_factor": None}, "both")
+        return turn_arguments({**texts, "load_factor": None}, None, "both")
     except InputError as exc:
-        renamed = {"--bank": "--turn-bank"}
-        raise InputError(
-            [dataclasses.replace(p, path=renamed.get(p.path, p.path)) for p in exc.problems]
-        ) from None
+        raise carried_by(exc, TURN_CARRIED) from None
 
 
 def turn_section(ctx: Context) -> Section:
@@ -248,7 +246,7 @@ def turn_section(ctx: Context) -> Section:
     from flightmech.turning import turn as turn_api
 
     from ..turn_render import build_report
-    from .turn import _rename, _signs_words
+    from .turn import signs_words
 
     values = turn_values(ctx.turn_bank)
     o = ctx.options
@@ -260,9 +258,9 @@ def turn_section(ctx: Context) -> Section:
     )
     section = Section("lateral-turn", "Steady turn")
     try:
-        result = turn_api(ac, ac.condition, model="both", **values)
+        result = turn_api(ac, ac.condition, **values)
     except InputError as exc:
-        raise _rename(exc) from None
+        raise carried_by(exc, TURN_CARRIED) from None
     except AnalysisError as exc:
         section.notes.append(f"no steady turn: {exc}")
         return section
@@ -276,7 +274,7 @@ def turn_section(ctx: Context) -> Section:
             fmt="table",
             detail=True,  # with the difference full - simplified and the models' assumptions
             shown=in_conventions(result, ac) if file_signs else None,
-            signs=_signs_words(in_force(ac, ctx.conventions)) if file_signs else "",
+            signs=signs_words(in_force(ac, ctx.conventions)) if file_signs else "",
             units=ctx.units,
         )
     )
@@ -407,14 +405,11 @@ def longitudinal_sections(ctx: Context) -> tuple[list[Section], list[tuple[str, 
         return [], []
     from flightmech.longmodal import longitudinal_modes
 
-    from .modes import _as_options, _long_verdict
+    from .modes import _long_verdict
 
-    try:
-        lon = longitudinal_modes(
-            ctx.ac, ctx.ac.condition, aircraft_class=ctx.aircraft_class, category=ctx.category
-        )
-    except InputError as exc:
-        raise _as_options(exc) from None
+    lon = longitudinal_modes(
+        ctx.ac, ctx.ac.condition, aircraft_class=ctx.aircraft_class, category=ctx.category
+    )
     sections = [longitudinal_modes_section(ctx, lon), *elevator_sections(ctx)]
     return sections, [("longitudinal verdict", _long_verdict(lon))]
 
@@ -430,24 +425,15 @@ built from the API's results of the axes the aircraft has."""
 
 
 def _sweep_axes(ctx: Context) -> list:
-    """The sweep options as sweep axes, their problems named as the report's options."""
+    """The sweep options as sweep axes, their problems named as the report's parameters that
+    carried them (``sweep_load_factor``: ``--sweep-load-factor``)."""
     from .sweep import _axes
 
     texts = [ctx.sweep.get(name) for name in SWEPT]
     try:
         return _axes(*texts, None)
     except InputError as exc:
-        options = {n: f"--sweep-{n.replace('_', '-')}" for n in SWEPT}
-        raise InputError(
-            [
-                Problem(
-                    p.message, options.get(p.path, "--sweep-load-factor"), p.file, p.line, p.column
-                )  # fmt: skip
-                if p.path in options or p.path is None
-                else p
-                for p in exc.problems
-            ]
-        ) from None
+        raise carried_by(exc, {n: f"sweep_{n}" for n in SWEPT}) from None
 
 
 def sweep_section(ctx: Context, axes: list) -> Section:
@@ -605,10 +591,8 @@ def report(
                                  "(pip install 'flightmech[plot]')", "report"))  # fmt: skip
     from flightmech import handling as hq
 
-    from .modes import _option_checked
-
-    cls = _option_checked(aircraft_class, "--class", hq.normalise_class)
-    cat = _option_checked(category, "--category", hq.normalise_category)
+    cls = parameter_value(aircraft_class, "aircraft_class", hq.normalise_class)
+    cat = parameter_value(category, "category", hq.normalise_category)
     opts = ConditionOptions(condition, altitude, mach, speed, density, alpha, theta, load_factor, g)
     loaded = load(file).aircraft
     ac = apply_condition(loaded, opts)

@@ -38,7 +38,7 @@ from ..common import (
     load,
     parse_option,
 )
-from ..errors import option_name
+from ..options import option_of as option_name
 from ..output import check_outputs, emit, open_output, quiet_stdout, warn
 from . import response_elevator
 from .response_render import build_report, describe, write_series_csv

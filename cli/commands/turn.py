@@ -6,11 +6,11 @@ from typing import Annotated
 
 import typer
 
-from flightmech import units as U
 from flightmech.conventions import in_conventions, in_force
-from flightmech.errors import InputError, Problem, TurnError
-from flightmech.turning import MODELS, TurnResult
+from flightmech.errors import TurnError
+from flightmech.turning import TurnResult
 from flightmech.turning import turn as turn_api
+from flightmech.turning import turn_arguments as checked_turn_arguments
 
 from ..common import (
     AILERON_WORDS,
@@ -33,10 +33,10 @@ from ..common import (
     check_units,
     conventions_lines,
     load,
-    parse_option,
+    with_unit,
 )
 from ..output import emit
-from ..turn_render import OPTION_NAMES, build_report, strict_message
+from ..turn_render import build_report, strict_message
 
 OmegaOpt = Annotated[
     str | None,
@@ -108,52 +108,19 @@ StrictOpt = Annotated[
     ),
 ]
 
-_KINDS = {
-    "omega": (U.ANGULAR_RATE, "deg/s"),
-    "bank": (U.ANGLE, "deg"),
-    "radius": (U.LENGTH, None),
-    "load_factor": (U.DIMENSIONLESS, None),
-}
-"""The dimension and the default unit of each turn option."""
+UNITS = {"omega": "deg/s", "bank": "deg", "radius": None, "load_factor": None}
+"""The unit of a bare number of each turn option (the library's bare numbers are SI)."""
 
 
-def _rename(exc: InputError) -> InputError:
-    """The problems of the API's parameters, named as options."""
-    return InputError(
-        [
-            Problem(p.message, OPTION_NAMES.get(p.path, p.path), p.file, p.line, p.column)
-            for p in exc.problems
-        ]
-    )
-
-
-def _parse_turn(texts: dict[str, str | None], model: str) -> dict[str, float | None]:
-    """The turn options in SI; every problem of them at once, named as options."""
-    problems: list[Problem] = []
-    values: dict[str, float | None] = {}
-    for key, text in texts.items():
-        try:
-            q = parse_option(text, OPTION_NAMES[key], *_KINDS[key])
-        except InputError as exc:
-            problems.extend(exc.problems)
-            q = None
-        values[key] = None if q is None else q.value
-    given = [OPTION_NAMES[k] for k, t in texts.items() if t is not None]
-    if len(given) != 1:
-        problems.append(
-            Problem(
-                "give exactly one turn specification (expected one of --omega, --bank, "
-                f"--radius, --load-factor, got {' and '.join(given) if given else 'none'})",
-                OPTION_NAMES["turn"],
-            )
-        )
-    if model not in (*MODELS, "both"):
-        problems.append(
-            Problem(f"unknown model (expected simplified, full or both, got {model!r})", "--model")
-        )
-    if problems:
-        raise InputError(problems)
-    return values
+def turn_arguments(texts: dict[str, str | None], direction: str | None, model: str) -> dict:
+    """The turn options as :func:`flightmech.turning.turn` takes them, checked by the library
+    (:func:`flightmech.turning.turn_arguments`: exactly one specification, its range, the
+    direction, the model; every problem at once, named as parameters for the error boundary
+    to show as options) before the file is read."""
+    values = {k: None if t is None else with_unit(t, UNITS[k]) for k, t in texts.items()}
+    kwargs = {**values, "direction": _direction(direction), "model": model.lower()}
+    checked_turn_arguments(**kwargs)
+    return kwargs
 
 
 def _direction(text: str | None) -> str | None:
@@ -161,7 +128,7 @@ def _direction(text: str | None) -> str | None:
     return None if text is None else text.strip().lower()
 
 
-def _signs_words(out) -> str:
+def signs_words(out) -> str:
     """``δa > 0: stick to the RIGHT; δr > 0: LEFT pedal (the file's signs)``."""
     stick = AILERON_WORDS[out.aileron].split()[1].upper()
     pedal = RUDDER_WORDS[out.rudder].split()[0].upper()
@@ -203,19 +170,13 @@ def turn(
     Examples: fm turn c182.yaml -n 2 --direction left; fm turn airbus.yaml --omega -1.5deg/s
     """
     fmt, conv, system = check_format(fmt), check_conventions(conventions), check_units(units)
-    model = model.lower()
     texts = {"omega": omega, "bank": bank, "radius": radius, "load_factor": load_factor}
-    values = _parse_turn(texts, model)
+    kwargs = turn_arguments(texts, direction, model)
     ac = load(file).aircraft
     ac = apply_condition(
         ac, ConditionOptions(condition, altitude, mach, speed, density, None, None, None, g)
     )
-    try:
-        result: TurnResult = turn_api(
-            ac, ac.condition, model=model, direction=_direction(direction), **values
-        )
-    except InputError as exc:
-        raise _rename(exc) from None
+    result: TurnResult = turn_api(ac, ac.condition, **kwargs)
     given_text = next(t for t in texts.values() if t is not None)
     if direction is not None:
         given_text += f" --direction {_direction(direction)}"
@@ -227,7 +188,7 @@ def turn(
         fmt=fmt,
         detail=detail,
         shown=in_conventions(result, ac) if conv == "file" else None,
-        signs=_signs_words(in_force(ac, conv)) if conv == "file" else "",
+        signs=signs_words(in_force(ac, conv)) if conv == "file" else "",
         units=system,
     )
     emit(report, fmt, output, inputs=ac.files)
