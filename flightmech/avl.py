@@ -157,7 +157,18 @@ class AvlControl:
         return f"d{self.digits}"
 
     def label(self, coefficient: str) -> str:
-        """The file's label of one of its derivatives (``"Cl"`` -> ``Cld03``)."""
+        """The file's label of one of this control's derivatives.
+
+        Parameters
+        ----------
+        coefficient : str
+            ``"CL"``, ``"Cl"``, ``"Cm"``, ...
+
+        Returns
+        -------
+        str
+            ``Cld03`` for ``"Cl"`` of control 3 (the file's digits).
+        """
         return f"{coefficient}d{self.digits}"
 
 
@@ -194,16 +205,53 @@ class AvlStability:
     padded_indices: bool = False  # control indices printed d01: AVL 3.52's readable layout
 
     def entry(self, label: str) -> Entry:
-        """The entry of that label (KeyError if the file has none)."""
+        """The entry of a label.
+
+        Parameters
+        ----------
+        label : str
+            ``"CLa"``, ``"Cld03"``, ...
+
+        Returns
+        -------
+        Entry
+            Its value and where it was read.
+
+        Raises
+        ------
+        KeyError
+            The file has none.
+        """
         for e in self.entries:
             if e.label == label:
                 return e
         raise KeyError(label)
 
     def has(self, label: str) -> bool:
+        """Whether the file has an entry of that label.
+
+        Parameters
+        ----------
+        label : str
+
+        Returns
+        -------
+        bool
+        """
         return any(e.label == label for e in self.entries)
 
     def value(self, label: str) -> float:
+        """The value of an entry (as :meth:`entry`).
+
+        Parameters
+        ----------
+        label : str
+
+        Returns
+        -------
+        float
+            Per rad for the derivatives, angles in rad, lengths in AVL's unit.
+        """
         return self.entry(label).value
 
     @property
@@ -222,8 +270,17 @@ class AvlStability:
         return self.value("CDvis") if self.has("CDvis") else None
 
     def control(self, ref: str) -> AvlControl | None:
-        """A control by its AVL name (case-insensitive) or ``dN`` (``d3`` and ``d03`` alike);
-        None if there is none."""
+        """A control by its AVL name (case-insensitive) or ``dN`` (``d3`` and ``d03`` alike).
+
+        Parameters
+        ----------
+        ref : str
+
+        Returns
+        -------
+        AvlControl or None
+            None if there is none.
+        """
         m = re.fullmatch(r"[dD](\d+)", ref.strip())
         for c in self.controls:
             if ref.lower() == c.name.lower() or (m is not None and int(m.group(1)) == c.index):
@@ -287,7 +344,23 @@ def _number(text: str, label: str, line: int, col: int, out: _Collector) -> floa
 
 
 def read_text(path: str | Path, display: str) -> str:
-    """The text of an ST file (size, encoding and existence checked; problems have no line)."""
+    """The text of an ST file (size, encoding and existence checked; problems have no line).
+
+    Parameters
+    ----------
+    path : str or Path
+    display : str
+        The file's name in messages.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        Missing, a directory, unreadable, too large, or binary (a NUL byte).
+    """
     p = Path(path)
     try:
         with open(p, "rb") as fh:
@@ -328,6 +401,10 @@ def read_st(
         of a readable file whose indices are not zero-padded (before :data:`ROTATED_FROM`: body
         axes).
 
+    Returns
+    -------
+    AvlStability
+
     Raises
     ------
     InputError
@@ -340,8 +417,26 @@ def read_st(
 def parse_st(
     text: str, display: str = "<string>", *, avl_version: tuple[int, int] | None = None
 ) -> AvlStability:
-    """Parse the text of an ST file: see :func:`read_st`. A UTF-8 byte-order mark and blank
-    lines before the first line are skipped."""
+    """Parse the text of an ST file: see :func:`read_st`. A UTF-8 byte-order mark and blank lines
+    before the first line are skipped.
+
+    Parameters
+    ----------
+    text : str
+    display : str
+        The file's name in messages.
+    avl_version : (major, minor), optional
+        As :func:`read_st`.
+
+    Returns
+    -------
+    AvlStability
+
+    Raises
+    ------
+    InputError
+        Every problem of the text, located.
+    """
     out = _Collector(display)
     lines = text.removeprefix("\ufeff").splitlines()
     start = next((i for i, ln in enumerate(lines) if ln.strip()), len(lines))
@@ -540,7 +635,16 @@ def _control_axes(out, fmt, heads, avl_version) -> tuple[ControlAxes, bool]:
 
 
 def format_version(version: tuple[int, int]) -> str:
-    """``(3, 40)`` -> ``"3.40"``."""
+    """An AVL version as written: ``(3, 40)`` -> ``"3.40"``.
+
+    Parameters
+    ----------
+    version : (int, int)
+
+    Returns
+    -------
+    str
+    """
     return f"{version[0]}.{version[1]:02d}"
 
 
@@ -799,8 +903,19 @@ def _dermats_line(line: str, lineno: int, counts: dict, out: _Collector) -> list
 
 
 def profile_drag(st: AvlStability, stated: float | None = None) -> ProfileDrag:
-    """The profile drag CDo of AVL's eigenmode analysis: ``stated`` when given, else the run
-    case's CDvis (which is CDo when no section of the geometry has a CDCL polar), else 0.
+    """The profile drag CDo of AVL's eigenmode analysis: ``stated`` when given, else the run case's
+    CDvis (which is CDo when no section of the geometry has a CDCL polar), else 0.
+
+    Parameters
+    ----------
+    st : AvlStability
+    stated : float, optional
+        CDo as stated (the aircraft file's ``aerodynamics.CDo``, ``fm import avl --cdo``).
+
+    Returns
+    -------
+    ProfileDrag
+        The value [-] and where it came from.
 
     Raises
     ------
@@ -832,12 +947,28 @@ def stability_coefficients(
     cdo: float = 0.0,
 ) -> dict[str, float]:
     """The model's coefficient keys (:data:`~flightmech.model.AERO_KEYS`, ``CY_p``, ``CY_r``) in
-    AVL's conventions: stability axes at ``st.alpha``, per rad, rates per b/2V, moments on b,
-    AVL's control signs. ``CY_beta = CYb - cdo``: the side component of the profile drag CDo
-    along the velocity, which AVL's eigenmode analysis includes and its printed CYb does not
-    (:func:`profile_drag`). Control derivatives are converted from per degree of AVL's control
-    variable to per rad; a control not mapped has zero derivatives; control moments printed in
-    body axes (AVL <= 3.40) are rotated into the stability axes of the other derivatives."""
+    AVL's conventions: stability axes at ``st.alpha``, per rad, rates per b/2V, moments on b, AVL's
+    control signs.
+
+    ``CY_beta = CYb - cdo``: the side component of the profile drag CDo along the velocity, which
+    AVL's eigenmode analysis includes and its printed CYb does not (:func:`profile_drag`). Control
+    derivatives are converted from per degree of AVL's control variable to per rad; a control not
+    mapped has zero derivatives; control moments printed in body axes (AVL <= 3.40) are rotated
+    into the stability axes of the other derivatives.
+
+    Parameters
+    ----------
+    st : AvlStability
+    aileron, rudder : AvlControl or None
+        The controls mapped to delta_a and delta_r.
+    cdo : float
+        The profile drag CDo [-].
+
+    Returns
+    -------
+    dict of str to float
+        [per rad]
+    """
     out = {MODEL_KEY[k]: st.value(k) for k in MODEL_KEY}
     out["CY_beta"] -= cdo
     per_rad = 180 / math.pi
@@ -855,7 +986,15 @@ def stability_coefficients(
 
 
 def lift_line(st: AvlStability) -> tuple[float, float]:
-    """(CL0, CL_alpha) of the lift line through AVL's run case (Alpha, CLtot) with slope CLa.
+    """The lift line through AVL's run case (Alpha, CLtot) with slope CLa.
+
+    Parameters
+    ----------
+    st : AvlStability
+
+    Returns
+    -------
+    (CL0 [-], CL_alpha [1/rad])
 
     Raises
     ------
@@ -879,6 +1018,15 @@ def lift_line(st: AvlStability) -> tuple[float, float]:
 def drag_coefficient(st: AvlStability) -> float:
     """CDtot, the drag of the run case (``drag.CD0`` of the longitudinal section).
 
+    Parameters
+    ----------
+    st : AvlStability
+
+    Returns
+    -------
+    float
+        [-]
+
     Raises
     ------
     InputError
@@ -899,10 +1047,20 @@ def drag_coefficient(st: AvlStability) -> float:
 
 
 def longitudinal_coefficients(st: AvlStability, elevator: AvlControl) -> dict[str, float]:
-    """The longitudinal section's coefficients (flightmech.loader_longitudinal's keys) of the
-    file and one elevator, in AVL's conventions: stability axes at Alpha (the pitching moment is
-    the same in body axes), per rad, rates per q c/2V, AVL's sign of the elevator. The drag
+    """The longitudinal section's coefficients (flightmech.loader_longitudinal's keys) of the file
+    and one elevator, in AVL's conventions: stability axes at Alpha (the pitching moment is the
+    same in body axes), per rad, rates per q c/2V, AVL's sign of the elevator. The drag
     derivatives (CD_alpha, CD_q, CD_delta_e) only where the file prints them (AVL 3.52).
+
+    Parameters
+    ----------
+    st : AvlStability
+    elevator : AvlControl
+
+    Returns
+    -------
+    dict of str to float
+        [per rad]
 
     Raises
     ------
@@ -947,9 +1105,24 @@ def model_aero(
 ) -> LateralAero:
     """Coefficients in AVL's conventions (:func:`stability_coefficients`) -> the model's: on the
     reference length l = b with rates p l/V (rate moment derivatives and CY_p, CY_r halved:
-    C(l/V) = C(b/2V) b / 2l), the notes' control signs (``aileron``: ``"stick_left"`` or
-    ``"stick_right"`` for a positive AVL deflection; ``rudder``: ``"left_pedal"`` or
-    ``"right_pedal"``), body axes (rotated once through AVL's Alpha)."""
+    C(l/V) = C(b/2V) b / 2l), the notes' control signs, body axes (rotated once through AVL's
+    Alpha).
+
+    Parameters
+    ----------
+    coefficients : dict of str to float
+        As :func:`stability_coefficients` gives them.
+    alpha : float
+        AVL's Alpha [rad].
+    aileron : str
+        ``"stick_left"`` or ``"stick_right"``: what a positive AVL deflection of the aileron is.
+    rudder : str
+        ``"left_pedal"`` or ``"right_pedal"``.
+
+    Returns
+    -------
+    LateralAero
+    """
     c = dict(coefficients)
     for k in ("CY_p", "CY_r", "Cl_p", "Cl_r", "Cn_p", "Cn_r"):
         c[k] = c[k] / 2.0  # l = b: C(l/V) = C(b/2V) b / (2 l) for rates
@@ -962,15 +1135,35 @@ def model_aero(
 
 
 def geometry(st: AvlStability, length: U.Factor) -> Geometry:
-    """The reference geometry in SI from AVL's Sref, Bref, Cref and the metres per AVL length
-    unit (exact: each value rounded once, :func:`flightmech.units.scale`); the lateral reference
-    length is the span (b/2V rates)."""
+    """The reference geometry in SI from AVL's Sref, Bref, Cref and the metres per AVL length unit
+    (exact: each value rounded once, :func:`flightmech.units.scale`); the lateral reference length
+    is the span (b/2V rates).
+
+    Parameters
+    ----------
+    st : AvlStability
+    length : Fraction or float
+        Metres per AVL length unit (:func:`length_factor`).
+
+    Returns
+    -------
+    Geometry
+        [m, m^2]
+    """
     b = U.scale(st.Bref, length)
     return Geometry(S=U.scale(st.Sref, length**2), l=b, b=b, c=U.scale(st.Cref, length))
 
 
 def parse_version(text: str) -> tuple[int, int]:
     """An AVL version ``"3.40"`` -> ``(3, 40)`` (``"3.4"`` is 3.40).
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    (int, int)
 
     Raises
     ------
@@ -992,6 +1185,15 @@ def parse_version(text: str) -> tuple[int, int]:
 
 def length_factor(unit: str) -> U.Factor:
     """Metres per unit of the AVL geometry, exact (``"ft"`` -> 0.3048 as a Fraction).
+
+    Parameters
+    ----------
+    unit : str
+
+    Returns
+    -------
+    Fraction or float
+        [m]
 
     Raises
     ------
@@ -1017,7 +1219,16 @@ def length_factor(unit: str) -> U.Factor:
 
 
 def parse_cdo(value: str | float) -> float:
-    """A profile drag CDo as given (a number >= 0, finite).
+    """A profile drag CDo as given.
+
+    Parameters
+    ----------
+    value : str or float
+
+    Returns
+    -------
+    float
+        [-], finite and >= 0.
 
     Raises
     ------
@@ -1040,8 +1251,18 @@ def parse_cdo(value: str | float) -> float:
 
 
 def half_unit(text: str) -> float:
-    """Half a unit of the last digit of a printed number (``"1034.0"`` -> 0.05, ``"1.26E+03"``
-    -> 5.0): the round-off of what was printed."""
+    """Half a unit of the last digit of a printed number: the round-off of what was printed.
+
+    Parameters
+    ----------
+    text : str
+        ``"1034.0"``, ``"1.26E+03"``.
+
+    Returns
+    -------
+    float
+        0.05, 5.0 (0.0 for a text that is not a number).
+    """
     m = re.fullmatch(r"\s*[+-]?(\d*)(?:\.(\d*))?(?:[EeDd]([+-]?\d+))?\s*", text)
     if m is None:
         return 0.0

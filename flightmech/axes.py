@@ -32,7 +32,20 @@ def _rotation(alpha: float) -> np.ndarray:
 
 
 def inertia_to_body(mass: MassProperties, alpha: float) -> MassProperties:
-    """Inertias given in stability axes at ``alpha`` [rad] -> body axes."""
+    """Inertias given in stability axes at an angle of attack -> body axes.
+
+    Parameters
+    ----------
+    mass : MassProperties
+        I_x, I_z, I_xz in stability axes [kg m^2].
+    alpha : float
+        The angle of the stability axes to the body axes [rad].
+
+    Returns
+    -------
+    MassProperties
+        In body axes.
+    """
     R = _rotation(alpha)
     J = np.array([[mass.Ix, -mass.Ixz], [-mass.Ixz, mass.Iz]])
     Jb = R @ J @ R.T
@@ -42,14 +55,37 @@ def inertia_to_body(mass: MassProperties, alpha: float) -> MassProperties:
 
 
 def inertia_to_stability(mass: MassProperties, alpha: float) -> MassProperties:
-    """Inertias in body axes -> stability axes at ``alpha`` [rad]."""
+    """Inertias in body axes -> stability axes at an angle of attack.
+
+    Parameters
+    ----------
+    mass : MassProperties
+        [kg m^2]
+    alpha : float
+        [rad]
+
+    Returns
+    -------
+    MassProperties
+    """
     return inertia_to_body(mass, -alpha)
 
 
 def aero_to_body(aero: LateralAero, alpha: float) -> LateralAero:
-    """Lateral coefficients in stability axes at ``alpha`` [rad] -> body axes.
+    """Lateral coefficients in stability axes at an angle of attack -> body axes.
 
     Both systems use the same reference length and rate normalisation.
+
+    Parameters
+    ----------
+    aero : LateralAero
+        [per rad]
+    alpha : float
+        [rad]
+
+    Returns
+    -------
+    LateralAero
     """
     R = _rotation(alpha)
     out = {
@@ -72,5 +108,16 @@ def aero_to_body(aero: LateralAero, alpha: float) -> LateralAero:
 
 
 def aero_to_stability(aero: LateralAero, alpha: float) -> LateralAero:
-    """Lateral coefficients in body axes -> stability axes at ``alpha`` [rad]."""
+    """Lateral coefficients in body axes -> stability axes at an angle of attack.
+
+    Parameters
+    ----------
+    aero : LateralAero
+    alpha : float
+        [rad]
+
+    Returns
+    -------
+    LateralAero
+    """
     return aero_to_body(aero, -alpha)

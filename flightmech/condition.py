@@ -59,8 +59,13 @@ class Trim:
 
     def to_dict(self) -> dict:
         """JSON-ready record (docs/api.md, "JSON"): ``alpha_e_rad``, ``F_N``, ``CL``, ``CD``,
-        ``solved``, and for a stated alpha moved to another load factor ``alpha_stated_at_n``
-        and ``alpha_moved_rad``; a thrust or drag that is not modelled is left out."""
+        ``solved``, and for a stated alpha moved to another load factor ``alpha_stated_at_n`` and
+        ``alpha_moved_rad``; a thrust or drag that is not modelled is left out.
+
+        Returns
+        -------
+        dict
+        """
         moved = [] if self.stated_at is None else [("alpha_stated_at_n", self.stated_at)]
         moved += [("alpha_moved_rad", _plain(self.moved))] if moved else []
         return record(
@@ -142,9 +147,13 @@ class FlightCondition:
 
     def to_dict(self) -> dict:
         """JSON-ready record: ``altitude_m``, ``rho_kg_m3``, ``V_m_s``, ``a_m_s``, ``M``,
-        ``qbar_Pa``, ``n``, ``alpha_e_rad``, ``theta_e_rad``, ``q_e_rad_s``, ``g_m_s2`` and
-        ``trim`` (:meth:`Trim.to_dict`); a value that does not apply (no altitude) is left
-        out."""
+        ``qbar_Pa``, ``n``, ``alpha_e_rad``, ``theta_e_rad``, ``q_e_rad_s``, ``g_m_s2`` and ``trim``
+        (:meth:`Trim.to_dict`); a value that does not apply (no altitude) is left out.
+
+        Returns
+        -------
+        dict
+        """
         items = [
             (unit_key(key, unit), _plain(getattr(self, name)))
             for key, name, unit in CONDITION_QUANTITIES
@@ -161,9 +170,14 @@ def _scalar(x):
 def air_data(spec: ConditionSpec) -> tuple:
     """Density, speed, speed of sound and Mach of a condition.
 
+    Parameters
+    ----------
+    spec : ConditionSpec
+        Scalars or arrays (a sweep's conditions).
+
     Returns
     -------
-    (density [kg/m^3], speed [m/s], speed_of_sound [m/s] or None, mach or None)
+    (density [kg/m^3], speed [m/s], speed_of_sound [m/s] or None, mach [-] or None)
 
     Raises
     ------
@@ -551,7 +565,7 @@ def _lift_context(q, shape: tuple, i: int) -> str:
 
 
 def no_alpha(spec: ConditionSpec) -> Problem:
-    """Why alpha_e cannot be had at ``spec`` for an aircraft without a lift model.
+    """Why alpha_e cannot be had at a condition for an aircraft without a lift model.
 
     When a change of the load factor took a stated alpha to another load factor
     (``ConditionSpec.replace(load_factor=...)``, a sweep over the load factor, a condition file's
@@ -560,6 +574,14 @@ def no_alpha(spec: ConditionSpec) -> Problem:
     Otherwise it is located at the condition section of the file
     (:attr:`ConditionSpec.origin`), or, for a condition the caller built, names the parameter
     ``condition``.
+
+    Parameters
+    ----------
+    spec : ConditionSpec
+
+    Returns
+    -------
+    Problem
     """
     if spec.alpha is not None and spec.alpha_load_factor is not None:
         move = spec.alpha_moved or AlphaMove()
@@ -585,8 +607,22 @@ def no_alpha(spec: ConditionSpec) -> Problem:
 
 
 def held_alpha(spec: ConditionSpec, swept: tuple[str, ...], has_lift: bool) -> Problem | None:
-    """The warning of a sweep over speed, Mach or altitude that holds a stated alpha at every
-    point (None when it does not): a parameter problem naming the first such swept parameter."""
+    """The warning of a sweep over speed, Mach or altitude that holds a stated alpha at every point.
+
+    Parameters
+    ----------
+    spec : ConditionSpec
+        The sweep's base condition.
+    swept : tuple of str
+        The swept parameters.
+    has_lift : bool
+        Whether the aircraft has a lift model (the remedy the warning names).
+
+    Returns
+    -------
+    Problem or None
+        A parameter warning naming the first such swept parameter; None when no alpha is held.
+    """
     varied = [name for name in swept if name in ("speed", "mach", "altitude")]
     if not varied or spec.alpha is None or np.ndim(spec.alpha) != 0:
         return None
@@ -671,8 +707,8 @@ def _lift_trim(aircraft: Aircraft, spec: ConditionSpec, qbar, speed, n) -> Trim:
 
 def elevator_lift(lift: LiftModel, longitudinal, *, speed, load_factor, g: float) -> LiftModel:
     """The lift curve of the trim with the elevator that holds the pitching moment: ``lift``
-    itself unless the longitudinal model (:class:`flightmech.longitudinal.LongitudinalModel`,
-    or None) gives Cm0, so that alpha_e and delta_e solve lift and moment together.
+    itself unless the longitudinal model (:class:`flightmech.model.LongitudinalModel`, or None)
+    gives Cm0, so that alpha_e and delta_e solve lift and moment together.
 
     With q_hat = q_e c/(2V) = g (n - 1) c/(2 V^2), the moment
     ``Cm0 + Cm_alpha alpha + Cm_delta_e delta_e + Cm_q q_hat = 0`` gives delta_e(alpha), and the
@@ -684,6 +720,22 @@ def elevator_lift(lift: LiftModel, longitudinal, *, speed, load_factor, g: float
 
     which :func:`trim` solves with the drag polar of that total lift (the drag of the elevator,
     CD_delta_e, is not in the polar). Arrays of speed and load factor give arrays of CL0'.
+
+    Parameters
+    ----------
+    lift : LiftModel
+    longitudinal : LongitudinalModel or None
+    speed : float or ndarray
+        True airspeed V [m/s].
+    load_factor : float or ndarray
+        n [-].
+    g : float
+        [m/s^2]
+
+    Returns
+    -------
+    LiftModel
+        CL0' [-] and CL_alpha' [1/rad] (CL0' an array for arrays of speed or load factor).
     """
     lon = longitudinal
     if lift is None or lon is None or lon.Cm0 is None or lon.Cm_delta_e == 0:

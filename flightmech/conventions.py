@@ -94,6 +94,12 @@ class OutputConventions:
     coefficients_from_file: bool = False
 
     def to_dict(self) -> dict:
+        """JSON-ready record of the fields (``which``, ``axes``, ``axes_alpha``, ...).
+
+        Returns
+        -------
+        dict
+        """
         from .facts import record
 
         return record(dataclasses.asdict(self).items())
@@ -111,7 +117,24 @@ def _check_choice(which: str) -> None:
 
 
 def in_force(aircraft: Aircraft, which: str = "notes") -> OutputConventions:
-    """The conventions of results given in ``which`` (``"notes"``, ``"file"``) for ``aircraft``."""
+    """The conventions of results given in ``which`` for an aircraft.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+    which : str
+        ``"notes"`` (the notes' signs, body axes, per rad, l/V rates) or ``"file"`` (the
+        conventions the file declares).
+
+    Returns
+    -------
+    OutputConventions
+
+    Raises
+    ------
+    InputError
+        ``which`` neither of the two (a parameter problem ``conventions``).
+    """
     _check_choice(which)
     if which == "notes":
         return OutputConventions("notes")
@@ -132,11 +155,21 @@ def in_force(aircraft: Aircraft, which: str = "notes") -> OutputConventions:
 
 
 def control_sign(conventions: Conventions | OutputConventions, control: str) -> float:
-    """The factor from the notes' sign of ``control`` (``"delta_a"``, ``"delta_r"``) to the
-    sign the conventions declare: -1.0 for stick-right ailerons or a right-pedal rudder, else 1.0.
+    """The factor from the notes' sign of a control to the sign the conventions declare.
 
     A deflection, a gain per unit of the control, or a derivative with respect to it in the file's
     sign is this factor times the notes' value (the factor is its own inverse).
+
+    Parameters
+    ----------
+    conventions : Conventions or OutputConventions
+    control : str
+        ``"delta_a"`` or ``"delta_r"``.
+
+    Returns
+    -------
+    float
+        -1.0 for stick-right ailerons or a right-pedal rudder, else 1.0.
     """
     if control == "delta_a":
         return -1.0 if conventions.aileron == "stick_right" else 1.0
@@ -146,8 +179,18 @@ def control_sign(conventions: Conventions | OutputConventions, control: str) -> 
 
 
 def control_of(name: str) -> str | None:
-    """The control a quantity is a derivative, gain or deflection of, from its field name
-    (``Cl_delta_a``, ``Yv_delta_r``, ``delta_a``), or None."""
+    """The control a quantity is a derivative, gain or deflection of, from its field name.
+
+    Parameters
+    ----------
+    name : str
+        ``Cl_delta_a``, ``Yv_delta_r``, ``delta_a``, ...
+
+    Returns
+    -------
+    str or None
+        ``"delta_a"`` or ``"delta_r"``; None for a quantity of no control.
+    """
     for control in CONTROLS:
         if name == control or name.endswith("_" + control) or f"_{control}_" in name:
             return control
@@ -224,6 +267,19 @@ def file_coefficients(
     the span) when declared, per deg when declared. The result is a :class:`LateralAero` whose
     fields hold the file's numbers (not the model's convention: do not analyse it).
 
+    Parameters
+    ----------
+    aero : LateralAero
+        The model's coefficients (notes' convention).
+    geometry : Geometry
+    conventions : Conventions
+        The file's.
+
+    Returns
+    -------
+    LateralAero
+        The file's numbers.
+
     Raises
     ------
     InputError
@@ -241,9 +297,22 @@ def file_coefficients(
 def notes_coefficients(
     file_aero: LateralAero, geometry: Geometry, conventions: Conventions
 ) -> LateralAero:
-    """A file's coefficients (as :func:`file_coefficients` gives them) in the notes' convention:
-    the loader's conversion (per deg -> per rad, b/2V -> l/V, file -> notes' signs, stability ->
-    body axes)."""
+    """A file's coefficients (as :func:`file_coefficients` gives them) in the notes' convention: the
+    loader's conversion (per deg -> per rad, b/2V -> l/V, file -> notes' signs, stability -> body
+    axes).
+
+    Parameters
+    ----------
+    file_aero : LateralAero
+        The file's numbers.
+    geometry : Geometry
+    conventions : Conventions
+
+    Returns
+    -------
+    LateralAero
+        The model's coefficients.
+    """
     factors = _factors(geometry, conventions)
     values = {k: v / factors[k] for k, v in file_aero.__dict__.items()}
     if conventions.aero_axes == "stability":
@@ -282,7 +351,7 @@ def _signed_fields(result: Any, conventions: Conventions) -> Any:
 
 
 def in_conventions(result: Any, aircraft: Aircraft) -> Any:
-    """A result of ``aircraft`` in the file's declared conventions.
+    """A result of an aircraft in the file's declared conventions.
 
     * a :class:`LateralAero` of a coefficient file: :func:`file_coefficients`; of a
       derivative-level file: the control signs only;
@@ -294,6 +363,16 @@ def in_conventions(result: Any, aircraft: Aircraft) -> Any:
 
     For transfer functions and time responses, analyse :func:`with_file_signs` instead (their
     numerators and inputs are per unit of a control without naming it).
+
+    Parameters
+    ----------
+    result : LateralAero, LateralDerivatives, TurnResult or TurnSolution
+    aircraft : Aircraft
+        The aircraft the result is of (its conventions).
+
+    Returns
+    -------
+    The same type as ``result``.
 
     Raises
     ------
@@ -325,7 +404,16 @@ def with_file_signs(aircraft: Aircraft) -> Aircraft:
     :func:`~flightmech.timeresp.response`) gives gains, numerators and responses per unit of
     the file's deflection, and takes input amplitudes in the file's sign. The analyses hold for
     either sign of a control; only words about the stick's or a pedal's side depend on it (say
-    them with :func:`control_sign`). A file in the notes' signs is returned as it is.
+    them with :func:`control_sign`).
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+
+    Returns
+    -------
+    Aircraft
+        ``aircraft`` itself when the file is in the notes' signs.
     """
     c = aircraft.conventions
     if control_sign(c, "delta_a") == 1.0 and control_sign(c, "delta_r") == 1.0:

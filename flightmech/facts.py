@@ -31,9 +31,20 @@ leaves this module)."""
 
 
 def unit_key(name: str, unit: str) -> str:
-    """The key of a quantity in CSV headers and JSON records: ``t_half`` + ``s`` -> ``t_half_s``;
-    a name that ends with its unit already is not suffixed twice (``magnitude_db`` + ``dB`` ->
-    ``magnitude_dB``, never ``magnitude_db_dB``)."""
+    """The key of a quantity in CSV headers and JSON records: ``t_half`` + ``s`` -> ``t_half_s``; a
+    name that ends with its unit already is not suffixed twice (``magnitude_db`` + ``dB`` ->
+    ``magnitude_dB``, never ``magnitude_db_dB``).
+
+    Parameters
+    ----------
+    name : str
+    unit : str
+        An SI unit text (``m/s``, ``kg*m^2``, ``""``).
+
+    Returns
+    -------
+    str
+    """
     suffix = format_unit_suffix(unit) if unit else ""
     if not suffix:
         return name
@@ -43,12 +54,22 @@ def unit_key(name: str, unit: str) -> str:
 
 
 def json_value(v: Any) -> Any:
-    """A JSON-ready value: +-inf -> None (null), complex -> {re, im}, a record's or a list's
-    values that do not apply (NaN, None) left out.
+    """A JSON-ready value: +-inf -> None (null), complex -> {re, im}, a record's or a list's values
+    that do not apply (NaN, None) left out.
 
     A value that does not apply given alone has no record to be left out of: it is None. A
     record that must leave such a value out is built with :func:`record`, not by putting
     ``json_value(x)`` in a dict.
+
+    Parameters
+    ----------
+    v : object
+        A number, array, enumeration, dataclass with ``to_dict``, mapping or sequence of them.
+
+    Returns
+    -------
+    object
+        Made of dicts, lists, str, int, float, bool and None.
     """
     j = _convert(v)
     return None if j is _OMIT else j
@@ -85,6 +106,14 @@ def record(items: Iterable[tuple[str, Any]]) -> Record:
 
     The result is a :class:`Record`: nested in another record it keeps its nulls (infinite
     values), where a plain dict's None values are read as values that do not apply.
+
+    Parameters
+    ----------
+    items : iterable of (str, object)
+
+    Returns
+    -------
+    Record
     """
     out = Record()
     for k, v in items:
@@ -103,6 +132,12 @@ class Record(dict):
     """
 
     def to_dict(self) -> Record:
+        """The record itself (already JSON-ready).
+
+        Returns
+        -------
+        Record
+        """
         return self
 
 
@@ -123,7 +158,13 @@ class Columns:
     present: np.ndarray | None = None
 
     def records(self) -> list[Record | None]:
-        """The rows as records (None for a row that does not have this object)."""
+        """The rows as records.
+
+        Returns
+        -------
+        list of Record or None
+            None for a row that does not have this object.
+        """
         values = [
             (k, v.records() if isinstance(v, Columns) else np.asarray(v).tolist())
             for k, v in self.members.items()

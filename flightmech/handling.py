@@ -328,7 +328,12 @@ class Requirement:
 
     def to_dict(self) -> dict:
         """JSON-ready record (flightmech.facts): the Level as a code, 4 worse than Level 3; the
-        bounds by Level, a Level without a requirement left out, an infinite bound null."""
+        bounds by Level, a Level without a requirement left out, an infinite bound null.
+
+        Returns
+        -------
+        dict
+        """
         from .facts import Record, record
 
         return Record(
@@ -360,6 +365,11 @@ def divergent_overdamped_dutch_roll() -> Requirement:
 
     With s1 s2 <= 0 there is no natural frequency sqrt(s1 s2) to grade (3.3.1.1, Table VI): the
     mode diverges in yaw, worse than Level 3.
+
+    Returns
+    -------
+    Requirement
+        Not graded (``level`` None: worse than Level 3).
     """
     return Requirement(
         key="dutch_roll",
@@ -379,6 +389,11 @@ def roll_spiral_double_root_at_zero() -> Requirement:
     """The 3.3.1.4 requirement of roll and spiral merged into a double root at zero.
 
     zeta_RS*omega_RS cannot be formed: not gradable, worse than Level 3.
+
+    Returns
+    -------
+    Requirement
+        Not graded (``level`` None: worse than Level 3).
     """
     return Requirement(
         key="roll_spiral_zeta_omega_n",
@@ -417,10 +432,19 @@ class HandlingQualities:
         return WORSE_THAN_LEVEL_3 if self.level is None else self.level
 
     def family_level(self, family: str | None) -> int | None:
-        """The Level code of one requirement family (a mode's, ``registry.mode_info(key)
-        .requirement``): the worst over its requirements, 1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`;
-        None when no requirement of the family was graded (an unnamed root, a mode no
-        requirement grades)."""
+        """The Level code of one requirement family: the worst over its requirements.
+
+        Parameters
+        ----------
+        family : str or None
+            A mode's family (``registry.mode_info(key).requirement``); None: no family.
+
+        Returns
+        -------
+        int or None
+            1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`; None when no requirement of the family was graded
+            (an unnamed root, a mode no requirement grades).
+        """
         codes = [
             WORSE_THAN_LEVEL_3 if r.level is None else r.level
             for r in self.requirements
@@ -442,10 +466,20 @@ def _quote_alternatives(names: Sequence[str]) -> str:
 
 
 def normalise_class(text: str) -> str:
-    """Return the canonical MIL-F-8785C 1.3 Class name (one of :data:`AIRCRAFT_CLASSES`).
+    """The canonical MIL-F-8785C 1.3 Class name.
 
     Case and surrounding blanks are ignored. Only roman numerals are accepted. A bare ``"II"`` is
     refused, because Tables VI and VII treat II-C and II-L differently (1.3.1).
+
+    Parameters
+    ----------
+    text : str
+        ``"iv"``, ``" II-C "``.
+
+    Returns
+    -------
+    str
+        One of :data:`AIRCRAFT_CLASSES`.
 
     Raises
     ------
@@ -493,9 +527,18 @@ _CATEGORY_WORD = re.compile(r"CAT(?:EGORY)?[\s_.-]*([ABC])")
 
 
 def normalise_category(text: str) -> str:
-    """Return the canonical MIL-F-8785C 1.4 Flight Phase Category (``"A"``, ``"B"`` or ``"C"``).
+    """The canonical MIL-F-8785C 1.4 Flight Phase Category.
 
     Case and surrounding blanks are ignored.
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    str
+        ``"A"``, ``"B"`` or ``"C"``.
 
     Raises
     ------
@@ -530,9 +573,18 @@ FLIGHT_PHASES = tuple(_FLIGHT_PHASES)
 
 
 def normalise_flight_phase(text: str) -> str:
-    """Return the canonical MIL-F-8785C 1.4 Flight Phase code (one of :data:`FLIGHT_PHASES`).
+    """The canonical MIL-F-8785C 1.4 Flight Phase code.
 
     Case and surrounding blanks are ignored.
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    str
+        One of :data:`FLIGHT_PHASES`.
 
     Raises
     ------
@@ -566,7 +618,17 @@ def normalise_flight_phase(text: str) -> str:
 
 
 def flight_phase_category(flight_phase: str) -> str:
-    """The Category of a Flight Phase (MIL-F-8785C 1.4): ``"CO"`` -> ``"A"``."""
+    """The Category of a Flight Phase (MIL-F-8785C 1.4): ``"CO"`` -> ``"A"``.
+
+    Parameters
+    ----------
+    flight_phase : str
+
+    Returns
+    -------
+    str
+        ``"A"``, ``"B"`` or ``"C"``.
+    """
     return _FLIGHT_PHASES[normalise_flight_phase(flight_phase)][1]
 
 
@@ -686,9 +748,20 @@ def dutch_roll_levels(
 def roll_levels(tau, aircraft_class: str, category: str) -> np.ndarray:
     """Roll-mode Level, MIL-F-8785C 3.3.1.2 and Table VII, element-wise.
 
-    ``tau`` is the roll-mode time constant [s], tau_R = -1/sigma_roll. It must be no greater than
-    the Table VII value. A tau_R <= 0 (an unstable roll mode) or inf is worse than Level 3.
-    Returns 1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
+    tau_R must be no greater than the Table VII value. A tau_R <= 0 (an unstable roll mode) or
+    inf is worse than Level 3.
+
+    Parameters
+    ----------
+    tau : float or array_like
+        Roll-mode time constant tau_R = -1/sigma_roll [s].
+    aircraft_class, category : str
+        MIL-F-8785C Class and Flight Phase Category.
+
+    Returns
+    -------
+    ndarray of int
+        1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`, the shape of ``tau``.
     """
     cls, cat = normalise_class(aircraft_class), normalise_category(category)
     t = _checked("roll time constant", tau, lambda a: ~np.isnan(a), "a number")
@@ -699,10 +772,20 @@ def roll_levels(tau, aircraft_class: str, category: str) -> np.ndarray:
 def spiral_levels(t2, aircraft_class: str, category: str) -> np.ndarray:
     """Spiral Level, MIL-F-8785C 3.3.1.3 and Table VIII, element-wise.
 
-    ``t2`` is the time for the bank angle to double [s], > 0 and ``inf`` for a stable spiral (which
-    is Level 1). It must be greater than the Table VIII value. Table VIII does not depend on the
-    Class, but the Class is checked all the same.
-    Returns 1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
+    T2 must be greater than the Table VIII value. Table VIII does not depend on the Class, but the
+    Class is checked all the same.
+
+    Parameters
+    ----------
+    t2 : float or array_like
+        Time for the bank angle to double [s], > 0, ``inf`` for a stable spiral (which is Level
+        1).
+    aircraft_class, category : str
+
+    Returns
+    -------
+    ndarray of int
+        1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
     """
     normalise_class(aircraft_class)
     cat = normalise_category(category)
@@ -718,9 +801,22 @@ def spiral_levels(t2, aircraft_class: str, category: str) -> np.ndarray:
 def roll_spiral_levels(zeta, omega_n, category: str) -> np.ndarray:
     """Coupled roll-spiral Level, MIL-F-8785C 3.3.1.4, element-wise.
 
-    Categories B and C need zeta_RS*omega_nRS to exceed 0.5 / 0.3 / 0.15 rad/s for Levels 1/2/3. In
-    Category A a coupled roll-spiral mode is not permitted, so the result is
+    Categories B and C need zeta_RS*omega_nRS to exceed 0.5 / 0.3 / 0.15 rad/s for Levels 1/2/3.
+    In Category A a coupled roll-spiral mode is not permitted, so the result is
     :data:`WORSE_THAN_LEVEL_3`.
+
+    Parameters
+    ----------
+    zeta : float or array_like
+        Damping ratio of the roll-spiral oscillation [-].
+    omega_n : float or array_like
+        Its natural frequency [rad/s], > 0.
+    category : str
+
+    Returns
+    -------
+    ndarray of int
+        1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
     """
     cat = normalise_category(category)
     z = _checked("roll-spiral zeta", zeta, np.isfinite, "finite")
@@ -1096,8 +1192,21 @@ def _floor_key(cls: str, cat: str) -> tuple[str, str]:
 
 def phugoid_levels(zeta, t_double) -> np.ndarray:
     """Phugoid Level, MIL-F-8785C 3.2.1.2, element-wise: Level 1 zeta_p >= 0.04, Level 2
-    zeta_p >= 0, Level 3 T2 >= 55 s. ``zeta`` may be NaN (no damping ratio: a split phugoid
-    with a divergent root), then only Level 3 by ``t_double`` (inf for a stable phugoid)."""
+    zeta_p >= 0, Level 3 T2 >= 55 s.
+
+    Parameters
+    ----------
+    zeta : float or array_like
+        Phugoid damping ratio [-]; NaN when it has none (a split phugoid with a divergent root):
+        then only Level 3 by ``t_double``.
+    t_double : float or array_like
+        Time to double [s], > 0, inf for a stable phugoid.
+
+    Returns
+    -------
+    ndarray of int
+        1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
+    """
     z = np.asarray(zeta, dtype=float)
     t2 = _checked("phugoid time to double", t_double, lambda a: a > 0, "positive")
     with np.errstate(invalid="ignore"):
@@ -1105,7 +1214,19 @@ def phugoid_levels(zeta, t_double) -> np.ndarray:
 
 
 def short_period_damping_levels(zeta, category: str) -> np.ndarray:
-    """Short-period damping Level, 3.2.2.1.2 and Table IV, element-wise."""
+    """Short-period damping Level, 3.2.2.1.2 and Table IV, element-wise.
+
+    Parameters
+    ----------
+    zeta : float or array_like
+        Short-period damping ratio [-].
+    category : str
+
+    Returns
+    -------
+    ndarray of int
+        1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
+    """
     cat = normalise_category(category)
     z = _checked("short-period zeta", zeta, np.isfinite, "finite")
     rows = _TABLE_IV[cat]
@@ -1115,7 +1236,21 @@ def short_period_damping_levels(zeta, category: str) -> np.ndarray:
 def short_period_frequency_levels(omega_n, n_alpha, aircraft_class: str, category: str):
     """Short-period frequency Level, 3.2.2.1.1 (Figures 1-3), element-wise: the CAP
     omega_sp^2/(n/alpha) within the Level's limits, omega_sp above its floor and n/alpha above
-    its floor (Figure 3)."""
+    its floor (Figure 3).
+
+    Parameters
+    ----------
+    omega_n : float or array_like
+        Short-period natural frequency omega_sp [rad/s], > 0.
+    n_alpha : float or array_like
+        Load factor per angle of attack n/alpha [g/rad], > 0.
+    aircraft_class, category : str
+
+    Returns
+    -------
+    ndarray of int
+        1, 2, 3 or :data:`WORSE_THAN_LEVEL_3`.
+    """
     cls, cat = normalise_class(aircraft_class), normalise_category(category)
     w = _checked("short-period omega_n", omega_n, lambda a: np.isfinite(a) & (a > 0), "positive")
     na = _checked("n/alpha", n_alpha, lambda a: np.isfinite(a) & (a > 0), "positive")
@@ -1285,6 +1420,16 @@ def longitudinal_levels(
         A divergent root other than the phugoid's (3.2.2.1): its time to double and what it is
         (:data:`DIVERGENCES`); worse than Level 3. It replaces ``short_period`` (a divergent
         short period has no omega_sp to grade), so the two cannot be given together.
+
+    Returns
+    -------
+    HandlingQualities
+        One :class:`Requirement` per graded quantity, and the worst Level over them.
+
+    Raises
+    ------
+    InputError
+        Nothing to grade, ``short_period`` with ``divergence``, or an unknown Class or Category.
     """
     cls, cat = normalise_class(aircraft_class), normalise_category(category)
     if phugoid is None and short_period is None and divergence is None:

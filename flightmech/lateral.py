@@ -141,20 +141,49 @@ class LateralDerivatives:
         return self.Y_delta_r / self.V
 
     def uncoupled(self, x: str) -> tuple:
-        """The I_xz-free derivatives ``(L_x / I_x, N_x / I_z)`` of note 001 §6 [1/s^2 or 1/s]."""
+        """The I_xz-free derivatives of one variable (note 001 §6).
+
+        Parameters
+        ----------
+        x : str
+            ``beta``, ``p``, ``r``, ``delta_a`` or ``delta_r``.
+
+        Returns
+        -------
+        (float or ndarray, float or ndarray)
+            ``(L_x / I_x, N_x / I_z)`` [1/s^2 per rad for beta and the controls, 1/s for p and r].
+        """
         lx, nx = _dimensional(self, x)
         return lx / self.Ix, nx / self.Iz
 
     def state_matrix(self) -> np.ndarray:
-        """State matrix A for X = (phi, beta, p, r), shape (..., 4, 4) (note 001 §7)."""
+        """State matrix A for X = (phi, beta, p, r) (note 001 §7, :func:`state_matrix`).
+
+        Returns
+        -------
+        ndarray
+            Shape (..., 4, 4) [SI, rad].
+        """
         return state_matrix(self)
 
     def input_matrix(self) -> np.ndarray:
-        """Input matrix B for U = (delta_a, delta_r), shape (..., 4, 2) (note 001 §7)."""
+        """Input matrix B for U = (delta_a, delta_r) (note 001 §7, :func:`input_matrix`).
+
+        Returns
+        -------
+        ndarray
+            Shape (..., 4, 2) [SI, per rad].
+        """
         return input_matrix(self)
 
     def as_dict(self) -> dict[str, float]:
-        """All numeric fields as a plain mapping (without :attr:`condition`)."""
+        """All numeric fields as a plain mapping (without :attr:`condition`).
+
+        Returns
+        -------
+        dict of str to float or ndarray
+            [SI, rad]
+        """
         return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "condition"}
 
     def to_dict(self) -> dict:
@@ -163,7 +192,12 @@ class LateralDerivatives:
         ``Ix_kg_m2`` ...), the side-force, primed and dimensional derivatives of
         :data:`SIDE_FORCE`, :data:`PRIMED`, :data:`DIMENSIONAL` (``Yv_beta_1_s``,
         ``l_beta_1_s2``, ``L_p_N_m_s``; per rad), and the state and input matrices ``A``
-        (X = phi, beta, p, r) and ``B`` (U = delta_a, delta_r) [SI, rad]."""
+        (X = phi, beta, p, r) and ``B`` (U = delta_a, delta_r) [SI, rad].
+
+        Returns
+        -------
+        dict
+        """
         items = [("condition", self.condition)]
         items += [(unit_key(k, u), _plain(getattr(self, k))) for k, u in MASS_QUANTITIES]
         items += [
@@ -197,6 +231,18 @@ def couple(L, N, mass: MassProperties) -> tuple:
 
     ``l_x = (I_z L_x + I_xz N_x) / (I_x I_z - I_xz^2)``,
     ``n_x = (I_xz L_x + I_x N_x) / (I_x I_z - I_xz^2)``.
+
+    Parameters
+    ----------
+    L, N : float or ndarray
+        Rolling and yawing moment derivatives of one variable [N m per unit of it].
+    mass : MassProperties
+        I_x, I_z, I_xz [kg m^2], body axes.
+
+    Returns
+    -------
+    (float or ndarray, float or ndarray)
+        ``(l_x, n_x)`` [1/s^2 per unit of the variable].
     """
     det = mass.Ix * mass.Iz - mass.Ixz**2
     return (mass.Iz * L + mass.Ixz * N) / det, (mass.Ixz * L + mass.Ix * N) / det
@@ -206,6 +252,18 @@ def uncouple(l, n, mass: MassProperties) -> tuple:
     """Unprimed dimensional derivatives from primed ones (docs/model.md §2, inverse).
 
     ``L_x = I_x l_x - I_xz n_x``, ``N_x = I_z n_x - I_xz l_x``.
+
+    Parameters
+    ----------
+    l, n : float or ndarray
+        Primed derivatives of one variable [1/s^2 per unit of it].
+    mass : MassProperties
+        I_x, I_z, I_xz [kg m^2], body axes.
+
+    Returns
+    -------
+    (float or ndarray, float or ndarray)
+        ``(L_x, N_x)`` [N m per unit of the variable].
     """
     return mass.Ix * l - mass.Ixz * n, mass.Iz * n - mass.Ixz * l
 
@@ -378,7 +436,18 @@ def lateral_derivatives(
     aircraft: Aircraft, spec: ConditionSpec | None = None
 ) -> tuple[LateralDerivatives, FlightCondition]:
     """``(derivatives(aircraft, spec), its resolved condition)``: the older form, kept for the
-    callers that unpack the pair."""
+    callers that unpack the pair.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+    spec : ConditionSpec, optional
+        As :func:`derivatives`.
+
+    Returns
+    -------
+    (LateralDerivatives, FlightCondition)
+    """
     d = derivatives(aircraft, spec)
     return d, d.condition
 
@@ -413,7 +482,39 @@ def primed_derivatives(
 
     For checking against the notes' printed lists (Airbus, Mirage) and for constructed cases.
     Without ``mass`` a unit inertia (I_x = I_y = I_z = 1, I_xz = 0) is assumed, so the unprimed
-    fields equal the primed ones. ``Yv_p``, ``Yv_r`` are Y_p/V, Y_r/V [-] (0: the notes' model).
+    fields equal the primed ones.
+
+    Parameters
+    ----------
+    V : float
+        True airspeed [m/s].
+    alpha : float
+        alpha_e [rad].
+    theta : float, optional
+        theta_e [rad] (default: alpha, level flight).
+    q_e : float
+        Pitch rate of the reference pull-up [rad/s].
+    g : float
+        [m/s^2]
+    Yv_beta : float
+        Y_beta / V [1/s].
+    l_beta, l_p, l_r, n_beta, n_p, n_r : float
+        Primed derivatives [1/s^2 per rad, 1/s].
+    Yv_delta_a, Yv_delta_r : float
+        Y_delta / V [1/s per rad].
+    l_delta_a, l_delta_r, n_delta_a, n_delta_r : float
+        [1/s^2 per rad]
+    Yv_p, Yv_r : float
+        Y_p / V, Y_r / V [-] (0: the notes' model).
+    mass : MassProperties, optional
+    rho : float
+        Density [kg/m^3] (NaN: not known).
+    load_factor : float
+        n [-] (NaN: not known).
+
+    Returns
+    -------
+    LateralDerivatives
     """
     mass = mass or MassProperties(m=1.0, Ix=1.0, Iy=1.0, Iz=1.0, Ixz=0.0)
     theta = alpha if theta is None else theta
@@ -475,7 +576,17 @@ def state_matrix(d: LateralDerivatives) -> np.ndarray:
 
     (note 001 §7 with correction 10: the (1,1) element has no /V_e; the side force of p and r,
     Y_p/V and Y_r/V, beside the kinematic sin(alpha_e), -cos(alpha_e); the notes' model has
-    Y_p = Y_r = 0; docs/model.md §3). Shape (..., 4, 4).
+    Y_p = Y_r = 0; docs/model.md §3).
+
+    Parameters
+    ----------
+    d : LateralDerivatives
+        Scalars or arrays (a sweep).
+
+    Returns
+    -------
+    ndarray
+        Shape (..., 4, 4) [SI, rad].
     """
     th = np.asarray(d.theta, dtype=float)
     V = np.asarray(d.V, dtype=float)
@@ -503,7 +614,17 @@ def state_matrix(d: LateralDerivatives) -> np.ndarray:
 
 
 def input_matrix(d: LateralDerivatives) -> np.ndarray:
-    """Input matrix B for U = (delta_a, delta_r) (note 001 §7); shape (..., 4, 2)."""
+    """Input matrix B for U = (delta_a, delta_r) (note 001 §7).
+
+    Parameters
+    ----------
+    d : LateralDerivatives
+
+    Returns
+    -------
+    ndarray
+        Shape (..., 4, 2) [SI, per rad].
+    """
     V = np.asarray(d.V, dtype=float)
     return _matrix(
         (

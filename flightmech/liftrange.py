@@ -76,7 +76,13 @@ class LiftRange:
         return bool(np.any(self.beyond))
 
     def to_dict(self) -> dict:
-        """JSON-ready (facts.py scheme; a scalar range)."""
+        """JSON-ready (facts.py scheme; a scalar range): ``CL_e``, ``alpha_linear_rad``, ``limit``,
+        ``bound`` (unit-suffixed when it is an angle) and ``beyond``.
+
+        Returns
+        -------
+        dict
+        """
         unit = "" if self.limit in ("CL_max", "CL_ceiling") else "_rad"
         return record(
             [
@@ -97,7 +103,20 @@ def _plain(x):
 
 
 def lift_range(lift: LiftModel | None, CL_e) -> LiftRange:
-    """The lift model's range at the lift coefficients ``CL_e`` (module docstring)."""
+    """The lift model's range at some lift coefficients (module docstring).
+
+    Parameters
+    ----------
+    lift : LiftModel or None
+        None: no lift model (the range is then the ceiling :data:`CL_CEILING`).
+    CL_e : float or array_like
+        Lift coefficients the conditions need [-].
+
+    Returns
+    -------
+    LiftRange
+        Scalars for a scalar ``CL_e``, else arrays of its shape.
+    """
     cl = np.asarray(CL_e, dtype=float)
     scalar = cl.ndim == 0
     alin = None if lift is None else (cl - lift.CL0) / lift.CL_alpha

@@ -309,8 +309,21 @@ def read_text(path: str | os.PathLike, display: str | None = None) -> str:
 
 
 def parse_yaml(text: str, display: str, expected: str = "a mapping of aircraft data") -> Node:
-    """Parse YAML text into a located :class:`Node` tree (``expected``: what the file should
-    hold, for the message of an empty one).
+    """Parse YAML text into a located :class:`~flightmech.loader_parts.Node` tree.
+
+    Parameters
+    ----------
+    text : str
+        The file's text.
+    display : str
+        The file's name as the user gave it (the ``file`` of the problems).
+    expected : str
+        What the file should hold, for the message of an empty one.
+
+    Returns
+    -------
+    Node
+        The document's root, every value with its line and column.
 
     Raises
     ------
@@ -1497,7 +1510,13 @@ def _sorted(problems: list[Problem]) -> list[Problem]:
 
 
 def bundled_dir() -> Path:
-    """Folder of the bundled aircraft files."""
+    """Folder of the bundled aircraft files.
+
+    Returns
+    -------
+    Path
+        The installed package's ``aircraft`` folder (or the source tree's).
+    """
     here = Path(__file__).resolve().parent
     for cand in (here / "aircraft", here.parent / "aircraft"):
         if cand.is_dir():
@@ -1511,17 +1530,32 @@ def bundled_dir() -> Path:
 
 
 def bundled_aircraft() -> tuple[str, ...]:
-    """The names of the bundled aircraft files, sorted (``("airbus.yaml", "mach2.yaml", ...)``).
+    """The names of the bundled aircraft files.
 
     :func:`load` resolves each name when no file of that name is in the working folder;
     ``bundled_dir() / name`` is the file itself.
+
+    Returns
+    -------
+    tuple of str
+        Sorted (``("airbus.yaml", "mach2.yaml", ...)``); empty when the folder is missing.
     """
     d = bundled_dir()
     return tuple(sorted(p.name for p in d.glob("*.yaml"))) if d.is_dir() else ()
 
 
 def resolve_path(name: str | os.PathLike) -> Path:
-    """A path as given if it exists, else a bundled file of that name (with or without .yaml)."""
+    """A path as given if it exists, else a bundled file of that name (with or without .yaml).
+
+    Parameters
+    ----------
+    name : str or PathLike
+
+    Returns
+    -------
+    Path
+        The file to read (``name`` itself when neither exists: reading it reports that).
+    """
     p = Path(name)
     if p.exists():
         return p
@@ -1574,6 +1608,16 @@ def file_loader(path: str | os.PathLike) -> Callable[[dict[str, str | float] | N
     """:func:`load` of one file for many sets of overrides: the file is read and parsed once (a
     field sweep loads its file once per value of the field).
 
+    Parameters
+    ----------
+    path : str or PathLike
+        The aircraft file (a bundled name resolves as in :func:`load`).
+
+    Returns
+    -------
+    callable
+        ``load_with(overrides=None) -> Aircraft``, as ``load(path, overrides=overrides)``.
+
     Raises
     ------
     InputError
@@ -1594,7 +1638,19 @@ def file_loader(path: str | os.PathLike) -> Callable[[dict[str, str | float] | N
 def load_aircraft(
     path: str | os.PathLike, *, overrides: dict[str, str | float] | None = None
 ) -> Loaded:
-    """``Loaded(load(path), its warnings)``: the older form, kept for its callers."""
+    """``Loaded(load(path), its warnings)``: the older form, kept for its callers.
+
+    Parameters
+    ----------
+    path : str or PathLike
+    overrides : dict, optional
+        As :func:`load`.
+
+    Returns
+    -------
+    Loaded
+        The aircraft and its plausibility warnings.
+    """
     ac = load(path, overrides=overrides)
     return Loaded(ac, ac.warnings)
 
@@ -1615,6 +1671,18 @@ def load_condition(path: str | os.PathLike, base: ConditionSpec | None = None) -
     stated at (at the new one they move with the lift model's trim,
     :attr:`ConditionSpec.alpha_load_factor`), ``alpha`` without ``theta`` drops a stated theta
     (gamma = 0).
+
+    Parameters
+    ----------
+    path : str or PathLike
+        The condition file.
+    base : ConditionSpec, optional
+        The condition its values replace (an aircraft's ``condition``).
+
+    Returns
+    -------
+    ConditionSpec
+        SI, radians.
 
     Raises
     ------

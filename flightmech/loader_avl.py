@@ -73,6 +73,12 @@ def aero_section(sec: Section, conventions: dict[str, str], stated: dict, base: 
         Locations of the fields the file states (``conventions.aileron``, ...).
     base : Path
         Folder of the aircraft file (the ST path is relative to it).
+
+    Returns
+    -------
+    AvlSection
+        What the ST file gives (its fields None where it could not be read), with its problems
+        and provenance.
     """
     name = sec.text("avl", required=True)
     unit = sec.text("length_unit", required=True)
@@ -243,7 +249,20 @@ def _beta_warning(st: A.AvlStability) -> tuple[Problem, ...]:
 
 def plausibility(st: A.AvlStability, aero: LateralAero) -> tuple[Problem, ...]:
     """The sign checks of the YAML coefficients (on the model, as for a YAML file), as warnings
-    located at the AVL value each coefficient came from."""
+    located at the AVL value each coefficient came from.
+
+    Parameters
+    ----------
+    st : AvlStability
+        The parsed ST file.
+    aero : LateralAero
+        Its lateral coefficients in the model's convention.
+
+    Returns
+    -------
+    tuple of Problem
+        One warning per failed check (:data:`flightmech.model.PLAUSIBILITY`).
+    """
     label = {v: k for k, v in A.MODEL_KEY.items()}
     out = []
     for coeff, _deriv, bad, what, sign in PLAUSIBILITY:
@@ -256,7 +275,18 @@ def plausibility(st: A.AvlStability, aero: LateralAero) -> tuple[Problem, ...]:
 
 
 def cdo_text(drag: A.ProfileDrag, st: A.AvlStability) -> str:
-    """Where the CDo put back into CY_beta came from, for provenance and comments."""
+    """Where the CDo put back into CY_beta came from, for provenance and comments.
+
+    Parameters
+    ----------
+    drag : ProfileDrag
+    st : AvlStability
+
+    Returns
+    -------
+    str
+        ``CDo = 0.02 as stated``, or the ST file's entry it was read from.
+    """
     if drag.source is A.CDoSource.STATED:
         return f"CDo = {drag.value:.6g} as stated"
     if drag.source is A.CDoSource.CDVIS:
@@ -316,7 +346,16 @@ def _at(st: A.AvlStability, e: A.Entry) -> str:
 
 
 def control_axes_text(st: A.AvlStability) -> str:
-    """How the control moment derivatives were read (for provenance and comments)."""
+    """How the control moment derivatives were read (for provenance and comments).
+
+    Parameters
+    ----------
+    st : AvlStability
+
+    Returns
+    -------
+    str
+    """
     if st.control_moment_axes is A.ControlAxes.BODY:
         return "body-axis moments (AVL <= 3.40 does not rotate them), rotated once"
     if st.padded_indices:
@@ -350,12 +389,22 @@ def _control_provenance(st, ctrl, role, aero, line) -> list[Provenance]:
 
 
 def geometry_disagreements(section: AvlSection, given: dict[str, tuple[float, str]]) -> dict:
-    """The ``geometry`` values given with the AVL form that disagree with AVL's reference
-    values: {key: message}. ``given``: {key: (SI value, text as written)}.
+    """The ``geometry`` values given with the AVL form that disagree with AVL's reference values.
 
     A value agrees when it is within the round-off of both printed numbers (half a unit of the
     last digit AVL printed plus half a unit of the last digit written): the AVL coefficients are
     normalised by AVL's reference values, so another one would rescale every coefficient.
+
+    Parameters
+    ----------
+    section : AvlSection
+    given : dict of str to (float, str)
+        ``{key: (SI value [m or m^2], text as written)}`` of ``S``, ``b``, ``c``, ``l``.
+
+    Returns
+    -------
+    dict of str to str
+        ``{key: message}`` of the disagreeing values (empty when the ST file was not read).
     """
     st, length = section.stability, section.length
     if st is None or length is None or section.geometry is None:
@@ -393,8 +442,26 @@ def alpha_warning(
     mass: float | None,
     display: str,
 ) -> Problem | None:
-    """One warning when the file condition's alpha_e (stated, or trimmed with the lift model)
-    is more than :data:`ALPHA_TOLERANCE` from AVL's Alpha, the alpha of the derivatives' axes."""
+    """One warning when the file condition's alpha_e (stated, or trimmed with the lift model) is
+    more than :data:`ALPHA_TOLERANCE` from AVL's Alpha, the alpha of the derivatives' axes.
+
+    Parameters
+    ----------
+    section : AvlSection
+    condition : ConditionSpec
+        The file's condition.
+    lift : LiftModel or None
+        The lift model that trims alpha_e when the condition states none.
+    mass : float or None
+        [kg]
+    display : str
+        The aircraft file's name (the warning is located at its ``aerodynamics.avl``).
+
+    Returns
+    -------
+    Problem or None
+        The warning, None when they agree or alpha_e is unknown.
+    """
     st = section.stability
     if st is None or section.geometry is None:
         return None

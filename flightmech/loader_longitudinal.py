@@ -66,7 +66,22 @@ Z_w gives 5.216 against its 5.22, 0.07 %)."""
 
 
 def read_longitudinal(parts: Parts, lift: LiftModel | None) -> LongitudinalModel | None:
-    """The ``longitudinal`` section; None when absent or reported."""
+    """The ``longitudinal`` section of the file.
+
+    Parameters
+    ----------
+    parts : Parts
+        What the other sections gave (the chord, the mass, the condition, the conventions);
+        problems are reported through ``parts.top``.
+    lift : LiftModel or None
+        The ``lift`` and ``drag`` sections' model (the coefficient form's lift curve and polar).
+
+    Returns
+    -------
+    LongitudinalModel or None
+        In the internal convention (:mod:`flightmech.longitudinal`); None when absent or
+        reported.
+    """
     top = parts.top
     sec = top.section("longitudinal", LONGITUDINAL_KEYS)
     if sec.node is None:

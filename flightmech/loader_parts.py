@@ -65,7 +65,14 @@ class Node:
         return self.key_at or (self.line, self.column)
 
     def describe(self) -> str:
-        """What the node is, for messages: 'a list', 'a mapping', or the scalar text."""
+        """What the node is, for messages.
+
+        Returns
+        -------
+        str
+            ``a mapping``, ``a list``, ``nothing (null)``, ``boolean true``, or the scalar's text
+            (quoted when it is a string).
+        """
         if self.kind == "map":
             return "a mapping"
         if self.kind == "seq":
@@ -79,7 +86,16 @@ class Node:
 
 
 def one_line(text: str) -> str:
-    """A message or path on one line (control characters escaped), whatever the file held."""
+    """A message or path on one line (control characters escaped), whatever the file held.
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    str
+    """
     return U.display_text(text, limit=10_000)
 
 
@@ -89,6 +105,20 @@ def did_you_mean(word: str, choices, prefer=()) -> str | None:
     Names in ``prefer`` (the short aliases of a section) win a tie of similarity, so that a short
     name written wrong is pointed to its alias, not to another short name (``Cl_dA`` -> ``Cl_da``,
     not ``Cl_r``).
+
+    Parameters
+    ----------
+    word : str
+        The name as written.
+    choices : iterable of str
+        The valid names.
+    prefer : collection of str, optional
+        The names that win a tie.
+
+    Returns
+    -------
+    str or None
+        The valid name meant, None when none is similar enough (a ratio of at least 0.6).
     """
     choices = list(choices)
     lower: dict[str, str] = {}
@@ -142,13 +172,35 @@ class Reader:
         self.root_at: tuple[int, int] = (1, 1)
 
     def error(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
+        """Record a problem of a field.
+
+        Parameters
+        ----------
+        message : str
+            What is wrong (``... (expected ..., got ...)``).
+        path : str
+            The field's dotted path; it is then not reported again as missing.
+        at : Node or (int, int) or None
+            Where: a node, a (line, column), or None (no location).
+        """
         line, col = self._loc(at)
         self.failed.add(path)
         self.errors.append(Problem(one_line(message), one_line(path), self.file, line, col))
 
     def blocked(self, path: str) -> bool:
-        """True when ``path`` or a section above it was already reported (or suggested by a
-        "did you mean" of an unknown key)."""
+        """Whether a field's cause was already reported.
+
+        Parameters
+        ----------
+        path : str
+            A dotted field path.
+
+        Returns
+        -------
+        bool
+            True when ``path`` or a section above it was already reported (or suggested by a
+            "did you mean" of an unknown key).
+        """
         parts = path.split(".")
         for i in range(len(parts)):
             head = ".".join(parts[: i + 1])
@@ -157,17 +209,45 @@ class Reader:
         return False
 
     def failed_under(self, prefix: str) -> bool:
-        """True when some field under ``prefix`` was reported."""
+        """Whether some field under a section was reported.
+
+        Parameters
+        ----------
+        prefix : str
+            The section's dotted path.
+
+        Returns
+        -------
+        bool
+        """
         return any(p == prefix or p.startswith(prefix + ".") for p in self.failed)
 
     def missing(self, message: str, path: str, at: Node | tuple[int, int] | None) -> None:
-        """Report a missing field at its parent section, unless the cause was already reported."""
+        """Report a missing field at its parent section, unless the cause was already reported.
+
+        Parameters
+        ----------
+        message : str
+        path : str
+            The missing field's dotted path.
+        at : Node or (int, int) or None
+            Its parent section (a node: at its key), or a location; None: the start of the document.
+        """
         if self.blocked(path):
             return
         self.error(message, path, at.at if isinstance(at, Node) else (at or self.root_at))
 
     def require(self, node: Node | None, keys, section: str) -> None:
-        """Report the required ``keys`` absent from ``node``: once for several, at the section."""
+        """Report the required keys absent from a section: once for several, at the section.
+
+        Parameters
+        ----------
+        node : Node or None
+            The section's mapping (None: absent, nothing reported here).
+        keys : iterable of str
+        section : str
+            The section's dotted path.
+        """
         if node is None:
             return
         absent = [k for k in keys if k not in node.value and not self.blocked(f"{section}.{k}")]
@@ -178,6 +258,14 @@ class Reader:
             self.failed.update(f"{section}.{k}" for k in absent)
 
     def warn(self, message: str, path: str) -> None:
+        """Record a warning about a field, located where the field was read.
+
+        Parameters
+        ----------
+        message : str
+        path : str
+            The field's dotted path.
+        """
         line, col = self.where.get(path, (0, 0))
         self.warnings.append(Problem(message, path, self.file, line, col, "warning"))
 
@@ -192,6 +280,28 @@ class Reader:
     def mapping(
         self, parent: Node, key: str, path: str, allowed, required=False, needs=None
     ) -> Node | None:
+        """A section of a mapping, checked to be a mapping with only allowed keys.
+
+        Parameters
+        ----------
+        parent : Node
+            The mapping that holds the section.
+        key : str
+            The section's key.
+        path : str
+            Its dotted path.
+        allowed : collection of str
+            Its keys (an unknown key is reported, with a "did you mean" or where it belongs).
+        required : bool
+            Report the section missing when absent.
+        needs : sequence of str, optional
+            The keys named in that report (default: ``allowed``).
+
+        Returns
+        -------
+        Node or None
+            The section, None when absent or not a mapping (reported).
+        """
         node = parent.value.get(key)
         if node is None:
             if required:
@@ -212,6 +322,18 @@ class Reader:
         return node
 
     def keys(self, node: Node, path: str, allowed) -> None:
+        """Report each key of a mapping that is not allowed there.
+
+        Parameters
+        ----------
+        node : Node
+            The mapping.
+        path : str
+            Its dotted path ("" for the top level).
+        allowed : collection of str
+            Its keys: an unknown key is reported with where it belongs (``homes``) or the closest
+            allowed key (:func:`did_you_mean`), else the allowed keys.
+        """
         for key, (line, col) in node.keys.items():
             if key in allowed:
                 continue
@@ -235,6 +357,24 @@ class Reader:
             )
 
     def text(self, node: Node | None, key: str, path: str, required=False) -> str | None:
+        """A text field.
+
+        Parameters
+        ----------
+        node : Node or None
+            The section (None: absent).
+        key : str
+        path : str
+            The field's dotted path.
+        required : bool
+            Report it missing when absent.
+
+        Returns
+        -------
+        str or None
+            The text (a number written there as its text), None when absent or not a text
+            (reported).
+        """
         if node is None or key not in node.value:
             if required:
                 self.missing("missing (expected a text, got nothing)", path, node)
@@ -247,6 +387,23 @@ class Reader:
         return str(v.value) if not isinstance(v.value, str) else v.value
 
     def choice(self, node: Node | None, key: str, path: str, choices, default: str) -> str:
+        """A field whose value is one of a few words.
+
+        Parameters
+        ----------
+        node : Node or None
+            The section (None: absent).
+        key : str
+        path : str
+            The field's dotted path.
+        choices : collection of str
+        default : str
+            The value when the field is absent (or reported).
+
+        Returns
+        -------
+        str
+        """
         if node is None or key not in node.value:
             return default
         v = node.value[key]
@@ -264,6 +421,23 @@ class Reader:
         return default
 
     def boolean(self, node: Node | None, key: str, path: str, required=False) -> bool | None:
+        """A true/false field.
+
+        Parameters
+        ----------
+        node : Node or None
+            The section (None: absent).
+        key : str
+        path : str
+            The field's dotted path.
+        required : bool
+            Report it missing when absent.
+
+        Returns
+        -------
+        bool or None
+            None when absent or not a boolean (reported).
+        """
         if node is None or key not in node.value:
             if required:
                 self.missing("missing (expected true or false, got nothing)", path, node)
@@ -286,8 +460,32 @@ class Reader:
         required: bool = False,
         positive: bool = False,
         display_unit: str | None = None,
-        allow_mach: bool = False,
     ) -> U.Quantity | None:
+        """A number with its unit, converted to SI and recorded in the provenance.
+
+        Parameters
+        ----------
+        node : Node or None
+            The section (None: absent).
+        key : str
+        path : str
+            The field's dotted path.
+        expected : Dimension or tuple of Dimension
+            The dimension (or dimensions) the value may have.
+        default_unit : str, optional
+            The unit of a bare number (default: SI).
+        required : bool
+            Report it missing when absent.
+        positive : bool
+            Refuse a value <= 0.
+        display_unit : str, optional
+            The unit shown with a bare number in that refusal.
+
+        Returns
+        -------
+        Quantity or None
+            Its SI value and the unit it was written in; None when absent or invalid (reported).
+        """
         if node is None or key not in node.value:
             if required:
                 exp = expected if isinstance(expected, U.Dimension) else expected[0]
@@ -324,8 +522,17 @@ class Reader:
 
 
 def si_unit_of(dim: U.Dimension) -> str:
-    """The SI unit the loader gives values of a dimension in (``kg*m^2``, ``1/s`` for a rate
-    derivative per radian, ``""`` dimensionless, ``Mach``): the unit of their CSV/JSON keys."""
+    """The SI unit the loader gives values of a dimension in: the unit of their CSV/JSON keys.
+
+    Parameters
+    ----------
+    dim : Dimension
+
+    Returns
+    -------
+    str
+        ``kg*m^2``, ``1/s`` for a rate derivative per radian, ``""`` dimensionless, ``Mach``.
+    """
     return _si_unit(dim)
 
 
@@ -365,47 +572,178 @@ class Section:
         self.r, self.node, self.path = r, node, path
 
     def path_of(self, key: str) -> str:
+        """The dotted path of a field of the section.
+
+        Parameters
+        ----------
+        key : str
+
+        Returns
+        -------
+        str
+            ``section.key`` (``key`` for the top level).
+        """
         return f"{self.path}.{key}" if self.path else key
 
     def has(self, key: str) -> bool:
+        """Whether the file gives a key in this section.
+
+        Parameters
+        ----------
+        key : str
+
+        Returns
+        -------
+        bool
+        """
         return self.node is not None and key in self.node.value
 
     def where(self, key: str) -> tuple[int, int]:
-        """Location of a field already read."""
+        """The location of a field already read.
+
+        Parameters
+        ----------
+        key : str
+
+        Returns
+        -------
+        (int, int)
+            Its line and column (1-based).
+        """
         return self.r.where[self.path_of(key)]
 
     def section(self, key: str, allowed, *, required=False, needs=None) -> Section:
+        """A section inside this one (:meth:`Reader.mapping`).
+
+        Parameters
+        ----------
+        key : str
+        allowed : collection of str
+            Its keys.
+        required : bool
+            Report it missing when absent.
+        needs : sequence of str, optional
+            The keys named in that report.
+
+        Returns
+        -------
+        Section
+            Its node None when absent or not a mapping.
+        """
         node = None
         if self.node is not None:
             node = self.r.mapping(self.node, key, self.path_of(key), allowed, required, needs)
         return Section(self.r, node, self.path_of(key))
 
     def quantity(self, key: str, expected, **kw) -> U.Quantity | None:
+        """A number with its unit (:meth:`Reader.quantity`).
+
+        Parameters
+        ----------
+        key : str
+        expected : Dimension or tuple of Dimension
+        **kw
+            ``default_unit``, ``required``, ``positive``, ``display_unit``.
+
+        Returns
+        -------
+        Quantity or None
+        """
         return self.r.quantity(self.node, key, self.path_of(key), expected, **kw)
 
     def value(self, key: str, expected, default=None, **kw):
-        """The SI value of a field, ``default`` when absent or invalid."""
+        """The SI value of a field.
+
+        Parameters
+        ----------
+        key : str
+        expected : Dimension or tuple of Dimension
+        default : optional
+            The value when the field is absent or invalid.
+        **kw
+            As :meth:`quantity`.
+
+        Returns
+        -------
+        float or the default
+            [SI]
+        """
         q = self.quantity(key, expected, **kw)
         return default if q is None else q.value
 
     def text(self, key: str, required=False) -> str | None:
+        """A text field (:meth:`Reader.text`).
+
+        Parameters
+        ----------
+        key : str
+        required : bool
+
+        Returns
+        -------
+        str or None
+        """
         return self.r.text(self.node, key, self.path_of(key), required)
 
     def choice(self, key: str, choices, default: str) -> str:
+        """A field whose value is one of a few words (:meth:`Reader.choice`).
+
+        Parameters
+        ----------
+        key : str
+        choices : collection of str
+        default : str
+
+        Returns
+        -------
+        str
+        """
         return self.r.choice(self.node, key, self.path_of(key), choices, default)
 
     def boolean(self, key: str, required=False) -> bool | None:
+        """A true/false field (:meth:`Reader.boolean`).
+
+        Parameters
+        ----------
+        key : str
+        required : bool
+
+        Returns
+        -------
+        bool or None
+        """
         return self.r.boolean(self.node, key, self.path_of(key), required)
 
     def require(self, keys) -> None:
+        """Report the required keys absent from the section (once for several).
+
+        Parameters
+        ----------
+        keys : iterable of str
+        """
         self.r.require(self.node, keys, self.path)
 
     def missing(self, message: str, key: str) -> None:
-        """A required field absent: reported at this section (unless already reported)."""
+        """A required field absent: reported at this section (unless already reported).
+
+        Parameters
+        ----------
+        message : str
+        key : str
+        """
         self.r.missing(message, self.path_of(key), self.node)
 
     def error(self, message: str, key: str | None = None, at=None) -> None:
-        """A problem of a field (at its value) or of the section (at its key)."""
+        """A problem of a field (at its value) or of the section (at its key).
+
+        Parameters
+        ----------
+        message : str
+        key : str, optional
+            The field (None: the section itself).
+        at : Node or (int, int), optional
+            Where, when not where the field was read.
+        """
         path = self.path_of(key) if key else self.path
         if at is None:
             at = self.r.where.get(path) or (self.node.at if self.node is not None else None)
@@ -413,7 +751,22 @@ class Section:
 
 
 def read_condition(sec: Section, allowed=CONDITION_KEYS) -> ConditionSpec:
-    """A ``condition`` section (also ``derivatives.reference`` and a condition file)."""
+    """A ``condition`` section (also ``derivatives.reference``, the reference of the longitudinal
+    derivatives and a condition file).
+
+    Parameters
+    ----------
+    sec : Section
+    allowed : collection of str
+        The keys this condition may have (``alpha``, ``theta`` and ``thrust`` are read only when
+        allowed).
+
+    Returns
+    -------
+    ConditionSpec
+        What it states (SI, radians), located at the section (``origin``); problems are reported
+        through ``sec``.
+    """
     if sec.node is None:
         return ConditionSpec()
     vals: dict[str, Any] = {"origin": Place(sec.r.file, *sec.node.at)}

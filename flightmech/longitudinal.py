@@ -105,16 +105,33 @@ class LongitudinalDerivatives:
     M_udot: Value = 0.0
 
     def state_matrix(self) -> np.ndarray:
-        """A for x = (u, alpha, q, theta), shape (..., 4, 4)."""
+        """A for x = (u, alpha, q, theta) (:func:`state_matrix`).
+
+        Returns
+        -------
+        ndarray
+            Shape (..., 4, 4) [SI, rad].
+        """
         return state_matrix(self)
 
     def input_matrix(self) -> np.ndarray:
-        """B for u = (delta_e,), shape (..., 4, 1)."""
+        """B for u = (delta_e,) (:func:`input_matrix`).
+
+        Returns
+        -------
+        ndarray
+            Shape (..., 4, 1) [SI, per rad].
+        """
         return input_matrix(self)
 
     def to_dict(self) -> dict:
-        """JSON-ready record: the derivatives of :data:`DERIVATIVES` (``X_u_1_s``, ...), CL_e,
-        CD_e, and A, B (states :data:`STATES`, input delta_e) [SI, rad]."""
+        """JSON-ready record: the derivatives of :data:`DERIVATIVES` (``X_u_1_s``, ...), CL_e, CD_e,
+        and A, B (states :data:`STATES`, input delta_e) [SI, rad].
+
+        Returns
+        -------
+        dict
+        """
         items = [(unit_key(q.name, q.unit), _plain(getattr(self, q.name))) for q in DERIVATIVES]
         items += [("CL_e", _plain(self.CL_e)), ("CD_e", _plain(self.CD_e))]
         items += [("A", self.state_matrix().tolist()), ("B", self.input_matrix().tolist())]
@@ -158,7 +175,21 @@ def _plain(v):
 
 
 def model_of(aircraft: Aircraft) -> LongitudinalModel:
-    """The aircraft's longitudinal model; InputError naming the section when it has none."""
+    """The aircraft's longitudinal model.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+
+    Returns
+    -------
+    LongitudinalModel
+
+    Raises
+    ------
+    InputError
+        Naming the section, when the aircraft has none.
+    """
     if aircraft.longitudinal is None:
         raise InputError(
             Problem(
@@ -171,7 +202,20 @@ def model_of(aircraft: Aircraft) -> LongitudinalModel:
 
 
 def lift_coefficients(model: LongitudinalModel, lift: LiftModel | None, CL_e):
-    """(CL_alpha, CD_e, CD_alpha) of the perturbation model at the lift coefficient CL_e."""
+    """The lift and drag slopes of the perturbation model at a lift coefficient.
+
+    Parameters
+    ----------
+    model : LongitudinalModel
+    lift : LiftModel or None
+        The lift model (its slope and polar, where the model has none of its own).
+    CL_e : float or ndarray
+        Lift coefficient of the trim [-].
+
+    Returns
+    -------
+    (CL_alpha [1/rad], CD_e [-], CD_alpha [1/rad])
+    """
     cla = model.CL_alpha if model.CL_alpha is not None else lift.CL_alpha
     if model.CD_e is not None:
         cd = np.zeros_like(np.asarray(CL_e, dtype=float)) + model.CD_e
@@ -201,6 +245,23 @@ def derivatives_from_model(
     M_de = qS c Cm_de / Iy; the other acceleration derivatives as Z_wdot and M_wdot:
     X_wdot = -qS c CD_alpha_dot / (2 m V^2), X_udot = -qS c CD_u_dot / (2 m V^2),
     Z_udot = -qS c CL_u_dot / (2 m V^2), M_udot = qS c^2 Cm_u_dot / (2 Iy V^2).
+
+    Parameters
+    ----------
+    model : LongitudinalModel
+    lift : LiftModel or None
+    m : float
+        Mass [kg].
+    Iy : float
+        Pitch inertia [kg m^2].
+    S : float
+        Reference area [m^2].
+    cond : FlightCondition
+        The resolved condition (scalars or arrays).
+
+    Returns
+    -------
+    LongitudinalDerivatives
     """
     V = np.asarray(cond.speed, dtype=float)
     rho = np.asarray(cond.density, dtype=float)
@@ -268,6 +329,18 @@ def derivatives(
     The condition is resolved as for :func:`flightmech.derivatives` (atmosphere, trim at the
     load factor, q_e = g (n - 1)/V); array fields give arrays of derivatives (a sweep).
 
+    Parameters
+    ----------
+    aircraft : Aircraft
+        With a ``longitudinal`` section.
+    condition : ConditionSpec, optional
+        Default: the aircraft's.
+
+    Returns
+    -------
+    LongitudinalDerivatives
+        Per unit mass and pitch inertia, stability axes [SI, rad].
+
     Raises
     ------
     InputError
@@ -314,6 +387,16 @@ def state_matrix(d: LongitudinalDerivatives) -> np.ndarray:
     solved for (u', alpha') by elimination (:func:`_solved_rows`), then q'. Without X_udot,
     X_wdot, Z_udot, M_udot (every coefficient file) this is Z_wdot and M_wdot folded into the
     alpha and q rows, as CR-2144 writes it.
+
+    Parameters
+    ----------
+    d : LongitudinalDerivatives
+        Scalars or arrays (a sweep).
+
+    Returns
+    -------
+    ndarray
+        Shape (..., 4, 4) [SI, rad].
     """
     V = np.asarray(d.V, dtype=float)
     g, gam = d.g, np.asarray(d.gamma_e, dtype=float)
@@ -346,7 +429,17 @@ def _solved_rows(d: LongitudinalDerivatives, fu, fa, fq):
 
 
 def input_matrix(d: LongitudinalDerivatives) -> np.ndarray:
-    """B of u = (delta_e,), shape (..., 4, 1): E^-1 G (:func:`_solved_rows`)."""
+    """B of u = (delta_e,): E^-1 G (:func:`_solved_rows`).
+
+    Parameters
+    ----------
+    d : LongitudinalDerivatives
+
+    Returns
+    -------
+    ndarray
+        Shape (..., 4, 1) [SI, per rad].
+    """
     V = np.asarray(d.V, dtype=float)
     (bu,), (ba,), (bq,) = _solved_rows(d, [d.X_delta_e], [d.Z_delta_e / V], [d.M_delta_e])
     return _matrix([bu, ba, bq, np.zeros_like(V)], 1)
@@ -460,6 +553,13 @@ class ElevatorTrim:
     mu: float
 
     def to_dict(self) -> dict:
+        """JSON-ready record: ``delta_e_rad``, ``delta_e_per_g_rad``, ``alpha_per_g_rad``,
+        ``static_margin``, ``manoeuvre_margin``, ``n_alpha_1_rad``, ``mu``.
+
+        Returns
+        -------
+        dict
+        """
         return record(
             [
                 ("delta_e_rad", self.delta_e),
@@ -476,13 +576,25 @@ class ElevatorTrim:
 def elevator_trim(
     model: LongitudinalModel, d: LongitudinalDerivatives, lift: LiftModel | None = None
 ) -> ElevatorTrim:
-    """Elevator to trim, elevator per g and the margins at one condition (scalar ``d``).
+    """Elevator to trim, elevator per g and the margins at one condition.
 
     The elevator and alpha per g are the derivatives d/dn of the trim the condition solves
     (:func:`flightmech.condition.trim` with :func:`flightmech.condition.elevator_lift`): with a
     drag polar in ``lift`` (the aircraft's lift model) the normal component of the thrust,
     D tan(alpha + alpha_F), is in the lift equation, so that its derivatives are evaluated at
     the lift model's trim at the condition's load factor (:func:`_lift_point`).
+
+    Parameters
+    ----------
+    model : LongitudinalModel
+    d : LongitudinalDerivatives
+        At one condition (scalars).
+    lift : LiftModel, optional
+        The aircraft's lift model.
+
+    Returns
+    -------
+    ElevatorTrim
     """
     V, qS = float(d.V), float(d.qbar) * d.S
     CW = d.m * d.g / qS
@@ -562,7 +674,12 @@ def _lift_point(model: LongitudinalModel, d, lift: LiftModel | None):
 
 
 def field_names() -> tuple[str, ...]:
-    """The fields of :class:`LongitudinalModel`."""
+    """The fields of :class:`~flightmech.model.LongitudinalModel`.
+
+    Returns
+    -------
+    tuple of str
+    """
     return tuple(f.name for f in fields(LongitudinalModel))
 
 
@@ -597,6 +714,41 @@ def equivalent_coefficients(
     as ``w_dot_body`` derivatives they rotate as the velocity derivatives do, which gives
     X_udot = Z_wdot sin^2 a, X_wdot = Z_udot = Z_wdot sin a cos a, Z_wdot cos^2 a,
     M_udot = M_wdot sin a and M_wdot cos a: the mass matrix of :func:`state_matrix`.
+
+    Parameters
+    ----------
+    given : dict of str to float
+        The dimensional derivatives above [SI, per rad].
+    axes_alpha : float
+        Angle of their axes to the velocity [rad].
+    m : float
+        [kg]
+    Iy : float
+        [kg m^2]
+    S : float
+        [m^2]
+    c : float
+        Mean chord [m].
+    V : float
+        Speed of the reference condition [m/s].
+    rho : float
+        Its density [kg/m^3].
+    g : float
+        [m/s^2]
+    CD_ref : float
+        Drag coefficient of the reference condition [-].
+    thrust_variation : str
+        One of :data:`~flightmech.model.THRUST_VARIATIONS`.
+    T_u : float
+        dT/du when ``thrust_variation == "T_u"`` [N/(m/s)].
+    wdot : str
+        One of :data:`~flightmech.model.WDOT_READINGS`.
+
+    Returns
+    -------
+    dict of str to float
+        The coefficients per rad and per unit of the normalised rates, speeds and accelerations
+        (``CL_alpha``, ``Cm_q``, ``CD_u_dot``, ...).
     """
     ca, sa = math.cos(axes_alpha), math.sin(axes_alpha)
     T = np.array([[ca, -sa], [sa, ca]])  # stability -> body components

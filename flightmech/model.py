@@ -320,10 +320,23 @@ class AlphaMove:
 
 
 def load_factor_change(spec: ConditionSpec, move: AlphaMove | None = None) -> dict[str, Any]:
-    """The fields a change of the load factor without a new alpha sets on ``spec``: a stated
-    alpha keeps the load factor it was stated at (:attr:`ConditionSpec.alpha_load_factor`, that
-    of an earlier change kept) and the record of what moved it; nothing without a stated
-    alpha (alpha is then trimmed at the new load factor)."""
+    """The fields a change of the load factor without a new alpha sets on a condition: a stated
+    alpha keeps the load factor it was stated at (:attr:`ConditionSpec.alpha_load_factor`, that of
+    an earlier change kept) and the record of what moved it; nothing without a stated alpha (alpha
+    is then trimmed at the new load factor).
+
+    Parameters
+    ----------
+    spec : ConditionSpec
+        The condition before the change.
+    move : AlphaMove, optional
+        What changes the load factor (a parameter, or a condition file's field).
+
+    Returns
+    -------
+    dict
+        ``{"alpha_load_factor": n, "alpha_moved": AlphaMove}``, or empty.
+    """
     if spec.alpha is None:
         return {}
     at = spec.alpha_load_factor if spec.alpha_load_factor is not None else spec.load_factor
@@ -389,9 +402,18 @@ class ConditionSpec:
     alpha_moved: AlphaMove | None = field(default=None, compare=False, repr=False)
 
     def updated(self, **changes: float | None) -> ConditionSpec:
-        """Return a copy with the given fields replaced as they are (SI; None values ignored).
+        """Return a copy with the given fields replaced as they are.
 
         No rules and no checks: see :meth:`replace` for the changes a user asks for.
+
+        Parameters
+        ----------
+        **changes : float or None
+            Fields and their values [SI, radians]; a None value is ignored.
+
+        Returns
+        -------
+        ConditionSpec
         """
         return replace(self, **{k: v for k, v in changes.items() if v is not None})
 
@@ -408,6 +430,17 @@ class ConditionSpec:
         the lift model's trim; without a lift model the problem names ``load_factor``);
         ``alpha`` (with or without ``load_factor``) holds at the new load factor; ``alpha``
         without ``theta`` drops a stated theta (gamma = 0: theta_e = alpha_e).
+
+        Parameters
+        ----------
+        **changes : float, ndarray, str or None
+            ``altitude`` [m], ``mach`` [-], ``speed`` [m/s], ``density`` [kg/m^3],
+            ``speed_of_sound`` [m/s], ``alpha``, ``theta`` [rad], ``load_factor`` [-], ``g``
+            [m/s^2], ``thrust`` [N]; or strings with units.
+
+        Returns
+        -------
+        ConditionSpec
 
         Raises
         ------
@@ -604,14 +637,32 @@ class Aircraft:
     def with_condition(self, condition: ConditionSpec, *, file: str | None = None) -> Aircraft:
         """Return a copy flying at another default condition.
 
-        ``file``: the condition file it was read from (absolute path), added to :attr:`files`.
+        Parameters
+        ----------
+        condition : ConditionSpec
+        file : str, optional
+            The condition file it was read from (absolute path), added to :attr:`files`.
+
+        Returns
+        -------
+        Aircraft
         """
         files = self.files + ((file,) if file and file not in self.files else ())
         return replace(self, condition=condition, files=files)
 
 
 def field_names(cls: type) -> tuple[str, ...]:
-    """Names of the fields of a dataclass, in order."""
+    """Names of the fields of a dataclass, in order.
+
+    Parameters
+    ----------
+    cls : type
+        A dataclass.
+
+    Returns
+    -------
+    tuple of str
+    """
     return tuple(f.name for f in fields(cls))
 
 
@@ -626,5 +677,22 @@ PLAUSIBILITY = (
 
 
 def implausible_sign(name: str, what: str, sign: str, value: float) -> str:
-    """The warning of a plausibility check (:data:`PLAUSIBILITY`) that fails."""
+    """The warning of a plausibility check (:data:`PLAUSIBILITY`) that fails.
+
+    Parameters
+    ----------
+    name : str
+        The coefficient or derivative (``Cl_p``).
+    what : str
+        What the sign means (``roll damping not negative``).
+    sign : str
+        The sign expected (``< 0``).
+    value : float
+        The value found.
+
+    Returns
+    -------
+    str
+        ``implausible sign: roll damping not negative (expected Cl_p < 0, got 0.1)``.
+    """
     return f"implausible sign: {what} (expected {name} {sign}, got {value:.4g})"

@@ -70,6 +70,11 @@ def map_tasks(
     scheduler : str, optional
         Address of a Dask distributed scheduler; then ``workers`` is ignored.
 
+    Yields
+    ------
+    object
+        ``fn(task)``, task by task.
+
     Raises
     ------
     InputError
@@ -92,7 +97,12 @@ def map_tasks(
 
 
 def usable_cores() -> int:
-    """The CPUs this process may run on (its affinity where the system tells it)."""
+    """The CPUs this process may run on (its affinity where the system tells it).
+
+    Returns
+    -------
+    int
+    """
     try:
         return len(os.sched_getaffinity(0))
     except (AttributeError, OSError):  # pragma: no cover - not Linux
@@ -100,10 +110,23 @@ def usable_cores() -> int:
 
 
 def pool_size(workers: int, tasks: int, first_task: float) -> int:
-    """The worker processes worth starting for ``tasks`` tasks whose first took ``first_task``
-    seconds of CPU here: none (0) when the rest are expected to take at most
-    :data:`PAYBACK_WORK` or fewer than two cores can run them, else ``workers`` capped by the
-    usable cores and the tasks left."""
+    """The worker processes worth starting: none (0) when the rest of the tasks are expected to take
+    at most :data:`PAYBACK_WORK` or fewer than two cores can run them, else ``workers`` capped by
+    the usable cores and the tasks left.
+
+    Parameters
+    ----------
+    workers : int
+        The processes asked for.
+    tasks : int
+        The number of tasks, the first one included.
+    first_task : float
+        The CPU time the first task took here [s].
+
+    Returns
+    -------
+    int
+    """
     size = min(workers, usable_cores(), tasks - 1)
     return size if size >= 2 and (tasks - 1) * first_task > PAYBACK_WORK else 0
 
@@ -172,6 +195,14 @@ _ADDRESS_RE = re.compile(
 def scheduler_address(text: str) -> SchedulerAddress:
     """The address of a Dask scheduler, ``SCHEME://HOST:PORT`` (:data:`SCHEDULER_SCHEMES`;
     ``HOST:PORT`` is tcp, as dask reads it), checked without importing dask.
+
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    SchedulerAddress
 
     Raises
     ------

@@ -55,6 +55,12 @@ class RangeExcess:
     first_time: float
 
     def to_dict(self) -> dict:
+        """JSON-ready record: ``output``, ``limit_rad``, ``peak_rad``, ``first_time_s``.
+
+        Returns
+        -------
+        dict
+        """
         return Record(
             record(
                 [
@@ -68,9 +74,24 @@ class RangeExcess:
 
 
 def beyond_range(outputs, series, t) -> tuple[RangeExcess, ...]:
-    """The outputs of ``series`` (a mapping, or rows in the order of ``outputs``) whose |x|
-    exceed their bound somewhere in ``t``, in the order of ``outputs``; the outputs without a
-    bound (rates, speed, load factor) are not checked."""
+    """The outputs of a response whose |x| exceed their small-perturbation bound somewhere; the
+    outputs without a bound (rates, speed, load factor) are not checked.
+
+    Parameters
+    ----------
+    outputs : sequence of str
+        The outputs' names, in order.
+    series : mapping of str to array_like, or sequence of array_like
+        Each output's values [rad for the angles] at the times ``t``, by name or as rows in the
+        order of ``outputs``.
+    t : array_like
+        The sample times [s].
+
+    Returns
+    -------
+    tuple of RangeExcess
+        In the order of ``outputs``.
+    """
     t = np.asarray(t, dtype=float)
     out = []
     for i, name in enumerate(outputs):

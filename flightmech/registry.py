@@ -206,24 +206,78 @@ _FIGURE = {f.key: f for f in FIGURES}
 
 
 def mode_info(key: str) -> ModeInfo | None:
-    """The registry entry of a mode key, None for an unnamed root (``root_k``)."""
+    """The registry entry of a mode key.
+
+    Parameters
+    ----------
+    key : str
+        ``dutch_roll``, ``short_period``, ...
+
+    Returns
+    -------
+    ModeInfo or None
+        None for an unnamed root (``root_k``).
+    """
     return _MODE.get(key)
 
 
 def requirement_info(key: str) -> RequirementInfo:
-    """The registry entry of a requirement family (KeyError for an unknown key)."""
+    """The registry entry of a requirement family.
+
+    Parameters
+    ----------
+    key : str
+
+    Returns
+    -------
+    RequirementInfo
+
+    Raises
+    ------
+    KeyError
+        An unknown key.
+    """
     return _REQUIREMENT[key]
 
 
 def figure_info(key: str) -> FigureInfo:
-    """The registry entry of a mode figure (KeyError for an unknown key)."""
+    """The registry entry of a mode figure.
+
+    Parameters
+    ----------
+    key : str
+        ``t_half``, ``omega_n``, ...
+
+    Returns
+    -------
+    FigureInfo
+
+    Raises
+    ------
+    KeyError
+        An unknown key.
+    """
     return _FIGURE[key]
 
 
 def figure_applies(key: str, oscillatory, stability):
-    """Where a figure applies (bool, broadcast over arrays of ``oscillatory`` flags and
-    ``stability`` codes): the one rule behind the None of a :class:`flightmech.modal.Mode` and
-    the records left out of a sweep's JSON."""
+    """Where a figure applies: the one rule behind the None of a :class:`flightmech.modal.Mode` and
+    the records left out of a sweep's JSON.
+
+    Parameters
+    ----------
+    key : str
+        A key of :data:`FIGURES`.
+    oscillatory : bool or array_like of bool
+        Whether each root is one of a complex pair.
+    stability : Stability or array_like
+        Each root's stability.
+
+    Returns
+    -------
+    bool or ndarray of bool
+        Broadcast over the arrays.
+    """
     import numpy as np
 
     info = _FIGURE[key]
@@ -239,15 +293,46 @@ def figure_applies(key: str, oscillatory, stability):
 
 
 def mode_keys(axis: Axis | None = None) -> tuple[str, ...]:
-    """The mode keys of one axis (all axes when None), in registry order."""
+    """The mode keys of one axis, in registry order.
+
+    Parameters
+    ----------
+    axis : Axis, optional
+        ``"lateral"`` or ``"longitudinal"``; None: all axes.
+
+    Returns
+    -------
+    tuple of str
+    """
     return tuple(m.key for m in MODES if axis is None or m.axis == axis)
 
 
 def requirement_keys(axis: Axis | None = None) -> tuple[str, ...]:
-    """The requirement keys of one axis (all axes when None), in registry order."""
+    """The requirement keys of one axis, in registry order.
+
+    Parameters
+    ----------
+    axis : Axis, optional
+        None: all axes.
+
+    Returns
+    -------
+    tuple of str
+    """
     return tuple(r.key for r in REQUIREMENTS if axis is None or r.axis == axis)
 
 
 def unnamed_key(k: int) -> str:
-    """The key of the k-th (1-based) root that could not be named."""
+    """The key of the k-th root that could not be named.
+
+    Parameters
+    ----------
+    k : int
+        1-based.
+
+    Returns
+    -------
+    str
+        ``root_k``.
+    """
     return f"{UNNAMED}_{k}"

@@ -83,7 +83,16 @@ class Bounded:
 
     @classmethod
     def leaf(cls, x) -> Bounded:
-        """A number (or array of numbers) as one term: S = |x|."""
+        """A number (or array of numbers) as one term: S = |x|.
+
+        Parameters
+        ----------
+        x : float or array_like
+
+        Returns
+        -------
+        Bounded
+        """
         v = np.asarray(x, dtype=float)
         v = float(v) if v.ndim == 0 else v
         return cls(v, np.abs(v))
@@ -126,19 +135,43 @@ class Bounded:
         return Bounded(np.asarray(self.value)[key], np.asarray(self.magnitude)[key])
 
     def resolved(self):
-        """:func:`resolve` of this value."""
+        """:func:`resolve` of this value.
+
+        Returns
+        -------
+        float or ndarray
+            The value, 0.0 where it is zero to rounding.
+        """
         return resolve(self.value, self.magnitude)
 
 
 def leaf(x) -> Bounded:
-    """:meth:`Bounded.leaf`."""
+    """:meth:`Bounded.leaf`.
+
+    Parameters
+    ----------
+    x : float or array_like
+
+    Returns
+    -------
+    Bounded
+    """
     return Bounded.leaf(x)
 
 
 def resolve(value, magnitude):
-    """``value``, with 0.0 where ``|value| < ZERO_FACTOR * EPS * magnitude`` (zero to rounding).
+    """A value with 0.0 where ``|value| < ZERO_FACTOR * EPS * magnitude`` (zero to rounding).
 
-    A float for 0-d input, else an array of the broadcast shape.
+    Parameters
+    ----------
+    value : float or array_like
+    magnitude : float or array_like
+        The sum of the magnitudes of the terms the value was computed from.
+
+    Returns
+    -------
+    float or ndarray
+        A float for 0-d input, else an array of the broadcast shape (no -0.0).
     """
     v = np.asarray(value, dtype=float)
     small = np.abs(v) < ZERO_FACTOR * EPS * np.asarray(magnitude, dtype=float)
@@ -147,12 +180,32 @@ def resolve(value, magnitude):
 
 
 def value_of(x):
-    """The value of a Bounded (resolved), or ``x`` itself for anything else (an exact number)."""
+    """The value of a Bounded (resolved), or ``x`` itself for anything else (an exact number).
+
+    Parameters
+    ----------
+    x : Bounded or object
+
+    Returns
+    -------
+    float, ndarray or object
+    """
     return x.resolved() if isinstance(x, Bounded) else x
 
 
 def stack(items, axis: int = -1):
-    """``numpy.stack`` of broadcast Bounded values (a Bounded), or of plain numbers."""
+    """``numpy.stack`` of broadcast Bounded values (a Bounded), or of plain numbers.
+
+    Parameters
+    ----------
+    items : sequence of Bounded or array_like
+    axis : int
+
+    Returns
+    -------
+    Bounded or ndarray
+        A Bounded when any item is one (the others as exact terms).
+    """
     if not any(isinstance(x, Bounded) for x in items):
         return np.stack(np.broadcast_arrays(*(np.asarray(x) for x in items)), axis=axis)
     lifted = [_lift(x) for x in items]
@@ -167,7 +220,16 @@ def stack(items, axis: int = -1):
 
 
 def poly_mul(a: Bounded, b: Bounded) -> Bounded:
-    """Product of two polynomials (ascending coefficient arrays, 1-D)."""
+    """Product of two polynomials (ascending coefficient arrays, 1-D).
+
+    Parameters
+    ----------
+    a, b : Bounded or array_like
+
+    Returns
+    -------
+    Bounded
+    """
     a, b = _lift(a), _lift(b)
     return Bounded(np.convolve(a.value, b.value), np.convolve(a.magnitude, b.magnitude))
 
@@ -178,7 +240,17 @@ def _padded(a, n: int) -> np.ndarray:
 
 
 def poly_add(a: Bounded, b: Bounded, sign: float = 1.0) -> Bounded:
-    """a + sign b of two polynomials (ascending coefficients), padded to the longer one."""
+    """a + sign b of two polynomials (ascending coefficients), padded to the longer one.
+
+    Parameters
+    ----------
+    a, b : Bounded or array_like
+    sign : float
+
+    Returns
+    -------
+    Bounded
+    """
     a, b = _lift(a), _lift(b)
     n = max(np.size(a.value), np.size(b.value))
     return Bounded(
@@ -188,7 +260,16 @@ def poly_add(a: Bounded, b: Bounded, sign: float = 1.0) -> Bounded:
 
 
 def poly_sub(a: Bounded, b: Bounded) -> Bounded:
-    """a - b of two polynomials (ascending coefficients)."""
+    """a - b of two polynomials (ascending coefficients).
+
+    Parameters
+    ----------
+    a, b : Bounded or array_like
+
+    Returns
+    -------
+    Bounded
+    """
     return poly_add(a, b, -1.0)
 
 
@@ -200,8 +281,18 @@ def _parity(p: tuple[int, ...]) -> int:
 def permanent(m) -> np.ndarray:
     """Permanent of square matrices over the last two axes (the Leibniz sum without signs).
 
-    For ``|M|`` it is the sum of the magnitudes of the terms of det(M): the rounding bound of
-    a determinant. Meant for the package's small matrices (n! products, n <= 5).
+    For ``|M|`` it is the sum of the magnitudes of the terms of det(M): the rounding bound of a
+    determinant. Meant for the package's small matrices (n! products, n <= 5).
+
+    Parameters
+    ----------
+    m : array_like
+        Shape (..., n, n).
+
+    Returns
+    -------
+    ndarray
+        Shape (...).
     """
     m = np.asarray(m)
     n = m.shape[-1]
@@ -213,7 +304,17 @@ def permanent(m) -> np.ndarray:
 
 
 def leibniz_det(m):
-    """Determinant by the Leibniz sum, for any element type (exact with Fractions) [n <= 5]."""
+    """Determinant by the Leibniz sum, for any element type (exact with Fractions).
+
+    Parameters
+    ----------
+    m : sequence of sequences
+        A square matrix, n <= 5.
+
+    Returns
+    -------
+    The element type's number.
+    """
     n = len(m)
     total = 0
     for p in itertools.permutations(range(n)):
@@ -275,12 +376,26 @@ def _cluster_rows(z: np.ndarray, tol: np.ndarray) -> np.ndarray:
 
 
 def snap_origin(roots, coefficients, rel: float = REPEAT_TOL) -> np.ndarray:
-    """Roots with the m of smallest modulus set to exactly 0 where the last m coefficients of
-    their polynomial are exactly 0 (resolved: zero to rounding).
+    """Roots with the m of smallest modulus set to exactly 0 where the last m coefficients of their
+    polynomial are exactly 0 (resolved: zero to rounding).
 
     The polynomial then has the factor s^m, and the m roots nearest the origin are that factor
     with rounding; a root farther than ``rel * max|root|`` is left as it is (the roots and the
     coefficients would disagree, which the callers' checks report). Along the last axis.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+        Shape (..., n).
+    coefficients : array_like of float
+        Their polynomials' coefficients, descending, shape (..., n + 1).
+    rel : float
+        How far from the origin, relative to max|root|, a root may be snapped.
+
+    Returns
+    -------
+    ndarray of complex
+        A copy of ``roots``.
     """
     lam = np.array(roots, dtype=complex)
     c = np.asarray(coefficients, dtype=float)
@@ -298,13 +413,23 @@ def snap_origin(roots, coefficients, rel: float = REPEAT_TOL) -> np.ndarray:
 
 
 def quartic_axis_pair(a1: Bounded, a2: Bounded, a3: Bounded, a4: Bounded) -> np.ndarray:
-    """w^2 of a root pair +-i w of s^4 + a1 s^3 + a2 s^2 + a3 s + a4 that is on the imaginary
-    axis to rounding; NaN where there is none.
+    """w^2 of a root pair +-i w of s^4 + a1 s^3 + a2 s^2 + a3 s + a4 that is on the imaginary axis
+    to rounding; NaN where there is none.
 
     D(i w) = 0 for real w != 0 asks w^2 = a3/a1 and a3^2 - a1 a2 a3 + a1^2 a4 = 0 (the Hurwitz
     determinant of the quartic). When that determinant is zero to rounding (its terms are
     products of the coefficients, each with its sum of magnitudes), the pair's real part is
     rounding: a neutral oscillation.
+
+    Parameters
+    ----------
+    a1, a2, a3, a4 : Bounded
+        The quartic's coefficients with their magnitudes (scalars or arrays).
+
+    Returns
+    -------
+    ndarray
+        w^2 [rad^2/s^2], NaN where there is no such pair.
     """
     hurwitz = (a1 * a2 * a3 - a3 * a3 - a1 * a1 * a4).resolved()
     v1, v3 = np.asarray(a1.value, dtype=float), np.asarray(a3.value, dtype=float)
@@ -318,6 +443,19 @@ def snap_axis(roots, w2, rel: float = REPEAT_TOL) -> np.ndarray:
 
     A pair farther than ``rel * max|root|`` from +-i sqrt(w2) is left as it is (the roots and
     the coefficients would disagree, which the callers' checks report).
+
+    Parameters
+    ----------
+    roots : array_like of complex
+        Shape (..., n).
+    w2 : float or array_like
+        One per row of roots (NaN: none).
+    rel : float
+
+    Returns
+    -------
+    ndarray of complex
+        A copy of ``roots``.
     """
     lam = np.array(roots, dtype=complex)
     flat = lam.reshape(-1, lam.shape[-1])
@@ -333,8 +471,18 @@ def snap_axis(roots, w2, rel: float = REPEAT_TOL) -> np.ndarray:
 
 
 def multiplicities(roots) -> tuple[tuple[complex, int], ...]:
-    """The distinct roots with how many times each appears (exactly equal entries), in the order
-    of their first appearance: ``((-1.1532+0j, 2), (-4.0013+0j, 1), ...)``."""
+    """The distinct roots with how many times each appears (exactly equal entries), in the order of
+    their first appearance.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+
+    Returns
+    -------
+    tuple of (complex, int)
+        ``((-1.1532+0j, 2), (-4.0013+0j, 1), ...)``.
+    """
     out: list[list] = []
     for z in (complex(x) for x in np.ravel(roots)):
         for entry in out:

@@ -100,11 +100,21 @@ _HUGE = float(np.finfo(float).max)
 
 
 def turn_rate_range(speed: float, g: float) -> tuple[float, float]:
-    """The turn rates analysed at speed V [m/s] and gravity g [m/s^2]: (lowest, highest) |Omega|.
+    """The turn rates analysed at a speed: Omega itself a normal double (below 2.2e-308 it has lost
+    digits to underflow), the radius V/|Omega|, the centripetal acceleration Omega V and the
+    coordinated tan(phi) = Omega V/g finite.
 
-    Omega itself a normal double (below 2.2e-308 it has lost digits to underflow), the radius
-    V/|Omega|, the centripetal acceleration Omega V and the coordinated tan(phi) = Omega V/g
-    finite [rad/s].
+    Parameters
+    ----------
+    speed : float
+        True airspeed V [m/s].
+    g : float
+        Gravity [m/s^2].
+
+    Returns
+    -------
+    (float, float)
+        The lowest and highest |Omega| [rad/s].
     """
     return max(_TINY, speed / _HUGE), min(_HUGE, _HUGE / speed, (_HUGE / speed) * g)
 
@@ -153,7 +163,22 @@ CONTROLS = ("delta_a", "delta_r")
 
 
 def turn_case(key: str) -> TurnCase:
-    """The case with letter or name ``key`` (``"c"`` or ``"stick_only"``)."""
+    """The case with a letter or a name.
+
+    Parameters
+    ----------
+    key : str
+        ``"c"`` or ``"stick_only"``.
+
+    Returns
+    -------
+    TurnCase
+
+    Raises
+    ------
+    KeyError
+        Not a case of :data:`CASES`.
+    """
     for c in CASES:
         if key in (c.key, c.name):
             return c
@@ -213,7 +238,12 @@ class NoSolution:
     message: str = ""
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: ``reason``, ``parameters``, ``value``, ``residual``, ``message``."""
+        """JSON-ready: ``reason``, ``parameters``, ``value``, ``residual``, ``message``.
+
+        Returns
+        -------
+        dict
+        """
         return record(
             [
                 ("reason", self.reason.value),
@@ -255,6 +285,13 @@ class Exceedance:
         return abs(self.value) >= PHYSICAL_TRAVEL
 
     def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: ``control``, ``value_rad``, ``limit_rad``, ``excess_rad``, ``beyond_travel``
+        (a value that does not apply left out).
+
+        Returns
+        -------
+        dict
+        """
         return record(
             [
                 ("control", self.control),
@@ -267,7 +304,19 @@ class Exceedance:
 
 
 def exceedances(delta_a: float, delta_r: float, limits: ControlLimits) -> tuple[Exceedance, ...]:
-    """The controls beyond the aircraft's limits, or at 90 deg or more (:data:`PHYSICAL_TRAVEL`)."""
+    """The controls beyond the aircraft's limits, or at 90 deg or more (:data:`PHYSICAL_TRAVEL`).
+
+    Parameters
+    ----------
+    delta_a, delta_r : float
+        Aileron and rudder [rad] (NaN: no solution, not checked).
+    limits : ControlLimits
+        [rad]
+
+    Returns
+    -------
+    tuple of Exceedance
+    """
     out = []
     for name, value in zip(CONTROLS, (delta_a, delta_r), strict=True):
         lim = getattr(limits, name)
@@ -349,6 +398,16 @@ def turn_coefficients(d: LateralDerivatives) -> TurnCoefficients:
     Uses the aerodynamic rate derivatives (no pull-up q_e terms) and divides by I_x, I_z as the
     note does (``l_beta = rho S V^2 l C_lbeta / (2 I_x)``, ...).
 
+    Parameters
+    ----------
+    d : LateralDerivatives
+        At the turn's reference condition (level flight, n = 1).
+
+    Returns
+    -------
+    TurnCoefficients
+        [SI, per rad]
+
     References
     ----------
     note 000 §5, definitions below eq (7).
@@ -374,7 +433,7 @@ def turn_coefficients(d: LateralDerivatives) -> TurnCoefficients:
 
 
 def coordinated_bank(omega, speed, g):
-    """Bank of the coordinated turn, ``tan(phi) = Omega V / g`` [rad] (note 000 eqs 17, 26).
+    """Bank of the coordinated turn, ``tan(phi) = Omega V / g`` (note 000 eqs 17, 26).
 
     Parameters
     ----------
@@ -384,6 +443,11 @@ def coordinated_bank(omega, speed, g):
         True airspeed [m/s].
     g : float
         [m/s^2].
+
+    Returns
+    -------
+    float or ndarray
+        phi [rad], the sign of omega.
     """
     return np.arctan(np.asarray(omega) * np.asarray(speed) / g)  # note 000 eq (26)
 
@@ -716,6 +780,17 @@ def missing_coefficients(c: TurnCoefficients, case: TurnCase | str) -> tuple[str
 
     E.g. an aircraft file without control derivatives (the fictitious Mach-2 aircraft of note
     001) has ``l_delta_a = n_delta_r = 0``: no case can be held, and each is flagged.
+
+    Parameters
+    ----------
+    c : TurnCoefficients
+    case : TurnCase or str
+        A case or its letter or name.
+
+    Returns
+    -------
+    tuple of str
+        Their names (``l_delta_a``, ...), empty when the case can be solved.
     """
     case = turn_case(case) if isinstance(case, str) else case
     return tuple(name for name in _DIVISORS[case.key] if getattr(c, name) == 0)
@@ -807,7 +882,7 @@ def _no_solution(beta: float, banked: bool, delta_a: float) -> NoSolution:
 
 
 def simplified_load_factors(omega, speed, g, phi, *, Y_beta=None, beta=None) -> tuple:
-    """Load factors of the simplified model (theta = alpha = 0): ``(n, n_y)`` [-].
+    """Load factors of the simplified model (theta = alpha = 0).
 
     ``n = cos(phi) + (Omega V / g) sin(phi)`` (the weight and the centripetal acceleration
     ``Omega V`` resolved on the body z axis; 1/cos(phi) in the coordinated turn) and
@@ -826,6 +901,11 @@ def simplified_load_factors(omega, speed, g, phi, *, Y_beta=None, beta=None) -> 
     Y_beta, beta : float or ndarray, optional
         Side-force derivative [m/s^2] and sideslip [rad]; when given, ``n_y = Y_beta beta / g``
         (exactly 0 at beta = 0, free of round-off).
+
+    Returns
+    -------
+    (n, n_y)
+        [-], floats or arrays.
 
     References
     ----------
@@ -892,7 +972,21 @@ class FullTurnData:
 
 
 def full_turn_data(aircraft: Aircraft, d: LateralDerivatives, spec: ConditionSpec) -> FullTurnData:
-    """Collect the full model's inputs from an aircraft and its derivatives at the condition."""
+    """Collect the full model's inputs from an aircraft and its derivatives at the condition.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+        Its mass, inertias, geometry and lift model.
+    d : LateralDerivatives
+        At the turn's reference condition.
+    spec : ConditionSpec
+        The condition (a stated alpha, when the aircraft has no lift model).
+
+    Returns
+    -------
+    FullTurnData
+    """
     return FullTurnData(
         V=float(d.V),
         g=float(d.g),
@@ -924,7 +1018,20 @@ def full_turn_data(aircraft: Aircraft, d: LateralDerivatives, spec: ConditionSpe
 
 
 def body_rates(omega, theta, phi) -> tuple:
-    """Body rates of a turn at rate Omega about the vertical [rad/s] (note 000 eqs 2–4)."""
+    """Body rates of a turn at rate Omega about the vertical (note 000 eqs 2–4).
+
+    Parameters
+    ----------
+    omega : float or ndarray
+        Turn rate [rad/s].
+    theta, phi : float or ndarray
+        Pitch and bank [rad].
+
+    Returns
+    -------
+    (p, q, r)
+        [rad/s]
+    """
     p = -omega * np.sin(theta)  # eq (2)
     q = omega * np.cos(theta) * np.sin(phi)  # eq (3)
     r = omega * np.cos(theta) * np.cos(phi)  # eq (4)
@@ -933,8 +1040,6 @@ def body_rates(omega, theta, phi) -> tuple:
 
 def full_residuals(data: FullTurnData, omega, beta, phi, delta_a, delta_r, theta, alpha) -> tuple:
     """Scaled residuals of the full steady-turn equations (zero at a solution).
-
-    Returns ``(side force [-], rolling [-], yawing [-], flight path [-])``:
 
     * note 000 eq (5) divided by m g:
       ``Omega V cos(beta) (cos(theta) cos(phi) cos(alpha) + sin(theta) sin(alpha))
@@ -948,6 +1053,18 @@ def full_residuals(data: FullTurnData, omega, beta, phi, delta_a, delta_r, theta
     * gamma = 0: the velocity has no vertical component,
       ``-sin(theta) cos(alpha) cos(beta) + cos(theta) sin(phi) sin(beta)
       + cos(theta) cos(phi) sin(alpha) cos(beta) = 0``.
+
+    Parameters
+    ----------
+    data : FullTurnData
+    omega : float
+        Turn rate [rad/s].
+    beta, phi, delta_a, delta_r, theta, alpha : float or ndarray
+        [rad]
+
+    Returns
+    -------
+    (side force [-], rolling [-], yawing [-], flight path [-])
 
     References
     ----------
@@ -983,7 +1100,20 @@ def full_residual_scales(
     """The size of each full equation, in the units of :func:`full_residuals`: the sum of the
     magnitudes of its terms. A residual is judged against it (:data:`FULL_TOLERANCE`): at
     Omega = 200 rad/s the Omega^2 inertia terms reach 1e4 1/s^2, and a residual of 1e-10 there
-    is the rounding of the terms, not a failure."""
+    is the rounding of the terms, not a failure.
+
+    Parameters
+    ----------
+    data : FullTurnData
+    omega : float
+        Turn rate [rad/s].
+    beta, phi, delta_a, delta_r, theta, alpha : float or ndarray
+        [rad]
+
+    Returns
+    -------
+    (side force [-], rolling [-], yawing [-], flight path [-])
+    """
     d = data
     V = d.V
     p, q, r = body_rates(omega, theta, phi)
@@ -1016,11 +1146,24 @@ def full_residual_scales(
 
 
 def full_load_factors(data: FullTurnData, omega, beta, phi, theta, alpha) -> tuple:
-    """Load factors of the full model: ``(n, n_y)`` [-].
+    """Load factors of the full model.
 
     The specific force ``f = omega x V - g`` in body axes (steady: V' = 0); ``n`` is its
     component along minus the stability z axis (lift and thrust normal to the velocity over the
     weight, what :func:`flightmech.condition.trim` balances), ``n_y`` its body y component.
+
+    Parameters
+    ----------
+    data : FullTurnData
+    omega : float
+        Turn rate [rad/s].
+    beta, phi, theta, alpha : float or ndarray
+        [rad]
+
+    Returns
+    -------
+    (n, n_y)
+        [-]
     """
     V = data.V
     p, q, r = body_rates(omega, theta, phi)
@@ -1391,7 +1534,12 @@ class TurnSolution:
         return not self.solved or bool(self.exceeded)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready (facts.py): SI values with unit-suffixed keys, unsolved values left out."""
+        """JSON-ready (facts.py): SI values with unit-suffixed keys, unsolved values left out.
+
+        Returns
+        -------
+        dict
+        """
         figures = [(unit_key(f.key, f.unit), _no_negative_zero(getattr(self, f.key)))
                    for f in SOLUTION_FIGURES]  # fmt: skip
         return record(
@@ -1475,7 +1623,24 @@ class TurnResult:
         return self.spiral < 0
 
     def solution(self, case: str, model: str | None = None) -> TurnSolution:
-        """The solution of ``case`` (letter or name) for ``model`` (default: the first)."""
+        """The solution of one case for one model.
+
+        Parameters
+        ----------
+        case : str
+            Its letter or name (``"b"``, ``"coordinated"``).
+        model : str, optional
+            ``"simplified"`` or ``"full"`` (default: the first model of the result).
+
+        Returns
+        -------
+        TurnSolution
+
+        Raises
+        ------
+        KeyError
+            A case or model the result does not hold.
+        """
         key = turn_case(case).key
         model = model or self.models[0]
         for s in self.solutions:
@@ -1489,8 +1654,13 @@ class TurnResult:
         return tuple(s for s in self.solutions if s.flagged)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready (facts.py): the turn, the condition, the note's derivatives and spiral
-        term, the limits and every solution; SI values with unit-suffixed keys."""
+        """JSON-ready (facts.py): the turn, the condition, the note's derivatives and spiral term,
+        the limits and every solution; SI values with unit-suffixed keys.
+
+        Returns
+        -------
+        dict
+        """
         # records are built level by level (facts.record on an already JSON-ready dict would
         # read the null of an infinite value as "not applicable" and drop it)
         spiral = [("n_beta_l_r_minus_n_r_l_beta_1_s3", self.spiral), ("stable", self.spiral_stable)]

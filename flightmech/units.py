@@ -364,7 +364,19 @@ _ESCAPES = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}
 
 def display_text(text: object, limit: int = 40) -> str:
     """Text as quoted in a message: on one line (control characters escaped as ``\\n``,
-    ``\\x1f``), cut to ``limit`` characters with an ellipsis."""
+    ``\\x1f``), cut to ``limit`` characters with an ellipsis.
+
+    Parameters
+    ----------
+    text : object
+        Its ``str()`` is shown.
+    limit : int
+        Most characters shown.
+
+    Returns
+    -------
+    str
+    """
     out = "".join(
         ch if ch.isprintable() else _ESCAPES.get(ch, f"\\x{ord(ch):02x}") for ch in str(text)
     )
@@ -628,6 +640,16 @@ def exact_factor(unit: str) -> Factor:
     """The factor to SI of a unit expression, exact where its definition is (a Fraction:
     ``Fraction(381, 1250)`` for ``"ft"``), else the nearest double (``"deg"``).
 
+    Parameters
+    ----------
+    unit : str
+        A unit expression (``"slug*ft^2"``, ``"kt"``).
+
+    Returns
+    -------
+    Fraction or float
+        SI value of one ``unit``.
+
     Raises
     ------
     UnitError
@@ -645,10 +667,23 @@ def _long(f: Fraction) -> np.longdouble:
 
 
 def scale(value, factor: Factor):
-    """``value`` times ``factor``, rounded once to a double (module docstring, "Exact
-    conversion"): a number (as a double, or as its decimal text: ``scale("176", ...)``), a
-    complex number or an array; a float factor is a plain product.
+    """``value`` times ``factor``, rounded once to a double (module docstring, "Exact conversion");
+    a float factor is a plain product.
 
+    Parameters
+    ----------
+    value : float, str, complex or ndarray
+        A number (as a double, or as its decimal text: ``scale("176", ...)``), a complex number or
+        an array.
+    factor : Fraction or float
+        As :func:`exact_factor` returns.
+
+    Returns
+    -------
+    float, complex or ndarray
+
+    Examples
+    --------
     >>> scale("176", exact_factor("ft/s"))
     53.6448
     >>> scale(1524.0, 1 / exact_factor("ft"))
@@ -701,9 +736,20 @@ def convert(value_si, unit: str):
 
 
 def written_unit(text: str) -> str | None:
-    """The unit of a ``"NUMBER UNIT"`` text as written: ``""`` for a bare number, ``"FL"`` for a
-    flight level, None when the text is not a number with an optional unit.
+    """The unit of a ``"NUMBER UNIT"`` text as written.
 
+    Parameters
+    ----------
+    text : str
+
+    Returns
+    -------
+    str or None
+        ``""`` for a bare number, ``"FL"`` for a flight level, None when the text is not a number
+        with an optional unit.
+
+    Examples
+    --------
     >>> written_unit("948 slug*ft^2"), written_unit("-0.484"), written_unit("FL300")
     ('slug*ft^2', '', 'FL')
     """
@@ -877,9 +923,25 @@ def value_of(
 ) -> float | None:
     """The SI value of a public function's argument given as a number (SI) or a unit string.
 
-    ``value_of("1.5 deg/s", ANGULAR_RATE, "omega")`` -> 0.02618. None stays None. A bad value is
-    an :class:`~flightmech.errors.InputError` whose problem names the parameter
+    ``value_of("1.5 deg/s", ANGULAR_RATE, "omega")`` -> 0.02618. A bad value is an
+    :class:`~flightmech.errors.InputError` whose problem names the parameter
     (``kind="parameter"``), so that the command line can name its option instead.
+
+    Parameters
+    ----------
+    value : str, float or None
+        A number in SI or a ``"NUMBER UNIT"`` string; None stays None.
+    expected : Dimension or tuple of Dimension
+        The dimension (or dimensions) it may have.
+    parameter : str
+        The argument's name, for the problem.
+    default_unit : str, optional
+        The unit of a bare number (default: SI).
+
+    Returns
+    -------
+    float or None
+        [SI]
     """
     if value is None:
         return None
@@ -897,7 +959,19 @@ def quantity_of(
     default_unit: str | None = None,
 ) -> Quantity:
     """As :func:`value_of`, but the parsed :class:`Quantity` (its dimension tells a speed given in
-    ``"0.8 Mach"`` from one in m/s); a bad value names the parameter (``kind="parameter"``)."""
+    ``"0.8 Mach"`` from one in m/s); a bad value names the parameter (``kind="parameter"``).
+
+    Parameters
+    ----------
+    value : str or float
+    expected : Dimension or tuple of Dimension
+    parameter : str
+    default_unit : str, optional
+
+    Returns
+    -------
+    Quantity
+    """
     try:
         return parse_quantity(value, expected, default_unit=default_unit)
     except InputError as exc:

@@ -98,6 +98,15 @@ class UnitSystem:
         A named dimension's SI unit gets the system's unit (``"Pa"`` -> ``"lbf/ft^2"``); another
         unit has its SI names replaced (``"N*m*s/rad"`` -> ``"lbf*ft*s/rad"``); a unit without
         length or mass (``"deg"``, ``"1/s^2"``, ``""``) stays as it is.
+
+        Parameters
+        ----------
+        unit : str
+            An SI unit text.
+
+        Returns
+        -------
+        str
         """
         if self.is_si or not unit:
             return unit
@@ -108,20 +117,48 @@ class UnitSystem:
         return _TOKEN.sub(lambda m: table.get(m.group(0), m.group(0)), unit)
 
     def secondary_of(self, unit: str) -> str | None:
-        """The second unit a table may show beside ``unit``'s (``IMPERIAL``: kt for m/s)."""
+        """The second unit a table may show beside ``unit``'s (``IMPERIAL``: kt for m/s).
+
+        Parameters
+        ----------
+        unit : str
+            An SI unit text.
+
+        Returns
+        -------
+        str or None
+        """
         for dim_name, si in SI_UNITS.items():
             if unit == si:
                 return dict(self.secondary).get(dim_name)
         return None
 
     def factor(self, unit: str) -> float:
-        """Value in this system's unit of one ``unit``: ``IMPERIAL.factor("m")`` is 1/0.3048
-        (the double nearest to it; :meth:`exact_factor` is the ratio itself)."""
+        """Value in this system's unit of one ``unit``: ``IMPERIAL.factor("m")`` is 1/0.3048 (the
+        double nearest to it; :meth:`exact_factor` is the ratio itself).
+
+        Parameters
+        ----------
+        unit : str
+
+        Returns
+        -------
+        float
+        """
         return float(self.exact_factor(unit))
 
     def exact_factor(self, unit: str) -> U.Factor:
         """:meth:`factor` exactly: the ratio of the two units' exact SI values
-        (:func:`flightmech.units.exact_factor`), a Fraction when both are."""
+        (:func:`flightmech.units.exact_factor`), a Fraction when both are.
+
+        Parameters
+        ----------
+        unit : str
+
+        Returns
+        -------
+        Fraction or float
+        """
         target = self.unit_of(unit)
         if target == unit:
             return Fraction(1)
@@ -132,39 +169,103 @@ class UnitSystem:
         return f_from / f_to
 
     def scale(self, value: Any, unit: str) -> Any:
-        """A number, complex number or array given in ``unit``, in this system's unit, rounded
-        once (:func:`flightmech.units.scale`); None stays None."""
+        """A value given in ``unit``, in this system's unit, rounded once
+        (:func:`flightmech.units.scale`).
+
+        Parameters
+        ----------
+        value : float, complex, ndarray or None
+            None stays None.
+        unit : str
+
+        Returns
+        -------
+        float, complex, ndarray or None
+        """
         if value is None or not unit:
             return value
         f = self.exact_factor(unit)
         return value if f == 1 else U.scale(value, f)
 
     def convert(self, value: Any, unit: str | U.Dimension) -> Any:
-        """A value given in ``unit`` (a unit text, or a Dimension: the value in SI) in this
-        system's unit; None stays None, arrays are converted element-wise."""
+        """A value given in ``unit`` in this system's unit; arrays are converted element-wise.
+
+        Parameters
+        ----------
+        value : float, complex, ndarray or None
+            None stays None.
+        unit : str or Dimension
+            A unit text, or a Dimension (the value then in SI).
+
+        Returns
+        -------
+        float, complex, ndarray or None
+        """
         if isinstance(unit, U.Dimension):
             unit = self.si_text(unit)
         return self.scale(value, unit)
 
     def si_text(self, dimension: U.Dimension) -> str:
-        """The SI unit text of a dimension (the named one when there is one)."""
+        """The SI unit text of a dimension (the named one when there is one).
+
+        Parameters
+        ----------
+        dimension : Dimension
+
+        Returns
+        -------
+        str
+        """
         for dim_name, dim in NAMED_DIMENSIONS:
             if dim == dimension:
                 return SI_UNITS[dim_name]
         return dimension.si_unit
 
     def unit(self, dimension: U.Dimension) -> str:
-        """The unit of a dimension in this system: ``IMPERIAL.unit(units.FORCE)`` -> ``"lbf"``."""
+        """The unit of a dimension in this system: ``IMPERIAL.unit(units.FORCE)`` -> ``"lbf"``.
+
+        Parameters
+        ----------
+        dimension : Dimension
+
+        Returns
+        -------
+        str
+        """
         return self.unit_of(self.si_text(dimension))
 
     def key(self, name: str, unit: str) -> str:
-        """The JSON key / CSV header of a quantity given in ``unit``, in this system."""
+        """The JSON key / CSV header of a quantity given in ``unit``, in this system.
+
+        Parameters
+        ----------
+        name : str
+            The quantity's name (``V``).
+        unit : str
+            Its SI unit (``m/s``).
+
+        Returns
+        -------
+        str
+            ``V_m_s``, or ``V_ft_s`` in imperial units (:func:`flightmech.facts.unit_key`).
+        """
         return unit_key(name, self.unit_of(unit))
 
     def convert_key(self, key: str, value: Any) -> tuple[str, Any]:
-        """A JSON record's ``(key, value)`` in this system: a key ending in the suffix of an SI
-        unit of :data:`SI_UNITS` (``V_m_s``, ``Ix_kg_m2``, ``L_p_N_m_s``) gets the system's key
-        and value (``V_ft_s``); any other key is returned as it is."""
+        """A JSON record's ``(key, value)`` in this system: a key ending in the suffix of an SI unit
+        of :data:`SI_UNITS` (``V_m_s``, ``Ix_kg_m2``, ``L_p_N_m_s``) gets the system's key and value
+        (``V_ft_s``); any other key is returned as it is.
+
+        Parameters
+        ----------
+        key : str
+        value : object
+            A number, array, list of them, or anything else (kept).
+
+        Returns
+        -------
+        (str, object)
+        """
         if self.is_si:
             return key, value
         for unit in _SUFFIX_UNITS:
@@ -174,8 +275,18 @@ class UnitSystem:
         return key, value
 
     def convert_record(self, data: Any) -> Any:
-        """A JSON-ready structure (dicts, lists, numbers) with every unit-suffixed key and its
-        value in this system (:meth:`convert_key`), nested records included."""
+        """A JSON-ready structure (dicts, lists, numbers) with every unit-suffixed key and its value
+        in this system (:meth:`convert_key`), nested records included.
+
+        Parameters
+        ----------
+        data : dict, list or other
+
+        Returns
+        -------
+        dict, list or other
+            The same structure (a :class:`~flightmech.facts.Record` stays one).
+        """
         if self.is_si:
             return data
         if isinstance(data, dict):
@@ -190,7 +301,16 @@ class UnitSystem:
 
     def convert_columns(self, columns: Columns) -> Columns:
         """:meth:`convert_record` of records held as columns (:class:`flightmech.facts.Columns`),
-        nested objects included: the same keys and values as the converted records."""
+        nested objects included: the same keys and values as the converted records.
+
+        Parameters
+        ----------
+        columns : Columns
+
+        Returns
+        -------
+        Columns
+        """
         if self.is_si:
             return columns
         members = {}
@@ -254,7 +374,16 @@ SYSTEMS: dict[str, UnitSystem] = {"si": SI, "imperial": IMPERIAL}
 
 
 def unit_system(name: str) -> UnitSystem:
-    """The unit system of a name (``"si"``, ``"imperial"``, any case).
+    """The unit system of a name.
+
+    Parameters
+    ----------
+    name : str
+        ``"si"``, ``"imperial"``, any case.
+
+    Returns
+    -------
+    UnitSystem
 
     Raises
     ------
