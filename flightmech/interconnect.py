@@ -120,8 +120,21 @@ def _assemble(st: _Stack, F: np.ndarray, inputs, outputs) -> LinearSystem:
 def append(*systems: LinearSystem, prefixes: Sequence[str] | None = None) -> LinearSystem:
     """The block-diagonal system: all inputs, all outputs, all states, in order.
 
-    With ``prefixes`` (one per system) every name of system i becomes ``"{prefix_i}_{name}"``;
-    without, names are kept and must be unique (InputError otherwise).
+    Parameters
+    ----------
+    *systems : LinearSystem
+    prefixes : sequence of str, optional
+        One per system: every name of system i becomes ``"{prefix_i}_{name}"``; without, names
+        are kept and must be unique.
+
+    Returns
+    -------
+    LinearSystem
+
+    Raises
+    ------
+    InputError
+        Repeated names, or not one prefix per system.
     """
     if prefixes is not None:
         if len(prefixes) != len(systems):
@@ -204,9 +217,22 @@ def series(a: LinearSystem, b: LinearSystem, connections=None) -> LinearSystem:
 def parallel(a: LinearSystem, b: LinearSystem) -> LinearSystem:
     """``a`` and ``b`` side by side on shared inputs, outputs of the same name summed.
 
-    Inputs are the union of both systems' inputs by name (a's first), outputs the union of
-    their outputs by name: an output both have is the sum y_a + y_b (python-control's
-    ``parallel`` when both have the same names). Shared names must have the same unit.
+    Inputs are the union of both systems' inputs by name (a's first), outputs the union of their
+    outputs by name: an output both have is the sum y_a + y_b (python-control's ``parallel`` when
+    both have the same names). Shared names must have the same unit.
+
+    Parameters
+    ----------
+    a, b : LinearSystem
+
+    Returns
+    -------
+    LinearSystem
+
+    Raises
+    ------
+    InputError
+        A shared name with two units.
     """
     st = _stack((a, b))
     inputs: dict[str, tuple[Signal, list[int]]] = {}
@@ -252,10 +278,10 @@ def feedback(
     """The plant with the controller in its feedback loop.
 
     u_plant = r + sign * y_controller on the actuated inputs, u_controller = y_plant of the
-    measured outputs; the result has the plant's inputs (r) and outputs. By default every
-    plant output is measured and every plant input actuated, in order (python-control's
-    ``feedback(plant, controller, sign)``); ``measured`` and ``actuated`` name them instead
-    (the controller's inputs, in its order, read the ``measured`` outputs; its outputs drive the
+    measured outputs; the result has the plant's inputs (r) and outputs. By default every plant
+    output is measured and every plant input actuated, in order (python-control's
+    ``feedback(plant, controller, sign)``); ``measured`` and ``actuated`` name them instead (the
+    controller's inputs, in its order, read the ``measured`` outputs; its outputs drive the
     ``actuated`` inputs).
 
     Parameters
@@ -266,6 +292,11 @@ def feedback(
     sign : float
         -1 for negative feedback (default), +1 for positive.
     measured, actuated : sequence of str, optional
+
+    Returns
+    -------
+    LinearSystem
+        The closed loop, its states the plant's then the controller's.
 
     Raises
     ------

@@ -33,7 +33,16 @@ feedthrough around a loop with gain 1) has no unique solution [-]."""
 
 
 def block_diagonal(*mats: np.ndarray) -> np.ndarray:
-    """The block-diagonal matrix of 2-D blocks (empty blocks allowed)."""
+    """The block-diagonal matrix of 2-D blocks (empty blocks allowed).
+
+    Parameters
+    ----------
+    *mats : ndarray
+
+    Returns
+    -------
+    ndarray
+    """
     rows = sum(m.shape[0] for m in mats)
     cols = sum(m.shape[1] for m in mats)
     out = np.zeros((rows, cols))
@@ -49,6 +58,21 @@ def close(A, B, C, D, F, G, P) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.n
 
     With E = (I - F D)^-1: v = E (F C x + G r), so A' = A + B E F C, B' = B E G,
     C' = P (C + D E F C), D' = P D E G.
+
+    Parameters
+    ----------
+    A, B, C, D : ndarray
+        The open system.
+    F : ndarray
+        Feedback from y to v.
+    G : ndarray
+        From the new inputs r to v.
+    P : ndarray
+        From y to the new outputs.
+
+    Returns
+    -------
+    (A', B', C', D')
 
     Raises
     ------
@@ -73,9 +97,22 @@ def close(A, B, C, D, F, G, P) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.n
 
 
 def pade_coefficients(tau: float, order: int) -> tuple[np.ndarray, np.ndarray]:
-    """Numerator and denominator (highest power first) of the (N, N) Pade approximation of
-    e^(-s tau): den_k = (2N - k)! N! / ((2N)! k! (N - k)!) tau^k for s^k, num_k = (-1)^k den_k;
-    normalised so that the denominator is monic."""
+    """Numerator and denominator of the (N, N) Pade approximation of e^(-s tau):
+    den_k = (2N - k)! N! / ((2N)! k! (N - k)!) tau^k for s^k, num_k = (-1)^k den_k; normalised so
+    that the denominator is monic.
+
+    Parameters
+    ----------
+    tau : float
+        [s]
+    order : int
+        N.
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Numerator and denominator, highest power first.
+    """
     N = int(order)
     c = [
         math.factorial(2 * N - k) * math.factorial(N)
@@ -89,9 +126,22 @@ def pade_coefficients(tau: float, order: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def pade_realisation(tau: float, order: int):
-    """(A, B, C, D) of the Pade approximation of e^(-s tau), controllable canonical form in the
-    time scaled by tau (well scaled: the companion entries are the coefficients of the
-    approximation of e^(-x), x = s tau), one input and one output."""
+    """The Pade approximation of e^(-s tau) in state space: controllable canonical form in the time
+    scaled by tau (well scaled: the companion entries are the coefficients of the approximation of
+    e^(-x), x = s tau), one input and one output.
+
+    Parameters
+    ----------
+    tau : float
+        [s]
+    order : int
+        N (0, or tau = 0: the identity, no state).
+
+    Returns
+    -------
+    (A, B, C, D)
+        (N, N), (N, 1), (1, N), (1, 1).
+    """
     N = int(order)
     if N == 0 or tau == 0:
         return np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
@@ -107,8 +157,25 @@ def pade_realisation(tau: float, order: int):
 
 
 def delayed_values(H: np.ndarray, m: int, p: int, tau: np.ndarray, omega: np.ndarray) -> np.ndarray:
-    """G(j w) = H11 + H12 Delta (I - H22 Delta)^-1 H21 from the delay-free values H (W, p + q,
-    m + q), Delta = diag(e^(-j w tau_i)): the exact closure through the delays."""
+    """G(j w) = H11 + H12 Delta (I - H22 Delta)^-1 H21 from the delay-free values H, Delta =
+    diag(e^(-j w tau_i)): the exact closure through the delays.
+
+    Parameters
+    ----------
+    H : ndarray
+        (W, p + q, m + q) complex values of the delay-free part.
+    m, p : int
+        External inputs and outputs.
+    tau : ndarray
+        (q,) delays [s].
+    omega : ndarray
+        (W,) [rad/s].
+
+    Returns
+    -------
+    ndarray
+        (W, p, m) complex.
+    """
     q = tau.size
     if q == 0:
         return H

@@ -39,7 +39,22 @@ to rounding times the condition number of j w I - A."""
 
 
 def checked_omega(omega) -> np.ndarray:
-    """Frequencies as a 1-D array of positive finite floats (InputError naming ``omega``)."""
+    """Frequencies as a 1-D array of positive finite floats.
+
+    Parameters
+    ----------
+    omega : array_like
+        [rad/s]
+
+    Returns
+    -------
+    ndarray
+
+    Raises
+    ------
+    InputError
+        Not positive finite numbers (the problem names ``omega``).
+    """
     try:
         w = np.asarray(omega, dtype=float).reshape(-1)
     except (TypeError, ValueError):
@@ -56,7 +71,19 @@ def checked_omega(omega) -> np.ndarray:
 
 
 def solve_values(A, B, C, D, omega) -> np.ndarray:
-    """C (j w I - A)^-1 B + D, (W, p, m) complex: one solve per frequency."""
+    """C (j w I - A)^-1 B + D: one solve per frequency.
+
+    Parameters
+    ----------
+    A, B, C, D : array_like
+    omega : array_like
+        (W,) [rad/s].
+
+    Returns
+    -------
+    ndarray
+        (W, p, m) complex.
+    """
     A, B, C, D = (np.asarray(x, dtype=float) for x in (A, B, C, D))
     w = np.asarray(omega, dtype=float)
     if A.shape[0] == 0:
@@ -73,8 +100,22 @@ def _factor_angles(jw: np.ndarray, roots: np.ndarray) -> np.ndarray:
 
 
 def factor_phase(numerator, poles, omega) -> np.ndarray:
-    """Continuous phase [rad] of N(j w) / D(j w) from its factors (module docstring); NaN for
-    the zero numerator (an inert channel has no phase)."""
+    """Continuous phase of N(j w) / D(j w) from its factors (module docstring).
+
+    Parameters
+    ----------
+    numerator : array_like
+        Highest power first.
+    poles : array_like of complex
+        The roots of the denominator [1/s].
+    omega : array_like
+        [rad/s]
+
+    Returns
+    -------
+    ndarray
+        [rad]; NaN for the zero numerator (an inert channel has no phase).
+    """
     n = trim_leading(numerator)
     w = np.asarray(omega, dtype=float)
     if not np.any(n):
@@ -156,12 +197,27 @@ class FrequencyData:
         return np.degrees(self.phase)
 
     def channel(self, output: str, input: str) -> np.ndarray:
-        """G(j w) of ``output`` / ``input``, (W,) complex."""
+        """G(j w) of one output over one input.
+
+        Parameters
+        ----------
+        output, input : str
+
+        Returns
+        -------
+        ndarray
+            (W,) complex [output unit per input unit].
+        """
         return self.values[:, position(self.outputs, output), position(self.inputs, input)]
 
     def to_dict(self) -> dict:
-        """JSON record: the frequencies and one record per channel (re, im, magnitude, dB,
-        phase in deg, the gain's unit)."""
+        """JSON record: the frequencies and one record per channel (re, im, magnitude, dB, phase in
+        deg, the gain's unit).
+
+        Returns
+        -------
+        dict
+        """
         from .facts import Record, json_value, record
 
         channels = []
@@ -233,6 +289,10 @@ def frequency_response(
     rational : (A, B, C, D, approximation), optional
         The Pade realisation the phase of a delayed system is referred to (required with
         delays).
+
+    Returns
+    -------
+    FrequencyData
 
     Raises
     ------

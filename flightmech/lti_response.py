@@ -93,6 +93,12 @@ class NoClosedForm:
     limit: float
 
     def to_dict(self) -> dict:
+        """JSON record: ``reason``, ``roots_1_s``, ``ratio``, ``limit``.
+
+        Returns
+        -------
+        dict
+        """
         from .facts import record
 
         return record(
@@ -106,7 +112,18 @@ class NoClosedForm:
 
 
 def no_closed_form(roots) -> NoClosedForm | None:
-    """Why the closed form does not apply to ``roots`` (None when it does)."""
+    """Why the closed form does not apply to some roots.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+        [1/s]
+
+    Returns
+    -------
+    NoClosedForm or None
+        None when it applies.
+    """
     roots = np.asarray(roots, dtype=complex)
     if roots.size == 0:
         return None
@@ -129,11 +146,27 @@ def no_closed_form(roots) -> NoClosedForm | None:
 
 
 def modal_sums(s: complex, ev_t: np.ndarray, w: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """F(t_n) = sum over events t_e < t_n of w_e e^(s (t_n - t_e)), shape (n, m).
+    """F(t_n) = sum over events t_e < t_n of w_e e^(s (t_n - t_e)).
 
-    ``t`` and ``ev_t`` sorted; real arithmetic for a real ``s``. The time axis is cut into
-    blocks over which |Re s| times the block length is at most :data:`BLOCK_EXPONENT`; inside a
-    block the sum is a cumulative sum of w_e e^(-s (t_e - t_ref)) scaled by e^(s (t_n - t_ref)).
+    ``t`` and ``ev_t`` sorted; real arithmetic for a real ``s``. The time axis is cut into blocks
+    over which |Re s| times the block length is at most :data:`BLOCK_EXPONENT`; inside a block the
+    sum is a cumulative sum of w_e e^(-s (t_e - t_ref)) scaled by e^(s (t_n - t_ref)).
+
+    Parameters
+    ----------
+    s : complex
+        A root [1/s].
+    ev_t : ndarray
+        (E,) event times [s].
+    w : ndarray
+        (E, m) event weights.
+    t : ndarray
+        (n,) sample times [s].
+
+    Returns
+    -------
+    ndarray
+        (n, m).
     """
     if s.imag == 0:
         s, w = s.real, w.real
@@ -158,18 +191,38 @@ def modal_sums(s: complex, ev_t: np.ndarray, w: np.ndarray, t: np.ndarray) -> np
 
 
 def psi(x):
-    """(e^x - 1) / x, 1 at x = 0, without cancellation (expm1)."""
+    """(e^x - 1) / x, 1 at x = 0, without cancellation (expm1).
+
+    Parameters
+    ----------
+    x : array_like
+
+    Returns
+    -------
+    ndarray
+    """
     x = np.asarray(x)
     small = x == 0
     return np.where(small, 1.0, np.expm1(x) / np.where(small, 1.0, x))
 
 
 def modal_residues(A, B, C) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(roots s_k, static parts (n + p, m), residues (k, n + p, m)) of the unit-step responses
-    of the states and of C x: r_k = [I; C] v_k w_k B / s_k and P = -[I; C] A^-1 B, computed
-    as -sum_k r_k (the same matrix, A^-1 = sum_k v_k w_k / s_k): the step response starts at
-    exactly P + sum_k r_k = 0 to rounding of the residues, where a P solved apart would differ
-    from them by eps cond(A) |P| (5e-9 of the response's size for a spiral root near 1e-8)."""
+    """The modal form of the unit-step responses of the states and of C x: r_k = [I; C] v_k w_k B /
+    s_k and P = -[I; C] A^-1 B, computed as -sum_k r_k (the same matrix, A^-1 = sum_k v_k w_k /
+    s_k): the step response starts at exactly P + sum_k r_k = 0 to rounding of the residues, where
+    a P solved apart would differ from them by eps cond(A) |P| (5e-9 of the response's size for a
+    spiral root near 1e-8).
+
+    Parameters
+    ----------
+    A, B, C : array_like
+
+    Returns
+    -------
+    (ndarray, ndarray, ndarray)
+        The roots s_k (n,) [1/s], the static parts P (n + p, m) and the residues r_k
+        (n, n + p, m).
+    """
     A, B, C = (np.asarray(x, dtype=float) for x in (A, B, C))
     roots, V = np.linalg.eig(A)
     W = np.linalg.solve(V, np.eye(A.shape[0]))  # rows w_k
@@ -180,7 +233,20 @@ def modal_residues(A, B, C) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def closed_form(A, B, C, signal: InputSignal, t) -> np.ndarray:
-    """States and C x (n + p, N) of the response from rest, in closed form (module docstring).
+    """States and C x of the response from rest, in closed form (module docstring).
+
+    Parameters
+    ----------
+    A, B, C : array_like
+    signal : InputSignal
+        On the system's inputs.
+    t : ndarray
+        (N,) sample times [s].
+
+    Returns
+    -------
+    ndarray
+        (n + p, N).
 
     Raises
     ------
@@ -221,7 +287,19 @@ def closed_form(A, B, C, signal: InputSignal, t) -> np.ndarray:
 def transitions(A: np.ndarray, B: np.ndarray, lengths):
     """Phi(h) = e^(A h), G0(h) = int_0^h e^(A r) dr B, G1(h) = int_0^h e^(A r) (h - r) dr B per
     length: the blocks of expm([[A, B, 0], [0, 0, I], [0, 0, 0]] h) (Van Loan), by
-    :func:`transitions_series` when every ||A h||_1 <= :data:`SERIES_NORM`."""
+    :func:`transitions_series` when every ||A h||_1 <= :data:`SERIES_NORM`.
+
+    Parameters
+    ----------
+    A, B : ndarray
+    lengths : array_like
+        (L,) step lengths [s].
+
+    Returns
+    -------
+    (Phi, G0, G1)
+        Each stacked over the lengths: (L, n, n), (L, n, m), (L, n, m).
+    """
     hs = np.asarray(lengths, dtype=float)
     if hs.size and np.max(hs) * np.max(np.sum(np.abs(A), axis=0), initial=0.0) <= SERIES_NORM:
         return transitions_series(A, B, hs)
@@ -239,8 +317,20 @@ def transitions(A: np.ndarray, B: np.ndarray, lengths):
 
 
 def transitions_series(A: np.ndarray, B: np.ndarray, lengths: np.ndarray):
-    """The blocks of :func:`transitions` by their power series, for many short lengths at once
-    (the powers A^k computed once; exact to rounding for ||A h||_1 <= 0.5)."""
+    """The blocks of :func:`transitions` by their power series, for many short lengths at once (the
+    powers A^k computed once; exact to rounding for ||A h||_1 <= 0.5).
+
+    Parameters
+    ----------
+    A, B : ndarray
+    lengths : ndarray
+        (L,) [s].
+
+    Returns
+    -------
+    (Phi, G0, G1)
+        As :func:`transitions`.
+    """
     K = SERIES_TERMS
     powers = np.empty((K + 1, A.shape[0], A.shape[0]))
     powers[0] = np.eye(A.shape[0])
@@ -286,7 +376,22 @@ def _forcing(A, B, signal: InputSignal, t: np.ndarray):
 
 
 def propagate(Phi: np.ndarray, inv: np.ndarray, f: np.ndarray) -> np.ndarray:
-    """x_n = Phi[inv[n]] x_(n-1) + f_n from x_0 = 0: (len(f), n); one Phi: :func:`scan`."""
+    """x_n = Phi[inv[n]] x_(n-1) + f_n from x_0 = 0; with one Phi: :func:`scan`.
+
+    Parameters
+    ----------
+    Phi : ndarray
+        (L, n, n) the transition matrices.
+    inv : ndarray
+        (N,) which Phi each step uses.
+    f : ndarray
+        (N, n) the forcing of each step.
+
+    Returns
+    -------
+    ndarray
+        (N, n).
+    """
     if Phi.shape[0] == 1:
         return scan(Phi[0], f)
     X = np.empty_like(f)
@@ -298,8 +403,21 @@ def propagate(Phi: np.ndarray, inv: np.ndarray, f: np.ndarray) -> np.ndarray:
 
 
 def scan(Phi: np.ndarray, f: np.ndarray) -> np.ndarray:
-    """x_n = sum_(m <= n) Phi^(n-m) f_m for every n, by doubling (Hillis-Steele): after the
-    pass with offset d, y_n holds the sum over m in (n - 2d, n]; log2(N) array products."""
+    """x_n = sum_(m <= n) Phi^(n-m) f_m for every n, by doubling (Hillis-Steele): after the pass
+    with offset d, y_n holds the sum over m in (n - 2d, n]; log2(N) array products.
+
+    Parameters
+    ----------
+    Phi : ndarray
+        (n, n).
+    f : ndarray
+        (N, n).
+
+    Returns
+    -------
+    ndarray
+        (N, n).
+    """
     y = np.array(np.asarray(f, dtype=float).T, order="C")
     P = np.array(Phi, dtype=float)
     d = 1
@@ -312,7 +430,20 @@ def scan(Phi: np.ndarray, f: np.ndarray) -> np.ndarray:
 
 
 def numerical(A, B, signal: InputSignal, t) -> np.ndarray:
-    """States (n, N) of x' = A x + B u(t) from rest by exact matrix-exponential propagation."""
+    """States of x' = A x + B u(t) from rest by exact matrix-exponential propagation.
+
+    Parameters
+    ----------
+    A, B : array_like
+    signal : InputSignal
+    t : array_like
+        (N,) sample times [s].
+
+    Returns
+    -------
+    ndarray
+        (n, N).
+    """
     A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
     t = np.asarray(t, dtype=float)
     lead = t[0] > 0
@@ -378,16 +509,41 @@ class LinearResponse:
     approximation: tuple[tuple[float, int], ...] = ()
 
     def output(self, name: str) -> np.ndarray:
-        """The series (N,) of the output ``name``."""
+        """The series of one output.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        ndarray
+            (N,) [the output's unit].
+        """
         return self.y[position(self.outputs, name)]
 
     def state(self, name: str) -> np.ndarray:
-        """The series (N,) of the state ``name``."""
+        """The series of one state.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        ndarray
+            (N,) [the state's unit].
+        """
         return self.x[position(self.states, name)]
 
     def to_dict(self) -> dict:
-        """JSON record: the method, the check, the approximation and the series, keyed by name
-        and SI unit (``t_s``, ``q_rad_s``; states under ``states``)."""
+        """JSON record: the method, the check, the approximation and the series, keyed by name and
+        SI unit (``t_s``, ``q_rad_s``; states under ``states``).
+
+        Returns
+        -------
+        dict
+        """
         from .facts import record, unit_key
 
         def series(sigs, rows):
@@ -411,7 +567,17 @@ class LinearResponse:
 
 
 def deviation(a: np.ndarray, ref: np.ndarray) -> float:
-    """max over rows of max|a - ref| / max|ref| (an all-zero row: its absolute difference)."""
+    """max over rows of max|a - ref| / max|ref| (an all-zero row: its absolute difference).
+
+    Parameters
+    ----------
+    a, ref : ndarray
+        (rows, N).
+
+    Returns
+    -------
+    float
+    """
     if a.size == 0:
         return 0.0
     scale = np.max(np.abs(ref), axis=1)
@@ -475,6 +641,10 @@ def simulate(A, B, C, D, signal: InputSignal, t, *, names, check: bool = True,
         Default :data:`AGREEMENT_TOLERANCE`.
     approximation : tuple of (float, int)
         The Pade approximation the matrices carry, reported.
+
+    Returns
+    -------
+    LinearResponse
 
     Raises
     ------

@@ -58,10 +58,21 @@ modes, ``flightmech.modal.NEUTRAL_TOL``, which the lateral static gains use)."""
 
 
 def zero_to_rounding(values, magnitudes) -> np.ndarray:
-    """``values`` with each entry at most 64 eps times its ``magnitudes`` entry set to 0.
+    """Values with each entry at most 64 eps times its ``magnitudes`` entry set to 0.
 
     ``magnitudes`` is, for each value, the sum of the magnitudes of the terms it was computed
     from: below 64 eps of it the value is rounding and stands for an exact zero.
+
+    Parameters
+    ----------
+    values : array_like
+    magnitudes : array_like
+        Broadcast against ``values``.
+
+    Returns
+    -------
+    ndarray
+        A copy of ``values``.
     """
     v = np.array(values, copy=True)
     v[np.abs(v) <= ROUNDING_FACTOR * EPS * np.asarray(magnitudes, dtype=float)] = 0
@@ -69,8 +80,18 @@ def zero_to_rounding(values, magnitudes) -> np.ndarray:
 
 
 def repeated_roots(roots) -> list[np.ndarray]:
-    """Groups (index arrays) of the roots that are one repeated root: chained by distances of
-    at most sqrt(eps) max|s|. A simple root is a group of one."""
+    """Groups of the roots that are one repeated root: chained by distances of at most
+    sqrt(eps) max|s|. A simple root is a group of one.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+
+    Returns
+    -------
+    list of ndarray
+        Index arrays into the flattened roots.
+    """
     r = np.asarray(roots, dtype=complex).ravel()
     if r.size == 0:
         return []
@@ -93,7 +114,16 @@ def repeated_roots(roots) -> list[np.ndarray]:
 
 def merge_repeated(roots) -> np.ndarray:
     """The roots with each group of :func:`repeated_roots` replaced by its mean (a group of
-    conjugates by a real mean), multiplicities kept, sorted by (real, imaginary) part."""
+    conjugates by a real mean), multiplicities kept, sorted by (real, imaginary) part.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+
+    Returns
+    -------
+    ndarray of complex
+    """
     r = np.asarray(roots, dtype=complex).ravel().copy()
     for g in repeated_roots(r):
         if g.size > 1:
@@ -105,8 +135,19 @@ def merge_repeated(roots) -> np.ndarray:
 
 
 def circle_radius(A) -> float:
-    """Radius of the evaluation circle [1/s]: the power of two nearest max|eigenvalue| of A
-    (1 when A is nilpotent or empty; module docstring)."""
+    """Radius of the evaluation circle: the power of two nearest max|eigenvalue| of A (1 when A is
+    nilpotent or empty; module docstring).
+
+    Parameters
+    ----------
+    A : array_like
+        (n, n).
+
+    Returns
+    -------
+    float
+        [1/s]
+    """
     A = np.asarray(A, dtype=float)
     if A.size == 0:
         return 1.0
@@ -115,9 +156,21 @@ def circle_radius(A) -> float:
 
 
 def polynomial_from_circle(values, radius: float) -> np.ndarray:
-    """Coefficients (highest power first) of a polynomial of degree < N from its values at the
-    N points ``radius * exp(2 pi i k / N)`` (first axis), each coefficient that is rounding
+    """Coefficients of a polynomial of degree < N from its values at the N points
+    ``radius * exp(2 pi i k / N)`` (first axis), each coefficient that is rounding
     (:func:`zero_to_rounding` over the DFT's terms) exactly 0. Real polynomials: the real part.
+
+    Parameters
+    ----------
+    values : array_like
+        (N, ...) the values at the nodes.
+    radius : float
+        [1/s]
+
+    Returns
+    -------
+    ndarray
+        (N, ...) highest power first.
     """
     values = np.asarray(values, dtype=complex)
     N = values.shape[0]
@@ -135,6 +188,13 @@ def _nodes(count: int, radius: float) -> np.ndarray:
 
 def numerators(A, B, C, D, radius: float | None = None) -> np.ndarray:
     """N_ij(s) = det [[sI - A, -b_j], [c_i, d_ij]] of every channel, by Cramer's rule.
+
+    Parameters
+    ----------
+    A, B, C, D : array_like
+        (n, n), (n, m), (p, n), (p, m) [SI].
+    radius : float, optional
+        Of the evaluation circle (default :func:`circle_radius`) [1/s].
 
     Returns
     -------
@@ -185,8 +245,21 @@ def _markov_zeros(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> np.ndarray:
 
 
 def characteristic_polynomial(A, radius: float | None = None) -> np.ndarray:
-    """Coefficients (1, a_1, ..., a_n) of det(sI - A) from its values on the circle (the
-    independent route to ``numpy.poly`` of the eigenvalues)."""
+    """Coefficients of det(sI - A) from its values on the circle (the independent route to
+    ``numpy.poly`` of the eigenvalues).
+
+    Parameters
+    ----------
+    A : array_like
+        (n, n).
+    radius : float, optional
+        Of the evaluation circle [1/s].
+
+    Returns
+    -------
+    ndarray
+        (1, a_1, ..., a_n).
+    """
     A = np.asarray(A, dtype=float)
     n = A.shape[0]
     if n == 0:
@@ -200,29 +273,61 @@ def characteristic_polynomial(A, radius: float | None = None) -> np.ndarray:
 
 
 def trim_leading(c) -> np.ndarray:
-    """The coefficients without their leading exact zeros; ``[0.0]`` for the zero polynomial."""
+    """The coefficients without their leading exact zeros.
+
+    Parameters
+    ----------
+    c : array_like
+        Highest power first.
+
+    Returns
+    -------
+    ndarray
+        ``[0.0]`` for the zero polynomial.
+    """
     c = np.asarray(c, dtype=float)
     nz = np.flatnonzero(c)
     return c[nz[0] :] if nz.size else np.zeros(1)
 
 
 def origin_roots(roots) -> int:
-    """How many roots lie at the origin to rounding: |s| <= :data:`ORIGIN_TOL` max|s|."""
+    """How many roots lie at the origin to rounding: |s| <= :data:`ORIGIN_TOL` max|s|.
+
+    Parameters
+    ----------
+    roots : array_like of complex
+
+    Returns
+    -------
+    int
+    """
     r = np.abs(np.asarray(roots, dtype=complex))
     scale = float(np.max(r)) if r.size else 0.0
     return int(np.sum(r <= ORIGIN_TOL * scale)) if scale > 0 else int(r.size)
 
 
 def static_gain(numerator, denominator, poles) -> float:
-    """G(0) of N(s)/D(s), with poles at the origin handled [output unit per input unit].
+    """G(0) of N(s)/D(s), with poles at the origin handled.
 
     Without a pole at the origin G(0) = N(0)/D(0). With k poles at the origin
-    (:func:`origin_roots`), D = s^k D_k and G(0) is the limit after cancelling the factors s
-    that N shares (N has m zeros at the origin when its m lowest coefficients are zero to the
-    same rounding, |N_j| <= ORIGIN_TOL max_i |N_i| rho^(j - i), rho = max|s|): the ratio of the
+    (:func:`origin_roots`), D = s^k D_k and G(0) is the limit after cancelling the factors s that
+    N shares (N has m zeros at the origin when its m lowest coefficients are zero to the same
+    rounding, |N_j| <= ORIGIN_TOL max_i |N_i| rho^(j - i), rho = max|s|): the ratio of the
     coefficients of s^k when m = k, 0 when m > k, and ``inf`` when m < k (no static gain: a step
-    makes the output grow without bound). The zero numerator (an inert channel) has gain 0.
-    This is the rule of :func:`flightmech.transfer.static_gain`, for any degree.
+    makes the output grow without bound). The zero numerator (an inert channel) has gain 0. This
+    is the rule of :func:`flightmech.transfer.static_gain`, for any degree.
+
+    Parameters
+    ----------
+    numerator, denominator : array_like
+        Highest power first.
+    poles : array_like of complex
+        The roots of the denominator [1/s].
+
+    Returns
+    -------
+    float
+        [output unit per input unit]; ``inf`` when a step grows without bound.
     """
     n = np.asarray(numerator, dtype=float)[::-1]  # ascending
     den = np.asarray(denominator, dtype=float)[::-1]
@@ -246,7 +351,17 @@ def static_gain(numerator, denominator, poles) -> float:
 
 
 def gain_unit(output: Signal, input: Signal) -> str:
-    """The unit of a gain from ``input`` to ``output`` (``"rad/s/rad"``: (rad/s) per rad)."""
+    """The unit of a gain from one signal to another.
+
+    Parameters
+    ----------
+    output, input : Signal
+
+    Returns
+    -------
+    str
+        ``"rad/s/rad"``: (rad/s) per rad; the output's unit for a dimensionless input.
+    """
     if not input.unit:
         return output.unit
     return f"{output.unit or '1'}/{input.unit}"
@@ -304,8 +419,13 @@ class TransferFunction:
         return np.polyval(self.numerator, s) / np.polyval(self.denominator, s)
 
     def to_dict(self) -> dict:
-        """JSON record: signals with units, coefficients, zeros and poles as {re, im} [1/s],
-        the static gain (null when infinite) and its unit."""
+        """JSON record: signals with units, coefficients, zeros and poles as {re, im} [1/s], the
+        static gain (null when infinite) and its unit.
+
+        Returns
+        -------
+        dict
+        """
         from .facts import json_value, record
 
         return record(
@@ -326,7 +446,23 @@ class TransferFunction:
 
 def transfer_function(A, B, C, D, i: int, j: int, output: Signal, input: Signal,
                       approximation=()) -> TransferFunction:  # fmt: skip
-    """The :class:`TransferFunction` of output row ``i`` and input column ``j``."""
+    """The :class:`TransferFunction` of one output row and one input column, by Cramer's rule.
+
+    Parameters
+    ----------
+    A, B, C, D : array_like
+        The system's matrices [SI].
+    i, j : int
+        The output row and the input column.
+    output, input : Signal
+        Their signals (names and units).
+    approximation : tuple of (float, int)
+        The Pade approximation the matrices carry (tau [s], order), recorded.
+
+    Returns
+    -------
+    TransferFunction
+    """
     A = np.asarray(A, dtype=float)
     rho = circle_radius(A)
     b, c = np.asarray(B, dtype=float)[:, j : j + 1], np.asarray(C, dtype=float)[i : i + 1]

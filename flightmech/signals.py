@@ -70,12 +70,27 @@ class Signal:
             )
 
     def to_dict(self) -> dict:
-        """JSON record: ``{"name": ..., "unit": ...}``."""
+        """JSON record: ``{"name": ..., "unit": ...}``.
+
+        Returns
+        -------
+        dict
+        """
         return {"name": self.name, "unit": self.unit}
 
 
 def as_signals(items: Iterable, parameter: str) -> tuple[Signal, ...]:
     """Signals from Signals, names (dimensionless) or (name, unit) pairs, names unique.
+
+    Parameters
+    ----------
+    items : iterable of Signal, str or (str, str)
+    parameter : str
+        The parameter they were given as, for the problem.
+
+    Returns
+    -------
+    tuple of Signal
 
     Raises
     ------
@@ -104,7 +119,26 @@ def as_signals(items: Iterable, parameter: str) -> tuple[Signal, ...]:
 def position(
     signals: Sequence[Signal], name: str, what: str = "signal", parameter: str = "name"
 ) -> int:
-    """Position of the signal called ``name`` (InputError listing the names when none is)."""
+    """Position of the signal called ``name``.
+
+    Parameters
+    ----------
+    signals : sequence of Signal
+    name : str
+    what : str
+        What the signals are, for the problem (``"input"``).
+    parameter : str
+        The parameter ``name`` was given as.
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    InputError
+        No signal of that name (the problem lists the names).
+    """
     names = [s.name for s in signals]
     if name not in names:
         raise _problem(
@@ -205,7 +239,21 @@ class InputSignal:
         return tuple(s.name for j, s in enumerate(self.inputs) if np.any(self.values[:, j] != 0))
 
     def index(self, name: str) -> int:
-        """Column of channel ``name`` (InputError listing the channels when there is none)."""
+        """Column of a channel.
+
+        Parameters
+        ----------
+        name : str
+
+        Returns
+        -------
+        int
+
+        Raises
+        ------
+        InputError
+            No channel of that name (the problem lists the channels).
+        """
         return position(self.inputs, name, "input", "input")
 
     def events(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -252,10 +300,21 @@ class InputSignal:
         return ut, first, v[last], before
 
     def levels(self, t, *, left: bool = False) -> tuple[np.ndarray, np.ndarray]:
-        """U and its slope at times t, each (n, m) [unit, unit/s]; 0 before t = 0.
+        """The input and its slope at some times; 0 before t = 0.
 
-        Right-continuous (the value just after a jump at t) by default; ``left=True`` gives the
-        left limits (the value and slope just before t).
+        Right-continuous (the value just after a jump at t) by default; ``left=True`` gives the left
+        limits (the value and slope just before t).
+
+        Parameters
+        ----------
+        t : array_like
+            (n,) times [s].
+        left : bool
+
+        Returns
+        -------
+        (ndarray, ndarray)
+            U and dU/dt, each (n, m) [channel unit, channel unit/s].
         """
         t = np.asarray(t, dtype=float)
         ut, jumps, slopes = self.events()
@@ -283,8 +342,18 @@ class InputSignal:
     def merged(self, tol: float) -> InputSignal:
         """The same input with breakpoints within ``tol`` of the first of a run made one jump.
 
-        A run of times t_i, ..., t_j with t_j - t_i <= tol becomes two breakpoints at t_i: the
-        value of t_i and that of t_j. Returns ``self`` when nothing merges.
+        A run of times t_i, ..., t_j with t_j - t_i <= tol becomes two breakpoints at t_i: the value
+        of t_i and that of t_j.
+
+        Parameters
+        ----------
+        tol : float
+            [s]
+
+        Returns
+        -------
+        InputSignal
+            ``self`` when nothing merges.
         """
         t, v = self.times, self.values
         if not (tol > 0) or t.size < 2 or not np.any(np.diff(t) <= tol):
@@ -301,7 +370,17 @@ class InputSignal:
         return replace(self, times=np.array(times), values=np.array(values))
 
     def only(self, name: str) -> InputSignal:
-        """The same input with every channel but ``name`` held at zero."""
+        """The same input with every channel but one held at zero.
+
+        Parameters
+        ----------
+        name : str
+            The channel kept.
+
+        Returns
+        -------
+        InputSignal
+        """
         j = self.index(name)
         values = np.zeros_like(self.values)
         values[:, j] = self.values[:, j]
@@ -309,6 +388,15 @@ class InputSignal:
 
     def on(self, inputs: Sequence[Signal]) -> InputSignal:
         """This history on another input set: its channels matched by name, the others zero.
+
+        Parameters
+        ----------
+        inputs : sequence of Signal, str or (str, str)
+            The other set (a system's inputs).
+
+        Returns
+        -------
+        InputSignal
 
         Raises
         ------
@@ -445,6 +533,10 @@ def custom_input(inputs: Sequence, times, values, *, source: str | None = None) 
         (k, m) [each channel's SI unit].
     source : str, optional
         Where the history comes from (a file name).
+
+    Returns
+    -------
+    InputSignal
     """
     return InputSignal(
         tuple(inputs), np.asarray(times, dtype=float), np.asarray(values, dtype=float),

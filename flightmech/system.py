@@ -78,7 +78,17 @@ class Delays:
 
     @staticmethod
     def none(n: int, m: int, p: int) -> Delays:
-        """No delay channel for a system of n states, m inputs, p outputs."""
+        """No delay channel for a system of n states, m inputs, p outputs.
+
+        Parameters
+        ----------
+        n, m, p : int
+
+        Returns
+        -------
+        Delays
+            Its matrices of the right shapes with no delay channel.
+        """
         z = np.zeros
         return Delays(z(0), (), z((n, 0)), z((0, n)), z((p, 0)), z((0, m)), z((0, 0)))
 
@@ -126,12 +136,22 @@ class Eigen:
     approximation: tuple[tuple[float, int], ...] = ()
 
     def shares(self, state_names: Sequence[str]) -> np.ndarray:
-        """(n,) each root's share over ``state_names`` (participation factors, :func:`shares`)."""
+        """Each root's share over some states (participation factors, :func:`shares`).
+
+        Parameters
+        ----------
+        state_names : sequence of str
+
+        Returns
+        -------
+        ndarray
+            (n,) in [0, 1].
+        """
         return shares(self.vectors, self.states, state_names)
 
 
 def shares(vectors: np.ndarray, states: Sequence[Signal], state_names: Sequence[str]) -> np.ndarray:
-    """Each root's share over a subset of the states, from its participation factors (n,).
+    """Each root's share over a subset of the states, from its participation factors.
 
     With the right eigenvectors v_k (the columns of ``vectors``) and the left ones w_k (the rows
     of its inverse), the participation of state i in root k is |v_ik w_ki|; the share of the
@@ -140,6 +160,25 @@ def shares(vectors: np.ndarray, states: Sequence[Signal], state_names: Sequence[
     scales v_ik by c and w_ki by 1/c), so that it names the roots of a system with more states
     than the airframe's: an actuator's, a filter's or a Pade root has a share near 0 over the
     airframe states, the airframe's roots near 1.
+
+    Parameters
+    ----------
+    vectors : ndarray
+        (n, n) right eigenvectors, one column per root.
+    states : sequence of Signal
+        The n states.
+    state_names : sequence of str
+        The subset.
+
+    Returns
+    -------
+    ndarray
+        (n,) in [0, 1].
+
+    Raises
+    ------
+    InputError
+        A name that is not a state (parameter ``state_names``).
     """
     names = [s.name for s in states]
     missing = [n for n in state_names if n not in names]
@@ -221,7 +260,22 @@ class LinearSystem:
         return self.A.shape[0], self.B.shape[1], self.C.shape[0]
 
     def names(self, kind: str) -> tuple[str, ...]:
-        """The names of ``kind`` (``"states"``, ``"inputs"`` or ``"outputs"``)."""
+        """The names of the states, inputs or outputs.
+
+        Parameters
+        ----------
+        kind : str
+            ``"states"``, ``"inputs"`` or ``"outputs"``.
+
+        Returns
+        -------
+        tuple of str
+
+        Raises
+        ------
+        InputError
+            Another kind.
+        """
         if kind not in KINDS:
             raise _problem(
                 f"unknown kind (expected one of {', '.join(KINDS)}, got {kind!r})", "kind"
@@ -229,7 +283,23 @@ class LinearSystem:
         return tuple(s.name for s in getattr(self, kind))
 
     def index(self, kind: str, name: str) -> int:
-        """Position of ``name`` among the ``kind`` of the system (InputError listing them)."""
+        """Position of a name among the states, inputs or outputs.
+
+        Parameters
+        ----------
+        kind : str
+            ``"states"``, ``"inputs"`` or ``"outputs"``.
+        name : str
+
+        Returns
+        -------
+        int
+
+        Raises
+        ------
+        InputError
+            No such name (the problem lists them).
+        """
         names = self.names(kind)
         if name not in names:
             raise _problem(
@@ -238,7 +308,17 @@ class LinearSystem:
         return names.index(name)
 
     def signal(self, kind: str, name: str) -> Signal:
-        """The :class:`Signal` called ``name`` among the ``kind``."""
+        """The :class:`Signal` called ``name`` among the ``kind``.
+
+        Parameters
+        ----------
+        kind : str
+        name : str
+
+        Returns
+        -------
+        Signal
+        """
         return getattr(self, kind)[self.index(kind, name)]
 
     @property
@@ -247,7 +327,17 @@ class LinearSystem:
         return self.delays.count > 0
 
     def select(self, outputs: Sequence[str] | None = None, inputs: Sequence[str] | None = None):
-        """The subsystem of the named outputs and inputs, in the order given (None: all)."""
+        """The subsystem of the named outputs and inputs, in the order given.
+
+        Parameters
+        ----------
+        outputs, inputs : sequence of str, optional
+            None: all.
+
+        Returns
+        -------
+        LinearSystem
+        """
         io = [self.index("outputs", o) for o in outputs] if outputs is not None else None
         ii = [self.index("inputs", i) for i in inputs] if inputs is not None else None
         rows = slice(None) if io is None else io
@@ -280,9 +370,17 @@ class LinearSystem:
     def with_outputs(self, rows: Sequence[OutputRow]) -> LinearSystem:
         """The system with output rows y = c x + d u added after its outputs.
 
-        Each :class:`OutputRow` gives the coefficients by state and input name (or as arrays):
-        an accelerometer n_z = C x + D u, an angle gamma = theta - alpha, any combination.
-        A new output does not read the delay channels directly.
+        Each :class:`OutputRow` gives the coefficients by state and input name (or as arrays): an
+        accelerometer n_z = C x + D u, an angle gamma = theta - alpha, any combination. A new output
+        does not read the delay channels directly.
+
+        Parameters
+        ----------
+        rows : sequence of OutputRow
+
+        Returns
+        -------
+        LinearSystem
         """
         rows = list(rows)
         C = [self._row(r.c, "states", "c") for r in rows]
@@ -298,8 +396,17 @@ class LinearSystem:
         )
 
     def rename(self, *, states=None, inputs=None, outputs=None) -> LinearSystem:
-        """The system with names changed: mappings old name -> new name (or a :class:`Signal`,
-        to change the unit too)."""
+        """The system with names changed.
+
+        Parameters
+        ----------
+        states, inputs, outputs : mapping, optional
+            Old name -> new name (or a :class:`Signal`, to change the unit too).
+
+        Returns
+        -------
+        LinearSystem
+        """
         changes = {}
         for kind, mapping in (("states", states), ("inputs", inputs), ("outputs", outputs)):
             sigs = list(getattr(self, kind))
@@ -310,7 +417,16 @@ class LinearSystem:
         return replace(self, **changes)
 
     def prefixed(self, prefix: str) -> LinearSystem:
-        """Every state, input, output and delay name as ``"{prefix}_{name}"``."""
+        """Every state, input, output and delay name as ``"{prefix}_{name}"``.
+
+        Parameters
+        ----------
+        prefix : str
+
+        Returns
+        -------
+        LinearSystem
+        """
 
         def pre(sigs):
             return tuple(Signal(f"{prefix}_{s.name}", s.unit) for s in sigs)
@@ -329,8 +445,18 @@ class LinearSystem:
     def pade(self, order: int = DEFAULT_PADE_ORDER) -> LinearSystem:
         """The delay-free system with each internal delay replaced by its (order, order) Pade
         approximation (:func:`flightmech.lft.pade_realisation`), its states appended and named
-        ``"{delay}_pade{k}"``; ``approximation`` records (tau, order) of each. A system without
-        delays is returned as it is."""
+        ``"{delay}_pade{k}"``; ``approximation`` records (tau, order) of each.
+
+        Parameters
+        ----------
+        order : int
+            >= 1.
+
+        Returns
+        -------
+        LinearSystem
+            ``self`` when it has no delays.
+        """
         from .lft import block_diagonal, close, pade_realisation
 
         order = int(order)
@@ -373,12 +499,23 @@ class LinearSystem:
     # -- analysis ---------------------------------------------------------------------------
 
     def poles(self) -> np.ndarray:
-        """Eigenvalues of A [1/s] (of the Pade realisation when there are delays)."""
+        """Eigenvalues of A (of the Pade realisation when there are delays).
+
+        Returns
+        -------
+        ndarray
+            (n,) complex [1/s].
+        """
         return self.eigen().values
 
     def eigen(self) -> Eigen:
         """Eigenvalues and unit right eigenvectors of A (of the Pade realisation, stated in
-        ``approximation``, when there are delays)."""
+        ``approximation``, when there are delays).
+
+        Returns
+        -------
+        Eigen
+        """
         s = self._rational()
         values, vectors = (
             np.linalg.eig(s.A) if s.A.size else (np.zeros(0, complex), np.zeros((0, 0)))
@@ -386,13 +523,36 @@ class LinearSystem:
         return Eigen(values, vectors, s.states, s.approximation)
 
     def shares(self, vectors: np.ndarray, state_names: Sequence[str]) -> np.ndarray:
-        """Each root's share over the states ``state_names``, from the eigenvectors ``vectors``
-        (participation factors, :func:`shares`)."""
+        """Each root's share over some states, from eigenvectors (participation factors,
+        :func:`shares`).
+
+        Parameters
+        ----------
+        vectors : ndarray
+            (n, n) right eigenvectors (:meth:`eigen`).
+        state_names : sequence of str
+
+        Returns
+        -------
+        ndarray
+            (n,) in [0, 1].
+        """
         return shares(vectors, self._rational().states, state_names)
 
     def transfer_function(self, output: str, input: str):
-        """G(s) of ``output`` / ``input`` by Cramer's rule (:mod:`flightmech.rational`); of the
-        Pade realisation when there are delays (stated in its ``approximation``)."""
+        """G(s) of one output over one input by Cramer's rule (:mod:`flightmech.rational`); of the
+        Pade realisation when there are delays (stated in its ``approximation``).
+
+        Parameters
+        ----------
+        output, input : str
+            Names of an output and an input.
+
+        Returns
+        -------
+        TransferFunction
+            [output unit per input unit]
+        """
         from .rational import transfer_function
 
         s = self._rational()
@@ -402,8 +562,18 @@ class LinearSystem:
         )
 
     def frequency_response(self, omega):
-        """C (j w I - A)^-1 B + D at ``omega`` [rad/s], the delays exact
-        (:func:`flightmech.lti_frequency.frequency_response`)."""
+        """C (j w I - A)^-1 B + D at some frequencies, the delays exact
+        (:func:`flightmech.lti_frequency.frequency_response`).
+
+        Parameters
+        ----------
+        omega : array_like
+            [rad/s], > 0.
+
+        Returns
+        -------
+        FrequencyData
+        """
         from .lti_frequency import frequency_response
 
         d = self.delays
@@ -422,9 +592,25 @@ class LinearSystem:
     def response(
         self, signal: InputSignal, t, *, check: bool = True, tolerance: float | None = None
     ):
-        """The time response to ``signal`` at the sample times ``t`` [s], in closed form and by
-        the matrix exponential (:func:`flightmech.lti_response.simulate`); of the Pade
-        realisation when there are delays."""
+        """The time response to an input history, in closed form and by the matrix exponential
+        (:func:`flightmech.lti_response.simulate`); of the Pade realisation when there are delays.
+
+        Parameters
+        ----------
+        signal : InputSignal
+            On some or all of the system's inputs (matched by name).
+        t : array_like
+            Sample times [s].
+        check : bool
+            Also propagate numerically and compare.
+        tolerance : float, optional
+            The check's bound (default
+            :data:`flightmech.lti_response.AGREEMENT_TOLERANCE`).
+
+        Returns
+        -------
+        LinearResponse
+        """
         from .lti_response import simulate
 
         s = self._rational()
@@ -437,8 +623,12 @@ class LinearSystem:
     # -- export -----------------------------------------------------------------------------
 
     def to_control(self):
-        """A python-control ``StateSpace`` with the signal names (of the Pade realisation when
-        there are delays: its states say ``_pade``).
+        """A python-control ``StateSpace`` with the signal names (of the Pade realisation when there
+        are delays: its states say ``_pade``).
+
+        Returns
+        -------
+        control.StateSpace
 
         Raises
         ------
@@ -459,8 +649,13 @@ class LinearSystem:
         )  # fmt: skip
 
     def to_dict(self) -> dict:
-        """JSON record: the signals with their units, the matrices (row lists), the delays and
-        the Pade approximation in use."""
+        """JSON record: the signals with their units, the matrices (row lists), the delays and the
+        Pade approximation in use.
+
+        Returns
+        -------
+        dict
+        """
         from .facts import json_value, record
 
         d = self.delays
@@ -493,8 +688,23 @@ class LinearSystem:
 
 
 def linear_system(A, B, C=None, D=None, *, states, inputs, outputs=None) -> LinearSystem:
-    """A :class:`LinearSystem` from matrices and names; C = I and the outputs the states when
-    C is not given, D = 0 when not given. Names are Signals, names or (name, unit) pairs."""
+    """A :class:`LinearSystem` from matrices and names.
+
+    Parameters
+    ----------
+    A, B : array_like
+        (n, n), (n, m) [SI].
+    C, D : array_like, optional
+        (p, n), (p, m); default C = I (the outputs the states), D = 0.
+    states, inputs : sequence of Signal, str or (str, str)
+        Names (and SI units).
+    outputs : sequence of Signal, str or (str, str), optional
+        Default: the states.
+
+    Returns
+    -------
+    LinearSystem
+    """
     states = as_signals(states, "states")
     inputs = as_signals(inputs, "inputs")
     A = np.asarray(A, dtype=float).reshape(len(states), len(states))
@@ -508,7 +718,18 @@ def linear_system(A, B, C=None, D=None, *, states, inputs, outputs=None) -> Line
 
 
 def gain(K, *, inputs, outputs) -> LinearSystem:
-    """A static gain y = K u (no state) between named signals."""
+    """A static gain y = K u (no state) between named signals.
+
+    Parameters
+    ----------
+    K : array_like
+        (p, m) [output unit per input unit].
+    inputs, outputs : sequence of Signal, str or (str, str)
+
+    Returns
+    -------
+    LinearSystem
+    """
     inputs, outputs = as_signals(inputs, "inputs"), as_signals(outputs, "outputs")
     K = np.asarray(K, dtype=float).reshape(len(outputs), len(inputs))
     n, m, p = 0, len(inputs), len(outputs)
@@ -527,6 +748,11 @@ def delay(tau: float, signal: Signal | str, output: Signal | str | None = None) 
     signal : Signal or str
         The input; the output is the same signal unless ``output`` is given (so that a delay
         between two systems connects by name, e.g. an actuator's ``delta_e`` into the plant's).
+    output : Signal or str, optional
+
+    Returns
+    -------
+    LinearSystem
     """
     tau = float(tau)
     if not (math.isfinite(tau) and tau >= 0):
