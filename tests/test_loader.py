@@ -568,14 +568,22 @@ def test_condition_file_alpha_moves_a_stated_theta(tmp_path, airbus):
 
 
 def test_override_errors_all_at_once(airbus):
+    """Every bad option at once, each a problem of its parameter, which the error boundary shows
+    as the option (flightmech_cli.options)."""
+    from flightmech_cli.app import app
+    from flightmech_cli.errors import problem_text
+    from flightmech_cli.options import running
+
     with pytest.raises(InputError) as info:
         _spec(airbus, altitude="3 fet", mach="-1", alpha="95 deg", g="0")
-    msgs = [str(p) for p in info.value.problems]
+    with running(app):
+        msgs = [problem_text(p) for p in info.value.problems]
     assert msgs[0].startswith('--altitude: unknown unit "fet"')
     with pytest.raises(InputError) as info:
         _spec(airbus, mach="-1", alpha="95 deg", g="0")
     paths = sorted(p.path for p in info.value.problems)
-    assert paths == ["--alpha", "--g", "--mach"]
+    assert paths == ["alpha", "g", "mach"]
+    assert {p.kind for p in info.value.problems} == {"parameter"}
 
 
 # ------------------------------------------------------------------------------------------------

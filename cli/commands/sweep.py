@@ -367,7 +367,7 @@ def _chunks(base, spec, axes, cls, cat, progress):
     seen = {_where(w) for w in base.warnings}
     for w in head.plan.fields.warnings:
         if _where(w) not in seen:
-            warn(str(w))
+            warn(problem_text(w))
     for w in head.plan.warnings:  # the sweep's own (a stated alpha held over a speed sweep)
         warn(problem_text(w))
     from flightmech.sweeps import field_parameter
