@@ -86,13 +86,14 @@ def test_table_cells_and_layout():
     assert sum("a long explanation" in line for line in lines) >= 4  # the long cell wraps
 
 
-def test_a_word_longer_than_the_room_is_broken():
+def test_a_word_longer_than_the_room_is_kept_whole():
+    """A word no line can hold beside the key columns (a long file path) is never cut: its part
+    of the table is as wide as the word needs, every other line still fits."""
     report = _report()
     report.tables[0].rows[3][3] = "x" * 300
     lines = out.render_table(report, width=80).splitlines()
-    assert max(len(line) for line in lines) <= 80
-    assert "".join(line.strip() for line in lines).count("x" * 300) == 1
-    assert sum("x" * 20 in line for line in lines) >= 5
+    assert sum("x" * 300 in line for line in lines) == 1
+    assert all(len(line) <= 80 for line in lines if "x" * 300 not in line and "━" not in line)
 
 
 def test_lists_of_numbers_wrap_between_items():
